@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(rosto VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ROSTO_WERROR "Treat compiler warnings as errors" ON)
+option(ROSTO_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+# One interface target carries the project's warning policy so every library gets the same flags.
+add_library(rosto_warnings INTERFACE)
+target_compile_options(rosto_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                -Wno-sign-conversion)
+if(ROSTO_WERROR)
+  target_compile_options(rosto_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(synth)
+add_subdirectory(app)
+
+if(ROSTO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
