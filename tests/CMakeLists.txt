@@ -6,6 +6,11 @@ set(ROSTO_TEST_DEFINITIONS
   ROSTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
 )
 
+# Procedural image bases for the renderer's tests and the benchmarks.
+add_library(rosto_test_support STATIC support/synthetic_base.cpp)
+target_include_directories(rosto_test_support PUBLIC .)
+target_link_libraries(rosto_test_support PUBLIC rosto_synth PRIVATE rosto_warnings)
+
 add_executable(synth_tests
   synth/text_test.cpp
   synth/phonetic_tables_test.cpp
@@ -13,10 +18,14 @@ add_executable(synth_tests
   synth/plain_phones_test.cpp
   synth/textgrid_test.cpp
   synth/viseme_track_test.cpp
+  synth/rbf_warp_test.cpp
+  synth/mask_test.cpp
+  synth/renderer_test.cpp
+  synth/image_base_test.cpp
 )
 target_compile_definitions(synth_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
 target_include_directories(synth_tests PRIVATE .)
-target_link_libraries(synth_tests PRIVATE rosto_synth rosto_warnings GTest::gtest_main GTest::gmock)
+target_link_libraries(synth_tests PRIVATE rosto_synth rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
 gtest_discover_tests(synth_tests)
 
 add_executable(app_tests

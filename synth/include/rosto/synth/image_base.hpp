@@ -1,0 +1,51 @@
+#pragma once
+
+// The image base of system.md: a base face, one registered mouth-and-chin crop per viseme with
+// its anchors, and the transparency mask. On disk it is a folder with a text manifest; the
+// format is documented in docs/image-base.md.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rosto/synth/image.hpp"
+#include "rosto/synth/phonetic_tables.hpp"
+
+namespace rosto {
+
+inline constexpr int kImageBaseFormatVersion = 1;
+inline constexpr const char* kManifestName = "manifest.txt";
+
+struct MouthImage {
+    RgbaImage image;              // crop-sized
+    std::vector<Point2> anchors;  // crop pixel coordinates, in the order of anchorNames
+};
+
+struct ImageBase {
+    std::string presenter;
+    std::string source;
+    std::string consent;
+    std::vector<std::string> anchorNames;  // "P1".."P5" (more are allowed)
+    RgbaImage face;
+    int cropX = 0;  // top-left corner of the mouth-and-chin crop in face coordinates
+    int cropY = 0;
+    GreyImage mask;                  // crop-sized, 255 = viseme fully visible
+    std::vector<MouthImage> mouths;  // one per viseme, indexed by the tables' VisemeId
+
+    int cropWidth() const { return mask.width; }
+    int cropHeight() const { return mask.height; }
+    size_t memoryBytes() const;
+};
+
+// Loads and validates a base folder against the visemes of `tables`. Every problem found is
+// reported (file and field) in one InputError; nothing is returned unless all is valid.
+ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& tables);
+
+// Checks an in-memory base the way the loader does; returns the problems (empty when valid).
+std::vector<std::string> validateImageBase(const ImageBase& base, const PhoneticTables& tables);
+
+// Writes a base folder (manifest, face, mask, visemes/NN.png). Refuses a non-empty folder.
+void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
+                   const std::filesystem::path& dir);
+
+}  // namespace rosto

@@ -1,0 +1,25 @@
+#pragma once
+
+// The transparency mask of system.md, from an inner contour CI (fully visible inside) and an
+// outer contour CE (nothing visible outside):
+//   α = 1 inside CI, 0 outside CE, dist(CE,p) / (dist(CE,p) + dist(CI,p)) in between.
+
+#include <vector>
+
+#include "rosto/synth/image.hpp"
+
+namespace rosto {
+
+using Contour = std::vector<Point2>;  // closed polygon, vertices in order, pixel coordinates
+
+// α in [0, 1] at a point (pixel centres are at integer coordinates).
+double maskAlpha(const Contour& inner, const Contour& outer, Point2 p);
+
+// The mask as 8-bit grey (255 = α 1), rounded to nearest.
+GreyImage buildMask(int width, int height, const Contour& inner, const Contour& outer);
+
+// Even-odd rule point-in-polygon test and the shortest distance to a closed polygon's edges.
+bool insideContour(const Contour& c, Point2 p);
+double distanceToContour(const Contour& c, Point2 p);
+
+}  // namespace rosto

@@ -1,0 +1,31 @@
+#pragma once
+
+// The RBF spatial transform of system.md: affine part plus multiquadric radial terms with a
+// per-anchor radius, fitted so that every anchor P_i maps exactly onto Q_i.
+
+#include <optional>
+#include <vector>
+
+#include "rosto/synth/image.hpp"
+
+namespace rosto {
+
+class RbfWarp {
+  public:
+    // Fits u(P), v(P) from n >= 3 anchor pairs by solving the (n+3)x(n+3) system (same matrix
+    // for both coordinates). Returns nullopt when the anchors are degenerate (duplicates, all on
+    // one line), where the system is singular.
+    static std::optional<RbfWarp> fit(const std::vector<Point2>& from,
+                                      const std::vector<Point2>& to);
+
+    Point2 operator()(Point2 p) const;
+
+  private:
+    std::vector<Point2> centres_;
+    std::vector<double> radiusSquared_;
+    std::vector<double> alpha_, beta_;  // radial weights for u and v
+    double a_[3] = {0, 0, 0};           // u = a1 + a2 x + a3 y + ...
+    double b_[3] = {0, 0, 0};
+};
+
+}  // namespace rosto

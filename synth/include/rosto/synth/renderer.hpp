@@ -1,0 +1,61 @@
+#pragma once
+
+// Frames from a viseme track and an image base (system.md, "Animation"): anchors move on a
+// cubic Hermite ease between key poses, both key images are RBF-warped onto the frame's anchors,
+// cross-dissolved, and composited onto the base face through the mask. Integer arithmetic after
+// the warp fit, so the same inputs give bit-identical pixels.
+
+#include <cstdint>
+#include <vector>
+
+#include "rosto/synth/image.hpp"
+#include "rosto/synth/image_base.hpp"
+#include "rosto/synth/viseme_track.hpp"
+
+namespace rosto {
+
+// 3s² − 2s³: zero velocity at both key poses.
+double hermiteEase(double s);
+
+// What the mouth looks like at one instant: between key images `from` and `to`.
+struct Pose {
+    VisemeId from = 0;
+    VisemeId to = 0;
+    double blend = 0;             // cross-dissolve weight of `to`, in [0, 1]
+    std::vector<Point2> anchors;  // the frame's anchors, crop coordinates
+};
+
+Pose poseAt(const VisemeTrack& track, const ImageBase& base, double timeMs);
+
+class Renderer {
+  public:
+    // Keeps a reference to `base`; allocates all scratch memory here, none per frame.
+    explicit Renderer(const ImageBase& base);
+
+    // Crop-sized mouth region for callers that composite on the GPU: RGB is the warped,
+    // cross-dissolved viseme, A is the mask's α (straight alpha).
+    void renderMouth(const Pose& pose, RgbaImage& out);
+
+    // The whole face-sized frame, mouth composited through the mask: α·v + (1 − α)·b.
+    void renderFrame(const Pose& pose, RgbaImage& out);
+
+    static constexpr int kGridStep = 8;  // the warp is evaluated every 8 px and interpolated
+
+  private:
+    void buildMap(const std::vector<Point2>& frameAnchors, const std::vector<Point2>& imageAnchors,
+                  std::vector<int32_t>& map) const;
+    void warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source, uint16_t* out);
+    void renderMouthRows(const Pose& pose);
+
+    const ImageBase& base_;
+    int gridW_ = 0;
+    int gridH_ = 0;
+    std::vector<int32_t> map0_, map1_;  // per grid node: source x, y in 24.8 fixed point
+    std::vector<int32_t> rowX_, rowY_;  // one row of nodes interpolated to pixel row y
+    // Samples and the mouth result hold R, G, B with 8 fractional bits (value × 256).
+    std::vector<uint16_t> sample0_, sample1_;
+    std::vector<int> spanBegin_, spanEnd_;  // per row, the pixels with α > 0
+    std::vector<uint16_t> mouth_;           // crop-sized
+};
+
+}  // namespace rosto

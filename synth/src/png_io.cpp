@@ -1,0 +1,90 @@
+#include "rosto/synth/png_io.hpp"
+
+#include <png.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include "rosto/synth/error.hpp"
+
+namespace rosto {
+
+namespace {
+
+png_image beginRead(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        throw InputError(path.string(), 0, "file not found (expected a PNG image)");
+    }
+    png_image image;
+    std::memset(&image, 0, sizeof image);
+    image.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&image, path.c_str())) {
+        const std::string message = image.message;
+        png_image_free(&image);
+        throw InputError(path.string(), 0, "not a readable PNG image (" + message + ")");
+    }
+    return image;
+}
+
+void finishRead(png_image& image, const std::filesystem::path& path, void* buffer) {
+    if (!png_image_finish_read(&image, nullptr, buffer, 0, nullptr)) {
+        const std::string message = image.message;
+        png_image_free(&image);
+        throw InputError(path.string(), 0, "corrupt PNG image (" + message + ")");
+    }
+}
+
+template <typename Image>
+void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32 format) {
+    png_image image;
+    std::memset(&image, 0, sizeof image);
+    image.version = PNG_IMAGE_VERSION;
+    image.width = static_cast<png_uint_32>(img.width);
+    image.height = static_cast<png_uint_32>(img.height);
+    image.format = format;
+    auto temporary = path;
+    temporary += ".partial";
+    if (!png_image_write_to_file(&image, temporary.c_str(), 0, img.pixels.data(), 0, nullptr)) {
+        const std::string message = image.message;
+        std::error_code ec;
+        std::filesystem::remove(temporary, ec);
+        throw std::runtime_error("cannot write " + path.string() + ": " + message);
+    }
+    std::filesystem::rename(temporary, path);
+}
+
+}  // namespace
+
+RgbaImage readPngRgba(const std::filesystem::path& path) {
+    png_image image = beginRead(path);
+    image.format = PNG_FORMAT_RGBA;
+    RgbaImage out(static_cast<int>(image.width), static_cast<int>(image.height));
+    finishRead(image, path, out.pixels.data());
+    return out;
+}
+
+GreyImage readPngGrey(const std::filesystem::path& path) {
+    png_image image = beginRead(path);
+    if ((image.format & PNG_FORMAT_FLAG_COLOR) != 0 ||
+        (image.format & PNG_FORMAT_FLAG_LINEAR) != 0) {
+        png_image_free(&image);
+        throw InputError(path.string(), 0,
+                         "expected an 8-bit greyscale PNG (grey value = opacity)");
+    }
+    image.format = PNG_FORMAT_GRAY;
+    GreyImage out(static_cast<int>(image.width), static_cast<int>(image.height));
+    finishRead(image, path, out.pixels.data());
+    return out;
+}
+
+void writePng(const std::filesystem::path& path, const RgbaImage& image) {
+    writeImage(path, image, PNG_FORMAT_RGBA);
+}
+
+void writePng(const std::filesystem::path& path, const GreyImage& image) {
+    writeImage(path, image, PNG_FORMAT_GRAY);
+}
+
+}  // namespace rosto

@@ -1,0 +1,177 @@
+#include "rosto/synth/image_base.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "rosto/synth/error.hpp"
+#include "rosto/synth/png_io.hpp"
+#include "support/synthetic_base.hpp"
+#include "support/temp_dir.hpp"
+#include "synth/helpers.hpp"
+
+namespace rosto {
+namespace {
+
+using test::shippedTables;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+class ImageBaseFiles : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        original = test::makeSyntheticBase(shippedTables(), {160, 200, 40, 100, 80, 70});
+        dir = temp.path() / "base";
+        saveImageBase(original, shippedTables(), dir);
+        manifest = test::readFile((dir / kManifestName).string());
+    }
+
+    void writeManifest(const std::string& text) {
+        std::ofstream(dir / kManifestName, std::ios::binary) << text;
+    }
+
+    void replaceInManifest(const std::string& from, const std::string& to) {
+        const auto at = manifest.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        writeManifest(std::string(manifest).replace(at, from.size(), to));
+    }
+
+    std::string loadError() {
+        try {
+            loadImageBase(dir, shippedTables());
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        ADD_FAILURE() << "the broken base loaded";
+        return "";
+    }
+
+    test::TempDir temp;
+    ImageBase original;
+    fs::path dir;
+    std::string manifest;
+};
+
+TEST_F(ImageBaseFiles, RoundTripsThroughTheFolderFormat) {
+    const ImageBase loaded = loadImageBase(dir, shippedTables());
+    EXPECT_EQ(loaded.presenter, original.presenter);
+    EXPECT_EQ(loaded.consent, original.consent);
+    EXPECT_EQ(loaded.anchorNames, original.anchorNames);
+    EXPECT_EQ(loaded.cropX, 40);
+    EXPECT_EQ(loaded.cropY, 100);
+    EXPECT_EQ(loaded.face.pixels, original.face.pixels);
+    EXPECT_EQ(loaded.mask.pixels, original.mask.pixels);
+    ASSERT_EQ(loaded.mouths.size(), 34u);
+    for (size_t v = 0; v < 34; ++v) {
+        EXPECT_EQ(loaded.mouths[v].image.pixels, original.mouths[v].image.pixels) << v;
+        for (size_t a = 0; a < 5; ++a) {
+            EXPECT_NEAR(loaded.mouths[v].anchors[a].x, original.mouths[v].anchors[a].x, 1e-3);
+            EXPECT_NEAR(loaded.mouths[v].anchors[a].y, original.mouths[v].anchors[a].y, 1e-3);
+        }
+    }
+    EXPECT_THAT(manifest, HasSubstr("viseme ʃ1 visemes/14.png"));
+}
+
+TEST_F(ImageBaseFiles, SaveRefusesANonEmptyFolder) {
+    EXPECT_THROW(saveImageBase(original, shippedTables(), dir), InputError);
+    EXPECT_TRUE(fs::exists(dir / "visemes" / "01.png"));  // nothing the user had is lost
+}
+
+TEST_F(ImageBaseFiles, MissingManifestOrFolder) {
+    fs::remove(dir / kManifestName);
+    EXPECT_THAT(loadError(), HasSubstr("manifest.txt: cannot open the image base manifest"));
+    EXPECT_THROW(loadImageBase(temp.path() / "nowhere", shippedTables()), InputError);
+}
+
+TEST_F(ImageBaseFiles, UnsupportedVersion) {
+    replaceInManifest("rosto-image-base 1", "rosto-image-base 7");
+    EXPECT_THAT(loadError(),
+                HasSubstr("manifest.txt:1: unsupported image base format version '7'"));
+}
+
+TEST_F(ImageBaseFiles, MissingViseme) {
+    replaceInManifest("viseme ʎ2 visemes/17.png", "; viseme ʎ2 visemes/17.png");
+    EXPECT_THAT(loadError(), HasSubstr("viseme 'ʎ2': missing"));
+}
+
+TEST_F(ImageBaseFiles, DuplicateAndUnknownViseme) {
+    replaceInManifest("viseme ʎ2 visemes/17.png", "viseme ʎ1 visemes/17.png");
+    const std::string e = loadError();
+    EXPECT_THAT(e, HasSubstr("viseme 'ʎ1': given twice (first at line"));
+    EXPECT_THAT(e, HasSubstr("viseme 'ʎ2': missing"));
+    EXPECT_THAT(e, HasSubstr("(2 problems)"));  // every problem, not just the first
+    replaceInManifest("viseme ʎ2 visemes/17.png", "viseme x9 visemes/17.png");
+    EXPECT_THAT(loadError(), HasSubstr("viseme 'x9': not a viseme of the phonetic tables"));
+}
+
+TEST_F(ImageBaseFiles, AnchorOutsideTheCrop) {
+    const auto line = manifest.substr(manifest.find("viseme a visemes/26.png"));
+    const auto first = line.substr(0, line.find('\n'));
+    const auto fields = first.substr(first.find(".png ") + 5);
+    replaceInManifest(first, "viseme a visemes/26.png 400,20" + fields.substr(fields.find(' ')));
+    EXPECT_THAT(loadError(),
+                HasSubstr("viseme 'a': anchor P1 at (400, 20) is outside the 80x70 crop"));
+}
+
+TEST_F(ImageBaseFiles, WrongAnchorCountAndMalformedAnchor) {
+    replaceInManifest("anchors   P1 P2 P3 P4 P5", "anchors   P1 P2 P3 P4 P5 P6");
+    EXPECT_THAT(loadError(), HasSubstr("viseme '#': 5 anchors, expected 6"));
+    const auto at = manifest.find("viseme p1 visemes/02.png ") +
+                    std::string("viseme p1 visemes/02.png ").size();
+    writeManifest(std::string(manifest).insert(at, "12;13 "));
+    EXPECT_THAT(loadError(), HasSubstr("manifest.txt:13: viseme 'p1': anchor '12;13' is not X,Y"));
+}
+
+TEST_F(ImageBaseFiles, DegenerateAnchors) {
+    const auto line = manifest.substr(manifest.find("viseme o visemes/34.png"));
+    replaceInManifest(line.substr(0, line.find('\n')),
+                      "viseme o visemes/34.png 1,1 2,2 3,3 4,4 5,5");
+    EXPECT_THAT(loadError(), HasSubstr("viseme 'o': anchors are degenerate"));
+}
+
+TEST_F(ImageBaseFiles, VisemeImageOfTheWrongSize) {
+    writePng(dir / "visemes" / "05.png", RgbaImage(81, 70));
+    EXPECT_THAT(
+        loadError(),
+        HasSubstr("viseme 'f2' (visemes/05.png): image is 81x70, expected the crop size 80x70"));
+}
+
+TEST_F(ImageBaseFiles, MaskOfTheWrongSizeOrColour) {
+    writePng(dir / "mask.png", GreyImage(80, 71));
+    EXPECT_THAT(loadError(),
+                HasSubstr("mask (mask.png): image is 80x71, expected the crop size 80x70"));
+    writePng(dir / "mask.png", RgbaImage(80, 70));
+    EXPECT_THAT(loadError(), HasSubstr("mask: " + (dir / "mask.png").string() +
+                                       ": expected an 8-bit greyscale PNG"));
+}
+
+TEST_F(ImageBaseFiles, MissingOrCorruptImageFiles) {
+    fs::remove(dir / "face.png");
+    std::ofstream(dir / "visemes" / "09.png") << "not a png";
+    const std::string e = loadError();
+    EXPECT_THAT(e, HasSubstr("face: " + (dir / "face.png").string() + ": file not found"));
+    EXPECT_THAT(e, HasSubstr("viseme 's2': " + (dir / "visemes" / "09.png").string() +
+                             ": not a readable PNG"));
+}
+
+TEST_F(ImageBaseFiles, CropOutsideTheFace) {
+    replaceInManifest("crop      40 100 80 70", "crop      100 100 80 70");
+    EXPECT_THAT(loadError(),
+                HasSubstr("crop: 80x70 at (100, 100) does not fit inside the 160x200 face"));
+}
+
+TEST_F(ImageBaseFiles, MissingAndUnknownFields) {
+    replaceInManifest("consent ", "consnet ");
+    const std::string e = loadError();
+    EXPECT_THAT(e, HasSubstr("unknown field 'consnet'"));
+    EXPECT_THAT(e, HasSubstr("consent: missing"));
+}
+
+TEST(ImageBaseMemory, DefaultSizeFitsIn16MB) {
+    const ImageBase base = test::makeSyntheticBase(shippedTables());  // 720x960 face, 320x280 crop
+    EXPECT_LE(base.memoryBytes(), 16u * 1024 * 1024);
+}
+
+}  // namespace
+}  // namespace rosto

@@ -1,0 +1,87 @@
+#include "rosto/synth/rbf_warp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rosto {
+namespace {
+
+// Mouth-like anchor sets: P1..P5, plus variants with more anchors.
+const std::vector<Point2> kMouth = {{160, 96}, {160, 140}, {100, 118}, {220, 118}, {160, 240}};
+const std::vector<Point2> kOpen = {{158, 80}, {162, 170}, {108, 124}, {212, 121}, {161, 262}};
+
+TEST(RbfWarp, MapsEveryAnchorOntoItsTarget) {
+    for (const auto& [from, to] : {std::pair{kMouth, kOpen}, std::pair{kOpen, kMouth}}) {
+        const auto warp = RbfWarp::fit(from, to);
+        ASSERT_TRUE(warp.has_value());
+        for (size_t i = 0; i < from.size(); ++i) {
+            const Point2 q = (*warp)(from[i]);
+            EXPECT_NEAR(q.x, to[i].x, 1e-4);
+            EXPECT_NEAR(q.y, to[i].y, 1e-4);
+        }
+    }
+}
+
+TEST(RbfWarp, WorksForThreeAndForMoreThanFiveAnchors) {
+    const std::vector<Point2> three = {{0, 0}, {10, 0}, {0, 10}};
+    const std::vector<Point2> threeTo = {{1, 2}, {12, 1}, {-1, 13}};
+    std::vector<Point2> eight = kMouth;
+    eight.insert(eight.end(), {{130, 100}, {190, 100}, {160, 200}});
+    std::vector<Point2> eightTo = kOpen;
+    eightTo.insert(eightTo.end(), {{128, 95}, {195, 104}, {160, 215}});
+    for (const auto& [from, to] : {std::pair{three, threeTo}, std::pair{eight, eightTo}}) {
+        const auto warp = RbfWarp::fit(from, to);
+        ASSERT_TRUE(warp.has_value()) << from.size();
+        for (size_t i = 0; i < from.size(); ++i) {
+            EXPECT_NEAR((*warp)(from[i]).x, to[i].x, 1e-4);
+            EXPECT_NEAR((*warp)(from[i]).y, to[i].y, 1e-4);
+        }
+    }
+}
+
+TEST(RbfWarp, IsTheIdentityWhenSourceEqualsTarget) {
+    const auto warp = RbfWarp::fit(kMouth, kMouth);
+    ASSERT_TRUE(warp.has_value());
+    for (double y = -50; y <= 350; y += 13.7) {
+        for (double x = -40; x <= 360; x += 11.3) {
+            const Point2 q = (*warp)({x, y});
+            EXPECT_NEAR(q.x, x, 1e-9);
+            EXPECT_NEAR(q.y, y, 1e-9);
+        }
+    }
+}
+
+TEST(RbfWarp, AffineChangeOfAllAnchorsGivesThatAffineMapEverywhere) {
+    // rotation by 10°, scale 1.2, shear, translation
+    const auto affine = [](Point2 p) {
+        const double c = std::cos(0.1745) * 1.2;
+        const double s = std::sin(0.1745) * 1.2;
+        return Point2{c * p.x - s * p.y + 0.1 * p.y + 17, s * p.x + c * p.y - 9};
+    };
+    std::vector<Point2> to;
+    for (const auto& p : kMouth) {
+        to.push_back(affine(p));
+    }
+    const auto warp = RbfWarp::fit(kMouth, to);
+    ASSERT_TRUE(warp.has_value());
+    for (double y = 0; y <= 280; y += 7) {
+        for (double x = 0; x <= 320; x += 9) {
+            const Point2 q = (*warp)({x, y});
+            const Point2 e = affine({x, y});
+            EXPECT_NEAR(q.x, e.x, 1e-6);
+            EXPECT_NEAR(q.y, e.y, 1e-6);
+        }
+    }
+}
+
+TEST(RbfWarp, RejectsDegenerateAnchors) {
+    EXPECT_FALSE(RbfWarp::fit({{0, 0}, {0, 0}, {5, 5}}, {{0, 0}, {1, 1}, {5, 5}}).has_value());
+    EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}})
+                     .has_value());
+    EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 0}}, {{0, 0}, {1, 0}}).has_value());
+    EXPECT_FALSE(RbfWarp::fit(kMouth, {{0, 0}}).has_value());
+}
+
+}  // namespace
+}  // namespace rosto
