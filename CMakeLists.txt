@@ -28,4 +28,5 @@ add_subdirectory(app)
 if(ROSTO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(bench)  # uses the tests' synthetic image base
 endif()

@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include "cli_support.hpp"
+#include "commands.hpp"
 #include "config_paths.hpp"
 #include "rosto/synth/error.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
@@ -26,6 +28,7 @@ const char* kUsage =
     "Commands:\n"
     "  demo      the main job: what the product can do today, on its built-in sample\n"
     "  visemes   print the context-dependent viseme track of a timed transcription\n"
+    "  render    render the frames of a transcription from an image base, or a contact sheet\n"
     "  help      show this text\n"
     "  version   print the version\n"
     "\n"
@@ -36,84 +39,13 @@ const char* kUsage =
     "  --tables FILE    phonetic tables to use instead of config/phonetics/pt-br.visemes\n"
     "  Output: tab-separated start_ms, duration_ms, phone, viseme, image (canonical 1-34).\n"
     "\n"
+    "rosto render (--phones FILE | --textgrid FILE) --base DIR --fps N --frames OUTDIR [--force]\n"
+    "rosto render --base DIR --contact-sheet FILE.png [--force]\n"
+    "  writes OUTDIR/frame_00000.png... covering the whole track (ceil(duration x fps) frames);\n"
+    "  a non-empty OUTDIR or an existing FILE.png is refused unless --force.\n"
+    "\n"
     "Exit status: 0 success, 2 bad arguments or input (message names file:line), 1 other "
     "failure.\n";
-
-// Parsed "--name value" and "--flag" options of one subcommand.
-class Options {
-  public:
-    Options(const std::vector<std::string>& args, size_t first,
-            const std::map<std::string, bool>& spec) {
-        for (size_t i = first; i < args.size(); ++i) {
-            std::string name = args[i];
-            std::optional<std::string> value;
-            if (name.rfind("--", 0) != 0) {
-                throw InputError("unexpected argument '" + name + "' (see 'rosto help')");
-            }
-            if (const auto eq = name.find('='); eq != std::string::npos) {
-                value = name.substr(eq + 1);
-                name = name.substr(0, eq);
-            }
-            const auto known = spec.find(name);
-            if (known == spec.end()) {
-                throw InputError("unknown option '" + name + "' (see 'rosto help')");
-            }
-            const bool takesValue = known->second;
-            if (takesValue && !value) {
-                if (i + 1 >= args.size()) {
-                    throw InputError("option " + name + " needs a value");
-                }
-                value = args[++i];
-            }
-            if (!takesValue && value) {
-                throw InputError("option " + name + " takes no value");
-            }
-            if (values_.count(name)) {
-                throw InputError("option " + name + " given twice");
-            }
-            values_[name] = value.value_or("");
-        }
-    }
-
-    bool has(const std::string& name) const { return values_.count(name) != 0; }
-    std::optional<std::string> get(const std::string& name) const {
-        const auto it = values_.find(name);
-        return it == values_.end() ? std::nullopt : std::optional(it->second);
-    }
-
-  private:
-    std::map<std::string, std::string> values_;
-};
-
-PhoneticTables loadTables(const Options& options) {
-    if (const auto path = options.get("--tables")) {
-        return PhoneticTables::load(*path);
-    }
-    const auto dir = findConfigDir();
-    if (!dir) {
-        throw std::runtime_error(
-            "cannot find the data folder (config/phonetics/pt-br.visemes next to the program); "
-            "set ROSTO_CONFIG_DIR or pass --tables FILE");
-    }
-    return PhoneticTables::load(*dir / kTablesRelativePath);
-}
-
-Transcription readTranscription(const Options& options, std::istream& in) {
-    const bool phones = options.has("--phones");
-    const bool textgrid = options.has("--textgrid");
-    if (phones == textgrid) {
-        throw InputError("give exactly one of --phones FILE or --textgrid FILE");
-    }
-    const std::string path = *options.get(phones ? "--phones" : "--textgrid");
-    std::string bytes;
-    if (path == "-") {
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    } else {
-        bytes = readInputFile(path);
-    }
-    const std::string name = displayName(path);
-    return phones ? parsePlainPhones(bytes, name) : parseTextGrid(bytes, name);
-}
 
 std::string neighbourGroup(const VisemeTrack& track, const PhoneticTables& tables, long index) {
     if (index < 0 || index >= static_cast<long>(track.phones.size())) {
@@ -166,12 +98,7 @@ int commandVisemes(const std::vector<std::string>& args, std::istream& in, std::
 // Until the kiosk exists, the main job shows the phonetic core on the bundled greeting.
 int commandDemo(const std::vector<std::string>& args, std::ostream& out) {
     const Options options(args, 1, {{"--tables", true}});
-    const auto dir = findConfigDir();
-    if (!dir) {
-        throw std::runtime_error(
-            "cannot find the data folder (config/ next to the program); set ROSTO_CONFIG_DIR");
-    }
-    const auto samplePath = (*dir / kDemoSampleRelativePath).string();
+    const auto samplePath = (requireConfigDir() / kDemoSampleRelativePath).string();
     const Transcription transcription = parsePlainPhones(readInputFile(samplePath), samplePath);
     const PhoneticTables tables = loadTables(options);
     const VisemeTrack track = buildVisemeTrack(transcription, tables);
@@ -201,6 +128,9 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
         }
         if (command == "demo") {
             return commandDemo(args, out);
+        }
+        if (command == "render") {
+            return commandRender(args, in, out);
         }
         if (command == "visemes") {
             return commandVisemes(args, in, out);

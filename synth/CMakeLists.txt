@@ -17,3 +17,6 @@ target_include_directories(rosto_synth PUBLIC include PRIVATE src)
 # png_io.cpp is the one adapter to an image file format.
 find_package(PNG REQUIRED)
 target_link_libraries(rosto_synth PRIVATE rosto_warnings PNG::PNG)
+
+# The per-pixel loops are the product's hot path: let the compiler vectorise them fully.
+set_source_files_properties(src/renderer.cpp PROPERTIES COMPILE_OPTIONS "-O3")

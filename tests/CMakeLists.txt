@@ -22,6 +22,7 @@ add_executable(synth_tests
   synth/mask_test.cpp
   synth/renderer_test.cpp
   synth/image_base_test.cpp
+  synth/bilinear_kernel_test.cpp
 )
 target_compile_definitions(synth_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
 target_include_directories(synth_tests PRIVATE .)
@@ -30,10 +31,11 @@ gtest_discover_tests(synth_tests)
 
 add_executable(app_tests
   app/cli_test.cpp
+  app/render_test.cpp
 )
 target_compile_definitions(app_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
 target_include_directories(app_tests PRIVATE .)
-target_link_libraries(app_tests PRIVATE rosto_app rosto_warnings GTest::gtest_main GTest::gmock)
+target_link_libraries(app_tests PRIVATE rosto_app rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
 gtest_discover_tests(app_tests)
 
 # The real executable finds its data folder relative to itself (no ROSTO_CONFIG_DIR here).

@@ -37,13 +37,15 @@ void finishRead(png_image& image, const std::filesystem::path& path, void* buffe
 }
 
 template <typename Image>
-void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32 format) {
+void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32 format,
+                bool fast) {
     png_image image;
     std::memset(&image, 0, sizeof image);
     image.version = PNG_IMAGE_VERSION;
     image.width = static_cast<png_uint_32>(img.width);
     image.height = static_cast<png_uint_32>(img.height);
     image.format = format;
+    image.flags = fast ? PNG_IMAGE_FLAG_FAST : 0;
     auto temporary = path;
     temporary += ".partial";
     if (!png_image_write_to_file(&image, temporary.c_str(), 0, img.pixels.data(), 0, nullptr)) {
@@ -79,12 +81,13 @@ GreyImage readPngGrey(const std::filesystem::path& path) {
     return out;
 }
 
-void writePng(const std::filesystem::path& path, const RgbaImage& image) {
-    writeImage(path, image, PNG_FORMAT_RGBA);
+void writePng(const std::filesystem::path& path, const RgbaImage& image,
+              PngCompression compression) {
+    writeImage(path, image, PNG_FORMAT_RGBA, compression == PngCompression::Fast);
 }
 
 void writePng(const std::filesystem::path& path, const GreyImage& image) {
-    writeImage(path, image, PNG_FORMAT_GRAY);
+    writeImage(path, image, PNG_FORMAT_GRAY, false);
 }
 
 }  // namespace rosto

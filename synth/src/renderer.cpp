@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "rosto/synth/detail/bilinear.hpp"
 #include "rosto/synth/rbf_warp.hpp"
 
 namespace rosto {
@@ -44,35 +45,6 @@ Pose poseAt(const VisemeTrack& track, const ImageBase& base, double timeMs) {
 
 namespace {
 
-// Bilinear sample at (sx, sy) in 24.8 fixed point, clamped to the image. Writes R, G, B with 8
-// fractional bits (value × 256) so that later stages add no rounding of their own.
-inline void sampleBilinear(const RgbaImage& img, int32_t sx, int32_t sy, uint16_t* out) {
-    const int32_t maxX = (img.width - 1) << 8;
-    const int32_t maxY = (img.height - 1) << 8;
-    sx = std::clamp(sx, 0, maxX);
-    sy = std::clamp(sy, 0, maxY);
-    const int x = sx >> 8;
-    const int y = sy >> 8;
-    const uint32_t fx = static_cast<uint32_t>(sx & 255);
-    const uint32_t fy = static_cast<uint32_t>(sy & 255);
-    const int x1 = std::min(x + 1, img.width - 1);
-    const int y1 = std::min(y + 1, img.height - 1);
-    const uint8_t* row0 = img.pixels.data() + static_cast<size_t>(y) * img.width * 4;
-    const uint8_t* row1 = img.pixels.data() + static_cast<size_t>(y1) * img.width * 4;
-    const uint8_t* p00 = row0 + x * 4;
-    const uint8_t* p01 = row0 + x1 * 4;
-    const uint8_t* p10 = row1 + x * 4;
-    const uint8_t* p11 = row1 + x1 * 4;
-    const uint32_t w00 = (256 - fx) * (256 - fy);
-    const uint32_t w01 = fx * (256 - fy);
-    const uint32_t w10 = (256 - fx) * fy;
-    const uint32_t w11 = fx * fy;  // the four weights sum to 65536
-    for (int c = 0; c < 3; ++c) {
-        out[c] = static_cast<uint16_t>(
-            (p00[c] * w00 + p01[c] * w01 + p10[c] * w10 + p11[c] * w11 + 128) >> 8);
-    }
-}
-
 inline int32_t toFixed(double v) {
     return static_cast<int32_t>(std::lround(v * 256));
 }
@@ -88,9 +60,9 @@ Renderer::Renderer(const ImageBase& base) : base_(base) {
     map1_.resize(map0_.size());
     rowX_.resize(static_cast<size_t>(gridW_));
     rowY_.resize(static_cast<size_t>(gridW_));
-    sample0_.resize(static_cast<size_t>(w) * 3);
-    sample1_.resize(static_cast<size_t>(w) * 3);
-    mouth_.resize(static_cast<size_t>(w) * h * 3);
+    sample0_.resize(static_cast<size_t>(w) * 4);
+    sample1_.resize(static_cast<size_t>(w) * 4);
+    mouth_.resize(static_cast<size_t>(w) * h * 4);
     spanBegin_.assign(static_cast<size_t>(h), 0);
     spanEnd_.assign(static_cast<size_t>(h), 0);
     for (int y = 0; y < h; ++y) {
@@ -127,21 +99,45 @@ void Renderer::buildMap(const std::vector<Point2>& frameAnchors,
 
 void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source,
                        uint16_t* out) {
-    const int gy = y / kGridStep;
-    const int32_t fy = y % kGridStep;
+    constexpr int kShift = 3;  // log2(kGridStep)
+    static_assert(1 << kShift == kGridStep);
+    const int gy = y >> kShift;
+    const int32_t fy = y & (kGridStep - 1);
     const size_t top = static_cast<size_t>(gy) * gridW_ * 2;
     const size_t bottom = top + static_cast<size_t>(gridW_) * 2;
     for (int gx = 0; gx < gridW_; ++gx) {
         const size_t i = static_cast<size_t>(gx) * 2;
-        rowX_[gx] = (map[top + i] * (kGridStep - fy) + map[bottom + i] * fy) / kGridStep;
-        rowY_[gx] = (map[top + i + 1] * (kGridStep - fy) + map[bottom + i + 1] * fy) / kGridStep;
+        rowX_[gx] = (map[top + i] * (kGridStep - fy) + map[bottom + i] * fy) >> kShift;
+        rowY_[gx] = (map[top + i + 1] * (kGridStep - fy) + map[bottom + i + 1] * fy) >> kShift;
     }
-    for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
-        const int gx = x / kGridStep;
-        const int32_t fx = x % kGridStep;
-        const int32_t sx = (rowX_[gx] * (kGridStep - fx) + rowX_[gx + 1] * fx) / kGridStep;
-        const int32_t sy = (rowY_[gx] * (kGridStep - fx) + rowY_[gx + 1] * fx) / kGridStep;
-        sampleBilinear(source, sx, sy, out + static_cast<size_t>(x) * 3);
+    const int32_t maxX = (source.width - 1) << 8;
+    const int32_t maxY = (source.height - 1) << 8;
+    const int stride = source.width * 4;
+    const uint8_t* pixels = source.pixels.data();
+    const int begin = spanBegin_[y];
+    const int end = spanEnd_[y];
+    for (int x = begin; x < end;) {
+        // Within one grid cell the map is linear in x: step it by a constant.
+        const int gx = x >> kShift;
+        const int cellEnd = std::min(end, (gx + 1) << kShift);
+        const int32_t fx = x & (kGridStep - 1);
+        int32_t sx8 = rowX_[gx] * kGridStep + (rowX_[gx + 1] - rowX_[gx]) * fx;
+        int32_t sy8 = rowY_[gx] * kGridStep + (rowY_[gx + 1] - rowY_[gx]) * fx;
+        const int32_t dx = rowX_[gx + 1] - rowX_[gx];
+        const int32_t dy = rowY_[gx + 1] - rowY_[gx];
+        for (; x < cellEnd; ++x, sx8 += dx, sy8 += dy) {
+            const int32_t sx = std::clamp(sx8 >> kShift, 0, maxX);
+            const int32_t sy = std::clamp(sy8 >> kShift, 0, maxY);
+            const int ix = sx >> 8;
+            const int iy = sy >> 8;
+            const uint8_t* row0 = pixels + static_cast<ptrdiff_t>(iy) * stride;
+            const uint8_t* row1 = sy < maxY ? row0 + stride : row0;
+            const int x0 = ix * 4;
+            const int x1 = sx < maxX ? x0 + 4 : x0;
+            detail::bilinear(row0, row1, x0, x1, static_cast<uint32_t>(sx & 255) >> 1,
+                             static_cast<uint32_t>(sy & 255) >> 1,
+                             out + static_cast<size_t>(x) * 4);
+        }
     }
 }
 
@@ -159,8 +155,11 @@ void Renderer::renderMouthRows(const Pose& pose) {
         buildMap(pose.anchors, base_.mouths[pose.to].anchors, map1_);
     }
     for (int y = 0; y < h; ++y) {
-        uint16_t* row = mouth_.data() + static_cast<size_t>(y) * w * 3;
-        std::fill(row, row + static_cast<size_t>(w) * 3, uint16_t{0});
+        uint16_t* row = mouth_.data() + static_cast<size_t>(y) * w * 4;
+        // Outside the mask's span nothing is sampled: keep those pixels black.
+        std::fill(row, row + static_cast<size_t>(spanBegin_[y]) * 4, uint16_t{0});
+        std::fill(row + static_cast<size_t>(spanEnd_[y]) * 4, row + static_cast<size_t>(w) * 4,
+                  uint16_t{0});
         if (useFrom) {
             warpRow(y, map0_, base_.mouths[pose.from].image, useTo ? sample0_.data() : row);
         }
@@ -168,10 +167,14 @@ void Renderer::renderMouthRows(const Pose& pose) {
             warpRow(y, map1_, base_.mouths[pose.to].image, useFrom ? sample1_.data() : row);
         }
         if (useFrom && useTo) {
-            for (size_t i = static_cast<size_t>(spanBegin_[y]) * 3;
-                 i < static_cast<size_t>(spanEnd_[y]) * 3; ++i) {
-                row[i] = static_cast<uint16_t>(
-                    (sample0_[i] * (256 - blend) + sample1_[i] * blend + 128) >> 8);
+            const size_t begin = static_cast<size_t>(spanBegin_[y]) * 4;
+            const size_t end = static_cast<size_t>(spanEnd_[y]) * 4;
+            const uint16_t* __restrict s0 = sample0_.data();
+            const uint16_t* __restrict s1 = sample1_.data();
+            uint16_t* __restrict dst = row;
+            const uint32_t keep = 256 - blend;
+            for (size_t i = begin; i < end; ++i) {
+                dst[i] = static_cast<uint16_t>((s0[i] * keep + s1[i] * blend + 128) >> 8);
             }
         }
     }
@@ -183,12 +186,14 @@ void Renderer::renderMouth(const Pose& pose, RgbaImage& out) {
         out = RgbaImage(base_.cropWidth(), base_.cropHeight());
     }
     const size_t n = static_cast<size_t>(base_.cropWidth()) * base_.cropHeight();
+    const uint16_t* __restrict src = mouth_.data();
+    uint8_t* __restrict dst = out.pixels.data();
+    for (size_t i = 0; i < n * 4; ++i) {  // uniform, so the compiler vectorises it
+        dst[i] = static_cast<uint8_t>((src[i] + 128) >> 8);
+    }
+    const uint8_t* __restrict alpha = base_.mask.pixels.data();
     for (size_t i = 0; i < n; ++i) {
-        uint8_t* dst = &out.pixels[i * 4];
-        for (int c = 0; c < 3; ++c) {
-            dst[c] = static_cast<uint8_t>((mouth_[i * 3 + c] + 128) >> 8);
-        }
-        dst[3] = base_.mask.pixels[i];
+        dst[i * 4 + 3] = alpha[i];
     }
 }
 
@@ -201,13 +206,13 @@ void Renderer::renderFrame(const Pose& pose, RgbaImage& out) {
     const int w = base_.cropWidth();
     for (int y = 0; y < base_.cropHeight(); ++y) {
         uint8_t* dst = out.at(base_.cropX, base_.cropY + y);
-        const uint16_t* src = mouth_.data() + static_cast<size_t>(y) * w * 3;
+        const uint16_t* src = mouth_.data() + static_cast<size_t>(y) * w * 4;
         const uint8_t* alpha = &base_.mask.pixels[static_cast<size_t>(y) * w];
         for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
             // α·v + (1 − α)·b with v at 8 fractional bits and one rounding at the end
             const uint32_t a = alpha[x];
             for (int c = 0; c < 3; ++c) {
-                const uint32_t v = src[x * 3 + c];
+                const uint32_t v = src[x * 4 + c];
                 const uint32_t b = dst[x * 4 + c];
                 dst[x * 4 + c] =
                     static_cast<uint8_t>((v * a + b * 256 * (255 - a) + 255 * 128) / (255 * 256));

@@ -13,8 +13,12 @@ RgbaImage readPngRgba(const std::filesystem::path& path);
 // Requires a greyscale PNG (colour type grey, 8 bit): masks are data, not pictures to convert.
 GreyImage readPngGrey(const std::filesystem::path& path);
 
-// Writes atomically (temporary file, then rename) so a crash never leaves half a PNG.
-void writePng(const std::filesystem::path& path, const RgbaImage& image);
+enum class PngCompression { Small, Fast };
+
+// Writes atomically (temporary file, then rename) so a crash never leaves half a PNG. Fast
+// trades file size for speed (rendered frames); Small is for files that are kept.
+void writePng(const std::filesystem::path& path, const RgbaImage& image,
+              PngCompression compression = PngCompression::Small);
 void writePng(const std::filesystem::path& path, const GreyImage& image);
 
 }  // namespace rosto

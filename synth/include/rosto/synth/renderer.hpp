@@ -52,7 +52,7 @@ class Renderer {
     int gridH_ = 0;
     std::vector<int32_t> map0_, map1_;  // per grid node: source x, y in 24.8 fixed point
     std::vector<int32_t> rowX_, rowY_;  // one row of nodes interpolated to pixel row y
-    // Samples and the mouth result hold R, G, B with 8 fractional bits (value × 256).
+    // Samples and the mouth result hold R, G, B, A with 8 fractional bits (value × 256).
     std::vector<uint16_t> sample0_, sample1_;
     std::vector<int> spanBegin_, spanEnd_;  // per row, the pixels with α > 0
     std::vector<uint16_t> mouth_;           // crop-sized

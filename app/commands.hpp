@@ -1,0 +1,23 @@
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "rosto/synth/image_base.hpp"
+#include "rosto/synth/phonetic_tables.hpp"
+
+namespace rosto::app {
+
+// `rosto render`: frames of a transcription and/or a contact sheet of a base.
+int commandRender(const std::vector<std::string>& args, std::istream& in, std::ostream& out);
+
+// All visemes of `base`, composited on the face and labelled with index and name, in one PNG.
+void writeContactSheet(const ImageBase& base, const PhoneticTables& tables,
+                       const std::filesystem::path& file);
+
+// Refuses to replace what the user has: a file that exists, unless `force`.
+void checkCanWrite(const std::filesystem::path& file, bool force);
+
+}  // namespace rosto::app

@@ -1,0 +1,100 @@
+// Renderer throughput on one core: the mouth region alone (what a GPU-compositing caller asks
+// for), the full composited frame, and a plain memcpy of as many output bytes for scale.
+// Base: 720x960 face, 320x280 crop (the default size until the built-in presenter exists).
+
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+
+#include "rosto/synth/renderer.hpp"
+#include "support/synthetic_base.hpp"
+
+namespace {
+
+using namespace rosto;
+
+const PhoneticTables& tables() {
+    static const PhoneticTables t =
+        PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    return t;
+}
+
+const ImageBase& base() {
+    static const ImageBase b = test::makeSyntheticBase(tables());
+    return b;
+}
+
+// A sentence's worth of poses, most of them between two different key images (two warps).
+std::vector<Pose> poses() {
+    Transcription t;
+    t.source = "bench";
+    double clock = 0;
+    for (const char* p :
+         {"p", "a", "ɾ", "t", "i", "d", "ʊ", "t", "ɾ", "a", "b", "a", "ʎ", "i", "s", "t", "ɐ"}) {
+        t.phones.push_back({p, clock, 80, 0});
+        clock += 80;
+    }
+    const VisemeTrack track = buildVisemeTrack(t, tables());
+    std::vector<Pose> out;
+    for (double ms = 0; ms < track.endMs; ms += 1000.0 / 30) {
+        out.push_back(poseAt(track, base(), ms));
+    }
+    return out;
+}
+
+void BM_MouthRegion(benchmark::State& state) {
+    Renderer renderer(base());
+    const auto all = poses();
+    RgbaImage out;
+    size_t i = 0;
+    for (auto _ : state) {
+        renderer.renderMouth(all[i++ % all.size()], out);
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));  // frames
+    state.counters["pixels"] = static_cast<double>(base().cropWidth()) * base().cropHeight();
+}
+BENCHMARK(BM_MouthRegion);
+
+void BM_FullFrame(benchmark::State& state) {
+    Renderer renderer(base());
+    const auto all = poses();
+    RgbaImage out;
+    size_t i = 0;
+    for (auto _ : state) {
+        renderer.renderFrame(all[i++ % all.size()], out);
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    state.counters["pixels"] = static_cast<double>(base().face.width) * base().face.height;
+}
+BENCHMARK(BM_FullFrame);
+
+// memcpy of the same number of RGBA output pixels: arg 0 = mouth region, arg 1 = full frame.
+void BM_CopyBaseline(benchmark::State& state) {
+    const size_t pixels = state.range(0) == 0
+                              ? static_cast<size_t>(base().cropWidth()) * base().cropHeight()
+                              : static_cast<size_t>(base().face.width) * base().face.height;
+    std::vector<uint8_t> src(pixels * 4, 7);
+    std::vector<uint8_t> dst(pixels * 4);
+    for (auto _ : state) {
+        std::memcpy(dst.data(), src.data(), src.size());
+        benchmark::DoNotOptimize(dst.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    state.counters["pixels"] = static_cast<double>(pixels);
+}
+BENCHMARK(BM_CopyBaseline)->Arg(0)->Arg(1);
+
+void BM_LoadedBaseBytes(benchmark::State& state) {
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(base().memoryBytes());
+    }
+    state.counters["MB"] = static_cast<double>(base().memoryBytes()) / (1024 * 1024);
+}
+BENCHMARK(BM_LoadedBaseBytes);
+
+}  // namespace
+
+BENCHMARK_MAIN();

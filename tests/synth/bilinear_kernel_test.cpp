@@ -1,0 +1,51 @@
+#include "rosto/synth/detail/bilinear.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace rosto::detail {
+namespace {
+
+TEST(BilinearKernel, ScalarArithmeticIsTheExactWeightedSum) {
+    const uint8_t row0[8] = {0, 100, 200, 255, 255, 0, 100, 50};
+    const uint8_t row1[8] = {10, 20, 30, 40, 50, 60, 70, 80};
+    uint16_t out[4];
+    bilinearScalar(row0, row1, 0, 4, 0, 0, out);  // exactly the top-left tap
+    EXPECT_EQ(out[0], 0 * 256);
+    EXPECT_EQ(out[3], 255 * 256);
+    bilinearScalar(row0, row1, 0, 4, 64, 64, out);  // the mean of the four taps
+    EXPECT_EQ(out[0], (0 + 255 + 10 + 50) * 64);
+    EXPECT_EQ(out[1], (100 + 0 + 20 + 60) * 64);
+}
+
+#if defined(__SSE2__)
+TEST(BilinearKernel, Sse2IsBitIdenticalToScalar) {
+    std::mt19937 rng(1234);
+    std::uniform_int_distribution<int> byte(0, 255);
+    std::uniform_int_distribution<int> frac(0, 127);
+    for (int trial = 0; trial < 200000; ++trial) {
+        uint8_t row0[8];
+        uint8_t row1[8];
+        for (int i = 0; i < 8; ++i) {
+            row0[i] = static_cast<uint8_t>(byte(rng));
+            row1[i] = static_cast<uint8_t>(byte(rng));
+        }
+        // include the extremes, where packing could saturate
+        if (trial % 7 == 0) {
+            std::fill(row0, row0 + 8, uint8_t{255});
+            std::fill(row1, row1 + 8, uint8_t{255});
+        }
+        const auto fx = static_cast<uint32_t>(trial % 11 == 0 ? 0 : frac(rng));
+        const auto fy = static_cast<uint32_t>(trial % 13 == 0 ? 127 : frac(rng));
+        uint16_t a[4];
+        uint16_t b[4];
+        bilinearScalar(row0, row1, 0, 4, fx, fy, a);
+        bilinearSse2(row0, row1, 0, 4, fx, fy, b);
+        ASSERT_EQ(std::vector<uint16_t>(a, a + 4), std::vector<uint16_t>(b, b + 4)) << trial;
+    }
+}
+#endif
+
+}  // namespace
+}  // namespace rosto::detail
