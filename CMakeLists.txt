@@ -23,6 +23,7 @@ if(ROSTO_WERROR)
 endif()
 
 add_subdirectory(synth)
+add_subdirectory(tts_bridge)
 add_subdirectory(app)
 
 if(ROSTO_BUILD_TESTS)

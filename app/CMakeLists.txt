@@ -5,11 +5,12 @@ add_library(rosto_app STATIC
   config_paths.cpp
   render_command.cpp
   contact_sheet.cpp
+  speech_commands.cpp
 )
 target_include_directories(rosto_app PUBLIC .)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(rosto_app PUBLIC rosto_synth PRIVATE rosto_warnings PkgConfig::CAIRO)
+target_link_libraries(rosto_app PUBLIC rosto_synth rosto_tts_bridge PRIVATE rosto_warnings PkgConfig::CAIRO)
 
 add_executable(rosto main.cpp)
 target_link_libraries(rosto PRIVATE rosto_app rosto_warnings)

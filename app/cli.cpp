@@ -28,16 +28,24 @@ const char* kUsage =
     "Commands:\n"
     "  demo      the main job: what the product can do today, on its built-in sample\n"
     "  visemes   print the context-dependent viseme track of a timed transcription\n"
+    "  phones    print the timed phones of a text spoken by eSpeak NG (plain format)\n"
+    "  say       speak a text to a WAV file\n"
+    "  normalize print a text as it will be read (numbers, money, dates... in words)\n"
     "  render    render the frames of a transcription from an image base, or a contact sheet\n"
     "  help      show this text\n"
     "  version   print the version\n"
     "\n"
-    "rosto visemes (--phones FILE | --textgrid FILE) [--explain] [--tables FILE]\n"
+    "rosto visemes (--phones FILE | --textgrid FILE | --text \"...\") [--explain] [--tables FILE]\n"
     "  --phones FILE    plain format: one 'PHONE DURATION_MS' per line ('-' reads stdin)\n"
     "  --textgrid FILE  Praat TextGrid; tier 'phones' or 'phone', else the first interval tier\n"
     "  --explain        add the context used: left, right and the rule that decided\n"
     "  --tables FILE    phonetic tables to use instead of config/phonetics/pt-br.visemes\n"
     "  Output: tab-separated start_ms, duration_ms, phone, viseme, image (canonical 1-34).\n"
+    "  --text \"...\"     speak the text with eSpeak NG (pt-br) and use its phones\n"
+    "\n"
+    "rosto phones --text \"...\"              timed phones, editable and accepted by --phones\n"
+    "rosto say \"...\" --wav OUT.wav [--force]  write the speech (16-bit mono WAV)\n"
+    "rosto normalize \"...\"                  the text as it will be read\n"
     "\n"
     "rosto render (--phones FILE | --textgrid FILE) --base DIR --fps N --frames OUTDIR [--force]\n"
     "rosto render --base DIR --contact-sheet FILE.png [--force]\n"
@@ -86,9 +94,12 @@ std::string formatTrack(const VisemeTrack& track, const PhoneticTables& tables, 
 }
 
 int commandVisemes(const std::vector<std::string>& args, std::istream& in, std::ostream& out) {
-    const Options options(
-        args, 1,
-        {{"--phones", true}, {"--textgrid", true}, {"--explain", false}, {"--tables", true}});
+    const Options options(args, 1,
+                          {{"--phones", true},
+                           {"--textgrid", true},
+                           {"--text", true},
+                           {"--explain", false},
+                           {"--tables", true}});
     const Transcription transcription = readTranscription(options, in);
     const PhoneticTables tables = loadTables(options);
     out << formatTrack(buildVisemeTrack(transcription, tables), tables, options.has("--explain"));
@@ -128,6 +139,15 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
         }
         if (command == "demo") {
             return commandDemo(args, out);
+        }
+        if (command == "phones") {
+            return commandPhones(args, in, out);
+        }
+        if (command == "say") {
+            return commandSay(args, out, err);
+        }
+        if (command == "normalize") {
+            return commandNormalize(args, out);
         }
         if (command == "render") {
             return commandRender(args, in, out);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "config_paths.hpp"
+#include "rosto/synth/text.hpp"
 
 namespace rosto::app {
 
@@ -26,11 +27,15 @@ PhoneticTables loadTables(const Options& options) {
 }
 
 Transcription readTranscription(const Options& options, std::istream& in) {
-    const bool phones = options.has("--phones");
-    const bool textgrid = options.has("--textgrid");
-    if (phones == textgrid) {
-        throw InputError("give exactly one of --phones FILE or --textgrid FILE");
+    const int given = options.has("--phones") + options.has("--textgrid") + options.has("--text");
+    if (given != 1) {
+        throw InputError("give exactly one of --phones FILE, --textgrid FILE or --text \"...\"");
     }
+    if (const auto text = options.get("--text")) {
+        tts::EspeakSpeech speech(loadVoiceSettings(), warningsTo(std::cerr));
+        return speech.speak(*text).phones;
+    }
+    const bool phones = options.has("--phones");
     const std::string path = *options.get(phones ? "--phones" : "--textgrid");
     std::string bytes;
     if (path == "-") {
@@ -40,6 +45,58 @@ Transcription readTranscription(const Options& options, std::istream& in) {
     }
     const std::string name = displayName(path);
     return phones ? parsePlainPhones(bytes, name) : parseTextGrid(bytes, name);
+}
+
+tts::VoiceSettings loadVoiceSettings() {
+    const auto path = requireConfigDir() / kSettingsRelativePath;
+    const std::string name = path.string();
+    const std::string content = text::decodeTextFile(readInputFile(name), name);
+    tts::VoiceSettings settings;
+    for (const auto& line : text::splitLines(content)) {
+        const std::string_view body = text::trim(line.text);
+        if (body.empty() || body.front() == ';') {
+            continue;
+        }
+        const auto fields = text::splitFields(body);
+        if (fields.size() != 2) {
+            throw InputError(name, line.number, "expected 'KEY VALUE'");
+        }
+        const std::string key(fields[0]);
+        const std::string value(fields[1]);
+        const auto number = [&](int low, int high) {
+            const auto v = text::parseDecimal(value);
+            if (!v || *v < low || *v > high || *v != static_cast<int>(*v)) {
+                throw InputError(name, line.number,
+                                 key + ": expected a whole number from " + std::to_string(low) +
+                                     " to " + std::to_string(high) + ", found '" + value + "'");
+            }
+            return static_cast<int>(*v);
+        };
+        if (key == "voice") {
+            if (value != "pt-br") {
+                throw InputError(
+                    name, line.number,
+                    "voice: only 'pt-br' (Brazilian Portuguese) is supported, found '" + value +
+                        "' ('pt' is European Portuguese)");
+            }
+            settings.voice = value;
+        } else if (key == "rate") {
+            settings.rateWpm = number(80, 450);
+        } else if (key == "pitch") {
+            settings.pitch = number(0, 100);
+        } else if (key == "volume") {
+            settings.volume = number(0, 200);
+        } else {
+            throw InputError(
+                name, line.number,
+                "unknown setting '" + key + "'; expected voice, rate, pitch or volume");
+        }
+    }
+    return settings;
+}
+
+WarningSink warningsTo(std::ostream& err) {
+    return [&err](const std::string& message) { err << "rosto: warning: " << message << '\n'; };
 }
 
 }  // namespace rosto::app

@@ -7,6 +7,7 @@
 
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
+#include "rosto/synth/transcription.hpp"
 
 namespace rosto::app {
 
@@ -16,6 +17,12 @@ int commandRender(const std::vector<std::string>& args, std::istream& in, std::o
 // All visemes of `base`, composited on the face and labelled with index and name, in one PNG.
 void writeContactSheet(const ImageBase& base, const PhoneticTables& tables,
                        const std::filesystem::path& file);
+
+// `rosto phones`, `rosto say`, `rosto normalize`.
+int commandPhones(const std::vector<std::string>& args, std::istream& in, std::ostream& out);
+int commandSay(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int commandNormalize(const std::vector<std::string>& args, std::ostream& out);
+std::string formatPlainPhones(const Transcription& t);
 
 // Refuses to replace what the user has: a file that exists, unless `force`.
 void checkCanWrite(const std::filesystem::path& file, bool force);

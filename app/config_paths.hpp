@@ -11,6 +11,8 @@ std::optional<std::filesystem::path> findConfigDir();
 
 // The phonetic tables file inside the data folder.
 inline constexpr const char* kTablesRelativePath = "phonetics/pt-br.visemes";
+// Voice and other settings.
+inline constexpr const char* kSettingsRelativePath = "settings.conf";
 // The greeting `rosto demo` shows.
 inline constexpr const char* kDemoSampleRelativePath = "samples/ola-bom-dia.phones";
 

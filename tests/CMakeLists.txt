@@ -29,9 +29,22 @@ target_include_directories(synth_tests PRIVATE .)
 target_link_libraries(synth_tests PRIVATE rosto_synth rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
 gtest_discover_tests(synth_tests)
 
+add_executable(tts_bridge_tests
+  tts/normalize_test.cpp
+  tts/espeak_phonemes_test.cpp
+  tts/espeak_speech_test.cpp
+  tts/recorded_speech_test.cpp
+)
+target_compile_definitions(tts_bridge_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
+target_include_directories(tts_bridge_tests PRIVATE .)
+target_link_libraries(tts_bridge_tests PRIVATE rosto_tts_bridge rosto_test_support rosto_warnings GTest::gtest_main
+                                               GTest::gmock)
+gtest_discover_tests(tts_bridge_tests)
+
 add_executable(app_tests
   app/cli_test.cpp
   app/render_test.cpp
+  app/speech_commands_test.cpp
 )
 target_compile_definitions(app_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
 target_include_directories(app_tests PRIVATE .)

@@ -102,7 +102,8 @@ TEST(CliVisemes, TextGridWithoutIntervalTierExits2) {
 
 TEST(CliVisemes, ArgumentErrorsExit2) {
     EXPECT_EQ(run({"visemes"}).status, kExitBadInput);
-    EXPECT_THAT(run({"visemes"}).err, HasSubstr("exactly one of --phones FILE or --textgrid FILE"));
+    EXPECT_THAT(run({"visemes"}).err,
+                HasSubstr("exactly one of --phones FILE, --textgrid FILE or --text"));
     EXPECT_EQ(run({"visemes", "--phones", "-", "--textgrid", "x"}).status, kExitBadInput);
     EXPECT_THAT(run({"visemes", "--phones"}).err, HasSubstr("--phones needs a value"));
     EXPECT_THAT(run({"visemes", "--phnoes", "x"}).err, HasSubstr("unknown option '--phnoes'"));
