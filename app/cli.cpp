@@ -106,18 +106,19 @@ int commandVisemes(const std::vector<std::string>& args, std::istream& in, std::
     return kExitOk;
 }
 
-// Until the kiosk exists, the main job shows the phonetic core on the bundled greeting.
-int commandDemo(const std::vector<std::string>& args, std::ostream& out) {
+// Until the kiosk exists, the main job speaks the greeting and shows its viseme track.
+int commandDemo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     const Options options(args, 1, {{"--tables", true}});
-    const auto samplePath = (requireConfigDir() / kDemoSampleRelativePath).string();
-    const Transcription transcription = parsePlainPhones(readInputFile(samplePath), samplePath);
+    const std::string greeting = "Olá, bom dia! Em que posso ajudar?";
+    tts::EspeakSpeech speech(loadVoiceSettings(), warningsTo(err));
+    const Utterance utterance = speech.speak(greeting);
     const PhoneticTables tables = loadTables(options);
-    const VisemeTrack track = buildVisemeTrack(transcription, tables);
+    const VisemeTrack track = buildVisemeTrack(utterance.phones, tables);
     std::ostringstream text;
-    text << "Rosto " << kVersion
-         << ": context-dependent visemes of \"Olá, bom dia. Em que posso ajudar?\"\n"
-         << "(" << samplePath << ", " << track.phones.size() << " phones, "
-         << text::formatMs(track.endMs) << " ms, " << track.keys.size() << " key poses)\n\n"
+    text << "Rosto " << kVersion << ": \"" << greeting
+         << "\" spoken by eSpeak NG (pt-br): " << text::formatMs(utterance.audioMs())
+         << " ms of audio, " << track.phones.size() << " phones, " << track.keys.size()
+         << " key poses\n\n"
          << formatTrack(track, tables, true);
     out << text.str();
     return kExitOk;
@@ -138,7 +139,7 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
             return kExitOk;
         }
         if (command == "demo") {
-            return commandDemo(args, out);
+            return commandDemo(args, out, err);
         }
         if (command == "phones") {
             return commandPhones(args, in, out);

@@ -120,14 +120,15 @@ TEST(CliVisemes, BrokenTablesFileExits2NamingIt) {
     EXPECT_THAT(r.err, HasSubstr("bad_duration.phones:1: expected 'format 1'"));
 }
 
-TEST(CliDemo, ExplainsTheBundledGreeting) {
+TEST(CliDemo, SpeaksTheGreetingAndExplainsItsVisemes) {
     const auto r = run({"demo"});
     ASSERT_EQ(r.status, kExitOk) << r.err;
-    EXPECT_THAT(r.out, HasSubstr("Olá, bom dia. Em que posso ajudar?"));
+    EXPECT_THAT(r.out,
+                HasSubstr("\"Olá, bom dia! Em que posso ajudar?\" spoken by eSpeak NG (pt-br)"));
     // "dia": dʒ before i is the protruded ʃ posture, as a single onset after "bom"
     EXPECT_THAT(r.out, HasSubstr("\tdʒ\tʃ1\t14\tU\tI\tonset\n"));
-    // final "ajudar": the tap closes the syllable of a
-    EXPECT_THAT(r.out, HasSubstr("\tɾ\tɾ1\t22\tA\tA\tcoda\n"));
+    // "que posso": Brazilian "que" is [kɪ], so p sees (I, U): p1
+    EXPECT_THAT(r.out, HasSubstr("\tp\tp1\t2\tI\tU\tonset\n"));
 }
 
 TEST(Cli, HelpAndVersion) {
