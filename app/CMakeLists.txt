@@ -6,6 +6,7 @@ add_library(rosto_app STATIC
   render_command.cpp
   contact_sheet.cpp
   speech_commands.cpp
+  presenter.cpp
 )
 target_include_directories(rosto_app PUBLIC .)
 find_package(PkgConfig REQUIRED)
@@ -14,3 +15,17 @@ target_link_libraries(rosto_app PUBLIC rosto_synth rosto_tts_bridge PRIVATE rost
 
 add_executable(rosto main.cpp)
 target_link_libraries(rosto PRIVATE rosto_app rosto_warnings)
+
+# The built-in presenter is drawn at build time, deterministically, from the generator and the
+# posture table: build/presenter (found by the program relative to itself).
+set(ROSTO_PRESENTER_DIR ${CMAKE_BINARY_DIR}/presenter)
+add_custom_command(
+  OUTPUT ${ROSTO_PRESENTER_DIR}/manifest.txt
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${ROSTO_PRESENTER_DIR}
+  COMMAND ${CMAKE_COMMAND} -E env ROSTO_CONFIG_DIR=${PROJECT_SOURCE_DIR}/config
+          $<TARGET_FILE:rosto> make-presenter --out ${ROSTO_PRESENTER_DIR}
+  DEPENDS rosto ${PROJECT_SOURCE_DIR}/config/presenter/postures.txt
+          ${PROJECT_SOURCE_DIR}/config/phonetics/pt-br.visemes
+  COMMENT "Drawing the built-in presenter"
+  VERBATIM)
+add_custom_target(presenter ALL DEPENDS ${ROSTO_PRESENTER_DIR}/manifest.txt)

@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -10,11 +12,15 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "config_paths.hpp"
+#include "presenter.hpp"
 #include "rosto/synth/error.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
+#include "rosto/synth/png_io.hpp"
+#include "rosto/synth/renderer.hpp"
 #include "rosto/synth/text.hpp"
 #include "rosto/synth/transcription.hpp"
 #include "rosto/synth/viseme_track.hpp"
+#include "rosto/tts/wav.hpp"
 
 namespace rosto::app {
 
@@ -26,11 +32,12 @@ const char* kUsage =
     "Usage: rosto COMMAND [OPTIONS]\n"
     "\n"
     "Commands:\n"
-    "  demo      the main job: what the product can do today, on its built-in sample\n"
+    "  demo      the main job: speak the greeting; with --out DIR also its audio, frames, visemes\n"
     "  visemes   print the context-dependent viseme track of a timed transcription\n"
     "  phones    print the timed phones of a text spoken by eSpeak NG (plain format)\n"
     "  say       speak a text to a WAV file\n"
     "  normalize print a text as it will be read (numbers, money, dates... in words)\n"
+    "  make-presenter  draw the built-in presenter's image base into a folder\n"
     "  render    render the frames of a transcription from an image base, or a contact sheet\n"
     "  help      show this text\n"
     "  version   print the version\n"
@@ -106,9 +113,10 @@ int commandVisemes(const std::vector<std::string>& args, std::istream& in, std::
     return kExitOk;
 }
 
-// Until the kiosk exists, the main job speaks the greeting and shows its viseme track.
+// Until the kiosk exists, the main job speaks the greeting, shows its viseme track and, with
+// --out DIR, writes what the kiosk would show: the audio, the frames and the presenter's visemes.
 int commandDemo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    const Options options(args, 1, {{"--tables", true}});
+    const Options options(args, 1, {{"--tables", true}, {"--out", true}, {"--force", false}});
     const std::string greeting = "Olá, bom dia! Em que posso ajudar?";
     tts::EspeakSpeech speech(loadVoiceSettings(), warningsTo(err));
     const Utterance utterance = speech.speak(greeting);
@@ -120,6 +128,33 @@ int commandDemo(const std::vector<std::string>& args, std::ostream& out, std::os
          << " ms of audio, " << track.phones.size() << " phones, " << track.keys.size()
          << " key poses\n\n"
          << formatTrack(track, tables, true);
+    if (const auto dir = options.get("--out")) {
+        const std::filesystem::path folder = *dir;
+        std::error_code ec;
+        if (std::filesystem::exists(folder, ec) && !std::filesystem::is_empty(folder, ec) &&
+            !options.has("--force")) {
+            throw InputError(
+                folder.string(), 0,
+                "demo: the folder is not empty; refusing to write into it (use --force)");
+        }
+        std::filesystem::create_directories(folder / "frames");
+        const ImageBase base = loadImageBase(builtInPresenterOrThrow(), tables);
+        tts::writeWav(folder / "greeting.wav", utterance.sampleRate, utterance.samples);
+        writeContactSheet(base, tables, folder / "contact-sheet.png");
+        Renderer renderer(base);
+        RgbaImage frame;
+        constexpr double kFps = 25;
+        const long count = static_cast<long>(std::ceil(track.endMs * kFps / 1000 - 1e-9));
+        for (long i = 0; i < count; ++i) {
+            renderer.renderFrame(poseAt(track, base, static_cast<double>(i) * 1000 / kFps), frame);
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%05ld.png", i);
+            writePng(folder / "frames" / name, frame, PngCompression::Fast);
+        }
+        text << "\nwrote " << (folder / "greeting.wav").string() << ", " << count
+             << " frames at 25 fps in " << (folder / "frames").string() << " and "
+             << (folder / "contact-sheet.png").string() << "\n";
+    }
     out << text.str();
     return kExitOk;
 }
@@ -149,6 +184,9 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
         }
         if (command == "normalize") {
             return commandNormalize(args, out);
+        }
+        if (command == "make-presenter") {
+            return commandMakePresenter(args, out);
         }
         if (command == "render") {
             return commandRender(args, in, out);

@@ -9,6 +9,17 @@
 
 namespace rosto::app {
 
+std::filesystem::path builtInPresenterOrThrow() {
+    const auto dir = findBuiltInPresenter();
+    if (!dir) {
+        throw std::runtime_error(
+            "the built-in presenter was not found (it is made at build time in build/presenter); "
+            "pass --base DIR "
+            "or set ROSTO_PRESENTER_DIR");
+    }
+    return *dir;
+}
+
 std::filesystem::path requireConfigDir() {
     const auto dir = findConfigDir();
     if (!dir) {

@@ -84,6 +84,9 @@ tts::VoiceSettings loadVoiceSettings();
 // Warnings from speech synthesis go to standard error, prefixed.
 WarningSink warningsTo(std::ostream& err);
 
+// The built-in presenter's image base folder, or a clear error when it was not built.
+std::filesystem::path builtInPresenterOrThrow();
+
 // The data folder, or a clear error when it cannot be found.
 std::filesystem::path requireConfigDir();
 

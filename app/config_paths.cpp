@@ -33,4 +33,23 @@ std::optional<std::filesystem::path> findConfigDir() {
     return std::nullopt;
 }
 
+std::optional<std::filesystem::path> findBuiltInPresenter() {
+    if (const char* env = std::getenv("ROSTO_PRESENTER_DIR"); env != nullptr && *env != '\0') {
+        return std::filesystem::path(env);
+    }
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) {
+        return std::nullopt;
+    }
+    const auto bin = exe.parent_path();
+    for (const auto& candidate :
+         {bin / ".." / "presenter", bin / ".." / "share" / "rosto" / "presenter"}) {
+        if (std::filesystem::is_regular_file(candidate / "manifest.txt", ec)) {
+            return candidate.lexically_normal();
+        }
+    }
+    return std::nullopt;
+}
+
 }  // namespace rosto::app

@@ -65,6 +65,7 @@ int commandRender(const std::vector<std::string>& args, std::istream& in, std::o
     const Options options(args, 1,
                           {{"--phones", true},
                            {"--textgrid", true},
+                           {"--text", true},
                            {"--base", true},
                            {"--fps", true},
                            {"--frames", true},
@@ -79,9 +80,7 @@ int commandRender(const std::vector<std::string>& args, std::istream& in, std::o
             "render: give --phones/--textgrid FILE --fps N --frames OUTDIR, or --contact-sheet "
             "FILE.png");
     }
-    if (!options.has("--base")) {
-        throw InputError("render: --base DIR is required (the image base folder)");
-    }
+    const std::string baseDir = options.get("--base").value_or(builtInPresenterOrThrow().string());
     double fps = 0;
     if (wantsFrames) {
         if (!options.has("--frames")) {
@@ -102,7 +101,7 @@ int commandRender(const std::vector<std::string>& args, std::istream& in, std::o
     if (wantsFrames) {
         track = buildVisemeTrack(readTranscription(options, in), tables);
     }
-    const ImageBase base = loadImageBase(*options.get("--base"), tables);
+    const ImageBase base = loadImageBase(baseDir, tables);
 
     std::ostringstream report;
     if (const auto sheet = options.get("--contact-sheet")) {

@@ -1,11 +1,13 @@
 // Renderer throughput on one core: the mouth region alone (what a GPU-compositing caller asks
 // for), the full composited frame, and a plain memcpy of as many output bytes for scale.
-// Base: 720x960 face, 320x280 crop (the default size until the built-in presenter exists).
+// Base: the built-in presenter made by the build (600x800 face, 260x260 crop, 13 anchors); the
+// synthetic 720x960 / 320x280 base when it has not been built.
 
 #include <benchmark/benchmark.h>
 
 #include <cstring>
 
+#include "rosto/synth/image_base.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "support/synthetic_base.hpp"
 
@@ -20,7 +22,13 @@ const PhoneticTables& tables() {
 }
 
 const ImageBase& base() {
-    static const ImageBase b = test::makeSyntheticBase(tables());
+    static const ImageBase b = [] {
+        std::error_code ec;
+        if (std::filesystem::exists(std::string(ROSTO_BUILT_PRESENTER_DIR) + "/manifest.txt", ec)) {
+            return loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+        }
+        return test::makeSyntheticBase(tables());
+    }();
     return b;
 }
 

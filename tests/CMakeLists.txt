@@ -45,8 +45,11 @@ add_executable(app_tests
   app/cli_test.cpp
   app/render_test.cpp
   app/speech_commands_test.cpp
+  app/presenter_test.cpp
 )
-target_compile_definitions(app_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
+target_compile_definitions(app_tests PRIVATE ${ROSTO_TEST_DEFINITIONS}
+                                            ROSTO_BUILT_PRESENTER_DIR="${CMAKE_BINARY_DIR}/presenter")
+add_dependencies(app_tests presenter)
 target_include_directories(app_tests PRIVATE .)
 target_link_libraries(app_tests PRIVATE rosto_app rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
 gtest_discover_tests(app_tests)

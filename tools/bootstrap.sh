@@ -33,6 +33,6 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build --parallel
 
 if [[ $mode == demo ]]; then
-    exec build/bin/rosto demo
+    exec build/bin/rosto demo --out build/demo --force
 fi
 exec ctest --test-dir build --output-on-failure --parallel "$(nproc)"

@@ -16,7 +16,7 @@
 namespace rosto {
 
 size_t ImageBase::memoryBytes() const {
-    size_t bytes = face.pixels.size() + mask.pixels.size();
+    size_t bytes = face.pixels.size() + mask.pixels.size() + eyesClosed.pixels.size();
     for (const auto& m : mouths) {
         bytes += m.image.pixels.size() + m.anchors.size() * sizeof(Point2);
     }
@@ -162,6 +162,7 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     std::map<std::string, int> keyLine;
     std::string faceFile;
     std::string maskFile;
+    std::string eyesFile;
     int cropW = 0;
     int cropH = 0;
     bool sawVersion = false;
@@ -227,6 +228,17 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
                 cropW = *v[2];
                 cropH = *v[3];
             }
+        } else if (key == "eyes-closed") {
+            const auto x = fields.size() == 4 ? parseInt(fields[2]) : std::nullopt;
+            const auto y = fields.size() == 4 ? parseInt(fields[3]) : std::nullopt;
+            if (!x || !y) {
+                problem(line.number,
+                        "eyes-closed: expected 'eyes-closed FILE X Y' (X Y: top-left on the face)");
+            } else {
+                eyesFile = std::string(fields[1]);
+                base.eyesX = *x;
+                base.eyesY = *y;
+            }
         } else if (key == "anchors") {
             for (size_t i = 1; i < fields.size(); ++i) {
                 base.anchorNames.emplace_back(fields[i]);
@@ -261,10 +273,9 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
                 }
             }
         } else {
-            problem(
-                line.number,
-                "unknown field '" + key +
-                    "'; expected presenter, source, consent, face, mask, crop, anchors or viseme");
+            problem(line.number, "unknown field '" + key +
+                                     "'; expected presenter, source, consent, face, mask, crop, "
+                                     "eyes-closed, anchors or viseme");
         }
     }
     if (!sawVersion) {
@@ -295,6 +306,15 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
         problems.push_back("mask (" + maskFile + "): image is " +
                            sizeText(base.mask.width, base.mask.height) +
                            ", expected the crop size " + sizeText(cropW, cropH));
+    }
+    base.eyesClosed = loadImage(readPngRgba, eyesFile, "eyes-closed");
+    if (!base.eyesClosed.pixels.empty() && !base.face.pixels.empty() &&
+        (base.eyesX < 0 || base.eyesY < 0 || base.eyesX + base.eyesClosed.width > base.face.width ||
+         base.eyesY + base.eyesClosed.height > base.face.height)) {
+        problems.push_back("eyes-closed (" + eyesFile +
+                           "): " + sizeText(base.eyesClosed.width, base.eyesClosed.height) +
+                           " at (" + std::to_string(base.eyesX) + ", " +
+                           std::to_string(base.eyesY) + ") does not fit inside the face");
     }
     for (VisemeId v = 0; v < static_cast<VisemeId>(present.size()); ++v) {
         if (present[v]) {
@@ -332,6 +352,9 @@ void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
     std::filesystem::create_directories(dir / "visemes");
     writePng(dir / "face.png", base.face);
     writePng(dir / "mask.png", base.mask);
+    if (!base.eyesClosed.pixels.empty()) {
+        writePng(dir / "eyes-closed.png", base.eyesClosed);
+    }
 
     std::ostringstream m;
     m << "rosto-image-base " << kImageBaseFormatVersion << "\n"
@@ -343,6 +366,10 @@ void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
       << "mask      mask.png\n"
       << "crop      " << base.cropX << " " << base.cropY << " " << base.cropWidth() << " "
       << base.cropHeight() << "\n"
+      << (base.eyesClosed.pixels.empty()
+              ? std::string()
+              : "eyes-closed eyes-closed.png " + std::to_string(base.eyesX) + " " +
+                    std::to_string(base.eyesY) + "\n")
       << "anchors  ";
     for (const auto& name : base.anchorNames) {
         m << " " << name;

@@ -83,7 +83,26 @@ GreyImage readPngGrey(const std::filesystem::path& path) {
 
 void writePng(const std::filesystem::path& path, const RgbaImage& image,
               PngCompression compression) {
-    writeImage(path, image, PNG_FORMAT_RGBA, compression == PngCompression::Fast);
+    const bool fast = compression == PngCompression::Fast;
+    bool opaque = true;
+    for (size_t i = 3; i < image.pixels.size() && opaque; i += 4) {
+        opaque = image.pixels[i] == 255;
+    }
+    if (!opaque || fast) {
+        writeImage(path, image, PNG_FORMAT_RGBA, fast);
+        return;
+    }
+    // An opaque image loses nothing without its alpha channel and takes less room on disk.
+    struct Rgb {
+        int width, height;
+        std::vector<uint8_t> pixels;
+    } rgb{image.width, image.height, {}};
+    rgb.pixels.reserve(image.pixels.size() / 4 * 3);
+    for (size_t i = 0; i < image.pixels.size(); i += 4) {
+        rgb.pixels.insert(rgb.pixels.end(), image.pixels.begin() + static_cast<long>(i),
+                          image.pixels.begin() + static_cast<long>(i) + 3);
+    }
+    writeImage(path, rgb, PNG_FORMAT_RGB, false);
 }
 
 void writePng(const std::filesystem::path& path, const GreyImage& image) {

@@ -117,8 +117,6 @@ TEST_F(RenderCommand, ContactSheetAndOverwriteRefusal) {
 
 TEST_F(RenderCommand, BadArgumentsExit2) {
     const auto frames = (temp.path() / "f").string();
-    EXPECT_THAT(run({"render", "--phones", phones, "--fps", "25", "--frames", frames}).err,
-                HasSubstr("--base DIR is required"));
     EXPECT_THAT(run({"render", "--phones", phones, "--base", base, "--frames", frames}).err,
                 HasSubstr("--fps N is required"));
     EXPECT_THAT(
@@ -131,6 +129,22 @@ TEST_F(RenderCommand, BadArgumentsExit2) {
                 HasSubstr("--frames OUTDIR is required"));
     EXPECT_EQ(run({"render"}).status, 2);
     EXPECT_FALSE(fs::exists(frames));  // nothing created on a refused command
+}
+
+TEST_F(RenderCommand, WithoutBaseUsesTheBuiltInPresenter) {
+    const auto frames = temp.path() / "builtin";
+    const auto r = run({"render", "--phones", phones, "--fps", "10", "--frames", frames.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const RgbaImage first = readPngRgba(frames / "frame_00000.png");
+    EXPECT_EQ(first.width, 600);  // the built-in presenter's face
+    EXPECT_EQ(first.height, 800);
+
+    ::setenv("ROSTO_PRESENTER_DIR", (temp.path() / "nowhere").c_str(), 1);
+    const auto missing = run(
+        {"render", "--phones", phones, "--fps", "10", "--frames", (temp.path() / "m").string()});
+    ::unsetenv("ROSTO_PRESENTER_DIR");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_THAT(missing.err, HasSubstr("nowhere: image base folder not found"));
 }
 
 TEST_F(RenderCommand, BrokenBaseOrTranscriptionWritesNothing) {

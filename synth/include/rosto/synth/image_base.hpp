@@ -31,6 +31,10 @@ struct ImageBase {
     int cropY = 0;
     GreyImage mask;                  // crop-sized, 255 = viseme fully visible
     std::vector<MouthImage> mouths;  // one per viseme, indexed by the tables' VisemeId
+    // Optional: the eye region with the eyes closed, for blinking, and where it goes on the face.
+    RgbaImage eyesClosed;
+    int eyesX = 0;
+    int eyesY = 0;
 
     int cropWidth() const { return mask.width; }
     int cropHeight() const { return mask.height; }
