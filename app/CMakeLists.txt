@@ -7,11 +7,17 @@ add_library(rosto_app STATIC
   contact_sheet.cpp
   speech_commands.cpp
   presenter.cpp
+  audio_output.cpp
+  playback.cpp
+  video_export.cpp
 )
 target_include_directories(rosto_app PUBLIC .)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(rosto_app PUBLIC rosto_synth rosto_tts_bridge PRIVATE rosto_warnings PkgConfig::CAIRO)
+pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale libswresample)
+target_link_libraries(rosto_app PUBLIC rosto_synth rosto_tts_bridge
+                      PRIVATE rosto_warnings PkgConfig::CAIRO PkgConfig::PORTAUDIO PkgConfig::FFMPEG)
 
 add_executable(rosto main.cpp)
 target_link_libraries(rosto PRIVATE rosto_app rosto_warnings)

@@ -51,7 +51,13 @@ const char* kUsage =
     "  --text \"...\"     speak the text with eSpeak NG (pt-br) and use its phones\n"
     "\n"
     "rosto phones --text \"...\"              timed phones, editable and accepted by --phones\n"
-    "rosto say \"...\" --wav OUT.wav [--force]  write the speech (16-bit mono WAV)\n"
+    "rosto say \"...\" [--wav OUT.wav] [--out OUT.mp4] [--play] [--force]\n"
+    "  --wav OUT.wav      the speech, 16-bit mono WAV\n"
+    "  --out OUT.mp4      H.264 + AAC video of the presenter saying it [--base DIR] [--fps 25|30]\n"
+    "                     [--size WxH]; recorded speech: --audio WAV with --phones/--textgrid "
+    "FILE\n"
+    "  --play             play it in sync (audio clock) and print the A/V offset statistics;\n"
+    "                     --barge-in-at MS stops the speech there, as a touch on the screen would\n"
     "rosto normalize \"...\"                  the text as it will be read\n"
     "\n"
     "rosto render (--phones FILE | --textgrid FILE) --base DIR --fps N --frames OUTDIR [--force]\n"
@@ -180,7 +186,7 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
             return commandPhones(args, in, out);
         }
         if (command == "say") {
-            return commandSay(args, out, err);
+            return commandSay(args, in, out, err);
         }
         if (command == "normalize") {
             return commandNormalize(args, out);

@@ -20,7 +20,8 @@ void writeContactSheet(const ImageBase& base, const PhoneticTables& tables,
 
 // `rosto phones`, `rosto say`, `rosto normalize`.
 int commandPhones(const std::vector<std::string>& args, std::istream& in, std::ostream& out);
-int commandSay(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int commandSay(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+               std::ostream& err);
 int commandNormalize(const std::vector<std::string>& args, std::ostream& out);
 std::string formatPlainPhones(const Transcription& t);
 

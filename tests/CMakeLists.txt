@@ -46,10 +46,15 @@ add_executable(app_tests
   app/render_test.cpp
   app/speech_commands_test.cpp
   app/presenter_test.cpp
+  app/audio_output_test.cpp
+  app/video_export_test.cpp
 )
 target_compile_definitions(app_tests PRIVATE ${ROSTO_TEST_DEFINITIONS}
                                             ROSTO_BUILT_PRESENTER_DIR="${CMAKE_BINARY_DIR}/presenter")
 add_dependencies(app_tests presenter)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+target_link_libraries(app_tests PRIVATE PkgConfig::FFMPEG_FOR_TESTS)
 target_include_directories(app_tests PRIVATE .)
 target_link_libraries(app_tests PRIVATE rosto_app rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
 gtest_discover_tests(app_tests)

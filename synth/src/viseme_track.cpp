@@ -1,5 +1,7 @@
 #include "rosto/synth/viseme_track.hpp"
 
+#include <algorithm>
+
 #include "rosto/synth/error.hpp"
 
 namespace rosto {
@@ -182,6 +184,42 @@ VisemeTrack buildVisemeTrack(const Transcription& t, const PhoneticTables& table
     }
     track.keys.push_back({track.endMs, tables.restViseme()});
     return track;
+}
+
+VisemeTrack interruptedAt(const VisemeTrack& track, double atMs, VisemeId rest, double rampMs) {
+    if (atMs >= track.endMs || track.keys.empty()) {
+        return track;  // it had already finished
+    }
+    VisemeTrack out;
+    out.startMs = track.startMs;
+    for (const auto& p : track.phones) {
+        if (p.timed.startMs < atMs) {
+            out.phones.push_back(p);
+        }
+    }
+    const auto next = std::upper_bound(track.keys.begin(), track.keys.end(), atMs,
+                                       [](double t, const KeyPose& k) { return t < k.timeMs; });
+    if (next == track.keys.begin()) {
+        out.keys = {{atMs, rest}};
+        out.endMs = atMs;
+        return out;
+    }
+    KeyPose k0 = *(next - 1);
+    KeyPose k1 = *next;  // atMs lies in [k0, k1)
+    // Finish the movement under way within half the ramp, without a jump: both keys are moved in
+    // time so that the pose at atMs (its fraction s of the segment) is unchanged.
+    const double finish = rampMs / 2;
+    if (k1.timeMs - atMs > finish) {
+        const double s = (atMs - k0.timeMs) / (k1.timeMs - k0.timeMs);
+        k1.timeMs = atMs + finish;
+        k0.timeMs = atMs - s * finish / (1 - s);
+    }
+    out.keys = {k0, k1};
+    if (k1.viseme != rest) {
+        out.keys.push_back({k1.timeMs + rampMs, rest});
+    }
+    out.endMs = out.keys.back().timeMs;
+    return out;
 }
 
 }  // namespace rosto

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "rosto/synth/error.hpp"
+#include "rosto/synth/renderer.hpp"
+#include "support/synthetic_base.hpp"
 #include "synth/helpers.hpp"
 
 namespace rosto {
@@ -84,6 +86,35 @@ TEST(VisemeTrack, SilenceIsRestAndStartsNewContext) {
     EXPECT_EQ(rows[1].viseme, "#");
     EXPECT_EQ(rows[1].rule, "pause");
     EXPECT_EQ(rows[2].context, "#A");
+}
+
+}  // namespace
+}  // namespace rosto
+
+namespace rosto {
+namespace {
+
+TEST(InterruptedAt, KeepsThePoseAndReachesRestQuickly) {
+    const auto& tables = test::shippedTables();
+    const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+    const auto t = parsePlainPhones("m 200\na 1600\n# 200\n", "x");
+    const VisemeTrack track = buildVisemeTrack(t, tables);
+    for (const double at : {150.0, 600.0, 990.0, 1500.0}) {
+        const VisemeTrack cut = interruptedAt(track, at, tables.restViseme(), 120);
+        const Pose before = poseAt(track, base, at);
+        const Pose after = poseAt(cut, base, at);
+        EXPECT_EQ(before.from, after.from) << at;
+        EXPECT_EQ(before.to, after.to) << at;
+        EXPECT_NEAR(before.blend, after.blend, 1e-9) << at;
+        for (size_t i = 0; i < before.anchors.size(); ++i) {
+            EXPECT_NEAR(before.anchors[i].y, after.anchors[i].y, 1e-9) << at;
+        }
+        EXPECT_LE(cut.endMs, at + 60 + 120 + 1e-9) << at;
+        EXPECT_EQ(poseAt(cut, base, cut.endMs).to, tables.restViseme());
+        EXPECT_EQ(poseAt(cut, base, cut.endMs + 50).from, tables.restViseme());
+    }
+    // after the end, nothing changes
+    EXPECT_EQ(interruptedAt(track, 5000, tables.restViseme()).keys.size(), track.keys.size());
 }
 
 }  // namespace

@@ -66,4 +66,10 @@ std::vector<Context> findContexts(const std::vector<PhoneId>& phones, const Phon
 VisemeTrack buildVisemeTrack(const Transcription& t, const PhoneticTables& tables,
                              const TrackOptions& options = {});
 
+// Barge-in: the track as it continues when speech stops at `atMs`. The pose at `atMs` is kept
+// (nothing jumps), the movement under way ends within rampMs / 2, then the mouth morphs to rest
+// over `rampMs`. Only times from `atMs` on are meaningful.
+VisemeTrack interruptedAt(const VisemeTrack& track, double atMs, VisemeId rest,
+                          double rampMs = 120);
+
 }  // namespace rosto

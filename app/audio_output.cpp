@@ -1,0 +1,234 @@
+#include "audio_output.hpp"
+
+#include <fcntl.h>
+#include <portaudio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace rosto::app {
+
+namespace {
+
+constexpr size_t kNotStopped = std::numeric_limits<size_t>::max();
+constexpr unsigned long kFramesPerBuffer = 256;  // 11.6 ms at 22050 Hz
+
+// ALSA and JACK print pages of probing noise to stderr when PortAudio starts on a machine
+// without sound hardware; the kiosk's log should carry our one-line warning instead.
+class QuietStderr {
+  public:
+    QuietStderr() {
+        std::fflush(stderr);
+        saved_ = ::dup(2);
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (null >= 0) {
+            ::dup2(null, 2);
+            ::close(null);
+        }
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            ::dup2(saved_, 2);
+            ::close(saved_);
+        }
+    }
+
+  private:
+    int saved_;
+};
+
+int onAudio(const void*, void* output, unsigned long frames, const PaStreamCallbackTimeInfo* time,
+            PaStreamCallbackFlags, void* user) {
+    auto* state = static_cast<PlaybackState*>(user);
+    // Some host APIs report no DAC time; then the buffer is heard one latency after now.
+    const double dac =
+        time->outputBufferDacTime > 0 ? time->outputBufferDacTime : time->currentTime;
+    return fillBuffer(*state, static_cast<int16_t*>(output), frames, dac) ? paContinue : paComplete;
+}
+
+double steadySeconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+}  // namespace
+
+double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate) {
+    return bufferStart + (streamTime - dacTime) * sampleRate;
+}
+
+bool fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dacTime) {
+    const size_t position = s.next.load(std::memory_order_relaxed);
+    // Publish which sample this buffer starts with and when it reaches the DAC.
+    const uint32_t sequence = s.sequence.load(std::memory_order_relaxed);
+    s.sequence.store(sequence + 1, std::memory_order_relaxed);
+    std::atomic_thread_fence(std::memory_order_release);
+    s.dacTime.store(dacTime, std::memory_order_relaxed);
+    s.bufferStart.store(static_cast<double>(position), std::memory_order_relaxed);
+    s.sequence.store(sequence + 2, std::memory_order_release);
+
+    size_t stoppedAt = s.stoppedAt.load(std::memory_order_relaxed);
+    if (stoppedAt == kNotStopped && s.stopRequested.load(std::memory_order_acquire)) {
+        stoppedAt = position;
+        s.stoppedAt.store(position, std::memory_order_release);
+    }
+    const size_t fade = static_cast<size_t>(s.sampleRate) * PlaybackState::kFadeMs / 1000;
+    const size_t end = stoppedAt == kNotStopped ? s.count : std::min(s.count, stoppedAt + fade);
+    for (unsigned long i = 0; i < frames; ++i) {
+        const size_t index = position + i;
+        if (index >= end) {
+            out[i] = 0;
+        } else if (stoppedAt != kNotStopped) {
+            const double gain =
+                1.0 - static_cast<double>(index - stoppedAt) / static_cast<double>(fade);
+            out[i] = static_cast<int16_t>(std::lround(s.samples[index] * gain));
+        } else {
+            out[i] = s.samples[index];
+        }
+    }
+    s.next.store(position + frames, std::memory_order_release);
+    const bool more = position + frames < end;
+    if (!more) {
+        s.drained.store(true, std::memory_order_release);
+    }
+    return more;
+}
+
+AudioPlayer::AudioPlayer(WarningSink warn, Clock wallClock)
+    : warn_(std::move(warn)), clock_(wallClock ? std::move(wallClock) : Clock(steadySeconds)) {}
+
+AudioPlayer::~AudioPlayer() {
+    closeStream();
+    if (initialised_) {
+        Pa_Terminate();
+    }
+}
+
+void AudioPlayer::closeStream() {
+    if (stream_ != nullptr) {
+        Pa_AbortStream(stream_);
+        Pa_CloseStream(stream_);
+        stream_ = nullptr;
+    }
+}
+
+void AudioPlayer::fallBackToWallClock(const std::string& why, double fromMs) {
+    if (warn_) {
+        warn_(why + "; going on against the wall clock, without sound");
+    }
+    closeStream();
+    wallClock_ = true;
+    wallStart_ = clock_();
+    wallFromMs_ = fromMs;
+}
+
+void AudioPlayer::play(const Utterance& u) {
+    closeStream();
+    stopped_ = false;
+    wallClock_ = false;
+    state_.samples = u.samples.data();
+    state_.count = u.samples.size();
+    state_.sampleRate = u.sampleRate;
+    state_.next.store(0);
+    state_.stopRequested.store(false);
+    state_.stoppedAt.store(kNotStopped);
+    state_.drained.store(false);
+    state_.sequence.store(0);
+    durationMs_ = u.audioMs();
+
+    const QuietStderr quiet;
+    if (!initialised_) {
+        if (const PaError e = Pa_Initialize(); e != paNoError) {
+            fallBackToWallClock(
+                std::string("audio: PortAudio could not start (") + Pa_GetErrorText(e) + ")", 0);
+            return;
+        }
+        initialised_ = true;
+    }
+    if (Pa_GetDefaultOutputDevice() == paNoDevice) {
+        fallBackToWallClock("audio: no output device", 0);
+        return;
+    }
+    PaStream* stream = nullptr;
+    PaError e = Pa_OpenDefaultStream(&stream, 0, 1, paInt16, u.sampleRate, kFramesPerBuffer,
+                                     onAudio, &state_);
+    if (e == paNoError) {
+        stream_ = stream;
+        e = Pa_StartStream(stream);
+    }
+    if (e != paNoError) {
+        fallBackToWallClock(
+            std::string("audio: cannot play on the default device (") + Pa_GetErrorText(e) + ")",
+            0);
+        return;
+    }
+    if (const PaStreamInfo* info = Pa_GetStreamInfo(stream_)) {
+        latencyMs_ = info->outputLatency * 1000;
+    }
+}
+
+double AudioPlayer::heardMs() {
+    const double endMs = stopped_ ? stoppedAtMs() + PlaybackState::kFadeMs : durationMs_;
+    if (wallClock_) {
+        return std::min(endMs, wallFromMs_ + (clock_() - wallStart_) * 1000);
+    }
+    if (stream_ == nullptr) {
+        return 0;
+    }
+    uint32_t before = 0;
+    double dac = 0;
+    double start = 0;
+    for (;;) {
+        before = state_.sequence.load(std::memory_order_acquire);
+        dac = state_.dacTime.load(std::memory_order_relaxed);
+        start = state_.bufferStart.load(std::memory_order_relaxed);
+        std::atomic_thread_fence(std::memory_order_acquire);
+        if ((before & 1u) == 0 && state_.sequence.load(std::memory_order_relaxed) == before) {
+            break;
+        }
+    }
+    if (before == 0) {
+        return 0;  // no buffer has been requested yet
+    }
+    const double delivered = static_cast<double>(state_.next.load(std::memory_order_acquire));
+    const double sample =
+        std::clamp(heardSample(start, dac, Pa_GetStreamTime(stream_), state_.sampleRate), 0.0,
+                   std::min(delivered, static_cast<double>(state_.count)));
+    const double ms = sample * 1000 / state_.sampleRate;
+    if (Pa_IsStreamActive(stream_) != 1 && !state_.drained.load()) {
+        fallBackToWallClock("audio: the output device stopped mid-utterance", ms);
+    }
+    return std::min(ms, endMs);
+}
+
+bool AudioPlayer::finished() {
+    const double endMs = stopped_ ? stoppedAtMs() + PlaybackState::kFadeMs : durationMs_;
+    if (!wallClock_ && stream_ != nullptr && state_.drained.load() &&
+        Pa_IsStreamActive(stream_) != 1) {
+        return true;
+    }
+    return heardMs() >= endMs - 1e-9;
+}
+
+void AudioPlayer::stop() {
+    if (stopped_) {
+        return;
+    }
+    stopMs_ = heardMs();
+    stopped_ = true;
+    state_.stopRequested.store(true, std::memory_order_release);
+}
+
+double AudioPlayer::stoppedAtMs() const {
+    const size_t at = state_.stoppedAt.load(std::memory_order_acquire);
+    if (!wallClock_ && at != kNotStopped && state_.sampleRate > 0) {
+        return static_cast<double>(at) * 1000 / state_.sampleRate;
+    }
+    return stopMs_;
+}
+
+}  // namespace rosto::app

@@ -1,0 +1,86 @@
+#include "playback.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace rosto::app {
+
+void AvStats::add(double lagMs) {
+    if (frames == 0) {
+        minLagMs = maxLagMs = lagMs;
+    }
+    meanLagMs += (lagMs - meanLagMs) / (frames + 1);
+    minLagMs = std::min(minLagMs, lagMs);
+    maxLagMs = std::max(maxLagMs, lagMs);
+    if (std::abs(lagMs) > std::abs(worstLagMs)) {
+        worstLagMs = lagMs;
+    }
+    ++frames;
+}
+
+AvStats playWithFace(const Utterance& utterance, const VisemeTrack& track, const ImageBase& base,
+                     VisemeId rest, AudioPlayer& player, const PlaybackOptions& options,
+                     const std::function<void(const RgbaImage&)>& present,
+                     const std::function<double()>& nowFn,
+                     const std::function<void(double)>& sleepFn) {
+    const auto now = nowFn ? nowFn : [] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
+    };
+    const auto sleepUntil = sleepFn ? sleepFn : [&now](double t) {
+        const double wait = t - now();
+        if (wait > 0) {
+            std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+        }
+    };
+    Renderer renderer(base);
+    RgbaImage mouth;
+    AvStats stats;
+    VisemeTrack shown = track;
+    bool interrupted = false;
+    const double period = 1.0 / options.refreshHz;
+    player.play(utterance);
+    double refresh = std::ceil(now() / period) * period;
+    // A hard stop in case the clock never advances (it must not hang the kiosk).
+    const double deadline = now() + (track.endMs + options.restRampMs) / 1000 + 5;
+    // The audio clock leads while there is sound; after it (the end, or a barge-in's fade) the
+    // video finishes its movement against the wall clock.
+    double finishedAt = -1;
+    double heardAtFinish = 0;
+    const auto mediaMs = [&] {
+        if (finishedAt < 0 && player.finished()) {
+            finishedAt = now();
+            heardAtFinish = player.heardMs();
+        }
+        return finishedAt < 0 ? player.heardMs() : heardAtFinish + (now() - finishedAt) * 1000;
+    };
+    while (now() < deadline) {
+        const double t = mediaMs();
+        if (options.bargeInAtMs && !interrupted && t >= *options.bargeInAtMs) {
+            player.stop();
+            shown = interruptedAt(track, t, rest, options.restRampMs);
+            interrupted = true;
+        }
+        if (t >= shown.endMs) {
+            break;
+        }
+        // The frame goes on screen at the next refresh: render it for the media time then.
+        refresh += period;
+        while (refresh < now()) {
+            refresh += period;  // a late frame is dropped, never shown stale
+        }
+        const double frameMs = t + (refresh - now()) * 1000;
+        renderer.renderMouth(poseAt(shown, base, frameMs), mouth);
+        sleepUntil(refresh);
+        if (present) {
+            present(mouth);
+        }
+        if (finishedAt < 0 && !player.finished()) {  // lag means something only while sound plays
+            stats.add(frameMs - player.heardMs());
+        }
+    }
+    return stats;
+}
+
+}  // namespace rosto::app

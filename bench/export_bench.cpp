@@ -1,0 +1,51 @@
+// Video export speed: a 30 s text spoken and exported as 1280x720 H.264 + AAC, as a multiple of
+// real time (target >= 4x on this machine class).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "rosto/synth/image_base.hpp"
+#include "rosto/synth/phonetic_tables.hpp"
+#include "rosto/tts/espeak_speech.hpp"
+#include "video_export.hpp"
+
+namespace {
+
+void BM_Export30sAt720p(benchmark::State& state) {
+    const auto tables = rosto::PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) +
+                                                    "/phonetics/pt-br.visemes");
+    const rosto::ImageBase base = rosto::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables);
+    rosto::tts::EspeakSpeech speech;
+    const auto u = speech.speak(
+        "Bom dia e bem-vindo ao nosso banco. Para consultar o seu saldo, toque na opção saldo. "
+        "Para fazer um "
+        "saque, toque na opção saque e escolha o valor. Para pagar uma conta, aproxime o código de "
+        "barras do "
+        "leitor, abaixo da tela. Se precisar de ajuda, um de nossos atendentes virá até você. O "
+        "seu cartão e a "
+        "sua senha são pessoais: nunca os entregue a outra pessoa. Para a sua segurança, esta "
+        "sessão termina "
+        "sozinha depois de dois minutos sem uso. Obrigado por usar os nossos serviços e tenha um "
+        "ótimo dia.");
+    const auto track = rosto::buildVisemeTrack(u.phones, tables);
+    const auto out = std::filesystem::temp_directory_path() / "rosto-bench-export.mp4";
+    double seconds = 0;
+    for (auto _ : state) {
+        std::filesystem::remove(out);
+        const auto start = std::chrono::steady_clock::now();
+        rosto::app::ExportOptions options;
+        options.width = 1280;
+        options.height = 720;
+        rosto::app::exportVideo(u, track, base, out, options);
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        state.SetIterationTime(seconds);
+    }
+    std::filesystem::remove(out);
+    state.counters["audio_s"] = u.audioMs() / 1000;
+    state.counters["x_realtime"] = u.audioMs() / 1000 / seconds;
+}
+BENCHMARK(BM_Export30sAt720p)->UseManualTime()->Iterations(2)->Unit(benchmark::kSecond);
+
+}  // namespace

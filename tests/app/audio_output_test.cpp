@@ -1,0 +1,246 @@
+// Audio output with the real PortAudio on ALSA's file and null PCMs (no sound card here), the
+// callback's logic driven directly, and the sync loop against an injected clock.
+
+#include "audio_output.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "playback.hpp"
+#include "rosto/synth/phonetic_tables.hpp"
+#include "support/synthetic_base.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::app {
+namespace {
+
+using ::testing::HasSubstr;
+
+Utterance tone(double seconds, int rate = 22050) {
+    Utterance u;
+    u.sampleRate = rate;
+    const auto n = static_cast<size_t>(seconds * rate);
+    for (size_t i = 0; i < n; ++i) {
+        // never 0, so the played samples are told apart from the device's priming silence
+        u.samples.push_back(static_cast<int16_t>(
+            8000 * std::sin(2 * 3.14159265 * 440 * static_cast<double>(i) / rate) +
+            (i % 2 == 0 ? 3 : -3)));
+    }
+    return u;
+}
+
+// Points ALSA at a configuration of our own; must run before PortAudio starts in this process
+// (each test runs in a process of its own).
+void useAlsaConfig(const std::filesystem::path& dir, const std::string& conf) {
+    std::ofstream(dir / "asound.conf") << conf;
+    ::setenv("ALSA_CONFIG_PATH",
+             ("/usr/share/alsa/alsa.conf:" + (dir / "asound.conf").string()).c_str(), 1);
+}
+
+TEST(AudioClock, HeardSampleFromDacTime) {
+    // a buffer starting at sample 22050 reaches the DAC at t = 10.0 s; 0.25 s later it is 22050 +
+    // 5512.5
+    EXPECT_DOUBLE_EQ(heardSample(22050, 10.0, 10.25, 22050), 22050 + 5512.5);
+    // before its DAC time, the previous buffer's samples are still being heard
+    EXPECT_NEAR(heardSample(1000, 5.0, 4.99, 10000), 900, 1e-9);
+}
+
+TEST(Callback, CopiesTheSamplesThenSilence) {
+    const Utterance u = tone(0.05);
+    PlaybackState s;
+    s.samples = u.samples.data();
+    s.count = u.samples.size();
+    s.sampleRate = u.sampleRate;
+    s.stoppedAt = SIZE_MAX;
+    std::vector<int16_t> played;
+    std::vector<int16_t> buffer(256);
+    double dac = 1.0;
+    while (fillBuffer(s, buffer.data(), buffer.size(), dac)) {
+        played.insert(played.end(), buffer.begin(), buffer.end());
+        dac += 256.0 / 22050;
+    }
+    played.insert(played.end(), buffer.begin(), buffer.end());
+    ASSERT_GE(played.size(), u.samples.size());
+    EXPECT_TRUE(std::equal(u.samples.begin(), u.samples.end(), played.begin()));
+    EXPECT_TRUE(std::all_of(played.begin() + static_cast<long>(u.samples.size()), played.end(),
+                            [](int16_t v) { return v == 0; }));
+    EXPECT_TRUE(s.drained.load());
+    EXPECT_EQ(s.sequence.load() % 2, 0u);
+    EXPECT_DOUBLE_EQ(s.dacTime.load(), dac);
+}
+
+TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
+    const Utterance u = tone(1.0);
+    PlaybackState s;
+    s.samples = u.samples.data();
+    s.count = u.samples.size();
+    s.sampleRate = u.sampleRate;
+    s.stoppedAt = SIZE_MAX;
+    std::vector<int16_t> buffer(256);
+    for (int i = 0; i < 10; ++i) {
+        ASSERT_TRUE(fillBuffer(s, buffer.data(), buffer.size(), 0));
+    }
+    s.stopRequested = true;
+    std::vector<int16_t> after;
+    while (fillBuffer(s, buffer.data(), buffer.size(), 0)) {
+        after.insert(after.end(), buffer.begin(), buffer.end());
+    }
+    after.insert(after.end(), buffer.begin(), buffer.end());
+    EXPECT_EQ(s.stoppedAt.load(), 2560u);
+    const size_t fade = 22050 * PlaybackState::kFadeMs / 1000;
+    // the fade never exceeds the signal and ends in silence; no click of full amplitude after it
+    for (size_t i = 0; i < after.size(); ++i) {
+        EXPECT_LE(std::abs(after[i]), std::abs(u.samples[2560 + i]) + 1) << i;
+        if (i >= fade) {
+            EXPECT_EQ(after[i], 0) << i;
+        }
+    }
+    EXPECT_LT(after.size(), fade + 256 + 1);  // done at the next buffer after the fade
+}
+
+TEST(AudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
+    test::TempDir dir;
+    const auto played = dir.path() / "played.raw";
+    useAlsaConfig(
+        dir.path(),
+        "pcm.!default { type file slave.pcm \"nullsink\" file \"" + played.string() +
+            "\" format \"raw\" }\npcm.nullsink { type null }\nctl.!default { type hw card 0 }\n");
+    std::vector<std::string> warnings;
+    const Utterance u = tone(0.5);
+    {
+        AudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+        player.play(u);
+        ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
+        for (int i = 0; i < 500 && !player.finished(); ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        EXPECT_TRUE(player.finished());
+        EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+    }
+    std::ifstream again(played, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(again)),
+                            std::istreambuf_iterator<char>());
+    std::vector<int16_t> samples(bytes.size() / 2);
+    std::memcpy(samples.data(), bytes.data(), samples.size() * 2);
+    // PortAudio primes the device with silence first
+    const auto first =
+        std::find_if(samples.begin(), samples.end(), [](int16_t v) { return v != 0; });
+    ASSERT_NE(first, samples.end());
+    const auto priming = static_cast<size_t>(first - samples.begin());
+    EXPECT_LE(priming, 4096u);
+    ASSERT_GE(samples.size() - priming, u.samples.size());
+    EXPECT_TRUE(std::equal(u.samples.begin(), u.samples.end(), first)) << "priming " << priming;
+    EXPECT_TRUE(warnings.empty());
+}
+
+TEST(AudioPlayer, NoDeviceFallsBackToTheWallClockWithAWarning) {
+    test::TempDir dir;
+    useAlsaConfig(dir.path(),
+                  "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n");
+    std::vector<std::string> warnings;
+    double fakeNow = 100.0;
+    AudioPlayer player([&](const std::string& w) { warnings.push_back(w); },
+                       [&] { return fakeNow; });
+    const Utterance u = tone(0.3);
+    player.play(u);
+    EXPECT_TRUE(player.usingWallClock());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_THAT(warnings[0], HasSubstr("going on against the wall clock"));
+    EXPECT_DOUBLE_EQ(player.heardMs(), 0);
+    fakeNow += 0.1;
+    EXPECT_NEAR(player.heardMs(), 100, 1e-6);
+    EXPECT_FALSE(player.finished());
+    fakeNow += 0.25;
+    EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+    EXPECT_TRUE(player.finished());
+}
+
+// The sync loop against a fake clock (no device: the wall clock is the audio clock here).
+struct FakeTime {
+    double now = 50.0;
+};
+
+TEST(PlayWithFace, FramesAreRenderedForTheMomentTheyAreShown) {
+    test::TempDir dir;
+    useAlsaConfig(dir.path(), "pcm.!default { type hw card 42 }\n");
+    const auto tables =
+        PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+    const Utterance u = tone(1.0);
+    Transcription t;
+    t.phones = {{"p", 0, 300, 0}, {"a", 300, 400, 0}, {"#", 700, 300, 0}};
+    const VisemeTrack track = buildVisemeTrack(t, tables);
+    FakeTime time;
+    AudioPlayer player({}, [&] { return time.now; });
+    // Rendering takes 4 ms of the 16.7 ms between refreshes: a frame computed "now" would be late.
+    int shown = 0;
+    const auto stats = playWithFace(
+        u, track, base, tables.restViseme(), player, {}, [&](const RgbaImage&) { ++shown; },
+        [&] { return time.now; },
+        [&](double until) { time.now = std::max(time.now + 0.004, until); });
+    EXPECT_GT(shown, 55);
+    EXPECT_GT(stats.frames, 55);
+    EXPECT_NEAR(stats.meanLagMs, 0, 0.5);
+    EXPECT_LE(std::abs(stats.worstLagMs), 1.0);
+    EXPECT_TRUE(stats.withinAtsc());
+}
+
+TEST(PlayWithFace, BargeInSilencesAndTheMouthMorphsToRest) {
+    test::TempDir dir;
+    useAlsaConfig(dir.path(), "pcm.!default { type hw card 42 }\n");
+    const auto tables =
+        PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+    const Utterance u = tone(2.0);
+    Transcription t;
+    t.phones = {{"m", 0, 200, 0}, {"a", 200, 1600, 0}, {"#", 1800, 200, 0}};
+    const VisemeTrack track = buildVisemeTrack(t, tables);
+    FakeTime time;
+    AudioPlayer player({}, [&] { return time.now; });
+    std::vector<RgbaImage> frames;
+    std::vector<double> at;
+    const double start = time.now;
+    PlaybackOptions options;
+    options.bargeInAtMs = 600;  // while the mouth opens for the long [a]
+    playWithFace(
+        u, track, base, tables.restViseme(), player, options,
+        [&](const RgbaImage& f) {
+            frames.push_back(f);
+            at.push_back((time.now - start) * 1000);
+        },
+        [&] { return time.now; }, [&](double until) { time.now = std::max(time.now, until); });
+    // audio stopped at the barge-in, and the whole show ended long before the 2 s utterance
+    EXPECT_NEAR(player.stoppedAtMs(), 600, 20);
+    EXPECT_LT(at.back(),
+              600 + 60 + 120 + 40);  // finish the movement, morph to rest, a frame or two
+    // no snap: consecutive frames stay close, and the last one is the rest pose
+    Renderer renderer(base);
+    RgbaImage rest;
+    Pose restPose;
+    restPose.from = restPose.to = tables.restViseme();
+    restPose.anchors = base.mouths[tables.restViseme()].anchors;
+    renderer.renderMouth(restPose, rest);
+    const auto difference = [](const RgbaImage& a, const RgbaImage& b) {
+        double sum = 0;
+        for (size_t i = 0; i < a.pixels.size(); ++i) {
+            sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+        }
+        return sum / static_cast<double>(a.pixels.size());
+    };
+    double largestStep = 0;
+    for (size_t i = 1; i < frames.size(); ++i) {
+        largestStep = std::max(largestStep, difference(frames[i - 1], frames[i]));
+    }
+    const double restToOpen = difference(frames[frames.size() / 2], rest);
+    EXPECT_LT(largestStep, 0.35 * std::max(restToOpen, 1.0)) << "a frame jumped";
+    EXPECT_LT(difference(frames.back(), rest), 0.5);
+}
+
+}  // namespace
+}  // namespace rosto::app
