@@ -139,6 +139,7 @@ void AudioPlayer::play(const Utterance& u) {
     state_.drained.store(false);
     state_.sequence.store(0);
     durationMs_ = u.audioMs();
+    lastHeardMs_ = 0;
 
     const QuietStderr quiet;
     if (!initialised_) {
@@ -198,7 +199,10 @@ double AudioPlayer::heardMs() {
     const double sample =
         std::clamp(heardSample(start, dac, Pa_GetStreamTime(stream_), state_.sampleRate), 0.0,
                    std::min(delivered, static_cast<double>(state_.count)));
-    const double ms = sample * 1000 / state_.sampleRate;
+    // A clock never runs backwards: a late buffer's DAC time can put the estimate a few ms behind
+    // the last one; hold it instead.
+    const double ms = std::max(lastHeardMs_, sample * 1000 / state_.sampleRate);
+    lastHeardMs_ = ms;
     if (Pa_IsStreamActive(stream_) != 1 && !state_.drained.load()) {
         fallBackToWallClock("audio: the output device stopped mid-utterance", ms);
     }

@@ -77,6 +77,7 @@ class AudioPlayer {
     double latencyMs_ = 0;
     bool stopped_ = false;
     double stopMs_ = 0;
+    double lastHeardMs_ = 0;  // the audio clock is kept monotonic
 };
 
 }  // namespace rosto::app

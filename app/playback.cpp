@@ -48,6 +48,7 @@ AvStats playWithFace(const Utterance& utterance, const VisemeTrack& track, const
     // video finishes its movement against the wall clock.
     double finishedAt = -1;
     double heardAtFinish = 0;
+    double previousMs = 0;
     const auto mediaMs = [&] {
         if (finishedAt < 0 && player.finished()) {
             finishedAt = now();
@@ -70,13 +71,19 @@ AvStats playWithFace(const Utterance& utterance, const VisemeTrack& track, const
         while (refresh < now()) {
             refresh += period;  // a late frame is dropped, never shown stale
         }
-        const double frameMs = t + (refresh - now()) * 1000;
+        // Extrapolate to the refresh only while the audio clock runs: a device that stalls
+        // (PulseAudio does at stream start, for a second or two) must not be overtaken by the face.
+        // While it stands still nothing is heard, so there is no sync to measure either.
+        const bool running = t > previousMs || finishedAt >= 0;
+        previousMs = t;
+        const double frameMs = running ? t + (refresh - now()) * 1000 : t;
         renderer.renderMouth(poseAt(shown, base, frameMs), mouth);
         sleepUntil(refresh);
         if (present) {
             present(mouth);
         }
-        if (finishedAt < 0 && !player.finished()) {  // lag means something only while sound plays
+        if (running && finishedAt < 0 &&
+            !player.finished()) {  // lag means something only while sound plays
             stats.add(frameMs - player.heardMs());
         }
     }
