@@ -98,8 +98,10 @@ bool fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dac
     return more;
 }
 
-AudioPlayer::AudioPlayer(WarningSink warn, Clock wallClock)
-    : warn_(std::move(warn)), clock_(wallClock ? std::move(wallClock) : Clock(steadySeconds)) {}
+AudioPlayer::AudioPlayer(WarningSink warn, Clock wallClock, Output output)
+    : warn_(std::move(warn)),
+      clock_(wallClock ? std::move(wallClock) : Clock(steadySeconds)),
+      output_(output) {}
 
 AudioPlayer::~AudioPlayer() {
     closeStream();
@@ -141,6 +143,12 @@ void AudioPlayer::play(const Utterance& u) {
     durationMs_ = u.audioMs();
     lastHeardMs_ = 0;
 
+    if (output_ == Output::None) {
+        wallClock_ = true;
+        wallStart_ = clock_();
+        wallFromMs_ = 0;
+        return;
+    }
     const QuietStderr quiet;
     if (!initialised_) {
         if (const PaError e = Pa_Initialize(); e != paNoError) {
@@ -194,6 +202,10 @@ double AudioPlayer::heardMs() {
     }
     if (before == 0) {
         return 0;  // no buffer has been requested yet
+    }
+    if (state_.drained.load() && Pa_IsStreamActive(stream_) != 1) {
+        lastHeardMs_ = endMs;  // the device played it all and stopped: all of it was heard
+        return endMs;
     }
     const double delivered = static_cast<double>(state_.next.load(std::memory_order_acquire));
     const double sample =

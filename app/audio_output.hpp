@@ -42,9 +42,11 @@ bool fillBuffer(PlaybackState& state, int16_t* out, unsigned long frames, double
 
 class AudioPlayer {
   public:
-    using Clock = std::function<double()>;  // seconds, monotonic: injectable for tests
+    using Clock = std::function<double()>;      // seconds, monotonic: injectable for tests
+    enum class Output { DefaultDevice, None };  // None: the wall clock only (tests, silent kiosks)
 
-    explicit AudioPlayer(WarningSink warn, Clock wallClock = {});
+    explicit AudioPlayer(WarningSink warn, Clock wallClock = {},
+                         Output output = Output::DefaultDevice);
     ~AudioPlayer();
     AudioPlayer(const AudioPlayer&) = delete;
     AudioPlayer& operator=(const AudioPlayer&) = delete;
@@ -67,6 +69,7 @@ class AudioPlayer {
 
     WarningSink warn_;
     Clock clock_;
+    Output output_;
     PlaybackState state_;
     void* stream_ = nullptr;
     bool initialised_ = false;

@@ -167,8 +167,6 @@ struct FakeTime {
 };
 
 TEST(PlayWithFace, FramesAreRenderedForTheMomentTheyAreShown) {
-    test::TempDir dir;
-    useAlsaConfig(dir.path(), "pcm.!default { type hw card 42 }\n");
     const auto tables =
         PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
     const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
@@ -177,7 +175,8 @@ TEST(PlayWithFace, FramesAreRenderedForTheMomentTheyAreShown) {
     t.phones = {{"p", 0, 300, 0}, {"a", 300, 400, 0}, {"#", 700, 300, 0}};
     const VisemeTrack track = buildVisemeTrack(t, tables);
     FakeTime time;
-    AudioPlayer player({}, [&] { return time.now; });
+    AudioPlayer player(
+        {}, [&] { return time.now; }, AudioPlayer::Output::None);
     // Rendering takes 4 ms of the 16.7 ms between refreshes: a frame computed "now" would be late.
     int shown = 0;
     const auto stats = playWithFace(
@@ -192,8 +191,6 @@ TEST(PlayWithFace, FramesAreRenderedForTheMomentTheyAreShown) {
 }
 
 TEST(PlayWithFace, BargeInSilencesAndTheMouthMorphsToRest) {
-    test::TempDir dir;
-    useAlsaConfig(dir.path(), "pcm.!default { type hw card 42 }\n");
     const auto tables =
         PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
     const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
@@ -202,7 +199,8 @@ TEST(PlayWithFace, BargeInSilencesAndTheMouthMorphsToRest) {
     t.phones = {{"m", 0, 200, 0}, {"a", 200, 1600, 0}, {"#", 1800, 200, 0}};
     const VisemeTrack track = buildVisemeTrack(t, tables);
     FakeTime time;
-    AudioPlayer player({}, [&] { return time.now; });
+    AudioPlayer player(
+        {}, [&] { return time.now; }, AudioPlayer::Output::None);
     std::vector<RgbaImage> frames;
     std::vector<double> at;
     const double start = time.now;
