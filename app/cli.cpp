@@ -21,6 +21,7 @@
 #include "rosto/synth/transcription.hpp"
 #include "rosto/synth/viseme_track.hpp"
 #include "rosto/tts/wav.hpp"
+#include "video_export.hpp"
 
 namespace rosto::app {
 
@@ -157,9 +158,13 @@ int commandDemo(const std::vector<std::string>& args, std::ostream& out, std::os
             std::snprintf(name, sizeof name, "frame_%05ld.png", i);
             writePng(folder / "frames" / name, frame, PngCompression::Fast);
         }
-        text << "\nwrote " << (folder / "greeting.wav").string() << ", " << count
-             << " frames at 25 fps in " << (folder / "frames").string() << " and "
-             << (folder / "contact-sheet.png").string() << "\n";
+        ExportOptions video;
+        video.fps = 25;
+        exportVideo(utterance, track, base, folder / "greeting.mp4", video);
+        text << "\nwrote " << (folder / "greeting.mp4").string() << " (H.264 + AAC), "
+             << (folder / "greeting.wav").string() << ", " << count << " frames at 25 fps in "
+             << (folder / "frames").string() << " and " << (folder / "contact-sheet.png").string()
+             << "\n";
     }
     out << text.str();
     return kExitOk;
