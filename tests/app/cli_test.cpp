@@ -1,6 +1,7 @@
 // The `rosto visemes` command-line contract, driven through runCli.
 
 #include "cli.hpp"
+#include "support/cli_run.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,22 +13,11 @@ namespace rosto::app {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
-
-struct Result {
-    int status;
-    std::string out;
-    std::string err;
+using Result = test::CliResult;
+constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
+    return test::runRosto(args, stdinText);
 };
-
-Result run(const std::vector<std::string>& args, const std::string& stdinText = "") {
-    ::setenv("ROSTO_CONFIG_DIR", ROSTO_SOURCE_CONFIG_DIR, 1);
-    std::istringstream in(stdinText);
-    std::ostringstream out;
-    std::ostringstream err;
-    const int status = runCli(args, in, out, err);
-    return {status, out.str(), err.str()};
-}
+using ::testing::StartsWith;
 
 std::string dataFile(const std::string& name) {
     return std::string(ROSTO_TEST_DATA_DIR) + "/" + name;

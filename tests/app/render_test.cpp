@@ -9,6 +9,7 @@
 
 #include "cli.hpp"
 #include "rosto/synth/png_io.hpp"
+#include "support/cli_run.hpp"
 #include "support/synthetic_base.hpp"
 #include "support/temp_dir.hpp"
 
@@ -16,22 +17,11 @@ namespace rosto::app {
 namespace {
 
 using ::testing::HasSubstr;
-namespace fs = std::filesystem;
-
-struct Result {
-    int status;
-    std::string out;
-    std::string err;
+using Result = test::CliResult;
+constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
+    return test::runRosto(args, stdinText);
 };
-
-Result run(const std::vector<std::string>& args, const std::string& stdinText = "") {
-    ::setenv("ROSTO_CONFIG_DIR", ROSTO_SOURCE_CONFIG_DIR, 1);
-    std::istringstream in(stdinText);
-    std::ostringstream out;
-    std::ostringstream err;
-    const int status = runCli(args, in, out, err);
-    return {status, out.str(), err.str()};
-}
+namespace fs = std::filesystem;
 
 class RenderCommand : public ::testing::Test {
   protected:

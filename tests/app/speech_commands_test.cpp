@@ -5,27 +5,17 @@
 
 #include "cli.hpp"
 #include "rosto/tts/wav.hpp"
+#include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::app {
 namespace {
 
 using ::testing::HasSubstr;
-
-struct Result {
-    int status;
-    std::string out;
-    std::string err;
+using Result = test::CliResult;
+constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
+    return test::runRosto(args, stdinText);
 };
-
-Result run(const std::vector<std::string>& args, const std::string& stdinText = "") {
-    ::setenv("ROSTO_CONFIG_DIR", ROSTO_SOURCE_CONFIG_DIR, 1);
-    std::istringstream in(stdinText);
-    std::ostringstream out;
-    std::ostringstream err;
-    const int status = runCli(args, in, out, err);
-    return {status, out.str(), err.str()};
-}
 
 std::vector<std::string> column(const std::string& table, size_t index, bool skipHeader) {
     std::vector<std::string> values;

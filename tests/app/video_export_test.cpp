@@ -20,12 +20,17 @@ extern "C" {
 #include "rosto/synth/image_base.hpp"
 #include "rosto/tts/espeak_speech.hpp"
 #include "rosto/tts/wav.hpp"
+#include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::app {
 namespace {
 
 using ::testing::HasSubstr;
+using Result = test::CliResult;
+constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
+    return test::runRosto(args, stdinText);
+};
 
 struct Probe {
     std::string videoCodec, audioCodec;
@@ -111,19 +116,6 @@ const PhoneticTables& tables() {
     static const PhoneticTables t =
         PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
     return t;
-}
-
-struct Result {
-    int status;
-    std::string out, err;
-};
-
-Result run(const std::vector<std::string>& args) {
-    ::setenv("ROSTO_CONFIG_DIR", ROSTO_SOURCE_CONFIG_DIR, 1);
-    std::istringstream in;
-    std::ostringstream out, err;
-    const int status = runCli(args, in, out, err);
-    return {status, out.str(), err.str()};
 }
 
 double meanDifference(const RgbaImage& a, int ax, int ay, const RgbaImage& b, int w, int h) {

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+
+namespace rosto::test {
+
+struct CliResult {
+    int status;
+    std::string out;
+    std::string err;
+};
+
+// Runs `rosto ARGS...` in-process against the repository's config/ folder.
+inline CliResult runRosto(const std::vector<std::string>& args, const std::string& stdinText = "") {
+    ::setenv("ROSTO_CONFIG_DIR", ROSTO_SOURCE_CONFIG_DIR, 1);
+    std::istringstream in(stdinText);
+    std::ostringstream out;
+    std::ostringstream err;
+    const int status = app::runCli(args, in, out, err);
+    return {status, out.str(), err.str()};
+}
+
+}  // namespace rosto::test
