@@ -63,11 +63,8 @@ tts::VoiceSettings loadVoiceSettings() {
     const std::string name = path.string();
     const std::string content = text::decodeTextFile(readInputFile(name), name);
     tts::VoiceSettings settings;
-    for (const auto& line : text::splitLines(content)) {
-        const std::string_view body = text::trim(line.text);
-        if (body.empty() || body.front() == ';') {
-            continue;
-        }
+    for (const auto& line : text::statementLines(content)) {
+        const std::string_view body = line.text;
         const auto fields = text::splitFields(body);
         if (fields.size() != 2) {
             throw InputError(name, line.number, "expected 'KEY VALUE'");

@@ -6,50 +6,42 @@
 namespace rosto::app {
 
 namespace {
-bool hasTables(const std::filesystem::path& dir) {
+
+// `environment` if set, else the first of `relativeToBin` (relative to the executable's folder,
+// so a moved build tree or install keeps working) that holds `marker`.
+std::optional<std::filesystem::path> findFolder(
+    const char* environment, std::initializer_list<std::filesystem::path> relativeToBin,
+    const std::filesystem::path& marker) {
+    if (const char* env = std::getenv(environment); env != nullptr && *env != '\0') {
+        return std::filesystem::path(env);
+    }
     std::error_code ec;
-    return std::filesystem::is_regular_file(dir / kTablesRelativePath, ec);
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) {
+        return std::nullopt;
+    }
+    for (const auto& relative : relativeToBin) {
+        const auto candidate = exe.parent_path() / relative;
+        if (std::filesystem::is_regular_file(candidate / marker, ec)) {
+            return candidate.lexically_normal();
+        }
+    }
+    return std::nullopt;
 }
+
 }  // namespace
 
 std::optional<std::filesystem::path> findConfigDir() {
-    if (const char* env = std::getenv("ROSTO_CONFIG_DIR"); env != nullptr && *env != '\0') {
-        return std::filesystem::path(env);
-    }
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) {
-        return std::nullopt;
-    }
-    // Relative to the executable, so a moved build tree or install keeps working:
-    // build/bin/rosto → ../../config; PREFIX/bin/rosto → ../share/rosto/config.
-    const auto bin = exe.parent_path();
-    for (const auto& candidate :
-         {bin / ".." / ".." / "config", bin / ".." / "share" / "rosto" / "config"}) {
-        if (hasTables(candidate)) {
-            return candidate.lexically_normal();
-        }
-    }
-    return std::nullopt;
+    // build/bin/rosto → ../../config; PREFIX/bin/rosto → ../share/rosto/config
+    return findFolder("ROSTO_CONFIG_DIR", {"../../config", "../share/rosto/config"},
+                      kTablesRelativePath);
 }
 
 std::optional<std::filesystem::path> findBuiltInPresenter() {
-    if (const char* env = std::getenv("ROSTO_PRESENTER_DIR"); env != nullptr && *env != '\0') {
-        return std::filesystem::path(env);
-    }
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) {
-        return std::nullopt;
-    }
-    const auto bin = exe.parent_path();
-    for (const auto& candidate :
-         {bin / ".." / "presenter", bin / ".." / "share" / "rosto" / "presenter"}) {
-        if (std::filesystem::is_regular_file(candidate / "manifest.txt", ec)) {
-            return candidate.lexically_normal();
-        }
-    }
-    return std::nullopt;
+    // build/bin/rosto → ../presenter (made at build time); PREFIX/bin/rosto →
+    // ../share/rosto/presenter
+    return findFolder("ROSTO_PRESENTER_DIR", {"../presenter", "../share/rosto/presenter"},
+                      "manifest.txt");
 }
 
 }  // namespace rosto::app

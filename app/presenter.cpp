@@ -698,11 +698,8 @@ std::vector<Posture> loadPostures(const std::filesystem::path& file, const Phone
     const std::string content = text::decodeTextFile(readInputFile(name), name);
     std::vector<Posture> postures(tables.visemes().size());
     std::vector<int> lineOf(tables.visemes().size(), 0);
-    for (const auto& line : text::splitLines(content)) {
-        const std::string_view body = text::trim(line.text);
-        if (body.empty() || body.front() == ';') {
-            continue;
-        }
+    for (const auto& line : text::statementLines(content)) {
+        const std::string_view body = line.text;
         const auto f = text::splitFields(body);
         if (f.size() != 9) {
             throw InputError(name, line.number,

@@ -167,12 +167,9 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     int cropH = 0;
     bool sawVersion = false;
 
-    for (const auto& line : text::splitLines(content)) {
+    for (const auto& line : text::statementLines(content)) {
         // Whole-line comments only: free text (consent, source) may contain ';'.
-        const std::string_view body = text::trim(line.text);
-        if (body.empty() || body.front() == ';') {
-            continue;
-        }
+        const std::string_view body = line.text;
         const auto fields = text::splitFields(body);
         const std::string key(fields[0]);
         const std::string rest(text::trim(body.substr(key.size())));

@@ -36,6 +36,17 @@ bool isBlank(char c) {
 }
 }  // namespace
 
+std::vector<Line> statementLines(std::string_view content) {
+    std::vector<Line> out;
+    for (const auto& line : splitLines(content)) {
+        const std::string_view body = trim(line.text);
+        if (!body.empty() && body.front() != ';') {
+            out.push_back({line.number, body});
+        }
+    }
+    return out;
+}
+
 std::vector<std::string_view> splitFields(std::string_view line) {
     std::vector<std::string_view> fields;
     size_t i = 0;

@@ -18,6 +18,10 @@ struct Line {
 // Splits on LF, CRLF or lone CR; a final line without terminator is kept.
 std::vector<Line> splitLines(std::string_view content);
 
+// The lines of a data file that carry a statement: trimmed, without blank lines and without
+// whole-line comments starting with ';'.
+std::vector<Line> statementLines(std::string_view content);
+
 // Splits on ASCII blanks (space, tab, vertical tab, form feed).
 std::vector<std::string_view> splitFields(std::string_view line);
 
