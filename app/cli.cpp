@@ -148,16 +148,7 @@ int commandDemo(const std::vector<std::string>& args, std::ostream& out, std::os
         const ImageBase base = loadImageBase(builtInPresenterOrThrow(), tables);
         tts::writeWav(folder / "greeting.wav", utterance.sampleRate, utterance.samples);
         writeContactSheet(base, tables, folder / "contact-sheet.png");
-        Renderer renderer(base);
-        RgbaImage frame;
-        constexpr double kFps = 25;
-        const long count = static_cast<long>(std::ceil(track.endMs * kFps / 1000 - 1e-9));
-        for (long i = 0; i < count; ++i) {
-            renderer.renderFrame(poseAt(track, base, static_cast<double>(i) * 1000 / kFps), frame);
-            char name[32];
-            std::snprintf(name, sizeof name, "frame_%05ld.png", i);
-            writePng(folder / "frames" / name, frame, PngCompression::Fast);
-        }
+        const long count = writeFrames(track, base, 25, folder / "frames");
         ExportOptions video;
         video.fps = 25;
         exportVideo(utterance, track, base, folder / "greeting.mp4", video);

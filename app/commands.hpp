@@ -8,6 +8,7 @@
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
 #include "rosto/synth/transcription.hpp"
+#include "rosto/synth/viseme_track.hpp"
 
 namespace rosto::app {
 
@@ -24,6 +25,11 @@ int commandSay(const std::vector<std::string>& args, std::istream& in, std::ostr
                std::ostream& err);
 int commandNormalize(const std::vector<std::string>& args, std::ostream& out);
 std::string formatPlainPhones(const Transcription& t);
+
+// Writes DIR/frame_00000.png... for the whole track at `fps` (the folder must exist); returns
+// how many.
+long writeFrames(const VisemeTrack& track, const ImageBase& base, double fps,
+                 const std::filesystem::path& dir);
 
 // Refuses to replace what the user has: a file that exists, unless `force`.
 void checkCanWrite(const std::filesystem::path& file, bool force);

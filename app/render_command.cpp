@@ -61,6 +61,20 @@ void prepareFramesDir(const fs::path& dir, bool force) {
 
 }  // namespace
 
+long writeFrames(const VisemeTrack& track, const ImageBase& base, double fps, const fs::path& dir) {
+    const long count = frameCount(track.endMs - track.startMs, fps);
+    Renderer renderer(base);
+    RgbaImage frame;
+    for (long i = 0; i < count; ++i) {
+        renderer.renderFrame(
+            poseAt(track, base, track.startMs + static_cast<double>(i) * 1000 / fps), frame);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05ld.png", i);
+        writePng(dir / name, frame, PngCompression::Fast);
+    }
+    return count;
+}
+
 int commandRender(const std::vector<std::string>& args, std::istream& in, std::ostream& out) {
     const Options options(args, 1,
                           {{"--phones", true},
@@ -112,18 +126,7 @@ int commandRender(const std::vector<std::string>& args, std::istream& in, std::o
         const fs::path dir = *options.get("--frames");
         prepareFramesDir(dir, force);
         const double durationMs = track->endMs - track->startMs;
-        // Frame i shows time start + i/fps; enough frames to cover the whole track.
-        const long count =
-            std::max(1L, static_cast<long>(std::ceil(durationMs * fps / 1000 - 1e-9)));
-        Renderer renderer(base);
-        RgbaImage frame;
-        for (long i = 0; i < count; ++i) {
-            const double t = track->startMs + static_cast<double>(i) * 1000 / fps;
-            renderer.renderFrame(poseAt(*track, base, t), frame);
-            char name[32];
-            std::snprintf(name, sizeof name, "frame_%05ld.png", i);
-            writePng(dir / name, frame, PngCompression::Fast);
-        }
+        const long count = writeFrames(*track, base, fps, dir);
         report << count << " frames (" << text::formatMs(durationMs) << " ms at "
                << text::formatMs(fps) << " fps) in " << dir.string() << "\n";
     }

@@ -236,7 +236,7 @@ ExportReport exportVideo(const Utterance& utterance, const VisemeTrack& track,
     };
 
     const double durationMs = std::max(track.endMs, utterance.audioMs());
-    const long frames = std::max(1L, static_cast<long>(std::ceil(durationMs * fps / 1000 - 1e-9)));
+    const long frames = frameCount(durationMs, fps);
     Renderer renderer(base);
     RgbaImage frame;
     std::vector<uint8_t> fitted(static_cast<size_t>(fittedStrideBytes) * fitH + kAlign);

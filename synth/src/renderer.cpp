@@ -14,6 +14,11 @@ double hermiteEase(double s) {
     return s * s * (3 - 2 * s);
 }
 
+long frameCount(double durationMs, double fps) {
+    // the epsilon keeps an exact multiple (540 ms at 50 fps) from gaining a frame to rounding
+    return std::max(1L, static_cast<long>(std::ceil(durationMs * fps / 1000 - 1e-9)));
+}
+
 Pose poseAt(const VisemeTrack& track, const ImageBase& base, double timeMs) {
     const auto& keys = track.keys;
     Pose pose;

@@ -27,6 +27,10 @@ struct Pose {
 
 Pose poseAt(const VisemeTrack& track, const ImageBase& base, double timeMs);
 
+// Frames that cover `durationMs` at `fps`, frame i showing time i / fps: ceil(duration × fps),
+// at least one.
+long frameCount(double durationMs, double fps);
+
 class Renderer {
   public:
     // Keeps a reference to `base`; allocates all scratch memory here, none per frame.
