@@ -12,11 +12,8 @@
 namespace rosto::app {
 namespace {
 
+using test::run;
 using ::testing::HasSubstr;
-using Result = test::CliResult;
-constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
-    return test::runRosto(args, stdinText);
-};
 using ::testing::StartsWith;
 
 std::string dataFile(const std::string& name) {

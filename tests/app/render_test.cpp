@@ -16,11 +16,8 @@
 namespace rosto::app {
 namespace {
 
+using test::run;
 using ::testing::HasSubstr;
-using Result = test::CliResult;
-constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
-    return test::runRosto(args, stdinText);
-};
 namespace fs = std::filesystem;
 
 class RenderCommand : public ::testing::Test {

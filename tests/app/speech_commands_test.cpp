@@ -11,11 +11,8 @@
 namespace rosto::app {
 namespace {
 
+using test::run;
 using ::testing::HasSubstr;
-using Result = test::CliResult;
-constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
-    return test::runRosto(args, stdinText);
-};
 
 std::vector<std::string> column(const std::string& table, size_t index, bool skipHeader) {
     std::vector<std::string> values;

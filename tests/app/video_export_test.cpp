@@ -26,11 +26,8 @@ extern "C" {
 namespace rosto::app {
 namespace {
 
+using test::run;
 using ::testing::HasSubstr;
-using Result = test::CliResult;
-constexpr auto run = [](const std::vector<std::string>& args, const std::string& stdinText = "") {
-    return test::runRosto(args, stdinText);
-};
 
 struct Probe {
     std::string videoCodec, audioCodec;

@@ -25,4 +25,9 @@ inline CliResult runRosto(const std::vector<std::string>& args, const std::strin
     return {status, out.str(), err.str()};
 }
 
+// The short name the CLI tests use.
+inline CliResult run(const std::vector<std::string>& args, const std::string& stdinText = "") {
+    return runRosto(args, stdinText);
+}
+
 }  // namespace rosto::test
