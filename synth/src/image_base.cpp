@@ -63,12 +63,11 @@ std::optional<Point2> parsePoint(std::string_view s) {
     return Point2{*x, *y};
 }
 
-// Semantic checks shared by the loader and the writer. `where(v)` names viseme v's source.
+// Semantic checks shared by the loader and the writer, against a crop of w x h (the loader's
+// comes from the manifest, before the mask is known good). `where(v)` names viseme v's source.
 template <typename Where>
-void checkBase(const ImageBase& base, const PhoneticTables& tables,
+void checkBase(const ImageBase& base, const PhoneticTables& tables, int w, int h,
                const std::vector<bool>& present, Where where, std::vector<std::string>& problems) {
-    const int w = base.cropWidth();
-    const int h = base.cropHeight();
     if (base.anchorNames.size() < 3) {
         problems.push_back("anchors: at least 3 anchor names are needed, found " +
                            std::to_string(base.anchorNames.size()));
@@ -125,11 +124,12 @@ std::vector<std::string> validateImageBase(const ImageBase& base, const Phonetic
                            std::to_string(tables.visemes().size()) + " visemes");
         return problems;
     }
-    if (base.mask.width != base.cropWidth() || base.mask.pixels.empty()) {
+    if (base.mask.pixels.empty()) {
         problems.push_back("mask: missing");
     }
     checkBase(
-        base, tables, std::vector<bool>(base.mouths.size(), true),
+        base, tables, base.cropWidth(), base.cropHeight(),
+        std::vector<bool>(base.mouths.size(), true),
         [](VisemeId v) { return "image " + std::to_string(v + 1); }, problems);
     return problems;
 }
@@ -319,12 +319,8 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
                 loadImage(readPngRgba, mouthFile[v], "viseme '" + tables.visemes()[v].name + "'");
         }
     }
-    // Semantic checks against the crop size declared in the manifest.
-    GreyImage declared(std::max(cropW, 0), std::max(cropH, 0));
-    std::swap(declared, base.mask);
     checkBase(
-        base, tables, present, [&](VisemeId v) { return mouthFile[v]; }, problems);
-    std::swap(declared, base.mask);
+        base, tables, cropW, cropH, present, [&](VisemeId v) { return mouthFile[v]; }, problems);
 
     if (!problems.empty()) {
         std::string message = "invalid image base (" + std::to_string(problems.size()) +
