@@ -161,6 +161,36 @@ TEST(AudioPlayer, NoDeviceFallsBackToTheWallClockWithAWarning) {
     EXPECT_TRUE(player.finished());
 }
 
+TEST(AudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {
+    test::TempDir dir;
+    // ALSA's file PCM writing to /dev/full fails once the stream runs: a device that dies.
+    useAlsaConfig(
+        dir.path(),
+        "pcm.!default { type file slave.pcm \"nullsink\" file \"/dev/full\" format \"raw\" }\n"
+        "pcm.nullsink { type null }\n");
+    std::vector<std::string> warnings;
+    double fakeNow = 10.0;
+    AudioPlayer player([&](const std::string& w) { warnings.push_back(w); },
+                       [&] { return fakeNow; });
+    const Utterance u = tone(2.0);
+    player.play(u);
+    ASSERT_FALSE(player.usingWallClock()) << "the device should open";
+    for (int i = 0; i < 300 && !player.usingWallClock(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        player.heardMs();
+    }
+    ASSERT_TRUE(player.usingWallClock());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_THAT(warnings[0], HasSubstr("stopped mid-utterance"));
+    // the utterance goes on from where it was, against the wall clock, to its end
+    const double from = player.heardMs();
+    EXPECT_LT(from, u.audioMs());
+    fakeNow += 0.5;
+    EXPECT_NEAR(player.heardMs(), std::min(u.audioMs(), from + 500), 1e-6);
+    fakeNow += 2.0;
+    EXPECT_TRUE(player.finished());
+}
+
 // The sync loop against a fake clock (no device: the wall clock is the audio clock here).
 struct FakeTime {
     double now = 50.0;
