@@ -364,31 +364,28 @@ void drawNose(cairo_t* cr) {
     softSpot(cr, 300, 522, 7, 10, kSkinShade, 0.10);          // the philtrum's groove
 }
 
-void drawHairFront(cairo_t* cr) {
+// The front hair: over the forehead with a side parting, down to the temples.
+void hairFrontPath(cairo_t* cr) {
     cairo_new_path(cr);
     cairo_move_to(cr, 128, 350);
     cairo_curve_to(cr, 110, 220, 180, 92, 300, 90);
     cairo_curve_to(cr, 420, 92, 490, 220, 472, 350);
     cairo_curve_to(cr, 462, 300, 440, 215, 380, 185);
-    cairo_curve_to(cr, 340, 170, 300, 178, 282, 168);  // a side parting
+    cairo_curve_to(cr, 340, 170, 300, 178, 282, 168);  // the parting
     cairo_curve_to(cr, 240, 178, 175, 200, 150, 280);
     cairo_curve_to(cr, 142, 305, 136, 330, 128, 350);
     cairo_close_path(cr);
-    // the hair's soft shadow on the forehead, drawn under it
+}
+
+void drawHairFront(cairo_t* cr) {
+    // the hair's soft shadow on the forehead, a little below it (the key light is above)
     cairo_save(cr);
     cairo_translate(cr, 0, 6);
+    hairFrontPath(cr);
     cairo_set_source_rgba(cr, 0.30, 0.18, 0.14, 0.25);
-    cairo_fill_preserve(cr);
+    cairo_fill(cr);
     cairo_restore(cr);
-    cairo_new_path(cr);
-    cairo_move_to(cr, 128, 350);
-    cairo_curve_to(cr, 110, 220, 180, 92, 300, 90);
-    cairo_curve_to(cr, 420, 92, 490, 220, 472, 350);
-    cairo_curve_to(cr, 462, 300, 440, 215, 380, 185);
-    cairo_curve_to(cr, 340, 170, 300, 178, 282, 168);
-    cairo_curve_to(cr, 240, 178, 175, 200, 150, 280);
-    cairo_curve_to(cr, 142, 305, 136, 330, 128, 350);
-    cairo_close_path(cr);
+    hairFrontPath(cr);
     fillRadial(cr, 250, 150, 10, 260,
                {{0, kHairLight, 1}, {0.45, kHair, 1}, {1, {0.06, 0.04, 0.03}, 1}}, -20, -30);
     // a hairline is never a sharp edge: feather it with thin, faint strokes
