@@ -192,27 +192,29 @@ TEST(AudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {
 }
 
 // The sync loop against a fake clock (no device: the wall clock is the audio clock here).
-struct FakeTime {
-    double now = 50.0;
-};
+class SyncLoop : public ::testing::Test {
+  protected:
+    VisemeTrack trackOf(std::vector<TimedPhone> phones) {
+        Transcription t;
+        t.phones = std::move(phones);
+        return buildVisemeTrack(t, tables);
+    }
 
-TEST(PlayWithFace, FramesAreRenderedForTheMomentTheyAreShown) {
-    const auto tables =
+    const PhoneticTables tables =
         PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
     const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+    double fakeNow = 50.0;
+    AudioPlayer player{{}, [this] { return fakeNow; }, AudioPlayer::Output::None};
+};
+
+TEST_F(SyncLoop, FramesAreRenderedForTheMomentTheyAreShown) {
     const Utterance u = tone(1.0);
-    Transcription t;
-    t.phones = {{"p", 0, 300, 0}, {"a", 300, 400, 0}, {"#", 700, 300, 0}};
-    const VisemeTrack track = buildVisemeTrack(t, tables);
-    FakeTime time;
-    AudioPlayer player(
-        {}, [&] { return time.now; }, AudioPlayer::Output::None);
+    const VisemeTrack track = trackOf({{"p", 0, 300, 0}, {"a", 300, 400, 0}, {"#", 700, 300, 0}});
     // Rendering takes 4 ms of the 16.7 ms between refreshes: a frame computed "now" would be late.
     int shown = 0;
     const auto stats = playWithFace(
         u, track, base, tables.restViseme(), player, {}, [&](const RgbaImage&) { ++shown; },
-        [&] { return time.now; },
-        [&](double until) { time.now = std::max(time.now + 0.004, until); });
+        [&] { return fakeNow; }, [&](double until) { fakeNow = std::max(fakeNow + 0.004, until); });
     EXPECT_GT(shown, 55);
     EXPECT_GT(stats.frames, 55);
     EXPECT_NEAR(stats.meanLagMs, 0, 0.5);
@@ -220,29 +222,21 @@ TEST(PlayWithFace, FramesAreRenderedForTheMomentTheyAreShown) {
     EXPECT_TRUE(stats.withinAtsc());
 }
 
-TEST(PlayWithFace, BargeInSilencesAndTheMouthMorphsToRest) {
-    const auto tables =
-        PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
-    const ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+TEST_F(SyncLoop, BargeInSilencesAndTheMouthMorphsToRest) {
     const Utterance u = tone(2.0);
-    Transcription t;
-    t.phones = {{"m", 0, 200, 0}, {"a", 200, 1600, 0}, {"#", 1800, 200, 0}};
-    const VisemeTrack track = buildVisemeTrack(t, tables);
-    FakeTime time;
-    AudioPlayer player(
-        {}, [&] { return time.now; }, AudioPlayer::Output::None);
+    const VisemeTrack track = trackOf({{"m", 0, 200, 0}, {"a", 200, 1600, 0}, {"#", 1800, 200, 0}});
     std::vector<RgbaImage> frames;
     std::vector<double> at;
-    const double start = time.now;
+    const double start = fakeNow;
     PlaybackOptions options;
     options.bargeInAtMs = 600;  // while the mouth opens for the long [a]
     playWithFace(
         u, track, base, tables.restViseme(), player, options,
         [&](const RgbaImage& f) {
             frames.push_back(f);
-            at.push_back((time.now - start) * 1000);
+            at.push_back((fakeNow - start) * 1000);
         },
-        [&] { return time.now; }, [&](double until) { time.now = std::max(time.now, until); });
+        [&] { return fakeNow; }, [&](double until) { fakeNow = std::max(fakeNow, until); });
     // audio stopped at the barge-in, and the whole show ended long before the 2 s utterance
     EXPECT_NEAR(player.stoppedAtMs(), 600, 20);
     EXPECT_LT(at.back(),
