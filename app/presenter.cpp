@@ -320,16 +320,25 @@ void drawEye(cairo_t* cr, double cx, double cy, double side, bool closed) {
 }
 
 void drawBrow(cairo_t* cr, double cx, double cy, double side, uint32_t seed) {
-    cairo_new_path(cr);
-    cairo_move_to(cr, cx + side * -38, cy - 38);
-    cairo_curve_to(cr, cx + side * -20, cy - 52, cx + side * 12, cy - 56, cx + side * 42, cy - 44);
-    cairo_curve_to(cr, cx + side * 14, cy - 49, cx + side * -16, cy - 45, cx + side * -38, cy - 31);
-    cairo_close_path(cr);
-    fillLinear(cr, cx - side * 38, 0, cx + side * 42, 0,
-               {{0, {0.26, 0.17, 0.12}, 0.75},
-                {0.6, {0.22, 0.14, 0.10}, 0.7},
-                {1, {0.22, 0.14, 0.10}, 0.25}});
-    cairo_new_path(cr);
+    // A soft band along the brow, fuller towards the nose: strokes of decreasing width whose
+    // opacity adds up in an alpha-only group, then the colour once (no hard edge, no hue drift).
+    cairo_push_group_with_content(cr, CAIRO_CONTENT_ALPHA);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (int k = 0; k < 8; ++k) {
+        const double inner = 1 - k / 8.0;
+        cairo_new_path(cr);
+        cairo_move_to(cr, cx + side * -36, cy - 37 - 2 * inner);
+        cairo_curve_to(cr, cx + side * -18, cy - 49, cx + side * 12, cy - 53,
+                       cx + side * (40 - 12 * (1 - inner)), cy - 44 + 2 * (1 - inner));
+        cairo_set_source_rgba(cr, 0, 0, 0, 0.11);
+        cairo_set_line_width(cr, 1.5 + 1.3 * k);
+        cairo_stroke(cr);
+    }
+    cairo_pattern_t* band = cairo_pop_group(cr);
+    cairo_set_source_rgb(cr, 0.22, 0.14, 0.10);
+    cairo_mask(cr, band);
+    cairo_pattern_destroy(band);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     Lcg rng{seed};
     for (int i = 0; i < 150; ++i) {
         const double t = rng.next();
