@@ -7,13 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 namespace rosto::app {
 
 namespace {
 
-constexpr size_t kNotStopped = std::numeric_limits<size_t>::max();
+constexpr size_t kNotStopped = PlaybackState::kNotStopped;
 constexpr unsigned long kFramesPerBuffer = 256;  // 11.6 ms at 22050 Hz
 
 // ALSA and JACK print pages of probing noise to stderr when PortAudio starts on a machine
@@ -56,6 +55,17 @@ double steadySeconds() {
 }
 
 }  // namespace
+
+void PlaybackState::reset(const Utterance& u) {
+    samples = u.samples.data();
+    count = u.samples.size();
+    sampleRate = u.sampleRate;
+    next.store(0);
+    stopRequested.store(false);
+    stoppedAt.store(kNotStopped);
+    drained.store(false);
+    sequence.store(0);
+}
 
 double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate) {
     return bufferStart + (streamTime - dacTime) * sampleRate;
@@ -132,14 +142,7 @@ void AudioPlayer::play(const Utterance& u) {
     closeStream();
     stopped_ = false;
     wallClock_ = false;
-    state_.samples = u.samples.data();
-    state_.count = u.samples.size();
-    state_.sampleRate = u.sampleRate;
-    state_.next.store(0);
-    state_.stopRequested.store(false);
-    state_.stoppedAt.store(kNotStopped);
-    state_.drained.store(false);
-    state_.sequence.store(0);
+    state_.reset(u);
     durationMs_ = u.audioMs();
     lastHeardMs_ = 0;
 

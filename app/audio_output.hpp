@@ -26,14 +26,18 @@ struct PlaybackState {
     int sampleRate = 0;
     std::atomic<size_t> next{0};  // next sample to deliver
     std::atomic<bool> stopRequested{false};
-    std::atomic<size_t> stoppedAt{0};  // sample at which the stop took effect
-    std::atomic<bool> drained{false};  // everything (or the fade after a stop) delivered
+    static constexpr size_t kNotStopped = static_cast<size_t>(-1);
+    std::atomic<size_t> stoppedAt{kNotStopped};  // sample at which the stop took effect
+    std::atomic<bool> drained{false};            // everything (or the fade after a stop) delivered
     // Timing of the latest buffer, published with a sequence counter (a seqlock).
     std::atomic<uint32_t> sequence{0};
     std::atomic<double> dacTime{0};
     std::atomic<double> bufferStart{0};
 
     static constexpr int kFadeMs = 10;  // a stop fades out over this, then silence
+
+    // Ready to play `u` from its start (not while a stream is running on this state).
+    void reset(const Utterance& u);
 };
 
 // The callback's work: fills `out` (mono int16) with `frames` samples, fading out after a stop.

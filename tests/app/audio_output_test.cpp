@@ -54,10 +54,7 @@ TEST(AudioClock, HeardSampleFromDacTime) {
 TEST(Callback, CopiesTheSamplesThenSilence) {
     const Utterance u = tone(0.05);
     PlaybackState s;
-    s.samples = u.samples.data();
-    s.count = u.samples.size();
-    s.sampleRate = u.sampleRate;
-    s.stoppedAt = SIZE_MAX;
+    s.reset(u);
     std::vector<int16_t> played;
     std::vector<int16_t> buffer(256);
     double dac = 1.0;
@@ -78,10 +75,7 @@ TEST(Callback, CopiesTheSamplesThenSilence) {
 TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
     const Utterance u = tone(1.0);
     PlaybackState s;
-    s.samples = u.samples.data();
-    s.count = u.samples.size();
-    s.sampleRate = u.sampleRate;
-    s.stoppedAt = SIZE_MAX;
+    s.reset(u);
     std::vector<int16_t> buffer(256);
     for (int i = 0; i < 10; ++i) {
         ASSERT_TRUE(fillBuffer(s, buffer.data(), buffer.size(), 0));
