@@ -1,4 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
+# The version is written here once; the program reads it from a generated header.
 project(rosto VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -8,11 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(ROSTO_WERROR "Treat compiler warnings as errors" ON)
-option(ROSTO_BUILD_TESTS "Build the GoogleTest suites" ON)
+# A user's build never fails on a warning (another compiler may warn where ours did not); CI and
+# developers turn ROSTO_WERROR on.
+option(ROSTO_WERROR "Treat compiler warnings as errors (CI, developers)" OFF)
+option(ROSTO_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
 
 # One interface target carries the project's warning policy so every library gets the same flags.
 add_library(rosto_warnings INTERFACE)

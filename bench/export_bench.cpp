@@ -6,18 +6,21 @@
 #include <chrono>
 #include <filesystem>
 
+#include "rosto/espeak/espeak_speech.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
-#include "rosto/tts/espeak_speech.hpp"
-#include "video_export.hpp"
+#include "rosto/video_export/video_export.hpp"
 
 namespace {
 
 void BM_Export30sAt720p(benchmark::State& state) {
-    const auto tables = rosto::PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) +
-                                                    "/phonetics/pt-br.visemes");
-    const rosto::ImageBase base = rosto::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables);
-    rosto::tts::EspeakSpeech speech;
+    const auto tables = rosto::synth::PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) +
+                                                           "/phonetics/pt-br.visemes");
+    const rosto::synth::ImageBase base =
+        rosto::synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables);
+    rosto::espeak::EspeakSpeech speech(
+        std::make_shared<const rosto::tts_bridge::Normalizer>(rosto::tts_bridge::Normalizer::load(
+            std::string(ROSTO_SOURCE_CONFIG_DIR) + "/speech/pt-br.normalizer")));
     const auto u = speech.speak(
         "Bom dia e bem-vindo ao nosso banco. Para consultar o seu saldo, toque na opção saldo. "
         "Para fazer um "
@@ -29,16 +32,16 @@ void BM_Export30sAt720p(benchmark::State& state) {
         "sessão termina "
         "sozinha depois de dois minutos sem uso. Obrigado por usar os nossos serviços e tenha um "
         "ótimo dia.");
-    const auto track = rosto::buildVisemeTrack(u.phones, tables);
+    const auto track = rosto::synth::buildVisemeTrack(u.phones, tables);
     const auto out = std::filesystem::temp_directory_path() / "rosto-bench-export.mp4";
     double seconds = 0;
     for (auto _ : state) {
         std::filesystem::remove(out);
         const auto start = std::chrono::steady_clock::now();
-        rosto::app::ExportOptions options;
+        rosto::video_export::ExportOptions options;
         options.width = 1280;
         options.height = 720;
-        rosto::app::exportVideo(u, track, base, out, options);
+        rosto::video_export::exportVideo(u, track, base, out, options);
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         state.SetIterationTime(seconds);
     }

@@ -15,17 +15,17 @@ namespace {
 
 using namespace rosto;
 
-const PhoneticTables& tables() {
-    static const PhoneticTables t =
-        PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+const synth::PhoneticTables& tables() {
+    static const synth::PhoneticTables t = synth::PhoneticTables::load(
+        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
     return t;
 }
 
-const ImageBase& base() {
-    static const ImageBase b = [] {
+const synth::ImageBase& base() {
+    static const synth::ImageBase b = [] {
         std::error_code ec;
         if (std::filesystem::exists(std::string(ROSTO_BUILT_PRESENTER_DIR) + "/manifest.txt", ec)) {
-            return loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+            return synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
         }
         return test::makeSyntheticBase(tables());
     }();
@@ -33,8 +33,8 @@ const ImageBase& base() {
 }
 
 // A sentence's worth of poses, most of them between two different key images (two warps).
-std::vector<Pose> poses() {
-    Transcription t;
+std::vector<synth::Pose> poses() {
+    synth::Transcription t;
     t.source = "bench";
     double clock = 0;
     for (const char* p :
@@ -42,18 +42,18 @@ std::vector<Pose> poses() {
         t.phones.push_back({p, clock, 80, 0});
         clock += 80;
     }
-    const VisemeTrack track = buildVisemeTrack(t, tables());
-    std::vector<Pose> out;
+    const synth::VisemeTrack track = synth::buildVisemeTrack(t, tables());
+    std::vector<synth::Pose> out;
     for (double ms = 0; ms < track.endMs; ms += 1000.0 / 30) {
-        out.push_back(poseAt(track, base(), ms));
+        out.push_back(synth::poseAt(track, base(), ms));
     }
     return out;
 }
 
 void BM_MouthRegion(benchmark::State& state) {
-    Renderer renderer(base());
+    synth::Renderer renderer(base());
     const auto all = poses();
-    RgbaImage out;
+    synth::RgbaImage out;
     size_t i = 0;
     for (auto _ : state) {
         renderer.renderMouth(all[i++ % all.size()], out);
@@ -65,9 +65,9 @@ void BM_MouthRegion(benchmark::State& state) {
 BENCHMARK(BM_MouthRegion);
 
 void BM_FullFrame(benchmark::State& state) {
-    Renderer renderer(base());
+    synth::Renderer renderer(base());
     const auto all = poses();
-    RgbaImage out;
+    synth::RgbaImage out;
     size_t i = 0;
     for (auto _ : state) {
         renderer.renderFrame(all[i++ % all.size()], out);

@@ -1,9 +1,11 @@
+# One GoogleTest executable per library, discovered by CTest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(ROSTO_TEST_DEFINITIONS
   ROSTO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   ROSTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ROSTO_BUILT_PRESENTER_DIR="${ROSTO_PRESENTER_DIR}"
 )
 
 # Procedural image bases for the renderer's tests and the benchmarks.
@@ -11,67 +13,64 @@ add_library(rosto_test_support STATIC support/synthetic_base.cpp)
 target_include_directories(rosto_test_support PUBLIC .)
 target_link_libraries(rosto_test_support PUBLIC rosto_synth PRIVATE rosto_warnings)
 
-add_executable(synth_tests
-  synth/text_test.cpp
-  synth/phonetic_tables_test.cpp
-  synth/contexts_test.cpp
-  synth/plain_phones_test.cpp
-  synth/textgrid_test.cpp
-  synth/viseme_track_test.cpp
-  synth/rbf_warp_test.cpp
-  synth/mask_test.cpp
-  synth/renderer_test.cpp
-  synth/image_base_test.cpp
-  synth/bilinear_kernel_test.cpp
-)
-target_compile_definitions(synth_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
-target_include_directories(synth_tests PRIVATE .)
-target_link_libraries(synth_tests PRIVATE rosto_synth rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
-gtest_discover_tests(synth_tests)
+# rosto_add_tests(LIBRARY SOURCES... [LINK more...]): LIBRARY_tests from tests/LIBRARY/.
+function(rosto_add_tests library)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${library}/)
+  add_executable(${library}_tests ${ARG_SOURCES})
+  target_compile_definitions(${library}_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
+  target_include_directories(${library}_tests PRIVATE .)
+  target_link_libraries(${library}_tests PRIVATE rosto_${library} rosto_test_support ${ARG_LINK}
+                                                 rosto_warnings GTest::gtest_main GTest::gmock)
+  add_dependencies(${library}_tests presenter)
+  gtest_discover_tests(${library}_tests)
+endfunction()
 
-add_executable(tts_bridge_tests
-  tts/normalize_test.cpp
-  tts/espeak_phonemes_test.cpp
-  tts/espeak_speech_test.cpp
-  tts/recorded_speech_test.cpp
-)
-target_compile_definitions(tts_bridge_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
-target_include_directories(tts_bridge_tests PRIVATE .)
-target_link_libraries(tts_bridge_tests PRIVATE rosto_tts_bridge rosto_test_support rosto_warnings GTest::gtest_main
-                                               GTest::gmock)
-gtest_discover_tests(tts_bridge_tests)
-
-add_executable(app_tests
-  app/cli_test.cpp
-  app/render_test.cpp
-  app/speech_commands_test.cpp
-  app/presenter_test.cpp
-  app/audio_output_test.cpp
-  app/video_export_test.cpp
-)
-target_compile_definitions(app_tests PRIVATE ${ROSTO_TEST_DEFINITIONS}
-                                            ROSTO_BUILT_PRESENTER_DIR="${CMAKE_BINARY_DIR}/presenter")
-add_dependencies(app_tests presenter)
+rosto_add_tests(core SOURCES text_test.cpp utf8_test.cpp file_io_test.cpp)
+rosto_add_tests(synth SOURCES
+  phone_symbol_test.cpp
+  phonetic_tables_test.cpp
+  contexts_test.cpp
+  plain_phones_test.cpp
+  textgrid_test.cpp
+  viseme_track_test.cpp
+  rbf_warp_test.cpp
+  mask_test.cpp
+  renderer_test.cpp
+  image_base_test.cpp
+  bilinear_kernel_test.cpp)
+rosto_add_tests(tts_bridge SOURCES normalize_test.cpp recorded_speech_test.cpp
+                LINK rosto_espeak)
+rosto_add_tests(espeak SOURCES espeak_phonemes_test.cpp espeak_speech_test.cpp)
+rosto_add_tests(playback SOURCES playback_test.cpp)
+rosto_add_tests(audio_output SOURCES portaudio_player_test.cpp)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
-target_link_libraries(app_tests PRIVATE PkgConfig::FFMPEG_FOR_TESTS)
-target_include_directories(app_tests PRIVATE .)
-target_link_libraries(app_tests PRIVATE rosto_app rosto_test_support rosto_warnings GTest::gtest_main GTest::gmock)
-gtest_discover_tests(app_tests)
+pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil
+                  libswscale)
+rosto_add_tests(video_export SOURCES video_export_test.cpp
+                LINK rosto_espeak rosto_tts_bridge PkgConfig::FFMPEG_FOR_TESTS)
+rosto_add_tests(presenter SOURCES presenter_test.cpp)
+rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
+                video_command_test.cpp LINK rosto_tts_bridge)
 
-# The real executable finds its data folder relative to itself (no ROSTO_CONFIG_DIR here).
+# The real executable, run as a user runs it: it finds its data beside itself (no
+# ROSTO_CONFIG_DIR), and exits with the documented status and message.
 add_test(NAME cli.sample_transcription_runs
          COMMAND rosto visemes --phones ${PROJECT_SOURCE_DIR}/config/samples/ola-bom-dia.phones)
 set_tests_properties(cli.sample_transcription_runs PROPERTIES
   PASS_REGULAR_EXPRESSION "^start_ms\tduration_ms\tphone\tviseme\timage\n0\t120\t#\t#\t1\n")
 add_test(NAME cli.malformed_file_exits_2
-         COMMAND rosto visemes --phones ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_duration.phones)
-set_tests_properties(cli.malformed_file_exits_2 PROPERTIES WILL_FAIL TRUE)
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:rosto>
+                 -DARGS=visemes|--phones|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_duration.phones
+                 -DEXPECT_STATUS=2 "-DEXPECT_STDERR=bad_duration.phones:2: bad duration '-5'"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
-# Formatting is part of the build's contract: sources must match .clang-format.
-find_program(CLANG_FORMAT_EXE NAMES clang-format clang-format-14)
+# Formatting is part of the build's contract: sources must match .clang-format, as written by
+# the clang-format version it was written for.
+find_program(CLANG_FORMAT_EXE NAMES clang-format-14 clang-format)
 if(CLANG_FORMAT_EXE)
   add_test(NAME format.clang_format
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT_EXE} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/tools/check-format.cmake)
+  set_tests_properties(format.clang_format PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()

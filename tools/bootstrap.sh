@@ -29,7 +29,13 @@ if ((${#missing[@]} > 0)); then
     "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# Warnings are errors in CI (CI=true) and for developers who ask (ROSTO_WERROR=ON), never in a
+# user's build: another compiler version may warn where ours does not.
+werror=${ROSTO_WERROR:-OFF}
+if [[ ${CI:-} == true ]]; then
+    werror=ON
+fi
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROSTO_WERROR="$werror"
 cmake --build build --parallel
 
 if [[ $mode == demo ]]; then

@@ -1,14 +1,12 @@
-# Speech sources behind synth's SpeechSource interface: eSpeak NG, recorded WAV + phone timing,
-# and the pt-BR text normalisation done before synthesis.
-add_library(rosto_tts_bridge
-  src/espeak_phonemes.cpp
-  src/espeak_speech.cpp
+# Speech sources behind synth's SpeechSource interface. rosto_tts_bridge itself has no speech
+# engine: the pt-BR text normalisation done before synthesis, WAV files, recorded speech with its
+# timing. The eSpeak NG engine is the library in espeak/.
+add_library(rosto_tts_bridge STATIC
   src/normalize.cpp
   src/wav.cpp
   src/recorded_speech.cpp
 )
 target_include_directories(rosto_tts_bridge PUBLIC include)
-find_library(ESPEAK_NG_LIBRARY NAMES espeak-ng REQUIRED)
-find_path(ESPEAK_NG_INCLUDE_DIR espeak-ng/speak_lib.h REQUIRED)
-target_include_directories(rosto_tts_bridge PRIVATE ${ESPEAK_NG_INCLUDE_DIR})
-target_link_libraries(rosto_tts_bridge PUBLIC rosto_synth PRIVATE rosto_warnings ${ESPEAK_NG_LIBRARY})
+target_link_libraries(rosto_tts_bridge PUBLIC rosto_synth PRIVATE rosto_warnings)
+
+add_subdirectory(espeak)

@@ -8,12 +8,13 @@
 #include <sstream>
 #include <system_error>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "rosto/synth/rbf_warp.hpp"
-#include "rosto/synth/text.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 size_t ImageBase::memoryBytes() const {
     size_t bytes = face.pixels.size() + mask.pixels.size() + eyesClosed.pixels.size();
@@ -30,7 +31,7 @@ std::string sizeText(int w, int h) {
 }
 
 std::string pointText(Point2 p) {
-    return "(" + text::formatMs(p.x) + ", " + text::formatMs(p.y) + ")";
+    return "(" + core::text::formatMs(p.x) + ", " + core::text::formatMs(p.y) + ")";
 }
 
 std::optional<int> parseInt(std::string_view s) {
@@ -139,15 +140,13 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     const std::string manifestName = manifestPath.string();
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) {
-        throw InputError(dir.string(), 0, "image base folder not found");
+        throw core::InputError(dir.string(), 0, "image base folder not found");
     }
-    std::ifstream in(manifestPath, std::ios::binary);
-    if (!in) {
-        throw InputError(manifestName, 0, "cannot open the image base manifest");
+    if (!std::filesystem::exists(manifestPath, ec)) {
+        throw core::InputError(manifestName, 0, "cannot open the image base manifest");
     }
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    const std::string content = text::decodeTextFile(bytes.str(), manifestName);
+    const std::string content =
+        core::text::decodeTextFile(core::readFile(manifestPath), manifestName);
 
     std::vector<std::string> problems;
     const auto problem = [&](int line, const std::string& message) {
@@ -167,24 +166,25 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     int cropH = 0;
     bool sawVersion = false;
 
-    for (const auto& line : text::statementLines(content)) {
+    for (const auto& line : core::text::statementLines(content)) {
         // Whole-line comments only: free text (consent, source) may contain ';'.
         const std::string_view body = line.text;
-        const auto fields = text::splitFields(body);
+        const auto fields = core::text::splitFields(body);
         const std::string key(fields[0]);
-        const std::string rest(text::trim(body.substr(key.size())));
+        const std::string rest(core::text::trim(body.substr(key.size())));
         if (!sawVersion) {
             if (key != "rosto-image-base" || fields.size() != 2) {
-                throw InputError(manifestName, line.number,
-                                 "expected 'rosto-image-base " +
-                                     std::to_string(kImageBaseFormatVersion) +
-                                     "' as the first line");
+                throw core::InputError(manifestName, line.number,
+                                       "expected 'rosto-image-base " +
+                                           std::to_string(kImageBaseFormatVersion) +
+                                           "' as the first line");
             }
             if (fields[1] != std::to_string(kImageBaseFormatVersion)) {
-                throw InputError(manifestName, line.number,
-                                 "unsupported image base format version '" +
-                                     std::string(fields[1]) + "' (this program reads version " +
-                                     std::to_string(kImageBaseFormatVersion) + ")");
+                throw core::InputError(manifestName, line.number,
+                                       "unsupported image base format version '" +
+                                           std::string(fields[1]) +
+                                           "' (this program reads version " +
+                                           std::to_string(kImageBaseFormatVersion) + ")");
             }
             sawVersion = true;
             continue;
@@ -276,7 +276,7 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
         }
     }
     if (!sawVersion) {
-        throw InputError(manifestName, 0, "empty manifest");
+        throw core::InputError(manifestName, 0, "empty manifest");
     }
     for (const char* required :
          {"presenter", "source", "consent", "face", "mask", "crop", "anchors"}) {
@@ -292,7 +292,7 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
         }
         try {
             return reader(dir / file);
-        } catch (const InputError& e) {
+        } catch (const core::InputError& e) {
             problems.push_back(field + ": " + e.what());
             return Image();
         }
@@ -328,7 +328,7 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
         for (const auto& p : problems) {
             message += "\n  " + p;
         }
-        throw InputError(dir.string(), 0, message);
+        throw core::InputError(dir.string(), 0, message);
     }
     return base;
 }
@@ -340,7 +340,7 @@ void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
     }
     std::error_code ec;
     if (std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec)) {
-        throw InputError(dir.string(), 0, "folder is not empty; refusing to overwrite");
+        throw core::InputError(dir.string(), 0, "folder is not empty; refusing to overwrite");
     }
     std::filesystem::create_directories(dir / "visemes");
     writePng(dir / "face.png", base.face);
@@ -374,15 +374,11 @@ void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
         writePng(dir / file, base.mouths[v].image);
         m << "viseme " << tables.visemes()[v].name << " " << file;
         for (const auto& p : base.mouths[v].anchors) {
-            m << " " << text::formatMs(p.x) << "," << text::formatMs(p.y);
+            m << " " << core::text::formatMs(p.x) << "," << core::text::formatMs(p.y);
         }
         m << "\n";
     }
-    std::ofstream out(dir / kManifestName, std::ios::binary);
-    out << m.str();
-    if (!out) {
-        throw std::runtime_error("cannot write " + (dir / kManifestName).string());
-    }
+    core::writeFileAtomically(dir / kManifestName, m.str());
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

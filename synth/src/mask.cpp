@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace rosto {
+namespace rosto::synth {
 
 bool insideContour(const Contour& c, Point2 p) {
     bool inside = false;
@@ -56,4 +56,4 @@ GreyImage buildMask(int width, int height, const Contour& inner, const Contour& 
     return mask;
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -7,10 +7,12 @@
 #include <set>
 #include <sstream>
 
-#include "rosto/synth/error.hpp"
-#include "rosto/synth/text.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
+#include "rosto/core/text.hpp"
+#include "rosto/synth/phone_symbol.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 char contextClassLetter(ContextClass c) {
     switch (c) {
@@ -93,18 +95,18 @@ class TablesParser {
 
   private:
     [[noreturn]] void fail(int line, const std::string& message) const {
-        throw InputError(source_, line, message);
+        throw core::InputError(source_, line, message);
     }
 
     void split(std::string_view content) {
         bool sawFormat = false;
         Section* current = nullptr;
-        for (const auto& line : text::splitLines(content)) {
+        for (const auto& line : core::text::splitLines(content)) {
             std::string_view body = line.text;
             if (const auto semicolon = body.find(';'); semicolon != std::string_view::npos) {
                 body = body.substr(0, semicolon);
             }
-            body = text::trim(body);
+            body = core::text::trim(body);
             if (body.empty()) {
                 continue;
             }
@@ -116,7 +118,7 @@ class TablesParser {
                     fail(line.number, "expected 'format " + std::to_string(kFormatVersion) +
                                           "' before the first section");
                 }
-                std::string name(text::trim(body.substr(1, body.size() - 2)));
+                std::string name(core::text::trim(body.substr(1, body.size() - 2)));
                 for (const auto& s : sections_) {
                     if (s.name == name) {
                         fail(line.number, "section [" + name + "] appears twice (first at line " +
@@ -128,7 +130,7 @@ class TablesParser {
                 continue;
             }
             Statement st{line.number, {}};
-            for (const auto f : text::splitFields(body)) {
+            for (const auto f : core::text::splitFields(body)) {
                 st.fields.emplace_back(f);
             }
             if (current == nullptr) {
@@ -194,7 +196,7 @@ class TablesParser {
 
     GroupId groupNamed(const Statement& st, const std::string& name,
                        std::optional<SegmentKind> wanted, const std::string& role) const {
-        const auto id = t_.findGroup(text::normalizePhoneSymbol(name));
+        const auto id = t_.findGroup(normalizePhoneSymbol(name));
         if (!id) {
             fail(st.line, "unknown group '" + name + "' (" + role +
                               "); groups are named by their representative phone");
@@ -272,7 +274,7 @@ class TablesParser {
                 fail(st.line, "expected 'REPRESENTATIVE CLASS MEMBER...'");
             }
             HomophemeGroup g;
-            g.representative = text::normalizePhoneSymbol(st.fields[0]);
+            g.representative = normalizePhoneSymbol(st.fields[0]);
             if (t_.findGroup(g.representative)) {
                 fail(st.line, "group '" + st.fields[0] + "' defined twice");
             }
@@ -290,7 +292,7 @@ class TablesParser {
             const auto groupId = static_cast<GroupId>(t_.groups_.size());
             bool hasRepresentative = false;
             for (size_t i = 2; i < st.fields.size(); ++i) {
-                const std::string symbol = text::normalizePhoneSymbol(st.fields[i]);
+                const std::string symbol = normalizePhoneSymbol(st.fields[i]);
                 if (symbol.empty()) {
                     fail(st.line, "empty phone symbol '" + st.fields[i] + "'");
                 }
@@ -326,7 +328,7 @@ class TablesParser {
     void parseAliases() {
         for (const auto& st : optionalSection("aliases")) {
             expectFields(st, 2, "'ALIAS PHONE'");
-            const std::string alias = text::normalizePhoneSymbol(st.fields[0]);
+            const std::string alias = normalizePhoneSymbol(st.fields[0]);
             if (t_.findPhone(alias)) {
                 fail(st.line, "alias '" + st.fields[0] + "' is already a phone or alias");
             }
@@ -458,7 +460,7 @@ class TablesParser {
                 continue;
             }
             const Statement header{section.line, {}};
-            const std::string name(text::trim(std::string_view(section.name).substr(5)));
+            const std::string name(core::text::trim(std::string_view(section.name).substr(5)));
             const GroupId g = groupNamed(header, name, SegmentKind::Consonant, "grid");
             seen.insert(g);
             std::array<int, 4> rowLine{};
@@ -532,13 +534,7 @@ class TablesParser {
 };
 
 PhoneticTables PhoneticTables::load(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw InputError(path.string(), 0, "cannot open the phonetic tables file");
-    }
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    const std::string content = text::decodeTextFile(bytes.str(), path.string());
+    const std::string content = core::text::decodeTextFile(core::readFile(path), path.string());
     return parse(content, path.string());
 }
 
@@ -565,7 +561,7 @@ std::optional<GroupId> PhoneticTables::findGroup(std::string_view representative
 }
 
 std::optional<PhoneId> PhoneticTables::findPhone(std::string_view symbol) const {
-    const std::string key = text::normalizePhoneSymbol(symbol);
+    const std::string key = normalizePhoneSymbol(symbol);
     for (PhoneId p = 0; p < static_cast<PhoneId>(phones_.size()); ++p) {
         if (phones_[p].symbol == key) {
             return p;
@@ -595,4 +591,4 @@ VisemeId PhoneticTables::consonantViseme(GroupId group, ContextClass left,
     return groups_[group].grid[static_cast<size_t>(left)][static_cast<size_t>(rightColumn(right))];
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -6,16 +6,17 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 namespace {
 
 png_image beginRead(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
-        throw InputError(path.string(), 0, "file not found (expected a PNG image)");
+        throw core::InputError(path.string(), 0, "file not found (expected a PNG image)");
     }
     png_image image;
     std::memset(&image, 0, sizeof image);
@@ -23,7 +24,7 @@ png_image beginRead(const std::filesystem::path& path) {
     if (!png_image_begin_read_from_file(&image, path.c_str())) {
         const std::string message = image.message;
         png_image_free(&image);
-        throw InputError(path.string(), 0, "not a readable PNG image (" + message + ")");
+        throw core::InputError(path.string(), 0, "not a readable PNG image (" + message + ")");
     }
     return image;
 }
@@ -32,7 +33,7 @@ void finishRead(png_image& image, const std::filesystem::path& path, void* buffe
     if (!png_image_finish_read(&image, nullptr, buffer, 0, nullptr)) {
         const std::string message = image.message;
         png_image_free(&image);
-        throw InputError(path.string(), 0, "corrupt PNG image (" + message + ")");
+        throw core::InputError(path.string(), 0, "corrupt PNG image (" + message + ")");
     }
 }
 
@@ -46,15 +47,12 @@ void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32
     image.height = static_cast<png_uint_32>(img.height);
     image.format = format;
     image.flags = fast ? PNG_IMAGE_FLAG_FAST : 0;
-    auto temporary = path;
-    temporary += ".partial";
-    if (!png_image_write_to_file(&image, temporary.c_str(), 0, img.pixels.data(), 0, nullptr)) {
-        const std::string message = image.message;
-        std::error_code ec;
-        std::filesystem::remove(temporary, ec);
-        throw std::runtime_error("cannot write " + path.string() + ": " + message);
+    core::AtomicFile file(path);
+    if (!png_image_write_to_file(&image, file.temporary().c_str(), 0, img.pixels.data(), 0,
+                                 nullptr)) {
+        throw std::runtime_error("cannot write " + path.string() + ": " + image.message);
     }
-    std::filesystem::rename(temporary, path);
+    file.commit();
 }
 
 }  // namespace
@@ -72,8 +70,8 @@ GreyImage readPngGrey(const std::filesystem::path& path) {
     if ((image.format & PNG_FORMAT_FLAG_COLOR) != 0 ||
         (image.format & PNG_FORMAT_FLAG_LINEAR) != 0) {
         png_image_free(&image);
-        throw InputError(path.string(), 0,
-                         "expected an 8-bit greyscale PNG (grey value = opacity)");
+        throw core::InputError(path.string(), 0,
+                               "expected an 8-bit greyscale PNG (grey value = opacity)");
     }
     image.format = PNG_FORMAT_GRAY;
     GreyImage out(static_cast<int>(image.width), static_cast<int>(image.height));
@@ -109,4 +107,4 @@ void writePng(const std::filesystem::path& path, const GreyImage& image) {
     writeImage(path, image, PNG_FORMAT_GRAY, false);
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace rosto {
+namespace rosto::synth {
 
 namespace {
 
@@ -124,4 +124,4 @@ Point2 RbfWarp::operator()(Point2 p) const {
     return {x, y};
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -8,7 +8,7 @@
 #include "rosto/synth/detail/bilinear.hpp"
 #include "rosto/synth/rbf_warp.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 double hermiteEase(double s) {
     return s * s * (3 - 2 * s);
@@ -225,4 +225,4 @@ void Renderer::renderFrame(const Pose& pose, RgbaImage& out) {
         }
     }
 }
-}  // namespace rosto
+}  // namespace rosto::synth

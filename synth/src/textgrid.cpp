@@ -7,11 +7,11 @@
 #include <cmath>
 #include <optional>
 
-#include "rosto/synth/error.hpp"
-#include "rosto/synth/text.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/synth/transcription.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 namespace {
 
@@ -91,8 +91,8 @@ class Tokenizer {
         ++i_;
         for (;;) {
             if (i_ >= s_.size()) {
-                throw InputError(source_, t.line,
-                                 "string starting here is never closed (missing \")");
+                throw core::InputError(source_, t.line,
+                                       "string starting here is never closed (missing \")");
             }
             if (s_[i_] == '"') {
                 if (i_ + 1 < s_.size() && s_[i_ + 1] == '"') {  // "" is an escaped quote
@@ -115,7 +115,8 @@ class Tokenizer {
             ++i_;
         }
         if (i_ >= s_.size() || s_[i_] != '>') {
-            throw InputError(source_, t.line, "flag starting with '<' is not closed with '>'");
+            throw core::InputError(source_, t.line,
+                                   "flag starting with '<' is not closed with '>'");
         }
         ++i_;
         t.text = std::string(s_.substr(begin, i_ - begin));
@@ -135,7 +136,7 @@ class Tokenizer {
         }
         const auto [ptr, ec] = std::from_chars(first, t.text.data() + t.text.size(), t.number);
         if (ec != std::errc() || ptr != t.text.data() + t.text.size() || !std::isfinite(t.number)) {
-            throw InputError(source_, t.line, "malformed number '" + t.text + "'");
+            throw core::InputError(source_, t.line, "malformed number '" + t.text + "'");
         }
         return t;
     }
@@ -195,7 +196,7 @@ class TextGridReader {
 
   private:
     [[noreturn]] void fail(const Token& at, const std::string& message) const {
-        throw InputError(source_, at.line, message);
+        throw core::InputError(source_, at.line, message);
     }
 
     static std::string describe(const Token& t) {
@@ -277,7 +278,7 @@ std::string lower(std::string s) {
 }  // namespace
 
 Transcription parseTextGrid(std::string_view content, const std::string& source) {
-    const std::string decoded = text::decodeTextFile(content, source);
+    const std::string decoded = core::text::decodeTextFile(content, source);
     const std::vector<Tier> tiers = TextGridReader(decoded, source).read();
 
     const Tier* chosen = nullptr;
@@ -285,9 +286,10 @@ Transcription parseTextGrid(std::string_view content, const std::string& source)
         const std::string name = lower(tier.name);
         if (name == "phones" || name == "phone") {
             if (tier.className != "IntervalTier") {
-                throw InputError(source, tier.line,
-                                 "tier \"" + tier.name +
-                                     "\" is a point tier (TextTier); phones need an interval tier");
+                throw core::InputError(
+                    source, tier.line,
+                    "tier \"" + tier.name +
+                        "\" is a point tier (TextTier); phones need an interval tier");
             }
             chosen = &tier;
             break;
@@ -302,12 +304,13 @@ Transcription parseTextGrid(std::string_view content, const std::string& source)
         }
     }
     if (chosen == nullptr) {
-        throw InputError(
+        throw core::InputError(
             source, 0,
             "missing tier: no interval tier in the TextGrid (expected one named \"phones\")");
     }
     if (chosen->intervals.empty()) {
-        throw InputError(source, chosen->line, "tier \"" + chosen->name + "\" has no intervals");
+        throw core::InputError(source, chosen->line,
+                               "tier \"" + chosen->name + "\" has no intervals");
     }
 
     // Praat writes times with full precision; allow for rounding in hand-edited files.
@@ -317,19 +320,19 @@ Transcription parseTextGrid(std::string_view content, const std::string& source)
     const Interval* previous = nullptr;
     for (const auto& iv : chosen->intervals) {
         if (iv.xmax < iv.xmin) {
-            throw InputError(source, iv.timeLine,
-                             "interval ends (" + text::formatMs(iv.xmax * 1000) +
-                                 " ms) before it starts (" + text::formatMs(iv.xmin * 1000) +
-                                 " ms)");
+            throw core::InputError(source, iv.timeLine,
+                                   "interval ends (" + core::text::formatMs(iv.xmax * 1000) +
+                                       " ms) before it starts (" +
+                                       core::text::formatMs(iv.xmin * 1000) + " ms)");
         }
         if (previous != nullptr && std::abs(iv.xmin - previous->xmax) > kToleranceS) {
-            throw InputError(source, iv.timeLine,
-                             "interval starts at " + text::formatMs(iv.xmin * 1000) +
-                                 " ms but the previous one ends at " +
-                                 text::formatMs(previous->xmax * 1000) +
-                                 " ms; intervals of a tier must be contiguous");
+            throw core::InputError(source, iv.timeLine,
+                                   "interval starts at " + core::text::formatMs(iv.xmin * 1000) +
+                                       " ms but the previous one ends at " +
+                                       core::text::formatMs(previous->xmax * 1000) +
+                                       " ms; intervals of a tier must be contiguous");
         }
-        const std::string label(text::trim(iv.label));
+        const std::string label(core::text::trim(iv.label));
         const double startMs = previous != nullptr ? t.endMs() : iv.xmin * 1000;
         t.phones.push_back(
             {label.empty() ? "#" : label, startMs, iv.xmax * 1000 - startMs, iv.line});
@@ -338,4 +341,4 @@ Transcription parseTextGrid(std::string_view content, const std::string& source)
     return t;
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

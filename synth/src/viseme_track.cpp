@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 const char* contextRuleName(ContextRule rule) {
     switch (rule) {
@@ -40,7 +40,7 @@ std::vector<PhoneId> resolvePhones(const Transcription& t, const PhoneticTables&
             for (const auto& s : tables.acceptedSymbols()) {
                 accepted += (accepted.empty() ? "" : " ") + s;
             }
-            throw InputError(
+            throw core::InputError(
                 t.source, p.line,
                 "unknown phone symbol '" + p.symbol + "'; accepted (IPA): " + accepted);
         }
@@ -222,4 +222,4 @@ VisemeTrack interruptedAt(const VisemeTrack& track, double atMs, VisemeId rest, 
     return out;
 }
 
-}  // namespace rosto
+}  // namespace rosto::synth

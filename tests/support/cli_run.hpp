@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "rosto/cli/cli.hpp"
 
 namespace rosto::test {
 
@@ -21,7 +21,7 @@ inline CliResult runRosto(const std::vector<std::string>& args, const std::strin
     std::istringstream in(stdinText);
     std::ostringstream out;
     std::ostringstream err;
-    const int status = app::runCli(args, in, out, err);
+    const int status = cli::runCli(args, in, out, err);
     return {status, out.str(), err.str()};
 }
 

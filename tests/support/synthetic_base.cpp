@@ -19,8 +19,8 @@ uint8_t skin(int channel, int x, int y) {
 
 }  // namespace
 
-Contour ellipseContour(double cx, double cy, double rx, double ry, int points) {
-    Contour c;
+synth::Contour ellipseContour(double cx, double cy, double rx, double ry, int points) {
+    synth::Contour c;
     for (int i = 0; i < points; ++i) {
         const double a = 2 * kPi * i / points;
         c.push_back({cx + rx * std::cos(a), cy + ry * std::sin(a)});
@@ -28,8 +28,9 @@ Contour ellipseContour(double cx, double cy, double rx, double ry, int points) {
     return c;
 }
 
-ImageBase makeSyntheticBase(const PhoneticTables& tables, const SyntheticBaseSize& size) {
-    ImageBase base;
+synth::ImageBase makeSyntheticBase(const synth::PhoneticTables& tables,
+                                   const SyntheticBaseSize& size) {
+    synth::ImageBase base;
     base.presenter = "Synthetic test presenter";
     base.source = "tests/support/synthetic_base.cpp";
     base.consent = "procedurally generated; no person depicted";
@@ -37,7 +38,7 @@ ImageBase makeSyntheticBase(const PhoneticTables& tables, const SyntheticBaseSiz
     base.cropX = size.cropX;
     base.cropY = size.cropY;
 
-    base.face = RgbaImage(size.faceWidth, size.faceHeight);
+    base.face = synth::RgbaImage(size.faceWidth, size.faceHeight);
     for (int y = 0; y < size.faceHeight; ++y) {
         for (int x = 0; x < size.faceWidth; ++x) {
             uint8_t* p = base.face.at(x, y);
@@ -52,20 +53,20 @@ ImageBase makeSyntheticBase(const PhoneticTables& tables, const SyntheticBaseSiz
     const int h = size.cropHeight;
     const double cx = w / 2.0;
     const double cy = h * 0.38;
-    base.mask = buildMask(w, h, ellipseContour(cx, h * 0.5, w * 0.36, h * 0.36),
-                          ellipseContour(cx, h * 0.5, w * 0.49, h * 0.49));
+    base.mask = synth::buildMask(w, h, ellipseContour(cx, h * 0.5, w * 0.36, h * 0.36),
+                                 ellipseContour(cx, h * 0.5, w * 0.49, h * 0.49));
 
     for (const auto& viseme : tables.visemes()) {
         const int k = viseme.index - 1;
         // Each viseme its own opening and width, so that any two differ.
         const double scale = h / 280.0;  // geometry drawn for a 280 px crop height
         const double open =
-            scale * (viseme.visemeClass == VisemeClass::Rest ? 2 : 3 + (k * 7) % 29);
+            scale * (viseme.visemeClass == synth::VisemeClass::Rest ? 2 : 3 + (k * 7) % 29);
         const double lip = 9 * scale;
         const double halfWidth = w * (0.17 + 0.004 * ((k * 5) % 13));
         const double chinY = h * 0.82 + open * 0.45;
-        MouthImage m;
-        m.image = RgbaImage(w, h);
+        synth::MouthImage m;
+        m.image = synth::RgbaImage(w, h);
         for (int y = 0; y < h; ++y) {
             for (int x = 0; x < w; ++x) {
                 uint8_t* p = m.image.at(x, y);

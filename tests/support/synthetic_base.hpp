@@ -19,9 +19,10 @@ struct SyntheticBaseSize {
     int cropHeight = 280;
 };
 
-ImageBase makeSyntheticBase(const PhoneticTables& tables, const SyntheticBaseSize& size = {});
+synth::ImageBase makeSyntheticBase(const synth::PhoneticTables& tables,
+                                   const SyntheticBaseSize& size = {});
 
 // An ellipse as a closed polygon of `points` vertices.
-Contour ellipseContour(double cx, double cy, double rx, double ry, int points = 96);
+synth::Contour ellipseContour(double cx, double cy, double rx, double ry, int points = 96);
 
 }  // namespace rosto::test

@@ -4,7 +4,7 @@
 
 #include <random>
 
-namespace rosto::detail {
+namespace rosto::synth::detail {
 namespace {
 
 TEST(BilinearKernel, ScalarArithmeticIsTheExactWeightedSum) {
@@ -48,4 +48,4 @@ TEST(BilinearKernel, Sse2IsBitIdenticalToScalar) {
 #endif
 
 }  // namespace
-}  // namespace rosto::detail
+}  // namespace rosto::synth::detail

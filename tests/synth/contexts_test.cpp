@@ -4,7 +4,7 @@
 
 #include "synth/helpers.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using test::rowsOf;
@@ -198,4 +198,4 @@ TEST(Clusters, OnsetAfterCodaKeepsTheCodasVowelOnTheLeft) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

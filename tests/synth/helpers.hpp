@@ -23,14 +23,14 @@ inline std::string readFile(const std::string& path) {
 }
 
 // The tables shipped in config/, loaded once per test binary.
-inline const PhoneticTables& shippedTables() {
-    static const PhoneticTables tables = PhoneticTables::load(shippedTablesPath());
+inline const synth::PhoneticTables& shippedTables() {
+    static const synth::PhoneticTables tables = synth::PhoneticTables::load(shippedTablesPath());
     return tables;
 }
 
 // "p a ɾ t i" → a transcription of those phones, 100 ms each.
-inline Transcription phonesOf(const std::string& spaced) {
-    Transcription t;
+inline synth::Transcription phonesOf(const std::string& spaced) {
+    synth::Transcription t;
     t.source = "test";
     std::istringstream in(spaced);
     std::string symbol;
@@ -51,12 +51,13 @@ struct Row {
 
 inline std::vector<Row> rowsOf(const std::string& spaced) {
     const auto& tables = shippedTables();
-    const VisemeTrack track = buildVisemeTrack(phonesOf(spaced), tables);
+    const synth::VisemeTrack track = synth::buildVisemeTrack(phonesOf(spaced), tables);
     std::vector<Row> rows;
     for (const auto& pv : track.phones) {
-        Row r{tables.visemes()[pv.viseme].name, "", contextRuleName(pv.context.rule)};
-        if (tables.groupOf(pv.phone).kind == SegmentKind::Consonant) {
-            r.context = {contextClassLetter(pv.context.left), contextClassLetter(pv.context.right)};
+        Row r{tables.visemes()[pv.viseme].name, "", synth::contextRuleName(pv.context.rule)};
+        if (tables.groupOf(pv.phone).kind == synth::SegmentKind::Consonant) {
+            r.context = {synth::contextClassLetter(pv.context.left),
+                         synth::contextClassLetter(pv.context.right)};
         }
         rows.push_back(r);
     }

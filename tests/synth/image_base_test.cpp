@@ -5,13 +5,13 @@
 
 #include <fstream>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "support/synthetic_base.hpp"
 #include "support/temp_dir.hpp"
 #include "synth/helpers.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using test::shippedTables;
@@ -40,7 +40,7 @@ class ImageBaseFiles : public ::testing::Test {
     std::string loadError() {
         try {
             loadImageBase(dir, shippedTables());
-        } catch (const InputError& e) {
+        } catch (const core::InputError& e) {
             return e.what();
         }
         ADD_FAILURE() << "the broken base loaded";
@@ -74,14 +74,14 @@ TEST_F(ImageBaseFiles, RoundTripsThroughTheFolderFormat) {
 }
 
 TEST_F(ImageBaseFiles, SaveRefusesANonEmptyFolder) {
-    EXPECT_THROW(saveImageBase(original, shippedTables(), dir), InputError);
+    EXPECT_THROW(saveImageBase(original, shippedTables(), dir), core::InputError);
     EXPECT_TRUE(fs::exists(dir / "visemes" / "01.png"));  // nothing the user had is lost
 }
 
 TEST_F(ImageBaseFiles, MissingManifestOrFolder) {
     fs::remove(dir / kManifestName);
     EXPECT_THAT(loadError(), HasSubstr("manifest.txt: cannot open the image base manifest"));
-    EXPECT_THROW(loadImageBase(temp.path() / "nowhere", shippedTables()), InputError);
+    EXPECT_THROW(loadImageBase(temp.path() / "nowhere", shippedTables()), core::InputError);
 }
 
 TEST_F(ImageBaseFiles, UnsupportedVersion) {
@@ -174,4 +174,4 @@ TEST(ImageBaseMemory, DefaultSizeFitsIn16MB) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 // Concentric squares: inner half-side 10, outer half-side 20, centred at (30, 30).
@@ -43,4 +43,4 @@ TEST(Mask, DistanceAndInsideHelpers) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -6,13 +6,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rosto/synth/phone_symbol.hpp"
+
 #include <map>
 
-#include "rosto/synth/error.hpp"
-#include "rosto/synth/text.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
 #include "synth/helpers.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using test::shippedTables;
@@ -58,8 +60,7 @@ TEST(ShippedTables, MapEveryPhoneToItsHomophemeGroup) {
         for (const auto& phone : members) {
             const auto id = tables.findPhone(phone);
             ASSERT_TRUE(id.has_value()) << phone;
-            EXPECT_EQ(tables.groupOf(*id).representative,
-                      text::normalizePhoneSymbol(representative))
+            EXPECT_EQ(tables.groupOf(*id).representative, normalizePhoneSymbol(representative))
                 << phone;
         }
     }
@@ -170,18 +171,18 @@ class BrokenTables : public ::testing::Test {
     }
 
     // Parses `text` and returns the InputError it must raise.
-    static InputError errorOf(const std::string& text) {
+    static core::InputError errorOf(const std::string& text) {
         try {
             PhoneticTables::parse(text, "tables.visemes");
-        } catch (const InputError& e) {
+        } catch (const core::InputError& e) {
             return e;
         }
         ADD_FAILURE() << "no error raised";
-        return InputError("none");
+        return core::InputError("none");
     }
 
     void expectError(const std::string& text, int line, const std::string& fragment) {
-        const InputError e = errorOf(text);
+        const core::InputError e = errorOf(text);
         EXPECT_EQ(e.source(), "tables.visemes");
         EXPECT_EQ(e.line(), line) << e.what();
         EXPECT_THAT(e.what(), ::testing::HasSubstr(fragment));
@@ -290,4 +291,4 @@ TEST_F(BrokenTables, ChangedCellIsHonoured) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -1,22 +1,22 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
 #include "rosto/synth/transcription.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using ::testing::HasSubstr;
 
-InputError errorOf(const std::string& content) {
+core::InputError errorOf(const std::string& content) {
     try {
         parsePlainPhones(content, "in.phones");
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
         return e;
     }
     ADD_FAILURE() << "no error for: " << content;
-    return InputError("none");
+    return core::InputError("none");
 }
 
 TEST(PlainPhones, ReadsPhonesBackToBack) {
@@ -85,15 +85,5 @@ TEST(PlainPhones, InvalidUtf8NamesTheLine) {
     EXPECT_THAT(e.what(), HasSubstr("invalid UTF-8"));
 }
 
-TEST(ReadInputFile, MissingFileAndDirectory) {
-    try {
-        readInputFile("/nonexistent/rosto.phones");
-        FAIL();
-    } catch (const InputError& e) {
-        EXPECT_THAT(e.what(), HasSubstr("/nonexistent/rosto.phones: cannot open file"));
-    }
-    EXPECT_THROW(readInputFile("/"), InputError);
-}
-
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

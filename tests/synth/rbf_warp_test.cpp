@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 // Mouth-like anchor sets: P1..P5, plus variants with more anchors.
@@ -84,4 +84,4 @@ TEST(RbfWarp, RejectsDegenerateAnchors) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -8,7 +8,7 @@
 #include "support/synthetic_base.hpp"
 #include "synth/helpers.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using test::shippedTables;
@@ -217,4 +217,4 @@ TEST(PoseAt, HermiteAnchorsBetweenKeys) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

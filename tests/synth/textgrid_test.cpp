@@ -1,10 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
 #include "rosto/synth/transcription.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using ::testing::HasSubstr;
@@ -80,14 +80,14 @@ Object class = "TextGrid"
 "a"
 )";
 
-InputError errorOf(const std::string& content) {
+core::InputError errorOf(const std::string& content) {
     try {
         parseTextGrid(content, "in.TextGrid");
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
         return e;
     }
     ADD_FAILURE() << "no error";
-    return InputError("none");
+    return core::InputError("none");
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -266,4 +266,4 @@ Object class = "TextGrid"
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -3,12 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "support/synthetic_base.hpp"
 #include "synth/helpers.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 using test::phonesOf;
@@ -62,7 +62,7 @@ TEST(VisemeTrack, UnknownSymbolNamesFileLineAndAcceptedSymbols) {
     try {
         buildVisemeTrack(t, shippedTables());
         FAIL();
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
         EXPECT_EQ(e.line(), 2);
         EXPECT_THAT(
             e.what(),
@@ -89,9 +89,9 @@ TEST(VisemeTrack, SilenceIsRestAndStartsNewContext) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth
 
-namespace rosto {
+namespace rosto::synth {
 namespace {
 
 TEST(InterruptedAt, KeepsThePoseAndReachesRestQuickly) {
@@ -118,4 +118,4 @@ TEST(InterruptedAt, KeepsThePoseAndReachesRestQuickly) {
 }
 
 }  // namespace
-}  // namespace rosto
+}  // namespace rosto::synth

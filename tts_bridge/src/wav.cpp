@@ -1,13 +1,12 @@
-#include "rosto/tts/wav.hpp"
+#include "rosto/tts_bridge/wav.hpp"
 
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
-#include "rosto/synth/error.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
 
-namespace rosto::tts {
+namespace rosto::tts_bridge {
 
 namespace {
 
@@ -38,15 +37,9 @@ void put16(std::string& s, uint16_t v) {
 
 PcmAudio readWav(const std::filesystem::path& path) {
     const std::string name = path.string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw InputError(name, 0, "cannot open the WAV file");
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    const std::string d = buffer.str();
+    const std::string d = core::readFile(path);
     if (d.size() < 12 || d.compare(0, 4, "RIFF") != 0 || d.compare(8, 4, "WAVE") != 0) {
-        throw InputError(name, 0, "not a WAV file (no RIFF/WAVE header)");
+        throw core::InputError(name, 0, "not a WAV file (no RIFF/WAVE header)");
     }
     uint16_t format = 0;
     uint16_t channels = 0;
@@ -61,7 +54,7 @@ PcmAudio readWav(const std::filesystem::path& path) {
         const size_t body = at + 8;
         if (id == "fmt ") {
             if (size < 16 || body + 16 > d.size()) {
-                throw InputError(name, 0, "WAV 'fmt ' chunk is truncated");
+                throw core::InputError(name, 0, "WAV 'fmt ' chunk is truncated");
             }
             format = le16(d, body);
             channels = le16(d, body + 2);
@@ -79,23 +72,24 @@ PcmAudio readWav(const std::filesystem::path& path) {
         at = body + size + (size & 1);
     }
     if (!haveFormat) {
-        throw InputError(name, 0, "WAV file has no 'fmt ' chunk");
+        throw core::InputError(name, 0, "WAV file has no 'fmt ' chunk");
     }
     if (format != 1 || bits != 16) {
-        throw InputError(name, 0,
-                         "unsupported WAV encoding (format " + std::to_string(format) + ", " +
-                             std::to_string(bits) + " bit); expected 16-bit PCM");
+        throw core::InputError(name, 0,
+                               "unsupported WAV encoding (format " + std::to_string(format) + ", " +
+                                   std::to_string(bits) + " bit); expected 16-bit PCM");
     }
     if (channels != 1 && channels != 2) {
-        throw InputError(name, 0,
-                         "unsupported WAV channel count " + std::to_string(channels) +
-                             "; expected mono or stereo");
+        throw core::InputError(name, 0,
+                               "unsupported WAV channel count " + std::to_string(channels) +
+                                   "; expected mono or stereo");
     }
     if (rate < 4000 || rate > 192000) {
-        throw InputError(name, 0, "implausible WAV sample rate " + std::to_string(rate) + " Hz");
+        throw core::InputError(name, 0,
+                               "implausible WAV sample rate " + std::to_string(rate) + " Hz");
     }
     if (dataAt == 0) {
-        throw InputError(name, 0, "WAV file has no 'data' chunk");
+        throw core::InputError(name, 0, "WAV file has no 'data' chunk");
     }
     PcmAudio audio;
     audio.sampleRate = static_cast<int>(rate);
@@ -129,16 +123,7 @@ void writeWav(const std::filesystem::path& path, int sampleRate,
     for (const int16_t s : samples) {
         put16(d, static_cast<uint16_t>(s));
     }
-    auto temporary = path;
-    temporary += ".partial";
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out.write(d.data(), static_cast<std::streamsize>(d.size()));
-        if (!out) {
-            throw std::runtime_error("cannot write " + path.string());
-        }
-    }
-    std::filesystem::rename(temporary, path);
+    core::writeFileAtomically(path, d);
 }
 
-}  // namespace rosto::tts
+}  // namespace rosto::tts_bridge

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace rosto {
+namespace rosto::synth {
 
 // 8-bit RGBA, straight (not premultiplied) alpha, rows packed top to bottom.
 struct RgbaImage {
@@ -37,4 +37,4 @@ struct Point2 {
     double y = 0;
 };
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -11,7 +11,7 @@
 #include "rosto/synth/image.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 inline constexpr int kImageBaseFormatVersion = 1;
 inline constexpr const char* kManifestName = "manifest.txt";
@@ -52,4 +52,4 @@ std::vector<std::string> validateImageBase(const ImageBase& base, const Phonetic
 void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
                    const std::filesystem::path& dir);
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -8,7 +8,7 @@
 
 #include "rosto/synth/image.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 using Contour = std::vector<Point2>;  // closed polygon, vertices in order, pixel coordinates
 
@@ -22,4 +22,4 @@ GreyImage buildMask(int width, int height, const Contour& inner, const Contour& 
 bool insideContour(const Contour& c, Point2 p);
 double distanceToContour(const Contour& c, Point2 p);
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rosto {
+namespace rosto::synth {
 
 enum class VisemeClass { Rest, Consonant, Vowel };
 enum class SegmentKind { Silence, Consonant, Vowel };
@@ -99,4 +99,4 @@ class PhoneticTables {
     std::pair<ContextClass, ContextClass> loneContext_{ContextClass::Pause, ContextClass::A};
 };
 
-}  // namespace rosto
+}  // namespace rosto::synth

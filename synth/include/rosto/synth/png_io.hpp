@@ -6,7 +6,7 @@
 
 #include "rosto/synth/image.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 // Throws InputError naming the file when it is missing or not a readable PNG.
 RgbaImage readPngRgba(const std::filesystem::path& path);
@@ -21,4 +21,4 @@ void writePng(const std::filesystem::path& path, const RgbaImage& image,
               PngCompression compression = PngCompression::Small);
 void writePng(const std::filesystem::path& path, const GreyImage& image);
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -8,7 +8,7 @@
 
 #include "rosto/synth/image.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 class RbfWarp {
   public:
@@ -28,4 +28,4 @@ class RbfWarp {
     double b_[3] = {0, 0, 0};
 };
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -12,7 +12,7 @@
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/viseme_track.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 // 3s² − 2s³: zero velocity at both key poses.
 double hermiteEase(double s);
@@ -62,4 +62,4 @@ class Renderer {
     std::vector<uint16_t> mouth_;           // crop-sized
 };
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "rosto/core/log.hpp"
 #include "rosto/synth/transcription.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 struct SpokenWord {
     size_t textOffset = 0;  // bytes into Utterance::text (for captions)
@@ -31,9 +32,6 @@ struct Utterance {
     }
 };
 
-// Called with non-fatal problems (an unknown phoneme, dropped characters); the caller logs them.
-using WarningSink = std::function<void(const std::string&)>;
-
 // Thrown when synthesis was stopped through the stop token.
 struct SpeechCancelled : std::runtime_error {
     SpeechCancelled() : std::runtime_error("speech synthesis cancelled") {}
@@ -47,4 +45,4 @@ class SpeechSource {
     virtual Utterance speak(const std::string& text, std::stop_token stop = {}) = 0;
 };
 
-}  // namespace rosto
+}  // namespace rosto::synth

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rosto {
+namespace rosto::synth {
 
 struct TimedPhone {
     std::string symbol;  // as written in the source ("#" for silence)
@@ -35,8 +35,6 @@ Transcription parsePlainPhones(std::string_view content, const std::string& sour
 // named "phones" or "phone" (any case), else the first interval tier. Empty labels are silence.
 Transcription parseTextGrid(std::string_view content, const std::string& source);
 
-// Reads a whole file (or standard input for "-") as bytes; throws InputError if unreadable.
-std::string readInputFile(const std::string& path);
 std::string displayName(const std::string& path);  // "<stdin>" for "-"
 
-}  // namespace rosto
+}  // namespace rosto::synth

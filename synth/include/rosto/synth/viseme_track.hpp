@@ -9,7 +9,7 @@
 #include "rosto/synth/phonetic_tables.hpp"
 #include "rosto/synth/transcription.hpp"
 
-namespace rosto {
+namespace rosto::synth {
 
 // Which rule decided a phone's viseme (shown by `rosto visemes --explain`).
 enum class ContextRule {
@@ -72,4 +72,4 @@ VisemeTrack buildVisemeTrack(const Transcription& t, const PhoneticTables& table
 VisemeTrack interruptedAt(const VisemeTrack& track, double atMs, VisemeId rest,
                           double rampMs = 120);
 
-}  // namespace rosto
+}  // namespace rosto::synth

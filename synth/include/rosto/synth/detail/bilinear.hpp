@@ -12,7 +12,7 @@
 #include <emmintrin.h>
 #endif
 
-namespace rosto::detail {
+namespace rosto::synth::detail {
 
 // Writes R, G, B, A as value × 256 (8 fractional bits). `row0`/`row1` point at the two rows,
 // x0/x1 are byte offsets of the two columns (x1 = x0 + 4 except at the right edge).
@@ -63,4 +63,4 @@ inline void bilinear(const uint8_t* row0, const uint8_t* row1, int x0, int x1, u
 #endif
 }
 
-}  // namespace rosto::detail
+}  // namespace rosto::synth::detail

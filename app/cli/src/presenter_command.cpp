@@ -1,0 +1,57 @@
+// rosto make-presenter: draws the built-in presenter's image base (run by the build).
+
+#include <memory>
+#include <system_error>
+
+#include "commands.hpp"
+#include "data_paths.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/presenter/presenter.hpp"
+
+namespace rosto::cli {
+
+void addMakePresenterCommand(CLI::App& app, const Io& io) {
+    struct Options {
+        std::string out;
+        std::string postures;
+        std::string tables;
+        double scale = 1;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "make-presenter", "draw the built-in presenter's image base into a folder");
+    command->add_option("--out", o->out, "a new or empty folder for the image base")
+        ->type_name("DIR")
+        ->required();
+    command
+        ->add_option("--postures", o->postures,
+                     "the posture table to draw (default: the data folder's "
+                     "presenter/postures.txt)")
+        ->type_name("FILE");
+    command
+        ->add_option("--scale", o->scale,
+                     "size relative to the 600x800 design (the kiosk draws it at the size shown)")
+        ->check(CLI::Range(0.25, 4.0));
+    addTablesOption(*command, o->tables);
+    command->callback([o, &io] {
+        const std::filesystem::path dir = o->out;
+        std::error_code ec;
+        if (std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec)) {
+            throw core::InputError(dir.string(), 0,
+                                   "make-presenter: the folder is not empty; refusing to "
+                                   "overwrite it");
+        }
+        const synth::PhoneticTables tables = loadTables(o->tables);
+        const auto postures =
+            presenter::loadPostures(o->postures.empty() ? requireConfigDir() / kPosturesRelativePath
+                                                        : std::filesystem::path(o->postures),
+                                    tables);
+        const synth::ImageBase base =
+            presenter::makePresenter(tables, postures, presenter::PresenterSize{o->scale});
+        synth::saveImageBase(base, tables, dir);
+        io.out << "presenter written to " << dir.string() << " (" << tables.visemes().size()
+               << " visemes, " << base.face.width << "x" << base.face.height << " face)\n";
+    });
+}
+
+}  // namespace rosto::cli

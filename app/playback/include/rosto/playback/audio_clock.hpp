@@ -1,0 +1,59 @@
+#pragma once
+
+// What the sync loop needs of an audio output: start an utterance, stop it (barge-in), and the
+// time being heard, which is the master clock the face follows. The PortAudio player is one
+// implementation (audio_output); WallClockAudio, silent, is another.
+
+#include "rosto/core/clock.hpp"
+#include "rosto/synth/speech.hpp"
+
+namespace rosto::playback {
+
+// A stop fades the sound out over this much audio, then silence.
+inline constexpr double kStopFadeMs = 10;
+
+class AudioClock {
+  public:
+    virtual ~AudioClock() = default;
+    // Starts playing (returns at once). The utterance must outlive the playback.
+    virtual void play(const synth::Utterance& utterance) = 0;
+    // Barge-in: silence within kStopFadeMs of audio plus the output latency.
+    virtual void stop() = 0;
+    // Milliseconds into the utterance being heard now; never runs backwards.
+    virtual double heardMs() = 0;
+    // Everything (or, after stop(), the fade) has been heard.
+    virtual bool finished() = 0;
+    // Where the stop took effect, in ms into the utterance (after stop()).
+    virtual double stoppedAtMs() const = 0;
+    // True when no sound is heard and the time is the wall clock's.
+    virtual bool usingWallClock() const = 0;
+};
+
+// Silent playback whose time runs on a clock: for captions-only kiosks, tests, and for a player
+// whose device was lost mid-utterance (continueFrom).
+class WallClockAudio : public AudioClock {
+  public:
+    explicit WallClockAudio(core::Clock clock = core::steadySeconds);
+
+    void play(const synth::Utterance& utterance) override;
+    void stop() override;
+    double heardMs() override;
+    bool finished() override;
+    double stoppedAtMs() const override { return stopMs_; }
+    bool usingWallClock() const override { return true; }
+
+    // Goes on with an utterance of `durationMs` from `fromMs`, as of now.
+    void continueFrom(double durationMs, double fromMs);
+
+  private:
+    double endMs() const;
+
+    core::Clock clock_;
+    double startedAt_ = 0;  // clock_() when playing (re)started
+    double fromMs_ = 0;     // utterance time at startedAt_
+    double durationMs_ = 0;
+    bool stopped_ = false;
+    double stopMs_ = 0;
+};
+
+}  // namespace rosto::playback

@@ -1,0 +1,25 @@
+#pragma once
+
+// Between Cairo surfaces and the renderer's RGBA images (Cairo's ARGB32 is native-endian
+// premultiplied; everything here is opaque, so a swizzle is enough).
+
+#include <cairo.h>
+
+#include <memory>
+
+#include "rosto/synth/image.hpp"
+
+namespace rosto::presenter {
+
+using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+Surface makeSurface(int width, int height);
+Context makeContext(cairo_surface_t* surface);
+
+// The region (x0, y0, w, h) of `image` as a Cairo surface.
+Surface toSurface(const synth::RgbaImage& image, int x0, int y0, int w, int h);
+// A whole (opaque) surface as an RGBA image.
+synth::RgbaImage toImage(cairo_surface_t* surface);
+
+}  // namespace rosto::presenter

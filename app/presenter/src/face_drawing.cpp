@@ -1,0 +1,644 @@
+// The built-in presenter, drawn with Cairo: one function draws the whole face for a posture, so
+// lighting and skin are the same in the base face and in every viseme, and the crops blend back
+// without seams. No outlines and no flat fills: every surface is a gradient, every feature edge
+// soft shading. Coordinates are those of the 600x800 design; callers scale the context.
+
+#include "face_drawing.hpp"
+
+#include "rosto/presenter/presenter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rosto::presenter {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLipLineY = 548;
+constexpr double kChinY = 652;
+constexpr double kMouthHalfWidth = 64;  // px at rest
+constexpr double kAperture = 44;        // lip opening of [a], px
+constexpr double kJawDrop = 24;         // chin travel of [a], px (the collar starts 20 px below)
+constexpr double kUpperLip = 12;        // lip heights at the centre, px
+constexpr double kLowerLip = 15;
+
+struct Rgb {
+    double r, g, b;
+};
+
+// Skin and other colours of the presenter, under a key light from the upper left.
+constexpr Rgb kSkinLight{0.93, 0.77, 0.65};
+constexpr Rgb kSkin{0.86, 0.66, 0.54};
+constexpr Rgb kSkinShade{0.68, 0.47, 0.38};
+constexpr Rgb kSkinDeep{0.52, 0.34, 0.28};
+constexpr Rgb kHair{0.16, 0.10, 0.07};
+constexpr Rgb kHairLight{0.33, 0.22, 0.15};
+
+struct Stop {
+    double at;
+    Rgb c;
+    double a;
+};
+
+void addStops(cairo_pattern_t* p, std::initializer_list<Stop> stops) {
+    for (const auto& s : stops) {
+        cairo_pattern_add_color_stop_rgba(p, s.at, s.c.r, s.c.g, s.c.b, s.a);
+    }
+}
+
+void fillRadial(cairo_t* cr, double x, double y, double r0, double r1,
+                std::initializer_list<Stop> stops, double fx = 0, double fy = 0) {
+    cairo_pattern_t* p = cairo_pattern_create_radial(x + fx, y + fy, r0, x, y, r1);
+    addStops(p, stops);
+    cairo_set_source(cr, p);
+    cairo_fill_preserve(cr);
+    cairo_pattern_destroy(p);
+}
+
+void fillLinear(cairo_t* cr, double x0, double y0, double x1, double y1,
+                std::initializer_list<Stop> stops) {
+    cairo_pattern_t* p = cairo_pattern_create_linear(x0, y0, x1, y1);
+    addStops(p, stops);
+    cairo_set_source(cr, p);
+    cairo_fill_preserve(cr);
+    cairo_pattern_destroy(p);
+}
+
+// A soft elliptical spot of colour fading to nothing: shading without edges.
+void softSpot(cairo_t* cr, double x, double y, double rx, double ry, Rgb c, double alpha) {
+    cairo_save(cr);
+    cairo_translate(cr, x, y);
+    cairo_scale(cr, rx, ry);
+    cairo_new_path(cr);
+    cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
+    cairo_pattern_t* p = cairo_pattern_create_radial(0, 0, 0, 0, 0, 1);
+    addStops(p, {{0, c, alpha}, {0.55, c, alpha * 0.55}, {1, c, 0}});
+    cairo_set_source(cr, p);
+    cairo_fill(cr);
+    cairo_pattern_destroy(p);
+    cairo_restore(cr);
+}
+
+// Deterministic pseudo-random numbers for hair strands and brow hairs.
+struct Lcg {
+    uint32_t state;
+    double next() {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<double>(state >> 8) / 16777216.0;
+    }
+};
+
+double smoothstep(double e) {
+    e = std::clamp(e, 0.0, 1.0);
+    return e * e * (3 - 2 * e);
+}
+
+// The jaw carries the chin down; the effect fades towards the cheeks so the face outline beside
+// the crop never moves.
+synth::Point2 jawDeform(synth::Point2 p, double jawDrop) {
+    const double vertical = smoothstep((p.y - 555) / (kChinY - 555));
+    const double dx = (p.x - kCentreX) / 105;
+    const double horizontal = std::max(0.0, 1 - dx * dx);
+    return {p.x, p.y + jawDrop * vertical * horizontal};
+}
+
+void headPath(cairo_t* cr, double jawDrop) {
+    // Right half, top to chin, as cubic segments; the left half is its mirror.
+    const synth::Point2 right[] = {{395, 112}, {468, 190}, {470, 320}, {474, 430},   {464, 510},
+                                   {436, 565}, {406, 620}, {356, 650}, {300, kChinY}};
+    const auto d = [&](synth::Point2 p) { return jawDeform(p, jawDrop); };
+    cairo_new_path(cr);
+    cairo_move_to(cr, 300, 112);
+    for (int i = 0; i < 9; i += 3) {
+        const synth::Point2 a = d(right[i]), b = d(right[i + 1]), c = d(right[i + 2]);
+        cairo_curve_to(cr, a.x, a.y, b.x, b.y, c.x, c.y);
+    }
+    for (int i = 7; i >= 0; i -= 3) {
+        const auto mirror = [&](int k) { return d(synth::Point2{600 - right[k].x, right[k].y}); };
+        const synth::Point2 a = mirror(i), b = mirror(i - 1);
+        const synth::Point2 c = i - 2 >= 0 ? mirror(i - 2) : synth::Point2{300, 112};
+        cairo_curve_to(cr, a.x, a.y, b.x, b.y, c.x, c.y);
+    }
+    cairo_close_path(cr);
+}
+
+void drawBackground(cairo_t* cr) {
+    cairo_rectangle(cr, 0, 0, 600, 800);
+    fillLinear(cr, 0, 0, 0, 800, {{0, {0.80, 0.84, 0.88}, 1}, {1, {0.56, 0.62, 0.69}, 1}});
+    cairo_new_path(cr);
+    softSpot(cr, 260, 300, 330, 330, {0.93, 0.95, 0.97}, 0.55);
+}
+
+void drawBody(cairo_t* cr) {
+    // blazer
+    cairo_new_path(cr);
+    cairo_move_to(cr, -20, 800);
+    cairo_curve_to(cr, -10, 730, 60, 706, 190, 690);
+    cairo_curve_to(cr, 240, 684, 262, 700, 300, 766);
+    cairo_curve_to(cr, 338, 700, 360, 684, 410, 690);
+    cairo_curve_to(cr, 540, 706, 610, 730, 620, 800);
+    cairo_close_path(cr);
+    fillLinear(
+        cr, 0, 680, 600, 800,
+        {{0, {0.16, 0.20, 0.31}, 1}, {0.5, {0.11, 0.14, 0.23}, 1}, {1, {0.07, 0.09, 0.15}, 1}});
+    cairo_new_path(cr);
+    // shirt collar
+    cairo_move_to(cr, 238, 698);
+    cairo_curve_to(cr, 262, 708, 282, 736, 300, 776);
+    cairo_curve_to(cr, 318, 736, 338, 708, 362, 698);
+    cairo_line_to(cr, 350, 684);
+    cairo_line_to(cr, 250, 684);
+    cairo_close_path(cr);
+    fillLinear(cr, 240, 680, 360, 760, {{0, {0.97, 0.97, 0.98}, 1}, {1, {0.80, 0.82, 0.86}, 1}});
+    cairo_new_path(cr);
+}
+
+void drawNeck(cairo_t* cr, double jawDrop) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, 240, 560);
+    cairo_curve_to(cr, 242, 620, 236, 660, 226, 790);
+    cairo_line_to(cr, 374, 790);
+    cairo_curve_to(cr, 364, 660, 358, 620, 360, 560);
+    cairo_close_path(cr);
+    fillLinear(cr, 228, 0, 372, 0,
+               {{0, kSkinDeep, 1}, {0.3, kSkinShade, 1}, {0.6, kSkin, 1}, {1, kSkinDeep, 1}});
+    cairo_new_path(cr);
+    // the collar's shadow on the neck, and the chin's
+    softSpot(cr, 300, 700, 80, 14, {0.30, 0.20, 0.18}, 0.35);
+    softSpot(cr, 300, kChinY + jawDrop + 6, 70, 20, {0.36, 0.22, 0.19}, 0.55);
+}
+
+void drawEars(cairo_t* cr) {
+    for (const double side : {-1.0, 1.0}) {
+        const double x = kCentreX + side * 168;
+        cairo_new_path(cr);
+        cairo_save(cr);
+        cairo_translate(cr, x, 405);
+        cairo_scale(cr, 20, 44);
+        cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
+        cairo_restore(cr);
+        fillRadial(cr, x, 405, 2, 44, {{0, kSkin, 1}, {0.7, kSkinShade, 1}, {1, kSkinDeep, 1}},
+                   -side * 6, -10);
+        cairo_new_path(cr);
+        softSpot(cr, x + side * 4, 408, 9, 24, kSkinDeep, 0.5);
+    }
+}
+
+void drawHairBack(cairo_t* cr) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, 118, 420);
+    cairo_curve_to(cr, 95, 250, 170, 78, 300, 76);
+    cairo_curve_to(cr, 430, 78, 505, 250, 482, 420);
+    cairo_curve_to(cr, 470, 470, 130, 470, 118, 420);
+    cairo_close_path(cr);
+    fillRadial(cr, 270, 200, 20, 300,
+               {{0, kHairLight, 1}, {0.5, kHair, 1}, {1, {0.07, 0.04, 0.03}, 1}}, -30, -40);
+    cairo_new_path(cr);
+}
+
+void drawHeadSkin(cairo_t* cr, double jawDrop) {
+    headPath(cr, jawDrop);
+    fillRadial(cr, 300, 400, 10, 330,
+               {{0, kSkinLight, 1}, {0.45, kSkin, 1}, {0.8, kSkinShade, 1}, {1, kSkinDeep, 1}}, -40,
+               -50);
+    cairo_save(cr);
+    cairo_clip(cr);
+    // Form: the skin turns away from the camera towards the outline. Several wide strokes of
+    // little opacity, clipped inside, make a graded rim instead of an edge.
+    // Opacity is accumulated in an alpha-only group and the colour applied once: many strokes of
+    // low alpha in premultiplied 8-bit colour would drift the hue (towards pink).
+    cairo_push_group_with_content(cr, CAIRO_CONTENT_ALPHA);
+    for (int k = 0; k < 30; ++k) {
+        headPath(cr, jawDrop);
+        cairo_set_source_rgba(cr, 0, 0, 0, 0.016);
+        cairo_set_line_width(cr, 6 + 4.0 * k);
+        cairo_stroke(cr);
+    }
+    cairo_pattern_t* rim = cairo_pop_group(cr);
+    cairo_set_source_rgb(cr, kSkinDeep.r, kSkinDeep.g, kSkinDeep.b);
+    cairo_mask(cr, rim);
+    cairo_pattern_destroy(rim);
+    // the side away from the light, temples, cheeks, under the cheekbones
+    softSpot(cr, 470, 430, 70, 220, kSkinDeep, 0.35);
+    softSpot(cr, 130, 430, 55, 200, kSkinDeep, 0.22);
+    softSpot(cr, 215, 475, 48, 34, {0.88, 0.52, 0.48}, 0.16);
+    softSpot(cr, 385, 475, 48, 34, {0.86, 0.50, 0.46}, 0.14);
+    softSpot(cr, 300, 230, 120, 70, kSkinLight, 0.35);  // forehead catches the light
+    softSpot(cr, 225, 440, 50, 30, kSkinLight, 0.25);   // cheekbone highlight
+    cairo_restore(cr);
+    cairo_new_path(cr);
+}
+
+void eyePath(cairo_t* cr, double cx, double cy) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, cx - 31, cy);
+    cairo_curve_to(cr, cx - 15, cy - 19, cx + 15, cy - 19, cx + 31, cy - 1);
+    cairo_curve_to(cr, cx + 15, cy + 12, cx - 15, cy + 12, cx - 31, cy);
+    cairo_close_path(cr);
+}
+
+void drawEye(cairo_t* cr, double cx, double cy, double side, bool closed) {
+    softSpot(cr, cx, cy - 4, 54, 34, {0.52, 0.33, 0.29}, 0.30);              // the socket
+    softSpot(cr, cx + side * 6, cy - 30, 40, 10, kSkinLight, 0.30);          // brow bone
+    softSpot(cr, cx - side * 24, cy + 2, 10, 12, {0.45, 0.28, 0.25}, 0.18);  // towards the nose
+    if (closed) {
+        eyePath(cr, cx, cy);
+        fillLinear(cr, 0, cy - 16, 0, cy + 11,
+                   {{0, kSkinShade, 1}, {0.7, kSkin, 1}, {1, kSkinShade, 1}});
+        cairo_new_path(cr);
+        cairo_move_to(cr, cx - 31, cy);
+        cairo_curve_to(cr, cx - 12, cy + 8, cx + 12, cy + 8, cx + 31, cy - 1);
+        cairo_set_source_rgba(cr, 0.14, 0.08, 0.06, 0.85);
+        cairo_set_line_width(cr, 2.2);
+        cairo_stroke(cr);
+        for (int k = -3; k <= 3; ++k) {
+            const double x = cx + k * 7;
+            cairo_move_to(cr, x, cy + 6 - std::abs(k) * 0.6);
+            cairo_line_to(cr, x + side * 1.5 + k * 0.6, cy + 10 - std::abs(k) * 0.5);
+        }
+        cairo_set_line_width(cr, 1);
+        cairo_set_source_rgba(cr, 0.14, 0.08, 0.06, 0.6);
+        cairo_stroke(cr);
+        return;
+    }
+    eyePath(cr, cx, cy);
+    fillRadial(
+        cr, cx, cy, 2, 34,
+        {{0, {0.97, 0.95, 0.93}, 1}, {0.7, {0.90, 0.86, 0.83}, 1}, {1, {0.74, 0.64, 0.60}, 1}});
+    cairo_save(cr);
+    cairo_clip(cr);
+    const double ix = cx + 1;
+    const double iy = cy + 1;
+    cairo_new_path(cr);
+    cairo_arc(cr, ix, iy, 13.5, 0, 2 * kPi);
+    fillRadial(cr, ix, iy, 3, 13.5,
+               {{0, {0.42, 0.28, 0.15}, 1},
+                {0.55, {0.30, 0.18, 0.09}, 1},
+                {0.85, {0.20, 0.11, 0.06}, 1},
+                {1, {0.10, 0.06, 0.04}, 1}});
+    cairo_new_path(cr);
+    cairo_arc(cr, ix, iy, 4.8, 0, 2 * kPi);
+    cairo_set_source_rgb(cr, 0.04, 0.03, 0.03);
+    cairo_fill(cr);
+    // the upper lid's shadow on the eyeball
+    cairo_rectangle(cr, cx - 32, cy - 17, 64, 30);
+    fillLinear(cr, 0, cy - 14, 0, cy - 2,
+               {{0, {0.25, 0.15, 0.12}, 0.55}, {1, {0.25, 0.15, 0.12}, 0}});
+    cairo_new_path(cr);
+    softSpot(cr, ix - 4, iy - 5, 3.2, 3.2, {1, 1, 1}, 0.95);  // catch light
+    cairo_restore(cr);
+    // upper lash line, crease, lower lid
+    cairo_new_path(cr);
+    cairo_move_to(cr, cx - 31, cy);
+    cairo_curve_to(cr, cx - 15, cy - 19, cx + 15, cy - 19, cx + 31, cy - 1);
+    cairo_set_source_rgba(cr, 0.12, 0.07, 0.05, 0.9);
+    cairo_set_line_width(cr, 2.4);
+    cairo_stroke(cr);
+    cairo_move_to(cr, cx - 29, cy - 7);
+    cairo_curve_to(cr, cx - 12, cy - 25, cx + 14, cy - 25, cx + 31, cy - 8);
+    cairo_set_source_rgba(cr, kSkinDeep.r, kSkinDeep.g, kSkinDeep.b, 0.18);
+    cairo_set_line_width(cr, 4);
+    cairo_stroke(cr);
+    cairo_move_to(cr, cx - 28, cy + 2);
+    cairo_curve_to(cr, cx - 12, cy + 12, cx + 14, cy + 12, cx + 29, cy + 1);
+    cairo_set_source_rgba(cr, 0.45, 0.28, 0.24, 0.35);
+    cairo_set_line_width(cr, 1.2);
+    cairo_stroke(cr);
+}
+
+void drawBrow(cairo_t* cr, double cx, double cy, double side, uint32_t seed) {
+    // A soft band along the brow, fuller towards the nose: strokes of decreasing width whose
+    // opacity adds up in an alpha-only group, then the colour once (no hard edge, no hue drift).
+    cairo_push_group_with_content(cr, CAIRO_CONTENT_ALPHA);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (int k = 0; k < 8; ++k) {
+        const double inner = 1 - k / 8.0;
+        cairo_new_path(cr);
+        cairo_move_to(cr, cx + side * -36, cy - 37 - 2 * inner);
+        cairo_curve_to(cr, cx + side * -18, cy - 49, cx + side * 12, cy - 53,
+                       cx + side * (40 - 12 * (1 - inner)), cy - 44 + 2 * (1 - inner));
+        cairo_set_source_rgba(cr, 0, 0, 0, 0.11);
+        cairo_set_line_width(cr, 1.5 + 1.3 * k);
+        cairo_stroke(cr);
+    }
+    cairo_pattern_t* band = cairo_pop_group(cr);
+    cairo_set_source_rgb(cr, 0.22, 0.14, 0.10);
+    cairo_mask(cr, band);
+    cairo_pattern_destroy(band);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    Lcg rng{seed};
+    for (int i = 0; i < 150; ++i) {
+        const double t = rng.next();
+        const double inner = 1 - t;  // thicker towards the nose
+        const double x = cx + side * (-36 + 76 * t);
+        const double y =
+            cy - 40 - 11 * std::sin(kPi * (0.15 + 0.75 * t)) + (rng.next() - 0.5) * (5 + 3 * inner);
+        const double angle = -side * (0.25 + 0.35 * t) + (rng.next() - 0.5) * 0.3;
+        const double length = 5 + 3 * rng.next();
+        cairo_move_to(cr, x, y);
+        cairo_line_to(cr, x + side * std::cos(angle) * length,
+                      y + std::sin(angle) * length * 0.6 - 1);
+        cairo_set_source_rgba(cr, 0.18, 0.11, 0.08, 0.14 + 0.16 * rng.next());
+        cairo_set_line_width(cr, 0.8 + 0.6 * rng.next());
+        cairo_stroke(cr);
+    }
+}
+
+void drawNose(cairo_t* cr) {
+    for (const double side : {-1.0, 1.0}) {
+        // the sides of the bridge, in shade on the side away from the light
+        softSpot(cr, kCentreX + side * 17, 430, 9, 44, kSkinDeep, side < 0 ? 0.10 : 0.20);
+        softSpot(cr, kCentreX + side * 21, 481, 14, 12, kSkinDeep, 0.22);          // alae
+        softSpot(cr, kCentreX + side * 13, 491, 7.5, 4, {0.28, 0.14, 0.12}, 0.8);  // nostrils
+        softSpot(cr, kCentreX + side * 8, 520, 3.5, 13, kSkinShade, 0.10);  // philtrum ridges
+        // a hint of the nasolabial fold, no line
+        softSpot(cr, kCentreX + side * 58, 528, 7, 30, kSkinDeep, 0.07);
+    }
+    softSpot(cr, 300, 466, 22, 16, {1, 0.95, 0.9}, 0.20);     // tip highlight
+    softSpot(cr, 297, 428, 7, 34, {1, 0.95, 0.9}, 0.14);      // bridge highlight
+    softSpot(cr, 300, 503, 30, 8, {0.40, 0.24, 0.20}, 0.22);  // shadow under the nose
+    softSpot(cr, 300, 522, 7, 10, kSkinShade, 0.10);          // the philtrum's groove
+}
+
+// The front hair: over the forehead with a side parting, down to the temples.
+void hairFrontPath(cairo_t* cr) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, 128, 350);
+    cairo_curve_to(cr, 110, 220, 180, 92, 300, 90);
+    cairo_curve_to(cr, 420, 92, 490, 220, 472, 350);
+    cairo_curve_to(cr, 462, 300, 440, 215, 380, 185);
+    cairo_curve_to(cr, 340, 170, 300, 178, 282, 168);  // the parting
+    cairo_curve_to(cr, 240, 178, 175, 200, 150, 280);
+    cairo_curve_to(cr, 142, 305, 136, 330, 128, 350);
+    cairo_close_path(cr);
+}
+
+void drawHairFront(cairo_t* cr) {
+    // the hair's soft shadow on the forehead, a little below it (the key light is above)
+    cairo_save(cr);
+    cairo_translate(cr, 0, 6);
+    hairFrontPath(cr);
+    cairo_set_source_rgba(cr, 0.30, 0.18, 0.14, 0.25);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    hairFrontPath(cr);
+    fillRadial(cr, 250, 150, 10, 260,
+               {{0, kHairLight, 1}, {0.45, kHair, 1}, {1, {0.06, 0.04, 0.03}, 1}}, -20, -30);
+    // a hairline is never a sharp edge: feather it with thin, faint strokes
+    for (const double width : {7.0, 4.0, 2.0}) {
+        cairo_set_source_rgba(cr, kHair.r, kHair.g, kHair.b, 0.18);
+        cairo_set_line_width(cr, width);
+        cairo_stroke_preserve(cr);
+    }
+    cairo_save(cr);
+    cairo_clip(cr);
+    Lcg rng{7};
+    for (int i = 0; i < 420; ++i) {
+        const double start = rng.next();
+        const double x0 = 282 + (rng.next() - 0.5) * 20;
+        const double y0 = 100 + 70 * rng.next();
+        const double side = start < 0.4 ? -1 : 1;
+        const double reach = 120 + 80 * rng.next();
+        cairo_move_to(cr, x0, y0);
+        cairo_curve_to(cr, x0 + side * reach * 0.5, y0 - 10 + 30 * rng.next(),
+                       x0 + side * reach * 0.9, y0 + 60 + 60 * rng.next(), x0 + side * reach,
+                       y0 + 180 + 80 * rng.next());
+        const double light = rng.next();
+        cairo_set_source_rgba(cr, 0.10 + 0.3 * light, 0.06 + 0.2 * light, 0.04 + 0.12 * light,
+                              0.12 + 0.12 * rng.next());
+        cairo_set_line_width(cr, 0.8 + 1.2 * rng.next());
+        cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    cairo_new_path(cr);
+}
+
+// Lip contours as functions of u in [-1, 1] across the mouth.
+struct Lips {
+    MouthGeometry g;
+    double tU, tL, ap, openHalf, roundness, tuck;
+
+    double line(double u) const { return g.cornerY + (g.lipLineY - g.cornerY) * (1 - u * u); }
+    double envelope(double u) const {
+        const double v = u * g.halfWidth / openHalf;
+        return std::abs(v) >= 1 ? 0 : std::pow(1 - v * v, 0.55 + 0.5 * roundness);
+    }
+    double bow(double u) const {
+        const double a = std::abs(u);
+        return std::pow(1 - u * u, 0.6) * (1 + 0.22 * std::exp(-std::pow((a - 0.3) / 0.15, 2)) -
+                                           0.12 * std::exp(-std::pow(u / 0.1, 2)));
+    }
+    double upperOuter(double u) const { return line(u) - tU * bow(u); }
+    double upperInner(double u) const { return line(u) - 0.25 * ap * envelope(u); }
+    double lowerInner(double u) const { return line(u) + 0.75 * ap * envelope(u); }
+    double lowerOuter(double u) const {
+        return lowerInner(u) + tL * std::pow(1 - u * u, 0.5) * (1 - 0.35 * tuck);
+    }
+    double x(double u) const { return g.centreX + u * g.halfWidth; }
+};
+
+Lips lipsOf(const Posture& p) {
+    Lips l;
+    l.g = mouthGeometry(p);
+    l.tU = kUpperLip * (1 + 0.3 * p.round);
+    l.tL = kLowerLip * (1 + 0.25 * p.round);
+    l.ap = kAperture * p.aperture;
+    l.openHalf = l.g.halfWidth * (0.90 - 0.35 * p.round);
+    l.roundness = p.round;
+    l.tuck = p.tuck;
+    return l;
+}
+
+template <typename Top, typename Bottom>
+void bandPath(cairo_t* cr, const Lips& l, Top top, Bottom bottom, double from = -1, double to = 1) {
+    constexpr int kSteps = 64;
+    cairo_new_path(cr);
+    for (int i = 0; i <= kSteps; ++i) {
+        const double u = from + (to - from) * i / kSteps;
+        (i == 0 ? cairo_move_to : cairo_line_to)(cr, l.x(u), top(u));
+    }
+    for (int i = kSteps; i >= 0; --i) {
+        const double u = from + (to - from) * i / kSteps;
+        cairo_line_to(cr, l.x(u), bottom(u));
+    }
+    cairo_close_path(cr);
+}
+
+void drawMouth(cairo_t* cr, const Posture& p) {
+    const Lips l = lipsOf(p);
+    const MouthGeometry& g = l.g;
+    const double cx = g.centreX;
+    const auto upperInner = [&](double u) { return l.upperInner(u); };
+    const auto lowerInner = [&](double u) { return l.lowerInner(u); };
+    // shadows around the mouth: below the lower lip, the chin's roundness
+    softSpot(cr, cx, g.lowerOuterY + 12, g.halfWidth * 0.7, 9, kSkinDeep, 0.24);
+    softSpot(cr, cx - 4, g.chinY - 32, 40, 24, kSkinLight, 0.2);
+    softSpot(cr, cx, g.upperOuterY - 4, g.halfWidth * 0.9, 6, kSkinShade, 0.12);
+    const double opening = g.lowerInnerY - g.upperInnerY;
+    if (opening > 0.5) {
+        bandPath(cr, l, upperInner, lowerInner);
+        fillRadial(
+            cr, cx, (g.upperInnerY + g.lowerInnerY) / 2, 1, g.halfWidth,
+            {{0, {0.07, 0.02, 0.03}, 1}, {0.6, {0.20, 0.06, 0.07}, 1}, {1, {0.35, 0.12, 0.12}, 1}});
+        cairo_save(cr);
+        cairo_clip(cr);
+        // tongue: its body low in the mouth, its tip raised towards the teeth for [t d n l]
+        const double tongueTop = g.lowerInnerY - opening * (0.25 + 0.6 * p.tip);
+        cairo_new_path(cr);
+        cairo_save(cr);
+        cairo_translate(cr, cx, g.lowerInnerY + opening * 0.15);
+        cairo_scale(cr, l.openHalf * 0.8,
+                    std::max(1.0, g.lowerInnerY + opening * 0.15 - tongueTop));
+        cairo_arc(cr, 0, 0, 1, kPi, 2 * kPi);
+        cairo_restore(cr);
+        cairo_close_path(cr);
+        fillRadial(
+            cr, cx, tongueTop + opening * 0.2, 1, l.openHalf,
+            {{0, {0.80, 0.42, 0.44}, 1}, {0.6, {0.62, 0.27, 0.30}, 1}, {1, {0.40, 0.14, 0.16}, 1}},
+            0, -3);
+        cairo_new_path(cr);
+        // lower teeth
+        if (p.lower > 0) {
+            const double h = 9 * p.lower;
+            bandPath(
+                cr, l, [&](double u) { return l.lowerInner(u) - h * (1 - u * u * 0.6); },
+                lowerInner, -0.6, 0.6);
+            fillLinear(cr, 0, g.lowerInnerY - h, 0, g.lowerInnerY,
+                       {{0, {0.86, 0.84, 0.80}, 1}, {1, {0.66, 0.62, 0.58}, 1}});
+            cairo_new_path(cr);
+        }
+        cairo_restore(cr);
+    }
+    // lips: a faint wider pass first so the vermilion border is soft, then the lips
+    const auto upperOuter = [&](double u) { return l.upperOuter(u); };
+    const auto lowerOuter = [&](double u) { return l.lowerOuter(u); };
+    const Rgb lipUpper{0.66, 0.36, 0.35};
+    const Rgb lipLower{0.76, 0.45, 0.43};
+    bandPath(cr, l, upperOuter, upperInner);
+    cairo_set_source_rgba(cr, lipUpper.r, lipUpper.g, lipUpper.b, 0.35);
+    cairo_set_line_width(cr, 2.2);
+    cairo_stroke_preserve(cr);
+    fillLinear(cr, 0, g.upperOuterY, 0, g.lipLineY,
+               {{0, {0.70, 0.40, 0.38}, 1}, {1, {0.55, 0.28, 0.28}, 1}});
+    cairo_new_path(cr);
+    bandPath(cr, l, lowerInner, lowerOuter);
+    cairo_set_source_rgba(cr, lipLower.r, lipLower.g, lipLower.b, 0.35);
+    cairo_set_line_width(cr, 2.2);
+    cairo_stroke_preserve(cr);
+    fillLinear(cr, 0, g.lowerInnerY, 0, g.lowerOuterY,
+               {{0, {0.62, 0.31, 0.31}, 1}, {0.45, lipLower, 1}, {1, {0.70, 0.41, 0.39}, 1}});
+    cairo_new_path(cr);
+    softSpot(cr, cx - 6, g.lowerInnerY + 0.42 * (g.lowerOuterY - g.lowerInnerY), g.halfWidth * 0.34,
+             4, {1, 0.92, 0.9}, 0.32);
+    softSpot(cr, cx - 12, g.upperOuterY + 4, g.halfWidth * 0.22, 2.2, {1, 0.9, 0.88}, 0.18);
+    // upper teeth, drawn over the lower lip when it is tucked under them ([f v])
+    if (p.upper > 0 && (opening > 0.5 || p.tuck > 0)) {
+        const double h = 12 * p.upper + (p.tuck > 0 ? 4 : 0);
+        cairo_save(cr);
+        if (p.tuck <= 0) {
+            bandPath(cr, l, upperInner, lowerInner);
+            cairo_clip(cr);
+        } else {
+            bandPath(cr, l, upperInner, lowerOuter);
+            cairo_clip(cr);
+        }
+        bandPath(
+            cr, l, upperInner, [&](double u) { return l.upperInner(u) + h * (1 - u * u * 0.5); },
+            -0.72, 0.72);
+        fillLinear(
+            cr, 0, g.upperInnerY, 0, g.upperInnerY + h,
+            {{0, {0.82, 0.80, 0.76}, 1}, {0.3, {0.96, 0.94, 0.90}, 1}, {1, {0.84, 0.81, 0.76}, 1}});
+        cairo_new_path(cr);
+        for (int k = -2; k <= 2; ++k) {
+            const double x = cx + k * 11 + (k > 0 ? 3 : k < 0 ? -3 : 0);
+            if (k == 0) {
+                continue;
+            }
+            cairo_move_to(cr, x, g.upperInnerY);
+            cairo_line_to(cr, x, g.upperInnerY + h);
+        }
+        cairo_move_to(cr, cx, g.upperInnerY);
+        cairo_line_to(cr, cx, g.upperInnerY + h);
+        cairo_set_source_rgba(cr, 0.45, 0.38, 0.34, 0.25);
+        cairo_set_line_width(cr, 0.9);
+        cairo_stroke(cr);
+        cairo_restore(cr);
+    }
+    // where the lips meet, and the corners
+    if (opening <= 0.5) {
+        constexpr int kSteps = 48;
+        cairo_new_path(cr);
+        for (int i = 0; i <= kSteps; ++i) {
+            const double u = -1 + 2.0 * i / kSteps;
+            (i == 0 ? cairo_move_to : cairo_line_to)(cr, l.x(u), l.line(u));
+        }
+        cairo_set_source_rgba(cr, 0.30, 0.12, 0.12, 0.6);
+        cairo_set_line_width(cr, 1.3);
+        cairo_stroke(cr);
+    }
+    for (const double side : {-1.0, 1.0}) {
+        softSpot(cr, cx + side * g.halfWidth, g.cornerY, 8, 5.5, {0.35, 0.17, 0.16}, 0.45);
+    }
+}
+
+}  // namespace
+
+void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed) {
+    const double jawDrop = mouthGeometry(posture).jawDrop;
+    drawBackground(cr);
+    drawNeck(cr, jawDrop);
+    drawBody(cr);
+    drawHairBack(cr);
+    drawEars(cr);
+    drawHeadSkin(cr, jawDrop);
+    drawEye(cr, 228, 388, -1, eyesClosed);
+    drawEye(cr, 372, 388, 1, eyesClosed);
+    drawBrow(cr, 228, 388, -1, 11);
+    drawBrow(cr, 372, 388, 1, 23);
+    drawNose(cr);
+    drawMouth(cr, posture);
+    drawHairFront(cr);
+}
+
+double jawOutlineY(double x, double jawDrop) {
+    const synth::Point2 p0{436, 565}, c1{406, 620}, c2{356, 650}, p3{300, kChinY};
+    const double target = x < kCentreX ? 600 - x : x;
+    synth::Point2 previous = jawDeform(p0, jawDrop);
+    for (int i = 1; i <= 400; ++i) {
+        const double t = i / 400.0;
+        const double a = (1 - t) * (1 - t) * (1 - t), b = 3 * t * (1 - t) * (1 - t),
+                     c = 3 * t * t * (1 - t), d = t * t * t;
+        const synth::Point2 q = jawDeform(
+            {a * p0.x + b * c1.x + c * c2.x + d * p3.x, a * p0.y + b * c1.y + c * c2.y + d * p3.y},
+            jawDrop);
+        if ((previous.x - target) * (q.x - target) <= 0 && previous.x != q.x) {
+            const double f = (target - previous.x) / (q.x - previous.x);
+            return previous.y + f * (q.y - previous.y);
+        }
+        previous = q;
+    }
+    return previous.y;
+}
+
+MouthGeometry mouthGeometry(const Posture& p) {
+    MouthGeometry g;
+    g.centreX = kCentreX;
+    g.lipLineY = kLipLineY;
+    // Proportions of an adult face about 140 mm wide drawn 400 px wide (2.9 px/mm).
+    g.halfWidth = kMouthHalfWidth * p.width;
+    g.jawDrop = kJawDrop * p.jaw;
+    g.cornerY = kLipLineY + 4 * p.jaw;
+    g.chinY = kChinY + g.jawDrop;
+    const double tU = kUpperLip * (1 + 0.3 * p.round);
+    const double tL = kLowerLip * (1 + 0.25 * p.round);
+    const double ap = kAperture * p.aperture;
+    const double bow0 = 1 + 0.22 * std::exp(-4.0) - 0.12;  // the cupid's bow at the centre
+    g.upperInnerY = kLipLineY - 0.25 * ap;
+    g.lowerInnerY = kLipLineY + 0.75 * ap;
+    g.upperOuterY = kLipLineY - tU * bow0;
+    g.lowerOuterY = g.lowerInnerY + tL * (1 - 0.35 * p.tuck);
+    return g;
+}
+
+}  // namespace rosto::presenter

@@ -1,0 +1,110 @@
+// The built-in presenter's image base: the face drawn for every posture at the size asked for,
+// cropped to the mouth-and-chin box, with the anchors and the mask taken from the same geometry.
+
+#include "rosto/presenter/presenter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "cairo_image.hpp"
+#include "face_drawing.hpp"
+#include "rosto/synth/mask.hpp"
+
+namespace rosto::presenter {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+synth::RgbaImage render(const Posture& posture, bool eyesClosed, const PresenterSize& size) {
+    const Surface surface = makeSurface(size.faceWidth(), size.faceHeight());
+    {
+        const Context cr = makeContext(surface.get());
+        cairo_scale(cr.get(), size.faceWidth() / kDesignWidth, size.faceHeight() / kDesignHeight);
+        drawFace(cr.get(), posture, eyesClosed);  // the backdrop makes every pixel opaque
+    }
+    return toImage(surface.get());
+}
+
+synth::RgbaImage cropOf(const synth::RgbaImage& image, int x0, int y0, int w, int h) {
+    synth::RgbaImage out(w, h);
+    for (int y = 0; y < h; ++y) {
+        std::memcpy(out.at(0, y), image.at(x0, y0 + y), static_cast<size_t>(w) * 4);
+    }
+    return out;
+}
+
+synth::Contour ellipse(double cx, double cy, double rx, double ry) {
+    synth::Contour c;
+    for (int i = 0; i < 128; ++i) {
+        const double a = 2 * kPi * i / 128;
+        c.push_back({cx + rx * std::cos(a), cy + ry * std::sin(a)});
+    }
+    return c;
+}
+
+}  // namespace
+
+int PresenterSize::scaled(double designPixels) const {
+    return static_cast<int>(std::lround(designPixels * scale));
+}
+
+PresenterSize PresenterSize::fitting(int width, int height) {
+    const double scale = std::min(width / kDesignWidth, height / kDesignHeight);
+    return {std::max(0.25, std::floor(scale * 1000) / 1000)};
+}
+
+synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
+                               const std::vector<Posture>& postures, const PresenterSize& size) {
+    const double s = size.scale;
+    synth::ImageBase base;
+    base.presenter = "Ana (built-in presenter)";
+    base.source = "drawn by rosto make-presenter from config/presenter/postures.txt";
+    base.consent = "Synthetic face drawn by program; no real person is depicted. CC0 1.0.";
+    // P1-P5 of the method; J1, J2 on the jaw outline, which moves with the jaw; E1-E6 fixed on the
+    // crop's border so that the warp leaves the edges (collar, cheeks) where they are.
+    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2",
+                        "E1", "E2", "E3", "E4", "E5", "E6"};
+    base.cropX = size.cropX();
+    base.cropY = size.cropY();
+    base.face = render(postures[tables.restViseme()], false, size);
+    const synth::RgbaImage closed = render(postures[tables.restViseme()], true, size);
+    base.eyesX = size.scaled(170);
+    base.eyesY = size.scaled(330);
+    base.eyesClosed = cropOf(closed, base.eyesX, base.eyesY, size.scaled(260), size.scaled(95));
+    // The mask covers mouth, jaw and chin: everything a posture changes lies inside CI.
+    const double cx = size.cropWidth() / 2.0;
+    base.mask =
+        synth::buildMask(size.cropWidth(), size.cropHeight(), ellipse(cx, 138 * s, 100 * s, 92 * s),
+                         ellipse(cx, 135 * s, 129 * s, 124 * s));
+    const double ox = size.cropX();
+    const double oy = size.cropY();
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(tables.visemes().size()); ++v) {
+        const Posture& p = postures[v];
+        synth::MouthImage m;
+        m.image = cropOf(render(p, false, size), size.cropX(), size.cropY(), size.cropWidth(),
+                         size.cropHeight());
+        const MouthGeometry g = mouthGeometry(p);
+        const auto at = [&](double x, double y) { return synth::Point2{x * s - ox, y * s - oy}; };
+        // P3 is the presenter's right corner: the image's left.
+        m.anchors = {at(g.centreX, g.upperOuterY),
+                     at(g.centreX, g.lowerOuterY),
+                     at(g.centreX - g.halfWidth, g.cornerY),
+                     at(g.centreX + g.halfWidth, g.cornerY),
+                     at(g.centreX, g.chinY),
+                     at(kCentreX - 80, jawOutlineY(kCentreX - 80, g.jawDrop)),
+                     at(kCentreX + 80, jawOutlineY(kCentreX + 80, g.jawDrop))};
+        const double w = size.cropWidth() - 1;
+        const double h = size.cropHeight() - 1;
+        for (const synth::Point2 e :
+             {synth::Point2{0, 0}, synth::Point2{w, 0}, synth::Point2{0, h * 0.55},
+              synth::Point2{w, h * 0.55}, synth::Point2{0, h}, synth::Point2{w, h}}) {
+            m.anchors.push_back(e);
+        }
+        base.mouths.push_back(std::move(m));
+    }
+    return base;
+}
+
+}  // namespace rosto::presenter

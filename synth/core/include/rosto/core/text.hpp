@@ -1,0 +1,45 @@
+#pragma once
+
+// Small text helpers shared by the parsers: line splitting, UTF-8 checks, number parsing,
+// formatting.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rosto::core::text {
+
+struct Line {
+    int number;             // 1-based
+    std::string_view text;  // without the line terminator (LF, CRLF or CR)
+};
+
+// Splits on LF, CRLF or lone CR; a final line without terminator is kept.
+std::vector<Line> splitLines(std::string_view content);
+
+// The lines of a data file that carry a statement: trimmed, without blank lines and without
+// whole-line comments starting with ';'.
+std::vector<Line> statementLines(std::string_view content);
+
+// Splits on ASCII blanks (space, tab, vertical tab, form feed).
+std::vector<std::string_view> splitFields(std::string_view line);
+
+std::string_view trim(std::string_view s);
+
+// Returns the byte offset of the first invalid UTF-8 sequence, or nullopt when valid.
+std::optional<size_t> findInvalidUtf8(std::string_view s);
+
+// Decodes a file's bytes into UTF-8: strips a UTF-8 BOM, converts UTF-16 LE/BE text that starts
+// with a BOM (Praat writes TextGrids with IPA that way). Throws InputError naming `source` when
+// the bytes are not valid text.
+std::string decodeTextFile(std::string_view bytes, const std::string& source);
+
+// Strict decimal: digits with an optional fractional part ("85", "85.5", "0.25").
+// Rejects signs, exponents, commas, "inf", "nan" and empty strings.
+std::optional<double> parseDecimal(std::string_view s);
+
+// Formats milliseconds with at most three decimals and no trailing zeros ("85", "85.5").
+std::string formatMs(double ms);
+
+}  // namespace rosto::core::text

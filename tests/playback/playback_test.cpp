@@ -1,0 +1,129 @@
+// The sync loop against a fake clock, with the silent WallClockAudio as its audio clock.
+
+#include "rosto/playback/playback.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "rosto/synth/phonetic_tables.hpp"
+#include "support/synthetic_base.hpp"
+
+namespace rosto::playback {
+namespace {
+
+synth::Utterance tone(double seconds, int rate = 22050) {
+    synth::Utterance u;
+    u.sampleRate = rate;
+    u.samples.assign(static_cast<size_t>(seconds * rate), 1000);
+    return u;
+}
+
+// A frame sink that hands each frame to a function.
+struct SinkTo : FrameSink {
+    explicit SinkTo(std::function<void(const synth::RgbaImage&)> f) : take(std::move(f)) {}
+    void present(const synth::RgbaImage& mouth) override { take(mouth); }
+    std::function<void(const synth::RgbaImage&)> take;
+};
+
+TEST(WallClockAudio, RunsOnItsClockStopsWithAFadeAndResumesWhereTold) {
+    double now = 5.0;
+    WallClockAudio audio([&] { return now; });
+    const synth::Utterance u = tone(1.0);
+    audio.play(u);
+    EXPECT_DOUBLE_EQ(audio.heardMs(), 0);
+    now += 0.25;
+    EXPECT_NEAR(audio.heardMs(), 250, 1e-9);
+    EXPECT_FALSE(audio.finished());
+    audio.stop();
+    EXPECT_NEAR(audio.stoppedAtMs(), 250, 1e-9);
+    now += 1.0;
+    EXPECT_NEAR(audio.heardMs(), 250 + kStopFadeMs, 1e-9);
+    EXPECT_TRUE(audio.finished());
+    audio.continueFrom(1000, 900);
+    EXPECT_NEAR(audio.heardMs(), 900, 1e-9);
+    now += 0.5;
+    EXPECT_NEAR(audio.heardMs(), 1000, 1e-9);
+    EXPECT_TRUE(audio.finished());
+}
+
+// The sync loop against a fake clock (no device: the wall clock is the audio clock here).
+class SyncLoop : public ::testing::Test {
+  protected:
+    synth::VisemeTrack trackOf(std::vector<synth::TimedPhone> phones) {
+        synth::Transcription t;
+        t.phones = std::move(phones);
+        return synth::buildVisemeTrack(t, tables);
+    }
+
+    const synth::PhoneticTables tables = synth::PhoneticTables::load(
+        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    const synth::ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+    double fakeNow = 50.0;
+    WallClockAudio player{[this] { return fakeNow; }};
+};
+
+TEST_F(SyncLoop, FramesAreRenderedForTheMomentTheyAreShown) {
+    const synth::Utterance u = tone(1.0);
+    const synth::VisemeTrack track =
+        trackOf({{"p", 0, 300, 0}, {"a", 300, 400, 0}, {"#", 700, 300, 0}});
+    // Rendering takes 4 ms of the 16.7 ms between refreshes: a frame computed "now" would be late.
+    int shown = 0;
+    SinkTo sink([&](const synth::RgbaImage&) { ++shown; });
+    const auto stats =
+        playWithFace(u, track, base, tables.restViseme(), player, {}, &sink,
+                     {[&] { return fakeNow; },
+                      [&](double until) { fakeNow = std::max(fakeNow + 0.004, until); }});
+    EXPECT_GT(shown, 55);
+    EXPECT_GT(stats.frames, 55);
+    EXPECT_NEAR(stats.meanLagMs, 0, 0.5);
+    EXPECT_LE(std::abs(stats.worstLagMs), 1.0);
+    EXPECT_TRUE(stats.withinAtsc());
+}
+
+TEST_F(SyncLoop, BargeInSilencesAndTheMouthMorphsToRest) {
+    const synth::Utterance u = tone(2.0);
+    const synth::VisemeTrack track =
+        trackOf({{"m", 0, 200, 0}, {"a", 200, 1600, 0}, {"#", 1800, 200, 0}});
+    std::vector<synth::RgbaImage> frames;
+    std::vector<double> at;
+    const double start = fakeNow;
+    PlaybackOptions options;
+    options.bargeInAtMs = 600;  // while the mouth opens for the long [a]
+    SinkTo sink([&](const synth::RgbaImage& f) {
+        frames.push_back(f);
+        at.push_back((fakeNow - start) * 1000);
+    });
+    playWithFace(
+        u, track, base, tables.restViseme(), player, options, &sink,
+        {[&] { return fakeNow; }, [&](double until) { fakeNow = std::max(fakeNow, until); }});
+    // audio stopped at the barge-in, and the whole show ended long before the 2 s utterance
+    EXPECT_NEAR(player.stoppedAtMs(), 600, 20);
+    EXPECT_LT(at.back(),
+              600 + 60 + 120 + 40);  // finish the movement, morph to rest, a frame or two
+    // no snap: consecutive frames stay close, and the last one is the rest pose
+    synth::Renderer renderer(base);
+    synth::RgbaImage rest;
+    synth::Pose restPose;
+    restPose.from = restPose.to = tables.restViseme();
+    restPose.anchors = base.mouths[tables.restViseme()].anchors;
+    renderer.renderMouth(restPose, rest);
+    const auto difference = [](const synth::RgbaImage& a, const synth::RgbaImage& b) {
+        double sum = 0;
+        for (size_t i = 0; i < a.pixels.size(); ++i) {
+            sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+        }
+        return sum / static_cast<double>(a.pixels.size());
+    };
+    double largestStep = 0;
+    for (size_t i = 1; i < frames.size(); ++i) {
+        largestStep = std::max(largestStep, difference(frames[i - 1], frames[i]));
+    }
+    const double restToOpen = difference(frames[frames.size() / 2], rest);
+    EXPECT_LT(largestStep, 0.35 * std::max(restToOpen, 1.0)) << "a frame jumped";
+    EXPECT_LT(difference(frames.back(), rest), 0.5);
+}
+
+}  // namespace
+}  // namespace rosto::playback

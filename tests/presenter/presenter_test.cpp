@@ -1,0 +1,201 @@
+// The built-in presenter: loads like any base, its geometry follows the posture table, and it is
+// reproduced byte for byte.
+
+#include "rosto/presenter/presenter.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "rosto/core/error.hpp"
+#include "rosto/synth/image_base.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::presenter {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const synth::PhoneticTables& tables() {
+    static const synth::PhoneticTables t = synth::PhoneticTables::load(
+        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    return t;
+}
+
+const std::vector<Posture>& postures() {
+    static const auto p =
+        loadPostures(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/presenter/postures.txt", tables());
+    return p;
+}
+
+// Generated once for the whole suite (drawing 36 faces takes a few seconds).
+const fs::path& generated() {
+    static test::TempDir dir;
+    static const fs::path path = [] {
+        const fs::path p = dir.path() / "presenter";
+        synth::saveImageBase(makePresenter(tables(), postures()), tables(), p);
+        return p;
+    }();
+    return path;
+}
+
+const Posture& postureOf(const std::string& viseme) {
+    return postures()[*tables().findViseme(viseme)];
+}
+
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST(Presenter, LoadsThroughTheRenderersLoader) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    EXPECT_EQ(base.mouths.size(), 34u);
+    EXPECT_EQ(base.face.width, 600);
+    EXPECT_EQ(base.face.height, 800);
+    EXPECT_FALSE(base.eyesClosed.pixels.empty());
+    EXPECT_LE(base.memoryBytes(), 16u * 1024 * 1024);
+}
+
+TEST(Presenter, ThirtyFourDistinctImages) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    int pairs = 0;
+    for (size_t a = 0; a < base.mouths.size(); ++a) {
+        for (size_t b = a + 1; b < base.mouths.size(); ++b) {
+            const auto& pa = postures()[a];
+            const auto& pb = postures()[b];
+            const bool sameParameters = pa.jaw == pb.jaw && pa.aperture == pb.aperture &&
+                                        pa.width == pb.width && pa.round == pb.round &&
+                                        pa.upper == pb.upper && pa.lower == pb.lower &&
+                                        pa.tip == pb.tip && pa.tuck == pb.tuck;
+            ASSERT_FALSE(sameParameters)
+                << tables().visemes()[a].name << " and " << tables().visemes()[b].name;
+            long difference = 0;
+            const auto& ia = base.mouths[a].image.pixels;
+            const auto& ib = base.mouths[b].image.pixels;
+            for (size_t i = 0; i < ia.size(); ++i) {
+                difference += std::abs(int(ia[i]) - int(ib[i]));
+            }
+            // at least the equivalent of 100 pixels changed by half their range
+            EXPECT_GT(difference, 100 * 3 * 128)
+                << tables().visemes()[a].name << " vs " << tables().visemes()[b].name;
+            ++pairs;
+        }
+    }
+    EXPECT_EQ(pairs, 34 * 33 / 2);
+}
+
+TEST(Presenter, ContextDependentPairsDiffer) {
+    // <p1> (spread contexts) and <p2> (rounded contexts): same closure, different lips
+    EXPECT_LT(postureOf("p2").width, postureOf("p1").width);
+    EXPECT_GT(postureOf("p2").round, postureOf("p1").round);
+    EXPECT_GT(postureOf("f2").round, postureOf("f1").round);
+    EXPECT_GT(postureOf("s2").round, postureOf("s1").round);
+    EXPECT_GT(postureOf("ʃ2").round, postureOf("ʃ1").round);
+}
+
+TEST(PresenterGeometry, LipsClosedForBilabials) {
+    for (const char* v : {"p1", "p2"}) {
+        const MouthGeometry g = mouthGeometry(postureOf(v));
+        EXPECT_DOUBLE_EQ(g.lowerInnerY - g.upperInnerY, 0) << v;  // no lip aperture
+    }
+    // P1-P2 is then only the lips' own height: smaller than for any open mouth whose lower lip
+    // is not tucked under the teeth (for [f v] the lower lip disappears under them)
+    const auto lipSpan = [](const char* v) {
+        const MouthGeometry g = mouthGeometry(postureOf(v));
+        return g.lowerOuterY - g.upperOuterY;
+    };
+    for (const auto& viseme : tables().visemes()) {
+        const Posture& p = postureOf(viseme.name);
+        if (p.aperture > 0 && p.tuck == 0) {
+            EXPECT_GT(lipSpan(viseme.name.c_str()), lipSpan("p1")) << viseme.name;
+        }
+    }
+}
+
+TEST(PresenterGeometry, MouthWidthGrowsWithTheWidthParameter) {
+    Posture p = postureOf("#");
+    double previous = 0;
+    for (double width = 0.7; width <= 1.2; width += 0.05) {
+        p.width = width;
+        const MouthGeometry g = mouthGeometry(p);
+        EXPECT_GT(2 * g.halfWidth, previous);
+        previous = 2 * g.halfWidth;
+    }
+    // and in the generated anchors: P3-P4 of <i1> (spread) > <a> > <u> (rounded)
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    const auto width = [&](const char* v) {
+        const auto& a = base.mouths[*tables().findViseme(v)].anchors;
+        return a[3].x - a[2].x;
+    };
+    EXPECT_GT(width("i1"), width("a"));
+    EXPECT_GT(width("a"), width("u"));
+}
+
+TEST(PresenterGeometry, OpenAHasTheLargestJawOpening) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    const double chinA = base.mouths[*tables().findViseme("a")].anchors[4].y;
+    for (const auto& viseme : tables().visemes()) {
+        if (viseme.name != "a") {
+            EXPECT_LT(base.mouths[*tables().findViseme(viseme.name)].anchors[4].y, chinA)
+                << viseme.name;
+        }
+    }
+}
+
+TEST(Presenter, ReproducedByteForByte) {
+    test::TempDir again;
+    synth::saveImageBase(makePresenter(tables(), postures()), tables(), again.path() / "p");
+    size_t files = 0;
+    uintmax_t bytes = 0;
+    for (const auto& e : fs::recursive_directory_iterator(generated())) {
+        if (!e.is_regular_file()) {
+            continue;
+        }
+        const auto relative = fs::relative(e.path(), generated());
+        EXPECT_EQ(bytesOf(e.path()), bytesOf(again.path() / "p" / relative)) << relative;
+        // the presenter the build made is the same one
+        EXPECT_EQ(bytesOf(e.path()), bytesOf(fs::path(ROSTO_BUILT_PRESENTER_DIR) / relative))
+            << relative;
+        ++files;
+        bytes += e.file_size();
+    }
+    EXPECT_EQ(files, 34u + 4u);  // visemes, face, mask, eyes, manifest
+    EXPECT_LE(bytes, 2'000'000u) << "the built-in presenter must stay within 2 MB";
+}
+
+TEST(Postures, BadTableNamesFileAndLine) {
+    test::TempDir dir;
+    const auto original = bytesOf(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/presenter/postures.txt");
+    const auto write = [&](const std::string& text) {
+        std::ofstream(dir.path() / "postures.txt") << text;
+        try {
+            loadPostures(dir.path() / "postures.txt", tables());
+        } catch (const core::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    auto text = original;
+    text.replace(text.find("a         1.00"), 14, "a         1.70");
+    EXPECT_THAT(write(text),
+                HasSubstr("postures.txt:41: jaw: expected a number from 0 to 1, found '1.70'"));
+    text = original;
+    text.replace(text.find("u         0.16"), 1, "q");
+    EXPECT_THAT(write(text), HasSubstr("unknown viseme 'q'"));
+    text = original;
+    text.erase(text.find("ɔ         0.70"),
+               text.find('\n', text.find("ɔ         0.70")) - text.find("ɔ         0.70"));
+    EXPECT_THAT(write(text), HasSubstr("no posture for viseme 'ɔ'"));
+    EXPECT_THAT(write(original + "o 0 0 1 0 0 0 0 0\n"),
+                HasSubstr("viseme 'o' already given at line"));
+    EXPECT_THAT(write(original + "o 0 0 1\n"), HasSubstr("(9 fields), found 4"));
+}
+
+}  // namespace
+}  // namespace rosto::presenter

@@ -1,0 +1,115 @@
+#include "rosto/tts_bridge/recorded_speech.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "rosto/core/error.hpp"
+#include "rosto/tts_bridge/wav.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::tts_bridge {
+namespace {
+
+using ::testing::HasSubstr;
+
+synth::Transcription phonesLasting(double ms) {
+    return synth::parsePlainPhones(
+        "p " + std::to_string(ms / 2) + "\na " + std::to_string(ms / 2) + "\n", "rec.phones");
+}
+
+// A hand-built WAV: `channels` interleaved, 16-bit.
+void writeRawWav(const std::filesystem::path& p, int rate, int channels,
+                 const std::vector<int16_t>& interleaved, int bits = 16, int format = 1) {
+    std::string d = "RIFF";
+    const auto put32 = [&](uint32_t v) {
+        for (int i = 0; i < 4; ++i)
+            d += static_cast<char>((v >> (8 * i)) & 0xFF);
+    };
+    const auto put16 = [&](uint16_t v) {
+        d += static_cast<char>(v & 0xFF);
+        d += static_cast<char>(v >> 8);
+    };
+    put32(static_cast<uint32_t>(36 + interleaved.size() * 2));
+    d += "WAVEfmt ";
+    put32(16);
+    put16(static_cast<uint16_t>(format));
+    put16(static_cast<uint16_t>(channels));
+    put32(static_cast<uint32_t>(rate));
+    put32(static_cast<uint32_t>(rate * channels * 2));
+    put16(static_cast<uint16_t>(channels * 2));
+    put16(static_cast<uint16_t>(bits));
+    d += "LIST";  // an extra chunk before data, as many recorders write
+    put32(4);
+    d += "INFO";
+    d += "data";
+    put32(static_cast<uint32_t>(interleaved.size() * 2));
+    for (const int16_t s : interleaved)
+        put16(static_cast<uint16_t>(s));
+    std::ofstream(p, std::ios::binary) << d;
+}
+
+TEST(Wav, RoundTripsMono) {
+    test::TempDir dir;
+    const std::vector<int16_t> samples = {0, 1000, -1000, 32767, -32768};
+    writeWav(dir.path() / "a.wav", 16000, samples);
+    const PcmAudio a = readWav(dir.path() / "a.wav");
+    EXPECT_EQ(a.sampleRate, 16000);
+    EXPECT_EQ(a.samples, samples);
+}
+
+TEST(Wav, StereoIsAveragedToMono) {
+    test::TempDir dir;
+    writeRawWav(dir.path() / "s.wav", 44100, 2, {100, 300, -50, -150, 32767, 32767});
+    const PcmAudio a = readWav(dir.path() / "s.wav");
+    EXPECT_EQ(a.sampleRate, 44100);
+    EXPECT_EQ(a.samples, (std::vector<int16_t>{200, -100, 32767}));
+}
+
+TEST(Wav, RejectsWhatItCannotRead) {
+    test::TempDir dir;
+    std::ofstream(dir.path() / "text.wav") << "hello";
+    EXPECT_THAT([&] { readWav(dir.path() / "text.wav"); }, ::testing::Throws<core::InputError>());
+    writeRawWav(dir.path() / "f32.wav", 16000, 1, {0, 0}, 32, 3);
+    try {
+        readWav(dir.path() / "f32.wav");
+        FAIL();
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(),
+                    HasSubstr("unsupported WAV encoding (format 3, 32 bit); expected 16-bit PCM"));
+    }
+    writeRawWav(dir.path() / "6ch.wav", 16000, 6, {0, 0, 0, 0, 0, 0});
+    EXPECT_THROW(readWav(dir.path() / "6ch.wav"), core::InputError);
+    EXPECT_THROW(readWav(dir.path() / "missing.wav"), core::InputError);
+}
+
+TEST(RecordedSpeech, LoadsAudioWithItsPhones) {
+    test::TempDir dir;
+    writeWav(dir.path() / "r.wav", 16000, std::vector<int16_t>(16000, 5));  // 1 s
+    const synth::Utterance u = loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(1030));
+    EXPECT_EQ(u.sampleRate, 16000);
+    EXPECT_DOUBLE_EQ(u.audioMs(), 1000);
+    EXPECT_EQ(u.phones.phones.size(), 2u);
+}
+
+TEST(RecordedSpeech, MismatchOver5PercentSaysByHowMuch) {
+    test::TempDir dir;
+    writeWav(dir.path() / "r.wav", 16000, std::vector<int16_t>(16000, 5));
+    try {
+        loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(1200));
+        FAIL();
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("rec.phones: the phones last 1200 ms but"));
+        EXPECT_THAT(e.what(), HasSubstr("lasts 1000 ms: 200 ms (20 %) longer"));
+    }
+    try {
+        loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(900));
+        FAIL();
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("100 ms (10 %) shorter"));
+    }
+}
+
+}  // namespace
+}  // namespace rosto::tts_bridge

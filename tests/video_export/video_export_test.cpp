@@ -1,0 +1,189 @@
+// Video export, checked with libavformat/libavcodec reading the file back.
+
+#include "rosto/video_export/video_export.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "rosto/espeak/espeak_speech.hpp"
+#include "rosto/synth/image_base.hpp"
+#include "rosto/tts_bridge/recorded_speech.hpp"
+#include "rosto/tts_bridge/wav.hpp"
+#include "support/speech.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::video_export {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Probe {
+    std::string videoCodec, audioCodec;
+    int width = 0, height = 0, pixelFormat = -1, sampleRate = 0;
+    long videoPackets = 0;
+    double videoSeconds = 0, audioSeconds = 0;
+    bool moovBeforeMdat = false;
+    synth::RgbaImage firstFrame;
+};
+
+Probe probe(const std::filesystem::path& file) {
+    Probe p;
+    AVFormatContext* f = nullptr;
+    EXPECT_EQ(avformat_open_input(&f, file.c_str(), nullptr, nullptr), 0);
+    EXPECT_GE(avformat_find_stream_info(f, nullptr), 0);
+    int videoIndex = -1;
+    AVCodecContext* decoder = nullptr;
+    for (unsigned i = 0; i < f->nb_streams; ++i) {
+        const AVCodecParameters* c = f->streams[i]->codecpar;
+        if (c->codec_type == AVMEDIA_TYPE_VIDEO) {
+            videoIndex = static_cast<int>(i);
+            p.videoCodec = avcodec_get_name(c->codec_id);
+            p.width = c->width;
+            p.height = c->height;
+            p.pixelFormat = c->format;
+            const AVCodec* codec = avcodec_find_decoder(c->codec_id);
+            decoder = avcodec_alloc_context3(codec);
+            avcodec_parameters_to_context(decoder, c);
+            avcodec_open2(decoder, codec, nullptr);
+        } else if (c->codec_type == AVMEDIA_TYPE_AUDIO) {
+            p.audioCodec = avcodec_get_name(c->codec_id);
+            p.sampleRate = c->sample_rate;
+            p.audioSeconds =
+                static_cast<double>(f->streams[i]->duration) * av_q2d(f->streams[i]->time_base);
+        }
+    }
+    AVPacket* packet = av_packet_alloc();
+    AVFrame* frame = av_frame_alloc();
+    int64_t lastEnd = 0;
+    while (av_read_frame(f, packet) >= 0) {
+        if (packet->stream_index == videoIndex) {
+            ++p.videoPackets;
+            lastEnd = std::max(lastEnd, packet->pts + packet->duration);
+            if (p.firstFrame.pixels.empty() && avcodec_send_packet(decoder, packet) >= 0) {
+                if (avcodec_receive_frame(decoder, frame) == 0) {
+                    p.firstFrame = synth::RgbaImage(frame->width, frame->height);
+                    SwsContext* s = sws_getContext(frame->width, frame->height,
+                                                   static_cast<AVPixelFormat>(frame->format),
+                                                   frame->width, frame->height, AV_PIX_FMT_RGBA,
+                                                   SWS_BICUBIC, nullptr, nullptr, nullptr);
+                    // libswscale may write past a row's end: an aligned, padded buffer, then copy
+                    const int strideBytes = (frame->width * 4 + 63) / 64 * 64;
+                    std::vector<uint8_t> rgba(static_cast<size_t>(strideBytes) * frame->height +
+                                              64);
+                    uint8_t* dst[] = {rgba.data()};
+                    const int stride[] = {strideBytes};
+                    sws_scale(s, frame->data, frame->linesize, 0, frame->height, dst, stride);
+                    sws_freeContext(s);
+                    for (int y = 0; y < frame->height; ++y) {
+                        std::memcpy(p.firstFrame.at(0, y),
+                                    &rgba[static_cast<size_t>(y) * strideBytes],
+                                    static_cast<size_t>(frame->width) * 4);
+                    }
+                }
+            }
+        }
+        av_packet_unref(packet);
+    }
+    if (videoIndex >= 0) {
+        p.videoSeconds = static_cast<double>(lastEnd) * av_q2d(f->streams[videoIndex]->time_base);
+    }
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    avcodec_free_context(&decoder);
+    avformat_close_input(&f);
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    p.moovBeforeMdat = bytes.find("moov") < bytes.find("mdat");
+    return p;
+}
+
+const synth::PhoneticTables& tables() {
+    static const synth::PhoneticTables t = synth::PhoneticTables::load(
+        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    return t;
+}
+
+double meanDifference(const synth::RgbaImage& a, int ax, int ay, const synth::RgbaImage& b, int w,
+                      int h) {
+    double sum = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                sum += std::abs(int(a.at(ax + x, ay + y)[c]) - int(b.at(x, y)[c]));
+            }
+        }
+    }
+    return sum / (w * h * 3.0);
+}
+
+TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "bom-dia.mp4";
+    const synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
+    const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    ExportOptions options;
+    options.fps = 30;
+    const ExportReport r =
+        exportVideo(u, synth::buildVisemeTrack(u.phones, tables()), base, mp4, options);
+    const Probe p = probe(mp4);
+    EXPECT_EQ(p.videoCodec, "h264");
+    EXPECT_EQ(p.pixelFormat, AV_PIX_FMT_YUV420P);
+    EXPECT_EQ(p.width, 600);
+    EXPECT_EQ(p.height, 800);
+    EXPECT_EQ(p.audioCodec, "aac");
+    EXPECT_EQ(p.sampleRate, 22050);
+    EXPECT_TRUE(p.moovBeforeMdat) << "not faststart";
+    EXPECT_NEAR(p.videoSeconds, p.audioSeconds, 1.0 / 30 + 1e-3);  // within one frame
+    EXPECT_EQ(p.videoPackets, static_cast<long>(std::ceil(p.videoSeconds * 30 - 1e-6)));
+    EXPECT_EQ(r.frames, p.videoPackets);
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "bom-dia.mp4.partial.mp4"));
+    // the first frame is the rest pose: the built-in presenter's face
+    ASSERT_EQ(p.firstFrame.width, 600);
+    const double toRest = meanDifference(p.firstFrame, base.cropX, base.cropY,
+                                         base.mouths[tables().restViseme()].image, base.cropWidth(),
+                                         base.cropHeight());
+    const double toA = meanDifference(p.firstFrame, base.cropX, base.cropY,
+                                      base.mouths[*tables().findViseme("a")].image,
+                                      base.cropWidth(), base.cropHeight());
+    EXPECT_LT(toRest, 3.0);  // H.264 at crf 20 stays within a few levels
+    EXPECT_LT(toRest, toA / 2);
+}
+
+TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
+    test::TempDir dir;
+    // a "recording": eSpeak's audio written to a WAV, with its phones as a plain phone list
+    const synth::Utterance spoken = test::speech().speak("Seu voo sai às nove horas.");
+    tts_bridge::writeWav(dir.path() / "rec.wav", spoken.sampleRate, spoken.samples);
+    const synth::Utterance u =
+        tts_bridge::loadRecordedUtterance(dir.path() / "rec.wav", spoken.phones);
+    const auto mp4 = dir.path() / "rec.mp4";
+    ExportOptions options;
+    options.width = 1280;
+    options.height = 720;
+    exportVideo(u, synth::buildVisemeTrack(u.phones, tables()),
+                synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables()), mp4, options);
+    const Probe p = probe(mp4);
+    EXPECT_EQ(p.width, 1280);
+    EXPECT_EQ(p.height, 720);
+    EXPECT_NEAR(p.audioSeconds, u.audioMs() / 1000, 0.05);
+    EXPECT_NEAR(p.videoSeconds, p.audioSeconds, 1.0 / 25 + 1e-3);
+    // letterboxed: the left edge is the face's background, not stretched skin
+    const uint8_t* edge = p.firstFrame.at(10, 360);
+    const uint8_t* centre = p.firstFrame.at(640, 360);
+    EXPECT_GT(edge[2], edge[0]);      // blue-grey backdrop
+    EXPECT_GT(centre[0], centre[2]);  // skin
+}
+
+}  // namespace
+}  // namespace rosto::video_export
