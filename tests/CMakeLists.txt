@@ -74,3 +74,15 @@ if(CLANG_FORMAT_EXE)
                    -P ${PROJECT_SOURCE_DIR}/tools/check-format.cmake)
   set_tests_properties(format.clang_format PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
+
+# The README's command reference is the program's help, to the letter.
+add_test(NAME readme.command_reference_is_the_help
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/readme-commands.sh $<TARGET_FILE:rosto> --check)
+
+# The installed program works from its prefix alone: installed into a fresh folder, with no
+# build tree to lean on, it finds its data and its presenter.
+add_test(NAME install.runs_from_its_prefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test
+                 -DSAMPLE=${PROJECT_SOURCE_DIR}/config/samples/ola-bom-dia.phones
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_layout.cmake)

@@ -31,7 +31,11 @@ std::string sizeText(int w, int h) {
 }
 
 std::string pointText(Point2 p) {
-    return "(" + core::text::formatMs(p.x) + ", " + core::text::formatMs(p.y) + ")";
+    std::string text("(");  // appended: see core::InputError on GCC 12's -Wrestrict
+    return text.append(core::text::formatMs(p.x))
+        .append(", ")
+        .append(core::text::formatMs(p.y))
+        .append(")");
 }
 
 std::optional<int> parseInt(std::string_view s) {

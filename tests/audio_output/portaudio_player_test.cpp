@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -150,6 +151,25 @@ TEST(PortAudioPlayer, NoDeviceFallsBackToTheWallClockWithAWarning) {
     fakeNow += 0.25;
     EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
     EXPECT_TRUE(player.finished());
+}
+
+// ALSA and JACK would print pages of probing noise here; the player keeps them out of the log
+// without taking the process's stderr away from other threads: the one warning is all there is.
+TEST(PortAudioPlayer, NoDeviceLeavesStderrToTheProgram) {
+    test::TempDir dir;
+    useAlsaConfig(dir.path(),
+                  "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n");
+    std::vector<std::string> warnings;
+    ::testing::internal::CaptureStderr();
+    {
+        PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+        const synth::Utterance u = tone(0.1);
+        player.play(u);
+        std::fprintf(stderr, "still ours\n");
+    }
+    const std::string printed = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(printed, "still ours\n");
+    EXPECT_EQ(warnings.size(), 1u);
 }
 
 TEST(PortAudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {

@@ -181,17 +181,21 @@ TEST(Postures, BadTableNamesFileAndLine) {
         }
         return std::string("no error");
     };
-    auto text = original;
-    text.replace(text.find("a         1.00"), 14, "a         1.70");
-    EXPECT_THAT(write(text),
+    // The table with [from, to) of the line that starts with `start` replaced by `by`.
+    const auto edited = [&](const std::string& start, size_t length, const std::string& by) {
+        const size_t at = original.find(start);
+        if (at == std::string::npos) {
+            ADD_FAILURE() << "no line starting '" << start << "' in the table";
+            return original;
+        }
+        const size_t end = length == std::string::npos ? original.find('\n', at) : at + length;
+        return original.substr(0, at) + by + original.substr(end);
+    };
+    EXPECT_THAT(write(edited("a         1.00", 14, "a         1.70")),
                 HasSubstr("postures.txt:41: jaw: expected a number from 0 to 1, found '1.70'"));
-    text = original;
-    text.replace(text.find("u         0.16"), 1, "q");
-    EXPECT_THAT(write(text), HasSubstr("unknown viseme 'q'"));
-    text = original;
-    text.erase(text.find("ɔ         0.70"),
-               text.find('\n', text.find("ɔ         0.70")) - text.find("ɔ         0.70"));
-    EXPECT_THAT(write(text), HasSubstr("no posture for viseme 'ɔ'"));
+    EXPECT_THAT(write(edited("u         0.16", 1, "q")), HasSubstr("unknown viseme 'q'"));
+    EXPECT_THAT(write(edited("ɔ         0.70", std::string::npos, "")),
+                HasSubstr("no posture for viseme 'ɔ'"));
     EXPECT_THAT(write(original + "o 0 0 1 0 0 0 0 0\n"),
                 HasSubstr("viseme 'o' already given at line"));
     EXPECT_THAT(write(original + "o 0 0 1\n"), HasSubstr("(9 fields), found 4"));

@@ -1,4 +1,4 @@
-// The cluster procedure of visemes.md §3.3: which context each consonant sees.
+// The cluster procedure of docs/visemes.md §3.3: which context each consonant sees.
 
 #include <gtest/gtest.h>
 

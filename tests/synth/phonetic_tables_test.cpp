@@ -1,4 +1,4 @@
-// Checks the shipped tables (config/phonetics/pt-br.visemes) against visemes.md, typed in here
+// Checks the shipped tables (config/phonetics/pt-br.visemes) against docs/visemes.md, typed in here
 // independently, and the loader's validation of a broken file.
 
 #include "rosto/synth/phonetic_tables.hpp"
@@ -20,7 +20,7 @@ namespace {
 using test::shippedTables;
 using test::visemesOf;
 
-// visemes.md §2, canonical order 1..34.
+// docs/visemes.md §2, canonical order 1..34.
 const std::vector<std::string> kCanonicalOrder = {
     "#",  "p1", "p2", "f1", "f2", "t1", "t2", "s1", "s2", "l1", "l2", "l3",
     "l4", "ʃ1", "ʃ2", "ʎ1", "ʎ2", "ʎ3", "k1", "k2", "k3", "ɾ1", "ɾ2", "i1",
@@ -43,7 +43,7 @@ TEST(ShippedTables, HaveThe34VisemesInCanonicalOrder) {
     EXPECT_EQ(visemes[shippedTables().restViseme()].index, 1);
 }
 
-// visemes.md §1 (with its extensions): phone → group representative.
+// docs/visemes.md §1 (with its extensions): phone → group representative.
 const std::map<std::string, std::vector<std::string>> kGroups = {
     {"p", {"p", "b", "m"}}, {"f", {"f", "v"}},      {"t", {"t", "d", "n"}},
     {"s", {"s", "z"}},      {"l", {"l"}},           {"ʃ", {"ʃ", "ʒ", "tʃ", "dʒ"}},
@@ -66,7 +66,7 @@ TEST(ShippedTables, MapEveryPhoneToItsHomophemeGroup) {
     }
 }
 
-// visemes.md §3.2: rows # I A U, columns I A U.
+// docs/visemes.md §3.2: rows # I A U, columns I A U.
 const std::map<std::string, std::vector<std::string>> kGrids = {
     {"p", {"p1 p1 p2", "p1 p1 p1", "p1 p1 p1", "p2 p1 p2"}},
     {"f", {"f1 f1 f2", "f1 f1 f1", "f1 f1 f2", "f2 f2 f2"}},
@@ -108,7 +108,8 @@ TEST(ConsonantGrids, EveryCellForEveryMemberMatchesTheSpec) {
     EXPECT_EQ(checked, 12 * 27);  // 27 consonant phones in 9 groups
 }
 
-// visemes.md §3.1: the extreme each vowel counts as, seen as the context letter of a consonant.
+// docs/visemes.md §3.1: the extreme each vowel counts as, seen as the context letter of a
+// consonant.
 TEST(VowelExtremes, GiveTheSpecContextClass) {
     const std::map<std::string, char> kExtremeClass = {
         {"i", 'I'}, {"e", 'A'}, {"ɛ", 'A'}, {"a", 'A'}, {"ɐ", 'A'},

@@ -45,7 +45,7 @@ ImageBase smoothBase() {
     return base;
 }
 
-// Exact double-precision reference of system.md's animation step for one frame.
+// Exact double-precision reference of docs/system.md's animation step for one frame.
 double referenceSample(const RgbaImage& img, Point2 q, int c) {
     const double x = std::clamp(q.x, 0.0, img.width - 1.0);
     const double y = std::clamp(q.y, 0.0, img.height - 1.0);

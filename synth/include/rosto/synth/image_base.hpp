@@ -1,6 +1,6 @@
 #pragma once
 
-// The image base of system.md: a base face, one registered mouth-and-chin crop per viseme with
+// The image base of docs/system.md: a base face, one registered mouth-and-chin crop per viseme with
 // its anchors, and the transparency mask. On disk it is a folder with a text manifest; the
 // format is documented in docs/image-base.md.
 

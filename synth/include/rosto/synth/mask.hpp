@@ -1,6 +1,6 @@
 #pragma once
 
-// The transparency mask of system.md, from an inner contour CI (fully visible inside) and an
+// The transparency mask of docs/system.md, from an inner contour CI (fully visible inside) and an
 // outer contour CE (nothing visible outside):
 //   α = 1 inside CI, 0 outside CE, dist(CE,p) / (dist(CE,p) + dist(CI,p)) in between.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The phonetic tables of visemes.md, loaded from a data file (config/phonetics/pt-br.visemes)
+// The phonetic tables of docs/visemes.md, loaded from a data file (config/phonetics/pt-br.visemes)
 // so that a phonetician can change a cell without a rebuild.
 
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 
-// The RBF spatial transform of system.md: affine part plus multiquadric radial terms with a
+// The RBF spatial transform of docs/system.md: affine part plus multiquadric radial terms with a
 // per-anchor radius, fitted so that every anchor P_i maps exactly onto Q_i.
 
 #include <optional>

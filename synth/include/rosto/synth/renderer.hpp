@@ -1,6 +1,6 @@
 #pragma once
 
-// Frames from a viseme track and an image base (system.md, "Animation"): anchors move on a
+// Frames from a viseme track and an image base (docs/system.md, "Animation"): anchors move on a
 // cubic Hermite ease between key poses, both key images are RBF-warped onto the frame's anchors,
 // cross-dissolved, and composited onto the base face through the mask. Integer arithmetic after
 // the warp fit, so the same inputs give bit-identical pixels.

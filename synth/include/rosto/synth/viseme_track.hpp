@@ -1,6 +1,6 @@
 #pragma once
 
-// Timed phones → context-dependent visemes → key poses (visemes.md §1-§4). A chain of pure
+// Timed phones → context-dependent visemes → key poses (docs/visemes.md §1-§4). A chain of pure
 // passes: resolve symbols, find each consonant's context, pick visemes, place key poses.
 
 #include <string>
@@ -60,7 +60,8 @@ struct TrackOptions {
 // listing the accepted ones.
 std::vector<PhoneId> resolvePhones(const Transcription& t, const PhoneticTables& tables);
 
-// The consonant context procedure of visemes.md §3.3 and the vowel rules, for a phone sequence.
+// The consonant context procedure of docs/visemes.md §3.3 and the vowel rules, for a phone
+// sequence.
 std::vector<Context> findContexts(const std::vector<PhoneId>& phones, const PhoneticTables& tables);
 
 VisemeTrack buildVisemeTrack(const Transcription& t, const PhoneticTables& tables,

@@ -1,7 +1,7 @@
 #pragma once
 
 // eSpeak NG pt-br phoneme mnemonics → the IPA phones of the phonetic tables, as decided in the
-// spec's espeak-ptbr.md: diphthongs split, "l j" before a vowel is ʎ, N nasalises its vowel,
+// docs/espeak-ptbr.md: diphthongs split, "l j" before a vowel is ʎ, N nasalises its vowel,
 // @- and ; give their time to their neighbours, short pauses too, long ones become '#'.
 
 #include <string>
