@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -167,6 +168,50 @@ TEST(Presenter, ReproducedByteForByte) {
     }
     EXPECT_EQ(files, 34u + 4u);  // visemes, face, mask, eyes, manifest
     EXPECT_LE(bytes, 2'000'000u) << "the built-in presenter must stay within 2 MB";
+}
+
+// The kiosk draws the presenter at the size it shows it: everything scales with the face, and
+// the smaller face is the same picture (compared with the full-size face averaged 2x2).
+TEST(Presenter, DrawnAtHalfSizeIsTheSameFaceWithItsGeometryScaled) {
+    const synth::ImageBase full = synth::loadImageBase(generated(), tables());
+    const synth::ImageBase half = makePresenter(tables(), postures(), PresenterSize{0.5});
+    EXPECT_TRUE(synth::validateImageBase(half, tables()).empty());
+    EXPECT_EQ(half.face.width, 300);
+    EXPECT_EQ(half.face.height, 400);
+    EXPECT_EQ(half.cropX, full.cropX / 2);
+    EXPECT_EQ(half.cropWidth(), full.cropWidth() / 2);
+    EXPECT_EQ(half.eyesClosed.width, full.eyesClosed.width / 2);
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(full.mouths.size()); ++v) {
+        for (size_t k = 0; k < 7; ++k) {  // P1-P5, J1, J2, in face pixels, scale with it
+            const auto& a = half.mouths[v].anchors[k];
+            const auto& b = full.mouths[v].anchors[k];
+            // (the full base went through its manifest: 3 decimals)
+            EXPECT_NEAR(a.x + half.cropX, (b.x + full.cropX) / 2, 1e-3);
+            EXPECT_NEAR(a.y + half.cropY, (b.y + full.cropY) / 2, 1e-3);
+        }
+    }
+    double difference = 0;
+    for (int y = 0; y < half.face.height; ++y) {
+        for (int x = 0; x < half.face.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                const int mean =
+                    (full.face.at(2 * x, 2 * y)[c] + full.face.at(2 * x + 1, 2 * y)[c] +
+                     full.face.at(2 * x, 2 * y + 1)[c] + full.face.at(2 * x + 1, 2 * y + 1)[c] +
+                     2) /
+                    4;
+                difference += std::abs(half.face.at(x, y)[c] - mean);
+            }
+        }
+    }
+    EXPECT_LT(difference / (half.face.width * half.face.height * 3), 2.0);
+}
+
+TEST(PresenterSize, FittingKeepsTheAspectAndTheFaceInside) {
+    const PresenterSize s = PresenterSize::fitting(1080, 1000);
+    EXPECT_LE(s.faceWidth(), 1080);
+    EXPECT_LE(s.faceHeight(), 1000);
+    EXPECT_GE(s.faceHeight(), 998);
+    EXPECT_NEAR(static_cast<double>(s.faceWidth()) / s.faceHeight(), 0.75, 0.002);
 }
 
 TEST(Postures, BadTableNamesFileAndLine) {
