@@ -33,6 +33,8 @@ void defineCommands(CLI::App& app, const Io& io) {
     addNormalizeCommand(app, io);
     addMakePresenterCommand(app, io);
     addRenderCommand(app, io);
+    addCheckScriptCommand(app, io);
+    addDialogueCommand(app, io);
     app.add_subcommand("version", "print the version")->callback([&io] {
         io.out << "rosto " << kVersion << '\n';
     });

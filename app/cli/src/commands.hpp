@@ -16,5 +16,7 @@ void addSayCommand(CLI::App& app, const Io& io);            // speech_commands.c
 void addNormalizeCommand(CLI::App& app, const Io& io);      // speech_commands.cpp
 void addMakePresenterCommand(CLI::App& app, const Io& io);  // presenter_command.cpp
 void addRenderCommand(CLI::App& app, const Io& io);         // render_command.cpp
+void addCheckScriptCommand(CLI::App& app, const Io& io);    // dialogue_commands.cpp
+void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands.cpp
 
 }  // namespace rosto::cli

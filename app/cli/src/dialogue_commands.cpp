@@ -1,0 +1,236 @@
+// rosto check-script / rosto dialogue: the script language for authors, without the kiosk.
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "rosto/audio_output/portaudio_player.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
+#include "rosto/core/log.hpp"
+#include "rosto/core/text.hpp"
+#include "rosto/dialogue/dot.hpp"
+#include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/session.hpp"
+
+namespace rosto::cli {
+
+namespace {
+
+// Loads `file`, prints every diagnostic to `err`; the script when it has no error.
+std::optional<dialogue::Script> checked(const std::string& file, std::ostream& err) {
+    dialogue::LoadResult result = dialogue::loadScript(file);
+    for (const auto& d : result.diagnostics) {
+        err << d.format() << '\n';
+    }
+    return std::move(result.script);
+}
+
+int currentHour() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    return local.tm_hour;
+}
+
+std::string describeInput(const dialogue::InputRequest& in) {
+    std::string what;
+    switch (in.kind) {
+        case dialogue::InputKind::Digits:
+            what = in.length > 0 ? std::to_string(in.length) + " dígitos" : "um número";
+            break;
+        case dialogue::InputKind::Cpf:
+            what = "CPF, 11 dígitos";
+            break;
+        case dialogue::InputKind::Date:
+            what = "data, DDMMAAAA";
+            break;
+        case dialogue::InputKind::DayOfMonth:
+            what = "dia do mês";
+            break;
+        case dialogue::InputKind::YesNo:
+            what = "1 sim, 2 não";
+            break;
+        case dialogue::InputKind::Code:
+            what = std::to_string(in.length) + " letras e números";
+            break;
+    }
+    return what + (in.secret ? ", sigiloso" : "");
+}
+
+// What the attendant does, as text: the node, the caption, the buttons, the input asked for.
+void print(const dialogue::Reply& r, std::ostream& out) {
+    if (r.screen == dialogue::Reply::Screen::Welcome) {
+        if (!r.caption.empty()) {
+            out << "[fim] " << r.caption << '\n';
+        }
+        out << "[boas-vindas] Toque na tela para começar"
+            << (r.slotsCleared ? " (dados do cliente apagados)" : "") << '\n';
+        return;
+    }
+    out << '[' << r.node << "] " << r.caption << '\n';
+    if (!r.choices.empty()) {
+        out << "   ";
+        for (const auto& c : r.choices) {
+            out << "  " << c.key << " " << c.label;
+        }
+        out << '\n';
+    }
+    if (r.input && r.input->kind != dialogue::InputKind::YesNo) {
+        out << "     (" << describeInput(*r.input) << ")\n";
+    }
+    if (r.screen == dialogue::Reply::Screen::Handoff) {
+        out << "     (atendimento humano chamado)\n";
+    }
+    if (r.screen == dialogue::Reply::Screen::Message && r.slotsCleared) {
+        out << "[boas-vindas] Toque na tela para começar (dados do cliente apagados)\n";
+    }
+}
+
+// Speaks each reply through the same path as `say --play` (eSpeak NG, PortAudio or the wall
+// clock), waiting for it to end.
+class Speaker {
+  public:
+    explicit Speaker(const Io& io) : speech_(makeSpeech(io)), player_(core::warningsTo(io.err)) {}
+    void say(const std::string& text) {
+        if (text.empty()) {
+            return;
+        }
+        utterance_ = speech_.speak(text);
+        player_.play(utterance_);
+        while (!player_.finished()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+    }
+
+  private:
+    espeak::EspeakSpeech speech_;
+    audio_output::PortAudioPlayer player_;
+    synth::Utterance utterance_;
+};
+
+}  // namespace
+
+void addCheckScriptCommand(CLI::App& app, const Io& io) {
+    struct Options {
+        std::vector<std::string> files;
+        std::string dot;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* command =
+        app.add_subcommand("check-script",
+                           "check dialogue scripts in full, as a compiler does (every problem, "
+                           "file:line:column)");
+    command->footer(
+        "Exit status 0 when no script has an error (warnings go to standard error), 2 otherwise.");
+    command->add_option("files", o->files, "the scripts (config/scripts/*.yaml)")
+        ->type_name("SCRIPT")
+        ->required();
+    command
+        ->add_option("--dot", o->dot,
+                     "also write the dialogue as a Graphviz graph (one script; render it with "
+                     "dot -Tsvg)")
+        ->type_name("FILE.dot");
+    command->callback([o, &io] {
+        if (!o->dot.empty() && o->files.size() != 1) {
+            throw core::InputError("check-script: --dot draws one script; give just one");
+        }
+        if (!o->dot.empty()) {
+            checkCanWrite(o->dot, true);  // a graph is made again and again: it may be replaced
+        }
+        int failed = 0;
+        for (const auto& file : o->files) {
+            const auto script = checked(file, io.err);
+            if (!script) {
+                ++failed;
+                continue;
+            }
+            io.out << file << ": " << script->nodes.size() << " nodes, no error\n";
+            if (!o->dot.empty()) {
+                core::writeFileAtomically(o->dot, dialogue::toDot(*script));
+                io.out << "graph: " << o->dot << '\n';
+            }
+        }
+        if (failed > 0) {
+            throw core::InputError(std::to_string(failed) + " of " +
+                                   std::to_string(o->files.size()) + " script" +
+                                   (o->files.size() == 1 ? "" : "s") + " with errors");
+        }
+    });
+}
+
+void addDialogueCommand(CLI::App& app, const Io& io) {
+    struct Options {
+        std::string script;
+        std::string events;
+        bool speak = false;
+        int hour = -1;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "dialogue", "run a dialogue script in the terminal, with the kiosk's engine");
+    command->footer(
+        "Each line is what the customer does: an option's key, typed digits or text, "
+        "'timeout' (nobody answers), 'stop' (a touch while the attendant speaks), 'repetir', "
+        "'cancelar' (the red key). A line starting with # is a comment. The time of day for "
+        "{saudacao} is the terminal's unless --hour is given.");
+    command->add_option("--script", o->script, "the dialogue script")
+        ->type_name("FILE")
+        ->required();
+    command->add_option("--events", o->events, "read the customer's actions from a file")
+        ->type_name("FILE");
+    command->add_flag("--speak", o->speak,
+                      "also speak each reply (eSpeak NG and the audio output)");
+    command->add_option("--hour", o->hour, "the hour of the day, 0-23, for the greeting")
+        ->check(CLI::Range(0, 23));
+    command->callback([o, &io] {
+        const auto script = checked(o->script, io.err);
+        if (!script) {
+            throw core::InputError(o->script + ": the script has errors; nothing was run");
+        }
+        std::istringstream fromFile;
+        if (!o->events.empty()) {
+            fromFile.str(core::readFile(o->events));
+        }
+        std::istream& in = o->events.empty() ? io.in : fromFile;
+        const int hour = o->hour;
+        dialogue::Session session(*script, [hour] { return hour >= 0 ? hour : currentHour(); });
+        std::unique_ptr<Speaker> speaker;
+        if (o->speak) {
+            speaker = std::make_unique<Speaker>(io);
+        }
+        const auto show = [&](const dialogue::Reply& r) {
+            print(r, io.out);
+            if (speaker) {
+                speaker->say(r.say);
+            }
+        };
+        show(session.begin());
+        std::string line;
+        while (std::getline(in, line)) {
+            const std::string action(core::text::trim(line));
+            if (action.empty() || action[0] == '#') {
+                continue;
+            }
+            const auto& before = session.last();
+            const bool secret = before.input && before.input->secret &&
+                                session.engine().currentNode() == before.node;
+            io.out << "> " << (secret ? std::string(action.size(), '*') : action) << '\n';
+            const auto reply = session.act(action);
+            if (!reply) {
+                io.out << "     (nada acontece na tela de boas-vindas)\n";
+            } else if (action == "stop") {
+                io.out << (reply->stopSpeech ? "     (fala interrompida)\n"
+                                             : "     (esta fala não pode ser interrompida)\n");
+            } else {
+                show(*reply);
+            }
+        }
+    });
+}
+
+}  // namespace rosto::cli

@@ -1,0 +1,125 @@
+#pragma once
+
+// A dialogue script: what the attendant says and shows, node by node, as an operator writes it
+// in YAML (docs/dialogue-scripts.md). Loaded and checked in full before it runs.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rosto::dialogue {
+
+// Where something was written: 1-based line and column of the script (or its data file).
+struct Position {
+    std::string file;
+    int line = 0;
+    int column = 0;
+};
+
+struct Diagnostic {
+    enum class Severity { Error, Warning };
+    Severity severity = Severity::Error;
+    Position at;
+    std::string message;
+
+    // "file:line:column: error: message", as compilers write it.
+    std::string format() const;
+};
+
+// Speech with alternatives, said in turn so a repeated prompt is not word for word the same.
+struct Speech {
+    std::vector<std::string> alternatives;
+    std::vector<Position> at;  // of each alternative
+    bool empty() const { return alternatives.empty(); }
+};
+
+struct Option {
+    std::string key;  // the keypad digit (also the side key of its position)
+    std::string label;
+    std::string next;
+    std::map<std::string, std::string> set;  // slots the choice fills ("especialidade: Pediatria")
+    Position at;
+    Position nextAt;
+};
+
+enum class InputKind { Digits, Cpf, Date, DayOfMonth, YesNo, Code };
+
+struct Ask {
+    std::string slot;
+    InputKind kind = InputKind::Digits;
+    int length = 0;                // digits and code: exact length (0: any, within min/max digits)
+    std::optional<long long> min;  // digits: value range
+    std::optional<long long> max;
+    bool secret = false;   // never shown, logged or read back in full
+    bool confirm = false;  // read the value back and ask Sim / Não
+    Position at;
+};
+
+struct Timeouts {
+    double repromptS = 12;
+    double moreTimeS = 30;
+    double resetS = 60;  // 30 s to answer "Precisa de mais tempo?" (WCAG 2.2.1 asks 20)
+};
+
+struct Node {
+    std::string name;
+    Position at;
+    Speech say;
+    std::vector<Option> options;
+    std::optional<Ask> ask;
+    Speech noinput;  // escalating: the first after the first silence, and so on
+    Speech nomatch;  // escalating, for input that does not fit
+    std::string next;
+    Position nextAt;
+    std::string fail;  // where to go when the escalating prompts are used up (default: start)
+    Position failAt;
+    bool handoff = false;
+    bool end = false;
+    bool bargeIn = true;
+    std::optional<Timeouts> timeouts;
+};
+
+struct Script {
+    std::string file;
+    std::string service;
+    std::string presenter = "default";
+    double voiceRate = 1.0;
+    Timeouts timeouts;
+    std::string dataFile;
+    std::map<std::string, std::string> data;  // demo values, by name
+    std::map<std::string, Position> dataAt;
+    std::string start;
+    Position startAt;
+    std::vector<Node> nodes;
+
+    const Node* find(const std::string& name) const;
+    const Timeouts& timeoutsOf(const Node& node) const {
+        return node.timeouts ? *node.timeouts : timeouts;
+    }
+};
+
+// Most options a screen shows: the ATM's eight side keys.
+inline constexpr size_t kMaxOptions = 8;
+// A button label longer than this does not fit a side-key button in large type.
+inline constexpr size_t kMaxLabelCharacters = 28;
+
+struct LoadResult {
+    std::optional<Script> script;  // present when there is no error
+    std::vector<Diagnostic> diagnostics;
+    bool ok() const { return script.has_value(); }
+};
+
+// Reads, parses and validates `file` (and its data file) and reports every problem found.
+LoadResult loadScript(const std::filesystem::path& file);
+// The same for text already read (`file` names it in diagnostics; the data file, if any, is
+// read relative to `folder`).
+LoadResult parseScript(const std::string& text, const std::string& file,
+                       const std::filesystem::path& folder);
+
+// The validation alone (the loader runs it): references, reachability, ways out, menus,
+// speech, placeholders and the slots filled on every path, formats, timeouts.
+std::vector<Diagnostic> validate(const Script& script);
+
+}  // namespace rosto::dialogue

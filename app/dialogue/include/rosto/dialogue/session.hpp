@@ -1,0 +1,35 @@
+#pragma once
+
+// A dialogue driven by lines of text, as `rosto dialogue` reads them and as tests replay them:
+// an option's key, typed digits or text, "timeout" (nobody answers until the next timeout),
+// "stop" (a touch while the attendant speaks), "repetir", "cancelar". The session keeps its own
+// clock (two seconds per action, timeouts to the second), so a replay is exact.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "rosto/dialogue/engine.hpp"
+
+namespace rosto::dialogue {
+
+class Session {
+  public:
+    Session(const Script& script, std::function<int()> localHour);
+
+    // The customer arrives: the first reply.
+    const Reply& begin();
+    // One line; nullopt when nothing changes (a timeout on the welcome screen).
+    std::optional<Reply> act(const std::string& line);
+
+    const Reply& last() const { return last_; }
+    const Engine& engine() const { return engine_; }
+    double now() const { return now_; }
+
+  private:
+    Engine engine_;
+    Reply last_;
+    double now_ = 0;
+};
+
+}  // namespace rosto::dialogue

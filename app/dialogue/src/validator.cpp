@@ -1,0 +1,385 @@
+// The checks a script passes before it runs, all of them, each problem with its position.
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "rosto/dialogue/placeholders.hpp"
+#include "rosto/dialogue/script.hpp"
+#include "suggest.hpp"
+
+namespace rosto::dialogue {
+
+namespace {
+
+using Slots = std::set<std::string>;
+
+size_t characters(const std::string& utf8) {
+    return static_cast<size_t>(std::count_if(utf8.begin(), utf8.end(), [](char c) {
+        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    }));
+}
+
+const char* kindName(InputKind kind) {
+    switch (kind) {
+        case InputKind::Digits:
+            return "digits";
+        case InputKind::Cpf:
+            return "cpf";
+        case InputKind::Date:
+            return "date";
+        case InputKind::DayOfMonth:
+            return "day";
+        case InputKind::YesNo:
+            return "yesno";
+        case InputKind::Code:
+            return "code";
+    }
+    return "?";
+}
+
+// Which kinds of typed value a format can write.
+bool fits(Format format, InputKind kind) {
+    switch (format) {
+        case Format::Plain:
+            return true;
+        case Format::Money:
+            return kind == InputKind::Digits;
+        case Format::Date:
+            return kind == InputKind::Date || kind == InputKind::DayOfMonth;
+        case Format::Time:
+            return false;
+        case Format::Digits:
+            return kind == InputKind::Digits || kind == InputKind::Cpf || kind == InputKind::Code;
+        case Format::Ordinal:
+            return kind == InputKind::Digits || kind == InputKind::DayOfMonth;
+    }
+    return false;
+}
+
+class Validator {
+  public:
+    explicit Validator(const Script& s) : s_(s) {}
+
+    std::vector<Diagnostic> run() {
+        for (const auto& n : s_.nodes) {
+            byName_[n.name] = &n;
+        }
+        if (!s_.start.empty() && !byName_.count(s_.start)) {
+            error(s_.startAt, "start: no node named '" + s_.start + "'" + suggestion(s_.start));
+        }
+        checkTimeouts(s_.timeouts, {s_.file, 1, 1}, "timeouts");
+        for (const auto& n : s_.nodes) {
+            checkNode(n);
+        }
+        checkReachable();
+        checkMessageLoops();
+        checkPlaceholders();
+        return std::move(out_);
+    }
+
+  private:
+    void error(const Position& at, const std::string& message) {
+        out_.push_back({Diagnostic::Severity::Error, at, message});
+    }
+    void warning(const Position& at, const std::string& message) {
+        out_.push_back({Diagnostic::Severity::Warning, at, message});
+    }
+
+    std::string suggestion(const std::string& name) const {
+        std::string best;
+        size_t bestDistance = std::min<size_t>(3, name.size() / 2 + 1);
+        for (const auto& [candidate, _] : byName_) {
+            const size_t d = editDistance(name, candidate);
+            if (d < bestDistance) {
+                bestDistance = d;
+                best = candidate;
+            }
+        }
+        return best.empty() ? "" : " — did you mean " + best + "?";
+    }
+
+    void checkReference(const std::string& target, const Position& at, const std::string& what) {
+        if (!target.empty() && !byName_.count(target)) {
+            error(at, what + ": no node named '" + target + "'" + suggestion(target));
+        }
+    }
+
+    void checkTimeouts(const Timeouts& t, const Position& at, const std::string& what) {
+        if (!(t.repromptS < t.moreTimeS && t.moreTimeS < t.resetS)) {
+            error(at, what + ": expected reprompt_s < more_time_s < reset_s");
+        } else if (t.resetS - t.moreTimeS < 20) {
+            error(at, what +
+                          ": reset_s must come at least 20 s after more_time_s, so that the "
+                          "customer can answer \"Precisa de mais tempo?\" (WCAG 2.2.1)");
+        }
+    }
+
+    void checkNode(const Node& n) {
+        const std::string where = "node '" + n.name + "'";
+        if (n.say.empty()) {
+            error(n.at, where + ": says nothing (give say: \"...\")");
+        }
+        for (size_t i = 0; i < n.say.alternatives.size(); ++i) {
+            if (n.say.alternatives[i].find_first_not_of(" \t\n") == std::string::npos) {
+                error(n.say.at[i], where + ": empty speech");
+            }
+        }
+        if (!n.options.empty() && n.ask) {
+            error(n.at, where + ": shows options and asks for input; a node does one of them");
+        }
+        if ((n.handoff || n.end) && (!n.options.empty() || n.ask || !n.next.empty())) {
+            error(n.at, where + ": a " + (n.handoff ? "hand-off" : "end") +
+                            " node ends the dialogue; it takes no options, ask or next");
+        }
+        if (n.handoff && n.end) {
+            error(n.at, where + ": is both a hand-off and an end");
+        }
+        if (!n.handoff && !n.end && n.next.empty() && n.options.empty()) {
+            error(n.at, where + (n.ask ? ": asks for input but has no next (where it goes with "
+                                         "the value)"
+                                       : ": has no way out (give next, options, handoff: true "
+                                         "or end: true)"));
+        }
+        checkReference(n.next, n.nextAt, "next");
+        checkReference(n.fail, n.failAt, "fail");
+        if (n.options.size() > kMaxOptions) {
+            error(n.options[kMaxOptions].at,
+                  where + ": " + std::to_string(n.options.size()) + " options, more than the " +
+                      std::to_string(kMaxOptions) + " keys beside the screen");
+        }
+        std::map<std::string, const Option*> keys;
+        std::map<std::string, const Option*> labels;
+        for (const auto& o : n.options) {
+            checkReference(o.next, o.nextAt, "next");
+            if (!o.key.empty() && !keys.emplace(o.key, &o).second) {
+                error(o.at, where + ": key " + o.key + " is given to two options (first at line " +
+                                std::to_string(keys[o.key]->at.line) + ")");
+            }
+            if (!o.label.empty() && !labels.emplace(o.label, &o).second) {
+                error(o.at, where + ": two options are labelled '" + o.label + "'");
+            }
+            if (characters(o.label) > kMaxLabelCharacters) {
+                warning(o.at, where + ": the label '" + o.label + "' has " +
+                                  std::to_string(characters(o.label)) + " characters; more than " +
+                                  std::to_string(kMaxLabelCharacters) +
+                                  " do not fit a button in large type");
+            }
+        }
+        if (n.timeouts) {
+            checkTimeouts(*n.timeouts, n.at, where + ": timeouts");
+        }
+        if (n.ask && n.ask->kind == InputKind::YesNo && n.ask->secret) {
+            warning(n.ask->at, where + ": a yes/no answer is never secret");
+        }
+    }
+
+    // Every node where a dialogue can go from `name`, with the slots filled on the way.
+    // Every node where a dialogue can go from `n`, with the slots the way there fills.
+    std::vector<std::pair<const Node*, Slots>> successors(const Node& n) const {
+        std::vector<std::pair<const Node*, Slots>> out;
+        const auto add = [&](const std::string& target, Slots filled) {
+            const auto it = byName_.find(target);
+            if (it != byName_.end()) {
+                out.emplace_back(it->second, std::move(filled));
+            }
+        };
+        add(n.next, n.ask ? Slots{n.ask->slot} : Slots{});
+        for (const auto& o : n.options) {
+            Slots set;
+            for (const auto& [slot, _] : o.set) {
+                set.insert(slot);
+            }
+            add(o.next, set);
+        }
+        add(n.fail.empty() ? s_.start : n.fail, {});
+        return out;
+    }
+
+    void checkReachable() {
+        const auto start = byName_.find(s_.start);
+        if (start == byName_.end()) {
+            return;
+        }
+        std::set<const Node*> seen{start->second};
+        std::deque<const Node*> queue{start->second};
+        while (!queue.empty()) {
+            const Node* n = queue.front();
+            queue.pop_front();
+            for (const auto& [next, _] : successors(*n)) {
+                if (seen.insert(next).second) {
+                    queue.push_back(next);
+                }
+            }
+        }
+        for (const auto& n : s_.nodes) {
+            if (!seen.count(&n)) {
+                error(n.at, "node '" + n.name + "' cannot be reached from the start ('" + s_.start +
+                                "')");
+            }
+        }
+    }
+
+    // Nodes that only speak and go on must not go round in a circle: the attendant would talk
+    // for ever without waiting for the customer.
+    void checkMessageLoops() {
+        for (const auto& first : s_.nodes) {
+            const Node* n = &first;
+            std::vector<std::string> path;
+            while (n != nullptr && n->options.empty() && !n->ask && !n->next.empty() &&
+                   path.size() <= s_.nodes.size()) {
+                path.push_back(n->name);
+                const auto it = byName_.find(n->next);
+                n = it == byName_.end() ? nullptr : it->second;
+                if (n == &first) {
+                    std::string loop;
+                    for (const auto& name : path) {
+                        loop += name + " → ";
+                    }
+                    error(first.at, "nodes " + loop + first.name +
+                                        " go round without waiting for the customer");
+                    break;
+                }
+            }
+        }
+    }
+
+    // The slots filled on every path into each node: a fixed point over the graph.
+    std::map<const Node*, Slots> filledOnEntry() const {
+        Slots all;
+        std::map<std::string, const Node*> filler;
+        for (const auto& n : s_.nodes) {
+            if (n.ask) {
+                all.insert(n.ask->slot);
+            }
+            for (const auto& o : n.options) {
+                for (const auto& [slot, _] : o.set) {
+                    all.insert(slot);
+                }
+            }
+        }
+        std::map<const Node*, Slots> in;
+        for (const auto& n : s_.nodes) {
+            in[&n] = n.name == s_.start ? Slots{} : all;
+        }
+        // a node nothing leads to keeps "all": it is reported as unreachable instead
+        bool changed = true;
+        for (int round = 0; changed && round < 1000; ++round) {
+            changed = false;
+            std::map<const Node*, std::optional<Slots>> next;
+            for (const auto& n : s_.nodes) {
+                for (const auto& [target, filled] : successors(n)) {
+                    Slots arriving = in[&n];
+                    arriving.insert(filled.begin(), filled.end());
+                    auto& acc = next[target];
+                    if (!acc) {
+                        acc = arriving;
+                    } else {
+                        Slots meet;
+                        std::set_intersection(acc->begin(), acc->end(), arriving.begin(),
+                                              arriving.end(), std::inserter(meet, meet.begin()));
+                        acc = meet;
+                    }
+                }
+            }
+            for (const auto& n : s_.nodes) {
+                if (n.name == s_.start || !next[&n]) {
+                    continue;
+                }
+                if (*next[&n] != in[&n]) {
+                    in[&n] = *next[&n];
+                    changed = true;
+                }
+            }
+        }
+        return in;
+    }
+
+    void checkPlaceholders() {
+        std::map<std::string, const Ask*> slotAsk;
+        for (const auto& n : s_.nodes) {
+            if (n.ask) {
+                slotAsk.emplace(n.ask->slot, &*n.ask);
+            }
+        }
+        for (const auto& n : s_.nodes) {
+            for (const auto& o : n.options) {
+                for (const auto& [slot, value] : o.set) {
+                    chosen_[slot].push_back(value);
+                }
+            }
+        }
+        const auto filled = filledOnEntry();
+        for (const auto& n : s_.nodes) {
+            for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
+                for (size_t i = 0; i < speech->alternatives.size(); ++i) {
+                    checkSentence(n, speech->alternatives[i], speech->at[i], slotAsk,
+                                  filled.at(&n));
+                }
+            }
+        }
+    }
+
+    void checkSentence(const Node& n, const std::string& text, const Position& at,
+                       const std::map<std::string, const Ask*>& slotAsk, const Slots& filled) {
+        const PlaceholderScan scan = scanPlaceholders(text);
+        if (scan.problem) {
+            error(at, "node '" + n.name + "': " + *scan.problem);
+            return;
+        }
+        for (const auto& p : scan.found) {
+            const std::string written = text.substr(p.offset, p.length);
+            if (p.name == kGreetingPlaceholder) {
+                if (p.format != Format::Plain) {
+                    error(at, written + ": the greeting takes no format");
+                }
+                continue;
+            }
+            if (const auto value = s_.data.find(p.name); value != s_.data.end()) {
+                if (!formatValue(p.format, value->second)) {
+                    error(at, written + ": the data value '" + value->second +
+                                  "' cannot be written as " + formatName(p.format) + " (" + p.name +
+                                  " in " + s_.dataFile + ")");
+                }
+                continue;
+            }
+            const auto ask = slotAsk.find(p.name);
+            const auto choice = chosen_.find(p.name);
+            if (ask == slotAsk.end() && choice == chosen_.end()) {
+                error(at, written + ": no slot and no data value is named '" + p.name + "'");
+                continue;
+            }
+            if (!filled.count(p.name)) {
+                error(at, written + ": the slot '" + p.name +
+                              "' is not filled on every path to node '" + n.name + "'");
+            }
+            if (choice != chosen_.end()) {
+                for (const auto& value : choice->second) {
+                    if (!formatValue(p.format, value)) {
+                        error(at, written + ": an option sets '" + p.name + "' to '" + value +
+                                      "', which cannot be written as " + formatName(p.format));
+                    }
+                }
+            }
+            if (ask != slotAsk.end() && !fits(p.format, ask->second->kind)) {
+                error(at, written + ": the slot '" + p.name + "' holds " +
+                              kindName(ask->second->kind) + " input, which cannot be written as " +
+                              formatName(p.format));
+            }
+        }
+    }
+
+    const Script& s_;
+    std::map<std::string, const Node*> byName_;
+    std::map<std::string, std::vector<std::string>> chosen_;  // values options set, by slot
+    std::vector<Diagnostic> out_;
+};
+
+}  // namespace
+
+std::vector<Diagnostic> validate(const Script& script) {
+    return Validator(script).run();
+}
+
+}  // namespace rosto::dialogue

@@ -1,0 +1,11 @@
+# Valores de demonstração, fictícios, do roteiro aeroporto.yaml.
+voo: "VE 1234"
+destino: "Recife"
+horario: "14:30"
+data_voo: "2026-12-20"
+poltrona_janela: "12A"
+poltrona_corredor: "12C"
+embarque: "13:50"
+portao: "7"
+peso_mala: "23"
+peso_mao: "10"

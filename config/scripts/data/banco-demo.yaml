@@ -1,0 +1,11 @@
+# Valores de demonstração, fictícios, do roteiro banco.yaml.
+saldo: "1234.56"
+data1: "2026-12-10"
+desc1: "supermercado"
+valor1: "87.40"
+data2: "2026-12-11"
+desc2: "farmácia"
+valor2: "32.15"
+data3: "2026-12-12"
+desc3: "transferência recebida"
+valor3: "500"

@@ -1,0 +1,79 @@
+// rosto check-script and rosto dialogue, as an author uses them.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "rosto/core/file_io.hpp"
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::cli {
+namespace {
+
+using test::run;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string kScripts = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/";
+
+TEST(CheckScript, TheShippedScriptsPass) {
+    const auto r = run({"check-script", kScripts + "banco.yaml", kScripts + "aeroporto.yaml",
+                        kScripts + "clinica.yaml"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_THAT(r.out, HasSubstr("banco.yaml: 13 nodes, no error"));
+}
+
+TEST(CheckScript, EveryMistakeIsReportedAndTheStatusIs2) {
+    test::TempDir dir;
+    const auto file = dir.path() / "ruim.yaml";
+    std::ofstream(file) << "start: inicio\nnodes:\n  inicio:\n    say: \"Olá {nome}!\"\n"
+                           "    optons: []\n    next: fin\n";
+    const auto r = run({"check-script", file.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_THAT(r.err, HasSubstr(file.string() + ":4:10: error: {nome}"));
+    EXPECT_THAT(r.err, HasSubstr(file.string() + ":5:5: error: unknown key 'optons'"));
+    EXPECT_THAT(r.err, HasSubstr(file.string() + ":6:11: error: next: no node named 'fin'"));
+    EXPECT_THAT(r.err, HasSubstr("1 of 1 script with errors"));
+}
+
+TEST(CheckScript, WritesTheGraph) {
+    test::TempDir dir;
+    const auto dot = dir.path() / "banco.dot";
+    const auto r = run({"check-script", "--dot", dot.string(), kScripts + "banco.yaml"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string graph = core::readFile(dot);
+    EXPECT_THAT(graph, HasSubstr("digraph dialogue {"));
+    EXPECT_THAT(graph, HasSubstr("\"inicio\" -> \"conta_saldo\" [label=\"1 Saldo\"]"));
+    EXPECT_THAT(graph, HasSubstr("style=dashed"));
+}
+
+TEST(Dialogue, ReplaysATranscriptAndNeverEchoesASecret) {
+    test::TempDir dir;
+    const auto events = dir.path() / "cliente.events";
+    std::ofstream(events) << "# saldo\n1\n123456\n1\n0\n";
+    const auto r = run({"dialogue", "--script", kScripts + "banco.yaml", "--events",
+                        events.string(), "--hour", "9"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("[inicio] Bom dia! Eu sou a Ana, do Banco Exemplo."));
+    EXPECT_THAT(r.out, HasSubstr("> ******\n"));
+    EXPECT_THAT(r.out, HasSubstr("R$ 1.234,56"));
+    EXPECT_THAT(r.out, HasSubstr("[despedida] Obrigada por usar o Banco Exemplo."));
+    EXPECT_THAT(r.out, Not(HasSubstr("123456")));
+}
+
+TEST(Dialogue, RefusesABrokenScriptWithItsMessages) {
+    test::TempDir dir;
+    const auto file = dir.path() / "ruim.yaml";
+    std::ofstream(file) << "start: nada\nnodes: {}\n";
+    const auto r = run({"dialogue", "--script", file.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr(":1:8: error: start: no node named 'nada'"));
+    EXPECT_THAT(r.err, HasSubstr("the script has errors; nothing was run"));
+}
+
+}  // namespace
+}  // namespace rosto::cli

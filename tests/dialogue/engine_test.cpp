@@ -1,0 +1,260 @@
+// The dialogue engine on a small script and a fake clock: what the attendant does next.
+
+#include "rosto/dialogue/engine.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "dialogue/dialogue_support.hpp"
+
+namespace rosto::dialogue {
+namespace {
+
+using ::testing::HasSubstr;
+using Kind = Event::Kind;
+
+const char* kBank = R"(
+service: Banco Teste
+timeouts: { reprompt_s: 10, more_time_s: 30, reset_s: 60 }
+data: dados.yaml
+start: inicio
+nodes:
+  inicio:
+    say: ["{saudacao}! Como posso ajudar?", "{saudacao} de novo! Como posso ajudar?"]
+    options:
+      - { key: 1, label: "Saldo", next: conta }
+      - { key: 2, label: "Dia", next: dia }
+      - { key: 9, label: "Atendente", next: atendente }
+    noinput: ["Escolha uma opção.", "Toque em Atendente, se preferir."]
+    nomatch: "Essa opção não existe."
+    fail: atendente
+  conta:
+    ask: { slot: conta, kind: digits, length: 6, secret: true, confirm: true }
+    say: "Digite a conta."
+    nomatch: ["A conta tem seis dígitos.", "Confira o cartão."]
+    next: saldo
+  saldo:
+    say: "O saldo da conta {conta} é de {saldo:money}."
+    next: fim
+  dia:
+    ask: { slot: dia, kind: date }
+    say: "Digite a data."
+    next: data_lida
+  data_lida:
+    say: "Anotei {dia:date}."
+    next: fim
+  fim:
+    end: true
+    say: "Até logo!"
+  atendente:
+    handoff: true
+    barge_in: false
+    say: "Vou chamar um atendente."
+)";
+
+struct EngineTest : ::testing::Test {
+    test::ScriptFixture fixture{kBank, "saldo: \"1234.56\"\n"};
+    int hour = 9;
+    Engine engine{fixture.script(), [this] { return hour; }};
+    double now = 100;
+
+    Reply act(Kind kind, const std::string& value = "") {
+        now += 1;
+        return engine.handle({kind, value}, now);
+    }
+};
+
+TEST_F(EngineTest, GreetsByTheHourAndShowsTheMenu) {
+    const Reply r = act(Kind::Arrive);
+    EXPECT_EQ(r.node, "inicio");
+    EXPECT_EQ(r.say, "Bom dia! Como posso ajudar?");
+    EXPECT_EQ(r.screen, Reply::Screen::Menu);
+    ASSERT_EQ(r.choices.size(), 3u);
+    EXPECT_EQ(r.choices[0].key, "1");
+    EXPECT_EQ(r.choices[0].label, "Saldo");
+}
+
+TEST_F(EngineTest, AlternativesAreSaidInTurn) {
+    hour = 20;
+    act(Kind::Arrive);
+    EXPECT_EQ(act(Kind::Cancel).say, "Boa noite de novo! Como posso ajudar?");
+    EXPECT_EQ(act(Kind::Cancel).say, "Boa noite! Como posso ajudar?");
+}
+
+TEST_F(EngineTest, SecretInputIsConfirmedByItsLastDigitsAndNeverShownInFull) {
+    act(Kind::Arrive);
+    const Reply ask = act(Kind::Key, "1");
+    ASSERT_TRUE(ask.input);
+    EXPECT_TRUE(ask.input->secret);
+    EXPECT_EQ(ask.input->length, 6);
+    const Reply confirm = act(Kind::Input, "123456");
+    EXPECT_EQ(confirm.say, "Você digitou um número com final 5 6. Está correto?");
+    EXPECT_EQ(confirm.caption, "Você digitou um número com final •••56. Está correto?");
+    EXPECT_EQ(engine.slots().count("conta"), 0u) << "kept only once confirmed";
+    const Reply saldo = act(Kind::Key, "1");
+    EXPECT_EQ(saldo.say, "O saldo da conta com final 5 6 é de R$ 1.234,56. Até logo!");
+    EXPECT_THAT(saldo.caption, HasSubstr("com final •••56"));
+    EXPECT_EQ(saldo.caption.find("123456"), std::string::npos);
+    EXPECT_EQ(saldo.say.find("123456"), std::string::npos);
+    EXPECT_EQ((std::vector<std::string>{"saldo", "fim"}), saldo.entered);
+    EXPECT_TRUE(saldo.slotsCleared);
+    EXPECT_TRUE(engine.slots().empty());
+    EXPECT_TRUE(engine.onWelcomeScreen());
+}
+
+TEST_F(EngineTest, ANoToTheReadBackAsksAgain) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    act(Kind::Input, "123456");
+    const Reply again = act(Kind::Key, "2");
+    EXPECT_EQ(again.say, "Digite a conta.");
+    EXPECT_TRUE(engine.slots().empty());
+    act(Kind::Input, "654321");
+    act(Kind::Key, "1");
+    EXPECT_TRUE(engine.onWelcomeScreen());
+}
+
+TEST_F(EngineTest, NoMatchEscalatesThenTakesTheFallback) {
+    act(Kind::Arrive);
+    EXPECT_EQ(act(Kind::Key, "7").say, "Essa opção não existe.");
+    const Reply fallback = act(Kind::Key, "7");
+    EXPECT_EQ(fallback.node, "atendente");
+    EXPECT_EQ(fallback.screen, Reply::Screen::Handoff);
+}
+
+TEST_F(EngineTest, InputIsValidatedByKind) {
+    act(Kind::Arrive);
+    act(Kind::Key, "2");
+    EXPECT_EQ(act(Kind::Input, "31022026").node, "dia");  // no 31 February: asked again
+    EXPECT_EQ(engine.slots().count("dia"), 0u);
+    const Reply read = act(Kind::Input, "13/12/2026");
+    EXPECT_EQ(read.say, "Anotei 13/12/2026. Até logo!");
+}
+
+TEST_F(EngineTest, DigitsOfTheWrongLengthAreNoMatch) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    EXPECT_EQ(act(Kind::Input, "12345").say, "A conta tem seis dígitos.");
+    EXPECT_EQ(act(Kind::Input, "12a456").say, "Confira o cartão.");
+}
+
+TEST_F(EngineTest, SilenceRepromptsEscalatingThenAsksForMoreTimeThenResets) {
+    act(Kind::Arrive);
+    const double start = now;
+    EXPECT_EQ(engine.nextDeadline(), start + 10);
+    EXPECT_FALSE(engine.tick(start + 9.9));
+    EXPECT_EQ(engine.tick(start + 10)->say, "Escolha uma opção.");
+    EXPECT_EQ(engine.tick(start + 20)->say, "Toque em Atendente, se preferir.");
+    const Reply more = *engine.tick(start + 30);
+    EXPECT_EQ(more.say, "Precisa de mais tempo?");
+    ASSERT_EQ(more.choices.size(), 2u);
+    EXPECT_EQ(more.choices[0].label, "Sim");
+    EXPECT_EQ(engine.nextDeadline(), start + 60) << "30 s to answer, no re-prompt meanwhile";
+    EXPECT_FALSE(engine.tick(start + 45));
+    const Reply reset = *engine.tick(start + 60);
+    EXPECT_EQ(reset.screen, Reply::Screen::Welcome);
+    EXPECT_TRUE(reset.slotsCleared);
+    EXPECT_TRUE(engine.onWelcomeScreen());
+    EXPECT_FALSE(engine.nextDeadline());
+}
+
+TEST_F(EngineTest, MoreTimeYesGoesBackToTheQuestionWithFreshTimers) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    engine.tick(now + 30);
+    now += 35;
+    const Reply back = engine.handle({Kind::Key, "1"}, now);
+    EXPECT_EQ(back.node, "conta");
+    EXPECT_EQ(back.say, "Digite a conta.");
+    EXPECT_EQ(engine.nextDeadline(), now + 10);
+}
+
+TEST_F(EngineTest, MoreTimeNoSaysGoodbyeAndClearsEverything) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    act(Kind::Input, "123456");
+    engine.tick(now + 30);
+    const Reply bye = engine.handle({Kind::Key, "2"}, now + 31);
+    EXPECT_EQ(bye.say, kGoodbye);
+    EXPECT_TRUE(engine.onWelcomeScreen());
+    EXPECT_TRUE(engine.slots().empty());
+}
+
+// The next customer finds nothing of the last one: after a reset, slots are empty and a new
+// question is asked from the start.
+TEST_F(EngineTest, ResetClearsEverySlot) {
+    act(Kind::Arrive);
+    act(Kind::Key, "2");
+    act(Kind::Input, "13122026");
+    EXPECT_TRUE(engine.onWelcomeScreen());  // data_lida → fim
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    act(Kind::Input, "123456");
+    engine.tick(now + 60);
+    EXPECT_TRUE(engine.slots().empty());
+    EXPECT_EQ(act(Kind::Arrive).node, "inicio");
+}
+
+TEST_F(EngineTest, CancelGoesBackToTheStartWithSlotsCleared) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    const Reply r = act(Kind::Cancel);
+    EXPECT_EQ(r.node, "inicio");
+    EXPECT_TRUE(r.slotsCleared);
+}
+
+TEST_F(EngineTest, BargeInStopsSpeechUnlessTheNodeForbidsIt) {
+    act(Kind::Arrive);
+    const Reply stop = act(Kind::BargeIn);
+    EXPECT_TRUE(stop.stopSpeech);
+    EXPECT_EQ(stop.node, "inicio") << "no change of node";
+    act(Kind::Key, "9");
+    EXPECT_FALSE(act(Kind::BargeIn).stopSpeech) << "atendente has barge_in: false";
+}
+
+TEST_F(EngineTest, HandoffWaitsForAPersonThenResets) {
+    act(Kind::Arrive);
+    act(Kind::Key, "9");
+    EXPECT_EQ(act(Kind::Key, "1").node, "atendente");  // someone is there: timers restart
+    EXPECT_EQ(engine.nextDeadline(), now + 60);
+    EXPECT_TRUE(engine.tick(now + 60)->slotsCleared);
+}
+
+TEST_F(EngineTest, RepeatSaysTheLastReplyAgain) {
+    act(Kind::Arrive);
+    const Reply first = act(Kind::Key, "1");
+    EXPECT_EQ(act(Kind::Repeat).say, first.say);
+}
+
+// Thousands of random customers never crash the engine nor take it to a node that does not
+// exist; the welcome screen always has no slot.
+TEST_F(EngineTest, RandomEventsNeverLeaveTheScript) {
+    std::mt19937 random(20261213);
+    const std::vector<std::string> values = {
+        "1", "2", "3", "9", "0", "123456", "13122026", "", "abc", "99999999999999999999999", "sim"};
+    std::set<std::string> names;
+    for (const auto& n : fixture.script().nodes) {
+        names.insert(n.name);
+    }
+    for (int i = 0; i < 20000; ++i) {
+        const auto kind = static_cast<Kind>(random() % 6);
+        const Reply r = random() % 5 == 0 ? engine.tick(now += 7).value_or(Reply{})
+                                          : act(kind, values[random() % values.size()]);
+        if (engine.onWelcomeScreen()) {
+            ASSERT_TRUE(engine.slots().empty());
+        } else {
+            ASSERT_TRUE(names.count(engine.currentNode())) << engine.currentNode();
+        }
+        for (const auto& entered : r.entered) {
+            ASSERT_TRUE(names.count(entered)) << entered;
+        }
+        ASSERT_EQ(r.say.find("123456"), std::string::npos) << "a secret said in full";
+        ASSERT_EQ(r.caption.find("123456"), std::string::npos) << "a secret shown in full";
+    }
+}
+
+}  // namespace
+}  // namespace rosto::dialogue
