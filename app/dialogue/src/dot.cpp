@@ -12,7 +12,11 @@ std::string quoted(const std::string& s) {
         if (c == '"' || c == '\\') {
             out += '\\';
         }
-        out += c == '\n' ? ' ' : c;
+        if (c == '\n') {
+            out += "\\n";  // a line break inside a Graphviz label
+        } else {
+            out += c;
+        }
     }
     return out + "\"";
 }
@@ -38,17 +42,17 @@ std::string toDot(const Script& script) {
     std::ostringstream dot;
     dot << "digraph dialogue {\n"
         << "  label=" << quoted(script.service.empty() ? script.file : script.service) << ";\n"
-        << "  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"DejaVu Sans\"];\n"
+        << "  rankdir=TB;\n  node [shape=box, style=rounded, fontname=\"DejaVu Sans\"];\n"
         << "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n"
         << "  welcome [label=\"tela de boas-vindas\", shape=oval];\n"
         << "  welcome -> " << quoted(script.start) << " [label=\"toque\"];\n";
     for (const auto& n : script.nodes) {
         std::string label = n.name;
         if (!n.say.empty()) {
-            label += "\\n" + shortened(n.say.alternatives.front(), 40);
+            label += "\n" + shortened(n.say.alternatives.front(), 40);
         }
         if (n.ask) {
-            label += "\\n[" + n.ask->slot + (n.ask->secret ? ", secreto" : "") + "]";
+            label += "\n[" + n.ask->slot + (n.ask->secret ? ", secreto" : "") + "]";
         }
         dot << "  " << quoted(n.name) << " [label=" << quoted(label)
             << (n.handoff ? ", style=\"rounded,filled\", fillcolor=\"#fde2c8\""
