@@ -65,6 +65,23 @@ TEST(Dialogue, ReplaysATranscriptAndNeverEchoesASecret) {
     EXPECT_THAT(r.out, Not(HasSubstr("123456")));
 }
 
+// --speak goes through eSpeak NG and the audio output (ALSA's null device here: not paced, so
+// the test does not wait for the speech in real time).
+TEST(Dialogue, SpeaksEachReply) {
+    test::TempDir dir;
+    std::ofstream(dir.path() / "null.conf")
+        << "pcm.!default { type null }\nctl.!default { type hw card 0 }\n";
+    ::setenv("ALSA_CONFIG_PATH",
+             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "null.conf").string()).c_str(), 1);
+    const auto events = dir.path() / "cliente.events";
+    std::ofstream(events) << "9\n";
+    const auto r = run(
+        {"dialogue", "--script", kScripts + "banco.yaml", "--events", events.string(), "--speak"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("[atendente] Vou chamar um atendente."));
+    EXPECT_EQ(r.err, "") << "the null device plays: no fallback warning";
+}
+
 TEST(Dialogue, RefusesABrokenScriptWithItsMessages) {
     test::TempDir dir;
     const auto file = dir.path() / "ruim.yaml";

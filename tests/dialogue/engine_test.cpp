@@ -42,6 +42,7 @@ nodes:
   dia:
     ask: { slot: dia, kind: date }
     say: "Digite a data."
+    timeouts: { reprompt_s: 5, more_time_s: 20, reset_s: 45 }
     next: data_lida
   data_lida:
     say: "Anotei {dia:date}."
@@ -159,6 +160,16 @@ TEST_F(EngineTest, SilenceRepromptsEscalatingThenAsksForMoreTimeThenResets) {
     EXPECT_TRUE(reset.slotsCleared);
     EXPECT_TRUE(engine.onWelcomeScreen());
     EXPECT_FALSE(engine.nextDeadline());
+}
+
+TEST_F(EngineTest, ANodesOwnTimeoutsOverrideTheScripts) {
+    act(Kind::Arrive);
+    act(Kind::Key, "2");
+    EXPECT_EQ(engine.nextDeadline(), now + 5);
+    EXPECT_EQ(engine.tick(now + 5)->say, "Digite a data.")
+        << "no noinput prompt: the question again";
+    EXPECT_EQ(engine.tick(now + 20)->say, kMoreTimeQuestion);
+    EXPECT_TRUE(engine.tick(now + 45)->slotsCleared);
 }
 
 TEST_F(EngineTest, MoreTimeYesGoesBackToTheQuestionWithFreshTimers) {
