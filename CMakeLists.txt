@@ -22,6 +22,10 @@ option(ROSTO_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
 add_library(rosto_warnings INTERFACE)
 target_compile_options(rosto_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                 -Wno-sign-conversion)
+# GCC 12 warns -Wrestrict on std::string's operator+ with a literal when it inlines at -O3 (a
+# false positive in libstdc++'s own code, fixed in later GCC): off for GCC before 13 only.
+target_compile_options(rosto_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(ROSTO_WERROR)
   target_compile_options(rosto_warnings INTERFACE -Werror)
 endif()

@@ -31,7 +31,7 @@ std::string sizeText(int w, int h) {
 }
 
 std::string pointText(Point2 p) {
-    std::string text("(");  // appended: see core::InputError on GCC 12's -Wrestrict
+    std::string text("(");
     return text.append(core::text::formatMs(p.x))
         .append(", ")
         .append(core::text::formatMs(p.y))

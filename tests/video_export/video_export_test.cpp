@@ -15,6 +15,7 @@ extern "C" {
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "rosto/espeak/espeak_speech.hpp"
 #include "rosto/synth/image_base.hpp"
@@ -183,6 +184,24 @@ TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
     const uint8_t* centre = p.firstFrame.at(640, 360);
     EXPECT_GT(edge[2], edge[0]);      // blue-grey backdrop
     EXPECT_GT(centre[0], centre[2]);  // skin
+}
+
+// A caller's mistake is refused before any file is made.
+TEST(VideoExport, RefusesImpossibleOptionsAndWritesNothing) {
+    test::TempDir dir;
+    const synth::Utterance u = test::speech().speak("Olá.");
+    const auto base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    const auto track = synth::buildVisemeTrack(u.phones, tables());
+    for (const auto& [fps, width, height] :
+         {std::tuple{0, 0, 0}, std::tuple{25, 8, 720}, std::tuple{25, 1280, 99999}}) {
+        ExportOptions options;
+        options.fps = fps;
+        options.width = width;
+        options.height = height;
+        EXPECT_THROW(exportVideo(u, track, base, dir.path() / "x.mp4", options),
+                     std::invalid_argument);
+    }
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 }  // namespace

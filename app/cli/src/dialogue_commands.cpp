@@ -127,7 +127,7 @@ void addCheckScriptCommand(CLI::App& app, const Io& io) {
                            "file:line:column)");
     command->footer(
         "Exit status 0 when no script has an error (warnings go to standard error), 2 otherwise.");
-    command->add_option("files", o->files, "the scripts (config/scripts/*.yaml)")
+    command->add_option("SCRIPT", o->files, "the scripts (config/scripts/*.yaml)")
         ->type_name("SCRIPT")
         ->required();
     command

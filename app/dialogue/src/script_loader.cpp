@@ -469,9 +469,13 @@ LoadResult loadScript(const std::filesystem::path& file) {
     try {
         text = core::readFile(file, std::size_t{4} << 20);
     } catch (const core::InputError& e) {
+        // Built member by member: GCC 12 at -O3 warns (maybe-uninitialized, a false positive)
+        // on the brace-initialised temporary.
+        Diagnostic unreadable;
+        unreadable.at.file = file.string();
+        unreadable.message = e.detail();
         LoadResult result;
-        result.diagnostics.push_back(
-            {Diagnostic::Severity::Error, {file.string(), 0, 0}, e.detail()});
+        result.diagnostics.push_back(std::move(unreadable));
         return result;
     }
     return parseScript(text, file.string(), file.parent_path());

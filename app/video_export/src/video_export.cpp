@@ -378,6 +378,13 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
                          const synth::ImageBase& base, const std::filesystem::path& out,
                          const ExportOptions& options) {
     av_log_set_level(AV_LOG_ERROR);  // the encoders' statistics are not the user's business
+    const auto within = [](int v, int low, int high) { return v >= low && v <= high; };
+    if (!within(options.fps, 1, 240) || !(options.width == 0 || within(options.width, 16, 7680)) ||
+        !(options.height == 0 || within(options.height, 16, 4320)) || utterance.sampleRate <= 0) {
+        throw std::invalid_argument(
+            "video export: expected 1-240 fps, a size from 16x16 to "
+            "7680x4320 (or the face's) and audio with a sample rate");
+    }
     const int fps = options.fps;
     const int width = (options.width > 0 ? options.width : base.face.width) & ~1;
     const int height = (options.height > 0 ? options.height : base.face.height) & ~1;

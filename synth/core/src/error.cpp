@@ -4,8 +4,6 @@ namespace rosto::core {
 
 namespace {
 std::string formatLocation(const std::string& source, int line, const std::string& message) {
-    // Appended piece by piece: GCC 12 at -O3 warns (-Wrestrict, a false positive) on
-    // "literal" + std::string.
     std::string text = source;
     if (line > 0) {
         text.append(":").append(std::to_string(line));
