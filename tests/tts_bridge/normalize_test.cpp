@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
 #include "support/speech.hpp"
@@ -219,6 +221,22 @@ TEST(NormalizerWords, BadFilesNameTheFileLineAndProblem) {
     EXPECT_THAT(errorOf(shipped + "abbreviation S.r senhor\n"),
                 HasSubstr("abbreviation: 'S.r' must be letters"));
     EXPECT_THAT(errorOf("normalizer 1\nhundred cem\n"), HasSubstr("w.normalizer: missing: and,"));
+}
+
+// Amounts beyond billions are read digit by digit, never wrapped round or crashed on.
+TEST(Normalization, HugeAmountsAreReadDigitByDigit) {
+    EXPECT_EQ(normalize("R$ 9223372036854775808").text,
+              "nove dois dois três três sete dois zero três seis oito cinco quatro sete sete cinco "
+              "oito zero oito reais");
+    EXPECT_EQ(normalize("R$ 999.999.999.999,99").text,
+              "novecentos e noventa e nove bilhões novecentos e noventa e nove milhões novecentos "
+              "e noventa e nove mil novecentos e noventa e nove reais e noventa e nove centavos");
+    EXPECT_EQ(cardinal(std::numeric_limits<long long>::min()),
+              "menos nove dois dois três três sete dois zero três seis oito cinco quatro sete "
+              "sete cinco oito zero oito");
+    EXPECT_EQ(normalize("-9223372036854775808").text,
+              "menos nove dois dois três três sete dois zero três seis oito cinco quatro sete "
+              "sete cinco oito zero oito");
 }
 
 // A run of digits longer than any number is read digit by digit, as a person reads a code.

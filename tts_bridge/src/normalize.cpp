@@ -146,11 +146,14 @@ bool endsWith(const std::string& s, std::string_view suffix) {
            s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// The value of the digits of `s` (grouping points skipped). Callers read at most 12 digits as a
+// number; beyond that the value saturates instead of overflowing.
 long long parseGrouped(const std::string& s) {
+    constexpr long long kSaturated = 999'999'999'999'999LL;
     long long v = 0;
     for (const char c : s) {
         if (isDigit(c)) {
-            v = v * 10 + (c - '0');
+            v = v > kSaturated / 10 ? kSaturated : v * 10 + (c - '0');
         }
     }
     return v;
@@ -287,18 +290,24 @@ std::string Normalizer::cardinal(long long n, Gender gender) const {
         }
         return v % 100 == 0 ? s : join(s, " " + w.and_ + " ", below100(v % 100, g));
     };
+    const auto spelled = [&](const std::string& digits) {
+        std::string s;
+        for (const char c : digits) {
+            s = join(s, " ", w.units[c - '0']);
+        }
+        return s;
+    };
     if (n < 0) {
-        return w.minus + " " + cardinal(-n, gender);
+        // the magnitude as text: negating the most negative value would overflow
+        const std::string digits = std::to_string(n).substr(1);
+        return w.minus + " " +
+               (digits.size() > 12 ? spelled(digits) : cardinal(std::stoll(digits), gender));
     }
     if (n == 0) {
         return w.units[0];
     }
     if (n > 999999999999LL) {
-        std::string s;
-        for (const char c : std::to_string(n)) {
-            s = join(s, " ", w.units[c - '0']);
-        }
-        return s;
+        return spelled(std::to_string(n));
     }
     struct Group {
         int value;
@@ -490,6 +499,9 @@ std::vector<Rule> makeRules(const Normalizer::Words& words) {
     r.push_back(
         {startSet("R", false), std::regex(R"(R\$\s?)" + number + R"((?:,(\d{1,2}))?)"),
          [](const Normalizer& n, const Normalizer::Words& w, Match m, std::string_view) -> Result {
+             if (digitCount(m[1]) > 12) {  // beyond billions: the digits, as a person reads them
+                 return spellDigits(w, m[1].str()) + " " + w.currency[1];
+             }
              const long long reais = parseGrouped(m[1]);
              std::string cents = m[2];
              if (cents.size() == 1) {
