@@ -53,7 +53,7 @@ rosto_add_tests(presenter SOURCES presenter_test.cpp)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
-                video_command_test.cpp dialogue_commands_test.cpp LINK rosto_tts_bridge)
+                video_command_test.cpp dialogue_commands_test.cpp LINK rosto_tts_bridge rosto_synth)
 
 # The real executable, run as a user runs it: it finds its data beside itself (no
 # ROSTO_CONFIG_DIR), and exits with the documented status and message.

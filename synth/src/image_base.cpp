@@ -1,5 +1,7 @@
 #include "rosto/synth/image_base.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -25,6 +27,35 @@ size_t ImageBase::memoryBytes() const {
 }
 
 namespace {
+
+constexpr const char* kVoiceExpected =
+    "voice: expected 'voice VARIANT [pitch N]' (an eSpeak NG variant such as f3: letters, digits, "
+    "_ or -; pitch 0 to 100)";
+
+// "voice VARIANT [pitch N]"
+std::optional<PresenterVoice> parseVoiceFields(const std::vector<std::string_view>& fields) {
+    const bool shape = fields.size() == 2 || (fields.size() == 4 && fields[2] == "pitch");
+    const std::string variant = fields.size() > 1 ? std::string(fields[1]) : "";
+    const bool named =
+        !variant.empty() && variant.size() <= 32 &&
+        std::all_of(variant.begin(), variant.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+        });
+    std::optional<int> pitch = -1;
+    if (fields.size() == 4) {
+        pitch = std::nullopt;
+        int v = 0;
+        const auto [end, ec] =
+            std::from_chars(fields[3].data(), fields[3].data() + fields[3].size(), v);
+        if (ec == std::errc() && end == fields[3].data() + fields[3].size() && v >= 0 && v <= 100) {
+            pitch = v;
+        }
+    }
+    if (!shape || !named || !pitch) {
+        return std::nullopt;
+    }
+    return PresenterVoice{variant, *pitch};
+}
 
 std::string sizeText(int w, int h) {
     return std::to_string(w) + "x" + std::to_string(h);
@@ -240,6 +271,12 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
                 base.eyesX = *x;
                 base.eyesY = *y;
             }
+        } else if (key == "voice") {
+            if (const auto voice = parseVoiceFields(fields)) {
+                base.voice = *voice;
+            } else {
+                problem(line.number, kVoiceExpected);
+            }
         } else if (key == "anchors") {
             for (size_t i = 1; i < fields.size(); ++i) {
                 base.anchorNames.emplace_back(fields[i]);
@@ -275,8 +312,8 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
             }
         } else {
             problem(line.number, "unknown field '" + key +
-                                     "'; expected presenter, source, consent, face, mask, crop, "
-                                     "eyes-closed, anchors or viseme");
+                                     "'; expected presenter, source, consent, voice, face, mask, "
+                                     "crop, eyes-closed, anchors or viseme");
         }
     }
     if (!sawVersion) {
@@ -337,6 +374,27 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     return base;
 }
 
+PresenterVoice loadPresenterVoice(const std::filesystem::path& dir) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+        throw core::InputError(dir.string(), 0, "image base folder not found");
+    }
+    const auto manifestPath = dir / kManifestName;
+    const std::string name = manifestPath.string();
+    const std::string content = core::text::decodeTextFile(core::readFile(manifestPath), name);
+    for (const auto& line : core::text::statementLines(content)) {
+        const auto fields = core::text::splitFields(line.text);
+        if (fields[0] == "voice") {
+            const auto voice = parseVoiceFields(fields);
+            if (!voice) {
+                throw core::InputError(name, line.number, kVoiceExpected);
+            }
+            return *voice;
+        }
+    }
+    return {};
+}
+
 void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
                    const std::filesystem::path& dir) {
     if (const auto problems = validateImageBase(base, tables); !problems.empty()) {
@@ -359,6 +417,11 @@ void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
       << "presenter " << base.presenter << "\n"
       << "source    " << base.source << "\n"
       << "consent   " << base.consent << "\n"
+      << (base.voice.variant.empty()
+              ? std::string()
+              : "voice     " + base.voice.variant +
+                    (base.voice.pitch >= 0 ? " pitch " + std::to_string(base.voice.pitch) : "") +
+                    "\n")
       << "face      face.png\n"
       << "mask      mask.png\n"
       << "crop      " << base.cropX << " " << base.cropY << " " << base.cropWidth() << " "

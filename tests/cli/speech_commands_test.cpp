@@ -6,6 +6,8 @@
 #include "rosto/cli/cli.hpp"
 #include "rosto/tts_bridge/wav.hpp"
 #include "support/cli_run.hpp"
+#include "support/pitch.hpp"
+#include "support/synthetic_base.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::cli {
@@ -74,6 +76,28 @@ TEST(CliNormalize, PrintsTheTextAsItWillBeRead) {
               "Seu voo ele á três quatro cinco seis sai às quatorze horas e trinta minutos do dia "
               "treze de "
               "dezembro de dois mil e vinte e seis.\n");
+}
+
+// The face and the voice go together: the built-in presenter (Ana) names a woman's voice in its
+// manifest, and a base that names none speaks with the settings' voice.
+TEST(CliSay, SpeaksWithThePresentersVoice) {
+    test::TempDir dir;
+    const std::string text = "Bom dia! Eu sou a Ana. Em que posso ajudar?";
+    const auto ana = (dir.path() / "ana.wav").string();
+    ASSERT_EQ(run({"say", text, "--wav", ana}).status, 0);
+    const auto woman = tts_bridge::readWav(ana);
+    const double f0 = test::medianF0(woman.samples, woman.sampleRate);
+    EXPECT_GE(f0, 165);
+    EXPECT_LE(f0, 255);
+
+    const auto tables = synth::PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) +
+                                                    "/phonetics/pt-br.visemes");
+    const auto plain = dir.path() / "plain-base";
+    synth::saveImageBase(test::makeSyntheticBase(tables), tables, plain);
+    const auto other = (dir.path() / "other.wav").string();
+    ASSERT_EQ(run({"say", text, "--wav", other, "--base", plain.string()}).status, 0);
+    const auto settings = tts_bridge::readWav(other);
+    EXPECT_LT(test::medianF0(settings.samples, settings.sampleRate), 140);
 }
 
 }  // namespace

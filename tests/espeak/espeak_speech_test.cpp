@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "rosto/synth/phone_symbol.hpp"
+#include "support/pitch.hpp"
 #include "support/speech.hpp"
 
 #include <cmath>
@@ -173,8 +174,8 @@ TEST(Espeak, CancellationStopsSynthesis) {
 }
 
 TEST(Espeak, VoiceSettingsChangeTheSpeech) {
-    EspeakSpeech slow = test::speech({"pt-br", 100, 50, 100});
-    EspeakSpeech fast = test::speech({"pt-br", 300, 50, 100});
+    EspeakSpeech slow = test::speech({"pt-br", "", 100, 50, 100});
+    EspeakSpeech fast = test::speech({"pt-br", "", 300, 50, 100});
     const std::string text = "Bom dia, em que posso ajudar?";
     EXPECT_GT(slow.speak(text).audioMs(), 1.8 * fast.speak(text).audioMs());
 }
@@ -204,6 +205,39 @@ TEST(SplitSentences, OnPunctuationAndLongRuns) {
     EXPECT_EQ(s[3].first, 21u);  // "Olá. " is 6 bytes: á takes two
     const auto longRun = splitSentences(std::string(50, 'a') + " " + std::string(50, 'b'), 40);
     EXPECT_EQ(longRun.size(), 2u);
+}
+
+// The measure itself, on tones of known pitch, so that the voice tests below can fail only for
+// the voice.
+TEST(MedianF0, MeasuresKnownTones) {
+    for (const double hz : {110.0, 206.0, 250.0}) {
+        std::vector<int16_t> tone(22050);
+        for (size_t i = 0; i < tone.size(); ++i) {
+            const double t = static_cast<double>(i) / 22050;
+            tone[i] = static_cast<int16_t>(6000 * std::sin(2 * M_PI * hz * t) +
+                                           2000 * std::sin(2 * M_PI * 2 * hz * t));
+        }
+        EXPECT_NEAR(test::medianF0(tone, 22050), hz, hz * 0.03) << hz;
+    }
+    EXPECT_EQ(test::medianF0(std::vector<int16_t>(22050, 0), 22050), 0);
+}
+
+// A woman's voice for a woman's face: the female3 variant speaks in the usual female range, and
+// the phone timing stays exact (the phones add up to the audio, so the mouth stays in sync).
+TEST(Espeak, TheFemaleVariantIsInTheFemaleRangeWithExactTiming) {
+    const std::string text = "Bom dia! Eu sou a Ana. Digite o número da sua conta e confirme.";
+    const synth::Utterance man = test::speech().speak(text);
+    const synth::Utterance woman = test::speech({"pt-br", "f3", 165, 50, 100}).speak(text);
+    const double f0 = test::medianF0(woman.samples, woman.sampleRate);
+    EXPECT_GE(f0, 165);
+    EXPECT_LE(f0, 255);
+    EXPECT_LT(test::medianF0(man.samples, man.sampleRate), 140);
+    double sum = 0;
+    for (const auto& p : woman.phones.phones) {
+        sum += p.durationMs;
+    }
+    EXPECT_NEAR(sum, woman.audioMs(), 1e-6);
+    EXPECT_EQ(woman.phones.phones.size(), man.phones.phones.size()) << "the same phones";
 }
 
 }  // namespace

@@ -53,6 +53,30 @@ class ImageBaseFiles : public ::testing::Test {
     std::string manifest;
 };
 
+TEST_F(ImageBaseFiles, TheVoiceRoundTripsAndIsReadAlone) {
+    EXPECT_TRUE(loadPresenterVoice(dir).variant.empty()) << "no voice line: the settings' voice";
+    ImageBase withVoice = original;
+    withVoice.voice = {"f3", 62};
+    const fs::path other = temp.path() / "with-voice";
+    saveImageBase(withVoice, shippedTables(), other);
+    EXPECT_THAT(test::readFile((other / kManifestName).string()),
+                HasSubstr("\nvoice     f3 pitch 62\n"));
+    const ImageBase loaded = loadImageBase(other, shippedTables());
+    EXPECT_EQ(loaded.voice.variant, "f3");
+    EXPECT_EQ(loaded.voice.pitch, 62);
+    EXPECT_EQ(loadPresenterVoice(other).variant, "f3");
+    EXPECT_EQ(loadPresenterVoice(other).pitch, 62);
+}
+
+TEST_F(ImageBaseFiles, ABadVoiceLineNamesTheLine) {
+    for (const char* bad : {"voice f3 pitch 101", "voice f3 pitch", "voice f3;rm", "voice"}) {
+        replaceInManifest("consent", std::string(bad) + "\nconsent");
+        EXPECT_THAT(loadError(),
+                    HasSubstr("manifest.txt:5: voice: expected 'voice VARIANT [pitch N]'"))
+            << bad;
+    }
+}
+
 TEST_F(ImageBaseFiles, RoundTripsThroughTheFolderFormat) {
     const ImageBase loaded = loadImageBase(dir, shippedTables());
     EXPECT_EQ(loaded.presenter, original.presenter);

@@ -1,5 +1,7 @@
 #include "command_support.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iterator>
 #include <optional>
@@ -105,13 +107,13 @@ int TranscriptionOptions::given() const {
     return count(phonesOption) + count(textgridOption) + count(textOption);
 }
 
-synth::Transcription TranscriptionOptions::read(const Io& io) const {
+synth::Transcription TranscriptionOptions::read(const Io& io, const std::string& baseDir) const {
     if (given() != 1) {
         throw core::InputError(std::string("give exactly one of --phones FILE, --textgrid FILE") +
                                (textOption != nullptr ? " or --text \"...\"" : ""));
     }
     if (textOption != nullptr && textOption->count() > 0) {
-        return makeSpeech(io).speak(text).phones;
+        return makeSpeech(io, voiceOf(baseDir)).speak(text).phones;
     }
     const bool plain = phonesOption->count() > 0;
     const std::string& path = plain ? phones : textgrid;
@@ -169,6 +171,19 @@ espeak::VoiceSettings loadVoiceSettings() {
                         "' ('pt' is European Portuguese)");
             }
             settings.voice = value;
+        } else if (key == "variant") {
+            const bool named =
+                !value.empty() && value.size() <= 32 &&
+                std::all_of(value.begin(), value.end(), [](char c) {
+                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                });
+            if (!named) {
+                throw core::InputError(name, line.number,
+                                       "variant: expected an eSpeak NG voice variant such as f3 "
+                                       "(letters, digits, _ or -), found '" +
+                                           value + "'");
+            }
+            settings.variant = value;
         } else if (key == "rate") {
             settings.rateWpm = number(80, 450);
         } else if (key == "pitch") {
@@ -178,7 +193,7 @@ espeak::VoiceSettings loadVoiceSettings() {
         } else {
             throw core::InputError(
                 name, line.number,
-                "unknown setting '" + key + "'; expected voice, rate, pitch or volume");
+                "unknown setting '" + key + "'; expected voice, variant, rate, pitch or volume");
         }
     }
     return settings;
@@ -189,8 +204,23 @@ std::shared_ptr<const tts_bridge::Normalizer> loadNormalizer() {
         tts_bridge::Normalizer::load(requireConfigDir() / kNormalizerRelativePath));
 }
 
-espeak::EspeakSpeech makeSpeech(const Io& io) {
-    return espeak::EspeakSpeech(loadNormalizer(), loadVoiceSettings(), core::warningsTo(io.err));
+synth::PresenterVoice voiceOf(const std::string& dir) {
+    if (!dir.empty()) {
+        return synth::loadPresenterVoice(dir);
+    }
+    const auto builtIn = findBuiltInPresenter();
+    return builtIn ? synth::loadPresenterVoice(*builtIn) : synth::PresenterVoice{};
+}
+
+espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice) {
+    espeak::VoiceSettings settings = loadVoiceSettings();
+    if (!voice.variant.empty()) {
+        settings.variant = voice.variant;
+    }
+    if (voice.pitch >= 0) {
+        settings.pitch = voice.pitch;
+    }
+    return espeak::EspeakSpeech(loadNormalizer(), settings, core::warningsTo(io.err));
 }
 
 void checkCanWrite(const std::filesystem::path& file, bool force) {

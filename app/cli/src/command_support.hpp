@@ -50,8 +50,9 @@ struct TranscriptionOptions {
     // `withText`: --text speaks the text with eSpeak NG and takes its phones.
     void addTo(CLI::App& command, bool withText);
     int given() const;
-    // Exactly one was given (InputError otherwise); reads and parses it.
-    synth::Transcription read(const Io& io) const;
+    // Exactly one was given (InputError otherwise); reads and parses it. --text is spoken with
+    // the voice of the base in `baseDir` (the built-in presenter when empty).
+    synth::Transcription read(const Io& io, const std::string& baseDir = "") const;
 };
 
 // --tables FILE: another copy of the phonetic tables, into `file`.
@@ -68,8 +69,13 @@ espeak::VoiceSettings loadVoiceSettings();
 // The pt-BR normaliser of the data folder, shared by every speech the process makes.
 std::shared_ptr<const tts_bridge::Normalizer> loadNormalizer();
 
-// eSpeak NG with the data folder's voice and normaliser, warnings to `io.err`.
-espeak::EspeakSpeech makeSpeech(const Io& io);
+// The voice of the image base in `dir` (the built-in presenter when empty; none when it is not
+// there): the face and the voice go together.
+synth::PresenterVoice voiceOf(const std::string& dir);
+
+// eSpeak NG with the data folder's settings and normaliser, the presenter's voice over the
+// settings', warnings to `io.err`.
+espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice);
 
 // Refuses to replace what the user has: an existing file unless `force`, and always a folder.
 void checkCanWrite(const std::filesystem::path& file, bool force);

@@ -36,7 +36,7 @@ void addDemoCommand(CLI::App& app, const Io& io) {
     addTablesOption(*command, o->tables);
     command->callback([o, &io] {
         const std::string greeting = "Olá, bom dia! Em que posso ajudar?";
-        const synth::Utterance utterance = makeSpeech(io).speak(greeting);
+        const synth::Utterance utterance = makeSpeech(io, voiceOf("")).speak(greeting);
         const synth::PhoneticTables tables = loadTables(o->tables);
         const synth::VisemeTrack track = synth::buildVisemeTrack(utterance.phones, tables);
         std::ostringstream text;

@@ -95,7 +95,8 @@ void print(const dialogue::Reply& r, std::ostream& out) {
 // clock), waiting for it to end.
 class Speaker {
   public:
-    explicit Speaker(const Io& io) : speech_(makeSpeech(io)), player_(core::warningsTo(io.err)) {}
+    explicit Speaker(const Io& io)
+        : speech_(makeSpeech(io, voiceOf(""))), player_(core::warningsTo(io.err)) {}
     void say(const std::string& text) {
         if (text.empty()) {
             return;

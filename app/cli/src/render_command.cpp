@@ -114,7 +114,7 @@ void addRenderCommand(CLI::App& app, const Io& io) {
         const synth::PhoneticTables tables = loadTables(o->tables);
         std::optional<synth::VisemeTrack> track;
         if (wantsFrames) {
-            track = synth::buildVisemeTrack(o->input.read(io), tables);
+            track = synth::buildVisemeTrack(o->input.read(io, o->base), tables);
         }
         const synth::ImageBase base = loadBase(o->base, tables);
 

@@ -141,7 +141,8 @@ void addSayCommand(CLI::App& app, const Io& io) {
         const synth::PhoneticTables tables = loadTables(o->tables);
         const synth::Utterance u =
             recorded ? tts_bridge::loadRecordedUtterance(o->audio, o->timing.read(io))
-                     : makeSpeech(io).speak(requireText(o->textOption, o->text, "say"));
+                     : makeSpeech(io, voiceOf(o->base))
+                           .speak(requireText(o->textOption, o->text, "say"));
         const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables);
         std::ostringstream report;
         if (!o->wav.empty()) {

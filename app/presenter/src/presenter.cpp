@@ -62,6 +62,9 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     base.presenter = "Ana (built-in presenter)";
     base.source = "drawn by rosto make-presenter from config/presenter/postures.txt";
     base.consent = "Synthetic face drawn by program; no real person is depicted. CC0 1.0.";
+    // Ana is a woman: eSpeak NG's female3 variant of pt-br, median F0 about 206 Hz (the default
+    // voice is about 100 Hz), in the usual female range of 165-255 Hz.
+    base.voice = {"f3", -1};
     // P1-P5 of the method; J1, J2 on the jaw outline, which moves with the jaw; E1-E6 fixed on the
     // crop's border so that the warp leaves the edges (collar, cheeks) where they are.
     base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2",

@@ -189,8 +189,10 @@ synth::Utterance EspeakSpeech::speak(const std::string& text, std::stop_token st
 
     std::lock_guard lock(engineMutex());
     const int sampleRate = initialiseEngine();
-    if (espeak_SetVoiceByName(settings_.voice.c_str()) != EE_OK) {
-        throw std::runtime_error("eSpeak NG has no voice '" + settings_.voice +
+    const std::string name =
+        settings_.voice + (settings_.variant.empty() ? "" : "+" + settings_.variant);
+    if (espeak_SetVoiceByName(name.c_str()) != EE_OK) {
+        throw std::runtime_error("eSpeak NG has no voice '" + name +
                                  "' (is espeak-ng-data installed?)");
     }
     espeak_SetParameter(espeakRATE,

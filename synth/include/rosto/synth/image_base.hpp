@@ -21,8 +21,16 @@ struct MouthImage {
     std::vector<Point2> anchors;  // crop pixel coordinates, in the order of anchorNames
 };
 
+// The voice a presenter speaks with (a face and a voice that do not match look dubbed): an
+// eSpeak NG variant of the pt-br voice and, optionally, its base pitch. Empty: the settings'.
+struct PresenterVoice {
+    std::string variant;  // letters, digits, '_' or '-': "f3"
+    int pitch = -1;       // 0..100; -1: the settings'
+};
+
 struct ImageBase {
     std::string presenter;
+    PresenterVoice voice;
     std::string source;
     std::string consent;
     std::vector<std::string> anchorNames;  // "P1".."P5" (more are allowed)
@@ -49,6 +57,9 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
 std::vector<std::string> validateImageBase(const ImageBase& base, const PhoneticTables& tables);
 
 // Writes a base folder (manifest, face, mask, visemes/NN.png). Refuses a non-empty folder.
+// Only the voice of the base in `dir` (its manifest's voice line), without loading the images.
+PresenterVoice loadPresenterVoice(const std::filesystem::path& dir);
+
 void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
                    const std::filesystem::path& dir);
 

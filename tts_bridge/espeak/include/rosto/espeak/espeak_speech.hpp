@@ -11,6 +11,7 @@ namespace rosto::espeak {
 
 struct VoiceSettings {
     std::string voice = "pt-br";  // never "pt": that is European Portuguese, another phoneme table
+    std::string variant;          // an eSpeak NG voice variant ("f3": a woman's voice); none: ""
     int rateWpm = 165;            // eSpeak's range 80..450
     int pitch = 50;               // 0..100
     int volume = 100;             // 0..200
