@@ -32,6 +32,7 @@ endif()
 
 add_subdirectory(synth)
 add_subdirectory(tts_bridge)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(ROSTO_BUILD_TESTS)
