@@ -50,7 +50,7 @@ pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcod
 rosto_add_tests(video_export SOURCES video_export_test.cpp
                 LINK rosto_espeak rosto_tts_bridge PkgConfig::FFMPEG_FOR_TESTS)
 rosto_add_tests(presenter SOURCES presenter_test.cpp)
-rosto_add_tests(ui SOURCES layout_test.cpp)
+rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp LINK rosto_synth)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp

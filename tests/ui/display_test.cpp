@@ -1,0 +1,169 @@
+// The real SDL2 on its offscreen driver (no display here): a frame drawn from a layout, saved
+// as a PNG, read back and looked at pixel by pixel.
+
+#include "rosto/ui/display.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "rosto/synth/png_io.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::ui {
+namespace {
+
+std::unique_ptr<Display> openOffscreen(int width, int height) {
+    for (const char* driver : {"offscreen", "dummy"}) {
+        ::setenv("SDL_VIDEODRIVER", driver, 1);
+        try {
+            Display::Options o;
+            o.width = width;
+            o.height = height;
+            return std::make_unique<Display>(o);
+        } catch (const std::runtime_error&) {
+        }
+    }
+    return nullptr;
+}
+
+synth::RgbaImage gradientFace(int w, int h) {
+    synth::RgbaImage face(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            uint8_t* p = face.at(x, y);
+            p[0] = static_cast<uint8_t>(200 + x * 50 / w);
+            p[1] = static_cast<uint8_t>(100 + y * 100 / h);
+            p[2] = 60;
+            p[3] = 255;
+        }
+    }
+    return face;
+}
+
+bool near(const uint8_t* p, int r, int g, int b, int tolerance) {
+    return std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance &&
+           std::abs(p[2] - b) <= tolerance;
+}
+
+// How many pixels of `rect` differ from its fill colour (the one at its corner): text drawn.
+int inkIn(const synth::RgbaImage& shot, const Rect& rect) {
+    const uint8_t* fill = shot.at(rect.x + 1, rect.y + 1);
+    int ink = 0;
+    for (int y = rect.y + 2; y < rect.bottom() - 2; ++y) {
+        for (int x = rect.x + 2; x < rect.right() - 2; ++x) {
+            ink += near(shot.at(x, y), fill[0], fill[1], fill[2], 40) ? 0 : 1;
+        }
+    }
+    return ink;
+}
+
+TEST(Display, DrawsTheFaceCaptionsAndLabelledButtonsAndSavesWhatItShowed) {
+    auto display = openOffscreen(1024, 768);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    const Screen screen = display->screen();
+    ASSERT_EQ(screen.width, 1024);
+    ASSERT_EQ(screen.height, 768);
+    LayoutRequest request;
+    request.screen = screen;
+    request.options = 8;
+    request.entryField = true;
+    const Layout layout = layOut(request);
+
+    const synth::RgbaImage face = gradientFace(600, 800);
+    Frame frame;
+    frame.face = &face;
+    frame.faceSource = layout.faceSource;
+    frame.faceRect = layout.face;
+    frame.caption = "Olá! Eu sou a Ana, do Banco Exemplo. Como posso ajudar?";
+    frame.highlightOffset = frame.caption.find("Ana");
+    frame.highlightLength = 3;
+    frame.captionRect = layout.captions;
+    frame.captionFontPx = layout.captionFontPx;
+    frame.textFontPx = layout.textFontPx;
+    // as long as labels get (the script check warns beyond 28 characters)
+    const char* labels[] = {"Saldo",         "Cartão bloqueado",    "Falar com um atendente",
+                            "Extrato",       "Preparo para exames", "Confirmar presença",
+                            "Sim, cancelar", "Regras de bagagem"};
+    for (size_t i = 0; i < layout.options.size(); ++i) {
+        frame.buttons.push_back({layout.options[i].rect, labels[i], layout.options[i].sideKey});
+        const auto& b = frame.buttons.back();
+        const auto lines = display->labelLines(b, layout.textFontPx);
+        EXPECT_LE(lines.size(), 2u) << b.label;
+        for (const auto& line : lines) {
+            EXPECT_LE(display->textWidth(line, layout.textFontPx) +
+                          display->textWidth(b.sideKey, layout.textFontPx * 3 / 4),
+                      b.rect.width - layout.textFontPx)
+                << "'" << line << "' of '" << b.label << "' fits its button";
+        }
+    }
+    frame.entry = "••••";
+    frame.entryRect = layout.entry;
+    display->show(frame);
+
+    test::TempDir dir;
+    const auto file = dir.path() / "screen.png";
+    display->saveScreenshot(file);
+    const synth::RgbaImage shot = synth::readPngRgba(file);
+    ASSERT_EQ(shot.width, 1024);
+    ASSERT_EQ(shot.height, 768);
+    // the face, scaled into its rectangle: the gradient's corners are where they belong
+    const uint8_t* topLeft = shot.at(layout.face.x + 2, layout.face.y + 2);
+    const uint8_t* bottomRight = shot.at(layout.face.right() - 3, layout.face.bottom() - 3);
+    EXPECT_TRUE(near(topLeft, 200, 100, 60, 6)) << int(topLeft[0]) << "," << int(topLeft[1]);
+    EXPECT_TRUE(near(bottomRight, 250, 200, 60, 6))
+        << int(bottomRight[0]) << "," << int(bottomRight[1]);
+    // captions drawn, with the spoken word highlighted in yellow
+    EXPECT_GT(inkIn(shot, layout.captions), 500);
+    int highlighted = 0;
+    for (int y = layout.captions.y; y < layout.captions.bottom(); ++y) {
+        for (int x = layout.captions.x; x < layout.captions.right(); ++x) {
+            highlighted += near(shot.at(x, y), 0xFF, 0xD2, 0x4A, 10) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(highlighted, 200) << "the word being spoken is highlighted";
+    // every button carries its label, and the label stays inside it (a ring of backdrop
+    // around each button has no ink)
+    for (const auto& b : frame.buttons) {
+        EXPECT_GT(inkIn(shot, b.rect), 80) << b.label;
+        const Rect ring{b.rect.x - 6, b.rect.y - 6, b.rect.width + 12, b.rect.height + 12};
+        int outside = 0;
+        for (int y = std::max(0, ring.y); y < std::min(shot.height, ring.bottom()); ++y) {
+            for (int x = std::max(0, ring.x); x < std::min(shot.width, ring.right()); ++x) {
+                const bool inButton =
+                    x >= b.rect.x && x < b.rect.right() && y >= b.rect.y && y < b.rect.bottom();
+                outside += !inButton && !near(shot.at(x, y), 0xE6, 0xE8, 0xE4, 8) ? 1 : 0;
+            }
+        }
+        EXPECT_EQ(outside, 0) << b.label << " spills out of its button";
+    }
+    EXPECT_GT(inkIn(shot, layout.entry), 40);
+}
+
+TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {
+    auto display = openOffscreen(800, 600);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    display->poll();  // whatever the window system sent at start
+    for (const char* key : {"7", "F3", "Enter", "Backspace", "Escape"}) {
+        display->simulateKey(key);
+    }
+    display->simulateTouch(0.25, 0.5);
+    const auto events = display->poll();
+    ASSERT_EQ(events.size(), 6u);
+    const char* expected[] = {"7", "F3", "Enter", "Backspace", "Escape"};
+    for (size_t i = 0; i < 5; ++i) {
+        EXPECT_EQ(events[i].kind, InputEvent::Kind::Key);
+        EXPECT_EQ(events[i].key, expected[i]);
+    }
+    EXPECT_EQ(events[5].kind, InputEvent::Kind::Touch);
+    EXPECT_EQ(events[5].x, 200);
+    EXPECT_EQ(events[5].y, 300);
+    EXPECT_THROW(display->simulateKey("F9"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rosto::ui

@@ -1,0 +1,89 @@
+#pragma once
+
+// The kiosk's screen, behind an SDL-free interface: a window (full screen, or a size), one
+// frame drawn at a time from plain values, screenshots, and input translated into the
+// product's own events. All SDL2, SDL2_image and SDL2_ttf code is in src/sdl_display.cpp.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rosto/synth/image.hpp"
+#include "rosto/ui/layout.hpp"
+
+namespace rosto::ui {
+
+struct ButtonView {
+    Rect rect;
+    std::string label;    // a label too wide for one line takes two
+    std::string sideKey;  // shown beside the label on landscape and ATM screens
+};
+
+// Everything the screen shows at one moment.
+struct Frame {
+    const synth::RgbaImage* face = nullptr;  // the whole face image
+    Rect faceSource;                         // the part of it shown
+    Rect faceRect;                           // where
+    std::string caption;                     // the sentence being spoken
+    size_t highlightOffset = 0;              // the word being spoken: bytes into caption
+    size_t highlightLength = 0;
+    Rect captionRect;
+    int captionFontPx = 32;
+    std::vector<ButtonView> buttons;
+    int textFontPx = 26;
+    std::optional<std::string> entry;  // what was typed, already masked for a secret slot
+    Rect entryRect;
+};
+
+struct InputEvent {
+    enum class Kind { Key, Touch, Quit };
+    Kind kind = Kind::Key;
+    std::string key;  // "0".."9", "F1".."F8", "Enter", "Backspace", "Escape"
+    int x = 0;        // touch or click, in screen pixels
+    int y = 0;
+};
+
+class Display {
+  public:
+    struct Options {
+        int width = 0;  // 0: full screen at the display's own resolution
+        int height = 0;
+        std::string title = "Rosto";
+        std::filesystem::path font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    };
+
+    // Opens the window; std::runtime_error with a message that says how to run without a
+    // display when there is none.
+    explicit Display(const Options& options);
+    ~Display();
+    Display(const Display&) = delete;
+    Display& operator=(const Display&) = delete;
+
+    // The screen's size and real density, for layOut().
+    Screen screen() const;
+    // Draws `frame` and shows it (waits for the display's refresh where vsync is on).
+    void show(const Frame& frame);
+    // The last frame shown, as a PNG (drawn into a texture of our own, so it works with every
+    // video driver, full screen or not).
+    void saveScreenshot(const std::filesystem::path& file) const;
+    // The width `text` takes at `fontPx`, for fitting labels.
+    int textWidth(const std::string& text, int fontPx) const;
+    // The lines a button label is drawn in, for a button `width` pixels wide.
+    std::vector<std::string> labelLines(const ButtonView& button, int fontPx) const;
+    // What the customer did since the last call.
+    std::vector<InputEvent> poll();
+
+    // Puts a key press ("0".."9", "F1".."F8", "Enter", "Backspace", "Escape") or a finger on
+    // the glass (normalised 0..1) into SDL's own event queue, as the hardware would: for tests
+    // and the demo mode, through the same translation as real input.
+    void simulateKey(const std::string& key);
+    void simulateTouch(double x, double y);
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rosto::ui
