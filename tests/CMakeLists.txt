@@ -54,7 +54,8 @@ rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp LINK rosto_synth)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
-                video_command_test.cpp dialogue_commands_test.cpp LINK rosto_tts_bridge rosto_synth)
+                video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp
+                LINK rosto_tts_bridge rosto_synth)
 
 # The real executable, run as a user runs it: it finds its data beside itself (no
 # ROSTO_CONFIG_DIR), and exits with the documented status and message.

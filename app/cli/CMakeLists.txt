@@ -8,6 +8,7 @@ add_library(rosto_cli STATIC
   src/data_paths.cpp
   src/demo_command.cpp
   src/dialogue_commands.cpp
+  src/kiosk_command.cpp
   src/presenter_command.cpp
   src/progress_bar.cpp
   src/render_command.cpp
@@ -26,7 +27,7 @@ endif()
 target_link_libraries(rosto_cli
   PUBLIC rosto_core
   PRIVATE rosto_warnings CLI11::CLI11 rosto_synth rosto_tts_bridge rosto_espeak rosto_playback
-          rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue)
+          rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue rosto_kiosk)
 
 add_executable(rosto src/main.cpp)
 target_link_libraries(rosto PRIVATE rosto_cli rosto_warnings)

@@ -155,6 +155,21 @@ TEST(PortAudioPlayer, NoDeviceFallsBackToTheWallClockWithAWarning) {
 
 // ALSA and JACK would print pages of probing noise here; the player keeps them out of the log
 // without taking the process's stderr away from other threads: the one warning is all there is.
+// A kiosk without a sound card speaks hundreds of utterances: the log gets one warning.
+TEST(PortAudioPlayer, NoDeviceWarnsOnceNotAtEveryUtterance) {
+    test::TempDir dir;
+    useAlsaConfig(dir.path(),
+                  "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n");
+    std::vector<std::string> warnings;
+    PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+    const synth::Utterance u = tone(0.05);
+    for (int i = 0; i < 5; ++i) {
+        player.play(u);
+        EXPECT_TRUE(player.usingWallClock());
+    }
+    EXPECT_EQ(warnings.size(), 1u);
+}
+
 TEST(PortAudioPlayer, NoDeviceLeavesStderrToTheProgram) {
     test::TempDir dir;
     useAlsaConfig(dir.path(),

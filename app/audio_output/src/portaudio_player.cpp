@@ -123,9 +123,10 @@ void PortAudioPlayer::closeStream() {
 // The stream is left open (it may be in any state): it is closed by the next play() or the
 // destructor, never from inside the clock's read.
 void PortAudioPlayer::fallBackToWallClock(const std::string& why, double fromMs) {
-    if (warn_) {
+    if (warn_ && why != lastWarning_) {
         warn_(why + "; going on against the wall clock, without sound");
     }
+    lastWarning_ = why;
     wallClock_ = true;
     wall_.continueFrom(durationMs_, fromMs);
     if (stopped_) {
@@ -170,6 +171,7 @@ void PortAudioPlayer::play(const synth::Utterance& u) {
     if (const PaStreamInfo* info = Pa_GetStreamInfo(stream_)) {
         latencyMs_ = info->outputLatency * 1000;
     }
+    lastWarning_.clear();  // the device works (again): a later loss is news
 }
 
 double PortAudioPlayer::endMs() const {

@@ -35,6 +35,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addRenderCommand(app, io);
     addCheckScriptCommand(app, io);
     addDialogueCommand(app, io);
+    addKioskCommand(app, io);
     app.add_subcommand("version", "print the version")->callback([&io] {
         io.out << "rosto " << kVersion << '\n';
     });

@@ -18,5 +18,6 @@ void addMakePresenterCommand(CLI::App& app, const Io& io);  // presenter_command
 void addRenderCommand(CLI::App& app, const Io& io);         // render_command.cpp
 void addCheckScriptCommand(CLI::App& app, const Io& io);    // dialogue_commands.cpp
 void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands.cpp
+void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
 
 }  // namespace rosto::cli

@@ -74,7 +74,8 @@ class PortAudioPlayer : public playback::AudioClock {
     double latencyMs_ = 0;
     bool stopped_ = false;
     double stopMs_ = 0;
-    double lastHeardMs_ = 0;  // the audio clock is kept monotonic
+    double lastHeardMs_ = 0;   // the audio clock is kept monotonic
+    std::string lastWarning_;  // a kiosk without a device warns once, not at every utterance
 };
 
 }  // namespace rosto::audio_output

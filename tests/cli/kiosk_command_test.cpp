@@ -1,0 +1,73 @@
+// rosto kiosk on SDL's offscreen driver and ALSA's null device: the whole loop, looked at
+// through its screenshot and its figures.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+
+#include "rosto/synth/png_io.hpp"
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::cli {
+namespace {
+
+using test::run;
+using ::testing::HasSubstr;
+
+const std::string kBanco = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/banco.yaml";
+
+void quietAudio(const test::TempDir& dir) {
+    std::ofstream(dir.path() / "null.conf")
+        << "pcm.!default { type null }\nctl.!default { type hw card 0 }\n";
+    ::setenv("ALSA_CONFIG_PATH",
+             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "null.conf").string()).c_str(), 1);
+}
+
+TEST(Kiosk, RefusesAnInvalidScriptWithItsMessages) {
+    test::TempDir dir;
+    const auto file = dir.path() / "ruim.yaml";
+    std::ofstream(file) << "start: nada\nnodes: {}\n";
+    const auto r = run({"kiosk", "--script", file.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr(":1:8: error: start: no node named 'nada'"));
+    EXPECT_THAT(r.err, HasSubstr("the kiosk does not start"));
+}
+
+TEST(Kiosk, WithoutADisplaySaysHowToRunIt) {
+    ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);
+    const auto r = run({"kiosk", "--script", kBanco, "--run-for", "1"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_THAT(r.err, HasSubstr("no display"));
+    EXPECT_THAT(r.err, HasSubstr("SDL_VIDEODRIVER=offscreen"));
+    EXPECT_THAT(r.err, HasSubstr("xvfb-run"));
+}
+
+TEST(Kiosk, DemoModePlaysTheScriptByItself) {
+    test::TempDir dir;
+    quietAudio(dir);
+    ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
+    const auto shot = dir.path() / "kiosk.png";
+    const auto r =
+        run({"kiosk", "--script", kBanco, "--windowed", "1024x768", "--demo", "--run-for", "8",
+             "--screenshot", shot.string(), "--stats", "--hour", "10"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m,
+                                  std::regex(R"(kiosk stats: frames=(\d+) .* utterances=(\d+) )")))
+        << r.out;
+    EXPECT_GT(std::stoi(m[1]), 200) << "about 60 frames a second for 8 s";
+    EXPECT_GE(std::stoi(m[2]), 2) << "the greeting and at least one answer";
+    const synth::RgbaImage image = synth::readPngRgba(shot);
+    ASSERT_EQ(image.width, 1024);
+    ASSERT_EQ(image.height, 768);
+    // the face is in the middle of the screen: skin, not the backdrop
+    const uint8_t* p = image.at(512, 250);
+    EXPECT_GT(p[0], p[2] + 40) << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
+}
+
+}  // namespace
+}  // namespace rosto::cli
