@@ -7,6 +7,7 @@
 
 #include "rosto/core/file_io.hpp"
 #include "support/cli_run.hpp"
+#include "support/quiet_audio.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::cli {
@@ -69,10 +70,7 @@ TEST(Dialogue, ReplaysATranscriptAndNeverEchoesASecret) {
 // the test does not wait for the speech in real time).
 TEST(Dialogue, SpeaksEachReply) {
     test::TempDir dir;
-    std::ofstream(dir.path() / "null.conf")
-        << "pcm.!default { type null }\nctl.!default { type hw card 0 }\n";
-    ::setenv("ALSA_CONFIG_PATH",
-             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "null.conf").string()).c_str(), 1);
+    test::useAlsaNullDevice(dir);
     const auto events = dir.path() / "cliente.events";
     std::ofstream(events) << "9\n";
     const auto r = run(

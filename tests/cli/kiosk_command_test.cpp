@@ -10,6 +10,7 @@
 
 #include "rosto/synth/png_io.hpp"
 #include "support/cli_run.hpp"
+#include "support/quiet_audio.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::cli {
@@ -19,13 +20,6 @@ using test::run;
 using ::testing::HasSubstr;
 
 const std::string kBanco = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/banco.yaml";
-
-void quietAudio(const test::TempDir& dir) {
-    std::ofstream(dir.path() / "null.conf")
-        << "pcm.!default { type null }\nctl.!default { type hw card 0 }\n";
-    ::setenv("ALSA_CONFIG_PATH",
-             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "null.conf").string()).c_str(), 1);
-}
 
 TEST(Kiosk, RefusesAnInvalidScriptWithItsMessages) {
     test::TempDir dir;
@@ -48,7 +42,7 @@ TEST(Kiosk, WithoutADisplaySaysHowToRunIt) {
 
 TEST(Kiosk, DemoModePlaysTheScriptByItself) {
     test::TempDir dir;
-    quietAudio(dir);
+    test::useAlsaNullDevice(dir);
     ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
     const auto shot = dir.path() / "kiosk.png";
     const auto r =

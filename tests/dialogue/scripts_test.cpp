@@ -23,6 +23,26 @@ const std::string kScripts = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/";
 class ShippedScript : public ::testing::TestWithParam<std::string> {
   protected:
     LoadResult load() const { return loadScript(kScripts + GetParam() + ".yaml"); }
+
+    // Every reply of the script's transcript (tests/dialogue/transcripts/NAME.events), the
+    // greeting first, at `hour`.
+    std::vector<Reply> replay(const Script& script, int hour) const {
+        Session session(script, [hour] { return hour; });
+        std::vector<Reply> replies{session.begin()};
+        std::istringstream lines(core::readFile(std::string(ROSTO_TEST_DATA_DIR) +
+                                                "/../dialogue/transcripts/" + GetParam() +
+                                                ".events"));
+        std::string line;
+        while (std::getline(lines, line)) {
+            const std::string action(core::text::trim(line));
+            if (!action.empty() && action[0] != '#') {
+                if (const auto reply = session.act(action)) {
+                    replies.push_back(*reply);
+                }
+            }
+        }
+        return replies;
+    }
 };
 
 TEST_P(ShippedScript, HasNoErrorAndNoWarning) {
@@ -46,22 +66,9 @@ TEST_P(ShippedScript, HasNoErrorAndNoWarning) {
 TEST_P(ShippedScript, ItsTranscriptVisitsEveryNode) {
     const LoadResult r = load();
     ASSERT_TRUE(r.ok());
-    Session session(*r.script, [] { return 10; });
     std::set<std::string> visited;
-    const auto note = [&](const Reply& reply) {
+    for (const Reply& reply : replay(*r.script, 10)) {
         visited.insert(reply.entered.begin(), reply.entered.end());
-    };
-    note(session.begin());
-    std::istringstream lines(core::readFile(std::string(ROSTO_TEST_DATA_DIR) +
-                                            "/../dialogue/transcripts/" + GetParam() + ".events"));
-    std::string line;
-    while (std::getline(lines, line)) {
-        const std::string action(core::text::trim(line));
-        if (!action.empty() && action[0] != '#') {
-            if (const auto reply = session.act(action)) {
-                note(*reply);
-            }
-        }
     }
     for (const auto& n : r.script->nodes) {
         EXPECT_TRUE(visited.count(n.name)) << "the transcript never reaches '" << n.name << "'";
@@ -77,25 +84,12 @@ TEST_P(ShippedScript, EverySentenceIsSpeakable) {
     const auto tables = synth::PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) +
                                                     "/phonetics/pt-br.visemes");
     auto speech = test::speech();
-    // Walk each node's sentences through a session so that placeholders are rendered by the
-    // engine itself: the transcript fills the slots on the way.
-    Session session(*r.script, [] { return 15; });
+    // The replies of the transcript: placeholders rendered by the engine itself, the slots
+    // filled by the customer's actions on the way.
     std::set<std::string> said;
-    const auto collect = [&](const Reply& reply) {
+    for (const Reply& reply : replay(*r.script, 15)) {
         if (!reply.say.empty()) {
             said.insert(reply.say);
-        }
-    };
-    collect(session.begin());
-    std::istringstream lines(core::readFile(std::string(ROSTO_TEST_DATA_DIR) +
-                                            "/../dialogue/transcripts/" + GetParam() + ".events"));
-    std::string line;
-    while (std::getline(lines, line)) {
-        const std::string action(core::text::trim(line));
-        if (!action.empty() && action[0] != '#') {
-            if (const auto reply = session.act(action)) {
-                collect(*reply);
-            }
         }
     }
     // and the sentences that need no slot, each alternative, as written
