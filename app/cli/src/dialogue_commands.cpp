@@ -96,12 +96,13 @@ void print(const dialogue::Reply& r, std::ostream& out) {
 class Speaker {
   public:
     explicit Speaker(const Io& io)
-        : speech_(makeSpeech(io, voiceOf(""))), player_(core::warningsTo(io.err)) {}
+        : speech_(makeSpeech(io, voiceOf(""))), utterance_(), player_(core::warningsTo(io.err)) {}
     void say(const std::string& text) {
         if (text.empty()) {
             return;
         }
-        utterance_ = speech_.speak(text);
+        synth::Utterance old = speech_.speak(text);
+        std::swap(old, utterance_);  // the old samples live until play() closes the old stream
         player_.play(utterance_);
         while (!player_.finished()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -110,8 +111,8 @@ class Speaker {
 
   private:
     espeak::EspeakSpeech speech_;
+    synth::Utterance utterance_;  // before the player: destroyed after its stream is closed
     audio_output::PortAudioPlayer player_;
-    synth::Utterance utterance_;
 };
 
 }  // namespace

@@ -98,6 +98,10 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
     displayOptions.height = o.height;
     ui::Display display(displayOptions);
     const ui::Screen screen = display.screen();
+    // Declared before the player, so destroyed after it: the audio callback reads these samples
+    // until the player's stream is closed.
+    std::optional<synth::Utterance> speaking;
+    std::optional<synth::Utterance> retired;
     audio_output::PortAudioPlayer player(in.warn);
     const int hour = o.hour;
     dialogue::Engine engine(*in.script, [hour] { return hour >= 0 ? hour : terminalHour(); });
@@ -118,8 +122,8 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
     std::future<synth::Utterance> synthesis;
     std::optional<std::string> waiting;  // text to synthesise once the worker is free
     double decidedAt = 0;
-    std::optional<synth::Utterance> speaking;  // outlives its playback
     synth::VisemeTrack track;
+    bool mouthMoving = false;
     bool awaitingFirstFrame = false;
     const auto startSynthesis = [&](const std::string& text) {
         synthesis = std::async(std::launch::async, [&speech, text] { return speech->speak(text); });
@@ -143,7 +147,7 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
             startSynthesis(r.say);
         }
     };
-    const auto speakingNow = [&] { return speaking && !player.finished(); };
+    const auto speakingNow = [&] { return mouthMoving && !player.finished(); };
     const auto handle = [&](dialogue::Event::Kind kind, const std::string& value) {
         apply(engine.handle({kind, value}, now()));
     };
@@ -240,9 +244,13 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
                     startSynthesis(*waiting);
                     waiting.reset();
                 } else {
+                    // the old samples stay alive until play() has closed the old stream
+                    retired = std::move(speaking);
                     speaking = std::move(u);
                     track = synth::buildVisemeTrack(speaking->phones, *in.tables);
                     player.play(*speaking);
+                    retired.reset();
+                    mouthMoving = true;
                     ++stats.utterances;
                     awaitingFirstFrame = true;
                 }
@@ -261,9 +269,9 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
                 stats.firstFrameWorstMs = std::max(stats.firstFrameWorstMs, (t - decidedAt) * 1000);
                 awaitingFirstFrame = false;
             }
-        } else if (speaking) {
+        } else if (mouthMoving) {
             face = in.base->face;
-            speaking.reset();
+            mouthMoving = false;
         }
         // the screen
         ui::LayoutRequest request;
