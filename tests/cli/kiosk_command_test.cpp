@@ -21,6 +21,20 @@ using ::testing::HasSubstr;
 
 const std::string kBanco = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/banco.yaml";
 
+// `rosto kiosk ARGS` on SDL's offscreen driver, or its dummy one where offscreen cannot open a
+// window (offscreen needs EGL).
+test::CliResult runKiosk(const std::vector<std::string>& args) {
+    test::CliResult r{};
+    for (const char* driver : {"offscreen", "dummy"}) {
+        ::setenv("SDL_VIDEODRIVER", driver, 1);
+        r = run(args);
+        if (r.status != 1 || r.err.find("no display") == std::string::npos) {
+            break;
+        }
+    }
+    return r;
+}
+
 TEST(Kiosk, RefusesAnInvalidScriptWithItsMessages) {
     test::TempDir dir;
     const auto file = dir.path() / "ruim.yaml";
@@ -43,11 +57,10 @@ TEST(Kiosk, WithoutADisplaySaysHowToRunIt) {
 TEST(Kiosk, DemoModePlaysTheScriptByItself) {
     test::TempDir dir;
     test::useAlsaNullDevice(dir);
-    ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
     const auto shot = dir.path() / "kiosk.png";
     const auto r =
-        run({"kiosk", "--script", kBanco, "--windowed", "1024x768", "--demo", "--run-for", "8",
-             "--screenshot", shot.string(), "--stats", "--hour", "10"});
+        runKiosk({"kiosk", "--script", kBanco, "--windowed", "1024x768", "--demo", "--run-for", "8",
+                  "--screenshot", shot.string(), "--stats", "--hour", "10"});
     ASSERT_EQ(r.status, 0) << r.err;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.out, m,

@@ -166,6 +166,15 @@ struct Display::Impl {
 };
 
 Display::Display(const Options& options) : impl_(std::make_unique<Impl>()) {
+    try {
+        open(options);
+    } catch (...) {
+        close();  // SDL and SDL_ttf are left as they were found, so a retry starts clean
+        throw;
+    }
+}
+
+void Display::open(const Options& options) {
     SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "0");
     SDL_SetHint(SDL_HINT_VIDEO_MINIMIZE_ON_FOCUS_LOSS, "0");
     if (SDL_InitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
@@ -209,6 +218,10 @@ Display::Display(const Options& options) : impl_(std::make_unique<Impl>()) {
 }
 
 Display::~Display() {
+    close();
+}
+
+void Display::close() {
     for (auto& [_, f] : impl_->fonts) {
         TTF_CloseFont(f);
     }
@@ -224,6 +237,10 @@ Display::~Display() {
     if (impl_->window != nullptr) {
         SDL_DestroyWindow(impl_->window);
     }
+    impl_->fonts.clear();
+    impl_->face = impl_->target = nullptr;
+    impl_->renderer = nullptr;
+    impl_->window = nullptr;
     TTF_Quit();
     SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
 }

@@ -82,6 +82,9 @@ class Display {
     void simulateTouch(double x, double y);
 
   private:
+    void open(const Options& options);
+    void close();
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
