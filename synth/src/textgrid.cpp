@@ -269,12 +269,6 @@ class TextGridReader {
     std::string source_;
 };
 
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return s;
-}
-
 }  // namespace
 
 Transcription parseTextGrid(std::string_view content, const std::string& source) {
@@ -283,7 +277,7 @@ Transcription parseTextGrid(std::string_view content, const std::string& source)
 
     const Tier* chosen = nullptr;
     for (const auto& tier : tiers) {
-        const std::string name = lower(tier.name);
+        const std::string name = core::text::lowerAscii(tier.name);
         if (name == "phones" || name == "phone") {
             if (tier.className != "IntervalTier") {
                 throw core::InputError(

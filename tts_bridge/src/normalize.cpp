@@ -120,15 +120,6 @@ bool isDigit(char c) {
     return c >= '0' && c <= '9';
 }
 
-std::string lowerAscii(std::string s) {
-    for (auto& c : s) {
-        if (c >= 'A' && c <= 'Z') {
-            c = static_cast<char>(c - 'A' + 'a');
-        }
-    }
-    return s;
-}
-
 // The word after `pos` (skipping blanks), lower-cased, for gender agreement.
 std::string nextWord(std::string_view text, size_t pos) {
     while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t')) {
@@ -138,7 +129,7 @@ std::string nextWord(std::string_view text, size_t pos) {
     while (end < text.size() && isWordByte(text[end]) && !isDigit(text[end])) {
         ++end;
     }
-    return lowerAscii(std::string(text.substr(pos, end - pos)));
+    return core::text::lowerAscii(std::string(text.substr(pos, end - pos)));
 }
 
 bool endsWith(const std::string& s, std::string_view suffix) {
@@ -169,6 +160,17 @@ bool exactMillions(long long n) {
 
 std::string join(const std::string& a, const std::string& separator, const std::string& b) {
     return a.empty() ? b : b.empty() ? a : a + separator + b;
+}
+
+// Digits one by one ("sete sete"); anything else in `digits` is skipped.
+std::string spellDigits(const Normalizer::Words& w, std::string_view digits) {
+    std::string s;
+    for (const char c : digits) {
+        if (isDigit(c)) {
+            s = join(s, " ", w.units[c - '0']);
+        }
+    }
+    return s;
 }
 
 }  // namespace
@@ -290,24 +292,17 @@ std::string Normalizer::cardinal(long long n, Gender gender) const {
         }
         return v % 100 == 0 ? s : join(s, " " + w.and_ + " ", below100(v % 100, g));
     };
-    const auto spelled = [&](const std::string& digits) {
-        std::string s;
-        for (const char c : digits) {
-            s = join(s, " ", w.units[c - '0']);
-        }
-        return s;
-    };
     if (n < 0) {
         // the magnitude as text: negating the most negative value would overflow
         const std::string digits = std::to_string(n).substr(1);
         return w.minus + " " +
-               (digits.size() > 12 ? spelled(digits) : cardinal(std::stoll(digits), gender));
+               (digits.size() > 12 ? spellDigits(w, digits) : cardinal(std::stoll(digits), gender));
     }
     if (n == 0) {
         return w.units[0];
     }
     if (n > 999999999999LL) {
-        return spelled(std::to_string(n));
+        return spellDigits(w, std::to_string(n));
     }
     struct Group {
         int value;
@@ -417,16 +412,6 @@ std::array<bool, 256> startSet(std::string_view chars, bool digits) {
         set[static_cast<unsigned char>(c)] = true;
     }
     return set;
-}
-
-std::string spellDigits(const Normalizer::Words& w, std::string_view digits) {
-    std::string s;
-    for (const char c : digits) {
-        if (isDigit(c)) {
-            s = join(s, " ", w.units[c - '0']);
-        }
-    }
-    return s;
 }
 
 // Decimal part after the comma: leading zeros one by one, then the rest as a number.

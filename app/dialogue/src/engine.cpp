@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "rosto/core/text.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/placeholders.hpp"
 
@@ -23,22 +24,8 @@ std::string onlyDigits(const std::string& s) {
     return d;
 }
 
-bool allDigits(const std::string& s) {
-    return !s.empty() &&
-           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-std::string lower(std::string s) {
-    for (auto& c : s) {
-        if (c >= 'A' && c <= 'Z') {
-            c = static_cast<char>(c - 'A' + 'a');
-        }
-    }
-    return s;
-}
-
 std::optional<bool> yesOrNo(const std::string& value) {
-    const std::string v = lower(value);
+    const std::string v = core::text::lowerAscii(value);
     if (v == "1" || v == "sim" || v == "s") {
         return true;
     }
@@ -52,7 +39,7 @@ std::optional<bool> yesOrNo(const std::string& value) {
 std::optional<std::string> parseInput(const Ask& ask, const std::string& raw) {
     switch (ask.kind) {
         case InputKind::Digits: {
-            if (!allDigits(raw) || raw.size() > 18 ||
+            if (!core::text::isDigits(raw) || raw.size() > 18 ||
                 (ask.length > 0 && raw.size() != static_cast<size_t>(ask.length))) {
                 return std::nullopt;
             }
@@ -73,7 +60,8 @@ std::optional<std::string> parseInput(const Ask& ask, const std::string& raw) {
             return formatValue(Format::Date, iso) ? std::optional(iso) : std::nullopt;
         }
         case InputKind::DayOfMonth: {
-            if (!allDigits(raw) || raw.size() > 2 || std::stoi(raw) < 1 || std::stoi(raw) > 31) {
+            if (!core::text::isDigits(raw) || raw.size() > 2 || std::stoi(raw) < 1 ||
+                std::stoi(raw) > 31) {
                 return std::nullopt;
             }
             return std::to_string(std::stoi(raw));
@@ -416,7 +404,7 @@ Reply Engine::handle(const Event& event, double nowS) {
         return reprompt(n.nomatch, nomatchCount_, nowS);
     }
     for (const auto& o : n.options) {
-        if (o.key == value || lower(o.label) == lower(value)) {
+        if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
             for (const auto& [slot, chosen] : o.set) {
                 slots_[slot] = chosen;
             }

@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <map>
 
+#include "rosto/core/text.hpp"
+
 namespace rosto::dialogue {
 
 namespace {
-
-bool allDigits(std::string_view s) {
-    return !s.empty() &&
-           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
 
 // "1234567" → "1.234.567"
 std::string grouped(std::string_view digits) {
@@ -78,8 +75,9 @@ std::optional<std::string> formatValue(Format format, const std::string& value) 
             const std::string_view whole = v.substr(0, point);
             std::string cents =
                 point == std::string_view::npos ? "" : std::string(v.substr(point + 1));
-            if (!allDigits(whole) || whole.size() > 12 ||
-                (point != std::string_view::npos && (!allDigits(cents) || cents.size() > 2))) {
+            if (!core::text::isDigits(whole) || whole.size() > 12 ||
+                (point != std::string_view::npos &&
+                 (!core::text::isDigits(cents) || cents.size() > 2))) {
                 return std::nullopt;
             }
             cents.resize(2, '0');
@@ -89,8 +87,9 @@ std::optional<std::string> formatValue(Format format, const std::string& value) 
         }
         case Format::Date: {
             if (value.size() == 10 && value[4] == '-' && value[7] == '-' &&
-                allDigits(value.substr(0, 4)) && allDigits(value.substr(5, 2)) &&
-                allDigits(value.substr(8, 2))) {
+                core::text::isDigits(value.substr(0, 4)) &&
+                core::text::isDigits(value.substr(5, 2)) &&
+                core::text::isDigits(value.substr(8, 2))) {
                 const int y = std::stoi(value.substr(0, 4));
                 const int m = std::stoi(value.substr(5, 2));
                 const int d = std::stoi(value.substr(8, 2));
@@ -98,15 +97,15 @@ std::optional<std::string> formatValue(Format format, const std::string& value) 
                     return value.substr(8, 2) + "/" + value.substr(5, 2) + "/" + value.substr(0, 4);
                 }
             }
-            if (allDigits(value) && value.size() <= 2 && std::stoi(value) >= 1 &&
+            if (core::text::isDigits(value) && value.size() <= 2 && std::stoi(value) >= 1 &&
                 std::stoi(value) <= 31) {
                 return "dia " + std::to_string(std::stoi(value));
             }
             return std::nullopt;
         }
         case Format::Time: {
-            if (value.size() == 5 && value[2] == ':' && allDigits(value.substr(0, 2)) &&
-                allDigits(value.substr(3, 2))) {
+            if (value.size() == 5 && value[2] == ':' && core::text::isDigits(value.substr(0, 2)) &&
+                core::text::isDigits(value.substr(3, 2))) {
                 const int h = std::stoi(value.substr(0, 2));
                 const int m = std::stoi(value.substr(3, 2));
                 if (h < 24 && m < 60) {
@@ -130,7 +129,7 @@ std::optional<std::string> formatValue(Format format, const std::string& value) 
             return out.empty() ? std::nullopt : std::optional(out);
         }
         case Format::Ordinal:
-            if (allDigits(value) && value.size() <= 4 && std::stoi(value) >= 1) {
+            if (core::text::isDigits(value) && value.size() <= 4 && std::stoi(value) >= 1) {
                 return std::to_string(std::stoi(value)) + "º";
             }
             return std::nullopt;

@@ -180,6 +180,20 @@ std::optional<double> parseDecimal(std::string_view s) {
     return value;
 }
 
+bool isDigits(std::string_view s) {
+    return !s.empty() &&
+           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+std::string lowerAscii(std::string s) {
+    for (auto& c : s) {
+        if (c >= 'A' && c <= 'Z') {
+            c = static_cast<char>(c - 'A' + 'a');
+        }
+    }
+    return s;
+}
+
 std::string formatMs(double ms) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.3f", ms);

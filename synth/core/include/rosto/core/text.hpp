@@ -39,6 +39,12 @@ std::string decodeTextFile(std::string_view bytes, const std::string& source);
 // Rejects signs, exponents, commas, "inf", "nan" and empty strings.
 std::optional<double> parseDecimal(std::string_view s);
 
+// True for a non-empty run of ASCII digits 0-9 and nothing else.
+bool isDigits(std::string_view s);
+
+// A-Z turned to a-z; every other byte (UTF-8 included) unchanged.
+std::string lowerAscii(std::string s);
+
 // Formats milliseconds with at most three decimals and no trailing zeros ("85", "85.5").
 std::string formatMs(double ms);
 
