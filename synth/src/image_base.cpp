@@ -36,11 +36,7 @@ constexpr const char* kVoiceExpected =
 std::optional<PresenterVoice> parseVoiceFields(const std::vector<std::string_view>& fields) {
     const bool shape = fields.size() == 2 || (fields.size() == 4 && fields[2] == "pitch");
     const std::string variant = fields.size() > 1 ? std::string(fields[1]) : "";
-    const bool named =
-        !variant.empty() && variant.size() <= 32 &&
-        std::all_of(variant.begin(), variant.end(), [](char c) {
-            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-        });
+    const bool named = isVoiceVariantName(variant);
     std::optional<int> pitch = -1;
     if (fields.size() == 4) {
         pitch = std::nullopt;
@@ -372,6 +368,12 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
         throw core::InputError(dir.string(), 0, message);
     }
     return base;
+}
+
+bool isVoiceVariantName(std::string_view name) {
+    return !name.empty() && name.size() <= 32 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
 }
 
 PresenterVoice loadPresenterVoice(const std::filesystem::path& dir) {

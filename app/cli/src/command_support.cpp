@@ -172,12 +172,7 @@ espeak::VoiceSettings loadVoiceSettings() {
             }
             settings.voice = value;
         } else if (key == "variant") {
-            const bool named =
-                !value.empty() && value.size() <= 32 &&
-                std::all_of(value.begin(), value.end(), [](char c) {
-                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-                });
-            if (!named) {
+            if (!synth::isVoiceVariantName(value)) {
                 throw core::InputError(name, line.number,
                                        "variant: expected an eSpeak NG voice variant such as f3 "
                                        "(letters, digits, _ or -), found '" +
@@ -221,6 +216,14 @@ espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice
         settings.pitch = voice.pitch;
     }
     return espeak::EspeakSpeech(loadNormalizer(), settings, core::warningsTo(io.err));
+}
+
+std::optional<dialogue::Script> loadScriptReporting(const std::string& file, std::ostream& err) {
+    dialogue::LoadResult result = dialogue::loadScript(file);
+    for (const auto& d : result.diagnostics) {
+        err << d.format() << '\n';
+    }
+    return std::move(result.script);
 }
 
 void checkCanWrite(const std::filesystem::path& file, bool force) {

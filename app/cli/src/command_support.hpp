@@ -9,10 +9,12 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "rosto/dialogue/script.hpp"
 #include "rosto/espeak/espeak_speech.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
@@ -76,6 +78,10 @@ synth::PresenterVoice voiceOf(const std::string& dir);
 // eSpeak NG with the data folder's settings and normaliser, the presenter's voice over the
 // settings', warnings to `io.err`.
 espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice);
+
+// Loads a dialogue script and writes every diagnostic (errors and warnings) to `err`; the
+// script when it has no error.
+std::optional<dialogue::Script> loadScriptReporting(const std::string& file, std::ostream& err);
 
 // Refuses to replace what the user has: an existing file unless `force`, and always a folder.
 void checkCanWrite(const std::filesystem::path& file, bool force);

@@ -1,7 +1,6 @@
 // rosto check-script / rosto dialogue: the script language for authors, without the kiosk.
 
 #include <chrono>
-#include <ctime>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -15,27 +14,12 @@
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/dot.hpp"
 #include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/session.hpp"
 
 namespace rosto::cli {
 
 namespace {
-
-// Loads `file`, prints every diagnostic to `err`; the script when it has no error.
-std::optional<dialogue::Script> checked(const std::string& file, std::ostream& err) {
-    dialogue::LoadResult result = dialogue::loadScript(file);
-    for (const auto& d : result.diagnostics) {
-        err << d.format() << '\n';
-    }
-    return std::move(result.script);
-}
-
-int currentHour() {
-    const std::time_t now = std::time(nullptr);
-    std::tm local{};
-    localtime_r(&now, &local);
-    return local.tm_hour;
-}
 
 std::string describeInput(const dialogue::InputRequest& in) {
     std::string what;
@@ -146,7 +130,7 @@ void addCheckScriptCommand(CLI::App& app, const Io& io) {
         }
         int failed = 0;
         for (const auto& file : o->files) {
-            const auto script = checked(file, io.err);
+            const auto script = loadScriptReporting(file, io.err);
             if (!script) {
                 ++failed;
                 continue;
@@ -190,7 +174,7 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
     command->add_option("--hour", o->hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
     command->callback([o, &io] {
-        const auto script = checked(o->script, io.err);
+        const auto script = loadScriptReporting(o->script, io.err);
         if (!script) {
             throw core::InputError(o->script + ": the script has errors; nothing was run");
         }
@@ -200,7 +184,8 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
         }
         std::istream& in = o->events.empty() ? io.in : fromFile;
         const int hour = o->hour;
-        dialogue::Session session(*script, [hour] { return hour >= 0 ? hour : currentHour(); });
+        dialogue::Session session(*script,
+                                  [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
         std::unique_ptr<Speaker> speaker;
         if (o->speak) {
             speaker = std::make_unique<Speaker>(io);

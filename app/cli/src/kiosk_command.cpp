@@ -54,20 +54,16 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         if (!o->windowed.empty()) {
             std::tie(o->kiosk.width, o->kiosk.height) = parseVideoSize(o->windowed);
         }
-        const dialogue::LoadResult loaded = dialogue::loadScript(o->script);
-        for (const auto& d : loaded.diagnostics) {
-            io.err << d.format() << '\n';
-        }
-        if (!loaded.ok()) {
+        const auto script = loadScriptReporting(o->script, io.err);
+        if (!script) {
             throw core::InputError(o->script + ": the script has errors; the kiosk does not start");
         }
         const synth::PhoneticTables tables = loadTables(o->tables);
-        const std::string baseDir = o->base.empty() && loaded.script->presenter != "default"
-                                        ? loaded.script->presenter
-                                        : o->base;
+        const std::string baseDir =
+            o->base.empty() && script->presenter != "default" ? script->presenter : o->base;
         const synth::ImageBase base = loadBase(baseDir, tables);
         kiosk::KioskInputs inputs;
-        inputs.script = &*loaded.script;
+        inputs.script = &*script;
         inputs.base = &base;
         inputs.tables = &tables;
         inputs.warn = core::warningsTo(io.err);

@@ -1,6 +1,7 @@
 #include "rosto/dialogue/format.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <map>
 
 #include "rosto/core/text.hpp"
@@ -145,6 +146,13 @@ std::string greetingAt(int hour) {
         return "Boa tarde";
     }
     return "Boa noite";
+}
+
+int terminalHour() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    return local.tm_hour;
 }
 
 bool isValidCpf(std::string_view text) {

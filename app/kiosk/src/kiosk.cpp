@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <future>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/core/clock.hpp"
 #include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/format.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/synth/viseme_track.hpp"
 #include "rosto/ui/display.hpp"
@@ -31,13 +31,6 @@ double residentMb() {
     long resident = 0;
     statm >> pages >> resident;
     return static_cast<double>(resident) * 4096 / (1024 * 1024);
-}
-
-int terminalHour() {
-    const std::time_t now = std::time(nullptr);
-    std::tm local{};
-    localtime_r(&now, &local);
-    return local.tm_hour;
 }
 
 // A fictional value the demo types for a question: it passes the question's own checks.
@@ -104,7 +97,8 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
     std::optional<synth::Utterance> retired;
     audio_output::PortAudioPlayer player(in.warn);
     const int hour = o.hour;
-    dialogue::Engine engine(*in.script, [hour] { return hour >= 0 ? hour : terminalHour(); });
+    dialogue::Engine engine(*in.script,
+                            [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
     synth::Renderer renderer(*in.base);
     synth::RgbaImage face = in.base->face;
     std::unique_ptr<synth::SpeechSource> speech = in.makeSpeech();

@@ -28,6 +28,9 @@ struct PresenterVoice {
     int pitch = -1;       // 0..100; -1: the settings'
 };
 
+// A name eSpeak NG can take as a voice variant: letters, digits, '_' or '-', at most 32.
+bool isVoiceVariantName(std::string_view name);
+
 struct ImageBase {
     std::string presenter;
     PresenterVoice voice;

@@ -23,6 +23,9 @@ std::optional<std::string> formatValue(Format format, const std::string& value);
 // "Bom dia" (5-11 h), "Boa tarde" (12-17 h), "Boa noite" (18-4 h).
 std::string greetingAt(int hour);
 
+// The hour (0-23) on the terminal's own clock, in its time zone: what {saudacao} greets by.
+int terminalHour();
+
 // A CPF (11 digits, with or without . and -) whose two check digits are right (mod 11), and
 // not one of the all-same-digit numbers that pass the check but are never issued.
 bool isValidCpf(std::string_view text);
