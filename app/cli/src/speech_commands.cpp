@@ -139,9 +139,15 @@ void addSayCommand(CLI::App& app, const Io& io) {
             }
         }
         const synth::PhoneticTables tables = loadTables(o->tables);
+        // The base (read before anything is written) also names the voice; without video or
+        // playback only its manifest's voice is read.
+        std::optional<synth::ImageBase> base;
+        if (!o->out.empty() || o->play) {
+            base = loadBase(o->base, tables);
+        }
         const synth::Utterance u =
             recorded ? tts_bridge::loadRecordedUtterance(o->audio, o->timing.read(io))
-                     : makeSpeech(io, voiceOf(o->base))
+                     : makeSpeech(io, base ? base->voice : voiceOf(o->base))
                            .speak(requireText(o->textOption, o->text, "say"));
         const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables);
         std::ostringstream report;
@@ -150,10 +156,6 @@ void addSayCommand(CLI::App& app, const Io& io) {
             report << o->wav << ": " << core::text::formatMs(u.audioMs()) << " ms, " << u.sampleRate
                    << " Hz, " << u.phones.phones.size() << " phones, " << u.words.size()
                    << " words\n";
-        }
-        std::optional<synth::ImageBase> base;
-        if (!o->out.empty() || o->play) {
-            base = loadBase(o->base, tables);
         }
         if (!o->out.empty()) {
             video_export::ExportOptions exportOptions;

@@ -109,7 +109,13 @@ const std::vector<Choice>& yesNoChoices() {
 }  // namespace
 
 Engine::Engine(const Script& script, std::function<int()> localHour)
-    : script_(script), localHour_(std::move(localHour)) {}
+    : script_(script), localHour_(std::move(localHour)) {
+    for (const auto& n : script_.nodes) {
+        if (n.ask && n.ask->secret) {
+            secretSlots_.insert(n.ask->slot);
+        }
+    }
+}
 
 const Node& Engine::current() const {
     const Node* n = script_.find(node_);
@@ -135,11 +141,7 @@ std::pair<std::string, std::string> Engine::render(const std::string& text) cons
         if (p.name == kGreetingPlaceholder) {
             spoken = shown = greetingAt(localHour_ ? localHour_() : 9);
         } else if (const auto slot = slots_.find(p.name); slot != slots_.end()) {
-            bool secret = false;
-            for (const auto& n : script_.nodes) {
-                secret = secret || (n.ask && n.ask->slot == p.name && n.ask->secret);
-            }
-            if (secret) {
+            if (secretSlots_.count(p.name)) {
                 spoken = "com final " + spaced(lastTwo(slot->second));
                 shown = "com final •••" + lastTwo(slot->second);
             } else {

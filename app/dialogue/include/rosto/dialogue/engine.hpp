@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,7 @@ class Engine {
     void restartTimers(double nowS);
 
     const Script& script_;
+    std::set<std::string> secretSlots_;  // slots some question marks secret
     std::function<int()> localHour_;
     Phase phase_ = Phase::Welcome;
     std::string node_;
