@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
 
 #include "rosto/synth/png_io.hpp"
@@ -140,6 +141,36 @@ TEST(Display, DrawsTheFaceCaptionsAndLabelledButtonsAndSavesWhatItShowed) {
         EXPECT_EQ(outside, 0) << b.label << " spills out of its button";
     }
     EXPECT_GT(inkIn(shot, layout.entry), 40);
+}
+
+// The face goes to the GPU only when its version changes: a frame at rest costs no upload.
+TEST(Display, UploadsTheFaceOnlyWhenItsVersionChanges) {
+    auto display = openOffscreen(640, 480);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    synth::RgbaImage face = gradientFace(300, 400);
+    Frame frame;
+    frame.face = &face;
+    frame.faceSource = {0, 0, 300, 400};
+    frame.faceRect = {170, 40, 300, 400};
+    frame.captionRect = {0, 450, 640, 30};
+    frame.faceVersion = 1;
+    test::TempDir dir;
+    const auto shownAt = [&](const std::string& name) {
+        display->show(frame);
+        display->saveScreenshot(dir.path() / name);
+        const synth::RgbaImage shot = synth::readPngRgba(dir.path() / name);
+        const uint8_t* p = shot.at(320, 240);
+        return std::array<int, 3>{p[0], p[1], p[2]};
+    };
+    const auto first = shownAt("a.png");
+    for (size_t i = 0; i < face.pixels.size(); i += 4) {
+        face.pixels[i] = 0;  // the same image, drawn anew: red gone
+    }
+    EXPECT_EQ(shownAt("b.png"), first) << "same version: the texture was kept";
+    frame.faceVersion = 2;
+    EXPECT_LT(shownAt("c.png")[0], 10) << "new version: the new pixels are shown";
 }
 
 TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {

@@ -5,6 +5,7 @@
 #include <SDL_ttf.h>
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "rosto/ui/display.hpp"
@@ -46,6 +47,7 @@ struct Display::Impl {
     SDL_Texture* face = nullptr;
     int faceWidth = 0;
     int faceHeight = 0;
+    std::optional<unsigned long> faceVersion;  // of the pixels in `face`
     int width = 0;
     int height = 0;
     std::filesystem::path fontFile;
@@ -286,8 +288,12 @@ void Display::show(const Frame& f) {
                                   f.face->width, f.face->height);
             impl_->faceWidth = f.face->width;
             impl_->faceHeight = f.face->height;
+            impl_->faceVersion.reset();
         }
-        SDL_UpdateTexture(impl_->face, nullptr, f.face->pixels.data(), f.face->width * 4);
+        if (impl_->faceVersion != f.faceVersion) {
+            SDL_UpdateTexture(impl_->face, nullptr, f.face->pixels.data(), f.face->width * 4);
+            impl_->faceVersion = f.faceVersion;
+        }
         const SDL_Rect from = sdl(f.faceSource);
         const SDL_Rect to = sdl(f.faceRect);
         SDL_RenderCopy(r, impl_->face, &from, &to);

@@ -101,6 +101,7 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
                             [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
     synth::Renderer renderer(*in.base);
     synth::RgbaImage face = in.base->face;
+    unsigned long faceVersion = 1;  // bumped whenever `face` is drawn anew
     std::unique_ptr<synth::SpeechSource> speech = in.makeSpeech();
 
     const double start = core::steadySeconds();
@@ -259,12 +260,14 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
         if (speakingNow()) {
             heard = player.heardMs();
             renderer.renderFrame(synth::poseAt(track, *in.base, *heard), face);
+            ++faceVersion;
             if (awaitingFirstFrame) {
                 stats.firstFrameWorstMs = std::max(stats.firstFrameWorstMs, (t - decidedAt) * 1000);
                 awaitingFirstFrame = false;
             }
         } else if (mouthMoving) {
             face = in.base->face;
+            ++faceVersion;
             mouthMoving = false;
         }
         // the screen
@@ -278,6 +281,7 @@ void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
         layout = ui::layOut(request);
         ui::Frame frame;
         frame.face = &face;
+        frame.faceVersion = faceVersion;
         frame.faceSource = layout.faceSource;
         frame.faceRect = layout.face;
         frame.caption = reply.caption;

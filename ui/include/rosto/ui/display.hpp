@@ -24,6 +24,8 @@ struct ButtonView {
 // Everything the screen shows at one moment.
 struct Frame {
     const synth::RgbaImage* face = nullptr;  // the whole face image
+    unsigned long faceVersion = 0;           // changes when the face's pixels change: the
+                                             // image goes to the GPU only then
     Rect faceSource;                         // the part of it shown
     Rect faceRect;                           // where
     std::string caption;                     // the sentence being spoken
