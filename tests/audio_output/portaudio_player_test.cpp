@@ -49,42 +49,104 @@ TEST(AudioClock, HeardSampleFromDacTime) {
     EXPECT_NEAR(heardSample(1000, 5.0, 4.99, 10000), 900, 1e-9);
 }
 
+// Buffers from the callback until utterance `generation` is delivered (and one more).
+std::vector<int16_t> playOut(PlaybackState& s, uint32_t generation, double& dac) {
+    std::vector<int16_t> played;
+    std::vector<int16_t> buffer(256);
+    for (int i = 0; i < 100000; ++i) {
+        fillBuffer(s, buffer.data(), buffer.size(), dac);
+        dac += 256.0 / 22050;
+        played.insert(played.end(), buffer.begin(), buffer.end());
+        if (s.drainedGeneration.load() == generation && i > 0) {
+            break;
+        }
+    }
+    return played;
+}
+
 TEST(Callback, CopiesTheSamplesThenSilence) {
     const synth::Utterance u = tone(0.05);
     PlaybackState s;
-    s.reset(u);
-    std::vector<int16_t> played;
-    std::vector<int16_t> buffer(256);
+    s.sampleRate = 22050;
+    s.submit(u.samples, 1);
     double dac = 1.0;
-    while (fillBuffer(s, buffer.data(), buffer.size(), dac)) {
-        played.insert(played.end(), buffer.begin(), buffer.end());
-        dac += 256.0 / 22050;
-    }
-    played.insert(played.end(), buffer.begin(), buffer.end());
+    const std::vector<int16_t> played = playOut(s, 1, dac);
     ASSERT_GE(played.size(), u.samples.size());
     EXPECT_TRUE(std::equal(u.samples.begin(), u.samples.end(), played.begin()));
     EXPECT_TRUE(std::all_of(played.begin() + static_cast<long>(u.samples.size()), played.end(),
                             [](int16_t v) { return v == 0; }));
-    EXPECT_TRUE(s.drained.load());
+    EXPECT_EQ(s.drainedGeneration.load(), 1u);
     EXPECT_EQ(s.sequence.load() % 2, 0u);
-    EXPECT_DOUBLE_EQ(s.dacTime.load(), dac);
+    EXPECT_DOUBLE_EQ(s.dacTime.load(), dac - 256.0 / 22050);
+}
+
+// One stream for a whole session: silence before, between and after utterances, each one played
+// from its first sample when it is handed over, and the timing says which one it is about.
+TEST(Callback, PlaysSilenceBetweenUtterancesHandedOverOneAfterAnother) {
+    PlaybackState s;
+    s.sampleRate = 22050;
+    std::vector<int16_t> buffer(256);
+    fillBuffer(s, buffer.data(), buffer.size(), 0);
+    EXPECT_TRUE(std::all_of(buffer.begin(), buffer.end(), [](int16_t v) { return v == 0; }));
+    EXPECT_EQ(s.timedGeneration.load(), 0u);
+    const synth::Utterance first = tone(0.03);
+    const synth::Utterance second = tone(0.02);
+    double dac = 0;
+    s.submit(first.samples, 1);
+    const std::vector<int16_t> a = playOut(s, 1, dac);
+    s.submit(second.samples, 2);
+    fillBuffer(s, buffer.data(), buffer.size(), dac);
+    EXPECT_EQ(s.timedGeneration.load(), 2u);
+    EXPECT_DOUBLE_EQ(s.bufferStart.load(), 0);
+    EXPECT_TRUE(std::equal(buffer.begin(), buffer.end(), second.samples.begin()));
+    EXPECT_TRUE(std::equal(first.samples.begin(), first.samples.end(), a.begin()));
+}
+
+// A hand-over that meets the lock held waits for the next buffer; the callback never blocks.
+TEST(Callback, NeverWaitsForTheHandOver) {
+    PlaybackState s;
+    s.sampleRate = 22050;
+    const synth::Utterance u = tone(0.03);
+    s.submit(u.samples, 1);
+    std::vector<int16_t> buffer(256);
+    {
+        const std::lock_guard<std::mutex> held(s.handover);
+        fillBuffer(s, buffer.data(), buffer.size(), 0);
+        EXPECT_EQ(s.timedGeneration.load(), 0u);
+        EXPECT_EQ(buffer[0], 0);
+    }
+    fillBuffer(s, buffer.data(), buffer.size(), 0);
+    EXPECT_EQ(s.timedGeneration.load(), 1u);
+    EXPECT_EQ(buffer[0], u.samples[0]);
+}
+
+TEST(Callback, VolumeScalesTheSamples) {
+    PlaybackState s;
+    s.sampleRate = 22050;
+    const synth::Utterance u = tone(0.03);
+    s.submit(u.samples, 1);
+    s.gain = 0.5f;
+    std::vector<int16_t> buffer(256);
+    fillBuffer(s, buffer.data(), buffer.size(), 0);
+    for (size_t i = 0; i < buffer.size(); ++i) {
+        EXPECT_NEAR(buffer[i], u.samples[i] * 0.5, 0.51) << i;
+    }
 }
 
 TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
     const synth::Utterance u = tone(1.0);
     PlaybackState s;
-    s.reset(u);
+    s.sampleRate = 22050;
+    s.submit(u.samples, 1);
     std::vector<int16_t> buffer(256);
     for (int i = 0; i < 10; ++i) {
-        ASSERT_TRUE(fillBuffer(s, buffer.data(), buffer.size(), 0));
+        fillBuffer(s, buffer.data(), buffer.size(), 0);
+        ASSERT_NE(s.drainedGeneration.load(), 1u);
     }
-    s.stopRequested = true;
-    std::vector<int16_t> after;
-    while (fillBuffer(s, buffer.data(), buffer.size(), 0)) {
-        after.insert(after.end(), buffer.begin(), buffer.end());
-    }
-    after.insert(after.end(), buffer.begin(), buffer.end());
-    EXPECT_EQ(s.stoppedAt.load(), 2560u);
+    s.stopGeneration = 1;
+    double dac = 0;
+    const std::vector<int16_t> after = playOut(s, 1, dac);
+    EXPECT_EQ(s.stoppedAtSample.load(), 2560u);
     const auto fade = static_cast<size_t>(22050 * playback::kStopFadeMs / 1000);
     // the fade never exceeds the signal and ends in silence; no click of full amplitude after it
     for (size_t i = 0; i < after.size(); ++i) {
@@ -93,7 +155,7 @@ TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
             EXPECT_EQ(after[i], 0) << i;
         }
     }
-    EXPECT_LT(after.size(), fade + 256 + 1);  // done at the next buffer after the fade
+    EXPECT_LT(after.size(), fade + 2 * 256 + 1);  // done at the next buffer after the fade
 }
 
 TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
@@ -128,6 +190,48 @@ TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
     EXPECT_LE(priming, 4096u);
     ASSERT_GE(samples.size() - priming, u.samples.size());
     EXPECT_TRUE(std::equal(u.samples.begin(), u.samples.end(), first)) << "priming " << priming;
+    EXPECT_TRUE(warnings.empty());
+}
+
+// A session's utterances go out through one stream: ALSA's file PCM would start its file anew
+// if the stream were reopened, so both utterances in the file, in order, prove it stayed open.
+TEST(PortAudioPlayer, KeepsOneStreamOpenAcrossUtterances) {
+    test::TempDir dir;
+    const auto played = dir.path() / "played.raw";
+    useAlsaConfig(
+        dir.path(),
+        "pcm.!default { type file slave.pcm \"nullsink\" file \"" + played.string() +
+            "\" format \"raw\" }\npcm.nullsink { type null }\nctl.!default { type hw card 0 }\n");
+    std::vector<std::string> warnings;
+    synth::Utterance first = tone(0.2);
+    synth::Utterance second = tone(0.3);
+    second.samples[0] = 4321;  // told apart from the first
+    {
+        PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+        player.prepare(22050);
+        for (const synth::Utterance* u : {&first, &second}) {
+            player.play(*u);
+            ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
+            for (int i = 0; i < 500 && !player.finished(); ++i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            }
+            EXPECT_TRUE(player.finished());
+            EXPECT_NEAR(player.heardMs(), u->audioMs(), 1e-6);
+        }
+    }
+    std::ifstream again(played, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(again)),
+                            std::istreambuf_iterator<char>());
+    std::vector<int16_t> samples(bytes.size() / 2);
+    std::memcpy(samples.data(), bytes.data(), samples.size() * 2);
+    const auto a =
+        std::search(samples.begin(), samples.end(), first.samples.begin(), first.samples.end());
+    ASSERT_NE(a, samples.end()) << "the first utterance is not in the file";
+    const auto b = std::search(a + static_cast<long>(first.samples.size()), samples.end(),
+                               second.samples.begin(), second.samples.end());
+    ASSERT_NE(b, samples.end()) << "the second utterance is not after the first";
+    EXPECT_TRUE(std::all_of(a + static_cast<long>(first.samples.size()), b,
+                            [](int16_t v) { return v == 0; }));
     EXPECT_TRUE(warnings.empty());
 }
 

@@ -45,61 +45,73 @@ int onAudio(const void*, void* output, unsigned long frames, const PaStreamCallb
     // Some host APIs report no DAC time; then the buffer is heard one latency after now.
     const double dac =
         time->outputBufferDacTime > 0 ? time->outputBufferDacTime : time->currentTime;
-    return fillBuffer(*state, static_cast<int16_t*>(output), frames, dac) ? paContinue : paComplete;
+    fillBuffer(*state, static_cast<int16_t*>(output), frames, dac);
+    return paContinue;  // the stream plays silence between utterances
 }
 
 }  // namespace
 
-void PlaybackState::reset(const synth::Utterance& u) {
-    samples = u.samples.data();
-    count = u.samples.size();
-    sampleRate = u.sampleRate;
-    next.store(0);
-    stopRequested.store(false);
-    stoppedAt.store(kNotStopped);
-    drained.store(false);
-    sequence.store(0);
+void PlaybackState::submit(const std::vector<int16_t>& samples, uint32_t generation) {
+    const std::lock_guard<std::mutex> lock(handover);
+    incoming = samples;  // the previous utterance is freed here, never in the callback
+    incomingGeneration = generation;
+    hasIncoming = true;
 }
 
 double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate) {
     return bufferStart + (streamTime - dacTime) * sampleRate;
 }
 
-bool fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dacTime) {
-    const size_t position = s.next.load(std::memory_order_relaxed);
-    // Publish which sample this buffer starts with and when it reaches the DAC.
-    const uint32_t sequence = s.sequence.load(std::memory_order_relaxed);
-    s.sequence.store(sequence + 1, std::memory_order_relaxed);
-    std::atomic_thread_fence(std::memory_order_release);
-    s.dacTime.store(dacTime, std::memory_order_relaxed);
-    s.bufferStart.store(static_cast<double>(position), std::memory_order_relaxed);
-    s.sequence.store(sequence + 2, std::memory_order_release);
-
-    size_t stoppedAt = s.stoppedAt.load(std::memory_order_relaxed);
-    if (stoppedAt == kNotStopped && s.stopRequested.load(std::memory_order_acquire)) {
-        stoppedAt = position;
-        s.stoppedAt.store(position, std::memory_order_release);
+void fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dacTime) {
+    if (s.handover.try_lock()) {  // busy: the new utterance starts one buffer later
+        if (s.hasIncoming) {
+            std::swap(s.current, s.incoming);
+            s.currentGeneration = s.incomingGeneration;
+            s.hasIncoming = false;
+            s.next = 0;
+            s.stoppedAt = kNotStopped;
+            s.stoppedAtSample.store(kNotStopped, std::memory_order_relaxed);
+        }
+        s.handover.unlock();
+    }
+    const size_t position = s.next;
+    const size_t count = s.current.size();
+    if (s.stoppedAt == kNotStopped &&
+        s.stopGeneration.load(std::memory_order_acquire) == s.currentGeneration &&
+        s.currentGeneration != 0) {
+        s.stoppedAt = std::min(position, count);
+        s.stoppedAtSample.store(s.stoppedAt, std::memory_order_release);
     }
     const size_t fade = static_cast<size_t>(s.sampleRate * playback::kStopFadeMs / 1000);
-    const size_t end = stoppedAt == kNotStopped ? s.count : std::min(s.count, stoppedAt + fade);
+    const size_t end = s.stoppedAt == kNotStopped ? count : std::min(count, s.stoppedAt + fade);
+    const float volume = s.gain.load(std::memory_order_relaxed);
     for (unsigned long i = 0; i < frames; ++i) {
         const size_t index = position + i;
         if (index >= end) {
             out[i] = 0;
-        } else if (stoppedAt != kNotStopped) {
-            const double gain =
-                1.0 - static_cast<double>(index - stoppedAt) / static_cast<double>(fade);
-            out[i] = static_cast<int16_t>(std::lround(s.samples[index] * gain));
-        } else {
-            out[i] = s.samples[index];
+            continue;
         }
+        double gain = volume;
+        if (s.stoppedAt != kNotStopped) {
+            gain *= 1.0 - static_cast<double>(index - s.stoppedAt) / static_cast<double>(fade);
+        }
+        out[i] = gain == 1.0 ? s.current[index]
+                             : static_cast<int16_t>(std::lround(s.current[index] * gain));
     }
-    s.next.store(position + frames, std::memory_order_release);
-    const bool more = position + frames < end;
-    if (!more) {
-        s.drained.store(true, std::memory_order_release);
+    s.next = std::min(position + frames, std::max(end, position));
+    // Publish which utterance and sample this buffer starts with and when it reaches the DAC.
+    const uint32_t sequence = s.sequence.load(std::memory_order_relaxed);
+    s.sequence.store(sequence + 1, std::memory_order_relaxed);
+    std::atomic_thread_fence(std::memory_order_release);
+    s.timedGeneration.store(s.currentGeneration, std::memory_order_relaxed);
+    s.dacTime.store(dacTime, std::memory_order_relaxed);
+    s.bufferStart.store(static_cast<double>(position), std::memory_order_relaxed);
+    s.delivered.store(static_cast<double>(std::min(position + frames, end)),
+                      std::memory_order_relaxed);
+    s.sequence.store(sequence + 2, std::memory_order_release);
+    if (position + frames >= end && s.currentGeneration != 0) {
+        s.drainedGeneration.store(s.currentGeneration, std::memory_order_release);
     }
-    return more;
 }
 
 PortAudioPlayer::PortAudioPlayer(core::WarningSink warn, core::Clock wallClock)
@@ -117,11 +129,12 @@ void PortAudioPlayer::closeStream() {
         Pa_AbortStream(stream_);
         Pa_CloseStream(stream_);
         stream_ = nullptr;
+        streamRate_ = 0;
     }
 }
 
-// The stream is left open (it may be in any state): it is closed by the next play() or the
-// destructor, never from inside the clock's read.
+// A lost stream is left as it is: it is closed by the next play() or the destructor, never
+// from inside the clock's read.
 void PortAudioPlayer::fallBackToWallClock(const std::string& why, double fromMs) {
     if (warn_ && why != lastWarning_) {
         warn_(why + "; going on against the wall clock, without sound");
@@ -134,44 +147,71 @@ void PortAudioPlayer::fallBackToWallClock(const std::string& why, double fromMs)
     }
 }
 
-void PortAudioPlayer::play(const synth::Utterance& u) {
-    closeStream();
-    stopped_ = false;
-    wallClock_ = false;
-    state_.reset(u);
-    durationMs_ = u.audioMs();
-    lastHeardMs_ = 0;
-
+// A running stream at `sampleRate`, opened if need be; false (with the reason warned) if there
+// is no device to open.
+bool PortAudioPlayer::openStream(int sampleRate) {
+    if (stream_ != nullptr && streamRate_ == sampleRate && Pa_IsStreamActive(stream_) == 1) {
+        return true;
+    }
+    closeStream();  // lost, or at another rate
     silenceAudioLibraries();
     if (!initialised_) {
         if (const PaError e = Pa_Initialize(); e != paNoError) {
             fallBackToWallClock(
                 std::string("audio: PortAudio could not start (") + Pa_GetErrorText(e) + ")", 0);
-            return;
+            return false;
         }
         initialised_ = true;
     }
     if (Pa_GetDefaultOutputDevice() == paNoDevice) {
         fallBackToWallClock("audio: no output device", 0);
-        return;
+        return false;
     }
+    state_.sampleRate = sampleRate;
     PaStream* stream = nullptr;
-    PaError e = Pa_OpenDefaultStream(&stream, 0, 1, paInt16, u.sampleRate, kFramesPerBuffer,
-                                     onAudio, &state_);
+    PaError e = Pa_OpenDefaultStream(&stream, 0, 1, paInt16, sampleRate, kFramesPerBuffer, onAudio,
+                                     &state_);
     if (e == paNoError) {
         stream_ = stream;
+        streamRate_ = sampleRate;
         e = Pa_StartStream(stream);
     }
     if (e != paNoError) {
         fallBackToWallClock(
             std::string("audio: cannot play on the default device (") + Pa_GetErrorText(e) + ")",
             0);
-        return;
+        return false;
     }
     if (const PaStreamInfo* info = Pa_GetStreamInfo(stream_)) {
         latencyMs_ = info->outputLatency * 1000;
     }
     lastWarning_.clear();  // the device works (again): a later loss is news
+    return true;
+}
+
+void PortAudioPlayer::prepare(int sampleRate) {
+    if (sampleRate > 0) {
+        const bool wasWallClock = wallClock_;
+        openStream(sampleRate);
+        wallClock_ = wasWallClock;  // until an utterance plays, nothing is heard either way
+    }
+}
+
+void PortAudioPlayer::play(const synth::Utterance& u) {
+    stopped_ = false;
+    wallClock_ = false;
+    durationMs_ = u.audioMs();
+    lastHeardMs_ = 0;
+    sampleRate_ = u.sampleRate;
+    count_ = u.samples.size();
+    ++generation_;
+    // Handed over first: a stream opened here starts with the utterance, not with silence.
+    state_.submit(u.samples, generation_);
+    openStream(u.sampleRate);
+}
+
+void PortAudioPlayer::setVolume(double gain) {
+    state_.gain.store(static_cast<float>(std::clamp(gain, 0.0, 1.0)), std::memory_order_relaxed);
 }
 
 double PortAudioPlayer::endMs() const {
@@ -183,39 +223,39 @@ double PortAudioPlayer::heardMs() {
         return wall_.heardMs();
     }
     const double end = endMs();
-    if (stream_ == nullptr) {
+    if (stream_ == nullptr || generation_ == 0) {
         return 0;
     }
     uint32_t before = 0;
+    uint32_t generation = 0;
     double dac = 0;
     double start = 0;
+    double delivered = 0;
     for (;;) {
         before = state_.sequence.load(std::memory_order_acquire);
+        generation = state_.timedGeneration.load(std::memory_order_relaxed);
         dac = state_.dacTime.load(std::memory_order_relaxed);
         start = state_.bufferStart.load(std::memory_order_relaxed);
+        delivered = state_.delivered.load(std::memory_order_relaxed);
         std::atomic_thread_fence(std::memory_order_acquire);
         if ((before & 1u) == 0 && state_.sequence.load(std::memory_order_relaxed) == before) {
             break;
         }
     }
-    if (before == 0) {
-        return 0;  // no buffer has been requested yet
+    if (Pa_IsStreamActive(stream_) != 1) {
+        fallBackToWallClock("audio: the output device stopped mid-utterance", lastHeardMs_);
+        return wall_.heardMs();
     }
-    if (state_.drained.load() && Pa_IsStreamActive(stream_) != 1) {
-        lastHeardMs_ = end;  // the device played it all and stopped: all of it was heard
-        return end;
+    if (generation != generation_) {
+        return 0;  // the callback has not taken this utterance yet
     }
-    const double delivered = static_cast<double>(state_.next.load(std::memory_order_acquire));
     const double sample =
-        std::clamp(heardSample(start, dac, Pa_GetStreamTime(stream_), state_.sampleRate), 0.0,
-                   std::min(delivered, static_cast<double>(state_.count)));
+        std::clamp(heardSample(start, dac, Pa_GetStreamTime(stream_), sampleRate_), 0.0,
+                   std::min(delivered, static_cast<double>(count_)));
     // A clock never runs backwards: a late buffer's DAC time can put the estimate a few ms behind
     // the last one; hold it instead.
-    const double ms = std::max(lastHeardMs_, sample * 1000 / state_.sampleRate);
+    const double ms = std::max(lastHeardMs_, sample * 1000 / sampleRate_);
     lastHeardMs_ = ms;
-    if (Pa_IsStreamActive(stream_) != 1 && !state_.drained.load()) {
-        fallBackToWallClock("audio: the output device stopped mid-utterance", ms);
-    }
     return std::min(ms, end);
 }
 
@@ -223,10 +263,18 @@ bool PortAudioPlayer::finished() {
     if (wallClock_) {
         return wall_.finished();
     }
-    if (stream_ != nullptr && state_.drained.load() && Pa_IsStreamActive(stream_) != 1) {
+    if (generation_ == 0) {
         return true;
     }
-    return heardMs() >= endMs() - 1e-9;
+    if (stream_ == nullptr) {
+        return false;
+    }
+    const double heard = heardMs();
+    if (wallClock_) {
+        return wall_.finished();
+    }
+    return state_.drainedGeneration.load(std::memory_order_acquire) == generation_ &&
+           heard >= endMs() - 1e-9;
 }
 
 void PortAudioPlayer::stop() {
@@ -238,16 +286,17 @@ void PortAudioPlayer::stop() {
     if (wallClock_) {
         wall_.stop();
     }
-    state_.stopRequested.store(true, std::memory_order_release);
+    state_.stopGeneration.store(generation_, std::memory_order_release);
 }
 
 double PortAudioPlayer::stoppedAtMs() const {
     if (wallClock_) {
         return wall_.stoppedAtMs();
     }
-    const size_t at = state_.stoppedAt.load(std::memory_order_acquire);
-    if (at != kNotStopped && state_.sampleRate > 0) {
-        return static_cast<double>(at) * 1000 / state_.sampleRate;
+    const size_t at = state_.stoppedAtSample.load(std::memory_order_acquire);
+    if (at != kNotStopped && sampleRate_ > 0 &&
+        state_.timedGeneration.load(std::memory_order_acquire) == generation_) {
+        return static_cast<double>(at) * 1000 / sampleRate_;
     }
     return stopMs_;
 }

@@ -1,13 +1,18 @@
 #pragma once
 
 // Audio playback with PortAudio in callback mode, and the audio clock that the video follows.
-// The callback only copies preloaded samples and publishes its timing through atomics: no lock,
-// no allocation. Without a usable device (no sound card, device lost) playback goes on against
-// the wall clock with a warning, so the kiosk keeps talking with its face.
+// One stream stays open for the player's whole life (opening a stream can stall for a second on
+// some systems): between utterances it plays silence, and each utterance is handed over to the
+// callback, which takes it at its next buffer. The callback never waits (it only try-locks the
+// hand-over), never allocates or frees, and publishes its timing through atomics. Without a
+// usable device (no sound card, device lost) playback goes on against the wall clock with a
+// warning, so the kiosk keeps talking with its face.
 
 #include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "rosto/core/clock.hpp"
 #include "rosto/core/log.hpp"
@@ -22,26 +27,40 @@ double heardSample(double bufferStart, double dacTime, double streamTime, int sa
 
 // What the callback shares with the player. Exposed so tests can drive the callback directly.
 struct PlaybackState {
-    const int16_t* samples = nullptr;
-    size_t count = 0;
+    // The hand-over: written by submit() under the lock, taken by the callback with try_lock.
+    std::mutex handover;
+    std::vector<int16_t> incoming;  // after a take, the previous utterance (freed by submit())
+    uint32_t incomingGeneration = 0;
+    bool hasIncoming = false;
+
+    // The callback's own: the utterance playing and where it is.
+    std::vector<int16_t> current;
+    uint32_t currentGeneration = 0;
+    size_t next = 0;
+    size_t stoppedAt = kNotStopped;
+
     int sampleRate = 0;
-    std::atomic<size_t> next{0};  // next sample to deliver
-    std::atomic<bool> stopRequested{false};
+    std::atomic<float> gain{1.0f};               // the volume, 0..1
+    std::atomic<uint32_t> stopGeneration{0};     // the utterance to fade out (barge-in)
+    std::atomic<uint32_t> drainedGeneration{0};  // the last utterance delivered to its end
     static constexpr size_t kNotStopped = static_cast<size_t>(-1);
-    std::atomic<size_t> stoppedAt{kNotStopped};  // sample at which the stop took effect
-    std::atomic<bool> drained{false};            // everything (or the fade after a stop) delivered
-    // Timing of the latest buffer, published with a sequence counter (a seqlock).
+    std::atomic<size_t> stoppedAtSample{kNotStopped};  // of the current utterance
+
+    // Timing of the latest buffer, published with a sequence counter (a seqlock): which
+    // utterance, its first sample, how many samples of it were delivered, when it reaches the DAC.
     std::atomic<uint32_t> sequence{0};
+    std::atomic<uint32_t> timedGeneration{0};
     std::atomic<double> dacTime{0};
     std::atomic<double> bufferStart{0};
+    std::atomic<double> delivered{0};
 
-    // Ready to play `u` from its start (not while a stream is running on this state).
-    void reset(const synth::Utterance& u);
+    // Queues `samples` as utterance number `generation` (> every earlier one).
+    void submit(const std::vector<int16_t>& samples, uint32_t generation);
 };
 
-// The callback's work: fills `out` (mono int16) with `frames` samples, fading out after a stop.
-// Returns true while there is more to play.
-bool fillBuffer(PlaybackState& state, int16_t* out, unsigned long frames, double dacTime);
+// The callback's work: fills `out` (mono int16) with `frames` samples: the current utterance,
+// faded out after a stop, then silence.
+void fillBuffer(PlaybackState& state, int16_t* out, unsigned long frames, double dacTime);
 
 // The speech heard through the default PortAudio device; the master clock of the sync loop.
 class PortAudioPlayer : public playback::AudioClock {
@@ -51,6 +70,9 @@ class PortAudioPlayer : public playback::AudioClock {
     PortAudioPlayer(const PortAudioPlayer&) = delete;
     PortAudioPlayer& operator=(const PortAudioPlayer&) = delete;
 
+    // Opens the stream ahead of the first utterance, so that it does not wait for the device.
+    void prepare(int sampleRate);
+    // Copies the utterance's samples: it need not outlive the call.
     void play(const synth::Utterance& utterance) override;
     void stop() override;
     double heardMs() override;
@@ -58,8 +80,11 @@ class PortAudioPlayer : public playback::AudioClock {
     double stoppedAtMs() const override;
     bool usingWallClock() const override { return wallClock_; }
     double outputLatencyMs() const { return latencyMs_; }
+    // 0..1, from the next buffer on.
+    void setVolume(double gain);
 
   private:
+    bool openStream(int sampleRate);
     void fallBackToWallClock(const std::string& why, double fromMs);
     void closeStream();
     double endMs() const;
@@ -68,8 +93,12 @@ class PortAudioPlayer : public playback::AudioClock {
     playback::WallClockAudio wall_;  // the time while there is no device
     PlaybackState state_;
     void* stream_ = nullptr;
+    int streamRate_ = 0;
     bool initialised_ = false;
     bool wallClock_ = false;
+    uint32_t generation_ = 0;  // of the utterance last played
+    int sampleRate_ = 0;
+    size_t count_ = 0;
     double durationMs_ = 0;
     double latencyMs_ = 0;
     bool stopped_ = false;
