@@ -173,26 +173,78 @@ TEST(Display, UploadsTheFaceOnlyWhenItsVersionChanges) {
     EXPECT_LT(shownAt("c.png")[0], 10) << "new version: the new pixels are shown";
 }
 
+// The mouth and the closed eyes are layers over the face, in face pixels, scaled with it; the
+// mouth's straight alpha blends it in; breathing zooms the face about its bottom centre.
+TEST(Display, DrawsTheMouthAndEyeLayersOverTheFace) {
+    auto display = openOffscreen(640, 480);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    const synth::RgbaImage face = gradientFace(300, 400);
+    synth::RgbaImage mouth(40, 20);
+    for (int y = 0; y < 20; ++y) {
+        for (int x = 0; x < 40; ++x) {
+            uint8_t* p = mouth.at(x, y);
+            p[0] = 0, p[1] = 0, p[2] = 255;
+            p[3] = x < 20 ? 255 : 0;  // the right half transparent: the face shows through
+        }
+    }
+    synth::RgbaImage eyes(60, 10);
+    std::fill(eyes.pixels.begin(), eyes.pixels.end(), uint8_t{255});  // white
+    Frame frame;
+    frame.face = &face;
+    frame.faceVersion = 1;
+    frame.faceSource = {0, 100, 300, 300};  // the lower three quarters, shown 1:1
+    frame.faceRect = {170, 40, 300, 300};
+    frame.captionRect = {0, 450, 640, 30};
+    frame.mouth = {&mouth, 1, 100, 300};
+    frame.eyes = {&eyes, 1, 50, 150};
+    test::TempDir dir;
+    display->show(frame);
+    display->saveScreenshot(dir.path() / "a.png");
+    const synth::RgbaImage shot = synth::readPngRgba(dir.path() / "a.png");
+    // face (100, 300) is on screen at (170 + 100, 40 + 200)
+    EXPECT_TRUE(near(shot.at(270 + 10, 240 + 10), 0, 0, 255, 8));
+    const uint8_t* under = face.at(100 + 30, 300 + 10);
+    EXPECT_TRUE(near(shot.at(270 + 30, 240 + 10), under[0], under[1], under[2], 8));
+    EXPECT_TRUE(near(shot.at(170 + 50 + 30, 40 + 50 + 5), 255, 255, 255, 8));
+    // breathing: zoomed about the bottom centre, the top of the face rises, the bottom stays
+    frame.faceZoom = 1.02;
+    frame.mouth.image = nullptr;
+    frame.eyes.image = nullptr;
+    display->show(frame);
+    display->saveScreenshot(dir.path() / "b.png");
+    const synth::RgbaImage zoomed = synth::readPngRgba(dir.path() / "b.png");
+    const uint8_t* bottom = face.at(150, 398);
+    EXPECT_TRUE(near(zoomed.at(320, 338), bottom[0], bottom[1], bottom[2], 8));
+    const uint8_t* wasHigher = shot.at(320, 60);
+    const uint8_t* nowHigher = zoomed.at(320, 60);
+    EXPECT_GT(nowHigher[1], wasHigher[1]) << "the green rises with y: the face moved up";
+    EXPECT_TRUE(near(zoomed.at(320, 30), 0xE6, 0xE8, 0xE4, 4)) << "nothing drawn above the face";
+}
+
 TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {
     auto display = openOffscreen(800, 600);
     if (!display) {
         GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
     }
     display->poll();  // whatever the window system sent at start
-    for (const char* key : {"7", "F3", "Enter", "Backspace", "Escape"}) {
+    const std::vector<std::string> keys = {"7",         "F3",         "Enter",
+                                           "Backspace", "Escape",     "Repeat",
+                                           "VolumeUp",  "VolumeDown", "LipReading"};
+    for (const auto& key : keys) {
         display->simulateKey(key);
     }
     display->simulateTouch(0.25, 0.5);
     const auto events = display->poll();
-    ASSERT_EQ(events.size(), 6u);
-    const char* expected[] = {"7", "F3", "Enter", "Backspace", "Escape"};
-    for (size_t i = 0; i < 5; ++i) {
+    ASSERT_EQ(events.size(), keys.size() + 1);
+    for (size_t i = 0; i < keys.size(); ++i) {
         EXPECT_EQ(events[i].kind, InputEvent::Kind::Key);
-        EXPECT_EQ(events[i].key, expected[i]);
+        EXPECT_EQ(events[i].key, keys[i]);
     }
-    EXPECT_EQ(events[5].kind, InputEvent::Kind::Touch);
-    EXPECT_EQ(events[5].x, 200);
-    EXPECT_EQ(events[5].y, 300);
+    EXPECT_EQ(events.back().kind, InputEvent::Kind::Touch);
+    EXPECT_EQ(events.back().x, 200);
+    EXPECT_EQ(events.back().y, 300);
     EXPECT_THROW(display->simulateKey("F9"), std::invalid_argument);
 }
 

@@ -204,5 +204,65 @@ TEST(VideoExport, RefusesImpossibleOptionsAndWritesNothing) {
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+// The kiosk's --record: frames and sound as they come, in one MP4 of the screen's aspect.
+TEST(ScreenRecorder, WritesTheFramesAndSoundItIsGiven) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "session.mp4";
+    {
+        ScreenRecorder recorder(mp4, 320, 240, 22050);
+        std::vector<uint8_t> screen(320 * 240 * 4);
+        std::vector<int16_t> sound(22050 / 25);
+        for (int i = 0; i < 50; ++i) {  // two seconds
+            for (size_t p = 0; p < screen.size(); p += 4) {
+                screen[p] = 200, screen[p + 1] = static_cast<uint8_t>(i * 4), screen[p + 2] = 40;
+                screen[p + 3] = 255;
+            }
+            recorder.addFrame(screen.data(), 320 * 4);
+            for (size_t k = 0; k < sound.size(); ++k) {
+                sound[k] = static_cast<int16_t>(6000 * std::sin(static_cast<double>(k) * 0.12));
+            }
+            recorder.addAudio(sound.data(), sound.size());
+        }
+        EXPECT_FALSE(std::filesystem::exists(mp4)) << "in place only when finished";
+        const ExportReport report = recorder.finish();
+        EXPECT_EQ(report.frames, 50);
+        EXPECT_NEAR(report.audioMs, 2000, 1);
+    }
+    const Probe p = probe(mp4);
+    EXPECT_EQ(p.videoCodec, "h264");
+    EXPECT_EQ(p.audioCodec, "aac");
+    EXPECT_EQ(p.width, 320);
+    EXPECT_EQ(p.height, 240);
+    EXPECT_EQ(p.videoPackets, 50);
+    EXPECT_NEAR(p.videoSeconds, 2.0, 0.05);
+    EXPECT_NEAR(p.audioSeconds, 2.0, 0.1);
+    ASSERT_FALSE(p.firstFrame.pixels.empty());
+    EXPECT_NEAR(p.firstFrame.at(160, 120)[0], 200, 12);
+    EXPECT_NEAR(p.firstFrame.at(160, 120)[2], 40, 12);
+}
+
+TEST(ScreenRecorder, ScalesLargeScreensAndLeavesNothingWhenNotFinished) {
+    test::TempDir dir;
+    {
+        ScreenRecorder recorder(dir.path() / "big.mp4", 1080, 1920, 22050);
+        std::vector<uint8_t> screen(1080 * 1920 * 4, 128);
+        recorder.addFrame(screen.data(), 1080 * 4);
+        recorder.finish();
+    }
+    const Probe p = probe(dir.path() / "big.mp4");
+    EXPECT_EQ(p.width, 720);
+    EXPECT_EQ(p.height, 1280);
+    {
+        ScreenRecorder abandoned(dir.path() / "gone.mp4", 320, 240, 22050);
+        std::vector<uint8_t> screen(320 * 240 * 4, 128);
+        abandoned.addFrame(screen.data(), 320 * 4);
+    }
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
+                            std::filesystem::directory_iterator()),
+              1)
+        << "only big.mp4: the abandoned recording left no file";
+    EXPECT_THROW(ScreenRecorder(dir.path() / "x.mp4", 8, 8, 22050), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rosto::video_export

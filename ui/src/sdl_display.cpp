@@ -4,9 +4,11 @@
 #include <SDL_image.h>
 #include <SDL_ttf.h>
 
+#include <cstring>
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "rosto/ui/display.hpp"
 
@@ -44,14 +46,89 @@ struct Display::Impl {
     SDL_Window* window = nullptr;
     SDL_Renderer* renderer = nullptr;
     SDL_Texture* target = nullptr;  // every frame is drawn here, then copied to the window
-    SDL_Texture* face = nullptr;
-    int faceWidth = 0;
-    int faceHeight = 0;
-    std::optional<unsigned long> faceVersion;  // of the pixels in `face`
+    // The face and its layers, each uploaded only when its version changes; the mouth is a
+    // streaming texture of the mouth crop's size, the face and the eyes static ones.
+    struct Picture {
+        SDL_Texture* texture = nullptr;
+        int width = 0;
+        int height = 0;
+        std::optional<unsigned long> version;
+    };
+    Picture face, mouth, eyes;
+    bool cursorShown = false;
+    Uint32 cursorMovedAt = 0;
     int width = 0;
     int height = 0;
     std::filesystem::path fontFile;
     mutable std::map<int, TTF_Font*> fonts;
+
+    // `picture` holding `image` (version `version`), made or refreshed as needed.
+    SDL_Texture* upload(Picture& picture, const synth::RgbaImage& image, unsigned long version,
+                        bool streaming, bool blended) {
+        if (picture.texture == nullptr || picture.width != image.width ||
+            picture.height != image.height) {
+            if (picture.texture != nullptr) {
+                SDL_DestroyTexture(picture.texture);
+            }
+            picture.texture = SDL_CreateTexture(
+                renderer, SDL_PIXELFORMAT_ABGR8888,
+                streaming ? SDL_TEXTUREACCESS_STREAMING : SDL_TEXTUREACCESS_STATIC, image.width,
+                image.height);
+            if (picture.texture == nullptr) {
+                fail("SDL could not make a texture for the face");
+            }
+            SDL_SetTextureBlendMode(picture.texture,
+                                    blended ? SDL_BLENDMODE_BLEND : SDL_BLENDMODE_NONE);
+            picture.width = image.width;
+            picture.height = image.height;
+            picture.version.reset();
+        }
+        if (picture.version == version) {
+            return picture.texture;
+        }
+        const size_t row = static_cast<size_t>(image.width) * 4;
+        void* pixels = nullptr;
+        int pitch = 0;
+        if (streaming && SDL_LockTexture(picture.texture, nullptr, &pixels, &pitch) == 0) {
+            for (int y = 0; y < image.height; ++y) {
+                std::memcpy(static_cast<uint8_t*>(pixels) + static_cast<size_t>(y) * pitch,
+                            image.at(0, y), row);
+            }
+            SDL_UnlockTexture(picture.texture);
+        } else {
+            SDL_UpdateTexture(picture.texture, nullptr, image.pixels.data(), image.width * 4);
+        }
+        picture.version = version;
+        return picture.texture;
+    }
+
+    // Draws the part of `texture` (w × h, at face pixels x, y) that lies in the shown part of
+    // the face, where the frame puts it (scaled, and zoomed for breathing).
+    void drawOnFace(const Frame& f, SDL_Texture* texture, int x, int y, int w, int h) const {
+        const Rect& s = f.faceSource;
+        const int x0 = std::max(x, s.x);
+        const int y0 = std::max(y, s.y);
+        const int x1 = std::min(x + w, s.right());
+        const int y1 = std::min(y + h, s.bottom());
+        if (x1 <= x0 || y1 <= y0 || s.width <= 0 || s.height <= 0) {
+            return;
+        }
+        const double scale = static_cast<double>(f.faceRect.width) / s.width;
+        const double zoom = std::max(1.0, f.faceZoom);
+        const double cx = f.faceRect.x + f.faceRect.width / 2.0;
+        const double by = f.faceRect.bottom();
+        const auto screenX = [&](int fx) {
+            return cx + (f.faceRect.x + (fx - s.x) * scale - cx) * zoom;
+        };
+        const auto screenY = [&](int fy) {
+            return by + (f.faceRect.y + (fy - s.y) * scale - by) * zoom;
+        };
+        const SDL_Rect from{x0 - x, y0 - y, x1 - x0, y1 - y0};
+        const SDL_FRect to{static_cast<float>(screenX(x0)), static_cast<float>(screenY(y0)),
+                           static_cast<float>(screenX(x1) - screenX(x0)),
+                           static_cast<float>(screenY(y1) - screenY(y0))};
+        SDL_RenderCopyF(renderer, texture, &from, &to);
+    }
 
     TTF_Font* font(int px) const {
         auto& f = fonts[px];
@@ -227,8 +304,11 @@ void Display::close() {
     for (auto& [_, f] : impl_->fonts) {
         TTF_CloseFont(f);
     }
-    if (impl_->face != nullptr) {
-        SDL_DestroyTexture(impl_->face);
+    for (Impl::Picture* p : {&impl_->face, &impl_->mouth, &impl_->eyes}) {
+        if (p->texture != nullptr) {
+            SDL_DestroyTexture(p->texture);
+        }
+        *p = Impl::Picture{};
     }
     if (impl_->target != nullptr) {
         SDL_DestroyTexture(impl_->target);
@@ -240,7 +320,7 @@ void Display::close() {
         SDL_DestroyWindow(impl_->window);
     }
     impl_->fonts.clear();
-    impl_->face = impl_->target = nullptr;
+    impl_->target = nullptr;
     impl_->renderer = nullptr;
     impl_->window = nullptr;
     TTF_Quit();
@@ -278,25 +358,21 @@ void Display::show(const Frame& f) {
     SDL_SetRenderTarget(r, impl_->target);
     fill(r, {0, 0, impl_->width, impl_->height}, kBackdrop);
     if (f.face != nullptr && f.face->width > 0) {
-        if (impl_->face == nullptr || impl_->faceWidth != f.face->width ||
-            impl_->faceHeight != f.face->height) {
-            if (impl_->face != nullptr) {
-                SDL_DestroyTexture(impl_->face);
+        const SDL_Rect clip = sdl(f.faceRect);  // breathing never draws outside the face's place
+        SDL_RenderSetClipRect(r, &clip);
+        impl_->drawOnFace(f, impl_->upload(impl_->face, *f.face, f.faceVersion, false, false), 0, 0,
+                          f.face->width, f.face->height);
+        for (const auto& [layer, picture, streaming] :
+             {std::tuple{&f.eyes, &impl_->eyes, false},
+              std::tuple{&f.mouth, &impl_->mouth, true}}) {
+            if (layer->image != nullptr && layer->image->width > 0) {
+                SDL_Texture* t =
+                    impl_->upload(*picture, *layer->image, layer->version, streaming, true);
+                impl_->drawOnFace(f, t, layer->x, layer->y, layer->image->width,
+                                  layer->image->height);
             }
-            impl_->face =
-                SDL_CreateTexture(r, SDL_PIXELFORMAT_ABGR8888, SDL_TEXTUREACCESS_STREAMING,
-                                  f.face->width, f.face->height);
-            impl_->faceWidth = f.face->width;
-            impl_->faceHeight = f.face->height;
-            impl_->faceVersion.reset();
         }
-        if (impl_->faceVersion != f.faceVersion) {
-            SDL_UpdateTexture(impl_->face, nullptr, f.face->pixels.data(), f.face->width * 4);
-            impl_->faceVersion = f.faceVersion;
-        }
-        const SDL_Rect from = sdl(f.faceSource);
-        const SDL_Rect to = sdl(f.faceRect);
-        SDL_RenderCopy(r, impl_->face, &from, &to);
+        SDL_RenderSetClipRect(r, nullptr);
     }
     impl_->drawCaption(f);
     for (const auto& b : f.buttons) {
@@ -356,6 +432,52 @@ void Display::saveScreenshot(const std::filesystem::path& file) const {
     }
 }
 
+namespace {
+
+constexpr Uint32 kCursorHidesAfterMs = 3000;
+
+// The product's name for a key, "" for keys it does not use.
+std::string keyName(SDL_Keycode k) {
+    if (k >= SDLK_0 && k <= SDLK_9) {
+        return std::string(1, static_cast<char>('0' + (k - SDLK_0)));
+    }
+    if (k >= SDLK_KP_1 && k <= SDLK_KP_9) {
+        return std::string(1, static_cast<char>('1' + (k - SDLK_KP_1)));
+    }
+    if (k >= SDLK_F1 && k <= SDLK_F8) {
+        return "F" + std::to_string(k - SDLK_F1 + 1);
+    }
+    switch (k) {
+        case SDLK_KP_0:
+            return "0";
+        case SDLK_RETURN:
+        case SDLK_KP_ENTER:
+            return "Enter";
+        case SDLK_BACKSPACE:
+            return "Backspace";
+        case SDLK_ESCAPE:
+            return "Escape";
+        case SDLK_ASTERISK:
+        case SDLK_KP_MULTIPLY:
+        case SDLK_r:
+            return "Repeat";
+        case SDLK_PLUS:
+        case SDLK_EQUALS:  // + without Shift on most layouts
+        case SDLK_KP_PLUS:
+            return "VolumeUp";
+        case SDLK_MINUS:
+        case SDLK_KP_MINUS:
+            return "VolumeDown";
+        case SDLK_HASH:
+        case SDLK_l:
+            return "LipReading";
+        default:
+            return "";
+    }
+}
+
+}  // namespace
+
 std::vector<InputEvent> Display::poll() {
     std::vector<InputEvent> events;
     SDL_Event e;
@@ -368,30 +490,35 @@ std::vector<InputEvent> Display::poll() {
                               static_cast<int>(e.tfinger.y * static_cast<float>(impl_->height))});
         } else if (e.type == SDL_MOUSEBUTTONDOWN && e.button.which != SDL_TOUCH_MOUSEID) {
             events.push_back({InputEvent::Kind::Touch, "", e.button.x, e.button.y});
-        } else if (e.type == SDL_KEYDOWN) {
-            const SDL_Keycode k = e.key.keysym.sym;
-            std::string key;
-            if (k >= SDLK_0 && k <= SDLK_9) {
-                key = std::string(1, static_cast<char>('0' + (k - SDLK_0)));
-            } else if (k >= SDLK_KP_1 && k <= SDLK_KP_9) {
-                key = std::string(1, static_cast<char>('1' + (k - SDLK_KP_1)));
-            } else if (k == SDLK_KP_0) {
-                key = "0";
-            } else if (k >= SDLK_F1 && k <= SDLK_F8) {
-                key = "F" + std::to_string(k - SDLK_F1 + 1);
-            } else if (k == SDLK_RETURN || k == SDLK_KP_ENTER) {
-                key = "Enter";
-            } else if (k == SDLK_BACKSPACE) {
-                key = "Backspace";
-            } else if (k == SDLK_ESCAPE) {
-                key = "Escape";
+        } else if (e.type == SDL_MOUSEMOTION && e.motion.which != SDL_TOUCH_MOUSEID) {
+            if (!impl_->cursorShown) {
+                SDL_ShowCursor(SDL_ENABLE);
+                impl_->cursorShown = true;
             }
-            if (!key.empty()) {
-                events.push_back({InputEvent::Kind::Key, key, 0, 0});
+            impl_->cursorMovedAt = SDL_GetTicks();
+        } else if (e.type == SDL_KEYDOWN && e.key.repeat == 0) {
+            if (std::string key = keyName(e.key.keysym.sym); !key.empty()) {
+                events.push_back({InputEvent::Kind::Key, std::move(key), 0, 0});
             }
         }
     }
+    if (impl_->cursorShown && SDL_GetTicks() - impl_->cursorMovedAt > kCursorHidesAfterMs) {
+        SDL_ShowCursor(SDL_DISABLE);
+        impl_->cursorShown = false;
+    }
     return events;
+}
+
+void Display::capture(std::vector<uint8_t>& rgba) const {
+    SDL_Renderer* r = impl_->renderer;
+    rgba.resize(static_cast<size_t>(impl_->width) * impl_->height * 4);
+    SDL_SetRenderTarget(r, impl_->target);
+    const int read =
+        SDL_RenderReadPixels(r, nullptr, SDL_PIXELFORMAT_ABGR8888, rgba.data(), impl_->width * 4);
+    SDL_SetRenderTarget(r, nullptr);
+    if (read != 0) {
+        fail("cannot read the screen back");
+    }
 }
 
 void Display::simulateKey(const std::string& key) {
@@ -400,13 +527,16 @@ void Display::simulateKey(const std::string& key) {
         k = SDLK_0 + (key[0] - '0');
     } else if (key.size() == 2 && key[0] == 'F' && key[1] >= '1' && key[1] <= '8') {
         k = SDLK_F1 + (key[1] - '1');
-    } else if (key == "Enter") {
-        k = SDLK_RETURN;
-    } else if (key == "Backspace") {
-        k = SDLK_BACKSPACE;
-    } else if (key == "Escape") {
-        k = SDLK_ESCAPE;
     } else {
+        for (const SDL_Keycode candidate :
+             {SDLK_RETURN, SDLK_BACKSPACE, SDLK_ESCAPE, SDLK_KP_MULTIPLY, SDLK_KP_PLUS,
+              SDLK_KP_MINUS, SDLK_HASH}) {
+            if (keyName(candidate) == key) {
+                k = candidate;
+            }
+        }
+    }
+    if (k == SDLK_UNKNOWN) {
         throw std::invalid_argument("simulateKey: no key '" + key + "'");
     }
     SDL_Event e{};

@@ -422,4 +422,141 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
     return {frames, 1000.0 * static_cast<double>(frames) / fps, utterance.audioMs()};
 }
 
+struct ScreenRecorder::Impl {
+    Impl(const std::filesystem::path& out, int screenW, int screenH, int rate, int framesPerS,
+         int maxSide)
+        : file(out),
+          muxer(file.temporary()),
+          screenWidth(screenW),
+          screenHeight(screenH),
+          fps(framesPerS),
+          sampleRate(rate) {
+        const double scale =
+            std::min(1.0, static_cast<double>(maxSide) / std::max(screenW, screenH));
+        width = std::max(16, static_cast<int>(screenW * scale) & ~1);
+        height = std::max(16, static_cast<int>(screenH * scale) & ~1);
+        video = openVideo(muxer, width, height, fps);
+        audio = openAudio(muxer, sampleRate);
+        muxer.open();
+        toYuv.reset(sws_getContext(screenW, screenH, AV_PIX_FMT_RGBA, width, height,
+                                   AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr));
+        SwrContext* raw = nullptr;
+        AVChannelLayout mono;
+        av_channel_layout_default(&mono, 1);
+        check(swr_alloc_set_opts2(&raw, &audio.codec->ch_layout, AV_SAMPLE_FMT_FLTP, sampleRate,
+                                  &mono, AV_SAMPLE_FMT_S16, sampleRate, 0, nullptr),
+              "resampler");
+        swr.reset(raw);
+        check(swr_init(swr.get()), "resampler");
+        if (!toYuv) {
+            throw std::runtime_error("video export: cannot set up the colour conversion");
+        }
+        yuv.reset(av_frame_alloc());
+        yuv->format = AV_PIX_FMT_YUV420P;
+        yuv->width = width;
+        yuv->height = height;
+        check(av_frame_get_buffer(yuv.get(), 0), "frame buffer");
+        pcm.reset(av_frame_alloc());
+        pcm->format = AV_SAMPLE_FMT_FLTP;
+        pcm->nb_samples = audio.codec->frame_size > 0 ? audio.codec->frame_size : 1024;
+        pcm->sample_rate = sampleRate;
+        check(av_channel_layout_copy(&pcm->ch_layout, &audio.codec->ch_layout), "audio layout");
+        check(av_frame_get_buffer(pcm.get(), 0), "audio frame buffer");
+        packet.reset(av_packet_alloc());
+    }
+
+    // Encodes whole audio frames from `pending`; with `flush`, the rest padded with silence.
+    void encodeAudio(bool flush) {
+        const size_t n = static_cast<size_t>(pcm->nb_samples);
+        while (pending.size() >= n || (flush && !pending.empty())) {
+            pending.resize(std::max(pending.size(), n), 0);
+            check(av_frame_make_writable(pcm.get()), "audio frame");
+            const uint8_t* in[] = {reinterpret_cast<const uint8_t*>(pending.data())};
+            check(swr_convert(swr.get(), pcm->data, pcm->nb_samples, in, pcm->nb_samples),
+                  "audio conversion");
+            pcm->pts = audioSamples;
+            audio.send(pcm.get(), muxer.get(), packet.get(), "audio encoding");
+            audioSamples += pcm->nb_samples;
+            pending.erase(pending.begin(), pending.begin() + static_cast<long>(n));
+        }
+    }
+
+    core::AtomicFile file;
+    Muxer muxer;
+    Encoder video, audio;
+    int screenWidth, screenHeight, width = 0, height = 0, fps, sampleRate;
+    std::unique_ptr<SwsContext, SwsDeleter> toYuv;
+    std::unique_ptr<SwrContext, SwrDeleter> swr;
+    Frame yuv, pcm;
+    std::unique_ptr<AVPacket, PacketDeleter> packet;
+    std::vector<int16_t> pending;  // audio not yet a whole encoder frame
+    std::vector<uint8_t> screen;   // the frame being converted
+    long frames = 0;
+    long audioSamples = 0;
+    long audioAdded = 0;
+    bool finished = false;
+};
+
+ScreenRecorder::ScreenRecorder(const std::filesystem::path& out, int screenWidth, int screenHeight,
+                               int sampleRate, int fps, int maxSide) {
+    av_log_set_level(AV_LOG_ERROR);
+    if (screenWidth < 16 || screenHeight < 16 || screenWidth > 7680 || screenHeight > 4320 ||
+        sampleRate < 8000 || sampleRate > 192000 || fps < 1 || fps > 120 || maxSide < 16) {
+        throw std::invalid_argument(
+            "screen recorder: expected a screen from 16x16 to 7680x4320, 8-192 kHz audio and "
+            "1-120 fps");
+    }
+    impl_ = std::make_unique<Impl>(out, screenWidth, screenHeight, sampleRate, fps, maxSide);
+}
+
+ScreenRecorder::~ScreenRecorder() = default;
+
+int ScreenRecorder::fps() const {
+    return impl_->fps;
+}
+
+int ScreenRecorder::sampleRate() const {
+    return impl_->sampleRate;
+}
+
+void ScreenRecorder::addFrame(const uint8_t* rgba, int stride) {
+    Impl& m = *impl_;
+    check(av_frame_make_writable(m.yuv.get()), "video frame");
+    // libswscale's SIMD paths read past a row's end: the rows go through an aligned, padded copy
+    const size_t row = static_cast<size_t>(m.screenWidth) * 4;
+    const int alignedStride = static_cast<int>((row + 63) / 64 * 64);
+    m.screen.resize(static_cast<size_t>(alignedStride) * m.screenHeight + 64);
+    for (int y = 0; y < m.screenHeight; ++y) {
+        std::memcpy(&m.screen[static_cast<size_t>(y) * alignedStride],
+                    rgba + static_cast<size_t>(y) * stride, row);
+    }
+    const uint8_t* rows[] = {m.screen.data()};
+    const int strides[] = {alignedStride};
+    sws_scale(m.toYuv.get(), rows, strides, 0, m.screenHeight, m.yuv->data, m.yuv->linesize);
+    m.yuv->pts = m.frames++;
+    m.video.send(m.yuv.get(), m.muxer.get(), m.packet.get(), "video encoding");
+}
+
+void ScreenRecorder::addAudio(const int16_t* samples, size_t count) {
+    Impl& m = *impl_;
+    m.pending.insert(m.pending.end(), samples, samples + count);
+    m.audioAdded += static_cast<long>(count);
+    m.encodeAudio(false);
+}
+
+ExportReport ScreenRecorder::finish() {
+    Impl& m = *impl_;
+    if (m.finished) {
+        throw std::logic_error("screen recorder: finished twice");
+    }
+    m.finished = true;
+    m.encodeAudio(true);
+    m.audio.send(nullptr, m.muxer.get(), m.packet.get(), "audio flush");
+    m.video.send(nullptr, m.muxer.get(), m.packet.get(), "video flush");
+    m.muxer.finish();
+    m.file.commit();
+    return {m.frames, 1000.0 * static_cast<double>(m.frames) / m.fps,
+            1000.0 * static_cast<double>(m.audioAdded) / m.sampleRate};
+}
+
 }  // namespace rosto::video_export

@@ -21,12 +21,25 @@ struct ButtonView {
     std::string sideKey;  // shown beside the label on landscape and ATM screens
 };
 
+// A picture laid over the face, in face pixels: the mouth being spoken (straight alpha, from
+// the renderer's mouth crop) or the eyes closed in a blink.
+struct FaceLayer {
+    const synth::RgbaImage* image = nullptr;  // nullptr: not shown
+    unsigned long version = 0;                // changes when its pixels change
+    int x = 0;
+    int y = 0;
+};
+
 // Everything the screen shows at one moment.
 struct Frame {
-    const synth::RgbaImage* face = nullptr;  // the whole face image
+    const synth::RgbaImage* face = nullptr;  // the whole face image at rest
     unsigned long faceVersion = 0;           // changes when the face's pixels change: the
                                              // image goes to the GPU only then
-    Rect faceSource;                         // the part of it shown
+    FaceLayer mouth;                         // streamed: only its rectangle is uploaded
+    FaceLayer eyes;                          // blinking
+    double faceZoom = 1;                     // breathing: >= 1, about the face's bottom centre
+                                             // (the shoulders stay; the head rises a little)
+    Rect faceSource;                         // the part of the face shown
     Rect faceRect;                           // where
     std::string caption;                     // the sentence being spoken
     size_t highlightOffset = 0;              // the word being spoken: bytes into caption
@@ -42,8 +55,10 @@ struct Frame {
 struct InputEvent {
     enum class Kind { Key, Touch, Quit };
     Kind kind = Kind::Key;
-    std::string key;  // "0".."9", "F1".."F8", "Enter", "Backspace", "Escape"
-    int x = 0;        // touch or click, in screen pixels
+    // "0".."9", "F1".."F8", "Enter", "Backspace", "Escape"; the attendant's own keys:
+    // "Repeat" (* or R), "VolumeUp" (+), "VolumeDown" (-), "LipReading" (# or L)
+    std::string key;
+    int x = 0;  // touch or click, in screen pixels
     int y = 0;
 };
 
@@ -74,10 +89,13 @@ class Display {
     int textWidth(const std::string& text, int fontPx) const;
     // The lines a button label is drawn in, for a button `width` pixels wide.
     std::vector<std::string> labelLines(const ButtonView& button, int fontPx) const;
-    // What the customer did since the last call.
+    // What the customer did since the last call. The mouse pointer shows while the mouse moves
+    // and hides again a few seconds later.
     std::vector<InputEvent> poll();
+    // The last frame shown, as RGBA rows (width × height × 4 bytes), for recording.
+    void capture(std::vector<uint8_t>& rgba) const;
 
-    // Puts a key press ("0".."9", "F1".."F8", "Enter", "Backspace", "Escape") or a finger on
+    // Puts a key press (any key InputEvent names) or a finger on
     // the glass (normalised 0..1) into SDL's own event queue, as the hardware would: for tests
     // and the demo mode, through the same translation as real input.
     void simulateKey(const std::string& key);

@@ -3,8 +3,10 @@
 // A spoken utterance and its face as a video file: H.264 (yuv420p) + AAC in MP4, faststart, so
 // ordinary players and browsers play it. Uses FFmpeg's libraries.
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/speech.hpp"
@@ -30,5 +32,31 @@ struct ExportReport {
 ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeTrack& track,
                          const synth::ImageBase& base, const std::filesystem::path& out,
                          const ExportOptions& options);
+
+// What a screen shows, with its sound, as it happens: frames at a constant rate and the audio
+// that goes with them, written as they come (the kiosk's --record). The picture is scaled so
+// that its longer side is at most `maxSide` pixels. Written to a temporary beside `out`, put in
+// place by finish(); a recorder destroyed unfinished leaves nothing behind.
+class ScreenRecorder {
+  public:
+    ScreenRecorder(const std::filesystem::path& out, int screenWidth, int screenHeight,
+                   int sampleRate, int fps = 25, int maxSide = 1280);
+    ~ScreenRecorder();
+    ScreenRecorder(const ScreenRecorder&) = delete;
+    ScreenRecorder& operator=(const ScreenRecorder&) = delete;
+
+    int fps() const;
+    int sampleRate() const;
+    // The next frame: the screen's RGBA pixels, rows `stride` bytes apart.
+    void addFrame(const uint8_t* rgba, int stride);
+    // The next `count` samples of sound (mono int16 at sampleRate()).
+    void addAudio(const int16_t* samples, size_t count);
+    // Flushes the encoders and puts the file in place.
+    ExportReport finish();
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace rosto::video_export
