@@ -207,8 +207,11 @@ synth::PresenterVoice voiceOf(const std::string& dir) {
     return builtIn ? synth::loadPresenterVoice(*builtIn) : synth::PresenterVoice{};
 }
 
-espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice) {
+espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice,
+                                double rateFactor) {
     espeak::VoiceSettings settings = loadVoiceSettings();
+    settings.rateWpm =
+        std::clamp(static_cast<int>(std::lround(settings.rateWpm * rateFactor)), 80, 450);
     if (!voice.variant.empty()) {
         settings.variant = voice.variant;
     }

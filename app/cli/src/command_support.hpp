@@ -77,7 +77,10 @@ synth::PresenterVoice voiceOf(const std::string& dir);
 
 // eSpeak NG with the data folder's settings and normaliser, the presenter's voice over the
 // settings', warnings to `io.err`.
-espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice);
+// `rateFactor` scales the configured rate (a script's voice rate, lip-reading mode), within
+// eSpeak NG's 80-450 words a minute.
+espeak::EspeakSpeech makeSpeech(const Io& io, const synth::PresenterVoice& voice,
+                                double rateFactor = 1.0);
 
 // Loads a dialogue script and writes every diagnostic (errors and warnings) to `err`; the
 // script when it has no error.

@@ -17,6 +17,8 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         std::string windowed;
         kiosk::KioskOptions kiosk;
         std::string screenshot;
+        std::string screenshots;
+        std::string record;
         std::string tables;
     };
     auto o = std::make_shared<Options>();
@@ -24,7 +26,8 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         "kiosk", "the attendant on the screen, running a dialogue script (full screen)");
     command->footer(
         "Keys: 0-9 choose or type, F1-F8 the side keys, Enter confirms, Backspace clears, "
-        "Escape goes back to the start. Without a display: SDL_VIDEODRIVER=offscreen or "
+        "Escape goes back to the start; * or R repeats, + and - set the volume, # or L "
+        "toggles lip-reading mode. Without a display: SDL_VIDEODRIVER=offscreen or "
         "xvfb-run.");
     command->add_option("--script", o->script, "the dialogue script")
         ->type_name("FILE")
@@ -41,6 +44,17 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         ->check(decimalBetween(0, 7 * 24 * 3600, "seconds, more than 0"));
     command->add_option("--screenshot", o->screenshot, "save the last frame as a PNG")
         ->type_name("FILE.png");
+    command
+        ->add_option("--passes", o->kiosk.passes,
+                     "with --demo: stop after this many customers (one pass of the script each)")
+        ->type_name("N")
+        ->check(CLI::Range(1, 100000));
+    command
+        ->add_option("--screenshots", o->screenshots,
+                     "save a PNG of each screen, mid-sentence, into this folder")
+        ->type_name("DIR");
+    command->add_option("--record", o->record, "write what the screen shows, with the sound")
+        ->type_name("FILE.mp4");
     command->add_flag("--stats", o->kiosk.stats,
                       "print frame times, late frames, memory and speech latency at the end");
     command->add_option("--hour", o->kiosk.hour, "the hour of the day, 0-23, for the greeting")
@@ -50,6 +64,18 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         if (!o->screenshot.empty()) {
             checkCanWrite(o->screenshot, true);  // a screenshot is made again and again
             o->kiosk.screenshot = o->screenshot;
+        }
+        if (!o->record.empty()) {
+            checkCanWrite(o->record, false);  // a recording is never overwritten
+            o->kiosk.record = o->record;
+        }
+        if (!o->screenshots.empty()) {
+            std::error_code ec;
+            if (std::filesystem::exists(o->screenshots, ec) &&
+                !std::filesystem::is_directory(o->screenshots, ec)) {
+                throw core::InputError(o->screenshots, 0, "is a file, expected a folder");
+            }
+            o->kiosk.screenshotDir = o->screenshots;
         }
         if (!o->windowed.empty()) {
             std::tie(o->kiosk.width, o->kiosk.height) = parseVideoSize(o->windowed);
@@ -68,8 +94,11 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         inputs.tables = &tables;
         inputs.warn = core::warningsTo(io.err);
         const synth::PresenterVoice voice = base.voice;
-        inputs.makeSpeech = [&io, voice] {
-            return std::make_unique<espeak::EspeakSpeech>(makeSpeech(io, voice));
+        const double rate = script->voiceRate;
+        inputs.makeSpeech = [&io, voice, rate](bool slow) {
+            // lip-reading mode: 30 % slower, so that each mouth shape is held longer
+            return std::make_unique<espeak::EspeakSpeech>(
+                makeSpeech(io, voice, rate * (slow ? 0.7 : 1.0)));
         };
         kiosk::runKiosk(inputs, o->kiosk, io.out);
     });

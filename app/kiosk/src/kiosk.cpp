@@ -1,22 +1,24 @@
 #include "rosto/kiosk/kiosk.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <future>
+#include <map>
 #include <optional>
 #include <ostream>
+#include <random>
 #include <thread>
 
+#include "idle_life.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
-#include "rosto/core/clock.hpp"
-#include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/synth/viseme_track.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
+#include "rosto/video_export/video_export.hpp"
+#include "speech_worker.hpp"
 
 namespace rosto::kiosk {
 
@@ -24,13 +26,26 @@ namespace {
 
 constexpr double kFramePeriodS = 1.0 / 60;
 constexpr const char* kInvitation = "Toque na tela para começar";
+// The attract screen speaks its invitation now and then, never every few seconds.
+constexpr double kFirstInvitationS = 45;
+constexpr double kInvitationEveryS = 150;
+constexpr double kDemoPauseS = 1.5;  // the demo customer "reads" before acting
+constexpr int kDemoActionsPerPass = 14;
+constexpr size_t kMaxTyped = 32;
+constexpr double kGoodbyeStaysS = 3;  // the last message stays after it is spoken
 
-double residentMb() {
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0;
-    long resident = 0;
-    statm >> pages >> resident;
-    return static_cast<double>(resident) * 4096 / (1024 * 1024);
+// A figure of /proc/self/status in MB ("VmRSS", "RssAnon": the process's own memory, without
+// the shared libraries' code, such as a software GL driver's).
+double statusMb(const std::string& field) {
+    std::ifstream status("/proc/self/status");
+    std::string name;
+    while (status >> name) {
+        double kb = 0;
+        if (name == field + ":" && status >> kb) {
+            return kb / 1024;
+        }
+    }
+    return 0;
 }
 
 // A fictional value the demo types for a question: it passes the question's own checks.
@@ -58,13 +73,36 @@ std::string demoValue(const dialogue::Ask& ask) {
     return "1";
 }
 
+// Steps from each node to the nearest end node, for a demo customer who has seen enough.
+std::map<std::string, int> stepsToAnEnd(const dialogue::Script& script) {
+    std::map<std::string, int> steps;
+    for (const auto& n : script.nodes) {
+        steps[n.name] = n.end ? 0 : 1 << 20;
+    }
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& n : script.nodes) {
+            int best = steps[n.name];
+            for (const auto& o : n.options) {
+                best = std::min(best, steps[o.next] + 1);
+            }
+            if (!n.next.empty()) {
+                best = std::min(best, steps[n.next] + 1);
+            }
+            changed = changed || best < steps[n.name];
+            steps[n.name] = best;
+        }
+    }
+    return steps;
+}
+
 struct Stats {
     std::vector<double> frameMs;
     int late = 0;
-    int utterances = 0;
     double firstFrameWorstMs = 0;
+    double avWorstMs = 0;
 
-    std::string line() const {
+    std::string line(int utterances) const {
         std::vector<double> sorted = frameMs;
         std::sort(sorted.begin(), sorted.end());
         double mean = 0;
@@ -73,271 +111,626 @@ struct Stats {
         }
         const double p99 = sorted.empty() ? 0 : sorted[sorted.size() * 99 / 100];
         const double worst = sorted.empty() ? 0 : sorted.back();
-        char text[256];
+        char text[320];
         std::snprintf(text, sizeof text,
                       "kiosk stats: frames=%zu mean_ms=%.2f p99_ms=%.2f worst_ms=%.2f late=%d "
-                      "rss_mb=%.1f utterances=%d first_frame_ms_worst=%.1f\n",
-                      sorted.size(), mean, p99, worst, late, residentMb(), utterances,
-                      firstFrameWorstMs);
+                      "rss_mb=%.1f rss_anon_mb=%.1f utterances=%d first_frame_ms_worst=%.1f "
+                      "av_worst_ms=%.1f\n",
+                      sorted.size(), mean, p99, worst, late, statusMb("VmRSS"), statusMb("RssAnon"),
+                      utterances, firstFrameWorstMs, avWorstMs);
         return text;
     }
 };
 
+std::unique_ptr<playback::AudioClock> portAudio(const KioskInputs& in) {
+    auto player = std::make_unique<audio_output::PortAudioPlayer>(in.warn);
+    player->prepare(in.sampleRate);
+    return player;
+}
+
 }  // namespace
 
-void runKiosk(const KioskInputs& in, const KioskOptions& o, std::ostream& out) {
-    ui::Display::Options displayOptions;
-    displayOptions.width = o.width;
-    displayOptions.height = o.height;
-    ui::Display display(displayOptions);
-    const ui::Screen screen = display.screen();
-    // Declared before the player, so destroyed after it: the audio callback reads these samples
-    // until the player's stream is closed.
-    std::optional<synth::Utterance> speaking;
-    std::optional<synth::Utterance> retired;
-    audio_output::PortAudioPlayer player(in.warn);
-    const int hour = o.hour;
-    dialogue::Engine engine(*in.script,
-                            [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
-    synth::Renderer renderer(*in.base);
-    synth::RgbaImage face = in.base->face;
-    unsigned long faceVersion = 1;  // bumped whenever `face` is drawn anew
-    std::unique_ptr<synth::SpeechSource> speech = in.makeSpeech();
+double volumeGain(int level) {
+    const int l = std::clamp(level, 1, kVolumeLevels);
+    return std::pow(10.0, -3.0 * (kVolumeLevels - l) / 20);
+}
 
-    const double start = core::steadySeconds();
-    const auto now = [start] { return core::steadySeconds() - start; };
+struct Kiosk::Impl {
+    Impl(const KioskInputs& inputs, const KioskOptions& options);
 
-    dialogue::Reply reply;  // the welcome screen
-    reply.caption = kInvitation;
+    double now() const { return in.clock() - start; }
+    bool speakingNow() const { return speaking != nullptr && !heardAll; }
+    void apply(const dialogue::Reply& r, double t);
+    void say(const std::string& text, double t);
+    void stopSpeech();
+    void prefetchAfter(const dialogue::Reply& r, double t);
+    void onEvent(const ui::InputEvent& e, double t);
+    void customer(dialogue::Event::Kind kind, const std::string& value, double t);
+    void demo(double t);
+    void attract(double t);
+    void startReadySpeech(double t);
+    void updateFace(double t);
+    void compose();
+    void record(double t);
+    void screenshotOfScreen();
+    void setVolume(int level);
+
+    KioskInputs in;
+    KioskOptions o;
+    ui::Display display;
+    ui::Screen screen;
+    std::unique_ptr<playback::AudioClock> player;
+    dialogue::Engine engine;
+    synth::Renderer renderer;
+    SpeechWorker worker;
+    IdleLife idle;
+    double start = 0;
+
+    dialogue::Reply reply;  // what the screen shows
     std::string typed;
     bool lipReading = false;
-    Stats stats;
+    int volume = kDefaultVolumeLevel;
 
-    // Speech: one synthesis at a time in a worker; a newer reply supersedes an older one.
-    std::future<synth::Utterance> synthesis;
-    std::optional<std::string> waiting;  // text to synthesise once the worker is free
-    double decidedAt = 0;
+    // speech: waiting for the worker, then playing
+    struct Pending {
+        std::string text;
+        bool slow = false;
+        double decidedAt = 0;
+    };
+    std::optional<Pending> pending;
+    std::shared_ptr<const synth::Utterance> speaking;
     synth::VisemeTrack track;
-    bool mouthMoving = false;
+    bool heardAll = true;
+    double decidedAt = 0;
     bool awaitingFirstFrame = false;
-    const auto startSynthesis = [&](const std::string& text) {
-        synthesis = std::async(std::launch::async, [&speech, text] { return speech->speak(text); });
-    };
-    const auto apply = [&](const dialogue::Reply& r) {
-        if (r.node != reply.node || r.screen != reply.screen) {
-            typed.clear();
-        }
-        reply = r;
-        if (r.screen == dialogue::Reply::Screen::Welcome && r.caption.empty()) {
-            reply.caption = kInvitation;
-        }
-        if (r.say.empty()) {
-            return;
-        }
-        player.stop();
-        decidedAt = now();
-        if (synthesis.valid()) {
-            waiting = r.say;
-        } else {
-            startSynthesis(r.say);
-        }
-    };
-    const auto speakingNow = [&] { return mouthMoving && !player.finished(); };
-    const auto handle = [&](dialogue::Event::Kind kind, const std::string& value) {
-        apply(engine.handle({kind, value}, now()));
-    };
+    std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
+    double leadMs = 8;             // how long drawing a frame takes, smoothed
+    std::string said;
+    int utterances = 0;
 
+    // the face
+    synth::RgbaImage mouth;
+    unsigned long mouthVersion = 0;
+    bool mouthShown = false;
+
+    ui::Layout layout;
+    ui::Frame frame;
+
+    // the attract screen, the demo, the passes
+    double nextInvitationAt = kFirstInvitationS;
+    std::mt19937 random{7};
     double nextDemoAt = 2;
     size_t demoTurn = 0;
-    double previousFrame = now();
-    ui::Layout layout;
+    int demoActions = 0;
+    std::map<std::string, int> toAnEnd;
+    double replyAt = 0;
+    bool servingCustomer = false;
+    int passes = 0;
+
+    // recording and screenshots
+    std::unique_ptr<video_export::ScreenRecorder> recorder;
+    std::vector<uint8_t> screenPixels;
+    long recordedFrames = 0;
+    long recordedSamples = 0;
+    long utteranceStartSample = 0;  // on the recording's timeline
+    std::string screenshotOfNode;   // the screen already saved
+    int screenshots = 0;
+
+    Stats stats;
+    double previousFrame = 0;
     bool running = true;
-    while (running) {
-        const double t = now();
-        // the customer
-        for (const auto& e : display.poll()) {
-            const bool typing = reply.input && reply.input->kind != dialogue::InputKind::YesNo;
-            if (e.kind == ui::InputEvent::Kind::Quit) {
-                running = false;
-            } else if (e.kind == ui::InputEvent::Kind::Touch) {
-                const auto hit = [&](const ui::Rect& r) {
-                    return e.x >= r.x && e.x < r.right() && e.y >= r.y && e.y < r.bottom();
-                };
-                bool used = false;
-                for (size_t i = 0; i < layout.options.size() && i < reply.choices.size(); ++i) {
-                    if (hit(layout.options[i].rect)) {
-                        handle(dialogue::Event::Kind::Key, reply.choices[i].key);
-                        used = true;
+};
+
+namespace {
+ui::Display::Options displayOptions(const KioskOptions& o) {
+    ui::Display::Options d;
+    d.width = o.width;
+    d.height = o.height;
+    return d;
+}
+}  // namespace
+
+Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
+    : in(inputs),
+      o(options),
+      display(displayOptions(options)),
+      screen(display.screen()),
+      player(in.makeAudio ? in.makeAudio() : portAudio(in)),
+      engine(*in.script,
+             [hour = options.hour] { return hour >= 0 ? hour : dialogue::terminalHour(); }),
+      renderer(*in.base),
+      worker(in.makeSpeech, in.warn) {
+    start = in.clock();
+    reply.caption = kInvitation;
+    toAnEnd = stepsToAnEnd(*in.script);
+    player->setVolume(volumeGain(volume));
+    if (!o.record.empty()) {
+        recorder = std::make_unique<video_export::ScreenRecorder>(o.record, screen.width,
+                                                                  screen.height, in.sampleRate);
+    }
+    if (!o.screenshotDir.empty()) {
+        std::filesystem::create_directories(o.screenshotDir);
+    }
+    // the first customer's greeting is ready before anyone touches the screen
+    prefetchAfter(reply, 0);
+}
+
+void Kiosk::Impl::setVolume(int level) {
+    volume = std::clamp(level, 1, kVolumeLevels);
+    player->setVolume(volumeGain(volume));
+}
+
+void Kiosk::Impl::stopSpeech() {
+    if (speakingNow()) {
+        player->stop();
+    }
+    pending.reset();
+}
+
+void Kiosk::Impl::say(const std::string& text, double t) {
+    stopSpeech();
+    pending = Pending{text, lipReading, t};
+    worker.request(text, lipReading);
+}
+
+// The replies the customer's next action can bring, made while this one plays: a copy of the
+// engine is asked, so the guess is exactly what the engine will say (slots, alternatives).
+void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
+    std::vector<std::string> texts;
+    const auto ask = [&](const dialogue::Event& e) {
+        dialogue::Engine probe = engine;
+        texts.push_back(probe.handle(e, t).say);
+    };
+    if (engine.onWelcomeScreen()) {
+        ask({dialogue::Event::Kind::Arrive, ""});
+    }
+    for (const auto& c : r.choices) {
+        ask({dialogue::Event::Kind::Key, c.key});
+    }
+    if (const auto due = engine.nextDeadline()) {
+        dialogue::Engine probe = engine;
+        if (const auto later = probe.tick(*due)) {
+            texts.push_back(later->say);
+        }
+    }
+    worker.prefetch(texts, lipReading);
+}
+
+void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
+    if (r.stopSpeech) {
+        stopSpeech();
+    }
+    if (r.node != reply.node || r.screen != reply.screen) {
+        typed.clear();
+    }
+    reply = r;
+    replyAt = t;
+    if (r.screen == dialogue::Reply::Screen::Welcome && r.caption.empty()) {
+        reply.caption = kInvitation;
+    }
+    if (engine.onWelcomeScreen()) {
+        if (servingCustomer) {  // the session is over: its settings go with it
+            servingCustomer = false;
+            ++passes;
+            lipReading = false;
+            setVolume(kDefaultVolumeLevel);
+            nextInvitationAt = t + kFirstInvitationS;
+        }
+    } else if (!servingCustomer) {
+        servingCustomer = true;
+        demoActions = 0;
+    }
+    if (!r.say.empty()) {
+        say(r.say, t);
+    }
+    prefetchAfter(reply, t);
+}
+
+void Kiosk::Impl::customer(dialogue::Event::Kind kind, const std::string& value, double t) {
+    apply(engine.handle({kind, value}, t), t);
+}
+
+void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
+    const bool busy = speakingNow() || pending.has_value();
+    const bool mayAct = !busy || reply.bargeIn;
+    const bool typing = reply.input && reply.choices.empty();
+    // the attendant's own controls work at any time
+    const auto repeat = [&] { customer(dialogue::Event::Kind::Repeat, "", t); };
+    const auto toggleLipReading = [&] { lipReading = !lipReading; };
+    const auto choose = [&](size_t i) {
+        if (i < reply.choices.size() && mayAct) {
+            customer(dialogue::Event::Kind::Key, reply.choices[i].key, t);
+        }
+    };
+    if (e.kind == ui::InputEvent::Kind::Quit) {
+        running = false;
+        return;
+    }
+    if (e.kind == ui::InputEvent::Kind::Touch) {
+        const auto hit = [&](const ui::Rect& r) {
+            return e.x >= r.x && e.x < r.right() && e.y >= r.y && e.y < r.bottom();
+        };
+        for (size_t i = 0; i < layout.options.size() && i < reply.choices.size(); ++i) {
+            if (hit(layout.options[i].rect)) {
+                choose(i);
+                return;
+            }
+        }
+        if (hit(layout.repeat)) {
+            repeat();
+        } else if (hit(layout.volumeDown)) {
+            setVolume(volume - 1);
+        } else if (hit(layout.volumeUp)) {
+            setVolume(volume + 1);
+        } else if (hit(layout.lipReadingToggle)) {
+            toggleLipReading();
+        } else if (engine.onWelcomeScreen()) {
+            customer(dialogue::Event::Kind::Arrive, "", t);
+        } else if (speakingNow() && reply.bargeIn) {
+            customer(dialogue::Event::Kind::BargeIn, "", t);
+        }
+        return;
+    }
+    const std::string& key = e.key;
+    if (key == "Repeat") {
+        repeat();
+    } else if (key == "VolumeUp") {
+        setVolume(volume + 1);
+    } else if (key == "VolumeDown") {
+        setVolume(volume - 1);
+    } else if (key == "LipReading") {
+        toggleLipReading();
+    } else if (key == "Escape") {
+        customer(dialogue::Event::Kind::Cancel, "", t);
+    } else if (engine.onWelcomeScreen()) {
+        customer(dialogue::Event::Kind::Arrive, "", t);
+    } else if (!mayAct) {
+        return;  // this message may not be interrupted
+    } else if (key.size() == 2 && key[0] == 'F') {
+        choose(static_cast<size_t>(key[1] - '1'));
+    } else if (key == "Enter") {
+        if (typing && !typed.empty()) {
+            customer(dialogue::Event::Kind::Input, typed, t);
+        }
+    } else if (key == "Backspace") {
+        if (!typed.empty()) {
+            typed.pop_back();
+        }
+    } else if (typing) {
+        stopSpeech();  // typing while the question is read: the customer knows it
+        if (typed.size() < kMaxTyped) {
+            typed += key;
+        }
+    } else {
+        customer(dialogue::Event::Kind::Key, key, t);
+    }
+}
+
+// The demo customer acts once the attendant has finished speaking, through the same input
+// path as a real one (SDL's event queue): options in turn, then, after a while, the way to the
+// goodbye, so that each pass ends on the welcome screen.
+void Kiosk::Impl::demo(double t) {
+    if (!o.demo || speakingNow() || pending || t < nextDemoAt) {
+        return;
+    }
+    nextDemoAt = t + kDemoPauseS;
+    const dialogue::Node* node = in.script->find(engine.currentNode());
+    if (engine.onWelcomeScreen()) {
+        if (reply.screen == dialogue::Reply::Screen::Welcome) {
+            display.simulateTouch(0.5, 0.3);
+        }
+        return;
+    }
+    ++demoActions;
+    if (reply.screen == dialogue::Reply::Screen::Handoff) {
+        display.simulateKey("Escape");  // the attendant came and went: from the start
+    } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
+        const std::string value = demoValue(*node->ask);
+        if (value.find_first_not_of("0123456789") != std::string::npos) {
+            customer(dialogue::Event::Kind::Input, value, t);  // letters: the touch keyboard
+        } else {
+            for (const char c : value) {
+                display.simulateKey(std::string(1, c));
+            }
+            display.simulateKey("Enter");
+        }
+    } else if (!reply.choices.empty()) {
+        size_t i = demoTurn++ % reply.choices.size();
+        if (demoActions > kDemoActionsPerPass && node != nullptr) {
+            int best = 1 << 30;
+            for (size_t c = 0; c < reply.choices.size(); ++c) {
+                int steps = reply.choices[c].key == "1" ? (1 << 21) : (1 << 22);  // Sim
+                for (const auto& option : node->options) {
+                    if (option.key == reply.choices[c].key) {
+                        steps = toAnEnd[option.next];
                     }
                 }
-                if (!used && hit(layout.repeat)) {
-                    handle(dialogue::Event::Kind::Repeat, "");
-                } else if (!used && hit(layout.lipReadingToggle)) {
-                    lipReading = !lipReading;
-                } else if (!used && engine.onWelcomeScreen()) {
-                    handle(dialogue::Event::Kind::Arrive, "");
-                } else if (!used && speakingNow() && reply.bargeIn) {
-                    player.stop();
-                    handle(dialogue::Event::Kind::BargeIn, "");
-                }
-            } else if (e.key.size() == 2 && e.key[0] == 'F') {
-                const size_t i = static_cast<size_t>(e.key[1] - '1');
-                if (i < reply.choices.size()) {
-                    handle(dialogue::Event::Kind::Key, reply.choices[i].key);
-                }
-            } else if (e.key == "Enter") {
-                if (!typed.empty()) {
-                    handle(dialogue::Event::Kind::Input, typed);
-                }
-            } else if (e.key == "Backspace") {
-                if (!typed.empty()) {
-                    typed.pop_back();
-                }
-            } else if (e.key == "Escape") {
-                handle(dialogue::Event::Kind::Cancel, "");
-            } else if (engine.onWelcomeScreen()) {
-                handle(dialogue::Event::Kind::Arrive, "");
-            } else if (typing && reply.choices.empty()) {
-                typed += e.key;
-            } else {
-                handle(dialogue::Event::Kind::Key, e.key);
-            }
-        }
-        // time passing
-        if (const auto r = engine.tick(t)) {
-            apply(*r);
-        }
-        // the demo customer acts once the attendant has finished speaking
-        if (o.demo && !speakingNow() && !synthesis.valid() && t >= nextDemoAt) {
-            const dialogue::Node* node = in.script->find(engine.currentNode());
-            if (engine.onWelcomeScreen()) {
-                display.simulateTouch(0.5, 0.3);
-            } else if (reply.screen == dialogue::Reply::Screen::Handoff) {
-                display.simulateKey("Escape");
-            } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
-                const std::string value = demoValue(*node->ask);
-                if (value.find_first_not_of("0123456789") != std::string::npos) {
-                    handle(dialogue::Event::Kind::Input, value);  // letters: the touch keyboard
-                } else {
-                    for (const char c : value) {
-                        display.simulateKey(std::string(1, c));
-                    }
-                    display.simulateKey("Enter");
-                }
-            } else if (!reply.choices.empty()) {
-                const size_t i = demoTurn++ % reply.choices.size();
-                display.simulateKey("F" + std::to_string(i + 1));
-            }
-            nextDemoAt = t + 1.5;
-        }
-        // speech made in the worker starts playing
-        if (synthesis.valid() &&
-            synthesis.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-            try {
-                synth::Utterance u = synthesis.get();
-                if (waiting) {
-                    startSynthesis(*waiting);
-                    waiting.reset();
-                } else {
-                    // the old samples stay alive until play() has closed the old stream
-                    retired = std::move(speaking);
-                    speaking = std::move(u);
-                    track = synth::buildVisemeTrack(speaking->phones, *in.tables);
-                    player.play(*speaking);
-                    retired.reset();
-                    mouthMoving = true;
-                    ++stats.utterances;
-                    awaitingFirstFrame = true;
-                }
-            } catch (const std::exception& e) {
-                if (in.warn) {
-                    in.warn(std::string("speech: ") + e.what());
+                if (steps < best) {
+                    best = steps;
+                    i = c;
                 }
             }
         }
-        // the face: the mouth on the audio clock while speaking, else at rest
-        std::optional<double> heard;
-        if (speakingNow()) {
-            heard = player.heardMs();
-            renderer.renderFrame(synth::poseAt(track, *in.base, *heard), face);
-            ++faceVersion;
-            if (awaitingFirstFrame) {
-                stats.firstFrameWorstMs = std::max(stats.firstFrameWorstMs, (t - decidedAt) * 1000);
-                awaitingFirstFrame = false;
+        display.simulateKey("F" + std::to_string(i + 1));
+    }
+}
+
+void Kiosk::Impl::attract(double t) {
+    if (!engine.onWelcomeScreen() || speakingNow() || pending || t < nextInvitationAt) {
+        return;
+    }
+    say(kInvitation, t);
+    nextInvitationAt =
+        t + kInvitationEveryS * std::uniform_real_distribution<double>(0.8, 1.2)(random);
+}
+
+void Kiosk::Impl::startReadySpeech(double t) {
+    if (!pending) {
+        return;
+    }
+    if (worker.failed(pending->text, pending->slow)) {
+        pending.reset();  // captions only; the worker warned
+        return;
+    }
+    auto u = worker.ready(pending->text, pending->slow);
+    if (!u) {
+        return;
+    }
+    speaking = std::move(u);
+    track = synth::buildVisemeTrack(speaking->phones, *in.tables);
+    player->play(*speaking);
+    heardAll = false;
+    decidedAt = pending->decidedAt;
+    awaitingFirstFrame = true;
+    said = pending->text;
+    ++utterances;
+    utteranceStartSample = -1;
+    pending.reset();
+    (void)t;
+}
+
+// The mouth on the audio clock while speaking, at rest otherwise; blinks and breath always.
+void Kiosk::Impl::updateFace(double t) {
+    poseMs.reset();
+    if (speaking && !heardAll) {
+        if (player->finished()) {
+            heardAll = true;
+        } else {
+            // the frame shows what will be heard when it reaches the screen, one drawing later
+            poseMs = std::min(player->heardMs() + leadMs, speaking->audioMs());
+            renderer.renderMouth(synth::poseAt(track, *in.base, *poseMs), mouth);
+            ++mouthVersion;
+            mouthShown = true;
+        }
+    }
+    if (!poseMs) {
+        mouthShown = false;  // the base face's own mouth is the rest pose
+    }
+    frame.face = &in.base->face;
+    frame.faceVersion = 1;
+    frame.mouth = mouthShown ? ui::FaceLayer{&mouth, mouthVersion, in.base->cropX, in.base->cropY}
+                             : ui::FaceLayer{};
+    const bool blink = idle.eyesClosed(t) && !in.base->eyesClosed.pixels.empty();
+    frame.eyes = blink ? ui::FaceLayer{&in.base->eyesClosed, 1, in.base->eyesX, in.base->eyesY}
+                       : ui::FaceLayer{};
+    frame.faceZoom = IdleLife::breathZoom(t);
+}
+
+void Kiosk::Impl::compose() {
+    ui::LayoutRequest request;
+    request.screen = screen;
+    request.faceWidth = in.base->face.width;
+    request.faceHeight = in.base->face.height;
+    request.options = static_cast<int>(std::min<size_t>(reply.choices.size(), 8));
+    request.entryField = reply.input && reply.choices.empty();
+    request.lipReading = lipReading;
+    layout = ui::layOut(request);
+    frame.faceSource = layout.faceSource;
+    frame.faceRect = layout.face;
+    frame.caption = reply.caption;
+    frame.highlightOffset = frame.highlightLength = 0;
+    if (poseMs && speaking && reply.caption == speaking->text) {
+        for (const auto& w : speaking->words) {
+            if (w.startMs <= *poseMs) {
+                frame.highlightOffset = w.textOffset;
+                frame.highlightLength = w.textLength;
             }
-        } else if (mouthMoving) {
-            face = in.base->face;
-            ++faceVersion;
-            mouthMoving = false;
         }
-        // the screen
-        ui::LayoutRequest request;
-        request.screen = screen;
-        request.faceWidth = in.base->face.width;
-        request.faceHeight = in.base->face.height;
-        request.options = static_cast<int>(reply.choices.size());
-        request.entryField = reply.input && reply.choices.empty();
-        request.lipReading = lipReading;
-        layout = ui::layOut(request);
-        ui::Frame frame;
-        frame.face = &face;
-        frame.faceVersion = faceVersion;
-        frame.faceSource = layout.faceSource;
-        frame.faceRect = layout.face;
-        frame.caption = reply.caption;
-        if (heard && speaking && reply.caption == speaking->text) {
-            for (const auto& w : speaking->words) {
-                if (w.startMs <= *heard) {
-                    frame.highlightOffset = w.textOffset;
-                    frame.highlightLength = w.textLength;
-                }
-            }
-        }
-        frame.captionRect = layout.captions;
-        frame.captionFontPx = layout.captionFontPx;
-        frame.textFontPx = layout.textFontPx;
-        for (size_t i = 0; i < layout.options.size(); ++i) {
-            frame.buttons.push_back(
-                {layout.options[i].rect, reply.choices[i].label, layout.options[i].sideKey});
-        }
-        frame.buttons.push_back({layout.repeat, "Repetir", ""});
+    }
+    frame.captionRect = layout.captions;
+    frame.captionFontPx = layout.captionFontPx;
+    frame.textFontPx = layout.textFontPx;
+    frame.buttons.clear();
+    for (size_t i = 0; i < layout.options.size(); ++i) {
         frame.buttons.push_back(
-            {layout.lipReadingToggle, lipReading ? "Leitura labial: sim" : "Leitura labial", ""});
-        if (request.entryField) {
-            std::string shown;
-            for (const char c : typed) {
-                shown += reply.input->secret ? std::string("•") : std::string(1, c);
-            }
-            frame.entry = shown;
-            frame.entryRect = layout.entry;
+            {layout.options[i].rect, reply.choices[i].label, layout.options[i].sideKey});
+    }
+    frame.buttons.push_back({layout.repeat, "Repetir", ""});
+    frame.buttons.push_back({layout.volumeDown, "Volume −", ""});
+    frame.buttons.push_back({layout.volumeUp, "Volume +", ""});
+    frame.buttons.push_back(
+        {layout.lipReadingToggle, lipReading ? "Leitura labial: ligada" : "Leitura labial", ""});
+    frame.entry.reset();
+    if (request.entryField) {
+        std::string shown;
+        for (const char c : typed) {
+            shown += reply.input->secret ? std::string("•") : std::string(1, c);
         }
-        display.show(frame);
-        // pacing: the display's vsync where there is one, else sleep to the next refresh
-        const double done = now();
-        if (done - previousFrame < kFramePeriodS) {
+        frame.entry = shown;
+        frame.entryRect = layout.entry;
+    }
+}
+
+// What the screen showed, at the recording's frame rate, with the sound heard meanwhile: the
+// utterance's samples placed on the recording's timeline by the audio clock.
+void Kiosk::Impl::record(double t) {
+    if (!recorder) {
+        return;
+    }
+    const int rate = recorder->sampleRate();
+    const long untilSample = static_cast<long>(t * rate);
+    if (poseMs && utteranceStartSample < 0) {
+        utteranceStartSample = untilSample - static_cast<long>(*poseMs * rate / 1000);
+    }
+    std::vector<int16_t> sound;
+    sound.reserve(static_cast<size_t>(std::max(0L, untilSample - recordedSamples)));
+    for (long k = recordedSamples; k < untilSample; ++k) {
+        const long i = k - utteranceStartSample;
+        const bool inUtterance = speaking && utteranceStartSample >= 0 && i >= 0 &&
+                                 i < static_cast<long>(speaking->samples.size()) &&
+                                 (!heardAll || poseMs);
+        sound.push_back(inUtterance ? speaking->samples[static_cast<size_t>(i)] : int16_t{0});
+    }
+    recorder->addAudio(sound.data(), sound.size());
+    recordedSamples = untilSample;
+    const long due = static_cast<long>(t * recorder->fps()) + 1;
+    if (recordedFrames < due) {
+        display.capture(screenPixels);
+        while (recordedFrames < due) {
+            recorder->addFrame(screenPixels.data(), screen.width * 4);
+            ++recordedFrames;
+        }
+    }
+}
+
+// One picture of each screen of the session, taken mid-sentence (the mouth open, a word lit).
+void Kiosk::Impl::screenshotOfScreen() {
+    if (o.screenshotDir.empty() || !poseMs || !speaking) {
+        return;
+    }
+    const std::string name = reply.node.empty() ? "welcome" : reply.node;
+    if (name == screenshotOfNode || *poseMs < speaking->audioMs() / 2) {
+        return;
+    }
+    screenshotOfNode = name;
+    char file[64];
+    std::snprintf(file, sizeof file, "%02d-", ++screenshots);
+    display.saveScreenshot(o.screenshotDir / (file + name + ".png"));
+}
+
+Kiosk::Kiosk(const KioskInputs& inputs, const KioskOptions& options)
+    : impl_(std::make_unique<Impl>(inputs, options)) {}
+
+Kiosk::~Kiosk() = default;
+
+bool Kiosk::step() {
+    Impl& k = *impl_;
+    const double t = k.now();
+    for (const auto& e : k.display.poll()) {
+        k.onEvent(e, t);
+    }
+    if (const auto r = k.engine.tick(t)) {
+        k.apply(*r, t);
+    }
+    // after the goodbye, the welcome screen again
+    if (k.engine.onWelcomeScreen() && k.reply.screen != dialogue::Reply::Screen::Welcome &&
+        !k.speakingNow() && !k.pending && t >= k.replyAt + kGoodbyeStaysS) {
+        dialogue::Reply welcome;
+        welcome.caption = kInvitation;
+        k.apply(welcome, t);
+    }
+    k.attract(t);
+    k.demo(t);
+    k.startReadySpeech(t);
+    k.updateFace(t);
+    k.compose();
+    k.display.show(k.frame);
+    const double shown = k.now();
+    if (k.poseMs) {
+        // the frame is on the screen now: how far the sound has moved past what it shows
+        const double heard = k.player->heardMs();
+        if (heard < k.speaking->audioMs()) {
+            k.stats.avWorstMs = std::max(k.stats.avWorstMs, std::abs(heard - *k.poseMs));
+            k.leadMs = std::clamp(0.9 * k.leadMs + 0.1 * (heard - (*k.poseMs - k.leadMs)), 0.0,
+                                  2 * kFramePeriodS * 1000);
+        }
+        if (k.awaitingFirstFrame && *k.poseMs > 0) {
+            k.stats.firstFrameWorstMs =
+                std::max(k.stats.firstFrameWorstMs, (shown - k.decidedAt) * 1000);
+            k.awaitingFirstFrame = false;
+        }
+    }
+    k.record(shown);
+    k.screenshotOfScreen();
+    if (k.o.pace) {
+        const double done = k.now();
+        if (done - k.previousFrame < kFramePeriodS) {
             std::this_thread::sleep_for(
-                std::chrono::duration<double>(kFramePeriodS - (done - previousFrame)));
-        }
-        const double shownAt = now();
-        stats.frameMs.push_back((shownAt - previousFrame) * 1000);
-        if (shownAt - previousFrame > 1.5 * kFramePeriodS) {
-            ++stats.late;
-        }
-        previousFrame = shownAt;
-        if (o.runForS > 0 && shownAt >= o.runForS) {
-            running = false;
+                std::chrono::duration<double>(kFramePeriodS - (done - k.previousFrame)));
         }
     }
-    if (synthesis.valid()) {
-        synthesis.wait();
+    const double end = k.now();
+    if (k.previousFrame > 0 || end > 0) {
+        k.stats.frameMs.push_back((end - k.previousFrame) * 1000);
+        if (end - k.previousFrame > 1.5 * kFramePeriodS) {
+            ++k.stats.late;
+        }
     }
-    player.stop();
-    if (!o.screenshot.empty()) {
-        display.saveScreenshot(o.screenshot);
+    k.previousFrame = end;
+    if (k.o.runForS > 0 && end >= k.o.runForS) {
+        k.running = false;
     }
-    if (o.stats) {
-        out << stats.line();
+    if (k.o.passes > 0 && k.passes >= k.o.passes && !k.speakingNow() && !k.pending) {
+        k.running = false;
     }
+    return k.running;
+}
+
+void Kiosk::finish(std::ostream& out) {
+    Impl& k = *impl_;
+    k.stopSpeech();
+    if (!k.o.screenshot.empty()) {
+        k.display.saveScreenshot(k.o.screenshot);
+    }
+    if (k.recorder) {
+        const video_export::ExportReport r = k.recorder->finish();
+        k.recorder.reset();
+        char line[160];
+        std::snprintf(line, sizeof line, "recorded %s: %ld frames, %.1f s\n",
+                      k.o.record.string().c_str(), r.frames, r.videoMs / 1000);
+        out << line;
+    }
+    if (k.o.stats) {
+        out << k.stats.line(k.utterances);
+    }
+}
+
+ui::Display& Kiosk::display() {
+    return impl_->display;
+}
+const dialogue::Engine& Kiosk::engine() const {
+    return impl_->engine;
+}
+const ui::Frame& Kiosk::lastFrame() const {
+    return impl_->frame;
+}
+const ui::Layout& Kiosk::layout() const {
+    return impl_->layout;
+}
+bool Kiosk::speaking() const {
+    return impl_->speakingNow();
+}
+const std::string& Kiosk::said() const {
+    return impl_->said;
+}
+int Kiosk::utterances() const {
+    return impl_->utterances;
+}
+bool Kiosk::lipReading() const {
+    return impl_->lipReading;
+}
+int Kiosk::volumeLevel() const {
+    return impl_->volume;
+}
+int Kiosk::passes() const {
+    return impl_->passes;
+}
+
+void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out) {
+    Kiosk kiosk(inputs, options);
+    while (kiosk.step()) {
+    }
+    kiosk.finish(out);
 }
 
 }  // namespace rosto::kiosk

@@ -11,11 +11,15 @@ extern "C" {
 }
 
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "rosto/core/file_io.hpp"
@@ -135,7 +139,9 @@ Encoder openEncoder(Muxer& muxer, const AVCodec* codec,
 }
 
 // Video: H.264, yuv420p (what browsers decode), a key frame every two seconds.
-Encoder openVideo(Muxer& muxer, int width, int height, int fps) {
+// `live`: frames come as they happen (a screen recording): no look-ahead, no B-frames, so the
+// encoder keeps no queue of frames and little memory.
+Encoder openVideo(Muxer& muxer, int width, int height, int fps, bool live = false) {
     const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
     if (h264 == nullptr) {
         h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
@@ -155,6 +161,10 @@ Encoder openVideo(Muxer& muxer, int width, int height, int fps) {
             c->gop_size = 2 * fps;
             av_opt_set(c->priv_data, "preset", "veryfast", 0);
             av_opt_set(c->priv_data, "crf", "20", 0);
+            if (live) {
+                av_opt_set(c->priv_data, "tune", "zerolatency", 0);
+                c->thread_count = 1;  // the recording runs beside the kiosk's own threads
+            }
         },
         "H.264 encoder");
 }
@@ -435,7 +445,7 @@ struct ScreenRecorder::Impl {
             std::min(1.0, static_cast<double>(maxSide) / std::max(screenW, screenH));
         width = std::max(16, static_cast<int>(screenW * scale) & ~1);
         height = std::max(16, static_cast<int>(screenH * scale) & ~1);
-        video = openVideo(muxer, width, height, fps);
+        video = openVideo(muxer, width, height, fps, true);
         audio = openAudio(muxer, sampleRate);
         muxer.open();
         toYuv.reset(sws_getContext(screenW, screenH, AV_PIX_FMT_RGBA, width, height,
@@ -463,6 +473,7 @@ struct ScreenRecorder::Impl {
         check(av_channel_layout_copy(&pcm->ch_layout, &audio.codec->ch_layout), "audio layout");
         check(av_frame_get_buffer(pcm.get(), 0), "audio frame buffer");
         packet.reset(av_packet_alloc());
+        worker = std::thread([this] { work(); });
     }
 
     // Encodes whole audio frames from `pending`; with `flush`, the rest padded with silence.
@@ -490,7 +501,108 @@ struct ScreenRecorder::Impl {
     Frame yuv, pcm;
     std::unique_ptr<AVPacket, PacketDeleter> packet;
     std::vector<int16_t> pending;  // audio not yet a whole encoder frame
-    std::vector<uint8_t> screen;   // the frame being converted
+
+    // The recorder's thread: a short queue, so a slow encoder holds the caller back rather than
+    // filling memory with frames.
+    struct Job {
+        std::vector<uint8_t> pixels;  // a frame, or
+        int stride = 0;
+        std::vector<int16_t> sound;  // sound
+    };
+    static constexpr size_t kQueued = 3;
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<Job> jobs;
+    std::vector<std::vector<uint8_t>> spare;  // frame buffers to reuse
+    bool stopping = false;
+    std::string error;  // of the recorder's thread, reported by the next call
+    std::thread worker;
+
+    std::vector<uint8_t> takeBuffer() {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (spare.empty()) {
+            return {};
+        }
+        std::vector<uint8_t> b = std::move(spare.back());
+        spare.pop_back();
+        return b;
+    }
+
+    void push(Job job) {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [this] { return jobs.size() < kQueued || !error.empty(); });
+        if (!error.empty()) {
+            throw std::runtime_error(error);
+        }
+        jobs.push_back(std::move(job));
+        changed.notify_all();
+    }
+
+    void work() {
+        for (;;) {
+            Job job;
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [this] { return !jobs.empty() || stopping; });
+                if (jobs.empty()) {
+                    return;
+                }
+                job = std::move(jobs.front());
+                jobs.pop_front();
+                changed.notify_all();
+            }
+            try {
+                if (!job.pixels.empty()) {
+                    encodeFrame(job);
+                } else {
+                    pending.insert(pending.end(), job.sound.begin(), job.sound.end());
+                    encodeAudio(false);
+                }
+            } catch (const std::exception& e) {
+                const std::lock_guard<std::mutex> lock(mutex);
+                error = e.what();
+                jobs.clear();
+                changed.notify_all();
+                return;
+            }
+            const std::lock_guard<std::mutex> lock(mutex);
+            if (!job.pixels.empty() && spare.size() < kQueued) {
+                spare.push_back(std::move(job.pixels));
+            }
+        }
+    }
+
+    void encodeFrame(const Job& job) {
+        check(av_frame_make_writable(yuv.get()), "video frame");
+        const uint8_t* rows[] = {job.pixels.data()};
+        const int strides[] = {job.stride};
+        sws_scale(toYuv.get(), rows, strides, 0, screenHeight, yuv->data, yuv->linesize);
+        yuv->pts = frames++;
+        video.send(yuv.get(), muxer.get(), packet.get(), "video encoding");
+    }
+
+    // Everything queued written; rethrows the thread's error.
+    void stopWorker() {
+        {
+            const std::lock_guard<std::mutex> lock(mutex);
+            stopping = true;
+            changed.notify_all();
+        }
+        if (worker.joinable()) {
+            worker.join();
+        }
+        if (!error.empty()) {
+            throw std::runtime_error(error);
+        }
+    }
+
+    ~Impl() {
+        try {
+            stopWorker();
+        } catch (const std::exception&) {
+            // an unfinished recording is thrown away with its error
+        }
+    }
     long frames = 0;
     long audioSamples = 0;
     long audioAdded = 0;
@@ -519,29 +631,28 @@ int ScreenRecorder::sampleRate() const {
     return impl_->sampleRate;
 }
 
+// The caller's thread copies; the recorder's thread converts, encodes and writes, in order.
 void ScreenRecorder::addFrame(const uint8_t* rgba, int stride) {
     Impl& m = *impl_;
-    check(av_frame_make_writable(m.yuv.get()), "video frame");
-    // libswscale's SIMD paths read past a row's end: the rows go through an aligned, padded copy
+    Impl::Job job;
     const size_t row = static_cast<size_t>(m.screenWidth) * 4;
-    const int alignedStride = static_cast<int>((row + 63) / 64 * 64);
-    m.screen.resize(static_cast<size_t>(alignedStride) * m.screenHeight + 64);
+    // libswscale's SIMD paths read past a row's end: an aligned, padded copy
+    job.stride = static_cast<int>((row + 63) / 64 * 64);
+    job.pixels = m.takeBuffer();
+    job.pixels.resize(static_cast<size_t>(job.stride) * m.screenHeight + 64);
     for (int y = 0; y < m.screenHeight; ++y) {
-        std::memcpy(&m.screen[static_cast<size_t>(y) * alignedStride],
+        std::memcpy(&job.pixels[static_cast<size_t>(y) * job.stride],
                     rgba + static_cast<size_t>(y) * stride, row);
     }
-    const uint8_t* rows[] = {m.screen.data()};
-    const int strides[] = {alignedStride};
-    sws_scale(m.toYuv.get(), rows, strides, 0, m.screenHeight, m.yuv->data, m.yuv->linesize);
-    m.yuv->pts = m.frames++;
-    m.video.send(m.yuv.get(), m.muxer.get(), m.packet.get(), "video encoding");
+    m.push(std::move(job));
 }
 
 void ScreenRecorder::addAudio(const int16_t* samples, size_t count) {
     Impl& m = *impl_;
-    m.pending.insert(m.pending.end(), samples, samples + count);
+    Impl::Job job;
+    job.sound.assign(samples, samples + count);
     m.audioAdded += static_cast<long>(count);
-    m.encodeAudio(false);
+    m.push(std::move(job));
 }
 
 ExportReport ScreenRecorder::finish() {
@@ -550,6 +661,7 @@ ExportReport ScreenRecorder::finish() {
         throw std::logic_error("screen recorder: finished twice");
     }
     m.finished = true;
+    m.stopWorker();
     m.encodeAudio(true);
     m.audio.send(nullptr, m.muxer.get(), m.packet.get(), "audio flush");
     m.video.send(nullptr, m.muxer.get(), m.packet.get(), "video flush");

@@ -81,7 +81,7 @@ class PortAudioPlayer : public playback::AudioClock {
     bool usingWallClock() const override { return wallClock_; }
     double outputLatencyMs() const { return latencyMs_; }
     // 0..1, from the next buffer on.
-    void setVolume(double gain);
+    void setVolume(double gain) override;
 
   private:
     bool openStream(int sampleRate);

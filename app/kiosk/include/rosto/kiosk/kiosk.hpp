@@ -1,8 +1,9 @@
 #pragma once
 
 // The kiosk: the dialogue engine, speech, the face in sync with the audio clock, and the screen,
-// in one loop. The loop owns the display; speech is synthesised in a worker thread so that a
-// frame never waits for it.
+// in one loop. The loop owns the display; speech is made in a worker thread (what is wanted now
+// first, then the likely next prompts), so a frame never waits for it; the audio stream stays
+// open for the whole run and its clock drives the mouth and the captions.
 
 #include <filesystem>
 #include <functional>
@@ -10,35 +11,88 @@
 #include <memory>
 #include <string>
 
+#include "rosto/core/clock.hpp"
 #include "rosto/core/log.hpp"
+#include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/playback/audio_clock.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
 #include "rosto/synth/speech.hpp"
+
+namespace rosto::ui {
+class Display;
+struct Frame;
+struct Layout;
+}  // namespace rosto::ui
 
 namespace rosto::kiosk {
 
 struct KioskOptions {
     int width = 0;  // 0: full screen
     int height = 0;
-    bool demo = false;                 // plays the script by itself: options and fictional input
-    double runForS = 0;                // 0: until closed
-    std::filesystem::path screenshot;  // the last frame, as PNG, at the end
-    bool stats = false;                // one line of figures at the end
-    int hour = -1;                     // the hour for {saudacao}; -1: the terminal's clock
+    bool demo = false;                    // plays the script by itself: options, fictional input
+    int passes = 0;                       // demo: stop after this many customers (0: never)
+    double runForS = 0;                   // 0: until closed
+    std::filesystem::path screenshot;     // the last frame, as PNG, at the end
+    std::filesystem::path screenshotDir;  // one PNG of each screen, mid-sentence
+    std::filesystem::path record;         // the session as MP4, picture and sound
+    bool stats = false;                   // one line of figures at the end
+    int hour = -1;                        // the hour for {saudacao}; -1: the terminal's clock
+    bool pace = true;                     // wait for the next refresh (false: tests step freely)
 };
 
-// What the kiosk needs from outside: the script, the image base and its tables, and a way to
-// make speech (eSpeak NG with the presenter's voice, in production).
+// What the kiosk needs from outside: the script, the image base and its tables, a way to make
+// speech (eSpeak NG with the presenter's voice, in production; `slow` for lip-reading mode), the
+// audio output and the clock.
 struct KioskInputs {
     const dialogue::Script* script = nullptr;
     const synth::ImageBase* base = nullptr;
     const synth::PhoneticTables* tables = nullptr;
-    std::function<std::unique_ptr<synth::SpeechSource>()> makeSpeech;
+    std::function<std::unique_ptr<synth::SpeechSource>(bool slow)> makeSpeech;
+    std::function<std::unique_ptr<playback::AudioClock>()> makeAudio;  // default: PortAudio
+    int sampleRate = 22050;  // of the speech, to open the audio stream ahead of it
+    core::Clock clock = core::steadySeconds;
     core::WarningSink warn;
 };
 
-// Runs until the window is closed or `runForS` passes; writes the stats line to `out`.
+// Volume steps on screen and keys: 3 dB each, from -21 dB to full.
+inline constexpr int kVolumeLevels = 8;
+inline constexpr int kDefaultVolumeLevel = 6;
+double volumeGain(int level);
+
+class Kiosk {
+  public:
+    // Opens the display and the audio stream; throws std::runtime_error without a display.
+    Kiosk(const KioskInputs& inputs, const KioskOptions& options);
+    ~Kiosk();
+    Kiosk(const Kiosk&) = delete;
+    Kiosk& operator=(const Kiosk&) = delete;
+
+    // One frame: input, time, speech, face, screen. False when the kiosk should stop (closed,
+    // --run-for passed, the demo's passes done).
+    bool step();
+    // The last screenshot, the recording put in place, the stats line.
+    void finish(std::ostream& out);
+
+    // Inspection, for tests.
+    ui::Display& display();
+    const dialogue::Engine& engine() const;
+    const ui::Frame& lastFrame() const;
+    const ui::Layout& layout() const;
+    bool speaking() const;            // an utterance is being heard
+    const std::string& said() const;  // the text of the latest utterance played
+    int utterances() const;
+    bool lipReading() const;
+    int volumeLevel() const;
+    int passes() const;  // customers served (returns to the welcome screen)
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Runs a kiosk until it stops; writes the stats line to `out`.
 void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out);
 
 }  // namespace rosto::kiosk

@@ -27,6 +27,8 @@ class AudioClock {
     virtual double stoppedAtMs() const = 0;
     // True when no sound is heard and the time is the wall clock's.
     virtual bool usingWallClock() const = 0;
+    // The loudness of what is played from now on, 0..1 (an output without sound ignores it).
+    virtual void setVolume(double gain) { (void)gain; }
 };
 
 // Silent playback whose time runs on a clock: for captions-only kiosks, tests, and for a player

@@ -1,0 +1,41 @@
+#pragma once
+
+// The face is never a frozen picture: blinks at natural, random intervals and a slow breath,
+// as a function of time. Deterministic for a seed, so tests can count blinks.
+
+#include <cstdint>
+#include <random>
+
+namespace rosto::kiosk {
+
+class IdleLife {
+  public:
+    static constexpr double kMinBlinkGapS = 2.0;  // people blink every 2-6 s at rest
+    static constexpr double kMaxBlinkGapS = 6.0;
+    static constexpr double kBlinkS = 0.15;        // the lids closed
+    static constexpr double kBreathPeriodS = 4.5;  // about 13 breaths a minute
+    static constexpr double kBreathZoom = 0.004;   // the head rises by 0.4 % of the face's height
+
+    explicit IdleLife(uint32_t seed = 20261213) : random_(seed) { nextBlinkAt_ = gap(); }
+
+    // Are the eyes closed at `t` (seconds, never running backwards)?
+    bool eyesClosed(double t) {
+        while (t >= nextBlinkAt_ + kBlinkS) {
+            nextBlinkAt_ += gap();
+        }
+        return t >= nextBlinkAt_;
+    }
+
+    // The face's zoom at `t`: 1 at the end of a breath out, 1 + kBreathZoom at the top.
+    static double breathZoom(double t);
+
+  private:
+    double gap() {
+        return std::uniform_real_distribution<double>(kMinBlinkGapS, kMaxBlinkGapS)(random_);
+    }
+
+    std::mt19937 random_;
+    double nextBlinkAt_ = 0;
+};
+
+}  // namespace rosto::kiosk
