@@ -53,6 +53,7 @@ rosto_add_tests(presenter SOURCES presenter_test.cpp)
 rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp LINK rosto_synth)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
+rosto_add_tests(kiosk SOURCES kiosk_test.cpp LINK rosto_espeak rosto_ui rosto_synth)
 rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
                 video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp
                 LINK rosto_tts_bridge rosto_synth)
@@ -82,6 +83,16 @@ endif()
 # The README's command reference is the program's help, to the letter.
 add_test(NAME readme.command_reference_is_the_help
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/readme-commands.sh $<TARGET_FILE:rosto> --check)
+
+# The kiosk full screen on a virtual X server, where xvfb-run is installed (tools/debian-packages).
+find_program(XVFB_RUN_EXE xvfb-run)
+if(XVFB_RUN_EXE)
+  add_test(NAME kiosk.xvfb_smoke
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN_EXE} -DROSTO=$<TARGET_FILE:rosto>
+                   -DSCRIPT=${PROJECT_SOURCE_DIR}/config/scripts/banco.yaml
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/xvfb-smoke
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_smoke.cmake)
+endif()
 
 # The installed program works from its prefix alone: installed into a fresh folder, with no
 # build tree to lean on, it finds its data and its presenter.

@@ -39,6 +39,30 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROSTO_WERROR="$
 cmake --build build --parallel
 
 if [[ $mode == demo ]]; then
-    exec build/bin/rosto demo --out build/demo --force
+    script=config/scripts/banco.yaml
+    if [[ -n ${DISPLAY:-} || -n ${WAYLAND_DISPLAY:-} ]] && [[ -z ${SDL_VIDEODRIVER:-} ]]; then
+        echo "bootstrap: the kiosk in demo mode, full screen (Alt+F4 closes it)"
+        exec build/bin/rosto kiosk --script "$script" --demo
+    fi
+    # No display: the same kiosk offscreen, one customer through the script, recorded. A new
+    # name each run: nothing from an earlier run is overwritten.
+    out=build/demo/$(date +%Y%m%d-%H%M%S)
+    mkdir -p "$out"
+    echo "bootstrap: no display here; the kiosk runs offscreen for one pass of $script and"
+    echo "           saves it as $out/kiosk.mp4 (picture and sound), with a screenshot of each"
+    echo "           screen in $out/screens/"
+    status=0
+    for driver in offscreen dummy; do  # offscreen needs EGL; dummy draws in software
+        status=0
+        SDL_VIDEODRIVER=$driver build/bin/rosto kiosk --script "$script" --demo --passes 1 \
+            --windowed 1920x1080 --run-for 900 --record "$out/kiosk.mp4" \
+            --screenshots "$out/screens" --screenshot "$out/last.png" --stats \
+            2>"$out/kiosk.log" || status=$?
+        cat "$out/kiosk.log" >&2
+        if [[ $status -ne 1 ]] || ! grep -q "no display" "$out/kiosk.log"; then
+            break
+        fi
+    done
+    exit "$status"
 fi
 exec ctest --test-dir build --output-on-failure --parallel "$(nproc)"

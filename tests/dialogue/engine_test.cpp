@@ -162,6 +162,25 @@ TEST_F(EngineTest, SilenceRepromptsEscalatingThenAsksForMoreTimeThenResets) {
     EXPECT_FALSE(engine.nextDeadline());
 }
 
+// The time to answer runs from the end of the question's speech; a re-prompt's own speech
+// delays the next re-prompt but not the "more time" question, which counts from the customer's
+// last action.
+TEST_F(EngineTest, TimersStartWhenThePromptHasBeenSpoken) {
+    act(Kind::Arrive);
+    const double start = now;
+    engine.promptHeard(start, start + 8);  // an 8-second greeting
+    EXPECT_EQ(engine.nextDeadline(), start + 18);
+    EXPECT_FALSE(engine.tick(start + 17.9));
+    ASSERT_TRUE(engine.tick(start + 18));
+    engine.promptHeard(start + 18, start + 20);
+    EXPECT_EQ(engine.nextDeadline(), start + 30) << "the next re-prompt 10 s after this one";
+    ASSERT_TRUE(engine.tick(start + 30));
+    engine.promptHeard(start + 30, start + 32);
+    EXPECT_EQ(engine.nextDeadline(), start + 38) << "more time: 30 s after the greeting ended";
+    engine.promptHeard(start, start + 100);  // a stale report changes nothing
+    EXPECT_EQ(engine.nextDeadline(), start + 38);
+}
+
 TEST_F(EngineTest, ANodesOwnTimeoutsOverrideTheScripts) {
     act(Kind::Arrive);
     act(Kind::Key, "2");

@@ -127,6 +127,17 @@ void Engine::restartTimers(double nowS) {
     lastPromptS_ = nowS;
 }
 
+// Only the timers that this very reply started (set at its decision's time, the value the
+// caller gave to handle() or tick()) move; a later action or prompt has timers of its own.
+void Engine::promptHeard(double decidedS, double nowS) {
+    if (lastPromptS_ == decidedS) {
+        lastPromptS_ = std::max(lastPromptS_, nowS);
+    }
+    if (lastActionS_ == decidedS) {
+        lastActionS_ = std::max(lastActionS_, nowS);
+    }
+}
+
 std::pair<std::string, std::string> Engine::render(const std::string& text) const {
     const PlaceholderScan scan = scanPlaceholders(text);
     std::string say;

@@ -181,6 +181,7 @@ struct Kiosk::Impl {
     std::shared_ptr<const synth::Utterance> speaking;
     synth::VisemeTrack track;
     bool heardAll = true;
+    bool promptHeardReported = true;
     double decidedAt = 0;
     bool awaitingFirstFrame = false;
     std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
@@ -480,6 +481,7 @@ void Kiosk::Impl::startReadySpeech(double t) {
     track = synth::buildVisemeTrack(speaking->phones, *in.tables);
     player->play(*speaking);
     heardAll = false;
+    promptHeardReported = false;
     decidedAt = pending->decidedAt;
     awaitingFirstFrame = true;
     said = pending->text;
@@ -619,8 +621,15 @@ bool Kiosk::step() {
     for (const auto& e : k.display.poll()) {
         k.onEvent(e, t);
     }
-    if (const auto r = k.engine.tick(t)) {
-        k.apply(*r, t);
+    // time passes for the customer only once the attendant has finished speaking
+    if (k.speaking && k.heardAll && !k.promptHeardReported) {
+        k.engine.promptHeard(k.decidedAt, t);
+        k.promptHeardReported = true;
+    }
+    if (!k.speakingNow() && !k.pending) {
+        if (const auto r = k.engine.tick(t)) {
+            k.apply(*r, t);
+        }
     }
     // after the goodbye, the welcome screen again
     if (k.engine.onWelcomeScreen() && k.reply.screen != dialogue::Reply::Screen::Welcome &&
@@ -709,6 +718,12 @@ const ui::Layout& Kiosk::layout() const {
 }
 bool Kiosk::speaking() const {
     return impl_->speakingNow();
+}
+bool Kiosk::preparing() const {
+    return impl_->pending.has_value();
+}
+const synth::Utterance* Kiosk::utterance() const {
+    return impl_->speaking.get();
 }
 const std::string& Kiosk::said() const {
     return impl_->said;

@@ -64,6 +64,10 @@ class Engine {
     // Time passing: the reply when a timeout falls due by `nowS` (re-prompt, "Precisa de mais
     // tempo?", reset), nothing otherwise.
     std::optional<Reply> tick(double nowS);
+    // The reply decided at `decidedS` has been spoken to its end at `nowS`: the timers it started
+    // start again now, so the customer's time to answer does not run while the question is still
+    // being asked (a long prompt would otherwise be re-prompted as soon as it ends).
+    void promptHeard(double decidedS, double nowS);
     // When the next timeout falls due (nullopt on the welcome screen).
     std::optional<double> nextDeadline() const;
 

@@ -80,8 +80,10 @@ class Kiosk {
     const dialogue::Engine& engine() const;
     const ui::Frame& lastFrame() const;
     const ui::Layout& layout() const;
-    bool speaking() const;            // an utterance is being heard
-    const std::string& said() const;  // the text of the latest utterance played
+    bool speaking() const;                      // an utterance is being heard
+    bool preparing() const;                     // a reply's speech is being made
+    const synth::Utterance* utterance() const;  // the latest played, nullptr before
+    const std::string& said() const;            // the text of the latest utterance played
     int utterances() const;
     bool lipReading() const;
     int volumeLevel() const;

@@ -1,0 +1,406 @@
+// The kiosk stepped frame by frame on a clock of the test's own: real SDL (its dummy driver,
+// software rendering), real eSpeak NG, the real dialogue engine and the built-in presenter.
+// Input goes in through SDL's event queue, as the hardware's would.
+
+#include "rosto/kiosk/kiosk.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "rosto/dialogue/script.hpp"
+#include "rosto/synth/png_io.hpp"
+#include "rosto/ui/display.hpp"
+#include "rosto/ui/layout.hpp"
+#include "support/speech.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::kiosk {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Silent audio on the test's clock that remembers what the kiosk asked of it.
+class TestAudio : public playback::WallClockAudio {
+  public:
+    TestAudio(core::Clock clock, int& stops, double& gain)
+        : WallClockAudio(std::move(clock)), stops_(stops), gain_(gain) {}
+    void stop() override {
+        ++stops_;
+        WallClockAudio::stop();
+    }
+    void setVolume(double gain) override { gain_ = gain; }
+
+  private:
+    int& stops_;
+    double& gain_;
+};
+
+const synth::PhoneticTables& tables() {
+    static const synth::PhoneticTables t = synth::PhoneticTables::load(
+        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
+    return t;
+}
+
+const synth::ImageBase& presenter() {
+    static const synth::ImageBase b =
+        synth::loadImageBase(std::string(ROSTO_BUILT_PRESENTER_DIR), tables());
+    return b;
+}
+
+dialogue::Script script(const std::string& name) {
+    dialogue::LoadResult r =
+        dialogue::loadScript(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/" + name);
+    EXPECT_TRUE(r.script.has_value());
+    return std::move(*r.script);
+}
+
+struct Harness {
+    explicit Harness(const std::string& scriptName = "banco.yaml", int width = 1920,
+                     int height = 1080, KioskOptions options = {}, bool realAudio = false)
+        : dialogue(script(scriptName)) {
+        ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+        KioskInputs in;
+        in.script = &dialogue;
+        in.base = &presenter();
+        in.tables = &tables();
+        in.makeSpeech = [](bool slow) {
+            espeak::VoiceSettings v;
+            v.variant = "f3";
+            v.rateWpm = slow ? 115 : 165;
+            return std::make_unique<espeak::EspeakSpeech>(test::speech(v));
+        };
+        in.clock = [this] { return now; };
+        if (!realAudio) {
+            in.makeAudio = [this] {
+                return std::make_unique<TestAudio>([this] { return now; }, stops, gain);
+            };
+        }
+        in.warn = [this](const std::string& w) { warnings.push_back(w); };
+        options.width = width;
+        options.height = height;
+        options.hour = 10;
+        options.pace = false;
+        kiosk = std::make_unique<Kiosk>(in, options);
+    }
+
+    // One frame, the clock moved on by `dt` (not while speech is being made: the test's time
+    // stands still until the worker has it, as a fast machine's would).
+    bool step(double dt = 1.0 / 60) {
+        while (kiosk->preparing()) {
+            kiosk->step();
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+        now += dt;
+        return kiosk->step();
+    }
+    // Steps until `done` (or `seconds` of the test's time); true if it happened.
+    template <typename F>
+    bool stepUntil(F done, double seconds, double dt = 1.0 / 60) {
+        for (double end = now + seconds; now < end;) {
+            if (done()) {
+                return true;
+            }
+            step(dt);
+        }
+        return done();
+    }
+    bool speakUntilDone() {
+        stepUntil([&] { return kiosk->speaking(); }, 5);
+        return stepUntil([&] { return !kiosk->speaking() && !kiosk->preparing(); }, 30);
+    }
+    void touch(const ui::Rect& r) {
+        const double w = width();
+        const double h = height();
+        kiosk->display().simulateTouch((r.x + r.width / 2.0) / w, (r.y + r.height / 2.0) / h);
+    }
+    int width() const { return kiosk->display().screen().width; }
+    int height() const { return kiosk->display().screen().height; }
+
+    dialogue::Script dialogue;
+    double now = 0;
+    int stops = 0;
+    double gain = -1;
+    std::vector<std::string> warnings;
+    std::unique_ptr<Kiosk> kiosk;
+};
+
+TEST(Kiosk, ATouchOnTheWelcomeScreenGreetsAndASideKeyChooses) {
+    Harness h;
+    h.step();
+    EXPECT_TRUE(h.kiosk->engine().onWelcomeScreen());
+    EXPECT_EQ(h.kiosk->lastFrame().caption, "Toque na tela para começar");
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio");
+    EXPECT_THAT(h.kiosk->said(), HasSubstr("Bom dia! Eu sou a Ana"));
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateKey("F2");  // the second option: Extrato
+    h.step();
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "conta_extrato");
+}
+
+TEST(Kiosk, ATouchOnAnOptionsButtonChoosesIt) {
+    Harness h("banco.yaml", 1080, 1920);  // portrait: no side keys, touch only
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_GE(h.kiosk->layout().options.size(), 4u);
+    h.touch(h.kiosk->layout().options[3].rect);  // Cartão bloqueado
+    h.step();
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "cartao_cpf");
+}
+
+TEST(Kiosk, ATouchWhileSpeakingStopsTheSpeechAndTheMouthRests) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    h.stepUntil([] { return false; }, 0.5);
+    ASSERT_TRUE(h.kiosk->speaking());
+    EXPECT_NE(h.kiosk->lastFrame().mouth.image, nullptr) << "the mouth layer while speaking";
+    h.touch(h.kiosk->layout().face);  // not a button: a barge-in
+    h.step();
+    EXPECT_EQ(h.stops, 1);
+    ASSERT_TRUE(h.stepUntil([&] { return !h.kiosk->speaking(); }, 0.2));
+    h.step();
+    EXPECT_EQ(h.kiosk->lastFrame().mouth.image, nullptr) << "the base face's mouth at rest";
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "a barge-in answers, not moves";
+}
+
+TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
+    Harness h;  // banco: reprompt 12 s, more time 30 s, reset 60 s
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateKey("F1");  // Saldo: the account number
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_EQ(h.kiosk->engine().currentNode(), "conta_saldo");
+    for (const char* digit : {"1", "2", "3", "4", "5", "6"}) {
+        h.kiosk->display().simulateKey(digit);
+    }
+    h.step();
+    EXPECT_EQ(*h.kiosk->lastFrame().entry, "••••••") << "a secret slot is masked";
+    h.kiosk->display().simulateKey("Enter");
+    h.step();
+    ASSERT_THAT(h.kiosk->lastFrame().caption, HasSubstr("•••56. Está correto?"));
+    h.kiosk->display().simulateKey("1");  // confirmed
+    h.step();
+    ASSERT_EQ(h.kiosk->engine().slots().count("conta"), 1u) << h.kiosk->lastFrame().caption;
+    // on "mais": silence, a re-prompt, then the node's fail: the goodbye, every slot cleared
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_EQ(h.kiosk->engine().currentNode(), "mais");
+    double since = h.now;
+    ASSERT_TRUE(h.stepUntil(
+        [&] { return h.kiosk->said() == "Escolha uma opção, ou toque em Encerrar."; }, 20, 0.05));
+    EXPECT_GE(h.now - since, 12);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 30, 0.05));
+    EXPECT_TRUE(h.kiosk->engine().slots().empty());
+    ASSERT_TRUE(h.stepUntil(
+        [&] { return h.kiosk->lastFrame().caption == "Toque na tela para começar"; }, 20, 0.05));
+    EXPECT_EQ(h.kiosk->passes(), 1);
+    // the next customer asks for the balance and says nothing: more time, then the reset
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateKey("F1");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    since = h.now;
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->said() == "Precisa de mais tempo?"; }, 40, 0.05))
+        << h.kiosk->engine().currentNode() << ": " << h.kiosk->said();
+    const double askedAt = h.now;
+    EXPECT_GE(askedAt - since, 24) << "the re-prompts come first";
+    EXPECT_EQ(h.kiosk->lastFrame().caption, "Precisa de mais tempo?");
+    EXPECT_EQ(h.kiosk->lastFrame().buttons[0].label, "Sim") << "answered by one touch or key";
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
+    EXPECT_GE(h.now - askedAt, 20) << "at least 20 s to answer (WCAG 2.2.1)";
+    EXPECT_EQ(h.kiosk->passes(), 2);
+}
+
+TEST(Kiosk, LipReadingModeEnlargesTheMouthSlowsTheSpeechAndEndsWithTheSession) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    const double normalMs = h.kiosk->utterance()->audioMs();
+    const ui::Layout before = h.kiosk->layout();
+    h.kiosk->display().simulateKey("LipReading");
+    h.kiosk->display().simulateKey("Repeat");
+    h.step();
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    EXPECT_TRUE(h.kiosk->lipReading());
+    const double slowMs = h.kiosk->utterance()->audioMs();
+    EXPECT_GT(slowMs, normalMs * 1.2) << "the same sentence, slower";
+    const ui::Layout& after = h.kiosk->layout();
+    EXPECT_GT(after.faceScale * after.face.height / after.faceSource.height,
+              before.faceScale * before.face.height / before.faceSource.height * 0.99);
+    EXPECT_GT(after.faceScale, before.faceScale) << "the mouth larger on the screen";
+    EXPECT_GT(after.captionFontPx, before.captionFontPx);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 90, 0.05));
+    EXPECT_FALSE(h.kiosk->lipReading()) << "the next customer starts in the usual mode";
+}
+
+TEST(Kiosk, TheFaceIsAliveAtRestAndTheCaptionFollowsTheVoice) {
+    Harness h;
+    int blinks = 0;
+    bool wasClosed = false;
+    double lowest = 2;
+    double highest = 0;
+    for (int i = 0; i < 60 * 12; ++i) {  // twelve seconds on the welcome screen
+        h.step();
+        const ui::Frame& f = h.kiosk->lastFrame();
+        const bool closed = f.eyes.image != nullptr;
+        blinks += closed && !wasClosed ? 1 : 0;
+        wasClosed = closed;
+        lowest = std::min(lowest, f.faceZoom);
+        highest = std::max(highest, f.faceZoom);
+        EXPECT_EQ(f.mouth.image, nullptr);
+    }
+    EXPECT_GE(blinks, 2) << "a blink every 2-6 s";
+    EXPECT_LE(blinks, 6);
+    EXPECT_GT(highest - lowest, 0.002) << "breathing";
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    std::vector<size_t> lit;
+    std::set<unsigned long> mouths;
+    while (h.kiosk->speaking()) {
+        h.step();
+        const ui::Frame& f = h.kiosk->lastFrame();
+        if (f.mouth.image != nullptr) {
+            mouths.insert(f.mouth.version);
+        }
+        if (f.highlightLength > 0 && (lit.empty() || lit.back() != f.highlightOffset)) {
+            lit.push_back(f.highlightOffset);
+        }
+    }
+    EXPECT_GT(mouths.size(), 60u) << "a new mouth every frame of a 3 s sentence";
+    ASSERT_GE(lit.size(), 8u) << "the lit word moves through the sentence";
+    EXPECT_TRUE(std::is_sorted(lit.begin(), lit.end()));
+}
+
+TEST(Kiosk, VolumeKeysAndButtonsStepTheGainWithinItsRange) {
+    Harness h;
+    h.step();
+    EXPECT_DOUBLE_EQ(h.gain, volumeGain(kDefaultVolumeLevel));
+    for (int i = 0; i < 10; ++i) {
+        h.kiosk->display().simulateKey("VolumeDown");
+    }
+    h.step();
+    EXPECT_EQ(h.kiosk->volumeLevel(), 1);
+    EXPECT_NEAR(h.gain, std::pow(10, -21.0 / 20), 1e-9);
+    h.touch(h.kiosk->layout().volumeUp);
+    h.step();
+    EXPECT_EQ(h.kiosk->volumeLevel(), 2);
+    EXPECT_TRUE(h.kiosk->engine().onWelcomeScreen()) << "the volume button is not an arrival";
+    EXPECT_DOUBLE_EQ(volumeGain(kVolumeLevels), 1.0);
+}
+
+// Each terminal's screen: the face drawn and moving, the caption drawn, every button on the
+// screen, clear of the face and the captions, its label fitting.
+TEST(Kiosk, EveryLayoutShowsAMovingFaceCaptionsAndButtonsThatFit) {
+    struct Size {
+        int w, h;
+    };
+    for (const Size s : {Size{1080, 1920}, Size{1920, 1080}, Size{1024, 768}, Size{1280, 1024}}) {
+        SCOPED_TRACE(std::to_string(s.w) + "x" + std::to_string(s.h));
+        Harness h("banco.yaml", s.w, s.h);
+        h.kiosk->display().simulateTouch(0.5, 0.3);
+        ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+        test::TempDir dir;
+        std::vector<synth::RgbaImage> shots;
+        for (int i = 0; i < 2; ++i) {
+            h.stepUntil([] { return false; }, 0.4);
+            const auto file = dir.path() / ("shot" + std::to_string(i) + ".png");
+            h.kiosk->display().saveScreenshot(file);
+            shots.push_back(synth::readPngRgba(file));
+        }
+        const ui::Frame& f = h.kiosk->lastFrame();
+        const ui::Rect screen{0, 0, s.w, s.h};
+        ASSERT_EQ(shots[0].width, s.w);
+        // the mouth region differs between the two moments; the face is not the backdrop
+        const ui::Rect& face = f.faceRect;
+        long changed = 0;
+        long notBackdrop = 0;
+        for (int y = face.y; y < face.bottom(); y += 2) {
+            for (int x = face.x; x < face.right(); x += 2) {
+                const uint8_t* a = shots[0].at(x, y);
+                const uint8_t* b = shots[1].at(x, y);
+                changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) > 30 ? 1 : 0;
+                notBackdrop += std::abs(a[0] - 0xE6) + std::abs(a[1] - 0xE8) > 30 ? 1 : 0;
+            }
+        }
+        EXPECT_GT(changed, 50) << "the mouth moved";
+        EXPECT_GT(notBackdrop, face.width * face.height / 8) << "a face is drawn";
+        long ink = 0;
+        const ui::Rect& c = f.captionRect;
+        for (int y = c.y + 4; y < c.bottom() - 4; ++y) {
+            for (int x = c.x + 4; x < c.right() - 4; ++x) {
+                ink += shots[1].at(x, y)[0] > 128 ? 1 : 0;  // white letters on the dark band
+            }
+        }
+        EXPECT_GT(ink, 500) << "the caption is written";
+        EXPECT_GE(f.buttons.size(), 9u) << "five options and the attendant's four";
+        for (const auto& b : f.buttons) {
+            EXPECT_TRUE(screen.contains(b.rect)) << b.label;
+            EXPECT_FALSE(b.rect.overlaps(f.faceRect)) << b.label;
+            EXPECT_FALSE(b.rect.overlaps(f.captionRect)) << b.label;
+            const auto lines = h.kiosk->display().labelLines(b, f.textFontPx);
+            EXPECT_LE(lines.size(), 2u) << b.label;
+            for (const auto& line : lines) {
+                EXPECT_LE(h.kiosk->display().textWidth(line, f.textFontPx), b.rect.width)
+                    << b.label;
+            }
+        }
+    }
+}
+
+// Unattended: the demo customer goes through the script and ends on the welcome screen.
+TEST(Kiosk, DemoPassesEndOnTheWelcomeScreen) {
+    KioskOptions o;
+    o.demo = true;
+    o.passes = 1;
+    Harness h("clinica.yaml", 1024, 768, o);
+    bool running = true;
+    for (int i = 0; i < 20000 && running; ++i) {
+        running = h.step(0.05);
+    }
+    EXPECT_FALSE(running) << "one pass within " << h.now << " s";
+    EXPECT_EQ(h.kiosk->passes(), 1);
+    EXPECT_GE(h.kiosk->utterances(), 5);
+    EXPECT_TRUE(h.warnings.empty()) << h.warnings.front();
+}
+
+// No sound card (or a lost one): the customer still gets the face and the captions, and the
+// log gets one warning, not one per sentence.
+TEST(Kiosk, WithoutASoundCardTheSessionGoesOnWithCaptionsAndOneWarning) {
+    test::TempDir dir;
+    std::ofstream(dir.path() / "none.conf")
+        << "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n";
+    ::setenv("ALSA_CONFIG_PATH",
+             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "none.conf").string()).c_str(), 1);
+    Harness h("banco.yaml", 1920, 1080, {}, true);
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    EXPECT_THAT(h.kiosk->lastFrame().caption, HasSubstr("Eu sou a Ana"));
+    // the player's time is the wall clock's here: the sentence takes its real seconds
+    for (int i = 0; i < 2000 && h.kiosk->speaking(); ++i) {
+        h.step();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_FALSE(h.kiosk->speaking());
+    h.kiosk->display().simulateKey("F2");
+    h.step();
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "conta_extrato");
+    ASSERT_EQ(h.warnings.size(), 1u);
+    EXPECT_THAT(h.warnings[0], HasSubstr("no output device"));
+}
+
+}  // namespace
+}  // namespace rosto::kiosk
