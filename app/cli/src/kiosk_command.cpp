@@ -3,10 +3,12 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "data_paths.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/kiosk/kiosk.hpp"
+#include "rosto/presenter/presenter.hpp"
 
 namespace rosto::cli {
 
@@ -85,10 +87,17 @@ void addKioskCommand(CLI::App& app, const Io& io) {
             throw core::InputError(o->script + ": the script has errors; the kiosk does not start");
         }
         const synth::PhoneticTables tables = loadTables(o->tables);
+        kiosk::KioskInputs inputs;
         const std::string baseDir =
             o->base.empty() && script->presenter != "default" ? script->presenter : o->base;
         const synth::ImageBase base = loadBase(baseDir, tables);
-        kiosk::KioskInputs inputs;
+        if (baseDir.empty()) {  // the built-in presenter: drawn again at the size shown
+            inputs.drawBaseAt = [&tables](double scale) {
+                const auto postures =
+                    presenter::loadPostures(requireConfigDir() / kPosturesRelativePath, tables);
+                return presenter::makePresenter(tables, postures, presenter::PresenterSize{scale});
+            };
+        }
         inputs.script = &*script;
         inputs.base = &base;
         inputs.tables = &tables;

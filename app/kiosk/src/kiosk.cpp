@@ -1,5 +1,7 @@
 #include "rosto/kiosk/kiosk.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -159,6 +161,8 @@ struct Kiosk::Impl {
     KioskOptions o;
     ui::Display display;
     ui::Screen screen;
+    std::optional<synth::ImageBase> drawn;  // the drawn presenter at the size it is shown
+    const synth::ImageBase* base = nullptr;
     std::unique_ptr<playback::AudioClock> player;
     dialogue::Engine engine;
     synth::Renderer renderer;
@@ -223,6 +227,28 @@ struct Kiosk::Impl {
 };
 
 namespace {
+
+// A drawn presenter is drawn again at the size a menu screen shows it rather than enlarged as a
+// bitmap (the lip-reading mode's closer view enlarges that a little); a photograph is used as it
+// is.
+std::optional<synth::ImageBase> drawnToFit(const KioskInputs& in, const ui::Screen& screen) {
+    if (!in.drawBaseAt) {
+        return std::nullopt;
+    }
+    ui::LayoutRequest request;
+    request.screen = screen;
+    request.faceWidth = in.base->face.width;
+    request.faceHeight = in.base->face.height;
+    request.options = 5;
+    const double scale = ui::layOut(request).faceScale;
+    if (scale <= 1.05) {
+        return std::nullopt;
+    }
+    std::optional<synth::ImageBase> drawn = in.drawBaseAt(scale);
+    ::malloc_trim(0);  // the drawing's full-size canvases are gone: give their memory back
+    return drawn;
+}
+
 ui::Display::Options displayOptions(const KioskOptions& o) {
     ui::Display::Options d;
     d.width = o.width;
@@ -236,10 +262,12 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
       o(options),
       display(displayOptions(options)),
       screen(display.screen()),
+      drawn(drawnToFit(inputs, screen)),
+      base(drawn ? &*drawn : inputs.base),
       player(in.makeAudio ? in.makeAudio() : portAudio(in)),
       engine(*in.script,
              [hour = options.hour] { return hour >= 0 ? hour : dialogue::terminalHour(); }),
-      renderer(*in.base),
+      renderer(*base),
       worker(in.makeSpeech, in.warn) {
     start = in.clock();
     reply.caption = kInvitation;
@@ -337,7 +365,10 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
     const bool typing = reply.input && reply.choices.empty();
     // the attendant's own controls work at any time
     const auto repeat = [&] { customer(dialogue::Event::Kind::Repeat, "", t); };
-    const auto toggleLipReading = [&] { lipReading = !lipReading; };
+    const auto toggleLipReading = [&] {
+        lipReading = !lipReading;
+        prefetchAfter(reply, t);  // the next sentences in the new pace
+    };
     const auto choose = [&](size_t i) {
         if (i < reply.choices.size() && mayAct) {
             customer(dialogue::Event::Kind::Key, reply.choices[i].key, t);
@@ -500,7 +531,7 @@ void Kiosk::Impl::updateFace(double t) {
         } else {
             // the frame shows what will be heard when it reaches the screen, one drawing later
             poseMs = std::min(player->heardMs() + leadMs, speaking->audioMs());
-            renderer.renderMouth(synth::poseAt(track, *in.base, *poseMs), mouth);
+            renderer.renderMouth(synth::poseAt(track, *base, *poseMs), mouth);
             ++mouthVersion;
             mouthShown = true;
         }
@@ -508,21 +539,21 @@ void Kiosk::Impl::updateFace(double t) {
     if (!poseMs) {
         mouthShown = false;  // the base face's own mouth is the rest pose
     }
-    frame.face = &in.base->face;
+    frame.face = &base->face;
     frame.faceVersion = 1;
-    frame.mouth = mouthShown ? ui::FaceLayer{&mouth, mouthVersion, in.base->cropX, in.base->cropY}
+    frame.mouth = mouthShown ? ui::FaceLayer{&mouth, mouthVersion, base->cropX, base->cropY}
                              : ui::FaceLayer{};
-    const bool blink = idle.eyesClosed(t) && !in.base->eyesClosed.pixels.empty();
-    frame.eyes = blink ? ui::FaceLayer{&in.base->eyesClosed, 1, in.base->eyesX, in.base->eyesY}
-                       : ui::FaceLayer{};
+    const bool blink = idle.eyesClosed(t) && !base->eyesClosed.pixels.empty();
+    frame.eyes =
+        blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
     frame.faceZoom = IdleLife::breathZoom(t);
 }
 
 void Kiosk::Impl::compose() {
     ui::LayoutRequest request;
     request.screen = screen;
-    request.faceWidth = in.base->face.width;
-    request.faceHeight = in.base->face.height;
+    request.faceWidth = base->face.width;
+    request.faceHeight = base->face.height;
     request.options = static_cast<int>(std::min<size_t>(reply.choices.size(), 8));
     request.entryField = reply.input && reply.choices.empty();
     request.lipReading = lipReading;

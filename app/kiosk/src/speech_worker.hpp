@@ -28,7 +28,7 @@ class SpeechWorker {
     // Called in the worker thread, once per style, when first needed.
     using MakeSpeech = std::function<std::unique_ptr<synth::SpeechSource>(bool slow)>;
 
-    SpeechWorker(MakeSpeech make, core::WarningSink warn, size_t maxBytes = 32u << 20);
+    SpeechWorker(MakeSpeech make, core::WarningSink warn, size_t maxBytes = 16u << 20);
     ~SpeechWorker();
     SpeechWorker(const SpeechWorker&) = delete;
     SpeechWorker& operator=(const SpeechWorker&) = delete;

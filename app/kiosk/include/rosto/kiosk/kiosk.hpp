@@ -50,6 +50,9 @@ struct KioskInputs {
     const synth::ImageBase* base = nullptr;
     const synth::PhoneticTables* tables = nullptr;
     std::function<std::unique_ptr<synth::SpeechSource>(bool slow)> makeSpeech;
+    // For a drawn presenter: `base` drawn `scale` times larger (the kiosk asks when the screen
+    // shows the face larger than `base` is); empty for a photographic base.
+    std::function<synth::ImageBase(double scale)> drawBaseAt;
     std::function<std::unique_ptr<playback::AudioClock>()> makeAudio;  // default: PortAudio
     int sampleRate = 22050;  // of the speech, to open the audio stream ahead of it
     core::Clock clock = core::steadySeconds;
