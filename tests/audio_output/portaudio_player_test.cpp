@@ -41,6 +41,33 @@ void useAlsaConfig(const std::filesystem::path& dir, const std::string& conf) {
              ("/usr/share/alsa/alsa.conf:" + (dir / "asound.conf").string()).c_str(), 1);
 }
 
+// ALSA's default device writes what it plays to `file` (raw mono int16), then discards it.
+void useAlsaFilePcm(const std::filesystem::path& dir, const std::filesystem::path& file) {
+    useAlsaConfig(dir, "pcm.!default { type file slave.pcm \"nullsink\" file \"" + file.string() +
+                           "\" format \"raw\" }\npcm.nullsink { type null }\n"
+                           "ctl.!default { type hw card 0 }\n");
+}
+
+std::vector<int16_t> readRaw(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<int16_t> samples(bytes.size() / 2);
+    std::memcpy(samples.data(), bytes.data(), samples.size() * 2);
+    return samples;
+}
+
+// Plays `u` and waits until the player says all of it was heard.
+void playToTheEnd(PortAudioPlayer& player, const synth::Utterance& u,
+                  const std::vector<std::string>& warnings) {
+    player.play(u);
+    ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
+    for (int i = 0; i < 500 && !player.finished(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(player.finished());
+    EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+}
+
 TEST(AudioClock, HeardSampleFromDacTime) {
     // a buffer starting at sample 22050 reaches the DAC at t = 10.0 s; 0.25 s later it is 22050 +
     // 5512.5
@@ -161,27 +188,14 @@ TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
 TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
     test::TempDir dir;
     const auto played = dir.path() / "played.raw";
-    useAlsaConfig(
-        dir.path(),
-        "pcm.!default { type file slave.pcm \"nullsink\" file \"" + played.string() +
-            "\" format \"raw\" }\npcm.nullsink { type null }\nctl.!default { type hw card 0 }\n");
+    useAlsaFilePcm(dir.path(), played);
     std::vector<std::string> warnings;
     const synth::Utterance u = tone(0.5);
     {
         PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
-        player.play(u);
-        ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
-        for (int i = 0; i < 500 && !player.finished(); ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
-        EXPECT_TRUE(player.finished());
-        EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+        playToTheEnd(player, u, warnings);
     }
-    std::ifstream again(played, std::ios::binary);
-    std::vector<char> bytes((std::istreambuf_iterator<char>(again)),
-                            std::istreambuf_iterator<char>());
-    std::vector<int16_t> samples(bytes.size() / 2);
-    std::memcpy(samples.data(), bytes.data(), samples.size() * 2);
+    const std::vector<int16_t> samples = readRaw(played);
     // PortAudio primes the device with silence first
     const auto first =
         std::find_if(samples.begin(), samples.end(), [](int16_t v) { return v != 0; });
@@ -198,10 +212,7 @@ TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
 TEST(PortAudioPlayer, KeepsOneStreamOpenAcrossUtterances) {
     test::TempDir dir;
     const auto played = dir.path() / "played.raw";
-    useAlsaConfig(
-        dir.path(),
-        "pcm.!default { type file slave.pcm \"nullsink\" file \"" + played.string() +
-            "\" format \"raw\" }\npcm.nullsink { type null }\nctl.!default { type hw card 0 }\n");
+    useAlsaFilePcm(dir.path(), played);
     std::vector<std::string> warnings;
     synth::Utterance first = tone(0.2);
     synth::Utterance second = tone(0.3);
@@ -209,21 +220,10 @@ TEST(PortAudioPlayer, KeepsOneStreamOpenAcrossUtterances) {
     {
         PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
         player.prepare(22050);
-        for (const synth::Utterance* u : {&first, &second}) {
-            player.play(*u);
-            ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
-            for (int i = 0; i < 500 && !player.finished(); ++i) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(10));
-            }
-            EXPECT_TRUE(player.finished());
-            EXPECT_NEAR(player.heardMs(), u->audioMs(), 1e-6);
-        }
+        playToTheEnd(player, first, warnings);
+        playToTheEnd(player, second, warnings);
     }
-    std::ifstream again(played, std::ios::binary);
-    std::vector<char> bytes((std::istreambuf_iterator<char>(again)),
-                            std::istreambuf_iterator<char>());
-    std::vector<int16_t> samples(bytes.size() / 2);
-    std::memcpy(samples.data(), bytes.data(), samples.size() * 2);
+    const std::vector<int16_t> samples = readRaw(played);
     const auto a =
         std::search(samples.begin(), samples.end(), first.samples.begin(), first.samples.end());
     ASSERT_NE(a, samples.end()) << "the first utterance is not in the file";

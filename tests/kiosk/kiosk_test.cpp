@@ -376,6 +376,33 @@ TEST(Kiosk, DemoPassesEndOnTheWelcomeScreen) {
     EXPECT_TRUE(h.warnings.empty()) << h.warnings.front();
 }
 
+TEST(Kiosk, WarnsOfCharactersTheScreensFontCannotDraw) {
+    test::TempDir dir;
+    const auto file = dir.path() / "emoji.yaml";
+    std::ofstream(file) << "start: inicio\nnodes:\n  inicio:\n    say: \"Olá!\"\n"
+                           "    options:\n      - { key: 1, label: \"Sair 中\", next: fim }\n"
+                           "  fim:\n    end: true\n    say: \"Tchau.\"\n";
+    dialogue::LoadResult loaded = dialogue::loadScript(file);
+    ASSERT_TRUE(loaded.script) << (loaded.diagnostics.empty() ? ""
+                                                              : loaded.diagnostics[0].format());
+    ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+    KioskInputs in;
+    in.script = &*loaded.script;
+    in.base = &presenter();
+    in.tables = &tables();
+    in.makeSpeech = [](bool) { return std::make_unique<espeak::EspeakSpeech>(test::speech()); };
+    in.makeAudio = [] { return std::make_unique<playback::WallClockAudio>(); };
+    std::vector<std::string> warnings;
+    in.warn = [&](const std::string& w) { warnings.push_back(w); };
+    KioskOptions o;
+    o.width = 640;
+    o.height = 480;
+    Kiosk k(in, o);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_THAT(warnings[0], HasSubstr("emoji.yaml:6:"));
+    EXPECT_THAT(warnings[0], HasSubstr("Sair 中"));
+}
+
 // No sound card (or a lost one): the customer still gets the face and the captions, and the
 // log gets one warning, not one per sentence.
 TEST(Kiosk, WithoutASoundCardTheSessionGoesOnWithCaptionsAndOneWarning) {

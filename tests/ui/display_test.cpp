@@ -223,6 +223,55 @@ TEST(Display, DrawsTheMouthAndEyeLayersOverTheFace) {
     EXPECT_TRUE(near(zoomed.at(320, 30), 0xE6, 0xE8, 0xE4, 4)) << "nothing drawn above the face";
 }
 
+// A caption longer than its band scrolls to keep its focus in view (the word being spoken, the
+// end once said); one that fits never moves.
+TEST(Display, ALongCaptionScrollsToItsFocus) {
+    auto display = openOffscreen(640, 480);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    test::TempDir dir;
+    Frame frame;
+    frame.captionRect = {20, 300, 600, 90};  // two lines at 32 px
+    const auto band = [&](size_t focus, const std::string& name) {
+        frame.captionFocus = focus;
+        display->show(frame);
+        display->saveScreenshot(dir.path() / name);
+        const synth::RgbaImage shot = synth::readPngRgba(dir.path() / name);
+        std::vector<uint8_t> pixels;
+        for (int y = 300; y < 390; ++y) {
+            pixels.insert(pixels.end(), shot.at(20, y), shot.at(20, y) + 600 * 4);
+        }
+        return pixels;
+    };
+    frame.caption =
+        "Estes são os últimos lançamentos da conta com final •••56. Em 10/12/2026, "
+        "supermercado, R$ 87,40. Em 11/12/2026, farmácia, R$ 32,15. Em 12/12/2026, "
+        "transferência recebida, R$ 1.200,00.";
+    const auto start = band(0, "a.png");
+    const auto end = band(frame.caption.size(), "b.png");
+    EXPECT_NE(start, end) << "the last lines shown at the end";
+    frame.caption = "Posso ajudar em mais alguma coisa?";
+    const auto fits = band(0, "c.png");
+    const auto fitsAtEnd = band(frame.caption.size(), "d.png");
+    size_t differ = 0;
+    for (size_t i = 0; i < fits.size(); ++i) {
+        differ += fits[i] != fitsAtEnd[i] ? 1 : 0;
+    }
+    EXPECT_EQ(differ, 0u) << "of " << fits.size();
+}
+
+// Every letter of Brazilian Portuguese and the symbols the kiosk writes are in the font.
+TEST(Display, TheFontHasEveryPortugueseCharacter) {
+    auto display = openOffscreen(320, 240);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    EXPECT_TRUE(display->fontHas("ÁÀÂÃÉÊÍÓÔÕÚÜÇáàâãéêíóôõúüç ªº°§€R$•−–—“”‘’…"));
+    EXPECT_FALSE(display->fontHas("\xE2\x80")) << "invalid UTF-8 is not drawable";
+    EXPECT_FALSE(display->fontHas("中")) << "a Chinese character is not in DejaVu Sans";
+}
+
 TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {
     auto display = openOffscreen(800, 600);
     if (!display) {

@@ -2,6 +2,7 @@
 // targets and text as large as the accessibility rules ask, options beside the side keys.
 
 #include "rosto/ui/layout.hpp"
+#include "rosto/ui/palette.hpp"
 
 #include <gtest/gtest.h>
 
@@ -161,6 +162,15 @@ TEST(Layout, TheFaceKeepsItsAspectAndIsNeverEnlargedBeyondTheLimit) {
     EXPECT_EQ(big.faceSource.height, 800);
     EXPECT_NEAR(double(lip.face.width) / lip.face.height,
                 double(lip.faceSource.width) / lip.faceSource.height, 0.01);
+}
+
+// WCAG 2.2 (1.4.3): text at least 4.5:1 against its background, every pair the kiosk draws.
+TEST(Palette, EveryTextColourStandsOutFromItsBackground) {
+    EXPECT_NEAR(contrastRatio({0, 0, 0}, {255, 255, 255}), 21.0, 1e-9);
+    EXPECT_NEAR(contrastRatio({0x77, 0x77, 0x77}, {255, 255, 255}), 4.48, 0.01);
+    for (const auto& pair : palette::kTextPairs) {
+        EXPECT_GE(contrastRatio(pair.text, pair.background), 4.5) << pair.what;
+    }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "rosto/ui/layout.hpp"
+#include "rosto/ui/palette.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -111,6 +112,19 @@ Layout layOut(const LayoutRequest& r) {
     }
     placeUtilities(utilities, gap, out);
     return out;
+}
+
+double contrastRatio(Colour a, Colour b) {
+    const auto luminance = [](Colour c) {
+        const auto linear = [](uint8_t v) {
+            const double s = v / 255.0;
+            return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+        };
+        return 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);
+    };
+    const double la = luminance(a);
+    const double lb = luminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
 }  // namespace rosto::ui

@@ -10,21 +10,26 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "rosto/core/utf8.hpp"
 #include "rosto/ui/display.hpp"
+#include "rosto/ui/palette.hpp"
 
 namespace rosto::ui {
 
 namespace {
 
-constexpr SDL_Color kBackdrop{0xE6, 0xE8, 0xE4, 0xFF};
-constexpr SDL_Color kCaptionBand{0x1E, 0x24, 0x33, 0xFF};
-constexpr SDL_Color kCaptionText{0xFF, 0xFF, 0xFF, 0xFF};
-constexpr SDL_Color kHighlight{0xFF, 0xD2, 0x4A, 0xFF};  // the word being spoken
-constexpr SDL_Color kHighlightText{0x1E, 0x24, 0x33, 0xFF};
-constexpr SDL_Color kButton{0x1D, 0x5A, 0xA8, 0xFF};
-constexpr SDL_Color kButtonText{0xFF, 0xFF, 0xFF, 0xFF};
-constexpr SDL_Color kEntry{0xFF, 0xFF, 0xFF, 0xFF};
-constexpr SDL_Color kEntryText{0x10, 0x10, 0x10, 0xFF};
+constexpr SDL_Color sdl(Colour c) {
+    return {c.r, c.g, c.b, 0xFF};
+}
+constexpr SDL_Color kBackdrop = sdl(palette::kBackdrop);
+constexpr SDL_Color kCaptionBand = sdl(palette::kCaptionBand);
+constexpr SDL_Color kCaptionText = sdl(palette::kCaptionText);
+constexpr SDL_Color kHighlight = sdl(palette::kHighlight);
+constexpr SDL_Color kHighlightText = sdl(palette::kHighlightText);
+constexpr SDL_Color kButton = sdl(palette::kButton);
+constexpr SDL_Color kButtonText = sdl(palette::kButtonText);
+constexpr SDL_Color kEntry = sdl(palette::kEntry);
+constexpr SDL_Color kEntryText = sdl(palette::kEntryText);
 
 [[noreturn]] void fail(const std::string& what) {
     throw std::runtime_error(what + ": " + SDL_GetError());
@@ -190,7 +195,7 @@ struct Display::Impl {
     }
 
     // The caption laid out word by word, wrapped to the band; the highlighted word on a band of
-    // its own colour. Lines that do not fit scroll: the highlighted word's line stays in view.
+    // its own colour. Lines that do not fit scroll: the focus's line stays in view.
     void drawCaption(const Frame& f) const {
         fill(renderer, f.captionRect, kCaptionBand);
         const int px = f.captionFontPx;
@@ -218,15 +223,15 @@ struct Display::Impl {
             x += w + space;
             i = end + 1;
         }
-        const int visibleLines = std::max(1, (f.captionRect.height - pad) / lineHeight);
-        int highlightedLine = 0;
+        // lines start pad / 2 below the band's top
+        const int visibleLines = std::max(1, (f.captionRect.height - pad / 2) / lineHeight);
+        int focusLine = 0;
         for (const auto& w : words) {
-            if (f.highlightLength > 0 && w.offset <= f.highlightOffset &&
-                f.highlightOffset < w.offset + w.text.size() + 1) {
-                highlightedLine = w.line;
+            if (w.offset <= f.captionFocus) {
+                focusLine = w.line;
             }
         }
-        const int firstLine = std::max(0, highlightedLine - visibleLines + 1);
+        const int firstLine = std::max(0, focusLine - visibleLines + 1);
         for (const auto& w : words) {
             if (w.line < firstLine || w.line >= firstLine + visibleLines) {
                 continue;
@@ -337,6 +342,17 @@ Screen Display::screen() const {
         s.pixelsPerMm = ddpi / 25.4;
     }
     return s;
+}
+
+bool Display::fontHas(const std::string& text) const {
+    TTF_Font* f = impl_->font(24);
+    for (size_t i = 0; i < text.size();) {
+        const int32_t c = core::utf8::decodeOne(text, i);
+        if (c < 0 || TTF_GlyphIsProvided32(f, static_cast<Uint32>(c)) == 0) {
+            return false;
+        }
+    }
+    return true;
 }
 
 int Display::textWidth(const std::string& text, int fontPx) const {

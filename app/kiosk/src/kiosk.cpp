@@ -156,6 +156,7 @@ struct Kiosk::Impl {
     void record(double t);
     void screenshotOfScreen();
     void setVolume(int level);
+    void warnAboutMissingGlyphs();
 
     KioskInputs in;
     KioskOptions o;
@@ -280,8 +281,32 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
     if (!o.screenshotDir.empty()) {
         std::filesystem::create_directories(o.screenshotDir);
     }
+    warnAboutMissingGlyphs();
     // the first customer's greeting is ready before anyone touches the screen
     prefetchAfter(reply, 0);
+}
+
+// A character the font cannot draw (an emoji pasted into a label) would show as a box: the
+// operator hears of it at start, with the place in the script.
+void Kiosk::Impl::warnAboutMissingGlyphs() {
+    if (!in.warn) {
+        return;
+    }
+    const auto check = [&](const std::string& text, const dialogue::Position& at) {
+        if (!display.fontHas(text)) {
+            in.warn(at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                    ": the screen's font cannot draw every character of \"" + text +
+                    "\"; they will show as boxes");
+        }
+    };
+    for (const auto& n : in.script->nodes) {
+        for (size_t i = 0; i < n.say.alternatives.size(); ++i) {
+            check(n.say.alternatives[i], i < n.say.at.size() ? n.say.at[i] : n.at);
+        }
+        for (const auto& option : n.options) {
+            check(option.label, option.at);
+        }
+    }
 }
 
 void Kiosk::Impl::setVolume(int level) {
@@ -562,13 +587,18 @@ void Kiosk::Impl::compose() {
     frame.faceRect = layout.face;
     frame.caption = reply.caption;
     frame.highlightOffset = frame.highlightLength = 0;
-    if (poseMs && speaking && reply.caption == speaking->text) {
+    const bool captionSpoken = speaking && reply.caption == speaking->text;
+    if (poseMs && captionSpoken) {
         for (const auto& w : speaking->words) {
             if (w.startMs <= *poseMs) {
                 frame.highlightOffset = w.textOffset;
                 frame.highlightLength = w.textLength;
             }
         }
+        frame.captionFocus = frame.highlightOffset;
+    } else {
+        // said to its end: its last lines stay in view, to be read again
+        frame.captionFocus = captionSpoken && heardAll ? reply.caption.size() : 0;
     }
     frame.captionRect = layout.captions;
     frame.captionFontPx = layout.captionFontPx;

@@ -44,6 +44,8 @@ struct Frame {
     std::string caption;                     // the sentence being spoken
     size_t highlightOffset = 0;              // the word being spoken: bytes into caption
     size_t highlightLength = 0;
+    size_t captionFocus = 0;  // a byte of the caption kept in view when it does not fit: the
+                              // word being spoken, the end once it has all been said
     Rect captionRect;
     int captionFontPx = 32;
     std::vector<ButtonView> buttons;
@@ -85,6 +87,8 @@ class Display {
     // The last frame shown, as a PNG (drawn into a texture of our own, so it works with every
     // video driver, full screen or not).
     void saveScreenshot(const std::filesystem::path& file) const;
+    // Whether the font draws every character of `text` (UTF-8).
+    bool fontHas(const std::string& text) const;
     // The width `text` takes at `fontPx`, for fitting labels.
     int textWidth(const std::string& text, int fontPx) const;
     // The lines a button label is drawn in, for a button `width` pixels wide.
