@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 
@@ -74,6 +75,34 @@ TEST(Kiosk, DemoModePlaysTheScriptByItself) {
     // the face is in the middle of the screen: skin, not the backdrop
     const uint8_t* p = image.at(512, 250);
     EXPECT_GT(p[0], p[2] + 40) << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
+}
+
+// --record: the session as an MP4 (picture and sound), never over a file that is there;
+// --screenshots: a PNG of each screen, named by its order and node.
+TEST(Kiosk, RecordsTheSessionAndAScreenshotOfEachScreenAndNeverOverwrites) {
+    test::TempDir dir;
+    // no sound card: the speech runs on the wall clock, as long as it really lasts (ALSA's null
+    // device takes samples faster than real time)
+    std::ofstream(dir.path() / "none.conf")
+        << "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n";
+    ::setenv("ALSA_CONFIG_PATH",
+             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "none.conf").string()).c_str(), 1);
+    const auto mp4 = dir.path() / "sessao.mp4";
+    const auto screens = dir.path() / "telas";
+    const std::vector<std::string> args = {
+        "kiosk", "--script", kBanco,       "--windowed",    "640x480",        "--demo", "--run-for",
+        "6",     "--record", mp4.string(), "--screenshots", screens.string(), "--hour", "10"};
+    const auto r = runKiosk(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("recorded " + mp4.string() + ": 15"));  // 25 fps, 6 s
+    ASSERT_TRUE(std::filesystem::exists(mp4));
+    EXPECT_GT(std::filesystem::file_size(mp4), 20000u);
+    EXPECT_TRUE(std::filesystem::exists(screens / "01-inicio.png"));
+    const auto size = std::filesystem::file_size(mp4);
+    const auto again = runKiosk(args);
+    EXPECT_EQ(again.status, 2);
+    EXPECT_THAT(again.err, HasSubstr("sessao.mp4"));
+    EXPECT_EQ(std::filesystem::file_size(mp4), size) << "the first recording is kept";
 }
 
 }  // namespace

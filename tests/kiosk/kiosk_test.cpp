@@ -284,6 +284,29 @@ TEST(Kiosk, TheFaceIsAliveAtRestAndTheCaptionFollowsTheVoice) {
     EXPECT_TRUE(std::is_sorted(lit.begin(), lit.end()));
 }
 
+// Nobody there: the invitation is spoken now and then, never every few seconds.
+TEST(Kiosk, TheWelcomeScreenInvitesNowAndThen) {
+    Harness h("banco.yaml", 1024, 768);
+    std::vector<double> spokenAt;
+    int seen = 0;
+    h.stepUntil(
+        [&] {
+            if (h.kiosk->utterances() > seen) {
+                seen = h.kiosk->utterances();
+                spokenAt.push_back(h.now);
+            }
+            return false;
+        },
+        400, 0.1);
+    ASSERT_GE(spokenAt.size(), 2u) << "in almost seven minutes";
+    EXPECT_LE(spokenAt.size(), 4u);
+    EXPECT_EQ(h.kiosk->said(), "Toque na tela para começar");
+    for (size_t i = 1; i < spokenAt.size(); ++i) {
+        EXPECT_GE(spokenAt[i] - spokenAt[i - 1], 90) << "never every few seconds";
+    }
+    EXPECT_TRUE(h.kiosk->engine().onWelcomeScreen());
+}
+
 TEST(Kiosk, VolumeKeysAndButtonsStepTheGainWithinItsRange) {
     Harness h;
     h.step();

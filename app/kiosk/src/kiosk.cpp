@@ -12,6 +12,8 @@
 #include <random>
 #include <thread>
 
+#include "demo_customer.hpp"
+#include "frame_stats.hpp"
 #include "idle_life.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/dialogue/format.hpp"
@@ -19,7 +21,7 @@
 #include "rosto/synth/viseme_track.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
-#include "rosto/video_export/video_export.hpp"
+#include "session_recording.hpp"
 #include "speech_worker.hpp"
 
 namespace rosto::kiosk {
@@ -31,98 +33,8 @@ constexpr const char* kInvitation = "Toque na tela para começar";
 // The attract screen speaks its invitation now and then, never every few seconds.
 constexpr double kFirstInvitationS = 45;
 constexpr double kInvitationEveryS = 150;
-constexpr double kDemoPauseS = 1.5;  // the demo customer "reads" before acting
-constexpr int kDemoActionsPerPass = 14;
 constexpr size_t kMaxTyped = 32;
 constexpr double kGoodbyeStaysS = 3;  // the last message stays after it is spoken
-
-// A figure of /proc/self/status in MB ("VmRSS", "RssAnon": the process's own memory, without
-// the shared libraries' code, such as a software GL driver's).
-double statusMb(const std::string& field) {
-    std::ifstream status("/proc/self/status");
-    std::string name;
-    while (status >> name) {
-        double kb = 0;
-        if (name == field + ":" && status >> kb) {
-            return kb / 1024;
-        }
-    }
-    return 0;
-}
-
-// A fictional value the demo types for a question: it passes the question's own checks.
-std::string demoValue(const dialogue::Ask& ask) {
-    switch (ask.kind) {
-        case dialogue::InputKind::Digits: {
-            if (ask.length > 0) {
-                return std::string("123456789012345678").substr(0, static_cast<size_t>(ask.length));
-            }
-            const long long low = ask.min.value_or(1);
-            const long long high = ask.max.value_or(low + 100);
-            return std::to_string(low + (high - low) / 3);
-        }
-        case dialogue::InputKind::Cpf:
-            return "52998224725";
-        case dialogue::InputKind::Date:
-            return "18122026";
-        case dialogue::InputKind::DayOfMonth:
-            return "15";
-        case dialogue::InputKind::YesNo:
-            return "1";
-        case dialogue::InputKind::Code:
-            return std::string("XK7P2QAB").substr(0, static_cast<size_t>(ask.length));
-    }
-    return "1";
-}
-
-// Steps from each node to the nearest end node, for a demo customer who has seen enough.
-std::map<std::string, int> stepsToAnEnd(const dialogue::Script& script) {
-    std::map<std::string, int> steps;
-    for (const auto& n : script.nodes) {
-        steps[n.name] = n.end ? 0 : 1 << 20;
-    }
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (const auto& n : script.nodes) {
-            int best = steps[n.name];
-            for (const auto& o : n.options) {
-                best = std::min(best, steps[o.next] + 1);
-            }
-            if (!n.next.empty()) {
-                best = std::min(best, steps[n.next] + 1);
-            }
-            changed = changed || best < steps[n.name];
-            steps[n.name] = best;
-        }
-    }
-    return steps;
-}
-
-struct Stats {
-    std::vector<double> frameMs;
-    int late = 0;
-    double firstFrameWorstMs = 0;
-    double avWorstMs = 0;
-
-    std::string line(int utterances) const {
-        std::vector<double> sorted = frameMs;
-        std::sort(sorted.begin(), sorted.end());
-        double mean = 0;
-        for (const double v : sorted) {
-            mean += v / static_cast<double>(sorted.size());
-        }
-        const double p99 = sorted.empty() ? 0 : sorted[sorted.size() * 99 / 100];
-        const double worst = sorted.empty() ? 0 : sorted.back();
-        char text[320];
-        std::snprintf(text, sizeof text,
-                      "kiosk stats: frames=%zu mean_ms=%.2f p99_ms=%.2f worst_ms=%.2f late=%d "
-                      "rss_mb=%.1f rss_anon_mb=%.1f utterances=%d first_frame_ms_worst=%.1f "
-                      "av_worst_ms=%.1f\n",
-                      sorted.size(), mean, p99, worst, late, statusMb("VmRSS"), statusMb("RssAnon"),
-                      utterances, firstFrameWorstMs, avWorstMs);
-        return text;
-    }
-};
 
 std::unique_ptr<playback::AudioClock> portAudio(const KioskInputs& in) {
     auto player = std::make_unique<audio_output::PortAudioPlayer>(in.warn);
@@ -153,7 +65,6 @@ struct Kiosk::Impl {
     void startReadySpeech(double t);
     void updateFace(double t);
     void compose();
-    void record(double t);
     void screenshotOfScreen();
     void setVolume(int level);
     void warnAboutMissingGlyphs();
@@ -205,24 +116,17 @@ struct Kiosk::Impl {
     // the attract screen, the demo, the passes
     double nextInvitationAt = kFirstInvitationS;
     std::mt19937 random{7};
-    double nextDemoAt = 2;
-    size_t demoTurn = 0;
-    int demoActions = 0;
-    std::map<std::string, int> toAnEnd;
+    DemoCustomer demoCustomer;
     double replyAt = 0;
     bool servingCustomer = false;
     int passes = 0;
 
     // recording and screenshots
-    std::unique_ptr<video_export::ScreenRecorder> recorder;
-    std::vector<uint8_t> screenPixels;
-    long recordedFrames = 0;
-    long recordedSamples = 0;
-    long utteranceStartSample = 0;  // on the recording's timeline
-    std::string screenshotOfNode;   // the screen already saved
+    std::unique_ptr<SessionRecording> recording;
+    std::string screenshotOfNode;  // the screen already saved
     int screenshots = 0;
 
-    Stats stats;
+    FrameStats stats;
     double previousFrame = 0;
     bool running = true;
 };
@@ -269,14 +173,14 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
       engine(*in.script,
              [hour = options.hour] { return hour >= 0 ? hour : dialogue::terminalHour(); }),
       renderer(*base),
-      worker(in.makeSpeech, in.warn) {
+      worker(in.makeSpeech, in.warn),
+      demoCustomer(*in.script) {
     start = in.clock();
     reply.caption = kInvitation;
-    toAnEnd = stepsToAnEnd(*in.script);
     player->setVolume(volumeGain(volume));
     if (!o.record.empty()) {
-        recorder = std::make_unique<video_export::ScreenRecorder>(o.record, screen.width,
-                                                                  screen.height, in.sampleRate);
+        recording = std::make_unique<SessionRecording>(o.record, screen.width, screen.height,
+                                                       in.sampleRate);
     }
     if (!o.screenshotDir.empty()) {
         std::filesystem::create_directories(o.screenshotDir);
@@ -372,7 +276,6 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
         }
     } else if (!servingCustomer) {
         servingCustomer = true;
-        demoActions = 0;
     }
     if (!r.say.empty()) {
         say(r.say, t);
@@ -463,52 +366,26 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
     }
 }
 
-// The demo customer acts once the attendant has finished speaking, through the same input
-// path as a real one (SDL's event queue): options in turn, then, after a while, the way to the
-// goodbye, so that each pass ends on the welcome screen.
+// The demo customer acts through the same input path as a real one (SDL's event queue).
 void Kiosk::Impl::demo(double t) {
-    if (!o.demo || speakingNow() || pending || t < nextDemoAt) {
+    if (!o.demo || speakingNow() || pending) {
         return;
     }
-    nextDemoAt = t + kDemoPauseS;
-    const dialogue::Node* node = in.script->find(engine.currentNode());
-    if (engine.onWelcomeScreen()) {
-        if (reply.screen == dialogue::Reply::Screen::Welcome) {
+    const DemoAction a = demoCustomer.next(reply, engine, t);
+    switch (a.kind) {
+        case DemoAction::Kind::Wait:
+            break;
+        case DemoAction::Kind::Touch:
             display.simulateTouch(0.5, 0.3);
-        }
-        return;
-    }
-    ++demoActions;
-    if (reply.screen == dialogue::Reply::Screen::Handoff) {
-        display.simulateKey("Escape");  // the attendant came and went: from the start
-    } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
-        const std::string value = demoValue(*node->ask);
-        if (value.find_first_not_of("0123456789") != std::string::npos) {
-            customer(dialogue::Event::Kind::Input, value, t);  // letters: the touch keyboard
-        } else {
-            for (const char c : value) {
-                display.simulateKey(std::string(1, c));
+            break;
+        case DemoAction::Kind::Keys:
+            for (const auto& key : a.keys) {
+                display.simulateKey(key);
             }
-            display.simulateKey("Enter");
-        }
-    } else if (!reply.choices.empty()) {
-        size_t i = demoTurn++ % reply.choices.size();
-        if (demoActions > kDemoActionsPerPass && node != nullptr) {
-            int best = 1 << 30;
-            for (size_t c = 0; c < reply.choices.size(); ++c) {
-                int steps = reply.choices[c].key == "1" ? (1 << 21) : (1 << 22);  // Sim
-                for (const auto& option : node->options) {
-                    if (option.key == reply.choices[c].key) {
-                        steps = toAnEnd[option.next];
-                    }
-                }
-                if (steps < best) {
-                    best = steps;
-                    i = c;
-                }
-            }
-        }
-        display.simulateKey("F" + std::to_string(i + 1));
+            break;
+        case DemoAction::Kind::Input:  // letters: the touch keyboard
+            customer(dialogue::Event::Kind::Input, a.text, t);
+            break;
     }
 }
 
@@ -542,7 +419,6 @@ void Kiosk::Impl::startReadySpeech(double t) {
     awaitingFirstFrame = true;
     said = pending->text;
     ++utterances;
-    utteranceStartSample = -1;
     pending.reset();
     (void)t;
 }
@@ -624,38 +500,6 @@ void Kiosk::Impl::compose() {
     }
 }
 
-// What the screen showed, at the recording's frame rate, with the sound heard meanwhile: the
-// utterance's samples placed on the recording's timeline by the audio clock.
-void Kiosk::Impl::record(double t) {
-    if (!recorder) {
-        return;
-    }
-    const int rate = recorder->sampleRate();
-    const long untilSample = static_cast<long>(t * rate);
-    if (poseMs && utteranceStartSample < 0) {
-        utteranceStartSample = untilSample - static_cast<long>(*poseMs * rate / 1000);
-    }
-    std::vector<int16_t> sound;
-    sound.reserve(static_cast<size_t>(std::max(0L, untilSample - recordedSamples)));
-    for (long k = recordedSamples; k < untilSample; ++k) {
-        const long i = k - utteranceStartSample;
-        const bool inUtterance = speaking && utteranceStartSample >= 0 && i >= 0 &&
-                                 i < static_cast<long>(speaking->samples.size()) &&
-                                 (!heardAll || poseMs);
-        sound.push_back(inUtterance ? speaking->samples[static_cast<size_t>(i)] : int16_t{0});
-    }
-    recorder->addAudio(sound.data(), sound.size());
-    recordedSamples = untilSample;
-    const long due = static_cast<long>(t * recorder->fps()) + 1;
-    if (recordedFrames < due) {
-        display.capture(screenPixels);
-        while (recordedFrames < due) {
-            recorder->addFrame(screenPixels.data(), screen.width * 4);
-            ++recordedFrames;
-        }
-    }
-}
-
 // One picture of each screen of the session, taken mid-sentence (the mouth open, a word lit).
 void Kiosk::Impl::screenshotOfScreen() {
     if (o.screenshotDir.empty() || !poseMs || !speaking) {
@@ -720,7 +564,10 @@ bool Kiosk::step() {
             k.awaitingFirstFrame = false;
         }
     }
-    k.record(shown);
+    if (k.recording) {
+        k.recording->advance(shown, k.heardAll ? nullptr : k.speaking.get(), k.utterances, k.poseMs,
+                             [&k](std::vector<uint8_t>& rgba) { k.display.capture(rgba); });
+    }
     k.screenshotOfScreen();
     if (k.o.pace) {
         const double done = k.now();
@@ -752,9 +599,9 @@ void Kiosk::finish(std::ostream& out) {
     if (!k.o.screenshot.empty()) {
         k.display.saveScreenshot(k.o.screenshot);
     }
-    if (k.recorder) {
-        const video_export::ExportReport r = k.recorder->finish();
-        k.recorder.reset();
+    if (k.recording) {
+        const video_export::ExportReport r = k.recording->finish();
+        k.recording.reset();
         char line[160];
         std::snprintf(line, sizeof line, "recorded %s: %ld frames, %.1f s\n",
                       k.o.record.string().c_str(), r.frames, r.videoMs / 1000);

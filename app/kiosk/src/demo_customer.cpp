@@ -1,0 +1,115 @@
+#include "demo_customer.hpp"
+
+#include <algorithm>
+
+namespace rosto::kiosk {
+
+namespace {
+
+// Steps from each node to the nearest end node.
+std::map<std::string, int> stepsToAnEnd(const dialogue::Script& script) {
+    std::map<std::string, int> steps;
+    for (const auto& n : script.nodes) {
+        steps[n.name] = n.end ? 0 : 1 << 20;
+    }
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& n : script.nodes) {
+            int best = steps[n.name];
+            for (const auto& o : n.options) {
+                best = std::min(best, steps[o.next] + 1);
+            }
+            if (!n.next.empty()) {
+                best = std::min(best, steps[n.next] + 1);
+            }
+            changed = changed || best < steps[n.name];
+            steps[n.name] = best;
+        }
+    }
+    return steps;
+}
+
+}  // namespace
+
+std::string demoValue(const dialogue::Ask& ask) {
+    switch (ask.kind) {
+        case dialogue::InputKind::Digits: {
+            if (ask.length > 0) {
+                return std::string("123456789012345678").substr(0, static_cast<size_t>(ask.length));
+            }
+            const long long low = ask.min.value_or(1);
+            const long long high = ask.max.value_or(low + 100);
+            return std::to_string(low + (high - low) / 3);
+        }
+        case dialogue::InputKind::Cpf:
+            return "52998224725";
+        case dialogue::InputKind::Date:
+            return "18122026";
+        case dialogue::InputKind::DayOfMonth:
+            return "15";
+        case dialogue::InputKind::YesNo:
+            return "1";
+        case dialogue::InputKind::Code:
+            return std::string("XK7P2QAB").substr(0, static_cast<size_t>(ask.length));
+    }
+    return "1";
+}
+
+DemoCustomer::DemoCustomer(const dialogue::Script& script)
+    : script_(script), stepsToAnEnd_(stepsToAnEnd(script)) {}
+
+DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engine& engine,
+                              double t) {
+    if (t < nextAt_) {
+        return {};
+    }
+    nextAt_ = t + kPauseS;
+    DemoAction a;
+    if (engine.onWelcomeScreen()) {
+        actions_ = 0;
+        if (reply.screen == dialogue::Reply::Screen::Welcome) {
+            a.kind = DemoAction::Kind::Touch;  // the next customer walks up
+        }
+        return a;
+    }
+    ++actions_;
+    const dialogue::Node* node = script_.find(engine.currentNode());
+    if (reply.screen == dialogue::Reply::Screen::Handoff) {
+        a.kind = DemoAction::Kind::Keys;  // the attendant came and went: from the start
+        a.keys = {"Escape"};
+    } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
+        const std::string value = demoValue(*node->ask);
+        if (value.find_first_not_of("0123456789") != std::string::npos) {
+            a.kind = DemoAction::Kind::Input;
+            a.text = value;
+        } else {
+            a.kind = DemoAction::Kind::Keys;
+            for (const char c : value) {
+                a.keys.emplace_back(1, c);
+            }
+            a.keys.emplace_back("Enter");
+        }
+    } else if (!reply.choices.empty()) {
+        size_t i = turn_++ % reply.choices.size();
+        if (actions_ > kActionsPerPass && node != nullptr) {  // seen enough: towards the end
+            int best = 1 << 30;
+            for (size_t c = 0; c < reply.choices.size(); ++c) {
+                int steps = reply.choices[c].key == "1" ? (1 << 21) : (1 << 22);  // a Sim
+                for (const auto& option : node->options) {
+                    if (option.key == reply.choices[c].key) {
+                        steps = stepsToAnEnd_[option.next];
+                    }
+                }
+                if (steps < best) {
+                    best = steps;
+                    i = c;
+                }
+            }
+        }
+        a.kind = DemoAction::Kind::Keys;
+        a.keys = {"F" + std::to_string(i + 1)};
+    }
+    return a;
+}
+
+}  // namespace rosto::kiosk

@@ -1,0 +1,46 @@
+#pragma once
+
+// The customer of demo mode (shop windows, fairs, soak tests): it reads the screen the engine
+// shows and answers as a person would, a moment after the attendant has finished speaking:
+// options in turn, fictional input that passes each question's checks, and after a dozen
+// actions the shortest way to the goodbye, so that every pass ends on the welcome screen.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/script.hpp"
+
+namespace rosto::kiosk {
+
+struct DemoAction {
+    enum class Kind { Wait, Touch, Keys, Input };
+    Kind kind = Kind::Wait;
+    std::vector<std::string> keys;  // Keys: pressed in turn ("F2"; "1", "2", "Enter")
+    std::string text;               // Input: letters, typed on the touch keyboard
+};
+
+class DemoCustomer {
+  public:
+    static constexpr double kPauseS = 1.5;  // reading the screen before acting
+    static constexpr int kActionsPerPass = 14;
+
+    explicit DemoCustomer(const dialogue::Script& script);
+
+    // What to do at `t` on the screen `reply` shows, the attendant silent; Wait when it is not
+    // yet time.
+    DemoAction next(const dialogue::Reply& reply, const dialogue::Engine& engine, double t);
+
+  private:
+    const dialogue::Script& script_;
+    std::map<std::string, int> stepsToAnEnd_;
+    double nextAt_ = 2;
+    size_t turn_ = 0;
+    int actions_ = 0;  // in this pass
+};
+
+// A fictional value for a question that passes the question's own checks.
+std::string demoValue(const dialogue::Ask& ask);
+
+}  // namespace rosto::kiosk
