@@ -83,10 +83,7 @@ TEST(Kiosk, RecordsTheSessionAndAScreenshotOfEachScreenAndNeverOverwrites) {
     test::TempDir dir;
     // no sound card: the speech runs on the wall clock, as long as it really lasts (ALSA's null
     // device takes samples faster than real time)
-    std::ofstream(dir.path() / "none.conf")
-        << "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n";
-    ::setenv("ALSA_CONFIG_PATH",
-             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "none.conf").string()).c_str(), 1);
+    test::useNoSoundCard(dir);
     const auto mp4 = dir.path() / "sessao.mp4";
     const auto screens = dir.path() / "telas";
     const std::vector<std::string> args = {

@@ -17,6 +17,7 @@
 #include "rosto/synth/png_io.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
+#include "support/quiet_audio.hpp"
 #include "support/speech.hpp"
 #include "support/temp_dir.hpp"
 
@@ -430,10 +431,7 @@ TEST(Kiosk, WarnsOfCharactersTheScreensFontCannotDraw) {
 // log gets one warning, not one per sentence.
 TEST(Kiosk, WithoutASoundCardTheSessionGoesOnWithCaptionsAndOneWarning) {
     test::TempDir dir;
-    std::ofstream(dir.path() / "none.conf")
-        << "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n";
-    ::setenv("ALSA_CONFIG_PATH",
-             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "none.conf").string()).c_str(), 1);
+    test::useNoSoundCard(dir);
     Harness h("banco.yaml", 1920, 1080, {}, true);
     h.kiosk->display().simulateTouch(0.5, 0.3);
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));

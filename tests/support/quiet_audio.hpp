@@ -18,4 +18,13 @@ inline void useAlsaNullDevice(const TempDir& dir) {
              ("/usr/share/alsa/alsa.conf:" + (dir.path() / "null.conf").string()).c_str(), 1);
 }
 
+// Points ALSA at a sound card that does not exist: the player finds no device and goes on
+// against the wall clock (speech as long as it really lasts), with one warning.
+inline void useNoSoundCard(const TempDir& dir) {
+    std::ofstream(dir.path() / "none.conf")
+        << "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n";
+    ::setenv("ALSA_CONFIG_PATH",
+             ("/usr/share/alsa/alsa.conf:" + (dir.path() / "none.conf").string()).c_str(), 1);
+}
+
 }  // namespace rosto::test
