@@ -92,10 +92,12 @@ void addKioskCommand(CLI::App& app, const Io& io) {
             o->base.empty() && script->presenter != "default" ? script->presenter : o->base;
         const synth::ImageBase base = loadBase(baseDir, tables);
         if (baseDir.empty()) {  // the built-in presenter: drawn again at the size shown
-            inputs.drawBaseAt = [&tables](double scale) {
+            inputs.drawBaseAt = [&tables, &base](double scale) {
                 const auto postures =
                     presenter::loadPostures(requireConfigDir() / kPosturesRelativePath, tables);
-                return presenter::makePresenter(tables, postures, presenter::PresenterSize{scale});
+                const presenter::PresenterSize design;  // the size `base` was drawn at
+                const double shown = scale * base.face.width / design.faceWidth();
+                return presenter::makePresenter(tables, postures, presenter::PresenterSize{shown});
             };
         }
         inputs.script = &*script;

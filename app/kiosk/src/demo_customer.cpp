@@ -63,8 +63,15 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
     if (t < nextAt_) {
         return {};
     }
-    nextAt_ = t + kPauseS;
     DemoAction a;
+    if (!typing_.empty()) {  // one key at a time, as a hand types
+        a.kind = DemoAction::Kind::Keys;
+        a.keys = {typing_.front()};
+        typing_.erase(typing_.begin());
+        nextAt_ = t + (typing_.empty() ? kPauseS : kKeystrokeS);
+        return a;
+    }
+    nextAt_ = t + kPauseS;
     if (engine.onWelcomeScreen()) {
         actions_ = 0;
         if (reply.screen == dialogue::Reply::Screen::Welcome) {
@@ -83,11 +90,12 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
             a.kind = DemoAction::Kind::Input;
             a.text = value;
         } else {
-            a.kind = DemoAction::Kind::Keys;
             for (const char c : value) {
-                a.keys.emplace_back(1, c);
+                typing_.emplace_back(1, c);
             }
-            a.keys.emplace_back("Enter");
+            typing_.emplace_back("Enter");
+            nextAt_ = t;
+            return next(reply, engine, t);
         }
     } else if (!reply.choices.empty()) {
         size_t i = turn_++ % reply.choices.size();

@@ -17,13 +17,14 @@ namespace rosto::kiosk {
 struct DemoAction {
     enum class Kind { Wait, Touch, Keys, Input };
     Kind kind = Kind::Wait;
-    std::vector<std::string> keys;  // Keys: pressed in turn ("F2"; "1", "2", "Enter")
+    std::vector<std::string> keys;  // Keys: pressed in this frame ("F2", "Escape", "7")
     std::string text;               // Input: letters, typed on the touch keyboard
 };
 
 class DemoCustomer {
   public:
-    static constexpr double kPauseS = 1.5;  // reading the screen before acting
+    static constexpr double kPauseS = 1.5;       // reading the screen before acting
+    static constexpr double kKeystrokeS = 0.25;  // a person types about four keys a second
     static constexpr int kActionsPerPass = 14;
 
     explicit DemoCustomer(const dialogue::Script& script);
@@ -36,6 +37,7 @@ class DemoCustomer {
     const dialogue::Script& script_;
     std::map<std::string, int> stepsToAnEnd_;
     double nextAt_ = 2;
+    std::vector<std::string> typing_;  // keys still to press, in turn
     size_t turn_ = 0;
     int actions_ = 0;  // in this pass
 };

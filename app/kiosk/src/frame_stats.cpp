@@ -18,22 +18,40 @@ double statusMb(const std::string& field) {
     return 0;
 }
 
-std::string FrameStats::line(int utterances) const {
-    std::vector<double> sorted = frameMs;
-    std::sort(sorted.begin(), sorted.end());
-    double mean = 0;
-    for (const double v : sorted) {
-        mean += v / static_cast<double>(sorted.size());
+namespace {
+
+struct Summary {
+    size_t count = 0;
+    double mean = 0, p99 = 0, worst = 0;
+};
+
+Summary summarise(std::vector<double> values) {
+    Summary s;
+    std::sort(values.begin(), values.end());
+    s.count = values.size();
+    for (const double v : values) {
+        s.mean += v / static_cast<double>(values.size());
     }
-    const double p99 = sorted.empty() ? 0 : sorted[sorted.size() * 99 / 100];
-    const double worst = sorted.empty() ? 0 : sorted.back();
-    char text[320];
+    if (!values.empty()) {
+        s.p99 = values[values.size() * 99 / 100];
+        s.worst = values.back();
+    }
+    return s;
+}
+
+}  // namespace
+
+std::string FrameStats::line(int utterances) const {
+    const Summary frames = summarise(frameMs);
+    const Summary first = summarise(firstFrameMs);
+    const Summary av = summarise(avMs);
+    char text[400];
     std::snprintf(text, sizeof text,
                   "kiosk stats: frames=%zu mean_ms=%.2f p99_ms=%.2f worst_ms=%.2f late=%d "
                   "rss_mb=%.1f rss_anon_mb=%.1f utterances=%d first_frame_ms_worst=%.1f "
-                  "av_worst_ms=%.1f\n",
-                  sorted.size(), mean, p99, worst, late, statusMb("VmRSS"), statusMb("RssAnon"),
-                  utterances, firstFrameWorstMs, avWorstMs);
+                  "first_frame_ms_mean=%.1f av_worst_ms=%.1f av_p99_ms=%.1f\n",
+                  frames.count, frames.mean, frames.p99, frames.worst, late, statusMb("VmRSS"),
+                  statusMb("RssAnon"), utterances, first.worst, first.mean, av.worst, av.p99);
     return text;
 }
 

@@ -9,13 +9,14 @@
 namespace rosto::kiosk {
 
 struct FrameStats {
-    std::vector<double> frameMs;   // from one frame's end to the next one's
-    int late = 0;                  // more than 1.5 refreshes after the previous frame
-    double firstFrameWorstMs = 0;  // the engine's decision to the first frame with sound heard
-    double avWorstMs = 0;          // |sound heard − mouth shown| once the frame is presented
+    std::vector<double> frameMs;       // from one frame's end to the next one's
+    int late = 0;                      // more than 1.5 refreshes after the previous frame
+    std::vector<double> firstFrameMs;  // the engine's decision to the first frame with sound heard
+    std::vector<double> avMs;          // |sound heard − mouth shown| once a frame is presented
 
     // "kiosk stats: frames=… mean_ms=… p99_ms=… worst_ms=… late=… rss_mb=… rss_anon_mb=…
-    // utterances=… first_frame_ms_worst=… av_worst_ms=…", newline-terminated.
+    // utterances=… first_frame_ms_worst=… first_frame_ms_mean=… av_worst_ms=… av_p99_ms=…",
+    // newline-terminated.
     std::string line(int utterances) const;
 };
 

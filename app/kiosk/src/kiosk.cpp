@@ -245,6 +245,9 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
     for (const auto& c : r.choices) {
         ask({dialogue::Event::Kind::Key, c.key});
     }
+    if (reply.input && reply.choices.empty() && !typed.empty()) {
+        ask({dialogue::Event::Kind::Input, typed});  // the read-back, should Enter come now
+    }
     if (const auto due = engine.nextDeadline()) {
         dialogue::Engine probe = engine;
         if (const auto later = probe.tick(*due)) {
@@ -360,6 +363,10 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
         stopSpeech();  // typing while the question is read: the customer knows it
         if (typed.size() < kMaxTyped) {
             typed += key;
+            const int length = reply.input->length;
+            if (length == 0 || typed.size() >= static_cast<size_t>(length)) {
+                prefetchAfter(reply, t);
+            }
         }
     } else {
         customer(dialogue::Event::Kind::Key, key, t);
@@ -554,13 +561,12 @@ bool Kiosk::step() {
         // the frame is on the screen now: how far the sound has moved past what it shows
         const double heard = k.player->heardMs();
         if (heard < k.speaking->audioMs()) {
-            k.stats.avWorstMs = std::max(k.stats.avWorstMs, std::abs(heard - *k.poseMs));
+            k.stats.avMs.push_back(std::abs(heard - *k.poseMs));
             k.leadMs = std::clamp(0.9 * k.leadMs + 0.1 * (heard - (*k.poseMs - k.leadMs)), 0.0,
                                   2 * kFramePeriodS * 1000);
         }
         if (k.awaitingFirstFrame && *k.poseMs > 0) {
-            k.stats.firstFrameWorstMs =
-                std::max(k.stats.firstFrameWorstMs, (shown - k.decidedAt) * 1000);
+            k.stats.firstFrameMs.push_back((shown - k.decidedAt) * 1000);
             k.awaitingFirstFrame = false;
         }
     }
