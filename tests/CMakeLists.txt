@@ -6,6 +6,7 @@ set(ROSTO_TEST_DEFINITIONS
   ROSTO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   ROSTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ROSTO_BUILT_PRESENTER_DIR="${ROSTO_PRESENTER_DIR}"
+  ROSTO_SHARED_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/testdata"
 )
 
 # Procedural image bases for the renderer's tests and the benchmarks.
@@ -50,12 +51,14 @@ pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcod
 rosto_add_tests(video_export SOURCES video_export_test.cpp
                 LINK rosto_espeak rosto_tts_bridge PkgConfig::FFMPEG_FOR_TESTS)
 rosto_add_tests(presenter SOURCES presenter_test.cpp)
-rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp LINK rosto_synth)
+rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp photo_test.cpp LINK rosto_synth)
+rosto_add_tests(photo_builder SOURCES landmarks_test.cpp LINK rosto_ui rosto_synth)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(kiosk SOURCES kiosk_test.cpp LINK rosto_espeak rosto_ui rosto_synth)
 rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
                 video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp
+                landmarks_command_test.cpp
                 LINK rosto_tts_bridge rosto_synth)
 
 # The real executable, run as a user runs it: it finds its data beside itself (no

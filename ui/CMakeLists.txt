@@ -1,7 +1,11 @@
-# The kiosk's screen: its layout (plain C++, testable without a display) and the one file that
-# speaks SDL2, SDL2_image and SDL2_ttf (linked here and nowhere else), behind SDL-free headers.
-add_library(rosto_ui STATIC src/layout.cpp src/sdl_display.cpp)
+# The kiosk's screen and the product's photo reader: the layout (plain C++, testable without a
+# display), the one file that draws with SDL2 and SDL2_ttf, and the one that decodes photos with
+# SDL2_image and reads their EXIF orientation with libexif — every one of these libraries linked
+# here and nowhere else, behind SDL-free headers.
+add_library(rosto_ui STATIC src/layout.cpp src/sdl_display.cpp src/photo_loader.cpp)
 target_include_directories(rosto_ui PUBLIC include)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2 SDL2_image SDL2_ttf)
-target_link_libraries(rosto_ui PUBLIC rosto_synth PRIVATE rosto_warnings PkgConfig::SDL2)
+pkg_check_modules(EXIF REQUIRED IMPORTED_TARGET libexif)
+target_link_libraries(rosto_ui PUBLIC rosto_synth PRIVATE rosto_warnings PkgConfig::SDL2
+                                                         PkgConfig::EXIF)

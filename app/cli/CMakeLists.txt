@@ -9,6 +9,7 @@ add_library(rosto_cli STATIC
   src/demo_command.cpp
   src/dialogue_commands.cpp
   src/kiosk_command.cpp
+  src/landmarks_command.cpp
   src/presenter_command.cpp
   src/progress_bar.cpp
   src/render_command.cpp
@@ -27,7 +28,8 @@ endif()
 target_link_libraries(rosto_cli
   PUBLIC rosto_core
   PRIVATE rosto_warnings CLI11::CLI11 rosto_synth rosto_tts_bridge rosto_espeak rosto_playback
-          rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue rosto_kiosk)
+          rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue rosto_kiosk rosto_ui
+          rosto_photo_builder)
 
 add_executable(rosto src/main.cpp)
 target_link_libraries(rosto PRIVATE rosto_cli rosto_warnings)

@@ -36,6 +36,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addCheckScriptCommand(app, io);
     addDialogueCommand(app, io);
     addKioskCommand(app, io);
+    addLandmarksCommand(app, io);
     app.add_subcommand("version", "print the version")->callback([&io] {
         io.out << "rosto " << kVersion << '\n';
     });

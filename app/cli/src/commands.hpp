@@ -19,5 +19,6 @@ void addRenderCommand(CLI::App& app, const Io& io);         // render_command.cp
 void addCheckScriptCommand(CLI::App& app, const Io& io);    // dialogue_commands.cpp
 void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands.cpp
 void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
+void addLandmarksCommand(CLI::App& app, const Io& io);      // landmarks_command.cpp
 
 }  // namespace rosto::cli

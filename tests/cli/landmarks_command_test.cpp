@@ -1,0 +1,71 @@
+// rosto landmarks on Debian's face photos: the table a photographer or another tool reads.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "rosto/synth/png_io.hpp"
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::cli {
+namespace {
+
+using test::run;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const std::filesystem::path kFaces = "/usr/share/doc/libdlib19.1/examples/faces";
+const std::filesystem::path kModel = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+
+TEST(Landmarks, PrintsSixtyEightPointsPerPhoto) {
+    const auto photo = kFaces / "2008_002470.jpg";  // one face, box at 274,181 52x53
+    if (!std::filesystem::exists(photo) || !std::filesystem::exists(kModel)) {
+        GTEST_SKIP() << "needs libdlib-dev's example faces and libdlib-data's model";
+    }
+    const auto r = run({"landmarks", photo.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream rows(r.out);
+    std::string line;
+    std::getline(rows, line);
+    EXPECT_EQ(line, "file\tpoint\tx\ty");
+    int count = 0;
+    while (std::getline(rows, line)) {
+        ++count;
+        EXPECT_THAT(line, StartsWith(photo.string() + "\t" + std::to_string(count) + "\t"));
+        std::istringstream fields(line.substr(photo.string().size() + 1));
+        int point = 0;
+        double x = 0;
+        double y = 0;
+        fields >> point >> x >> y;
+        EXPECT_GT(x, 260);  // on the face
+        EXPECT_LT(x, 340);
+        EXPECT_GT(y, 170);
+        EXPECT_LT(y, 250);
+    }
+    EXPECT_EQ(count, 68);
+}
+
+// The other photos are still given; the one without a face is named, and the status is 2.
+TEST(Landmarks, APhotoWithoutAFaceIsNamedAndTheStatusSaysSo) {
+    const auto photo = kFaces / "2008_002470.jpg";
+    if (!std::filesystem::exists(photo) || !std::filesystem::exists(kModel)) {
+        GTEST_SKIP() << "needs libdlib-dev's example faces and libdlib-data's model";
+    }
+    test::TempDir dir;
+    const auto wall = dir.path() / "parede.png";
+    synth::RgbaImage grey(320, 240);
+    std::fill(grey.pixels.begin(), grey.pixels.end(), uint8_t{128});
+    synth::writePng(wall, grey);
+    const auto r = run({"landmarks", wall.string(), photo.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("parede.png: no face found"));
+    EXPECT_THAT(r.err, HasSubstr("1 of 2 photos have no face"));
+    EXPECT_THAT(r.out, HasSubstr(photo.string() + "\t68\t"));
+}
+
+}  // namespace
+}  // namespace rosto::cli

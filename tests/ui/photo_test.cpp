@@ -1,0 +1,131 @@
+// Photos through SDL2_image and libexif: Debian's face photos (JPEG), an EXIF orientation tag
+// spliced into a copy the way phones write it, and files that are not photos.
+
+#include "rosto/ui/photo.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "rosto/core/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::ui {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::filesystem::path kDebianFaces = "/usr/share/doc/libdlib19.1/examples/faces";
+
+// A 2x3 image whose pixels say where they came from: red = x, green = y.
+synth::RgbaImage numbered(int w, int h) {
+    synth::RgbaImage image(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            uint8_t* p = image.at(x, y);
+            p[0] = static_cast<uint8_t>(x), p[1] = static_cast<uint8_t>(y), p[2] = 0, p[3] = 255;
+        }
+    }
+    return image;
+}
+
+bool from(const synth::RgbaImage& image, int x, int y, int sx, int sy) {
+    return image.at(x, y)[0] == sx && image.at(x, y)[1] == sy;
+}
+
+// What a viewer does with each tag, corner by corner (TIFF 6.0, tag 274).
+TEST(Photo, ExifOrientationTurnsThePictureUpright) {
+    const synth::RgbaImage stored = numbered(2, 3);  // the stored top-left is (0, 0)
+    EXPECT_TRUE(from(uprightByExif(stored, 1), 0, 0, 0, 0));
+    const auto mirrored = uprightByExif(stored, 2);  // mirrored left to right
+    EXPECT_TRUE(from(mirrored, 0, 0, 1, 0));
+    const auto halfTurn = uprightByExif(stored, 3);  // upside down
+    EXPECT_TRUE(from(halfTurn, 0, 0, 1, 2));
+    // 6: the camera was turned: the stored top row becomes the right-hand column
+    const auto clockwise = uprightByExif(stored, 6);
+    ASSERT_EQ(clockwise.width, 3);
+    ASSERT_EQ(clockwise.height, 2);
+    EXPECT_TRUE(from(clockwise, 2, 0, 0, 0));
+    EXPECT_TRUE(from(clockwise, 2, 1, 1, 0));
+    EXPECT_TRUE(from(clockwise, 0, 0, 0, 2));
+    // 8: the stored top row becomes the left-hand column, read upwards
+    const auto anticlockwise = uprightByExif(stored, 8);
+    EXPECT_TRUE(from(anticlockwise, 0, 1, 0, 0));
+    EXPECT_TRUE(from(anticlockwise, 0, 0, 1, 0));
+    EXPECT_TRUE(from(uprightByExif(stored, 5), 0, 0, 0, 0));  // transposed
+    EXPECT_TRUE(from(uprightByExif(stored, 5), 2, 1, 1, 2));
+    EXPECT_TRUE(from(uprightByExif(stored, 7), 0, 0, 1, 2));  // transversed
+    EXPECT_TRUE(from(uprightByExif(stored, 9), 1, 2, 1, 2)) << "an unknown value: as it is";
+}
+
+// An EXIF APP1 segment with one tag, Orientation, little-endian, put right after the JPEG's SOI
+// marker, as a phone's camera writes it.
+std::string withOrientation(const std::string& jpeg, uint16_t orientation) {
+    std::string tiff = std::string("II*\0", 4) + std::string("\x08\0\0\0", 4);  // IFD at 8
+    tiff += std::string("\x01\0", 2);                                           // one entry
+    tiff += std::string("\x12\x01", 2) + std::string("\x03\0", 2);              // tag 274, SHORT
+    tiff += std::string("\x01\0\0\0", 4);                                       // one value
+    tiff += std::string(1, static_cast<char>(orientation & 0xFF)) + std::string(3, '\0');
+    tiff += std::string(4, '\0');  // no next IFD
+    const std::string payload = std::string("Exif\0\0", 6) + tiff;
+    const size_t length = payload.size() + 2;
+    std::string segment = "\xFF\xE1";
+    segment += static_cast<char>(length >> 8);
+    segment += static_cast<char>(length & 0xFF);
+    return jpeg.substr(0, 2) + segment + payload + jpeg.substr(2);
+}
+
+TEST(Photo, APhonesPortraitIsReadUpright) {
+    const auto original = kDebianFaces / "2008_002470.jpg";
+    if (!std::filesystem::exists(original)) {
+        GTEST_SKIP() << original << " is missing (Debian package libdlib-dev)";
+    }
+    std::ifstream in(original, std::ios::binary);
+    const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    test::TempDir dir;
+    const auto turned = dir.path() / "retrato.jpg";
+    std::ofstream(turned, std::ios::binary) << withOrientation(jpeg, 6);
+    const Photo plain = loadPhoto(original);
+    EXPECT_EQ(plain.exifOrientation, 1);
+    EXPECT_EQ(plain.image.width, 500);
+    EXPECT_EQ(plain.image.height, 332);
+    const Photo upright = loadPhoto(turned);
+    EXPECT_EQ(upright.exifOrientation, 6);
+    ASSERT_EQ(upright.image.width, 332);
+    ASSERT_EQ(upright.image.height, 500);
+    // the same decoded pixels, turned: the stored top-left is now the top-right
+    EXPECT_EQ(std::memcmp(upright.image.at(331, 0), plain.image.at(0, 0), 4), 0);
+    EXPECT_EQ(std::memcmp(upright.image.at(0, 499), plain.image.at(499, 331), 4), 0);
+}
+
+TEST(Photo, RefusesWhatIsNotAPhotoNamingTheFile) {
+    test::TempDir dir;
+    const auto text = dir.path() / "notas.jpg";
+    std::ofstream(text) << "isto não é uma foto\n";
+    try {
+        loadPhoto(text);
+        FAIL() << "a text file was read as a photo";
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("notas.jpg"));
+        EXPECT_THAT(e.what(), HasSubstr("JPEG or PNG expected"));
+    }
+    EXPECT_THROW(loadPhoto(dir.path() / "nada.jpg"), core::InputError);
+    EXPECT_THROW(loadPhoto(dir.path()), core::InputError) << "a folder";
+}
+
+TEST(Photo, ReadsAPortraitPng) {
+    const auto file = std::filesystem::path(ROSTO_SHARED_TESTDATA_DIR) / "faces/luciano.png";
+    if (!std::filesystem::exists(file)) {
+        GTEST_SKIP() << file << " is missing (../shared/testdata)";
+    }
+    const Photo photo = loadPhoto(file);
+    EXPECT_EQ(photo.image.width, 400);
+    EXPECT_EQ(photo.image.height, 400);
+    EXPECT_EQ(photo.exifOrientation, 1);
+}
+
+}  // namespace
+}  // namespace rosto::ui

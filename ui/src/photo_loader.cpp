@@ -1,0 +1,105 @@
+// Photos: SDL2_image decodes, libexif reads the orientation tag.
+
+#include <SDL.h>
+#include <SDL_image.h>
+#include <libexif/exif-data.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
+#include "rosto/ui/photo.hpp"
+
+namespace rosto::ui {
+
+namespace {
+
+constexpr size_t kMaxPhotoBytes = 64u << 20;
+constexpr long long kMaxPixels = 64'000'000;
+
+// The orientation tag of the EXIF block in `bytes` (a JPEG's APP1), 1 without one.
+int exifOrientationOf(const std::string& bytes) {
+    std::unique_ptr<ExifData, decltype(&exif_data_unref)> exif(
+        exif_data_new_from_data(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                static_cast<unsigned int>(bytes.size())),
+        exif_data_unref);
+    if (!exif) {
+        return 1;
+    }
+    ExifEntry* entry = exif_data_get_entry(exif.get(), EXIF_TAG_ORIENTATION);
+    if (entry == nullptr || entry->format != EXIF_FORMAT_SHORT || entry->components < 1) {
+        return 1;
+    }
+    const int value = exif_get_short(entry->data, exif_data_get_byte_order(exif.get()));
+    return value >= 1 && value <= 8 ? value : 1;
+}
+
+}  // namespace
+
+synth::RgbaImage uprightByExif(const synth::RgbaImage& in, int orientation) {
+    if (orientation < 2 || orientation > 8) {
+        return in;
+    }
+    // Each tag as a transpose, then mirrors along the stored image's axes (TIFF 6.0, tag 274).
+    struct Turn {
+        bool transpose, mirrorX, mirrorY;
+    };
+    static constexpr Turn kTurns[9] = {{},
+                                       {false, false, false},  // 1: as stored
+                                       {false, true, false},   // 2: mirrored
+                                       {false, true, true},    // 3: upside down
+                                       {false, false, true},   // 4: mirrored, upside down
+                                       {true, false, false},   // 5: transposed
+                                       {true, false, true},    // 6: turn 90° clockwise
+                                       {true, true, true},     // 7: transversed
+                                       {true, true, false}};   // 8: turn 90° anticlockwise
+    const Turn turn = kTurns[orientation];
+    synth::RgbaImage out(turn.transpose ? in.height : in.width,
+                         turn.transpose ? in.width : in.height);
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            const int u = turn.transpose ? y : x;
+            const int v = turn.transpose ? x : y;
+            std::memcpy(
+                out.at(x, y),
+                in.at(turn.mirrorX ? in.width - 1 - u : u, turn.mirrorY ? in.height - 1 - v : v),
+                4);
+        }
+    }
+    return out;
+}
+
+Photo loadPhoto(const std::filesystem::path& file) {
+    const std::string bytes = core::readFile(file, kMaxPhotoBytes);
+    SDL_RWops* rw = SDL_RWFromConstMem(bytes.data(), static_cast<int>(bytes.size()));
+    SDL_Surface* decoded = rw != nullptr ? IMG_Load_RW(rw, 1) : nullptr;
+    if (decoded == nullptr) {
+        throw core::InputError(
+            file.string(), 0,
+            std::string("not a photo that can be read (JPEG or PNG expected): ") + IMG_GetError());
+    }
+    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> owned(decoded, SDL_FreeSurface);
+    if (static_cast<long long>(decoded->w) * decoded->h > kMaxPixels) {
+        throw core::InputError(file.string(), 0,
+                               "the photo is " + std::to_string(decoded->w) + "x" +
+                                   std::to_string(decoded->h) + "; at most 64 megapixels are read");
+    }
+    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> rgba(
+        SDL_ConvertSurfaceFormat(decoded, SDL_PIXELFORMAT_ABGR8888, 0), SDL_FreeSurface);
+    if (!rgba) {
+        throw core::InputError(file.string(), 0, std::string("cannot convert: ") + SDL_GetError());
+    }
+    synth::RgbaImage image(rgba->w, rgba->h);
+    for (int y = 0; y < rgba->h; ++y) {
+        std::memcpy(image.at(0, y), static_cast<const uint8_t*>(rgba->pixels) + y * rgba->pitch,
+                    static_cast<size_t>(rgba->w) * 4);
+    }
+    Photo photo;
+    photo.exifOrientation = exifOrientationOf(bytes);
+    photo.image = uprightByExif(image, photo.exifOrientation);
+    return photo;
+}
+
+}  // namespace rosto::ui
