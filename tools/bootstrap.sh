@@ -52,7 +52,9 @@ if [[ $mode == demo ]]; then
     echo "           saves it as $out/kiosk.mp4 (picture and sound), with a screenshot of each"
     echo "           screen in $out/screens/"
     status=0
-    for driver in offscreen dummy; do  # offscreen needs EGL; dummy draws in software
+    # SDL's dummy driver draws with its software renderer: no GPU or EGL needed, and reading the
+    # screen back for the recording costs a copy; offscreen (EGL) is the fallback.
+    for driver in dummy offscreen; do
         status=0
         SDL_VIDEODRIVER=$driver build/bin/rosto kiosk --script "$script" --demo --passes 1 \
             --windowed 1920x1080 --run-for 900 --record "$out/kiosk.mp4" \
