@@ -37,15 +37,21 @@ void finishRead(png_image& image, const std::filesystem::path& path, void* buffe
     }
 }
 
-template <typename Image>
-void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32 format,
-                bool fast) {
+// libpng's description of an image `width` x `height` in `format`, to write.
+png_image describe(int width, int height, png_uint_32 format) {
     png_image image;
     std::memset(&image, 0, sizeof image);
     image.version = PNG_IMAGE_VERSION;
-    image.width = static_cast<png_uint_32>(img.width);
-    image.height = static_cast<png_uint_32>(img.height);
+    image.width = static_cast<png_uint_32>(width);
+    image.height = static_cast<png_uint_32>(height);
     image.format = format;
+    return image;
+}
+
+template <typename Image>
+void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32 format,
+                bool fast) {
+    png_image image = describe(img.width, img.height, format);
     image.flags = fast ? PNG_IMAGE_FLAG_FAST : 0;
     core::AtomicFile file(path);
     if (!png_image_write_to_file(&image, file.temporary().c_str(), 0, img.pixels.data(), 0,
@@ -101,6 +107,20 @@ void writePng(const std::filesystem::path& path, const RgbaImage& image,
                           image.pixels.begin() + static_cast<long>(i) + 3);
     }
     writeImage(path, rgb, PNG_FORMAT_RGB, false);
+}
+
+std::string encodePng(const RgbaImage& img) {
+    png_image image = describe(img.width, img.height, PNG_FORMAT_RGBA);
+    png_alloc_size_t size = 0;  // asked first, then written
+    if (!png_image_write_to_memory(&image, nullptr, &size, 0, img.pixels.data(), 0, nullptr)) {
+        throw std::runtime_error(std::string("cannot encode a PNG: ") + image.message);
+    }
+    std::string bytes(size, '\0');
+    if (!png_image_write_to_memory(&image, bytes.data(), &size, 0, img.pixels.data(), 0, nullptr)) {
+        throw std::runtime_error(std::string("cannot encode a PNG: ") + image.message);
+    }
+    bytes.resize(size);
+    return bytes;
 }
 
 void writePng(const std::filesystem::path& path, const GreyImage& image) {

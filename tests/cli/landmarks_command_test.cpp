@@ -1,10 +1,11 @@
-// rosto landmarks on Debian's face photos: the table a photographer or another tool reads.
+// rosto landmarks on Debian's face photos, and rosto capture-guide: what a photographer reads.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "rosto/synth/png_io.hpp"
@@ -65,6 +66,27 @@ TEST(Landmarks, APhotoWithoutAFaceIsNamedAndTheStatusSaysSo) {
     EXPECT_THAT(r.err, HasSubstr("parede.png: no face found"));
     EXPECT_THAT(r.err, HasSubstr("1 of 2 photos have no face"));
     EXPECT_THAT(r.out, HasSubstr(photo.string() + "\t68\t"));
+}
+
+// The session guide as a table on standard output, or a printable page with the built-in
+// presenter's mouths as the examples.
+TEST(CaptureGuide, PrintsTheTableAndWritesThePage) {
+    const auto text = run({"capture-guide"});
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_THAT(text.out, HasSubstr("foto\tvisema\tdiga\tsegure\n"));
+    EXPECT_THAT(text.out, HasSubstr("03.jpg\tp2\tupu\to p de 'upu'"));
+    test::TempDir dir;
+    const auto page = dir.path() / "guia.html";
+    const auto html = run({"capture-guide", "--html", page.string()});
+    ASSERT_EQ(html.status, 0) << html.err;
+    std::ifstream in(page);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(bytes, HasSubstr("<h1>Sessão de fotos para um apresentador</h1>"));
+    size_t images = 0;
+    for (size_t at = bytes.find("<img"); at != std::string::npos; at = bytes.find("<img", at + 1)) {
+        ++images;
+    }
+    EXPECT_EQ(images, 34u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "rosto/synth/phone_symbol.hpp"
 #include "support/pitch.hpp"
 #include "support/speech.hpp"
+#include "support/tables.hpp"
 
 #include <cmath>
 #include <set>
@@ -24,9 +25,7 @@ namespace {
 using ::testing::HasSubstr;
 
 const synth::PhoneticTables& tables() {
-    static const synth::PhoneticTables t = synth::PhoneticTables::load(
-        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
-    return t;
+    return test::shippedTables();
 }
 
 std::vector<std::string> symbolsOf(const synth::Utterance& u) {

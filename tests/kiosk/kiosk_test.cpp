@@ -19,6 +19,7 @@
 #include "rosto/ui/layout.hpp"
 #include "support/quiet_audio.hpp"
 #include "support/speech.hpp"
+#include "support/tables.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::kiosk {
@@ -43,9 +44,7 @@ class TestAudio : public playback::WallClockAudio {
 };
 
 const synth::PhoneticTables& tables() {
-    static const synth::PhoneticTables t = synth::PhoneticTables::load(
-        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
-    return t;
+    return test::shippedTables();
 }
 
 const synth::ImageBase& presenter() {

@@ -37,6 +37,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addDialogueCommand(app, io);
     addKioskCommand(app, io);
     addLandmarksCommand(app, io);
+    addCaptureGuideCommand(app, io);
     app.add_subcommand("version", "print the version")->callback([&io] {
         io.out << "rosto " << kVersion << '\n';
     });

@@ -20,5 +20,6 @@ void addCheckScriptCommand(CLI::App& app, const Io& io);    // dialogue_commands
 void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands.cpp
 void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
 void addLandmarksCommand(CLI::App& app, const Io& io);      // landmarks_command.cpp
+void addCaptureGuideCommand(CLI::App& app, const Io& io);   // capture_guide_command.cpp
 
 }  // namespace rosto::cli

@@ -3,6 +3,7 @@
 // The one adapter between synth and an image file format (libpng's simplified API).
 
 #include <filesystem>
+#include <string>
 
 #include "rosto/synth/image.hpp"
 
@@ -20,5 +21,7 @@ enum class PngCompression { Small, Fast };
 void writePng(const std::filesystem::path& path, const RgbaImage& image,
               PngCompression compression = PngCompression::Small);
 void writePng(const std::filesystem::path& path, const GreyImage& image);
+// The PNG file's bytes, in memory (for pages that carry their pictures inline).
+std::string encodePng(const RgbaImage& image);
 
 }  // namespace rosto::synth
