@@ -116,6 +116,44 @@ TEST(Photo, RefusesWhatIsNotAPhotoNamingTheFile) {
     EXPECT_THROW(loadPhoto(dir.path()), core::InputError) << "a folder";
 }
 
+// A file that claims a huge size is refused from its header, before the decoder allocates.
+TEST(Photo, RefusesAHugeDeclaredSizeBeforeDecoding) {
+    test::TempDir dir;
+    const auto file = dir.path() / "enorme.png";
+    std::string png("\x89PNG\r\n\x1a\n", 8);
+    png += std::string("\0\0\0\x0dIHDR", 8);
+    png += std::string("\0\0\x4e\x20\0\0\x4e\x20", 8);  // 20000 x 20000
+    png += std::string("\x08\x06\0\0\0", 5) + std::string(4, '\0');
+    std::ofstream(file, std::ios::binary) << png;
+    try {
+        loadPhoto(file);
+        FAIL() << "a 400-megapixel claim was decoded";
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("enorme.png"));
+        EXPECT_THAT(e.what(), HasSubstr("20000x20000"));
+    }
+}
+
+TEST(Photo, RefusesAHugeDeclaredJpegBeforeDecoding) {
+    const auto original = kDebianFaces / "2008_002470.jpg";
+    if (!std::filesystem::exists(original)) {
+        GTEST_SKIP() << original << " is missing (Debian package libdlib-dev)";
+    }
+    std::ifstream in(original, std::ios::binary);
+    std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t frame = jpeg.find("\xFF\xC0");  // baseline start of frame
+    ASSERT_NE(frame, std::string::npos);
+    jpeg.replace(frame + 5, 4, "\x4e\x20\x4e\x20");  // height, width: 20000
+    test::TempDir dir;
+    std::ofstream(dir.path() / "enorme.jpg", std::ios::binary) << jpeg;
+    try {
+        loadPhoto(dir.path() / "enorme.jpg");
+        FAIL() << "a 400-megapixel JPEG was decoded";
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("20000x20000"));
+    }
+}
+
 TEST(Photo, ReadsAPortraitPng) {
     const auto file = std::filesystem::path(ROSTO_SHARED_TESTDATA_DIR) / "faces/luciano.png";
     if (!std::filesystem::exists(file)) {
