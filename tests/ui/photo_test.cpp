@@ -113,6 +113,18 @@ TEST(Photo, RefusesWhatIsNotAPhotoNamingTheFile) {
         EXPECT_THAT(e.what(), HasSubstr("JPEG or PNG expected"));
     }
     EXPECT_THROW(loadPhoto(dir.path() / "nada.jpg"), core::InputError);
+    // a 1x1 BMP that SDL2_image could decode: not a format whose size is checked first
+    std::string bmp = "BM";
+    const auto le32 = [](uint32_t v) {
+        return std::string{static_cast<char>(v & 0xFF), static_cast<char>((v >> 8) & 0xFF),
+                           static_cast<char>((v >> 16) & 0xFF), static_cast<char>(v >> 24)};
+    };
+    bmp += le32(58) + le32(0) + le32(54);  // file size, reserved, offset
+    bmp += le32(40) + le32(1) + le32(1) + std::string("\1\0\x18\0", 4);  // 1x1, 24 bit
+    bmp += le32(0) + le32(4) + le32(2835) + le32(2835) + le32(0) + le32(0);
+    bmp += std::string("\x10\x20\x30\0", 4);
+    std::ofstream(dir.path() / "foto.bmp", std::ios::binary) << bmp;
+    EXPECT_THROW(loadPhoto(dir.path() / "foto.bmp"), core::InputError);
     EXPECT_THROW(loadPhoto(dir.path()), core::InputError) << "a folder";
 }
 

@@ -101,6 +101,10 @@ synth::RgbaImage uprightByExif(const synth::RgbaImage& in, int orientation) {
 Photo loadPhoto(const std::filesystem::path& file) {
     const std::string bytes = core::readFile(file, kMaxPhotoBytes);
     const auto [declaredW, declaredH] = declaredSize(bytes);
+    if (declaredW <= 0 || declaredH <= 0) {  // other formats are not read: their size is unchecked
+        throw core::InputError(file.string(), 0,
+                               "not a photo that can be read (JPEG or PNG expected)");
+    }
     if (declaredW * declaredH > kMaxPixels) {
         throw core::InputError(file.string(), 0,
                                "the photo says it is " + std::to_string(declaredW) + "x" +

@@ -15,8 +15,9 @@ struct Photo {
     int exifOrientation = 1;  // as stored in the file (1-8; 1 when there is no tag)
 };
 
-// Refuses (core::InputError naming the file) what is not a JPEG or PNG it can decode, files
-// over 64 MB and images over 64 megapixels.
+// Refuses (core::InputError naming the file) what is not a JPEG or PNG it can decode (other
+// formats SDL2_image knows are refused too), files over 64 MB and images over 64 megapixels
+// (checked from the file's header, before decoding).
 Photo loadPhoto(const std::filesystem::path& file);
 
 // `image` turned as EXIF orientation `orientation` says (1-8, the TIFF tag's values: 6 = turn
