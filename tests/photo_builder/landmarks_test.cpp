@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -118,6 +119,72 @@ TEST(Landmarks, MouthPointsOnDebiansMarkedFaces) {
     RecordProperty("mouth_error_mean", std::to_string(mean));
     EXPECT_LT(mean, 0.05);
     EXPECT_LT(worst, 0.15);
+}
+
+// Landmarks placed by hand: a symmetric face, the same turned (nose moved towards one side) and
+// tilted (every point rotated about the face's centre).
+TEST(FacePose, FromTheEyeLineAndTheNosesPlaceBetweenTheJawsSides) {
+    FaceLandmarks face;
+    for (size_t i = 36; i < 42; ++i) {
+        face.points[i] = {60, 100};
+    }
+    for (size_t i = 42; i < 48; ++i) {
+        face.points[i] = {140, 100};
+    }
+    face.points[0] = {0, 110};
+    face.points[16] = {200, 110};
+    face.points[30] = {100, 150};
+    EXPECT_NEAR(estimatePose(face).yawDegrees, 0, 1e-9);
+    EXPECT_NEAR(estimatePose(face).rollDegrees, 0, 1e-9);
+    EXPECT_TRUE(estimatePose(face).frontal());
+    FaceLandmarks turned = face;
+    turned.points[30].x = 150;  // (150 - 50) / 200 = 0.5: asin 30°
+    EXPECT_NEAR(estimatePose(turned).yawDegrees, 30, 1e-6);
+    EXPECT_FALSE(estimatePose(turned).frontal());
+    FaceLandmarks tilted = face;
+    const double a = 15 * 3.14159265358979 / 180;
+    for (auto& p : tilted.points) {
+        const double x = p.x - 100;
+        const double y = p.y - 120;
+        p = {100 + x * std::cos(a) - y * std::sin(a), 120 + x * std::sin(a) + y * std::cos(a)};
+    }
+    EXPECT_NEAR(estimatePose(tilted).rollDegrees, 15, 1e-6);
+    EXPECT_NEAR(estimatePose(tilted).yawDegrees, 0, 1e-6) << "a tilt is not a turn";
+}
+
+// On a real frontal portrait, turned on the photo by 20°: frontal, then not.
+TEST(FacePose, APortraitTiltedOnThePhotoIsNotFrontal) {
+    const auto file = std::filesystem::path(ROSTO_SHARED_TESTDATA_DIR) / "faces/luciano.png";
+    if (!std::filesystem::exists(file) || !std::filesystem::exists(kDefaultModel)) {
+        GTEST_SKIP() << "needs " << file << " (../shared/testdata) and " << kDefaultModel;
+    }
+    const synth::RgbaImage photo = ui::loadPhoto(file).image;
+    const auto upright = detector().detect(photo);
+    ASSERT_EQ(upright.size(), 1u);
+    const FacePose straight = estimatePose(upright[0]);
+    EXPECT_TRUE(straight.frontal()) << straight.yawDegrees << " " << straight.rollDegrees;
+    EXPECT_LT(std::abs(straight.rollDegrees), 5);
+    // the photo turned 20° clockwise about its centre (nearest pixel)
+    synth::RgbaImage rotated(photo.width, photo.height);
+    const double a = 20 * 3.14159265358979 / 180;
+    const double cx = photo.width / 2.0;
+    const double cy = photo.height / 2.0;
+    for (int y = 0; y < photo.height; ++y) {
+        for (int x = 0; x < photo.width; ++x) {
+            const double sx = cx + (x - cx) * std::cos(a) + (y - cy) * std::sin(a);
+            const double sy = cy - (x - cx) * std::sin(a) + (y - cy) * std::cos(a);
+            const int ix = static_cast<int>(std::lround(sx));
+            const int iy = static_cast<int>(std::lround(sy));
+            if (ix >= 0 && iy >= 0 && ix < photo.width && iy < photo.height) {
+                std::memcpy(rotated.at(x, y), photo.at(ix, iy), 4);
+            }
+        }
+    }
+    const auto turned = detector().detect(rotated);
+    ASSERT_EQ(turned.size(), 1u);
+    const FacePose tilted = estimatePose(turned[0]);
+    EXPECT_NEAR(tilted.rollDegrees - straight.rollDegrees, 20, 3);
+    EXPECT_FALSE(tilted.frontal());
 }
 
 TEST(Landmarks, APictureWithoutAFaceHasNone) {

@@ -1,6 +1,7 @@
 // rosto landmarks: the 68 face landmarks of photos, for checking a photo session and for other
 // tools.
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,8 +24,9 @@ void addLandmarksCommand(CLI::App& app, const Io& io) {
     command->footer(
         "Output: file<TAB>point<TAB>x<TAB>y, points 1-68 as in the iBUG 300-W scheme (1-17 jaw, "
         "18-27 brows, 28-36 nose, 37-48 eyes, 49-68 lips), pixels of the upright photo (EXIF "
-        "orientation applied). A photo with several faces gives the largest; one without a "
-        "face is named on standard error and the exit status is 2.");
+        "orientation applied). A photo with several faces gives the largest; a face turned or "
+        "tilted by more than 10° is named on standard error; a photo without a face is named "
+        "there too and the exit status is 2.");
     command->add_option("PHOTO", o->photos, "JPEG or PNG photos")->required();
     command->add_option("--model", o->model, "a dlib 68-point shape predictor")->type_name("FILE");
     command->callback([o, &io] {
@@ -43,6 +45,13 @@ void addLandmarksCommand(CLI::App& app, const Io& io) {
             if (faces.size() > 1) {
                 io.err << "rosto: " << file << ": " << faces.size()
                        << " faces; the largest is given\n";
+            }
+            if (const photo_builder::FacePose pose = photo_builder::estimatePose(faces[0]);
+                !pose.frontal()) {
+                char angles[96];
+                std::snprintf(angles, sizeof angles, "yaw %.0f°, roll %.0f°", pose.yawDegrees,
+                              pose.rollDegrees);
+                io.err << "rosto: " << file << ": the face is not frontal (" << angles << ")\n";
             }
             for (int i = 0; i < photo_builder::kLandmarks; ++i) {
                 const synth::Point2 p = faces[0].points[static_cast<size_t>(i)];

@@ -47,4 +47,16 @@ class LandmarkDetector {
 // measured in.
 double interOcularDistance(const FaceLandmarks& face);
 
+// How far a face is from frontal, estimated from its landmarks alone (no 3-D model): roll is the
+// tilt of the line between the eye centres (positive: the head leans to its left, clockwise on
+// the photo); yaw compares the nose tip's distances to the two sides of the jaw (positive: the
+// face turned towards the photo's right), as asin of their normalised difference — a rough
+// estimate, good for telling a frontal photo from one turned by 10° or more.
+struct FacePose {
+    double yawDegrees = 0;
+    double rollDegrees = 0;
+    bool frontal(double limitDegrees = 10) const;
+};
+FacePose estimatePose(const FaceLandmarks& face);
+
 }  // namespace rosto::photo_builder
