@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -62,7 +60,7 @@ struct Kiosk::Impl {
     void customer(dialogue::Event::Kind kind, const std::string& value, double t);
     void demo(double t);
     void attract(double t);
-    void startReadySpeech(double t);
+    void startReadySpeech();
     void updateFace(double t);
     void compose();
     void screenshotOfScreen();
@@ -108,7 +106,6 @@ struct Kiosk::Impl {
     // the face
     synth::RgbaImage mouth;
     unsigned long mouthVersion = 0;
-    bool mouthShown = false;
 
     ui::Layout layout;
     ui::Frame frame;
@@ -405,7 +402,7 @@ void Kiosk::Impl::attract(double t) {
         t + kInvitationEveryS * std::uniform_real_distribution<double>(0.8, 1.2)(random);
 }
 
-void Kiosk::Impl::startReadySpeech(double t) {
+void Kiosk::Impl::startReadySpeech() {
     if (!pending) {
         return;
     }
@@ -427,7 +424,6 @@ void Kiosk::Impl::startReadySpeech(double t) {
     said = pending->text;
     ++utterances;
     pending.reset();
-    (void)t;
 }
 
 // The mouth on the audio clock while speaking, at rest otherwise; blinks and breath always.
@@ -441,16 +437,13 @@ void Kiosk::Impl::updateFace(double t) {
             poseMs = std::min(player->heardMs() + leadMs, speaking->audioMs());
             renderer.renderMouth(synth::poseAt(track, *base, *poseMs), mouth);
             ++mouthVersion;
-            mouthShown = true;
         }
-    }
-    if (!poseMs) {
-        mouthShown = false;  // the base face's own mouth is the rest pose
     }
     frame.face = &base->face;
     frame.faceVersion = 1;
-    frame.mouth = mouthShown ? ui::FaceLayer{&mouth, mouthVersion, base->cropX, base->cropY}
-                             : ui::FaceLayer{};
+    // without a pose, the base face's own mouth is the rest pose
+    frame.mouth =
+        poseMs ? ui::FaceLayer{&mouth, mouthVersion, base->cropX, base->cropY} : ui::FaceLayer{};
     const bool blink = idle.eyesClosed(t) && !base->eyesClosed.pixels.empty();
     frame.eyes =
         blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
@@ -552,7 +545,7 @@ bool Kiosk::step() {
     }
     k.attract(t);
     k.demo(t);
-    k.startReadySpeech(t);
+    k.startReadySpeech();
     k.updateFace(t);
     k.compose();
     k.display.show(k.frame);
