@@ -59,10 +59,10 @@ bool solve(std::vector<std::vector<double>> m, std::vector<double>& u, std::vect
 
 }  // namespace
 
-std::optional<RbfWarp> RbfWarp::fit(const std::vector<Point2>& from,
-                                    const std::vector<Point2>& to) {
+std::optional<RbfWarp> RbfWarp::fit(const std::vector<Point2>& from, const std::vector<Point2>& to,
+                                    double smoothing) {
     const size_t n = from.size();
-    if (n < 3 || to.size() != n) {
+    if (n < 3 || to.size() != n || !(smoothing >= 0) || !std::isfinite(smoothing)) {
         return std::nullopt;
     }
     RbfWarp w;
@@ -90,6 +90,7 @@ std::optional<RbfWarp> RbfWarp::fit(const std::vector<Point2>& from,
             const double d = distance(from[i], from[j]);
             m[i][j] = std::sqrt(d * d + w.radiusSquared_[j]);
         }
+        m[i][i] += smoothing;
         m[i][n] = 1;
         m[i][n + 1] = from[i].x;
         m[i][n + 2] = from[i].y;

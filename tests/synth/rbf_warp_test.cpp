@@ -75,6 +75,48 @@ TEST(RbfWarp, AffineChangeOfAllAnchorsGivesThatAffineMapEverywhere) {
     }
 }
 
+// Registration fits through detected landmarks, which are noisy: with smoothing the warp stops
+// passing through every point and, for points that differ from an affine map only by noise, stays
+// close to that map; without it, it passes exactly through the noise.
+TEST(RbfWarp, SmoothingTradesExactnessForFollowingTheAffineTrend) {
+    const auto shift = [](Point2 p) { return Point2{p.x * 0.9 + 12, p.y * 0.9 - 5}; };
+    std::vector<Point2> from = kMouth;
+    from.insert(from.end(), {{130, 100}, {190, 100}, {160, 200}, {120, 180}, {200, 182}});
+    std::vector<Point2> to;
+    for (size_t i = 0; i < from.size(); ++i) {
+        const double noise = (i % 2 == 0 ? 1.5 : -1.5);  // ±1.5 px, alternating
+        to.push_back({shift(from[i]).x + noise, shift(from[i]).y - noise});
+    }
+    const auto exact = RbfWarp::fit(from, to);
+    const auto smooth = RbfWarp::fit(from, to, 1e6);
+    ASSERT_TRUE(exact && smooth);
+    double exactOffTrend = 0;
+    double smoothOffTrend = 0;
+    for (const auto& p : from) {
+        const Point2 e = shift(p);
+        exactOffTrend =
+            std::max(exactOffTrend, std::hypot((*exact)(p).x - e.x, (*exact)(p).y - e.y));
+        smoothOffTrend =
+            std::max(smoothOffTrend, std::hypot((*smooth)(p).x - e.x, (*smooth)(p).y - e.y));
+    }
+    EXPECT_NEAR(exactOffTrend, std::hypot(1.5, 1.5), 1e-3);
+    EXPECT_LT(smoothOffTrend, 0.75 * exactOffTrend);
+    // Points that do follow an affine map keep it exactly, smoothing or not.
+    std::vector<Point2> clean;
+    for (const auto& p : from) {
+        clean.push_back(shift(p));
+    }
+    const auto smoothClean = RbfWarp::fit(from, clean, 1e6);
+    ASSERT_TRUE(smoothClean);
+    for (double y = 0; y <= 280; y += 20) {
+        for (double x = 0; x <= 320; x += 20) {
+            EXPECT_NEAR((*smoothClean)({x, y}).x, shift({x, y}).x, 1e-6);
+            EXPECT_NEAR((*smoothClean)({x, y}).y, shift({x, y}).y, 1e-6);
+        }
+    }
+    EXPECT_FALSE(RbfWarp::fit(from, to, -1).has_value());
+}
+
 TEST(RbfWarp, RejectsDegenerateAnchors) {
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {0, 0}, {5, 5}}, {{0, 0}, {1, 1}, {5, 5}}).has_value());
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}})

@@ -15,8 +15,12 @@ class RbfWarp {
     // Fits u(P), v(P) from n >= 3 anchor pairs by solving the (n+3)x(n+3) system (same matrix
     // for both coordinates). Returns nullopt when the anchors are degenerate (duplicates, all on
     // one line), where the system is singular.
+    //
+    // With `smoothing` λ > 0 (pixels) it is added to the diagonal of the radial block: the warp
+    // no longer passes exactly through noisy points (detected landmarks) but bends less; as λ
+    // grows it tends to the least-squares affine map. 0 interpolates exactly (the morph).
     static std::optional<RbfWarp> fit(const std::vector<Point2>& from,
-                                      const std::vector<Point2>& to);
+                                      const std::vector<Point2>& to, double smoothing = 0);
 
     Point2 operator()(Point2 p) const;
 
