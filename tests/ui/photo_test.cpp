@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "rosto/core/error.hpp"
+#include "support/exif.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::ui {
@@ -61,23 +62,6 @@ TEST(Photo, ExifOrientationTurnsThePictureUpright) {
     EXPECT_TRUE(from(uprightByExif(stored, 9), 1, 2, 1, 2)) << "an unknown value: as it is";
 }
 
-// An EXIF APP1 segment with one tag, Orientation, little-endian, put right after the JPEG's SOI
-// marker, as a phone's camera writes it.
-std::string withOrientation(const std::string& jpeg, uint16_t orientation) {
-    std::string tiff = std::string("II*\0", 4) + std::string("\x08\0\0\0", 4);  // IFD at 8
-    tiff += std::string("\x01\0", 2);                                           // one entry
-    tiff += std::string("\x12\x01", 2) + std::string("\x03\0", 2);              // tag 274, SHORT
-    tiff += std::string("\x01\0\0\0", 4);                                       // one value
-    tiff += std::string(1, static_cast<char>(orientation & 0xFF)) + std::string(3, '\0');
-    tiff += std::string(4, '\0');  // no next IFD
-    const std::string payload = std::string("Exif\0\0", 6) + tiff;
-    const size_t length = payload.size() + 2;
-    std::string segment = "\xFF\xE1";
-    segment += static_cast<char>(length >> 8);
-    segment += static_cast<char>(length & 0xFF);
-    return jpeg.substr(0, 2) + segment + payload + jpeg.substr(2);
-}
-
 TEST(Photo, APhonesPortraitIsReadUpright) {
     const auto original = kDebianFaces / "2008_002470.jpg";
     if (!std::filesystem::exists(original)) {
@@ -87,7 +71,7 @@ TEST(Photo, APhonesPortraitIsReadUpright) {
     const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     test::TempDir dir;
     const auto turned = dir.path() / "retrato.jpg";
-    std::ofstream(turned, std::ios::binary) << withOrientation(jpeg, 6);
+    std::ofstream(turned, std::ios::binary) << test::withExifOrientation(jpeg, 6);
     const Photo plain = loadPhoto(original);
     EXPECT_EQ(plain.exifOrientation, 1);
     EXPECT_EQ(plain.image.width, 500);
@@ -99,6 +83,37 @@ TEST(Photo, APhonesPortraitIsReadUpright) {
     // the same decoded pixels, turned: the stored top-left is now the top-right
     EXPECT_EQ(std::memcmp(upright.image.at(331, 0), plain.image.at(0, 0), 4), 0);
     EXPECT_EQ(std::memcmp(upright.image.at(0, 499), plain.image.at(499, 331), 4), 0);
+}
+
+// The report's thumbnails: a JPEG in memory that reads back as the same picture (JPEG is lossy:
+// flat patches come back within a few levels), and with an EXIF tag added, upright.
+TEST(Photo, EncodedJpegReadsBack) {
+    synth::RgbaImage image(64, 48);
+    for (int y = 0; y < 48; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            uint8_t* p = image.at(x, y);
+            p[0] = x < 32 ? 200 : 30, p[1] = y < 24 ? 180 : 60, p[2] = 90, p[3] = 255;
+        }
+    }
+    const std::string jpeg = encodeJpeg(image, 90);
+    ASSERT_GE(jpeg.size(), 4u);
+    EXPECT_EQ(jpeg.substr(0, 2), "\xFF\xD8") << "a JPEG starts with SOI";
+    test::TempDir dir;
+    std::ofstream(dir.path() / "a.jpg", std::ios::binary) << jpeg;
+    std::ofstream(dir.path() / "b.jpg", std::ios::binary) << test::withExifOrientation(jpeg, 6);
+    const Photo back = loadPhoto(dir.path() / "a.jpg");
+    ASSERT_EQ(back.image.width, 64);
+    ASSERT_EQ(back.image.height, 48);
+    for (const auto& [x, y] :
+         {std::pair{8, 8}, std::pair{56, 8}, std::pair{8, 40}, std::pair{56, 40}}) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(back.image.at(x, y)[c], image.at(x, y)[c], 6) << x << "," << y << " " << c;
+        }
+    }
+    const Photo turned = loadPhoto(dir.path() / "b.jpg");
+    EXPECT_EQ(turned.exifOrientation, 6);
+    EXPECT_EQ(turned.image.width, 48);
+    EXPECT_EQ(turned.image.height, 64);
 }
 
 TEST(Photo, RefusesWhatIsNotAPhotoNamingTheFile) {

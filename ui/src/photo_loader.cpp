@@ -4,8 +4,10 @@
 #include <SDL_image.h>
 #include <libexif/exif-data.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -137,6 +139,45 @@ Photo loadPhoto(const std::filesystem::path& file) {
     photo.exifOrientation = exifOrientationOf(bytes);
     photo.image = uprightByExif(image, photo.exifOrientation);
     return photo;
+}
+
+namespace {
+
+// An SDL_RWops that appends what is written to a string (SDL's memory streams have a fixed size).
+size_t appendToString(SDL_RWops* rw, const void* data, size_t size, size_t count) {
+    static_cast<std::string*>(rw->hidden.unknown.data1)
+        ->append(static_cast<const char*>(data), size * count);
+    return count;
+}
+
+}  // namespace
+
+std::string encodeJpeg(const synth::RgbaImage& image, int quality) {
+    if (image.width <= 0 || image.height <= 0) {
+        throw std::invalid_argument("encodeJpeg: empty image");
+    }
+    // SDL reads the pixels in place; the surface never writes to them.
+    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> surface(
+        SDL_CreateRGBSurfaceWithFormatFrom(const_cast<uint8_t*>(image.pixels.data()), image.width,
+                                           image.height, 32, image.width * 4,
+                                           SDL_PIXELFORMAT_ABGR8888),
+        SDL_FreeSurface);
+    std::string bytes;
+    std::unique_ptr<SDL_RWops, decltype(&SDL_FreeRW)> rw(SDL_AllocRW(), SDL_FreeRW);
+    if (!surface || !rw) {
+        throw std::runtime_error(std::string("encodeJpeg: ") + SDL_GetError());
+    }
+    rw->type = SDL_RWOPS_UNKNOWN;
+    rw->hidden.unknown.data1 = &bytes;
+    rw->write = appendToString;
+    rw->size = [](SDL_RWops*) -> Sint64 { return -1; };
+    rw->seek = [](SDL_RWops*, Sint64, int) -> Sint64 { return -1; };
+    rw->read = [](SDL_RWops*, void*, size_t, size_t) -> size_t { return 0; };
+    rw->close = [](SDL_RWops*) { return 0; };
+    if (IMG_SaveJPG_RW(surface.get(), rw.get(), 0, std::clamp(quality, 1, 100)) != 0) {
+        throw std::runtime_error(std::string("encodeJpeg: ") + IMG_GetError());
+    }
+    return bytes;
 }
 
 }  // namespace rosto::ui

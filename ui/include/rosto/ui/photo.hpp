@@ -5,6 +5,7 @@
 // says how to turn it. SDL-free: the photo builder decodes through here.
 
 #include <filesystem>
+#include <string>
 
 #include "rosto/synth/image.hpp"
 
@@ -24,5 +25,9 @@ Photo loadPhoto(const std::filesystem::path& file);
 // 90° clockwise to view, 8 = 90° anticlockwise, 3 = 180°, 2/4/5/7 the mirrored forms);
 // anything else leaves it as it is.
 synth::RgbaImage uprightByExif(const synth::RgbaImage& image, int orientation);
+
+// The JPEG file's bytes (quality 1-100), in memory: thumbnails for pages that carry their
+// pictures inline, far smaller than PNG for photos.
+std::string encodeJpeg(const synth::RgbaImage& image, int quality = 85);
 
 }  // namespace rosto::ui
