@@ -52,7 +52,7 @@ rosto_add_tests(video_export SOURCES video_export_test.cpp
                 LINK rosto_espeak rosto_tts_bridge PkgConfig::FFMPEG_FOR_TESTS)
 rosto_add_tests(presenter SOURCES presenter_test.cpp)
 rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp photo_test.cpp LINK rosto_synth)
-rosto_add_tests(photo_builder SOURCES landmarks_test.cpp capture_guide_test.cpp
+rosto_add_tests(photo_builder SOURCES landmarks_test.cpp capture_guide_test.cpp registration_test.cpp
                 LINK rosto_ui rosto_synth rosto_espeak)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)

@@ -1,7 +1,7 @@
 # The presenter builder: from a photo session to an image base. dlib is linked here and nowhere
 # else, and included in src/dlib_landmarks.cpp only (a slow, memory-hungry translation unit).
 add_library(rosto_photo_builder STATIC src/dlib_landmarks.cpp src/face_pose.cpp
-                                       src/capture_guide.cpp)
+                                       src/capture_guide.cpp src/registration.cpp src/session.cpp)
 target_include_directories(rosto_photo_builder PUBLIC include)
 # Debian's dlib-1.pc lists BLAS and LAPACK as file paths, which CMake would put before the
 # objects that need them; the libraries are named here instead.
