@@ -14,6 +14,13 @@ add_library(rosto_test_support STATIC support/synthetic_base.cpp)
 target_include_directories(rosto_test_support PUBLIC .)
 target_link_libraries(rosto_test_support PUBLIC rosto_synth PRIVATE rosto_warnings)
 
+# Photo sessions made from the shared test portrait, for the photo builder's tests and benchmark.
+add_library(rosto_photo_session_support STATIC support/photo_session.cpp)
+target_include_directories(rosto_photo_session_support PUBLIC .)
+target_compile_definitions(rosto_photo_session_support PUBLIC ${ROSTO_TEST_DEFINITIONS})
+target_link_libraries(rosto_photo_session_support PUBLIC rosto_photo_builder rosto_synth
+                      PRIVATE rosto_warnings)
+
 # rosto_add_tests(LIBRARY SOURCES... [LINK more...]): LIBRARY_tests from tests/LIBRARY/.
 function(rosto_add_tests library)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
@@ -53,7 +60,8 @@ rosto_add_tests(video_export SOURCES video_export_test.cpp
 rosto_add_tests(presenter SOURCES presenter_test.cpp)
 rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp photo_test.cpp LINK rosto_synth)
 rosto_add_tests(photo_builder SOURCES landmarks_test.cpp capture_guide_test.cpp registration_test.cpp
-                LINK rosto_ui rosto_synth rosto_espeak)
+                base_builder_test.cpp session_test.cpp
+                LINK rosto_ui rosto_synth rosto_espeak rosto_photo_session_support)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(kiosk SOURCES kiosk_test.cpp LINK rosto_espeak rosto_ui rosto_synth)

@@ -8,6 +8,7 @@ add_library(rosto_cli STATIC
   src/data_paths.cpp
   src/demo_command.cpp
   src/dialogue_commands.cpp
+  src/build_base_command.cpp
   src/capture_guide_command.cpp
   src/kiosk_command.cpp
   src/landmarks_command.cpp

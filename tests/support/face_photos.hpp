@@ -3,7 +3,9 @@
 // Real-face test material: the shared test portrait when it is there, and photos made from it by
 // known geometric transforms.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 

@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 namespace rosto::test {
@@ -18,7 +20,12 @@ class TempDir {
         std::filesystem::remove_all(path_);
         std::filesystem::create_directories(path_);
     }
+    // ROSTO_KEEP_TEST_DIRS=1 keeps the folders, to look at what a test made.
     ~TempDir() {
+        if (const char* keep = std::getenv("ROSTO_KEEP_TEST_DIRS"); keep && *keep == '1') {
+            std::cerr << "kept: " << path_.string() << "\n";
+            return;
+        }
         std::error_code ec;
         std::filesystem::remove_all(path_, ec);
     }

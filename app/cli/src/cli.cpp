@@ -38,6 +38,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addKioskCommand(app, io);
     addLandmarksCommand(app, io);
     addCaptureGuideCommand(app, io);
+    addBuildBaseCommand(app, io);
     app.add_subcommand("version", "print the version")->callback([&io] {
         io.out << "rosto " << kVersion << '\n';
     });

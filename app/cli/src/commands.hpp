@@ -21,5 +21,6 @@ void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands
 void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
 void addLandmarksCommand(CLI::App& app, const Io& io);      // landmarks_command.cpp
 void addCaptureGuideCommand(CLI::App& app, const Io& io);   // capture_guide_command.cpp
+void addBuildBaseCommand(CLI::App& app, const Io& io);      // build_base_command.cpp
 
 }  // namespace rosto::cli

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "html.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/synth/png_io.hpp"
@@ -55,52 +56,6 @@ std::string logatome(const Consonant& c, int left, int right) {
         letters = c.initial;
     }
     return (left == 0 ? "" : vowelOf(left - 1)) + letters + vowelOf(right);
-}
-
-std::string escapeHtml(const std::string& s) {
-    std::string out;
-    for (const char ch : s) {
-        switch (ch) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += ch;
-        }
-    }
-    return out;
-}
-
-std::string base64(const std::string& bytes) {
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3) {
-        const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                           (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                           static_cast<unsigned char>(bytes[i + 2]);
-        out += digits[v >> 18], out += digits[(v >> 12) & 63], out += digits[(v >> 6) & 63],
-            out += digits[v & 63];
-    }
-    if (i + 1 == bytes.size()) {
-        const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-        out += digits[v >> 18], out += digits[(v >> 12) & 63], out += "==";
-    } else if (i + 2 == bytes.size()) {
-        const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                           (static_cast<unsigned char>(bytes[i + 1]) << 8);
-        out += digits[v >> 18], out += digits[(v >> 12) & 63], out += digits[(v >> 6) & 63],
-            out += '=';
-    }
-    return out;
 }
 
 const char* kInstructions[] = {
@@ -228,7 +183,7 @@ std::string captureGuideHtml(const std::vector<CaptureStep>& steps,
            "tr{page-break-inside:avoid}</style></head><body>\n"
            "<h1>Sessão de fotos para um apresentador</h1>\n<ul>\n";
     for (const char* line : kInstructions) {
-        out << "<li>" << escapeHtml(line) << "</li>\n";
+        out << "<li>" << html::escape(line) << "</li>\n";
     }
     out << "</ul>\n<table><tr><th>foto</th><th>visema</th><th>diga</th><th>segure</th>"
            "<th>como fica</th></tr>\n";
@@ -236,11 +191,11 @@ std::string captureGuideHtml(const std::vector<CaptureStep>& steps,
         const CaptureStep& s = steps[i];
         char file[16];
         std::snprintf(file, sizeof file, "%02d.jpg", s.index);
-        out << "<tr><td>" << file << "</td><td>&lt;" << escapeHtml(s.viseme) << "&gt;</td><td><b>"
-            << escapeHtml(s.word) << "</b></td><td>" << escapeHtml(s.hold) << "</td><td>";
+        out << "<tr><td>" << file << "</td><td>&lt;" << html::escape(s.viseme) << "&gt;</td><td><b>"
+            << html::escape(s.word) << "</b></td><td>" << html::escape(s.hold) << "</td><td>";
         if (i < example.mouths.size()) {
-            out << "<img alt=\"" << escapeHtml(s.viseme) << "\" src=\"data:image/png;base64,"
-                << base64(synth::encodePng(example.mouths[i].image)) << "\">";
+            out << "<img alt=\"" << html::escape(s.viseme) << "\" src=\"data:image/png;base64,"
+                << html::base64(synth::encodePng(example.mouths[i].image)) << "\">";
         }
         out << "</td></tr>\n";
     }

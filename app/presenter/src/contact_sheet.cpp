@@ -3,7 +3,9 @@
 #include "rosto/presenter/contact_sheet.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "cairo_image.hpp"
 #include "rosto/synth/png_io.hpp"
@@ -11,8 +13,43 @@
 
 namespace rosto::presenter {
 
+namespace {
+
+// `text` in lines no wider than `width` at `size` in DejaVu Sans, broken at spaces.
+std::vector<std::string> wrapped(const std::string& text, double width, double size) {
+    std::vector<std::string> lines;
+    if (text.empty()) {
+        return lines;
+    }
+    const Surface scratch = makeSurface(1, 1);
+    const Context cr = makeContext(scratch.get());
+    cairo_select_font_face(cr.get(), "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                           CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr.get(), size);
+    std::string line;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t end = std::min(text.find(' ', start), text.size());
+        const std::string word = text.substr(start, end - start);
+        const std::string candidate = line.empty() ? word : line + " " + word;
+        cairo_text_extents_t extents;
+        cairo_text_extents(cr.get(), candidate.c_str(), &extents);
+        if (extents.x_advance > width && !line.empty()) {
+            lines.push_back(line);
+            line = word;
+        } else {
+            line = candidate;
+        }
+        start = end + 1;
+    }
+    lines.push_back(line);
+    return lines;
+}
+
+}  // namespace
+
 void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables& tables,
-                       const std::filesystem::path& file) {
+                       const std::filesystem::path& file, const ContactSheetOptions& options) {
     const int count = static_cast<int>(tables.visemes().size());
     const int columns = 7;
     const int rows = (count + columns - 1) / columns;
@@ -30,7 +67,10 @@ void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables
     const double gap = 10;
     const double titleH = 46;
     const int width = static_cast<int>(columns * (cellW + gap) + gap);
-    const int height = static_cast<int>(titleH + rows * (cellH + labelH + gap) + gap);
+    const double noteSize = 15;
+    const std::vector<std::string> noteLines = wrapped(options.note, width - 2 * gap, noteSize);
+    const int height = static_cast<int>(titleH + rows * (cellH + labelH + gap) + gap +
+                                        static_cast<double>(noteLines.size()) * noteSize * 1.4);
 
     const Surface sheet = makeSurface(width, height);
     const Context cr = makeContext(sheet.get());
@@ -62,6 +102,24 @@ void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables
         cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_GOOD);
         cairo_paint(cr.get());
         cairo_restore(cr.get());
+        if (options.anchors) {
+            for (size_t a = 0; a < base.mouths[v].anchors.size(); ++a) {
+                const synth::Point2 p = base.mouths[v].anchors[a];
+                const bool method = a < base.anchorNames.size() &&
+                                    base.anchorNames[a].size() == 2 &&
+                                    base.anchorNames[a][0] == 'P';
+                const bool border = a < base.anchorNames.size() && base.anchorNames[a][0] == 'E';
+                if (border) {
+                    continue;  // fixed on the crop's edge: the same in every cell
+                }
+                cairo_set_source_rgb(cr.get(), method ? 0.85 : 0.1, method ? 0.1 : 0.35,
+                                     method ? 0.1 : 0.9);
+                cairo_arc(cr.get(), x + (p.x + base.cropX - regionX) * scale,
+                          y + (p.y + base.cropY - regionY) * scale, method ? 3.2 : 2.2, 0,
+                          2 * M_PI);
+                cairo_fill(cr.get());
+            }
+        }
         const auto& viseme = tables.visemes()[v];
         const std::string label =
             std::to_string(viseme.index) + "  " +
@@ -70,6 +128,14 @@ void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables
         cairo_set_font_size(cr.get(), 18);
         cairo_move_to(cr.get(), x + 4, y + cellH + 24);
         cairo_show_text(cr.get(), label.c_str());
+    }
+    cairo_set_source_rgb(cr.get(), 0.1, 0.1, 0.1);
+    cairo_set_font_size(cr.get(), noteSize);
+    double noteY = titleH + rows * (cellH + labelH + gap) + noteSize;
+    for (const auto& line : noteLines) {
+        cairo_move_to(cr.get(), gap, noteY);
+        cairo_show_text(cr.get(), line.c_str());
+        noteY += noteSize * 1.4;
     }
     synth::writePng(file, toImage(sheet.get()));
 }

@@ -75,4 +75,14 @@ std::string reportText(const BuildReport& report);
 std::string reportHtml(const BuildReport& report, const synth::ImageBase& base,
                        const synth::PhoneticTables& tables);
 
+// Refuses (core::InputError) an output folder that exists and is not empty, unless `force` and
+// it is an image base; a file in its place always. Called before the build, and again by
+// writeBuild.
+void checkOutputFolder(const std::filesystem::path& out, bool force);
+
+// The base, contact-sheet.png (the crops with their anchors, the consent printed) and
+// report.txt / report.html into `out`, by way of a temporary folder renamed at the end.
+void writeBuild(const BuildResult& result, const synth::PhoneticTables& tables,
+                const std::filesystem::path& out, bool force);
+
 }  // namespace rosto::photo_builder

@@ -1,0 +1,110 @@
+// rosto build-base: a photo session of a real person into an image base, with a report.
+
+#include <ctime>
+#include <memory>
+
+#include "commands.hpp"
+#include "data_paths.hpp"
+#include "rosto/cli/version.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
+#include "rosto/photo_builder/base_builder.hpp"
+
+namespace rosto::cli {
+
+namespace {
+
+std::string today() {
+    const std::time_t now = std::time(nullptr);
+    char text[16];
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    std::strftime(text, sizeof text, "%Y-%m-%d", &tm);
+    return text;
+}
+
+}  // namespace
+
+void addBuildBaseCommand(CLI::App& app, const Io& io) {
+    struct Options {
+        std::string photos;
+        std::string out;
+        std::string name;
+        std::string consent;
+        std::string points;
+        std::string model;
+        std::string tables;
+        bool force = false;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "build-base", "build an image base from a photo session of a real person");
+    command->footer(
+        "PHOTOS_DIR holds base.jpg (the neutral face, mouth closed) and one photo per viseme: "
+        "01.jpg-34.jpg or the visemes' names (p1.jpg, ʃ2.jpg…), JPEG or PNG, or a photos.txt "
+        "saying which is which (rosto capture-guide says what to shoot). The folder OUT gets the "
+        "base (load it with --base), contact-sheet.png and report.txt / report.html. A build with "
+        "errors writes nothing, prints the report and exits with status 2.");
+    command->add_option("PHOTOS_DIR", o->photos, "the session's photos")->required();
+    command->add_option("--out", o->out, "the image base folder to create")
+        ->type_name("DIR")
+        ->required();
+    command->add_option("--name", o->name, "the presenter's name (default: the folder's name)");
+    command
+        ->add_option("--consent", o->consent,
+                     "who agreed to the use of their face, when, for what (required: LGPD)")
+        ->type_name("TEXT");
+    command
+        ->add_option("--points", o->points,
+                     "hand-marked landmarks for photos where detection fails (rosto landmarks' "
+                     "format)")
+        ->type_name("FILE");
+    command->add_option("--model", o->model, "a dlib 68-point shape predictor")->type_name("FILE");
+    command->add_flag("--force", o->force, "replace an existing image base in OUT");
+    addTablesOption(*command, o->tables);
+    command->callback([o, &io] {
+        const synth::PhoneticTables tables = loadTables(o->tables);
+        photo_builder::BuildOptions options;
+        options.consent = o->consent;
+        if (core::text::trim(options.consent).empty()) {
+            throw core::InputError(
+                "build-base: --consent is required: a real person's face is personal data "
+                "(biometric data is sensitive under the LGPD). Say who agreed, when and for what "
+                "use, e.g. --consent \"Maria Silva, 2026-12-01, atendente virtual dos terminais "
+                "do Banco X\"");
+        }
+        photo_builder::checkOutputFolder(o->out, o->force);
+        const photo_builder::PhotoSession session = photo_builder::readSession(o->photos, tables);
+        if (!o->points.empty()) {
+            options.handPoints = photo_builder::readHandPoints(o->points);
+        }
+        const auto folder = std::filesystem::absolute(o->photos).lexically_normal();
+        options.name = !o->name.empty() ? o->name
+                                        : (folder.has_filename() ? folder.filename()
+                                                                 : folder.parent_path().filename())
+                                              .string();
+        options.source = "photos in " + folder.string() + ", built by rosto build-base " +
+                         std::string(kVersion) + " on " + today();
+        const synth::ImageBase expected = loadBase("", tables);
+        options.expectedShapes = &expected;
+        const photo_builder::LandmarkDetector detector(
+            o->model.empty() ? photo_builder::kDefaultModel : std::filesystem::path(o->model));
+        const photo_builder::BuildResult result =
+            photo_builder::buildBase(session, options, detector, tables);
+        const std::string report = photo_builder::reportText(result.report);
+        if (result.report.failed()) {
+            io.err << report;
+            throw core::InputError(
+                "build-base: not built (" +
+                std::to_string(result.report.count(photo_builder::Severity::Error)) +
+                " errors in the report above); nothing was written");
+        }
+        photo_builder::writeBuild(result, tables, o->out, o->force);
+        io.out << report << "\nimage base written to " << o->out << " (face "
+               << result.base.face.width << "x" << result.base.face.height << ", mouth crop "
+               << result.base.cropWidth() << "x" << result.base.cropHeight()
+               << "); look at contact-sheet.png and report.html there\n";
+    });
+}
+
+}  // namespace rosto::cli

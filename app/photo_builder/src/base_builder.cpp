@@ -1,0 +1,491 @@
+// The build: observe every photo (landmarks, pose), register the viseme photos onto the base
+// face, then cut, match and check the mouths together (the crop and the mask must cover all).
+
+#include "rosto/photo_builder/base_builder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "face_geometry.hpp"
+#include "photo_ops.hpp"
+#include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
+#include "rosto/photo_builder/registration.hpp"
+#include "rosto/synth/mask.hpp"
+#include "rosto/ui/photo.hpp"
+
+namespace rosto::photo_builder {
+
+bool BuildReport::failed() const {
+    return count(Severity::Error) > 0;
+}
+
+int BuildReport::count(Severity severity) const {
+    int n = 0;
+    for (const auto& f : general) {
+        n += f.severity == severity;
+    }
+    for (const auto& p : photos) {
+        for (const auto& f : p.findings) {
+            n += f.severity == severity;
+        }
+    }
+    return n;
+}
+
+namespace {
+
+using synth::Point2;
+
+constexpr int kThumbnailHeight = 160;
+// The mask: fully visible up to this far (in eye distances) around lips and lower jaw of every
+// photo, fading out over the next band.
+constexpr double kInnerMargin = 0.08;
+constexpr double kFadeBand = 0.25;
+
+std::string format(const char* pattern, double a, double b = 0, double c = 0) {
+    char text[160];
+    std::snprintf(text, sizeof text, pattern, a, b, c);
+    return text;
+}
+
+void add(PhotoReport& r, Severity s, std::string text) {
+    r.findings.push_back({s, std::move(text)});
+}
+
+// "1-17, 49, 61-68"
+std::string pointList(const std::vector<int>& points) {
+    std::string out;
+    for (size_t i = 0; i < points.size();) {
+        size_t j = i;
+        while (j + 1 < points.size() && points[j + 1] == points[j] + 1) {
+            ++j;
+        }
+        out += (out.empty() ? "" : ", ") + std::to_string(points[i]) +
+               (j > i ? "-" + std::to_string(points[j]) : "");
+        i = j + 1;
+    }
+    return out;
+}
+
+struct Observed {
+    PhotoReport report;
+    std::optional<Landmarks> points;  // in `image` coordinates
+    synth::RgbaImage image;           // the upright photo, reduced by `factor`
+    int factor = 1;
+};
+
+// Reads a photo, finds its landmarks (or takes the hand-marked ones) and reduces it so that its
+// eyes are `targetIod` apart (or, for the base face, at most options.maxInterOcular).
+Observed observe(const std::filesystem::path& file, const std::string& role, double targetIod,
+                 const BuildOptions& options, const LandmarkDetector& detector) {
+    Observed o;
+    PhotoReport& r = o.report;
+    r.file = file.filename().string();
+    r.role = role;
+    ui::Photo photo;
+    try {
+        photo = ui::loadPhoto(file);
+    } catch (const core::InputError& e) {
+        add(r, Severity::Error, e.detail());
+        return o;
+    }
+    r.width = photo.image.width;
+    r.height = photo.image.height;
+    r.exifOrientation = photo.exifOrientation;
+    if (photo.exifOrientation != 1) {
+        add(r, Severity::Note,
+            "EXIF orientation " + std::to_string(photo.exifOrientation) + ": turned upright");
+    }
+    r.thumbnail = ops::shrink(
+        photo.image, std::max(1, (photo.image.height + kThumbnailHeight - 1) / kThumbnailHeight));
+    const auto faces = detector.detect(photo.image);
+    r.faces = static_cast<int>(faces.size());
+    if (!faces.empty()) {
+        o.points = faces[0].points;
+    }
+    if (faces.size() > 1) {
+        add(r, Severity::Warning,
+            std::to_string(faces.size()) + " faces; the largest is used (one person per photo)");
+    }
+    const auto hand = options.handPoints.find(r.file);
+    if (hand != options.handPoints.end()) {
+        std::vector<int> missing;
+        int given = 0;
+        for (size_t i = 0; i < hand->second.size(); ++i) {
+            given += hand->second[i].has_value();
+            if (!hand->second[i]) {
+                missing.push_back(static_cast<int>(i) + 1);
+            }
+        }
+        if (!o.points && !missing.empty()) {
+            add(r, Severity::Error,
+                "no face found, and the hand-marked points lack point" +
+                    std::string(missing.size() == 1 ? " " : "s ") + pointList(missing) +
+                    " (without a face all 68 are needed)");
+        } else {
+            Landmarks points = o.points.value_or(Landmarks{});
+            for (size_t i = 0; i < points.size(); ++i) {
+                if (hand->second[i]) {
+                    points[i] = *hand->second[i];
+                }
+            }
+            o.points = points;
+            r.handPoints = true;
+            add(r, Severity::Note,
+                std::to_string(given) + " of the 68 points marked by hand (--points)");
+        }
+    } else if (!o.points) {
+        add(r, Severity::Error,
+            "no face found: the face must be frontal, lit and in focus; or mark its 68 points by "
+            "hand (--points, in the format rosto landmarks prints)");
+    }
+    if (!o.points) {
+        return o;
+    }
+    FaceLandmarks located;
+    located.points = *o.points;
+    r.pose = estimatePose(located);
+    if (!r.pose.frontal()) {
+        add(r, Severity::Warning,
+            format("the face is not frontal (yaw %.0f°, roll %.0f°; at most 10° each): the "
+                   "camera straight in front, the head upright",
+                   r.pose.yawDegrees, r.pose.rollDegrees));
+    }
+    const double iod = geometry::interOcular(*o.points);
+    if (!(iod >= 8)) {
+        add(r, Severity::Error,
+            format("the eyes are %.1f px apart: the face is far too small", iod));
+        o.points.reset();
+        return o;
+    }
+    o.factor = targetIod > 0
+                   ? std::max(1, static_cast<int>(std::lround(iod / targetIod)))
+                   : std::max(1, static_cast<int>(std::ceil(iod / options.maxInterOcular)));
+    o.image = ops::shrink(photo.image, o.factor);
+    for (auto& p : *o.points) {
+        p = ops::shrunkPoint(p, o.factor);
+    }
+    return o;
+}
+
+struct Box {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
+Box clampedBox(double x0, double y0, double x1, double y1, int width, int height) {
+    Box b;
+    b.x = std::clamp(static_cast<int>(std::floor(x0)), 0, width - 1);
+    b.y = std::clamp(static_cast<int>(std::floor(y0)), 0, height - 1);
+    b.w = std::clamp(static_cast<int>(std::ceil(x1)), b.x + 1, width) - b.x;
+    b.h = std::clamp(static_cast<int>(std::ceil(y1)), b.y + 1, height) - b.y;
+    return b;
+}
+
+// A viseme photo once registered: its mouth region in base-face pixels and its landmarks there.
+struct Registered {
+    synth::RgbaImage region;  // the working region of the base face
+    Landmarks points{};
+    bool ok = false;
+};
+
+// The shape the mislabelling check compares: lip opening, mouth width and chin drop, from
+// P1-P5, in units of the rest pose's mouth width.
+std::array<double, 3> shapeOf(const std::vector<Point2>& a, double restWidth) {
+    return {(a[1].y - a[0].y) / restWidth, (a[3].x - a[2].x) / restWidth,
+            (a[4].y - a[0].y) / restWidth};
+}
+
+double shapeDistance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+void checkShapes(const synth::ImageBase& built, const synth::ImageBase& expected,
+                 const synth::PhoneticTables& tables, std::vector<PhotoReport>& photos) {
+    const auto rest = static_cast<size_t>(tables.restViseme());
+    const auto width = [](const synth::MouthImage& m) { return m.anchors[3].x - m.anchors[2].x; };
+    const double builtRest = width(built.mouths[rest]);
+    const double expectedRest = width(expected.mouths[rest]);
+    if (!(builtRest > 0) || !(expectedRest > 0) || expected.mouths.size() != built.mouths.size()) {
+        return;
+    }
+    const size_t n = built.mouths.size();
+    for (size_t v = 0; v < n; ++v) {
+        const auto mine = shapeOf(built.mouths[v].anchors, builtRest);
+        size_t nearest = v;
+        double nearestDistance = 1e9;
+        for (size_t u = 0; u < n; ++u) {
+            const double d = shapeDistance(mine, shapeOf(built.mouths[u].anchors, builtRest));
+            if (u != v && d < nearestDistance) {
+                nearest = u;
+                nearestDistance = d;
+            }
+        }
+        const double shouldDiffer =
+            shapeDistance(shapeOf(expected.mouths[v].anchors, expectedRest),
+                          shapeOf(expected.mouths[nearest].anchors, expectedRest));
+        if (nearestDistance < 0.06 && shouldDiffer > 0.25) {
+            add(photos[v + 1], Severity::Warning,
+                "the mouth looks like the one in " + photos[nearest + 1].file + " (" +
+                    photos[nearest + 1].role + "): " +
+                    format("shapes %.2f apart, where they should differ by about %.2f",
+                           nearestDistance, shouldDiffer) +
+                    ": mislabelled, or a missed shot?");
+        }
+    }
+}
+
+}  // namespace
+
+BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
+                      const LandmarkDetector& detector, const synth::PhoneticTables& tables) {
+    if (core::text::trim(options.consent).empty()) {
+        throw core::InputError(
+            "--consent: required. A real person's face is personal data (biometric data is "
+            "sensitive under the LGPD): say who agreed, when and for what use, e.g. --consent "
+            "\"Maria Silva, 2026-12-01, atendente virtual dos terminais do Banco X\"");
+    }
+    const auto started = std::chrono::steady_clock::now();
+    BuildResult result;
+    BuildReport& report = result.report;
+    report.presenter = options.name;
+    report.consent = std::string(core::text::trim(options.consent));
+    report.source = options.source;
+    report.sessionDir = session.dir.string();
+    for (const auto& why : session.notUsed) {
+        report.general.push_back({Severity::Note, "not used: " + why});
+    }
+    std::set<std::string> sessionFiles = {session.base.filename().string()};
+    for (const auto& f : session.visemes) {
+        sessionFiles.insert(f.filename().string());
+    }
+    for (const auto& [file, points] : options.handPoints) {
+        if (!sessionFiles.count(file)) {
+            report.general.push_back(
+                {Severity::Warning, "--points: " + file + " is not a photo of this session"});
+        }
+    }
+
+    // The base face, reduced and cut to the head: the frame every photo is registered into.
+    Observed base = observe(session.base, "base face", 0, options, detector);
+    Landmarks baseFace{};
+    synth::RgbaImage face;
+    Box region;  // where the mouth can be, on the base face: what each viseme photo gives
+    double iod = 0;
+    if (base.points) {
+        const Landmarks& b = *base.points;
+        iod = geometry::interOcular(b);
+        const double cx = (b[36].x + b[45].x) / 2;
+        const double eyeY = (b[36].y + b[45].y) / 2;
+        const Box head = clampedBox(cx - 2.2 * iod, eyeY - 2.0 * iod, cx + 2.2 * iod,
+                                    eyeY + 3.8 * iod, base.image.width, base.image.height);
+        face = ops::cropOf(base.image, head.x, head.y, head.w, head.h);
+        for (size_t i = 0; i < b.size(); ++i) {
+            baseFace[i] = {b[i].x - head.x, b[i].y - head.y};
+        }
+        double left = baseFace[2].x, right = baseFace[14].x, chin = baseFace[8].y;
+        for (size_t i = 2; i <= 14; ++i) {
+            left = std::min(left, baseFace[i].x);
+            right = std::max(right, baseFace[i].x);
+            chin = std::max(chin, baseFace[i].y);
+        }
+        region = clampedBox(left - 0.3 * iod, baseFace[30].y, right + 0.3 * iod, chin + 1.0 * iod,
+                            face.width, face.height);
+        const double eyes = geometry::eyeOpening(baseFace);
+        if (eyes < 0.2) {
+            add(base.report, Severity::Warning,
+                format("the eyes look closed or half-closed (eye opening %.2f; open eyes are "
+                       "about 0.25-0.35): the presenter would look asleep",
+                       eyes));
+        }
+    }
+    base.image = {};
+    report.photos.push_back(std::move(base.report));
+
+    std::vector<Registered> registered(tables.visemes().size());
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(tables.visemes().size()); ++v) {
+        char role[48];
+        std::snprintf(role, sizeof role, "%02d <%s>", tables.visemes()[v].index,
+                      tables.visemes()[v].name.c_str());
+        Observed o = observe(session.visemes[v], role, iod, options, detector);
+        PhotoReport& r = o.report;
+        if (o.points && iod > 0) {
+            const auto reg = registerOnto(baseFace, *o.points);
+            if (!reg) {
+                add(r, Severity::Error,
+                    "the eye and nose points are degenerate (on one line): cannot register");
+            } else {
+                r.registered = true;
+                r.residualMeanPx = reg->residualMeanPx;
+                r.residualMaxPx = reg->residualMaxPx;
+                if (reg->residualMaxPx > 0.05 * iod) {
+                    add(r, Severity::Warning,
+                        format("the eye and nose points disagree with the base face's by up to "
+                               "%.1f px after registration: the head moved or turned between "
+                               "shots, or a point is misplaced (check with rosto landmarks)",
+                               reg->residualMaxPx));
+                }
+                Registered& g = registered[static_cast<size_t>(v)];
+                const long outside = ops::resample(o.image, reg->toPhoto, region.x, region.y,
+                                                   region.w, region.h, g.region);
+                if (outside > static_cast<long>(region.w) * region.h / 100) {
+                    add(r, Severity::Warning,
+                        format("%.0f%% of the mouth-and-chin region lies outside the photo: "
+                               "frame all photos alike",
+                               100.0 * static_cast<double>(outside) / (region.w * region.h)));
+                }
+                for (size_t i = 0; i < g.points.size(); ++i) {
+                    g.points[i] = reg->toBase((*o.points)[i]);
+                }
+                g.ok = true;
+            }
+        }
+        report.photos.push_back(std::move(r));
+    }
+    const auto finish = [&]() {
+        report.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return std::move(result);
+    };
+    if (report.failed()) {
+        return finish();
+    }
+
+    // One crop and one mask for all: around every photo's lips and lower jaw.
+    std::vector<Point2> cover = geometry::mouthAndChin(baseFace);
+    for (const auto& g : registered) {
+        const auto more = geometry::mouthAndChin(g.points);
+        cover.insert(cover.end(), more.begin(), more.end());
+    }
+    const synth::Contour inner = geometry::grownHull(cover, kInnerMargin * iod);
+    const synth::Contour outer = geometry::grownHull(inner, kFadeBand * iod);
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (const Point2 p : outer) {
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+        y1 = std::max(y1, p.y);
+    }
+    const Box crop =
+        clampedBox(std::max(x0, double(region.x)), std::max(y0, double(region.y)),
+                   std::min(x1 + 1, double(region.x + region.w)),
+                   std::min(y1 + 1, double(region.y + region.h)), face.width, face.height);
+    const auto toCrop = [&](synth::Contour c) {
+        for (auto& p : c) {
+            p = {p.x - crop.x, p.y - crop.y};
+        }
+        return c;
+    };
+
+    synth::ImageBase& built = result.base;
+    built.presenter = options.name;
+    built.source = options.source;
+    built.consent = report.consent;
+    built.anchorNames = geometry::anchorNames();
+    built.cropX = crop.x;
+    built.cropY = crop.y;
+    built.mask = synth::buildMask(crop.w, crop.h, toCrop(inner), toCrop(outer));
+    const synth::RgbaImage baseCrop = ops::cropOf(face, crop.x, crop.y, crop.w, crop.h);
+    synth::GreyImage full(crop.w, crop.h);
+    for (size_t i = 0; i < full.pixels.size(); ++i) {
+        full.pixels[i] = built.mask.pixels[i] == 255 ? 255 : 0;
+    }
+    report.photos[0].sharpness = ops::sharpness(baseCrop, full);
+
+    // Exposure and white balance: each crop's mean over the mask's fading band (what surrounds
+    // the mouth: cheeks, neck) brought to the base face's there.
+    const auto bandMeans = [&](const synth::RgbaImage& image) {
+        std::array<double, 3> sum{0, 0, 0};
+        long n = 0;
+        for (int y = 0; y < crop.h; ++y) {
+            for (int x = 0; x < crop.w; ++x) {
+                const uint8_t a = built.mask.at(x, y);
+                if (a > 0 && a < 255) {
+                    for (int c = 0; c < 3; ++c) {
+                        sum[static_cast<size_t>(c)] += image.at(x, y)[c];
+                    }
+                    ++n;
+                }
+            }
+        }
+        for (auto& s : sum) {
+            s = n > 0 ? s / static_cast<double>(n) : 0;
+        }
+        return sum;
+    };
+    const auto baseMeans = bandMeans(baseCrop);
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(registered.size()); ++v) {
+        const Registered& g = registered[static_cast<size_t>(v)];
+        PhotoReport& r = report.photos[static_cast<size_t>(v) + 1];
+        synth::MouthImage m;
+        m.image = ops::cropOf(g.region, crop.x - region.x, crop.y - region.y, crop.w, crop.h);
+        const auto means = bandMeans(m.image);
+        for (int c = 0; c < 3; ++c) {
+            r.gain[c] =
+                means[static_cast<size_t>(c)] > 0
+                    ? std::clamp(baseMeans[static_cast<size_t>(c)] / means[static_cast<size_t>(c)],
+                                 0.5, 2.0)
+                    : 1.0;
+        }
+        for (size_t i = 0; i < m.image.pixels.size(); i += 4) {
+            for (size_t c = 0; c < 3; ++c) {
+                m.image.pixels[i + c] = static_cast<uint8_t>(
+                    std::clamp(std::lround(m.image.pixels[i + c] * r.gain[c]), 0L, 255L));
+            }
+        }
+        const double exposure = (r.gain[0] + r.gain[1] + r.gain[2]) / 3;
+        const double balance = std::max({r.gain[0], r.gain[1], r.gain[2]}) /
+                               std::min({r.gain[0], r.gain[1], r.gain[2]});
+        if (exposure < 0.8 || exposure > 1.25) {
+            add(r, Severity::Warning,
+                format("lit very differently from the base face (brightness corrected ×%.2f): "
+                       "the same light for every photo",
+                       exposure));
+        } else if (balance > 1.12) {
+            add(r, Severity::Warning,
+                format("colour differs from the base face (white balance corrected: R ×%.2f, "
+                       "G ×%.2f, B ×%.2f): a fixed white balance for every photo",
+                       r.gain[0], r.gain[1], r.gain[2]));
+        }
+        r.sharpness = ops::sharpness(m.image, full);
+        for (const Point2 p : geometry::mouthAnchors(g.points)) {
+            m.anchors.push_back({std::clamp(p.x - crop.x, 0.0, crop.w - 1.0),
+                                 std::clamp(p.y - crop.y, 0.0, crop.h - 1.0)});
+        }
+        for (const Point2 p : geometry::borderAnchors(crop.w, crop.h)) {
+            m.anchors.push_back(p);
+        }
+        built.mouths.push_back(std::move(m));
+    }
+    built.face = std::move(face);
+
+    // Blur: against the session's own typical sharpness (a figure's scale depends on the face).
+    std::vector<double> sharp;
+    for (const auto& p : report.photos) {
+        sharp.push_back(p.sharpness);
+    }
+    std::nth_element(sharp.begin(), sharp.begin() + static_cast<long>(sharp.size() / 2),
+                     sharp.end());
+    const double median = sharp[sharp.size() / 2];
+    for (auto& p : report.photos) {
+        if (p.sharpness < 0.35 * median) {
+            add(p, Severity::Warning,
+                format("blurred: the mouth region has %.0f%% of the session's usual sharpness "
+                       "(focus on the mouth, a shorter exposure, the head still)",
+                       100 * p.sharpness / median));
+        }
+    }
+    if (options.expectedShapes != nullptr) {
+        checkShapes(built, *options.expectedShapes, tables, report.photos);
+    }
+    for (const auto& problem : synth::validateImageBase(built, tables)) {
+        report.general.push_back({Severity::Error, "the base built is not valid: " + problem});
+    }
+    if (report.failed()) {
+        result.base = {};
+    }
+    return finish();
+}
+
+}  // namespace rosto::photo_builder

@@ -1,0 +1,35 @@
+#pragma once
+
+// What the builder reads off the 68 landmarks: the method's anchors, the mask's contours, how
+// open the eyes are. Internal to the photo builder.
+
+#include <string>
+#include <vector>
+
+#include "rosto/photo_builder/registration.hpp"
+#include "rosto/synth/mask.hpp"
+
+namespace rosto::photo_builder::geometry {
+
+// P1-P5 of docs/system.md, then J1, J2 on the jaw line (it moves with the jaw) and L1-L8 on the
+// outer lip contour, in the landmarks' coordinates. P3 is the person's right mouth corner
+// (iBUG 49: the photo's left), as in the built-in presenter.
+std::vector<synth::Point2> mouthAnchors(const Landmarks& face);
+// Their names, then E1-E6: fixed points on the crop's border (corners and the sides half-way
+// down), so that the morph leaves the crop's edges where they are.
+std::vector<std::string> anchorNames();
+std::vector<synth::Point2> borderAnchors(int cropWidth, int cropHeight);
+
+// The points the mask must cover: the outer lips and the lower jaw line (iBUG 5-13, 49-60).
+std::vector<synth::Point2> mouthAndChin(const Landmarks& face);
+
+// The convex hull of `points` grown by `margin` pixels all round (a Minkowski sum with a
+// 24-sided disc): the mask's contours.
+synth::Contour grownHull(const std::vector<synth::Point2>& points, double margin);
+
+// The eye aspect ratio averaged over both eyes: about 0.25-0.35 open, under 0.2 closing.
+double eyeOpening(const Landmarks& face);
+
+double interOcular(const Landmarks& face);
+
+}  // namespace rosto::photo_builder::geometry

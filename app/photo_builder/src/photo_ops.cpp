@@ -1,0 +1,113 @@
+#include "photo_ops.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace rosto::photo_builder::ops {
+
+synth::RgbaImage shrink(const synth::RgbaImage& image, int factor) {
+    if (factor <= 1) {
+        return image;
+    }
+    const int w = std::max(1, image.width / factor);
+    const int h = std::max(1, image.height / factor);
+    synth::RgbaImage out(w, h);
+    std::vector<uint32_t> sums(static_cast<size_t>(w) * 4);
+    for (int y = 0; y < h; ++y) {
+        std::fill(sums.begin(), sums.end(), 0u);
+        for (int sy = y * factor; sy < std::min(image.height, (y + 1) * factor); ++sy) {
+            const uint8_t* row = image.at(0, sy);
+            for (int x = 0; x < w; ++x) {
+                for (int sx = x * factor; sx < std::min(image.width, (x + 1) * factor); ++sx) {
+                    for (int c = 0; c < 4; ++c) {
+                        sums[static_cast<size_t>(x) * 4 + c] += row[sx * 4 + c];
+                    }
+                }
+            }
+        }
+        for (int x = 0; x < w; ++x) {
+            for (int c = 0; c < 4; ++c) {
+                out.at(x, y)[c] = static_cast<uint8_t>(
+                    (sums[static_cast<size_t>(x) * 4 + c] + factor * factor / 2) /
+                    static_cast<uint32_t>(factor * factor));
+            }
+        }
+    }
+    return out;
+}
+
+synth::Point2 shrunkPoint(synth::Point2 p, int factor) {
+    if (factor <= 1) {
+        return p;
+    }
+    const double offset = (factor - 1) / 2.0;  // a block's centre, in full-size pixels
+    return {(p.x - offset) / factor, (p.y - offset) / factor};
+}
+
+long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, int x0, int y0, int w,
+              int h, synth::RgbaImage& out) {
+    out = synth::RgbaImage(w, h);
+    long outside = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const synth::Point2 p =
+                toSource({static_cast<double>(x0 + x), static_cast<double>(y0 + y)});
+            if (p.x < 0 || p.y < 0 || p.x > source.width - 1 || p.y > source.height - 1) {
+                ++outside;
+            }
+            const double sx = std::clamp(p.x, 0.0, source.width - 1.0);
+            const double sy = std::clamp(p.y, 0.0, source.height - 1.0);
+            const int ix = std::min(static_cast<int>(sx), std::max(0, source.width - 2));
+            const int iy = std::min(static_cast<int>(sy), std::max(0, source.height - 2));
+            const int jx = std::min(ix + 1, source.width - 1);
+            const int jy = std::min(iy + 1, source.height - 1);
+            const double fx = sx - ix;
+            const double fy = sy - iy;
+            uint8_t* o = out.at(x, y);
+            for (int c = 0; c < 4; ++c) {
+                const double top = source.at(ix, iy)[c] * (1 - fx) + source.at(jx, iy)[c] * fx;
+                const double bottom = source.at(ix, jy)[c] * (1 - fx) + source.at(jx, jy)[c] * fx;
+                o[c] = static_cast<uint8_t>(std::lround(top * (1 - fy) + bottom * fy));
+            }
+        }
+    }
+    return outside;
+}
+
+synth::RgbaImage cropOf(const synth::RgbaImage& image, int x0, int y0, int w, int h) {
+    synth::RgbaImage out(w, h);
+    for (int y = 0; y < h; ++y) {
+        std::memcpy(out.at(0, y), image.at(x0, y0 + y), static_cast<size_t>(w) * 4);
+    }
+    return out;
+}
+
+double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) {
+    const auto luma = [&](int x, int y) {
+        const uint8_t* p = image.at(x, y);
+        return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+    };
+    double sum = 0;
+    double sumSquares = 0;
+    long n = 0;
+    for (int y = 1; y + 1 < image.height; ++y) {
+        for (int x = 1; x + 1 < image.width; ++x) {
+            if (weight.at(x, y) != 255) {
+                continue;
+            }
+            const double l =
+                luma(x - 1, y) + luma(x + 1, y) + luma(x, y - 1) + luma(x, y + 1) - 4 * luma(x, y);
+            sum += l;
+            sumSquares += l * l;
+            ++n;
+        }
+    }
+    if (n == 0) {
+        return 0;
+    }
+    const double mean = sum / static_cast<double>(n);
+    return sumSquares / static_cast<double>(n) - mean * mean;
+}
+
+}  // namespace rosto::photo_builder::ops

@@ -1,0 +1,29 @@
+#pragma once
+
+// Pixel work the builder needs on photos: reduction by a whole factor, resampling through a
+// warp, sharpness. Internal to the photo builder.
+
+#include "rosto/synth/image.hpp"
+#include "rosto/synth/rbf_warp.hpp"
+
+namespace rosto::photo_builder::ops {
+
+// Each output pixel the mean of a factor x factor block (a photo reduced without aliasing).
+synth::RgbaImage shrink(const synth::RgbaImage& image, int factor);
+
+// Where a point of the full-size photo lands in shrink(photo, factor).
+synth::Point2 shrunkPoint(synth::Point2 p, int factor);
+
+// The w x h region at (x, y) of the warped image: pixel q sampled from `source` at
+// toSource(q) with bilinear filtering. Returns how many samples fell outside `source`.
+long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, int x, int y, int w,
+              int h, synth::RgbaImage& out);
+
+// The w x h region at (x, y) of `image`.
+synth::RgbaImage cropOf(const synth::RgbaImage& image, int x, int y, int w, int h);
+
+// Variance of the Laplacian of the luminance where `weight` is 255 (a sharpness figure: a
+// blurred photo has little high-frequency energy). `weight` is as large as `image`.
+double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight);
+
+}  // namespace rosto::photo_builder::ops
