@@ -148,5 +148,59 @@ TEST(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
     EXPECT_EQ(changedOutside, 0);
 }
 
+// One photo mislabelled (<p1> and <a> swapped), one without a face, one a phone's portrait stored
+// sideways with its EXIF tag: each gets its line, and the build is refused for the face.
+TEST(BuildBase, ABadSessionGetsTheRightReportLines) {
+    const auto face = portrait();
+    if (!face) {
+        GTEST_SKIP() << test::kNoSharedFace;
+    }
+    const auto& tables = test::shippedTables();
+    test::TempDir dir;
+    const auto photos = dir.path() / "fotos";
+    const auto p1 = *tables.findViseme("p1");
+    const auto a = *tables.findViseme("a");
+    test::writeSession(
+        face->image, face->points, presenterShapes(), tables, photos,
+        [&](synth::VisemeId v, synth::RgbaImage& photo) {
+            if (v == p1 || v == a) {  // each gets the other's mouth
+                photo = test::withMouthOf(face->image, face->points, presenterShapes(),
+                                          v == p1 ? a : p1, tables.restViseme());
+            } else if (tables.visemes()[v].index == 12) {  // the lens cap on
+                for (size_t i = 0; i < photo.pixels.size(); ++i) {
+                    photo.pixels[i] = i % 4 == 3 ? 255 : static_cast<uint8_t>(40 + i % 7);
+                }
+            }
+        });
+    // 10: as a phone stores a portrait: turned a quarter to the left, with tag 6 to turn it back.
+    const synth::RgbaImage upright = synth::readPngRgba(photos / "10.png");
+    std::filesystem::remove(photos / "10.png");
+    std::ofstream(photos / "10.jpg", std::ios::binary)
+        << test::withExifOrientation(ui::encodeJpeg(ui::uprightByExif(upright, 8), 95), 6);
+
+    const BuildResult result =
+        buildBase(readSession(photos, tables), options(), detector(), tables);
+    const std::string report = reportText(result.report);
+    std::cout << report;
+    EXPECT_TRUE(result.report.failed());
+    EXPECT_TRUE(result.base.mouths.empty()) << "no base from a failed build";
+    EXPECT_THAT(report, HasSubstr("ERROR  12.png (12 <l3>): no face found"));
+    EXPECT_THAT(report, HasSubstr("note  10.jpg (10 <l1>): EXIF orientation 6: turned upright"));
+    EXPECT_THAT(report,
+                HasSubstr("WARNING  02.png (02 <p1>): the mouth does not have the shape of <p1>"));
+    EXPECT_THAT(report,
+                HasSubstr("WARNING  26.png (26 <a>): the mouth does not have the shape of <a>"));
+    EXPECT_EQ(result.report.count(Severity::Error), 1);
+    const PhotoReport& turned = result.report.photos[10];
+    EXPECT_EQ(turned.file, "10.jpg");
+    EXPECT_EQ(turned.exifOrientation, 6);
+    EXPECT_TRUE(turned.registered) << "upright, the face is found and registered";
+    EXPECT_LT(turned.residualMaxPx, 2.0);
+    EXPECT_EQ(turned.width, 400);
+    // Nothing else is suspected: the only warnings are the swapped pair's.
+    EXPECT_EQ(result.report.count(Severity::Warning), 2)
+        << findings(result.report, Severity::Warning);
+}
+
 }  // namespace
 }  // namespace rosto::photo_builder

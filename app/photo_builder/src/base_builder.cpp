@@ -45,6 +45,10 @@ constexpr int kThumbnailHeight = 160;
 // photo, fading out over the next band.
 constexpr double kInnerMargin = 0.08;
 constexpr double kFadeBand = 0.25;
+// A photo's mouth shape distances to the others correlate with its viseme's in the reference at
+// about 0.7-0.95 when it shows that viseme; under this it does not.
+constexpr double kShapeFit = 0.7;
+constexpr double kBetterFit = 0.2;  // and another viseme's follows this much better
 
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
     char text[160];
@@ -185,13 +189,6 @@ Box clampedBox(double x0, double y0, double x1, double y1, int width, int height
     return b;
 }
 
-// A viseme photo once registered: its mouth region in base-face pixels and its landmarks there.
-struct Registered {
-    synth::RgbaImage region;  // the working region of the base face
-    Landmarks points{};
-    bool ok = false;
-};
-
 // The shape the mislabelling check compares: lip opening, mouth width and chin drop, from
 // P1-P5, in units of the rest pose's mouth width.
 std::array<double, 3> shapeOf(const std::vector<Point2>& a, double restWidth) {
@@ -203,38 +200,104 @@ double shapeDistance(const std::array<double, 3>& a, const std::array<double, 3>
     return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
 
-void checkShapes(const synth::ImageBase& built, const synth::ImageBase& expected,
+// A viseme photo once registered: its mouth region in base-face pixels and its landmarks there.
+struct Registered {
+    synth::RgbaImage region;  // the working region of the base face
+    Landmarks points{};
+    bool ok = false;
+};
+
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+    const double n = static_cast<double>(a.size());
+    double ma = 0, mb = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        ma += a[i] / n, mb += b[i] / n;
+    }
+    double ab = 0, aa = 0, bb = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        ab += (a[i] - ma) * (b[i] - mb), aa += (a[i] - ma) * (a[i] - ma),
+            bb += (b[i] - mb) * (b[i] - mb);
+    }
+    return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0;
+}
+
+// Mislabelled or missed shots. A person's mouth shapes are not the reference's (the built-in
+// presenter), but how far each viseme is from every other is alike: a photo whose distances to
+// the other photos do not follow its viseme's distances to the other visemes is not that
+// viseme. It is named with the viseme whose distances it does follow best.
+void checkShapes(const std::vector<Registered>& registered, const synth::ImageBase& expected,
                  const synth::PhoneticTables& tables, std::vector<PhotoReport>& photos) {
     const auto rest = static_cast<size_t>(tables.restViseme());
-    const auto width = [](const synth::MouthImage& m) { return m.anchors[3].x - m.anchors[2].x; };
-    const double builtRest = width(built.mouths[rest]);
-    const double expectedRest = width(expected.mouths[rest]);
-    if (!(builtRest > 0) || !(expectedRest > 0) || expected.mouths.size() != built.mouths.size()) {
+    const size_t n = registered.size();
+    if (expected.mouths.size() != n || !registered[rest].ok) {
         return;
     }
-    const size_t n = built.mouths.size();
+    std::vector<size_t> ok;
+    std::vector<std::array<double, 3>> seen(n), meant(n);
+    const auto width = [](const std::vector<Point2>& a) { return a[3].x - a[2].x; };
+    const double builtRest = width(geometry::mouthAnchors(registered[rest].points));
+    const double expectedRest = width(expected.mouths[rest].anchors);
+    if (!(builtRest > 0) || !(expectedRest > 0)) {
+        return;
+    }
     for (size_t v = 0; v < n; ++v) {
-        const auto mine = shapeOf(built.mouths[v].anchors, builtRest);
-        size_t nearest = v;
-        double nearestDistance = 1e9;
-        for (size_t u = 0; u < n; ++u) {
-            const double d = shapeDistance(mine, shapeOf(built.mouths[u].anchors, builtRest));
-            if (u != v && d < nearestDistance) {
-                nearest = u;
-                nearestDistance = d;
+        meant[v] = shapeOf(expected.mouths[v].anchors, expectedRest);
+        if (registered[v].ok) {
+            ok.push_back(v);
+            seen[v] = shapeOf(geometry::mouthAnchors(registered[v].points), builtRest);
+        }
+    }
+    if (ok.size() < 8) {
+        return;  // too few photos to tell
+    }
+    // How well photo v's distances to the other photos follow viseme w's distances to them;
+    // photos already suspected are left out of "the other photos".
+    std::vector<bool> suspect(n, false);
+    const auto fit = [&](size_t v, size_t w) {
+        std::vector<double> observed, reference;
+        for (const size_t u : ok) {
+            if (u != v && u != w && !suspect[u]) {
+                observed.push_back(shapeDistance(seen[v], seen[u]));
+                reference.push_back(shapeDistance(meant[w], meant[u]));
             }
         }
-        const double shouldDiffer =
-            shapeDistance(shapeOf(expected.mouths[v].anchors, expectedRest),
-                          shapeOf(expected.mouths[nearest].anchors, expectedRest));
-        if (nearestDistance < 0.06 && shouldDiffer > 0.25) {
-            add(photos[v + 1], Severity::Warning,
-                "the mouth looks like the one in " + photos[nearest + 1].file + " (" +
-                    photos[nearest + 1].role + "): " +
-                    format("shapes %.2f apart, where they should differ by about %.2f",
-                           nearestDistance, shouldDiffer) +
-                    ": mislabelled, or a missed shot?");
+        return correlation(observed, reference);
+    };
+    // The worst misfit first, then again without it: one swapped pair disturbs every photo's
+    // distances to those two, and would otherwise cast doubt on innocent photos as well.
+    for (size_t round = 0; round < ok.size() / 4; ++round) {
+        size_t worst = n, worstBest = n;
+        double worstOwn = 0, worstGain = 0, worstBestFit = 0;
+        for (const size_t v : ok) {
+            if (suspect[v]) {
+                continue;
+            }
+            const double own = fit(v, v);
+            if (own >= kShapeFit) {
+                continue;
+            }
+            size_t best = v;
+            double bestFit = own;
+            for (size_t w = 0; w < n; ++w) {
+                if (const double f = fit(v, w); f > bestFit) {
+                    best = w, bestFit = f;
+                }
+            }
+            if (bestFit - own > worstGain) {
+                worst = v, worstBest = best, worstOwn = own, worstGain = bestFit - own,
+                worstBestFit = bestFit;
+            }
         }
+        if (worst == n || worstGain < kBetterFit) {
+            break;
+        }
+        suspect[worst] = true;
+        add(photos[worst + 1], Severity::Warning,
+            "the mouth does not have the shape of <" + tables.visemes()[worst].name +
+                ">: compared with the other photos it fits <" + tables.visemes()[worst].name +
+                format("> at only %.2f", worstOwn) + " and <" + tables.visemes()[worstBest].name +
+                format("> at %.2f (1 is a perfect fit): mislabelled, or a missed shot?",
+                       worstBestFit));
     }
 }
 
@@ -344,6 +407,9 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
             }
         }
         report.photos.push_back(std::move(r));
+    }
+    if (options.expectedShapes != nullptr) {
+        checkShapes(registered, *options.expectedShapes, tables, report.photos);
     }
     const auto finish = [&]() {
         report.seconds =
@@ -475,9 +541,6 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
                        "(focus on the mouth, a shorter exposure, the head still)",
                        100 * p.sharpness / median));
         }
-    }
-    if (options.expectedShapes != nullptr) {
-        checkShapes(built, *options.expectedShapes, tables, report.photos);
     }
     for (const auto& problem : synth::validateImageBase(built, tables)) {
         report.general.push_back({Severity::Error, "the base built is not valid: " + problem});
