@@ -11,6 +11,7 @@
 
 #include "rosto/core/error.hpp"
 #include "rosto/synth/png_io.hpp"
+#include "rosto/synth/rbf_warp.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/synth/transcription.hpp"
 #include "rosto/synth/viseme_track.hpp"
@@ -200,6 +201,214 @@ TEST(BuildBase, ABadSessionGetsTheRightReportLines) {
     // Nothing else is suspected: the only warnings are the swapped pair's.
     EXPECT_EQ(result.report.count(Severity::Warning), 2)
         << findings(result.report, Severity::Warning);
+}
+
+// What a photographer gets wrong, one photo each: out of focus, over-exposed, a colour cast, the
+// head tilted, a second person in the frame; and the base face with the eyes shut.
+TEST(BuildBase, EachPhotographersMistakeIsNamed) {
+    const auto face = portrait();
+    if (!face) {
+        GTEST_SKIP() << test::kNoSharedFace;
+    }
+    const auto& tables = test::shippedTables();
+    test::TempDir dir;
+    const auto photos = dir.path() / "fotos";
+    const auto blur = [](synth::RgbaImage& photo) {
+        const synth::RgbaImage sharp = photo;
+        const int r = 3;
+        for (int y = r; y < photo.height - r; ++y) {
+            for (int x = r; x < photo.width - r; ++x) {
+                for (int c = 0; c < 3; ++c) {
+                    int sum = 0;
+                    for (int dy = -r; dy <= r; ++dy) {
+                        for (int dx = -r; dx <= r; ++dx) {
+                            sum += sharp.at(x + dx, y + dy)[c];
+                        }
+                    }
+                    photo.at(x, y)[c] = static_cast<uint8_t>(sum / ((2 * r + 1) * (2 * r + 1)));
+                }
+            }
+        }
+    };
+    const auto scaleChannels = [](synth::RgbaImage& photo, double r, double g, double b) {
+        for (size_t i = 0; i < photo.pixels.size(); i += 4) {
+            const double k[3] = {r, g, b};
+            for (size_t c = 0; c < 3; ++c) {
+                photo.pixels[i + c] =
+                    static_cast<uint8_t>(std::min(255.0, std::round(photo.pixels[i + c] * k[c])));
+            }
+        }
+    };
+    test::writeSession(
+        face->image, face->points, presenterShapes(), tables, photos,
+        [&](synth::VisemeId v, synth::RgbaImage& photo) {
+            switch (tables.visemes()[v].index) {
+                case 5:
+                    blur(photo);
+                    break;
+                case 8:
+                    scaleChannels(photo, 1.45, 1.45, 1.45);
+                    break;
+                case 9:
+                    scaleChannels(photo, 1.0, 0.95, 0.75);
+                    break;
+                case 11:  // tilted by 16° about the face
+                    photo = test::transformed(photo, test::Similarity{16, 1, 90, -40}, 400, 400);
+                    break;
+                case 14: {  // someone behind, at the side
+                    synth::RgbaImage wide(760, 400);
+                    for (int y = 0; y < 400; ++y) {
+                        for (int x = 0; x < 760; ++x) {
+                            const uint8_t* from =
+                                x < 400 ? photo.at(x, y) : face->image.at(x - 360, y);
+                            std::copy(from, from + 4, wide.at(x, y));
+                        }
+                    }
+                    photo = wide;
+                    break;
+                }
+                default:
+                    break;
+            }
+        });
+    // The base face with its eyes shut, as its landmarks say: the upper lids marked on the lower
+    // ones (dlib's points follow real eyelids; these are given by hand so that the check, not
+    // the detector, is what is tested here).
+    BuildOptions o = options();
+    for (size_t i = 0; i < face->points.size(); ++i) {
+        o.handPoints["base.png"][i] = face->points[i];
+    }
+    for (const auto& [upper, lower] :
+         {std::pair{37, 41}, std::pair{38, 40}, std::pair{43, 47}, std::pair{44, 46}}) {
+        o.handPoints["base.png"][static_cast<size_t>(upper)] =
+            synth::Point2{face->points[static_cast<size_t>(upper)].x,
+                          face->points[static_cast<size_t>(lower)].y - 1};
+    }
+    const BuildResult result = buildBase(readSession(photos, tables), o, detector(), tables);
+    const std::string report = reportText(result.report);
+    std::cout << report;
+    EXPECT_THAT(report, HasSubstr("WARNING  base.png (base face): the eyes look closed"));
+    EXPECT_THAT(report, HasSubstr("WARNING  05.png (05 <f2>): blurred"));
+    EXPECT_THAT(report, HasSubstr("WARNING  08.png (08 <s1>): lit very differently"));
+    EXPECT_THAT(report, HasSubstr("WARNING  09.png (09 <s2>): colour differs"));
+    EXPECT_THAT(report, HasSubstr("WARNING  11.png (11 <l2>): the face is not frontal"));
+    EXPECT_THAT(report, HasSubstr("WARNING  14.png (14 <ʃ1>): 2 faces; the largest is used"));
+    EXPECT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
+    // Each fault named once, where it is.
+    EXPECT_EQ(result.report.count(Severity::Warning), 6)
+        << findings(result.report, Severity::Warning);
+}
+
+// A photo where detection fails builds with its points marked by hand, and the report says so;
+// with some of the 68 missing, the build names them.
+TEST(BuildBase, HandMarkedPointsStandInForDetection) {
+    const auto face = portrait();
+    if (!face) {
+        GTEST_SKIP() << test::kNoSharedFace;
+    }
+    const auto& tables = test::shippedTables();
+    test::TempDir dir;
+    const auto photos = dir.path() / "fotos";
+    const synth::VisemeId l3 = *tables.findViseme("l3");
+    Landmarks marked{};
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos,
+                       [&](synth::VisemeId v, synth::RgbaImage& photo) {
+                           if (v != l3) {
+                               return;
+                           }
+                           marked = detector().detect(photo)[0].points;
+                           // Grey out the eyes: the detector no longer finds a face there.
+                           for (int y = 100; y < 175; ++y) {
+                               for (int x = 100; x < 300; ++x) {
+                                   std::fill(photo.at(x, y), photo.at(x, y) + 3, uint8_t{128});
+                               }
+                           }
+                       });
+    ASSERT_TRUE(detector().detect(synth::readPngRgba(photos / "12.png")).empty())
+        << "the test needs a photo the detector gives up on";
+    BuildOptions o = options();
+    for (size_t i = 0; i < marked.size(); ++i) {
+        o.handPoints["12.png"][i] = marked[i];
+    }
+    const BuildResult result = buildBase(readSession(photos, tables), o, detector(), tables);
+    EXPECT_FALSE(result.report.failed()) << reportText(result.report);
+    const PhotoReport& r = result.report.photos[12];
+    EXPECT_EQ(r.file, "12.png");
+    EXPECT_TRUE(r.handPoints);
+    EXPECT_TRUE(r.registered);
+    EXPECT_THAT(reportText(result.report),
+                HasSubstr("note  12.png (12 <l3>): 68 of the 68 points marked by hand"));
+
+    o.handPoints["12.png"][48].reset();
+    for (size_t i = 60; i < 68; ++i) {
+        o.handPoints["12.png"][i].reset();
+    }
+    o.handPoints["99.png"][0] = synth::Point2{1, 1};
+    const BuildResult partial = buildBase(readSession(photos, tables), o, detector(), tables);
+    EXPECT_TRUE(partial.report.failed());
+    const std::string text = reportText(partial.report);
+    EXPECT_THAT(text,
+                HasSubstr("ERROR  12.png (12 <l3>): no face found, and the hand-marked points "
+                          "lack points 49, 61-68"));
+    EXPECT_THAT(text, HasSubstr("WARNING  --points: 99.png is not a photo of this session"));
+}
+
+// Nothing is half-written: an existing folder is kept unless --force, and --force replaces only
+// an image base; a build that fails to write leaves no temporary folder.
+TEST(BuildBase, TheOutputFolderIsNeverLeftHalfWritten) {
+    const auto face = portrait();
+    if (!face) {
+        GTEST_SKIP() << test::kNoSharedFace;
+    }
+    const auto& tables = test::shippedTables();
+    test::TempDir dir;
+    test::writeSession(face->image, face->points, presenterShapes(), tables, dir.path() / "fotos");
+    const BuildResult result =
+        buildBase(readSession(dir.path() / "fotos", tables), options(), detector(), tables);
+    ASSERT_FALSE(result.report.failed());
+    const auto error = [&](const std::filesystem::path& out, bool force) {
+        try {
+            writeBuild(result, tables, out, force);
+        } catch (const std::exception& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const auto mine = dir.path() / "documentos";
+    std::filesystem::create_directories(mine);
+    std::ofstream(mine / "carta.txt") << "importante";
+    EXPECT_THAT(error(mine, false), HasSubstr("already exists; refusing to overwrite"));
+    EXPECT_THAT(error(mine, true), HasSubstr("is not an image base"));
+    EXPECT_TRUE(std::filesystem::exists(mine / "carta.txt"));
+
+    const auto out = dir.path() / "base";
+    EXPECT_EQ(error(out, false), "");
+    EXPECT_THAT(error(out, false), HasSubstr("already exists"));
+    std::ofstream(out / "extra.txt") << "x";
+    EXPECT_EQ(error(out, true), "") << "--force replaces an image base";
+    EXPECT_FALSE(std::filesystem::exists(out / "extra.txt"));
+    EXPECT_NO_THROW(synth::loadImageBase(out, tables));
+
+    std::ofstream(dir.path() / "arquivo") << "x";
+    EXPECT_THAT(error(dir.path() / "arquivo" / "base", false), Not(""));
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+        EXPECT_THAT(entry.path().filename().string(), Not(HasSubstr(".building-")))
+            << "a temporary folder was left behind";
+    }
+    EXPECT_THAT(error(dir.path() / "arquivo", false), HasSubstr("is not a folder"));
+}
+
+TEST(BuildBase, RefusesWithoutConsent) {
+    BuildOptions o;
+    o.consent = "   ";
+    PhotoSession session;
+    try {
+        buildBase(session, o, detector(), test::shippedTables());
+        FAIL() << "built without consent";
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("--consent: required"));
+        EXPECT_THAT(e.what(), HasSubstr("LGPD"));
+    }
 }
 
 }  // namespace
