@@ -34,6 +34,8 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
         std::string points;
         std::string model;
         std::string tables;
+        std::string voice;
+        int pitch = -1;
         bool force = false;
     };
     auto o = std::make_shared<Options>();
@@ -60,6 +62,16 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
                      "format)")
         ->type_name("FILE");
     command->add_option("--model", o->model, "a dlib 68-point shape predictor")->type_name("FILE");
+    command
+        ->add_option("--voice", o->voice,
+                     "the eSpeak NG variant of the pt-br voice that suits the face (f3, m2…)")
+        ->type_name("VARIANT")
+        ->check([](const std::string& v) {
+            return synth::isVoiceVariantName(v) ? std::string()
+                                                : "letters, digits, _ or -, at most 32";
+        });
+    command->add_option("--pitch", o->pitch, "the voice's base pitch, 0-100")
+        ->check(CLI::Range(0, 100));
     command->add_flag("--force", o->force, "replace an existing image base in OUT");
     addTablesOption(*command, o->tables);
     command->callback([o, &io] {
@@ -87,6 +99,7 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
                          std::string(kVersion) + " on " + today();
         const synth::ImageBase expected = loadBase("", tables);
         options.expectedShapes = &expected;
+        options.voice = {o->voice, o->voice.empty() ? -1 : o->pitch};
         const photo_builder::LandmarkDetector detector(
             o->model.empty() ? photo_builder::kDefaultModel : std::filesystem::path(o->model));
         const photo_builder::BuildResult result =
@@ -94,10 +107,10 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
         const std::string report = photo_builder::reportText(result.report);
         if (result.report.failed()) {
             io.err << report;
-            throw core::InputError(
-                "build-base: not built (" +
-                std::to_string(result.report.count(photo_builder::Severity::Error)) +
-                " errors in the report above); nothing was written");
+            const int errors = result.report.count(photo_builder::Severity::Error);
+            throw core::InputError("build-base: not built (" + std::to_string(errors) +
+                                   (errors == 1 ? " error" : " errors") +
+                                   " in the report above); nothing was written");
         }
         photo_builder::writeBuild(result, tables, o->out, o->force);
         io.out << report << "\nimage base written to " << o->out << " (face "

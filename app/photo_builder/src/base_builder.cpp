@@ -448,6 +448,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     built.presenter = options.name;
     built.source = options.source;
     built.consent = report.consent;
+    built.voice = options.voice;
     built.anchorNames = geometry::anchorNames();
     built.cropX = crop.x;
     built.cropY = crop.y;

@@ -17,9 +17,10 @@
 namespace rosto::photo_builder {
 
 struct BuildOptions {
-    std::string name;     // the presenter's name
-    std::string consent;  // who agreed, when, for what use: required
-    std::string source;   // provenance, written to the base
+    std::string name;             // the presenter's name
+    std::string consent;          // who agreed, when, for what use: required
+    std::string source;           // provenance, written to the base
+    synth::PresenterVoice voice;  // the voice that suits the face (empty: the settings')
     HandPoints handPoints;
     // Mouth shapes to expect (the built-in presenter): a viseme photo that looks like another
     // one where these differ clearly is reported as mislabelled or missed. Null: no such check.

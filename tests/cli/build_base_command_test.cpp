@@ -1,0 +1,106 @@
+// rosto build-base as an operator runs it: what it refuses, what it writes, and that the base it
+// writes is one the other commands take with --base.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "rosto/photo_builder/landmarks.hpp"
+#include "rosto/synth/image_base.hpp"
+#include "rosto/synth/png_io.hpp"
+#include "rosto/ui/photo.hpp"
+#include "support/cli_run.hpp"
+#include "support/photo_session.hpp"
+#include "support/tables.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::cli {
+namespace {
+
+using test::run;
+using ::testing::HasSubstr;
+
+const std::string kConsent = "Retrato de teste CC0 1.0 (MAX-Facial-Recognizer), só para testes";
+
+// A session of the test portrait in `dir`/fotos; false when the portrait is not there.
+bool writeSession(const std::filesystem::path& dir) {
+    const auto file = test::sharedFace("luciano.png");
+    if (!file) {
+        return false;
+    }
+    const photo_builder::LandmarkDetector detector;
+    const synth::RgbaImage portrait = ui::loadPhoto(*file).image;
+    const auto& tables = test::shippedTables();
+    const synth::ImageBase shapes = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables);
+    test::writeSession(portrait, detector.detect(portrait).at(0).points, shapes, tables,
+                       dir / "fotos");
+    return true;
+}
+
+TEST(BuildBaseCommand, RefusesWithoutConsentBeforeReadingAPhoto) {
+    test::TempDir dir;
+    const auto r = run(
+        {"build-base", (dir.path() / "fotos").string(), "--out", (dir.path() / "base").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("--consent is required"));
+    EXPECT_THAT(r.err, HasSubstr("LGPD"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "base"));
+}
+
+TEST(BuildBaseCommand, NamesEveryMissingPhotoAndWritesNothing) {
+    test::TempDir dir;
+    std::filesystem::create_directories(dir.path() / "fotos");
+    std::ofstream(dir.path() / "fotos" / "base.jpg") << "x";
+    const auto r = run({"build-base", (dir.path() / "fotos").string(), "--out",
+                        (dir.path() / "base").string(), "--consent", kConsent});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("34 visemes have no photo: 01 <#>, 02 <p1>"));
+    EXPECT_THAT(r.err, HasSubstr("34 <o>"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "base"));
+}
+
+TEST(BuildBaseCommand, BuildsABaseTheOtherCommandsTake) {
+    test::TempDir dir;
+    if (!writeSession(dir.path())) {
+        GTEST_SKIP() << test::kNoSharedFace;
+    }
+    const std::string photos = (dir.path() / "fotos").string();
+    const std::string out = (dir.path() / "luciano").string();
+    const auto r = run({"build-base", photos, "--out", out, "--name", "Luciano", "--consent",
+                        kConsent, "--voice", "m3"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("result:    built; 0 errors, 0 warnings"));
+    EXPECT_THAT(r.out, HasSubstr("image base written to " + out));
+    std::ifstream manifest(dir.path() / "luciano" / "manifest.txt");
+    const std::string text((std::istreambuf_iterator<char>(manifest)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, HasSubstr("presenter Luciano\n"));
+    EXPECT_THAT(text, HasSubstr("consent   " + kConsent + "\n"));
+    EXPECT_THAT(text, HasSubstr("voice     m3\n"));
+    EXPECT_THAT(text, HasSubstr("source    photos in "));
+
+    const auto frames = run(
+        {"render", "--phones", std::string(ROSTO_SOURCE_CONFIG_DIR) + "/samples/ola-bom-dia.phones",
+         "--base", out, "--fps", "25", "--frames", (dir.path() / "frames").string()});
+    EXPECT_EQ(frames.status, 0) << frames.err;
+
+    // Again: the base is kept unless --force; a failed build leaves it as it was.
+    const auto again = run({"build-base", photos, "--out", out, "--consent", kConsent});
+    EXPECT_EQ(again.status, 2);
+    EXPECT_THAT(again.err, HasSubstr("already exists; refusing to overwrite"));
+    synth::RgbaImage blank(400, 400);
+    std::filesystem::remove(dir.path() / "fotos" / "07.png");
+    synth::writePng(dir.path() / "fotos" / "07.png", blank);
+    const auto failed = run({"build-base", photos, "--out", out, "--consent", "outra", "--force"});
+    EXPECT_EQ(failed.status, 2);
+    EXPECT_THAT(failed.err, HasSubstr("ERROR  07.png (07 <t2>): no face found"));
+    EXPECT_THAT(failed.err,
+                HasSubstr("not built (1 error in the report above); nothing was written"));
+    EXPECT_EQ(synth::loadImageBase(out, test::shippedTables()).consent, kConsent)
+        << "the base that was there is untouched";
+}
+
+}  // namespace
+}  // namespace rosto::cli
