@@ -36,7 +36,7 @@ synth::RgbaImage phoneSized(const synth::RgbaImage& image, double k, int height)
     const int top = (height - static_cast<int>(image.height * k)) / 2;
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < w; ++x) {
-            test::sampleBilinear(image, {x / k, (y - top) / k}, out.at(x, y));
+            synth::sampleBilinear(image, {x / k, (y - top) / k}, out.at(x, y));
         }
     }
     return out;

@@ -10,6 +10,7 @@ add_library(rosto_synth STATIC
   src/textgrid.cpp
   src/viseme_track.cpp
   src/rbf_warp.cpp
+  src/resample.cpp
   src/mask.cpp
   src/image_base.cpp
   src/renderer.cpp

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "rosto/synth/image.hpp"
+#include "rosto/synth/resample.hpp"
 
 namespace rosto::test {
 
@@ -43,31 +44,14 @@ struct Similarity {
     }
 };
 
-// Bilinear sample, edge pixels repeated outside.
-inline void sampleBilinear(const synth::RgbaImage& image, synth::Point2 p, uint8_t* out) {
-    const double x = std::clamp(p.x, 0.0, image.width - 1.0);
-    const double y = std::clamp(p.y, 0.0, image.height - 1.0);
-    const int x0 = std::min(static_cast<int>(x), image.width - 2 < 0 ? 0 : image.width - 2);
-    const int y0 = std::min(static_cast<int>(y), image.height - 2 < 0 ? 0 : image.height - 2);
-    const int x1 = std::min(x0 + 1, image.width - 1);
-    const int y1 = std::min(y0 + 1, image.height - 1);
-    const double fx = x - x0;
-    const double fy = y - y0;
-    for (int c = 0; c < 4; ++c) {
-        const double top = image.at(x0, y0)[c] * (1 - fx) + image.at(x1, y0)[c] * fx;
-        const double bottom = image.at(x0, y1)[c] * (1 - fx) + image.at(x1, y1)[c] * fx;
-        out[c] = static_cast<uint8_t>(std::lround(top * (1 - fy) + bottom * fy));
-    }
-}
-
 // `image` moved by `t` onto a w x h canvas (each output pixel sampled at t⁻¹ of its position).
 inline synth::RgbaImage transformed(const synth::RgbaImage& image, const Similarity& t, int w,
                                     int h) {
     synth::RgbaImage out(w, h);
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
-            sampleBilinear(image, t.inverse({static_cast<double>(x), static_cast<double>(y)}),
-                           out.at(x, y));
+            synth::sampleBilinear(
+                image, t.inverse({static_cast<double>(x), static_cast<double>(y)}), out.at(x, y));
         }
     }
     return out;

@@ -70,7 +70,7 @@ synth::RgbaImage withMouthOf(const synth::RgbaImage& portrait, const photo_build
     synth::RgbaImage out(portrait.width, portrait.height);
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {
-            sampleBilinear(portrait, (*back)({double(x), double(y)}), out.at(x, y));
+            synth::sampleBilinear(portrait, (*back)({double(x), double(y)}), out.at(x, y));
         }
     }
     return out;

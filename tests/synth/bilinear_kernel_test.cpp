@@ -1,4 +1,5 @@
 #include "rosto/synth/detail/bilinear.hpp"
+#include "rosto/synth/resample.hpp"
 
 #include <gtest/gtest.h>
 
@@ -49,3 +50,34 @@ TEST(BilinearKernel, Sse2IsBitIdenticalToScalar) {
 
 }  // namespace
 }  // namespace rosto::synth::detail
+
+namespace rosto::synth {
+namespace {
+
+// Any-position sampling: whole positions give the pixel, half-way gives the mean, and outside
+// the nearest edge is repeated and reported.
+TEST(SampleBilinear, PixelsMeansAndEdges) {
+    RgbaImage image(3, 2);
+    const uint8_t values[6] = {0, 100, 200, 50, 150, 250};
+    for (int i = 0; i < 6; ++i) {
+        uint8_t* p = image.at(i % 3, i / 3);
+        p[0] = p[1] = p[2] = values[i], p[3] = 255;
+    }
+    uint8_t out[4];
+    EXPECT_TRUE(sampleBilinear(image, {1, 1}, out));
+    EXPECT_EQ(out[0], 150);
+    EXPECT_TRUE(sampleBilinear(image, {0.5, 0}, out));
+    EXPECT_EQ(out[0], 50);
+    EXPECT_TRUE(sampleBilinear(image, {1.5, 0.5}, out));
+    EXPECT_EQ(out[0], 175);  // (100 + 200 + 150 + 250) / 4
+    EXPECT_TRUE(sampleBilinear(image, {2, 1}, out)) << "the last pixel's centre is inside";
+    EXPECT_EQ(out[0], 250);
+    EXPECT_FALSE(sampleBilinear(image, {-3, 0}, out));
+    EXPECT_EQ(out[0], 0);
+    EXPECT_FALSE(sampleBilinear(image, {7, 9}, out));
+    EXPECT_EQ(out[0], 250);
+    EXPECT_EQ(out[3], 255);
+}
+
+}  // namespace
+}  // namespace rosto::synth

@@ -1,5 +1,7 @@
 #include "photo_ops.hpp"
 
+#include "rosto/synth/resample.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -53,23 +55,7 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
         for (int x = 0; x < w; ++x) {
             const synth::Point2 p =
                 toSource({static_cast<double>(x0 + x), static_cast<double>(y0 + y)});
-            if (p.x < 0 || p.y < 0 || p.x > source.width - 1 || p.y > source.height - 1) {
-                ++outside;
-            }
-            const double sx = std::clamp(p.x, 0.0, source.width - 1.0);
-            const double sy = std::clamp(p.y, 0.0, source.height - 1.0);
-            const int ix = std::min(static_cast<int>(sx), std::max(0, source.width - 2));
-            const int iy = std::min(static_cast<int>(sy), std::max(0, source.height - 2));
-            const int jx = std::min(ix + 1, source.width - 1);
-            const int jy = std::min(iy + 1, source.height - 1);
-            const double fx = sx - ix;
-            const double fy = sy - iy;
-            uint8_t* o = out.at(x, y);
-            for (int c = 0; c < 4; ++c) {
-                const double top = source.at(ix, iy)[c] * (1 - fx) + source.at(jx, iy)[c] * fx;
-                const double bottom = source.at(ix, jy)[c] * (1 - fx) + source.at(jx, jy)[c] * fx;
-                o[c] = static_cast<uint8_t>(std::lround(top * (1 - fy) + bottom * fy));
-            }
+            outside += !synth::sampleBilinear(source, p, out.at(x, y));
         }
     }
     return outside;
