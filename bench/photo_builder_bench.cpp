@@ -12,6 +12,7 @@
 #include "rosto/synth/png_io.hpp"
 #include "rosto/ui/photo.hpp"
 #include "support/photo_session.hpp"
+#include "support/tables.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
@@ -19,9 +20,7 @@ namespace {
 using namespace rosto;
 
 const synth::PhoneticTables& tables() {
-    static const synth::PhoneticTables t = synth::PhoneticTables::load(
-        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
-    return t;
+    return test::shippedTables();
 }
 
 const photo_builder::LandmarkDetector& detector() {

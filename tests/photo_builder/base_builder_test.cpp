@@ -85,16 +85,26 @@ std::string findings(const BuildReport& r, Severity s) {
     return out;
 }
 
-TEST(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
-    const auto face = portrait();
-    if (!face) {
-        GTEST_SKIP() << test::kNoSharedFace;
+// Each test gets the test portrait (or is skipped), the shipped tables and a folder of its own;
+// `photos` is where its session goes.
+class BuildBase : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        face = portrait();
+        if (!face) {
+            GTEST_SKIP() << test::kNoSharedFace;
+        }
     }
-    const auto& tables = test::shippedTables();
+    std::optional<Portrait> face;
+    const synth::PhoneticTables& tables = test::shippedTables();
     test::TempDir dir;
-    test::writeSession(face->image, face->points, presenterShapes(), tables, dir.path() / "fotos");
+    const std::filesystem::path photos = dir.path() / "fotos";
+};
+
+TEST_F(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
     const BuildResult result =
-        buildBase(readSession(dir.path() / "fotos", tables), options(), detector(), tables);
+        buildBase(readSession(photos, tables), options(), detector(), tables);
     std::cout << reportText(result.report);
     const BuildReport& r = result.report;
     ASSERT_FALSE(r.failed()) << findings(r, Severity::Error);
@@ -151,14 +161,7 @@ TEST(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
 
 // One photo mislabelled (<p1> and <a> swapped), one without a face, one a phone's portrait stored
 // sideways with its EXIF tag: each gets its line, and the build is refused for the face.
-TEST(BuildBase, ABadSessionGetsTheRightReportLines) {
-    const auto face = portrait();
-    if (!face) {
-        GTEST_SKIP() << test::kNoSharedFace;
-    }
-    const auto& tables = test::shippedTables();
-    test::TempDir dir;
-    const auto photos = dir.path() / "fotos";
+TEST_F(BuildBase, ABadSessionGetsTheRightReportLines) {
     const auto p1 = *tables.findViseme("p1");
     const auto a = *tables.findViseme("a");
     test::writeSession(
@@ -205,14 +208,7 @@ TEST(BuildBase, ABadSessionGetsTheRightReportLines) {
 
 // What a photographer gets wrong, one photo each: out of focus, over-exposed, a colour cast, the
 // head tilted, a second person in the frame; and the base face with the eyes shut.
-TEST(BuildBase, EachPhotographersMistakeIsNamed) {
-    const auto face = portrait();
-    if (!face) {
-        GTEST_SKIP() << test::kNoSharedFace;
-    }
-    const auto& tables = test::shippedTables();
-    test::TempDir dir;
-    const auto photos = dir.path() / "fotos";
+TEST_F(BuildBase, EachPhotographersMistakeIsNamed) {
     const auto blur = [](synth::RgbaImage& photo) {
         const synth::RgbaImage sharp = photo;
         const int r = 3;
@@ -301,14 +297,7 @@ TEST(BuildBase, EachPhotographersMistakeIsNamed) {
 
 // A photo where detection fails builds with its points marked by hand, and the report says so;
 // with some of the 68 missing, the build names them.
-TEST(BuildBase, HandMarkedPointsStandInForDetection) {
-    const auto face = portrait();
-    if (!face) {
-        GTEST_SKIP() << test::kNoSharedFace;
-    }
-    const auto& tables = test::shippedTables();
-    test::TempDir dir;
-    const auto photos = dir.path() / "fotos";
+TEST_F(BuildBase, HandMarkedPointsStandInForDetection) {
     const synth::VisemeId l3 = *tables.findViseme("l3");
     Landmarks marked{};
     test::writeSession(face->image, face->points, presenterShapes(), tables, photos,
@@ -355,16 +344,10 @@ TEST(BuildBase, HandMarkedPointsStandInForDetection) {
 
 // Nothing is half-written: an existing folder is kept unless --force, and --force replaces only
 // an image base; a build that fails to write leaves no temporary folder.
-TEST(BuildBase, TheOutputFolderIsNeverLeftHalfWritten) {
-    const auto face = portrait();
-    if (!face) {
-        GTEST_SKIP() << test::kNoSharedFace;
-    }
-    const auto& tables = test::shippedTables();
-    test::TempDir dir;
-    test::writeSession(face->image, face->points, presenterShapes(), tables, dir.path() / "fotos");
+TEST_F(BuildBase, TheOutputFolderIsNeverLeftHalfWritten) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
     const BuildResult result =
-        buildBase(readSession(dir.path() / "fotos", tables), options(), detector(), tables);
+        buildBase(readSession(photos, tables), options(), detector(), tables);
     ASSERT_FALSE(result.report.failed());
     const auto error = [&](const std::filesystem::path& out, bool force) {
         try {
@@ -398,7 +381,7 @@ TEST(BuildBase, TheOutputFolderIsNeverLeftHalfWritten) {
     EXPECT_THAT(error(dir.path() / "arquivo", false), HasSubstr("is not a folder"));
 }
 
-TEST(BuildBase, RefusesWithoutConsent) {
+TEST(BuildBaseOptions, RefusesWithoutConsent) {
     BuildOptions o;
     o.consent = "   ";
     PhotoSession session;
