@@ -295,6 +295,59 @@ TEST_F(BuildBase, EachPhotographersMistakeIsNamed) {
         << findings(result.report, Severity::Warning);
 }
 
+// An eyes-closed photo gives the base its blink: the region of eyes and brows, feathered at its
+// edge. Its landmarks are marked by hand with the lids shut (the picture is the portrait's own
+// open eyes, so the test sees where the region goes, not what dlib makes of shut eyes); without
+// them the open eyes are reported.
+TEST_F(BuildBase, AnEyesClosedPhotoGivesTheBlink) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
+    synth::writePng(photos / "olhos-fechados.png", face->image);
+    const BuildResult open = buildBase(readSession(photos, tables), options(), detector(), tables);
+    EXPECT_THAT(reportText(open.report),
+                HasSubstr("WARNING  olhos-fechados.png (eyes closed): the eyes look open"));
+
+    BuildOptions o = options();
+    for (size_t i = 0; i < face->points.size(); ++i) {
+        o.handPoints["olhos-fechados.png"][i] = face->points[i];
+    }
+    for (const auto& [upper, lower] :
+         {std::pair{37, 41}, std::pair{38, 40}, std::pair{43, 47}, std::pair{44, 46}}) {
+        o.handPoints["olhos-fechados.png"][static_cast<size_t>(upper)] =
+            synth::Point2{face->points[static_cast<size_t>(upper)].x,
+                          face->points[static_cast<size_t>(lower)].y - 1};
+    }
+    const BuildResult shut = buildBase(readSession(photos, tables), o, detector(), tables);
+    ASSERT_FALSE(shut.report.failed()) << reportText(shut.report);
+    EXPECT_EQ(shut.report.count(Severity::Warning), 0) << reportText(shut.report);
+    const synth::ImageBase& base = shut.base;
+    ASSERT_FALSE(base.eyesClosed.pixels.empty());
+    // Over the eyes and brows of the base face, and the same picture there (it is the same
+    // photo): registered in place.
+    const auto onFace = detector().detect(base.face).at(0).points;
+    for (size_t i = 17; i <= 47; ++i) {
+        if (i >= 27 && i < 36) {
+            continue;  // the nose
+        }
+        EXPECT_GT(onFace[i].x, base.eyesX) << i;
+        EXPECT_LT(onFace[i].x, base.eyesX + base.eyesClosed.width) << i;
+        EXPECT_GT(onFace[i].y, base.eyesY) << i;
+        EXPECT_LT(onFace[i].y, base.eyesY + base.eyesClosed.height) << i;
+    }
+    double difference = 0;
+    const int cx = base.eyesClosed.width / 2, cy = base.eyesClosed.height / 2;
+    for (int c = 0; c < 3; ++c) {
+        difference += std::abs(base.eyesClosed.at(cx, cy)[c] -
+                               base.face.at(base.eyesX + cx, base.eyesY + cy)[c]);
+    }
+    EXPECT_LT(difference, 30);
+    EXPECT_EQ(base.eyesClosed.at(0, 0)[3], 0) << "feathered at the edge";
+    EXPECT_EQ(base.eyesClosed.at(base.eyesClosed.width / 2, base.eyesClosed.height / 2)[3], 255);
+    writeBuild(shut, tables, dir.path() / "base", false);
+    const synth::ImageBase loaded = synth::loadImageBase(dir.path() / "base", tables);
+    EXPECT_EQ(loaded.eyesClosed.width, base.eyesClosed.width);
+    EXPECT_EQ(loaded.eyesX, base.eyesX);
+}
+
 // A photo where detection fails builds with its points marked by hand, and the report says so;
 // with some of the 68 missing, the build names them.
 TEST_F(BuildBase, HandMarkedPointsStandInForDetection) {

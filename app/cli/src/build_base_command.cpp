@@ -43,7 +43,8 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
         "build-base", "build an image base from a photo session of a real person");
     command->footer(
         "PHOTOS_DIR holds base.jpg (the neutral face, mouth closed) and one photo per viseme: "
-        "01.jpg-34.jpg or the visemes' names (p1.jpg, ʃ2.jpg…), JPEG or PNG, or a photos.txt "
+        "01.jpg-34.jpg or the visemes' names (p1.jpg, ʃ2.jpg…), JPEG or PNG, optionally "
+        "olhos-fechados.jpg (the eyes shut, for blinking), or a photos.txt "
         "saying which is which (rosto capture-guide says what to shoot). The folder OUT gets the "
         "base (load it with --base), contact-sheet.png and report.txt / report.html. A build with "
         "errors writes nothing, prints the report and exits with status 2.");

@@ -207,6 +207,86 @@ struct Registered {
     bool ok = false;
 };
 
+// Registers an observed photo onto the base face and resamples `region` of it into `out`,
+// with the photo's landmarks moved onto the base face; false (and an Error) when it cannot be.
+bool registerPhoto(Observed& o, const Landmarks& baseFace, const Box& region,
+                   const char* regionName, Registered& out) {
+    PhotoReport& r = o.report;
+    if (!o.points) {
+        return false;
+    }
+    const double iod = geometry::interOcular(baseFace);
+    const auto reg = registerOnto(baseFace, *o.points);
+    if (!reg) {
+        add(r, Severity::Error,
+            "the eye and nose points are degenerate (on one line): cannot register");
+        return false;
+    }
+    r.registered = true;
+    r.residualMeanPx = reg->residualMeanPx;
+    r.residualMaxPx = reg->residualMaxPx;
+    if (reg->residualMaxPx > 0.05 * iod) {
+        add(r, Severity::Warning,
+            format("the eye and nose points disagree with the base face's by up to %.1f px after "
+                   "registration: the head moved or turned between shots, or a point is misplaced "
+                   "(check with rosto landmarks)",
+                   reg->residualMaxPx));
+    }
+    const long outside =
+        ops::resample(o.image, reg->toPhoto, region.x, region.y, region.w, region.h, out.region);
+    if (outside > static_cast<long>(region.w) * region.h / 100) {
+        add(r, Severity::Warning,
+            std::string(format("%.0f%% of the ",
+                               100.0 * static_cast<double>(outside) / (region.w * region.h))) +
+                regionName + " lies outside the photo: frame all photos alike");
+    }
+    for (size_t i = 0; i < out.points.size(); ++i) {
+        out.points[i] = reg->toBase((*o.points)[i]);
+    }
+    return true;
+}
+
+// One gain per channel bringing `image`'s mean over the band to `reference`'s there (both the
+// same size), applied to all of `image`; a warning when the light or the colour was far off.
+template <typename InBand>
+void matchLight(const synth::RgbaImage& reference, InBand inBand, synth::RgbaImage& image,
+                PhotoReport& r) {
+    std::array<double, 3> want{0, 0, 0}, have{0, 0, 0};
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            if (inBand(x, y)) {
+                for (size_t c = 0; c < 3; ++c) {
+                    want[c] += reference.at(x, y)[c];
+                    have[c] += image.at(x, y)[c];
+                }
+            }
+        }
+    }
+    for (size_t c = 0; c < 3; ++c) {
+        r.gain[c] = have[c] > 0 ? std::clamp(want[c] / have[c], 0.5, 2.0) : 1.0;
+    }
+    for (size_t i = 0; i < image.pixels.size(); i += 4) {
+        for (size_t c = 0; c < 3; ++c) {
+            image.pixels[i + c] = static_cast<uint8_t>(
+                std::clamp(std::lround(image.pixels[i + c] * r.gain[c]), 0L, 255L));
+        }
+    }
+    const double exposure = (r.gain[0] + r.gain[1] + r.gain[2]) / 3;
+    const double balance =
+        std::max({r.gain[0], r.gain[1], r.gain[2]}) / std::min({r.gain[0], r.gain[1], r.gain[2]});
+    if (exposure < 0.8 || exposure > 1.25) {
+        add(r, Severity::Warning,
+            format("lit very differently from the base face (brightness corrected ×%.2f): the "
+                   "same light for every photo",
+                   exposure));
+    } else if (balance > 1.12) {
+        add(r, Severity::Warning,
+            format("colour differs from the base face (white balance corrected: R ×%.2f, G ×%.2f, "
+                   "B ×%.2f): a fixed white balance for every photo",
+                   r.gain[0], r.gain[1], r.gain[2]));
+    }
+}
+
 double correlation(const std::vector<double>& a, const std::vector<double>& b) {
     const double n = static_cast<double>(a.size());
     double ma = 0, mb = 0;
@@ -321,7 +401,8 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     for (const auto& why : session.notUsed) {
         report.general.push_back({Severity::Note, "not used: " + why});
     }
-    std::set<std::string> sessionFiles = {session.base.filename().string()};
+    std::set<std::string> sessionFiles = {session.base.filename().string(),
+                                          session.eyesClosed.filename().string()};
     for (const auto& f : session.visemes) {
         sessionFiles.insert(f.filename().string());
     }
@@ -375,38 +456,34 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
                       tables.visemes()[v].name.c_str());
         Observed o = observe(session.visemes[v], role, iod, options, detector);
         PhotoReport& r = o.report;
-        if (o.points && iod > 0) {
-            const auto reg = registerOnto(baseFace, *o.points);
-            if (!reg) {
-                add(r, Severity::Error,
-                    "the eye and nose points are degenerate (on one line): cannot register");
-            } else {
-                r.registered = true;
-                r.residualMeanPx = reg->residualMeanPx;
-                r.residualMaxPx = reg->residualMaxPx;
-                if (reg->residualMaxPx > 0.05 * iod) {
-                    add(r, Severity::Warning,
-                        format("the eye and nose points disagree with the base face's by up to "
-                               "%.1f px after registration: the head moved or turned between "
-                               "shots, or a point is misplaced (check with rosto landmarks)",
-                               reg->residualMaxPx));
-                }
-                Registered& g = registered[static_cast<size_t>(v)];
-                const long outside = ops::resample(o.image, reg->toPhoto, region.x, region.y,
-                                                   region.w, region.h, g.region);
-                if (outside > static_cast<long>(region.w) * region.h / 100) {
-                    add(r, Severity::Warning,
-                        format("%.0f%% of the mouth-and-chin region lies outside the photo: "
-                               "frame all photos alike",
-                               100.0 * static_cast<double>(outside) / (region.w * region.h)));
-                }
-                for (size_t i = 0; i < g.points.size(); ++i) {
-                    g.points[i] = reg->toBase((*o.points)[i]);
-                }
-                g.ok = true;
-            }
-        }
+        Registered& g = registered[static_cast<size_t>(v)];
+        g.ok = registerPhoto(o, baseFace, region, "mouth-and-chin region", g);
         report.photos.push_back(std::move(r));
+    }
+    // The eyes shut, for blinking: the region around eyes and brows, from its own photo.
+    Registered eyes;
+    Box eyesBox;
+    if (!session.eyesClosed.empty()) {
+        Observed o = observe(session.eyesClosed, "eyes closed", iod, options, detector);
+        if (o.points && iod > 0) {
+            if (const double open = geometry::eyeOpening(*o.points); open >= 0.2) {
+                add(o.report, Severity::Warning,
+                    format("the eyes look open (eye opening %.2f; shut eyes are under 0.15): the "
+                           "presenter would blink with its eyes open",
+                           open));
+            }
+            double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+            for (size_t i = 17; i <= 47; ++i) {
+                if (i < 27 || i >= 36) {  // brows and eyes
+                    x0 = std::min(x0, baseFace[i].x), y0 = std::min(y0, baseFace[i].y);
+                    x1 = std::max(x1, baseFace[i].x), y1 = std::max(y1, baseFace[i].y);
+                }
+            }
+            eyesBox = clampedBox(x0 - 0.25 * iod, y0 - 0.2 * iod, x1 + 0.25 * iod, y1 + 0.25 * iod,
+                                 face.width, face.height);
+            eyes.ok = registerPhoto(o, baseFace, eyesBox, "eye region", eyes);
+        }
+        report.photos.push_back(std::move(o.report));
     }
     if (options.expectedShapes != nullptr) {
         checkShapes(registered, *options.expectedShapes, tables, report.photos);
@@ -460,61 +537,18 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     }
     report.photos[0].sharpness = ops::sharpness(baseCrop, full);
 
-    // Exposure and white balance: each crop's mean over the mask's fading band (what surrounds
-    // the mouth: cheeks, neck) brought to the base face's there.
-    const auto bandMeans = [&](const synth::RgbaImage& image) {
-        std::array<double, 3> sum{0, 0, 0};
-        long n = 0;
-        for (int y = 0; y < crop.h; ++y) {
-            for (int x = 0; x < crop.w; ++x) {
-                const uint8_t a = built.mask.at(x, y);
-                if (a > 0 && a < 255) {
-                    for (int c = 0; c < 3; ++c) {
-                        sum[static_cast<size_t>(c)] += image.at(x, y)[c];
-                    }
-                    ++n;
-                }
-            }
-        }
-        for (auto& s : sum) {
-            s = n > 0 ? s / static_cast<double>(n) : 0;
-        }
-        return sum;
+    // Exposure and white balance: each crop matched to the base face over the mask's fading
+    // band (what surrounds the mouth: cheeks, neck).
+    const auto inBand = [&](int x, int y) {
+        const uint8_t a = built.mask.at(x, y);
+        return a > 0 && a < 255;
     };
-    const auto baseMeans = bandMeans(baseCrop);
     for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(registered.size()); ++v) {
         const Registered& g = registered[static_cast<size_t>(v)];
         PhotoReport& r = report.photos[static_cast<size_t>(v) + 1];
         synth::MouthImage m;
         m.image = ops::cropOf(g.region, crop.x - region.x, crop.y - region.y, crop.w, crop.h);
-        const auto means = bandMeans(m.image);
-        for (int c = 0; c < 3; ++c) {
-            r.gain[c] =
-                means[static_cast<size_t>(c)] > 0
-                    ? std::clamp(baseMeans[static_cast<size_t>(c)] / means[static_cast<size_t>(c)],
-                                 0.5, 2.0)
-                    : 1.0;
-        }
-        for (size_t i = 0; i < m.image.pixels.size(); i += 4) {
-            for (size_t c = 0; c < 3; ++c) {
-                m.image.pixels[i + c] = static_cast<uint8_t>(
-                    std::clamp(std::lround(m.image.pixels[i + c] * r.gain[c]), 0L, 255L));
-            }
-        }
-        const double exposure = (r.gain[0] + r.gain[1] + r.gain[2]) / 3;
-        const double balance = std::max({r.gain[0], r.gain[1], r.gain[2]}) /
-                               std::min({r.gain[0], r.gain[1], r.gain[2]});
-        if (exposure < 0.8 || exposure > 1.25) {
-            add(r, Severity::Warning,
-                format("lit very differently from the base face (brightness corrected ×%.2f): "
-                       "the same light for every photo",
-                       exposure));
-        } else if (balance > 1.12) {
-            add(r, Severity::Warning,
-                format("colour differs from the base face (white balance corrected: R ×%.2f, "
-                       "G ×%.2f, B ×%.2f): a fixed white balance for every photo",
-                       r.gain[0], r.gain[1], r.gain[2]));
-        }
+        matchLight(baseCrop, inBand, m.image, r);
         r.sharpness = ops::sharpness(m.image, full);
         for (const Point2 p : geometry::mouthAnchors(g.points)) {
             m.anchors.push_back({std::clamp(p.x - crop.x, 0.0, crop.w - 1.0),
@@ -525,22 +559,44 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         }
         built.mouths.push_back(std::move(m));
     }
+    if (eyes.ok) {
+        // Feathered over its outer band, so that it lies on the face without an edge, and
+        // matched to the face over that band.
+        synth::RgbaImage& e = eyes.region;
+        const int feather = std::max(2, static_cast<int>(0.12 * iod));
+        const auto edge = [&](int x, int y) {
+            return std::min({x, y, e.width - 1 - x, e.height - 1 - y});
+        };
+        matchLight(
+            ops::cropOf(face, eyesBox.x, eyesBox.y, eyesBox.w, eyesBox.h),
+            [&](int x, int y) { return edge(x, y) < feather; }, e, report.photos.back());
+        for (int y = 0; y < e.height; ++y) {
+            for (int x = 0; x < e.width; ++x) {
+                e.at(x, y)[3] = static_cast<uint8_t>(255 * std::min(edge(x, y), feather) / feather);
+            }
+        }
+        built.eyesClosed = std::move(e);
+        built.eyesX = eyesBox.x;
+        built.eyesY = eyesBox.y;
+    }
     built.face = std::move(face);
 
-    // Blur: against the session's own typical sharpness (a figure's scale depends on the face).
+    // Blur: against the session's own typical sharpness (a figure's scale depends on the face),
+    // over the photos whose mouth is used: the base face and the visemes.
+    const auto mouthPhotos = report.photos.begin() + static_cast<long>(registered.size()) + 1;
     std::vector<double> sharp;
-    for (const auto& p : report.photos) {
-        sharp.push_back(p.sharpness);
+    for (auto p = report.photos.begin(); p != mouthPhotos; ++p) {
+        sharp.push_back(p->sharpness);
     }
     std::nth_element(sharp.begin(), sharp.begin() + static_cast<long>(sharp.size() / 2),
                      sharp.end());
     const double median = sharp[sharp.size() / 2];
-    for (auto& p : report.photos) {
-        if (p.sharpness < 0.35 * median) {
-            add(p, Severity::Warning,
+    for (auto p = report.photos.begin(); p != mouthPhotos; ++p) {
+        if (p->sharpness < 0.35 * median) {
+            add(*p, Severity::Warning,
                 format("blurred: the mouth region has %.0f%% of the session's usual sharpness "
                        "(focus on the mouth, a shorter exposure, the head still)",
-                       100 * p.sharpness / median));
+                       100 * p->sharpness / median));
         }
     }
     for (const auto& problem : synth::validateImageBase(built, tables)) {

@@ -1,5 +1,5 @@
 // The build report: a text for the terminal and the operator's records, and a one-page HTML with
-// the photos' thumbnails and their registered mouths.
+// the photos' thumbnails and what was taken from each, registered.
 
 #include <cstdio>
 #include <sstream>
@@ -134,7 +134,7 @@ std::string reportHtml(const BuildReport& r, const synth::ImageBase& base,
         out << "<li class=\"" << severityName(f.severity) << "\">" << severityName(f.severity)
             << ": " << html::escape(f.text) << "</li>\n";
     }
-    out << "</ul>\n<table><tr><th>photo</th><th>file, role</th><th>registered mouth</th>"
+    out << "</ul>\n<table><tr><th>photo</th><th>file, role</th><th>registered</th>"
            "<th>yaw roll</th><th>residual px</th><th>gain R G B</th><th>sharpness</th>"
            "<th>findings</th></tr>\n";
     for (size_t i = 0; i < r.photos.size(); ++i) {
@@ -149,9 +149,14 @@ std::string reportHtml(const BuildReport& r, const synth::ImageBase& base,
             << row.size
             << (p.exifOrientation != 1 ? " (EXIF " + std::to_string(p.exifOrientation) + ")" : "")
             << "</td><td>";
-        if (i > 0 && i - 1 < base.mouths.size()) {
+        const synth::RgbaImage* registered = i == 0 ? nullptr
+                                             : i - 1 < base.mouths.size()
+                                                 ? &base.mouths[i - 1].image
+                                             : !base.eyesClosed.pixels.empty() ? &base.eyesClosed
+                                                                               : nullptr;
+        if (registered != nullptr) {
             out << "<img class=\"m\" alt=\"\" src=\"data:image/jpeg;base64,"
-                << html::base64(ui::encodeJpeg(base.mouths[i - 1].image, 85)) << "\">";
+                << html::base64(ui::encodeJpeg(*registered, 85)) << "\">";
         }
         out << "</td><td>" << row.pose << "</td><td>" << row.residual << "</td><td>" << row.gain
             << "</td><td>" << row.sharpness << "</td><td>";

@@ -23,15 +23,14 @@ bool isPhotoExtension(const std::filesystem::path& file) {
     return ext == ".jpg" || ext == ".jpeg" || ext == ".png";
 }
 
-// What a name (a file's stem, or a manifest's first field) says the photo is: the base face
-// (-1), a viseme, or nothing.
-std::optional<synth::VisemeId> roleOf(std::string_view name, const synth::PhoneticTables& tables,
-                                      bool& isBase) {
-    const std::string lower = core::text::lowerAscii(std::string(name));
-    isBase = lower == "base";
-    if (isBase) {
-        return std::nullopt;
-    }
+std::string visemeLabel(const synth::PhoneticTables& tables, synth::VisemeId v) {
+    char number[8];
+    std::snprintf(number, sizeof number, "%02d", tables.visemes()[v].index);
+    return std::string(number) + " <" + tables.visemes()[v].name + ">";
+}
+
+std::optional<synth::VisemeId> visemeNamed(const std::string& lower,
+                                           const synth::PhoneticTables& tables) {
     if (lower == "rest" || lower == "repouso") {
         return tables.restViseme();
     }
@@ -48,10 +47,21 @@ std::optional<synth::VisemeId> roleOf(std::string_view name, const synth::Phonet
     return tables.findViseme(lower);
 }
 
-std::string visemeLabel(const synth::PhoneticTables& tables, synth::VisemeId v) {
-    char number[8];
-    std::snprintf(number, sizeof number, "%02d", tables.visemes()[v].index);
-    return std::string(number) + " <" + tables.visemes()[v].name + ">";
+// The slot of `session` a name (a file's stem, or a manifest's first field) fills, and what the
+// report calls it; null when the name says nothing.
+std::pair<std::filesystem::path*, std::string> slotFor(std::string_view name, PhotoSession& session,
+                                                       const synth::PhoneticTables& tables) {
+    const std::string lower = core::text::lowerAscii(std::string(name));
+    if (lower == "base") {
+        return {&session.base, "the base face"};
+    }
+    if (lower == "eyes-closed" || lower == "olhos-fechados") {
+        return {&session.eyesClosed, "the eyes-closed photo"};
+    }
+    if (const auto v = visemeNamed(lower, tables)) {
+        return {&session.visemes[static_cast<size_t>(*v)], "viseme " + visemeLabel(tables, *v)};
+    }
+    return {nullptr, ""};
 }
 
 }  // namespace
@@ -67,20 +77,13 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
     std::vector<std::string> problems;
     const auto assign = [&](std::string_view name, const std::filesystem::path& file,
                             const std::string& where) -> bool {
-        bool isBase = false;
-        const auto viseme = roleOf(name, tables, isBase);
-        std::filesystem::path* slot = isBase   ? &session.base
-                                      : viseme ? &session.visemes[*viseme]
-                                               : nullptr;
+        const auto [slot, label] = slotFor(name, session, tables);
         if (slot == nullptr) {
             return false;
         }
         if (!slot->empty()) {
-            problems.push_back(
-                where + ": " +
-                (isBase ? std::string("the base face") : "viseme " + visemeLabel(tables, *viseme)) +
-                " is given twice: " + slot->filename().string() + " and " +
-                file.filename().string());
+            problems.push_back(where + ": " + label + " is given twice: " +
+                               slot->filename().string() + " and " + file.filename().string());
         } else {
             *slot = file;
         }
@@ -96,8 +99,8 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
             const std::string where = name + ":" + std::to_string(line.number);
             if (fields.size() != 2) {
                 problems.push_back(where +
-                                   ": expected 'base FILE' or 'VISEME FILE' (VISEME a "
-                                   "number 1-34 or a viseme name)");
+                                   ": expected 'base FILE', 'eyes-closed FILE' or 'VISEME FILE' "
+                                   "(VISEME a number 1-34 or a viseme name)");
                 continue;
             }
             const std::filesystem::path file = dir / std::string(fields[1]);
@@ -106,8 +109,9 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
                 continue;
             }
             if (!assign(fields[0], file, where)) {
-                problems.push_back(where + ": '" + std::string(fields[0]) +
-                                   "' is neither base, a number 1-34 nor a viseme name");
+                problems.push_back(
+                    where + ": '" + std::string(fields[0]) +
+                    "' is neither base, eyes-closed, a number 1-34 nor a viseme name");
             }
         }
     } else {
@@ -129,8 +133,8 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
                                           ": not a photo (JPEG or PNG expected)");
             } else if (!assign(file.stem().string(), file, dir.string())) {
                 session.notUsed.push_back(file.filename().string() +
-                                          ": the name is neither base, a number 1-34 nor a "
-                                          "viseme name");
+                                          ": the name is neither base, eyes-closed, a number "
+                                          "1-34 nor a viseme name");
             }
         }
     }
