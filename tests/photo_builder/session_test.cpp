@@ -128,6 +128,11 @@ TEST(HandPoints, ReadsTheLandmarksFormatAndNamesBadLines) {
     EXPECT_THAT(errorFor("a.jpg\t1\t1\n"), HasSubstr(":1: expected 'file<TAB>point<TAB>x<TAB>y'"));
     EXPECT_THAT(errorFor("a.jpg\t1\tnan\t1\n"), HasSubstr("x 'nan': expected a pixel coordinate"));
     EXPECT_THAT(errorFor("a.jpg\t1\t1\t1e9\n"), HasSubstr("y '1e9'"));
+    std::string many;
+    for (int i = 0; i <= 1000; ++i) {
+        many += std::to_string(i) + ".jpg\t1\t1\t1\n";
+    }
+    EXPECT_THAT(errorFor(many), HasSubstr(":1001: points for more than 1000 photos"));
     EXPECT_THAT(errorFor("a.jpg\t2\t1\t1\na.jpg\t2\t3\t3\n"),
                 HasSubstr(":2: a.jpg: point 2 is given twice"));
 }

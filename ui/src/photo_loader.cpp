@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -112,6 +113,9 @@ Photo loadPhoto(const std::filesystem::path& file) {
                                "the photo says it is " + std::to_string(declaredW) + "x" +
                                    std::to_string(declaredH) + "; at most 64 megapixels are read");
     }
+    // SDL2_image loads its decoders on first use; once, before photos are read in parallel.
+    static std::once_flag decoders;
+    std::call_once(decoders, [] { IMG_Init(IMG_INIT_JPG | IMG_INIT_PNG); });
     SDL_RWops* rw = SDL_RWFromConstMem(bytes.data(), static_cast<int>(bytes.size()));
     SDL_Surface* decoded = rw != nullptr ? IMG_Load_RW(rw, 1) : nullptr;
     if (decoded == nullptr) {

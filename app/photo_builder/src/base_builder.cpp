@@ -4,10 +4,13 @@
 #include "rosto/photo_builder/base_builder.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <set>
+#include <thread>
 
 #include "face_geometry.hpp"
 #include "photo_ops.hpp"
@@ -449,15 +452,42 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     base.image = {};
     report.photos.push_back(std::move(base.report));
 
-    std::vector<Registered> registered(tables.visemes().size());
-    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(tables.visemes().size()); ++v) {
-        char role[48];
-        std::snprintf(role, sizeof role, "%02d <%s>", tables.visemes()[v].index,
-                      tables.visemes()[v].name.c_str());
-        Observed o = observe(session.visemes[v], role, iod, options, detector);
-        PhotoReport& r = o.report;
-        Registered& g = registered[static_cast<size_t>(v)];
-        g.ok = registerPhoto(o, baseFace, region, "mouth-and-chin region", g);
+    // The viseme photos are independent of each other: several at a time (each thread holds one
+    // decoded photo, so at most four).
+    const size_t n = tables.visemes().size();
+    std::vector<Registered> registered(n);
+    std::vector<PhotoReport> visemeReports(n);
+    std::vector<std::exception_ptr> failures(n);
+    std::atomic<size_t> next{0};
+    const auto work = [&] {
+        for (size_t v = next++; v < n; v = next++) {
+            try {
+                const auto& viseme = tables.visemes()[v];
+                char role[48];
+                std::snprintf(role, sizeof role, "%02d <%s>", viseme.index, viseme.name.c_str());
+                Observed o = observe(session.visemes[v], role, iod, options, detector);
+                registered[v].ok = iod > 0 && registerPhoto(o, baseFace, region,
+                                                            "mouth-and-chin region", registered[v]);
+                visemeReports[v] = std::move(o.report);
+            } catch (...) {
+                failures[v] = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> helpers(std::clamp(std::thread::hardware_concurrency(), 1u, 4u) - 1);
+    for (auto& t : helpers) {
+        t = std::thread(work);
+    }
+    work();
+    for (auto& t : helpers) {
+        t.join();
+    }
+    for (const auto& failure : failures) {
+        if (failure) {
+            std::rethrow_exception(failure);
+        }
+    }
+    for (auto& r : visemeReports) {
         report.photos.push_back(std::move(r));
     }
     // The eyes shut, for blinking: the region around eyes and brows, from its own photo.

@@ -72,14 +72,17 @@ std::vector<FaceLandmarks> LandmarkDetector::detect(const synth::RgbaImage& phot
     } else if (longer > kSearchAtMostPx) {
         scale = static_cast<double>(kSearchAtMostPx) / static_cast<double>(longer);
     }
+    // The detector keeps scratch state while it scans: a copy per call makes detect() safe to
+    // call from several threads (the shape predictor is read-only).
+    dlib::frontal_face_detector scanner = impl_->detector;
     std::vector<dlib::rectangle> found;
     if (scale == 1) {
-        found = impl_->detector(full);
+        found = scanner(full);
     } else {
         dlib::array2d<dlib::rgb_pixel> search(std::lround(photo.height * scale),
                                               std::lround(photo.width * scale));
         dlib::resize_image(full, search);
-        found = impl_->detector(search);
+        found = scanner(search);
     }
     std::vector<FaceLandmarks> faces;
     for (const auto& r : found) {

@@ -17,6 +17,7 @@ namespace {
 
 constexpr size_t kMaxFolderEntries = 2000;
 constexpr size_t kMaxPointsFileBytes = 8u << 20;
+constexpr size_t kMaxMarkedPhotos = 1000;
 
 bool isPhotoExtension(const std::filesystem::path& file) {
     const std::string ext = core::text::lowerAscii(file.extension().string());
@@ -197,6 +198,10 @@ HandPoints readHandPoints(const std::filesystem::path& file) {
             }
         }
         const std::string photo = std::filesystem::path(std::string(fields[0])).filename().string();
+        if (points.size() >= kMaxMarkedPhotos && !points.count(photo)) {
+            fail("points for more than " + std::to_string(kMaxMarkedPhotos) +
+                 " photos: a session has 36");
+        }
         auto& slot = points[photo][static_cast<size_t>(point - 1)];
         if (slot) {
             fail(photo + ": point " + std::to_string(point) + " is given twice");

@@ -35,7 +35,7 @@ class LandmarkDetector {
 
     // Every face found, the largest first. Small photos are searched at twice their size (the
     // detector's window is 80 px); large ones at no more than 1600 px, the points then placed on
-    // the full-size photo.
+    // the full-size photo. Safe to call from several threads at once.
     std::vector<FaceLandmarks> detect(const synth::RgbaImage& photo) const;
 
   private:
