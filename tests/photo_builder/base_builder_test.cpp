@@ -195,6 +195,9 @@ TEST_F(BuildBase, ABadSessionGetsTheRightReportLines) {
     EXPECT_THAT(report,
                 HasSubstr("WARNING  26.png (26 <a>): the mouth does not have the shape of <a>"));
     EXPECT_EQ(result.report.count(Severity::Error), 1);
+    const std::string page = reportHtml(result.report, result.base, tables);
+    EXPECT_THAT(page, HasSubstr("<div class=\"ERROR\">ERROR: no face found"));
+    EXPECT_THAT(page, HasSubstr("10.jpg<br>10 &lt;l1&gt;<br>400x400 (EXIF 6)"));
     const PhotoReport& turned = result.report.photos[10];
     EXPECT_EQ(turned.file, "10.jpg");
     EXPECT_EQ(turned.exifOrientation, 6);

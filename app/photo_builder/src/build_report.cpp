@@ -129,12 +129,15 @@ std::string reportHtml(const BuildReport& r, const synth::ImageBase& base,
         << html::escape(r.consent) << "<br><b>Source:</b> " << html::escape(r.source)
         << "<br><b>Photos:</b> " << html::escape(r.sessionDir) << " (" << r.photos.size()
         << ")<br><b>Result:</b> " << html::escape(summary(r)) << "</p>\n";
-    out << "<ul>\n";
-    for (const auto& f : r.general) {
-        out << "<li class=\"" << severityName(f.severity) << "\">" << severityName(f.severity)
-            << ": " << html::escape(f.text) << "</li>\n";
+    if (!r.general.empty()) {
+        out << "<ul>\n";
+        for (const auto& f : r.general) {
+            out << "<li class=\"" << severityName(f.severity) << "\">" << severityName(f.severity)
+                << ": " << html::escape(f.text) << "</li>\n";
+        }
+        out << "</ul>\n";
     }
-    out << "</ul>\n<table><tr><th>photo</th><th>file, role</th><th>registered</th>"
+    out << "<table><tr><th>photo</th><th>file, role</th><th>registered</th>"
            "<th>yaw roll</th><th>residual px</th><th>gain R G B</th><th>sharpness</th>"
            "<th>findings</th></tr>\n";
     for (size_t i = 0; i < r.photos.size(); ++i) {
