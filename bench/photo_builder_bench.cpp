@@ -1,6 +1,7 @@
 // Building an image base from a 35-photo session (base face + 34 visemes) made from the shared
 // test portrait: at its own size (400x400 PNG), and scaled up to a phone's 12-megapixel JPEG
-// (3024x4032), where reading, detection and reduction dominate. The landmark model is loaded
+// (3024x4032), where reading, detection and reduction dominate; on one thread and on one per
+// core. The landmark model is loaded
 // once, outside the timing (about a second, once per build).
 
 #include <benchmark/benchmark.h>
@@ -80,6 +81,7 @@ void BM_BuildBase(benchmark::State& state) {
     photo_builder::BuildOptions options;
     options.consent = "benchmark";
     options.expectedShapes = &shapes;
+    options.threads = static_cast<unsigned>(state.range(1));
     for (auto _ : state) {
         const auto result = photo_builder::buildBase(photo_builder::readSession(*folder, tables()),
                                                      options, detector(), tables());
@@ -91,6 +93,14 @@ void BM_BuildBase(benchmark::State& state) {
     }
     state.counters["photos"] = 35;
 }
-BENCHMARK(BM_BuildBase)->Arg(0)->Arg(3024)->Unit(benchmark::kSecond)->Iterations(1);
+// Args: photo width (0: 400, the portrait's own), threads (0: one per core, at most four).
+BENCHMARK(BM_BuildBase)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({3024, 1})
+    ->Args({3024, 0})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

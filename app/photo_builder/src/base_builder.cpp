@@ -452,8 +452,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     base.image = {};
     report.photos.push_back(std::move(base.report));
 
-    // The viseme photos are independent of each other: several at a time (each thread holds one
-    // decoded photo, so at most four).
+    // The viseme photos are independent of each other: several at a time.
     const size_t n = tables.visemes().size();
     std::vector<Registered> registered(n);
     std::vector<PhotoReport> visemeReports(n);
@@ -474,7 +473,10 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
             }
         }
     };
-    std::vector<std::thread> helpers(std::clamp(std::thread::hardware_concurrency(), 1u, 4u) - 1);
+    const unsigned threads = options.threads > 0
+                                 ? std::min(options.threads, 4u)
+                                 : std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+    std::vector<std::thread> helpers(threads - 1);
     for (auto& t : helpers) {
         t = std::thread(work);
     }

@@ -27,6 +27,8 @@ struct BuildOptions {
     const synth::ImageBase* expectedShapes = nullptr;
     // The base face is reduced (by a whole factor) until its eyes are at most this far apart.
     double maxInterOcular = 200;
+    // Viseme photos read at once; 0: one per core, at most four (each holds a decoded photo).
+    unsigned threads = 0;
 };
 
 enum class Severity { Note, Warning, Error };
