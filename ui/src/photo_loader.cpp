@@ -66,6 +66,46 @@ std::pair<long long, long long> declaredSize(const std::string& b) {
     return {0, 0};
 }
 
+// SDL and SDL2_image keep process-wide state (decoders loaded on first use, a cache of pixel
+// formats); the photo builder reads photos on several threads, so their calls take turns.
+std::mutex& sdlImageMutex() {
+    static std::mutex m;
+    return m;
+}
+
+synth::RgbaImage decode(const std::string& bytes, const std::filesystem::path& file) {
+    const std::lock_guard<std::mutex> lock(sdlImageMutex());
+    static bool initialised = false;
+    if (!initialised) {
+        IMG_Init(IMG_INIT_JPG | IMG_INIT_PNG);
+        initialised = true;
+    }
+    SDL_RWops* rw = SDL_RWFromConstMem(bytes.data(), static_cast<int>(bytes.size()));
+    SDL_Surface* decoded = rw != nullptr ? IMG_Load_RW(rw, 1) : nullptr;
+    if (decoded == nullptr) {
+        throw core::InputError(
+            file.string(), 0,
+            std::string("not a photo that can be read (JPEG or PNG expected): ") + IMG_GetError());
+    }
+    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> owned(decoded, SDL_FreeSurface);
+    if (static_cast<long long>(decoded->w) * decoded->h > kMaxPixels) {
+        throw core::InputError(file.string(), 0,
+                               "the photo is " + std::to_string(decoded->w) + "x" +
+                                   std::to_string(decoded->h) + "; at most 64 megapixels are read");
+    }
+    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> rgba(
+        SDL_ConvertSurfaceFormat(decoded, SDL_PIXELFORMAT_ABGR8888, 0), SDL_FreeSurface);
+    if (!rgba) {
+        throw core::InputError(file.string(), 0, std::string("cannot convert: ") + SDL_GetError());
+    }
+    synth::RgbaImage image(rgba->w, rgba->h);
+    for (int y = 0; y < rgba->h; ++y) {
+        std::memcpy(image.at(0, y), static_cast<const uint8_t*>(rgba->pixels) + y * rgba->pitch,
+                    static_cast<size_t>(rgba->w) * 4);
+    }
+    return image;
+}
+
 }  // namespace
 
 synth::RgbaImage uprightByExif(const synth::RgbaImage& in, int orientation) {
@@ -113,32 +153,7 @@ Photo loadPhoto(const std::filesystem::path& file) {
                                "the photo says it is " + std::to_string(declaredW) + "x" +
                                    std::to_string(declaredH) + "; at most 64 megapixels are read");
     }
-    // SDL2_image loads its decoders on first use; once, before photos are read in parallel.
-    static std::once_flag decoders;
-    std::call_once(decoders, [] { IMG_Init(IMG_INIT_JPG | IMG_INIT_PNG); });
-    SDL_RWops* rw = SDL_RWFromConstMem(bytes.data(), static_cast<int>(bytes.size()));
-    SDL_Surface* decoded = rw != nullptr ? IMG_Load_RW(rw, 1) : nullptr;
-    if (decoded == nullptr) {
-        throw core::InputError(
-            file.string(), 0,
-            std::string("not a photo that can be read (JPEG or PNG expected): ") + IMG_GetError());
-    }
-    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> owned(decoded, SDL_FreeSurface);
-    if (static_cast<long long>(decoded->w) * decoded->h > kMaxPixels) {
-        throw core::InputError(file.string(), 0,
-                               "the photo is " + std::to_string(decoded->w) + "x" +
-                                   std::to_string(decoded->h) + "; at most 64 megapixels are read");
-    }
-    std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> rgba(
-        SDL_ConvertSurfaceFormat(decoded, SDL_PIXELFORMAT_ABGR8888, 0), SDL_FreeSurface);
-    if (!rgba) {
-        throw core::InputError(file.string(), 0, std::string("cannot convert: ") + SDL_GetError());
-    }
-    synth::RgbaImage image(rgba->w, rgba->h);
-    for (int y = 0; y < rgba->h; ++y) {
-        std::memcpy(image.at(0, y), static_cast<const uint8_t*>(rgba->pixels) + y * rgba->pitch,
-                    static_cast<size_t>(rgba->w) * 4);
-    }
+    synth::RgbaImage image = decode(bytes, file);
     Photo photo;
     photo.exifOrientation = exifOrientationOf(bytes);
     photo.image = uprightByExif(image, photo.exifOrientation);
@@ -160,6 +175,7 @@ std::string encodeJpeg(const synth::RgbaImage& image, int quality) {
     if (image.width <= 0 || image.height <= 0) {
         throw std::invalid_argument("encodeJpeg: empty image");
     }
+    const std::lock_guard<std::mutex> lock(sdlImageMutex());
     // SDL reads the pixels in place; the surface never writes to them.
     std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> surface(
         SDL_CreateRGBSurfaceWithFormatFrom(const_cast<uint8_t*>(image.pixels.data()), image.width,
