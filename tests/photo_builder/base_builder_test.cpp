@@ -67,6 +67,20 @@ BuildOptions options() {
     return o;
 }
 
+// `points` with each upper eyelid marked on the lower one: eyes shut, as hand points.
+MarkedPoints shutEyes(const Landmarks& points) {
+    MarkedPoints marked;
+    for (size_t i = 0; i < points.size(); ++i) {
+        marked[i] = points[i];
+    }
+    for (const auto& [upper, lower] :
+         {std::pair{37, 41}, std::pair{38, 40}, std::pair{43, 47}, std::pair{44, 46}}) {
+        marked[static_cast<size_t>(upper)] = synth::Point2{
+            points[static_cast<size_t>(upper)].x, points[static_cast<size_t>(lower)].y - 1};
+    }
+    return marked;
+}
+
 // Every finding of one severity, one per line, "file: text".
 std::string findings(const BuildReport& r, Severity s) {
     std::string out;
@@ -274,15 +288,7 @@ TEST_F(BuildBase, EachPhotographersMistakeIsNamed) {
     // ones (dlib's points follow real eyelids; these are given by hand so that the check, not
     // the detector, is what is tested here).
     BuildOptions o = options();
-    for (size_t i = 0; i < face->points.size(); ++i) {
-        o.handPoints["base.png"][i] = face->points[i];
-    }
-    for (const auto& [upper, lower] :
-         {std::pair{37, 41}, std::pair{38, 40}, std::pair{43, 47}, std::pair{44, 46}}) {
-        o.handPoints["base.png"][static_cast<size_t>(upper)] =
-            synth::Point2{face->points[static_cast<size_t>(upper)].x,
-                          face->points[static_cast<size_t>(lower)].y - 1};
-    }
+    o.handPoints["base.png"] = shutEyes(face->points);
     const BuildResult result = buildBase(readSession(photos, tables), o, detector(), tables);
     const std::string report = reportText(result.report);
     std::cout << report;
@@ -310,15 +316,7 @@ TEST_F(BuildBase, AnEyesClosedPhotoGivesTheBlink) {
                 HasSubstr("WARNING  olhos-fechados.png (eyes closed): the eyes look open"));
 
     BuildOptions o = options();
-    for (size_t i = 0; i < face->points.size(); ++i) {
-        o.handPoints["olhos-fechados.png"][i] = face->points[i];
-    }
-    for (const auto& [upper, lower] :
-         {std::pair{37, 41}, std::pair{38, 40}, std::pair{43, 47}, std::pair{44, 46}}) {
-        o.handPoints["olhos-fechados.png"][static_cast<size_t>(upper)] =
-            synth::Point2{face->points[static_cast<size_t>(upper)].x,
-                          face->points[static_cast<size_t>(lower)].y - 1};
-    }
+    o.handPoints["olhos-fechados.png"] = shutEyes(face->points);
     const BuildResult shut = buildBase(readSession(photos, tables), o, detector(), tables);
     ASSERT_FALSE(shut.report.failed()) << reportText(shut.report);
     EXPECT_EQ(shut.report.count(Severity::Warning), 0) << reportText(shut.report);
