@@ -57,7 +57,7 @@ pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcod
                   libswscale)
 rosto_add_tests(video_export SOURCES video_export_test.cpp
                 LINK rosto_espeak rosto_tts_bridge PkgConfig::FFMPEG_FOR_TESTS)
-rosto_add_tests(presenter SOURCES presenter_test.cpp)
+rosto_add_tests(presenter SOURCES presenter_test.cpp fidelity_test.cpp)
 rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp photo_test.cpp LINK rosto_synth)
 rosto_add_tests(photo_builder SOURCES landmarks_test.cpp capture_guide_test.cpp registration_test.cpp
                 base_builder_test.cpp session_test.cpp

@@ -6,6 +6,7 @@ add_library(rosto_presenter STATIC
   src/face_drawing.cpp
   src/postures.cpp
   src/presenter.cpp
+  src/fidelity.cpp
   src/contact_sheet.cpp
 )
 target_include_directories(rosto_presenter PUBLIC include PRIVATE src)

@@ -35,12 +35,17 @@ Pose poseAt(const VisemeTrack& track, const ImageBase& base, double timeMs) {
     }
     const KeyPose& k0 = *(after - 1);
     const KeyPose& k1 = *after;  // k1.timeMs > timeMs >= k0.timeMs, so the interval is not empty
-    const double h = hermiteEase((timeMs - k0.timeMs) / (k1.timeMs - k0.timeMs));
-    pose.from = k0.viseme;
-    pose.to = k1.viseme;
-    pose.blend = pose.from == pose.to ? 0 : h;
-    const auto& a0 = base.mouths[k0.viseme].anchors;
-    const auto& a1 = base.mouths[k1.viseme].anchors;
+    return poseBetween(base, k0.viseme, k1.viseme, (timeMs - k0.timeMs) / (k1.timeMs - k0.timeMs));
+}
+
+Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s) {
+    const double h = hermiteEase(s);
+    Pose pose;
+    pose.from = from;
+    pose.to = to;
+    pose.blend = from == to ? 0 : h;
+    const auto& a0 = base.mouths[from].anchors;
+    const auto& a1 = base.mouths[to].anchors;
     pose.anchors.resize(a0.size());
     for (size_t i = 0; i < a0.size(); ++i) {
         pose.anchors[i] = {a0[i].x + (a1[i].x - a0[i].x) * h, a0[i].y + (a1[i].y - a0[i].y) * h};

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "data_paths.hpp"
 #include "rosto/core/error.hpp"
+#include "rosto/presenter/fidelity.hpp"
 #include "rosto/presenter/presenter.hpp"
 
 namespace rosto::cli {
@@ -13,6 +14,7 @@ namespace rosto::cli {
 void addMakePresenterCommand(CLI::App& app, const Io& io) {
     struct Options {
         std::string out;
+        std::string fidelity;
         std::string postures;
         std::string tables;
         double scale = 1;
@@ -21,8 +23,13 @@ void addMakePresenterCommand(CLI::App& app, const Io& io) {
     CLI::App* command = app.add_subcommand(
         "make-presenter", "draw the built-in presenter's image base into a folder");
     command->add_option("--out", o->out, "a new or empty folder for the image base")
-        ->type_name("DIR")
-        ->required();
+        ->type_name("DIR");
+    command
+        ->add_option("--fidelity", o->fidelity,
+                     "instead: measure the in-between frames against the true in-between posture "
+                     "(every ordered pair of visemes at s = 0.25, 0.5, 0.75), print the figures "
+                     "and write the worst pairs to this PNG")
+        ->type_name("SHEET.png");
     command
         ->add_option("--postures", o->postures,
                      "the posture table to draw (default: the data folder's "
@@ -34,20 +41,37 @@ void addMakePresenterCommand(CLI::App& app, const Io& io) {
         ->check(CLI::Range(0.25, 4.0));
     addTablesOption(*command, o->tables);
     command->callback([o, &io] {
+        if (o->out.empty() == o->fidelity.empty()) {
+            throw core::InputError(
+                "make-presenter: give --out DIR (draw the base) or --fidelity "
+                "SHEET.png (measure it), one of the two");
+        }
         const std::filesystem::path dir = o->out;
         std::error_code ec;
-        if (std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec)) {
+        if (!dir.empty() && std::filesystem::exists(dir, ec) &&
+            !std::filesystem::is_empty(dir, ec)) {
             throw core::InputError(dir.string(), 0,
                                    "make-presenter: the folder is not empty; refusing to "
                                    "overwrite it");
+        }
+        if (!o->fidelity.empty()) {
+            checkCanWrite(o->fidelity, false);
         }
         const synth::PhoneticTables tables = loadTables(o->tables);
         const auto postures =
             presenter::loadPostures(o->postures.empty() ? requireConfigDir() / kPosturesRelativePath
                                                         : std::filesystem::path(o->postures),
                                     tables);
-        const synth::ImageBase base =
-            presenter::makePresenter(tables, postures, presenter::PresenterSize{o->scale});
+        const presenter::PresenterSize size{o->scale};
+        if (!o->fidelity.empty()) {
+            const auto report =
+                presenter::measureFidelity(tables, postures, {0.25, 0.5, 0.75}, 8, size);
+            io.out << presenter::fidelityLine(report, tables) << '\n';
+            presenter::writeFidelitySheet(report, tables, postures, o->fidelity, size);
+            io.out << "worst pairs written to " << o->fidelity << '\n';
+            return;
+        }
+        const synth::ImageBase base = presenter::makePresenter(tables, postures, size);
         synth::saveImageBase(base, tables, dir);
         io.out << "presenter written to " << dir.string() << " (" << tables.visemes().size()
                << " visemes, " << base.face.width << "x" << base.face.height << " face)\n";

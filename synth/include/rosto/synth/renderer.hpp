@@ -27,6 +27,10 @@ struct Pose {
 
 Pose poseAt(const VisemeTrack& track, const ImageBase& base, double timeMs);
 
+// The pose at position s (0..1, before the ease) of the transition from key image `from` to `to`:
+// what poseAt gives between two keys.
+Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s);
+
 // Frames that cover `durationMs` at `fps`, frame i showing time i / fps: ceil(duration × fps),
 // at least one.
 long frameCount(double durationMs, double fps);

@@ -1,0 +1,51 @@
+// The fidelity figure: the renderer's in-between frames against the presenter's true in-between.
+
+#include "rosto/presenter/fidelity.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rosto/synth/png_io.hpp"
+#include "support/tables.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::presenter {
+namespace {
+
+using ::testing::MatchesRegex;
+
+const std::vector<Posture>& postures() {
+    static const auto p = loadPostures(
+        std::string(ROSTO_SOURCE_CONFIG_DIR) + "/presenter/postures.txt", test::shippedTables());
+    return p;
+}
+
+std::vector<VisemePair> somePairs() {
+    const auto& t = test::shippedTables();
+    const auto id = [&](const char* name) { return *t.findViseme(name); };
+    return {{id("p1"), id("a")}, {id("a"), id("p1")}, {id("f1"), id("u")}, {id("i1"), id("o")}};
+}
+
+// At the key poses the frame is the key image (only the mask's fade band, where the base face
+// shows through, can differ); half-way it is the hardest; the line and the sheet say so.
+TEST(Fidelity, KeysAreNearlyExactAndHalfWayIsTheHardest) {
+    const auto& tables = test::shippedTables();
+    const FidelityReport keys = measureFidelity(tables, postures(), {0.0}, 4, {0.5}, somePairs());
+    const FidelityReport middle =
+        measureFidelity(tables, postures(), {0.25, 0.5, 0.75}, 4, {0.5}, somePairs());
+    EXPECT_EQ(keys.pairs, 4);
+    EXPECT_GT(keys.meanPsnrDb, 30);
+    EXPECT_LT(middle.meanPsnrDb, keys.meanPsnrDb - 3);
+    ASSERT_EQ(middle.worst.size(), 4u);
+    EXPECT_LE(middle.worst[0].psnrDb, middle.worst[3].psnrDb) << "worst first";
+    EXPECT_THAT(fidelityLine(middle, tables),
+                MatchesRegex("fidelity: pairs=4 s=0.25,0.5,0.75 mean_psnr_db=[0-9.]+ "
+                             "worst_psnr_db=[0-9.]+ worst_pair=[^>]+>[^ ]+"));
+    test::TempDir dir;
+    writeFidelitySheet(middle, tables, postures(), dir.path() / "worst.png", {0.5});
+    const synth::RgbaImage sheet = synth::readPngRgba(dir.path() / "worst.png");
+    EXPECT_EQ(sheet.width, 3 * 130 + 40);
+}
+
+}  // namespace
+}  // namespace rosto::presenter
