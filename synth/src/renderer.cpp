@@ -43,6 +43,10 @@ Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s) {
     Pose pose;
     pose.from = from;
     pose.to = to;
+    // The dissolve follows the motion. Measured with make-presenter --fidelity: mean PSNR 34.23
+    // dB so; 34.43 with the ease applied once more (sharper), 33.15 switching at half-way. The
+    // sharper curve's 0.2 dB cost smoothness: the largest change between two frames grew by a
+    // fifth (SyncLoop.BargeInSilencesAndTheMouthMorphsToRest), so it is not used.
     pose.blend = from == to ? 0 : h;
     const auto& a0 = base.mouths[from].anchors;
     const auto& a1 = base.mouths[to].anchors;

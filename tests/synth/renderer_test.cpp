@@ -210,7 +210,7 @@ TEST(PoseAt, HermiteAnchorsBetweenKeys) {
     for (size_t i = 0; i < a0.size(); ++i) {
         EXPECT_NEAR(quarter.anchors[i].y, a0[i].y + (a1[i].y - a0[i].y) * h, 1e-12);
     }
-    EXPECT_NEAR(quarter.blend, h, 1e-12);
+    EXPECT_NEAR(quarter.blend, h, 1e-12) << "the dissolve follows the motion";
     // before the start and after the end: rest
     EXPECT_EQ(poseAt(track, base, -10).from, shippedTables().restViseme());
     EXPECT_EQ(poseAt(track, base, 1e6).to, shippedTables().restViseme());

@@ -65,10 +65,13 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     // Ana is a woman: eSpeak NG's female3 variant of pt-br, median F0 about 206 Hz (the default
     // voice is about 100 Hz), in the usual female range of 165-255 Hz.
     base.voice = {"f3", -1};
-    // P1-P5 of the method; J1, J2 on the jaw outline, which moves with the jaw; E1-E6 fixed on the
-    // crop's border so that the warp leaves the edges (collar, cheeks) where they are.
-    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2",
-                        "E1", "E2", "E3", "E4", "E5", "E6"};
+    // P1-P5 of the method; J1-J6 on the jaw outline, which moves with the jaw; C1-C3 fixed on the
+    // collar's top edge and E1-E6 on the crop's border, so that the warp leaves the collar and the
+    // edges where they are (a collar dragged along by the chin shows twice once dissolved).
+    // I1, I2 on the inner lip contour at the centre keep the opening's edges in place while it
+    // grows or shrinks (a closed mouth's are 2 px apart: one place would make the warp singular).
+    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4", "J5", "J6",
+                        "I1", "I2", "C1", "C2", "C3", "E1", "E2", "E3", "E4", "E5", "E6"};
     base.cropX = size.cropX();
     base.cropY = size.cropY();
     base.face = render(postures[tables.restViseme()], false, size);
@@ -98,6 +101,17 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
                      at(g.centreX, g.chinY),
                      at(kCentreX - 80, jawOutlineY(kCentreX - 80, g.jawDrop)),
                      at(kCentreX + 80, jawOutlineY(kCentreX + 80, g.jawDrop))};
+        for (const double dx : {-120.0, 120.0, -40.0, 40.0}) {
+            m.anchors.push_back(at(kCentreX + dx, jawOutlineY(kCentreX + dx, g.jawDrop)));
+        }
+        const double innerGap = std::max(2.0, g.lowerInnerY - g.upperInnerY);
+        const double innerMid = (g.upperInnerY + g.lowerInnerY) / 2;
+        m.anchors.push_back(at(g.centreX, innerMid - innerGap / 2));
+        m.anchors.push_back(at(g.centreX, innerMid + innerGap / 2));
+        for (const synth::Point2 c :
+             {synth::Point2{250, 684}, synth::Point2{300, 690}, synth::Point2{350, 684}}) {
+            m.anchors.push_back(at(c.x, c.y));
+        }
         const double w = size.cropWidth() - 1;
         const double h = size.cropHeight() - 1;
         for (const synth::Point2 e :
