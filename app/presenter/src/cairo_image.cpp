@@ -57,4 +57,11 @@ synth::RgbaImage toImage(cairo_surface_t* surface) {
     return image;
 }
 
+void startSheet(cairo_t* cr) {
+    cairo_set_source_rgb(cr, 0.96, 0.96, 0.95);
+    cairo_paint(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+}
+
 }  // namespace rosto::presenter

@@ -19,6 +19,10 @@ Context makeContext(cairo_surface_t* surface);
 
 // The region (x0, y0, w, h) of `image` as a Cairo surface.
 Surface toSurface(const synth::RgbaImage& image, int x0, int y0, int w, int h);
+// Prepares a sheet for drawing on (contact sheets, the fidelity sheet): paper-coloured, DejaVu
+// Sans (it has the IPA glyphs), dark ink.
+void startSheet(cairo_t* cr);
+
 // A whole (opaque) surface as an RGBA image.
 synth::RgbaImage toImage(cairo_surface_t* surface);
 

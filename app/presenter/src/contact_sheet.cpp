@@ -74,11 +74,7 @@ void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables
 
     const Surface sheet = makeSurface(width, height);
     const Context cr = makeContext(sheet.get());
-    cairo_set_source_rgb(cr.get(), 0.96, 0.96, 0.95);
-    cairo_paint(cr.get());
-    cairo_select_font_face(cr.get(), "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                           CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_source_rgb(cr.get(), 0.1, 0.1, 0.1);
+    startSheet(cr.get());
     cairo_set_font_size(cr.get(), 20);
     cairo_move_to(cr.get(), gap, 30);
     const std::string title = base.presenter + " — " + std::to_string(count) + " visemes";

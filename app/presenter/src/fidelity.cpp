@@ -151,11 +151,7 @@ void writeFidelitySheet(const FidelityReport& report, const synth::PhoneticTable
     const int rows = static_cast<int>(report.worst.size());
     const Surface sheet = makeSurface(3 * w + 4 * gap, rows * (h + labelH + gap) + gap + 30);
     const Context cr = makeContext(sheet.get());
-    cairo_set_source_rgb(cr.get(), 0.96, 0.96, 0.95);
-    cairo_paint(cr.get());
-    cairo_select_font_face(cr.get(), "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                           CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_source_rgb(cr.get(), 0.1, 0.1, 0.1);
+    startSheet(cr.get());
     cairo_set_font_size(cr.get(), 15);
     cairo_move_to(cr.get(), gap, 20);
     cairo_show_text(cr.get(), "rendered  |  true in-between  |  difference ×4");
