@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <set>
+#include <stdexcept>
 #include <thread>
 
 #include "face_geometry.hpp"
@@ -393,6 +394,9 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
             "--consent: required. A real person's face is personal data (biometric data is "
             "sensitive under the LGPD): say who agreed, when and for what use, e.g. --consent "
             "\"Maria Silva, 2026-12-01, atendente virtual dos terminais do Banco X\"");
+    }
+    if (session.visemes.size() != tables.visemes().size()) {
+        throw std::invalid_argument("buildBase: the session was not read against these tables");
     }
     const auto started = std::chrono::steady_clock::now();
     BuildResult result;
