@@ -601,6 +601,11 @@ void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed) {
     drawHairFront(cr);
 }
 
+synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper) {
+    const Lips l = lipsOf(posture);
+    return {l.x(u), upper ? l.upperInner(u) : l.lowerInner(u)};
+}
+
 double jawOutlineY(double x, double jawDrop) {
     const synth::Point2 p0{436, 565}, c1{406, 620}, c2{356, 650}, p3{300, kChinY};
     const double target = x < kCentreX ? 600 - x : x;

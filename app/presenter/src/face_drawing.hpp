@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include "rosto/presenter/postures.hpp"
+#include "rosto/synth/image.hpp"
 
 namespace rosto::presenter {
 
@@ -14,6 +15,10 @@ inline constexpr double kCentreX = 300;
 
 // The whole face for `posture`, eyes open or closed.
 void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed);
+
+// A point of the inner lip contour (upper or lower lip) at u in -1..1 across the mouth (0 the
+// centre), as the mouth is drawn.
+synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper);
 
 // y of the (jaw-deformed) face outline at x, on the lower right segment or its mirror.
 double jawOutlineY(double x, double jawDrop);

@@ -68,10 +68,13 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     // P1-P5 of the method; J1-J6 on the jaw outline, which moves with the jaw; C1-C3 fixed on the
     // collar's top edge and E1-E6 on the crop's border, so that the warp leaves the collar and the
     // edges where they are (a collar dragged along by the chin shows twice once dissolved).
-    // I1, I2 on the inner lip contour at the centre keep the opening's edges in place while it
-    // grows or shrinks (a closed mouth's are 2 px apart: one place would make the warp singular).
-    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4", "J5", "J6",
-                        "I1", "I2", "C1", "C2", "C3", "E1", "E2", "E3", "E4", "E5", "E6"};
+    // I1-I6 on the inner lip contour, at the centre and half-way to each corner, keep the
+    // opening's edges in place while it grows or shrinks (on a closed mouth each pair is kept
+    // 2 px apart: one place would make the warp singular). Measured with --fidelity: the centre
+    // pair gained 0.27 dB, the side pairs 1.22 dB more; pairs at 0.8 of the way nothing.
+    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4",
+                        "J5", "J6", "I1", "I2", "I3", "I4", "I5", "I6", "C1",
+                        "C2", "C3", "E1", "E2", "E3", "E4", "E5", "E6"};
     base.cropX = size.cropX();
     base.cropY = size.cropY();
     base.face = render(postures[tables.restViseme()], false, size);
@@ -108,6 +111,14 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
         const double innerMid = (g.upperInnerY + g.lowerInnerY) / 2;
         m.anchors.push_back(at(g.centreX, innerMid - innerGap / 2));
         m.anchors.push_back(at(g.centreX, innerMid + innerGap / 2));
+        for (const double u : {-0.5, 0.5}) {
+            const synth::Point2 top = innerLipPoint(p, u, true);
+            const synth::Point2 bottom = innerLipPoint(p, u, false);
+            const double gap = std::max(2.0, bottom.y - top.y);
+            const double mid = (top.y + bottom.y) / 2;
+            m.anchors.push_back(at(top.x, mid - gap / 2));
+            m.anchors.push_back(at(top.x, mid + gap / 2));
+        }
         for (const synth::Point2 c :
              {synth::Point2{250, 684}, synth::Point2{300, 690}, synth::Point2{350, 684}}) {
             m.anchors.push_back(at(c.x, c.y));
