@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "rosto/synth/detail/bilinear.hpp"
 
@@ -23,6 +24,14 @@ bool sampleBilinear(const RgbaImage& image, Point2 p, uint8_t* out) {
         out[c] = static_cast<uint8_t>((sample[c] + 128) >> 8);
     }
     return inside;
+}
+
+RgbaImage cropOf(const RgbaImage& image, int x, int y, int w, int h) {
+    RgbaImage out(w, h);
+    for (int row = 0; row < h; ++row) {
+        std::memcpy(out.at(0, row), image.at(x, y + row), static_cast<size_t>(w) * 4);
+    }
+    return out;
 }
 
 }  // namespace rosto::synth

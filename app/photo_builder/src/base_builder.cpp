@@ -19,6 +19,7 @@
 #include "rosto/core/text.hpp"
 #include "rosto/photo_builder/registration.hpp"
 #include "rosto/synth/mask.hpp"
+#include "rosto/synth/resample.hpp"
 #include "rosto/ui/photo.hpp"
 
 namespace rosto::photo_builder {
@@ -433,7 +434,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         const double eyeY = (b[36].y + b[45].y) / 2;
         const Box head = clampedBox(cx - 2.2 * iod, eyeY - 2.0 * iod, cx + 2.2 * iod,
                                     eyeY + 3.8 * iod, base.image.width, base.image.height);
-        face = ops::cropOf(base.image, head.x, head.y, head.w, head.h);
+        face = synth::cropOf(base.image, head.x, head.y, head.w, head.h);
         for (size_t i = 0; i < b.size(); ++i) {
             baseFace[i] = {b[i].x - head.x, b[i].y - head.y};
         }
@@ -566,7 +567,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     built.cropX = crop.x;
     built.cropY = crop.y;
     built.mask = synth::buildMask(crop.w, crop.h, toCrop(inner), toCrop(outer));
-    const synth::RgbaImage baseCrop = ops::cropOf(face, crop.x, crop.y, crop.w, crop.h);
+    const synth::RgbaImage baseCrop = synth::cropOf(face, crop.x, crop.y, crop.w, crop.h);
     synth::GreyImage full(crop.w, crop.h);
     for (size_t i = 0; i < full.pixels.size(); ++i) {
         full.pixels[i] = built.mask.pixels[i] == 255 ? 255 : 0;
@@ -583,7 +584,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         const Registered& g = registered[static_cast<size_t>(v)];
         PhotoReport& r = report.photos[static_cast<size_t>(v) + 1];
         synth::MouthImage m;
-        m.image = ops::cropOf(g.region, crop.x - region.x, crop.y - region.y, crop.w, crop.h);
+        m.image = synth::cropOf(g.region, crop.x - region.x, crop.y - region.y, crop.w, crop.h);
         matchLight(baseCrop, inBand, m.image, r);
         r.sharpness = ops::sharpness(m.image, full);
         for (const Point2 p : geometry::mouthAnchors(g.points)) {
@@ -604,7 +605,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
             return std::min({x, y, e.width - 1 - x, e.height - 1 - y});
         };
         matchLight(
-            ops::cropOf(face, eyesBox.x, eyesBox.y, eyesBox.w, eyesBox.h),
+            synth::cropOf(face, eyesBox.x, eyesBox.y, eyesBox.w, eyesBox.h),
             [&](int x, int y) { return edge(x, y) < feather; }, e, report.photos.back());
         for (int y = 0; y < e.height; ++y) {
             for (int x = 0; x < e.width; ++x) {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace rosto::photo_builder::ops {
 
@@ -59,14 +58,6 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
         }
     }
     return outside;
-}
-
-synth::RgbaImage cropOf(const synth::RgbaImage& image, int x0, int y0, int w, int h) {
-    synth::RgbaImage out(w, h);
-    for (int y = 0; y < h; ++y) {
-        std::memcpy(out.at(0, y), image.at(x0, y0 + y), static_cast<size_t>(w) * 4);
-    }
-    return out;
 }
 
 double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) {

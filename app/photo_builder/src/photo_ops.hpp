@@ -19,9 +19,6 @@ synth::Point2 shrunkPoint(synth::Point2 p, int factor);
 long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, int x, int y, int w,
               int h, synth::RgbaImage& out);
 
-// The w x h region at (x, y) of `image`.
-synth::RgbaImage cropOf(const synth::RgbaImage& image, int x, int y, int w, int h);
-
 // Variance of the Laplacian of the luminance where `weight` is 255 (a sharpness figure: a
 // blurred photo has little high-frequency energy). `weight` is as large as `image`.
 double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight);

@@ -8,6 +8,7 @@
 #include "face_drawing.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "rosto/synth/renderer.hpp"
+#include "rosto/synth/resample.hpp"
 
 namespace rosto::presenter {
 
@@ -41,12 +42,7 @@ synth::RgbaImage renderedCrop(synth::Renderer& renderer, const synth::ImageBase&
                               synth::RgbaImage& frame) {
     const synth::Pose pose = synth::poseBetween(base, from, to, s);
     renderer.renderFrame(pose, frame);
-    synth::RgbaImage crop(base.cropWidth(), base.cropHeight());
-    for (int y = 0; y < crop.height; ++y) {
-        std::copy(frame.at(base.cropX, base.cropY + y),
-                  frame.at(base.cropX, base.cropY + y) + crop.width * 4, crop.at(0, y));
-    }
-    return crop;
+    return synth::cropOf(frame, base.cropX, base.cropY, base.cropWidth(), base.cropHeight());
 }
 
 double psnr(const synth::RgbaImage& a, const synth::RgbaImage& b, const synth::GreyImage& mask) {

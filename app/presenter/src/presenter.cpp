@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "cairo_image.hpp"
 #include "face_drawing.hpp"
 #include "rosto/synth/mask.hpp"
+#include "rosto/synth/resample.hpp"
 
 namespace rosto::presenter {
 
@@ -25,14 +25,6 @@ synth::RgbaImage render(const Posture& posture, bool eyesClosed, const Presenter
         drawFace(cr.get(), posture, eyesClosed);  // the backdrop makes every pixel opaque
     }
     return toImage(surface.get());
-}
-
-synth::RgbaImage cropOf(const synth::RgbaImage& image, int x0, int y0, int w, int h) {
-    synth::RgbaImage out(w, h);
-    for (int y = 0; y < h; ++y) {
-        std::memcpy(out.at(0, y), image.at(x0, y0 + y), static_cast<size_t>(w) * 4);
-    }
-    return out;
 }
 
 synth::Contour ellipse(double cx, double cy, double rx, double ry) {
@@ -81,7 +73,8 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     const synth::RgbaImage closed = render(postures[tables.restViseme()], true, size);
     base.eyesX = size.scaled(170);
     base.eyesY = size.scaled(330);
-    base.eyesClosed = cropOf(closed, base.eyesX, base.eyesY, size.scaled(260), size.scaled(95));
+    base.eyesClosed =
+        synth::cropOf(closed, base.eyesX, base.eyesY, size.scaled(260), size.scaled(95));
     // The mask covers mouth, jaw and chin: everything a posture changes lies inside CI.
     const double cx = size.cropWidth() / 2.0;
     base.mask =
@@ -92,8 +85,8 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(tables.visemes().size()); ++v) {
         const Posture& p = postures[v];
         synth::MouthImage m;
-        m.image = cropOf(render(p, false, size), size.cropX(), size.cropY(), size.cropWidth(),
-                         size.cropHeight());
+        m.image = synth::cropOf(render(p, false, size), size.cropX(), size.cropY(),
+                                size.cropWidth(), size.cropHeight());
         const MouthGeometry g = mouthGeometry(p);
         const auto at = [&](double x, double y) { return synth::Point2{x * s - ox, y * s - oy}; };
         // P3 is the presenter's right corner: the image's left.

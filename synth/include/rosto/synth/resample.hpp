@@ -1,7 +1,7 @@
 #pragma once
 
-// Sampling an image at any position, with the renderer's bilinear kernel: for warping photos
-// (registration) and making test images.
+// Taking pixels out of an image: a sample at any position, with the renderer's bilinear kernel
+// (for warping photos and making test images), and a rectangular region.
 
 #include <cstdint>
 
@@ -13,5 +13,8 @@ namespace rosto::synth {
 // RGBA8 in out[0..3]. Outside the image the nearest edge is repeated; returns whether `p` was
 // inside. `image` must not be empty.
 bool sampleBilinear(const RgbaImage& image, Point2 p, uint8_t* out);
+
+// The w x h region of `image` whose top-left pixel is (x, y); it must lie inside the image.
+RgbaImage cropOf(const RgbaImage& image, int x, int y, int w, int h);
 
 }  // namespace rosto::synth
