@@ -30,9 +30,12 @@ std::vector<VisemePair> somePairs() {
 // shows through, can differ); half-way it is the hardest; the line and the sheet say so.
 TEST(Fidelity, KeysAreNearlyExactAndHalfWayIsTheHardest) {
     const auto& tables = test::shippedTables();
-    const FidelityReport keys = measureFidelity(tables, postures(), {0.0}, 4, {0.5}, somePairs());
+    const PresenterSize half{0.5};
+    const synth::ImageBase base = makePresenter(tables, postures(), half);
+    const FidelityReport keys =
+        measureFidelity(tables, postures(), base, half, {0.0}, 4, somePairs());
     const FidelityReport middle =
-        measureFidelity(tables, postures(), {0.25, 0.5, 0.75}, 4, {0.5}, somePairs());
+        measureFidelity(tables, postures(), base, half, {0.25, 0.5, 0.75}, 4, somePairs());
     EXPECT_EQ(keys.pairs, 4);
     EXPECT_GT(keys.meanPsnrDb, 30);
     EXPECT_LT(middle.meanPsnrDb, keys.meanPsnrDb - 3);
@@ -42,7 +45,7 @@ TEST(Fidelity, KeysAreNearlyExactAndHalfWayIsTheHardest) {
                 MatchesRegex("fidelity: pairs=4 s=0.25,0.5,0.75 mean_psnr_db=[0-9.]+ "
                              "worst_psnr_db=[0-9.]+ worst_pair=[^>]+>[^ ]+"));
     test::TempDir dir;
-    writeFidelitySheet(middle, tables, postures(), dir.path() / "worst.png", {0.5});
+    writeFidelitySheet(middle, tables, postures(), base, half, dir.path() / "worst.png");
     const synth::RgbaImage sheet = synth::readPngRgba(dir.path() / "worst.png");
     EXPECT_EQ(sheet.width, 3 * 130 + 40);
 }

@@ -63,15 +63,15 @@ void addMakePresenterCommand(CLI::App& app, const Io& io) {
                                                         : std::filesystem::path(o->postures),
                                     tables);
         const presenter::PresenterSize size{o->scale};
+        const synth::ImageBase base = presenter::makePresenter(tables, postures, size);
         if (!o->fidelity.empty()) {
             const auto report =
-                presenter::measureFidelity(tables, postures, {0.25, 0.5, 0.75}, 8, size);
+                presenter::measureFidelity(tables, postures, base, size, {0.25, 0.5, 0.75});
             io.out << presenter::fidelityLine(report, tables) << '\n';
-            presenter::writeFidelitySheet(report, tables, postures, o->fidelity, size);
+            presenter::writeFidelitySheet(report, tables, postures, base, size, o->fidelity);
             io.out << "worst pairs written to " << o->fidelity << '\n';
             return;
         }
-        const synth::ImageBase base = presenter::makePresenter(tables, postures, size);
         synth::saveImageBase(base, tables, dir);
         io.out << "presenter written to " << dir.string() << " (" << tables.visemes().size()
                << " visemes, " << base.face.width << "x" << base.face.height << " face)\n";

@@ -69,10 +69,9 @@ double psnr(const synth::RgbaImage& a, const synth::RgbaImage& b, const synth::G
 }  // namespace
 
 FidelityReport measureFidelity(const synth::PhoneticTables& tables,
-                               const std::vector<Posture>& postures,
-                               const std::vector<double>& positions, size_t keepWorst,
-                               const PresenterSize& size, const std::vector<VisemePair>& pairs) {
-    const synth::ImageBase base = makePresenter(tables, postures, size);
+                               const std::vector<Posture>& postures, const synth::ImageBase& base,
+                               const PresenterSize& size, const std::vector<double>& positions,
+                               size_t keepWorst, const std::vector<VisemePair>& pairs) {
     synth::Renderer renderer(base);
     synth::RgbaImage frame;
     FidelityReport report;
@@ -135,9 +134,8 @@ std::string fidelityLine(const FidelityReport& report, const synth::PhoneticTabl
 }
 
 void writeFidelitySheet(const FidelityReport& report, const synth::PhoneticTables& tables,
-                        const std::vector<Posture>& postures, const std::filesystem::path& file,
-                        const PresenterSize& size) {
-    const synth::ImageBase base = makePresenter(tables, postures, size);
+                        const std::vector<Posture>& postures, const synth::ImageBase& base,
+                        const PresenterSize& size, const std::filesystem::path& file) {
     synth::Renderer renderer(base);
     synth::RgbaImage frame;
     const int w = base.cropWidth();

@@ -30,13 +30,13 @@ struct FidelityReport {
 
 using VisemePair = std::pair<synth::VisemeId, synth::VisemeId>;
 
+// `base` is makePresenter(tables, postures, size): the key images the renderer morphs.
 // `pairs` (empty: every ordered pair of different visemes) at each of `positions` (e.g. 0.25,
 // 0.5, 0.75); keeps the `keepWorst` worst pairs. PSNR is capped at 99 dB (identical pixels).
 FidelityReport measureFidelity(const synth::PhoneticTables& tables,
-                               const std::vector<Posture>& postures,
-                               const std::vector<double>& positions, size_t keepWorst = 8,
-                               const PresenterSize& size = {},
-                               const std::vector<VisemePair>& pairs = {});
+                               const std::vector<Posture>& postures, const synth::ImageBase& base,
+                               const PresenterSize& size, const std::vector<double>& positions,
+                               size_t keepWorst = 8, const std::vector<VisemePair>& pairs = {});
 
 // "fidelity: pairs=1122 s=0.25,0.5,0.75 mean_psnr_db=… worst_psnr_db=… worst_pair=a>p1"
 std::string fidelityLine(const FidelityReport& report, const synth::PhoneticTables& tables);
@@ -44,7 +44,7 @@ std::string fidelityLine(const FidelityReport& report, const synth::PhoneticTabl
 // The worst pairs, a row each: the renderer's frame, the true in-between, their difference
 // (×4), labelled; a PNG, written atomically.
 void writeFidelitySheet(const FidelityReport& report, const synth::PhoneticTables& tables,
-                        const std::vector<Posture>& postures, const std::filesystem::path& file,
-                        const PresenterSize& size = {});
+                        const std::vector<Posture>& postures, const synth::ImageBase& base,
+                        const PresenterSize& size, const std::filesystem::path& file);
 
 }  // namespace rosto::presenter
