@@ -466,10 +466,9 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     const auto work = [&] {
         for (size_t v = next++; v < n; v = next++) {
             try {
-                const auto& viseme = tables.visemes()[v];
-                char role[48];
-                std::snprintf(role, sizeof role, "%02d <%s>", viseme.index, viseme.name.c_str());
-                Observed o = observe(session.visemes[v], role, iod, options, detector);
+                Observed o = observe(session.visemes[v],
+                                     visemeLabel(tables, static_cast<synth::VisemeId>(v)), iod,
+                                     options, detector);
                 registered[v].ok = iod > 0 && registerPhoto(o, baseFace, region,
                                                             "mouth-and-chin region", registered[v]);
                 visemeReports[v] = std::move(o.report);

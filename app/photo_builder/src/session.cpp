@@ -24,12 +24,6 @@ bool isPhotoExtension(const std::filesystem::path& file) {
     return ext == ".jpg" || ext == ".jpeg" || ext == ".png";
 }
 
-std::string visemeLabel(const synth::PhoneticTables& tables, synth::VisemeId v) {
-    char number[8];
-    std::snprintf(number, sizeof number, "%02d", tables.visemes()[v].index);
-    return std::string(number) + " <" + tables.visemes()[v].name + ">";
-}
-
 std::optional<synth::VisemeId> visemeNamed(const std::string& lower,
                                            const synth::PhoneticTables& tables) {
     if (lower == "rest" || lower == "repouso") {
@@ -66,6 +60,12 @@ std::pair<std::filesystem::path*, std::string> slotFor(std::string_view name, Ph
 }
 
 }  // namespace
+
+std::string visemeLabel(const synth::PhoneticTables& tables, synth::VisemeId v) {
+    char number[8];
+    std::snprintf(number, sizeof number, "%02d", tables.visemes()[v].index);
+    return std::string(number) + " <" + tables.visemes()[v].name + ">";
+}
 
 PhotoSession readSession(const std::filesystem::path& dir, const synth::PhoneticTables& tables) {
     std::error_code ec;

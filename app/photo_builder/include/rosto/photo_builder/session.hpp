@@ -35,6 +35,9 @@ struct PhotoSession {
 // name, a viseme given twice, a manifest line that is malformed or names a file that is not there.
 PhotoSession readSession(const std::filesystem::path& dir, const synth::PhoneticTables& tables);
 
+// How the session's messages and the build report name viseme v's photo: "07 <t2>".
+std::string visemeLabel(const synth::PhoneticTables& tables, synth::VisemeId v);
+
 // Points marked by hand, by photo file name (without folder): the `rosto landmarks` format,
 // "file<TAB>point<TAB>x<TAB>y" with points 1-68 and an optional header line. A point given
 // replaces the detected one; a photo where no face is found needs all 68.
