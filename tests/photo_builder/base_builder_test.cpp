@@ -382,6 +382,16 @@ TEST_F(BuildBase, HandMarkedPointsStandInForDetection) {
     EXPECT_THAT(reportText(result.report),
                 HasSubstr("note  12.png (12 <l3>): 68 of the 68 points marked by hand"));
 
+    // A reference point marked 15 px off (the nose tip, iBUG 31): the finding says so in full
+    // (a fixed buffer once cut it before its advice).
+    BuildOptions misplaced = o;
+    misplaced.handPoints["12.png"][30] = synth::Point2{marked[30].x + 15, marked[30].y};
+    const std::string off =
+        reportText(buildBase(readSession(photos, tables), misplaced, detector(), tables).report);
+    EXPECT_THAT(off, HasSubstr("WARNING  12.png (12 <l3>): the eye and nose points disagree with "
+                               "the base face's by up to "));
+    EXPECT_THAT(off, HasSubstr("or a point is misplaced (check with rosto landmarks)"));
+
     o.handPoints["12.png"][48].reset();
     for (size_t i = 60; i < 68; ++i) {
         o.handPoints["12.png"][i].reset();

@@ -55,9 +55,15 @@ constexpr double kFadeBand = 0.25;
 constexpr double kShapeFit = 0.7;
 constexpr double kBetterFit = 0.2;  // and another viseme's follows this much better
 
+// Sized to the text: a fixed buffer cut the longer findings short.
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
-    char text[160];
-    std::snprintf(text, sizeof text, pattern, a, b, c);
+    const int size = std::snprintf(nullptr, 0, pattern, a, b, c);
+    if (size <= 0) {
+        return pattern;
+    }
+    std::string text(static_cast<size_t>(size) + 1, '\0');
+    std::snprintf(text.data(), text.size(), pattern, a, b, c);
+    text.resize(static_cast<size_t>(size));
     return text;
 }
 
