@@ -17,6 +17,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # developers turn ROSTO_WERROR on.
 option(ROSTO_WERROR "Treat compiler warnings as errors (CI, developers)" OFF)
 option(ROSTO_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
+# The renderer's SSE2 and AVX2 paths (x86-64). OFF builds the scalar path alone and, on x86, tells
+# the compiler there is no SSE2 either: how the product builds and runs on a CPU without it.
+option(ROSTO_SIMD "Build the renderer's SIMD paths" ON)
+if(NOT ROSTO_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_compile_options(-mno-sse2)
+endif()
 
 # One interface target carries the project's warning policy so every library gets the same flags.
 add_library(rosto_warnings INTERFACE)

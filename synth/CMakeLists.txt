@@ -14,6 +14,8 @@ add_library(rosto_synth STATIC
   src/mask.cpp
   src/image_base.cpp
   src/renderer.cpp
+  src/simd.cpp
+  src/pixel_kernels.cpp
   src/png_io.cpp
 )
 target_include_directories(rosto_synth PUBLIC include PRIVATE src)
@@ -23,5 +25,15 @@ target_link_libraries(rosto_synth PUBLIC rosto_core PRIVATE rosto_warnings PNG::
 
 # The per-pixel loops are the product's hot path: let the compiler vectorise them fully, but only
 # where optimisation is on (a Debug build stays debuggable).
-set_source_files_properties(src/renderer.cpp PROPERTIES
-  COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+# -fno-math-errno lets the warp grid's square roots vectorise (the kernel's argument is never
+# negative, so errno would never be set).
+set_source_files_properties(src/renderer.cpp src/pixel_kernels.cpp src/rbf_warp.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>;-fno-math-errno")
+# Frames are the same on every machine: no fused multiply-add where a compiler would choose to
+# contract one (GCC does by default on ARM), since it rounds differently from a multiply and an add.
+target_compile_options(rosto_synth PRIVATE -ffp-contract=off)
+
+# The SIMD paths (SSE2, and AVX2 chosen at run time) on x86-64; ROSTO_SIMD is the top-level switch.
+if(ROSTO_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_compile_definitions(rosto_synth PUBLIC ROSTO_X86_SIMD)
+endif()

@@ -46,7 +46,8 @@ rosto_add_tests(synth SOURCES
   mask_test.cpp
   renderer_test.cpp
   image_base_test.cpp
-  bilinear_kernel_test.cpp)
+  bilinear_kernel_test.cpp
+  pixel_kernels_test.cpp)
 rosto_add_tests(tts_bridge SOURCES normalize_test.cpp recorded_speech_test.cpp
                 LINK rosto_espeak)
 rosto_add_tests(espeak SOURCES espeak_phonemes_test.cpp espeak_speech_test.cpp)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "rosto/synth/simd.hpp"
+
 namespace rosto::synth {
 
 namespace {
@@ -11,63 +13,125 @@ double distance(Point2 a, Point2 b) {
     return std::hypot(a.x - b.x, a.y - b.y);
 }
 
-// Solves M x = rhs for two right-hand sides by Gaussian elimination with partial pivoting.
-bool solve(std::vector<std::vector<double>> m, std::vector<double>& u, std::vector<double>& v) {
-    const size_t n = m.size();
+// Solves M X = R for the columns of R by Gaussian elimination with partial pivoting, in place.
+// M is n×n and R n×k, both row-major. Partial pivoting keeps the multiquadric system (symmetric,
+// indefinite because of the side conditions) stable at the 30-60 anchors a base may carry.
+bool solve(std::vector<double>& m, std::vector<double>& r, size_t n, size_t k) {
     double scale = 0;
-    for (const auto& row : m) {
-        for (const double x : row) {
-            scale = std::max(scale, std::abs(x));
-        }
+    for (const double x : m) {
+        scale = std::max(scale, std::abs(x));
     }
     const double tiny = scale * 1e-12;
     for (size_t col = 0; col < n; ++col) {
         size_t pivot = col;
-        for (size_t r = col + 1; r < n; ++r) {
-            if (std::abs(m[r][col]) > std::abs(m[pivot][col])) {
-                pivot = r;
+        for (size_t row = col + 1; row < n; ++row) {
+            if (std::abs(m[row * n + col]) > std::abs(m[pivot * n + col])) {
+                pivot = row;
             }
         }
-        if (std::abs(m[pivot][col]) <= tiny) {
+        if (std::abs(m[pivot * n + col]) <= tiny) {
             return false;
         }
-        std::swap(m[pivot], m[col]);
-        std::swap(u[pivot], u[col]);
-        std::swap(v[pivot], v[col]);
-        for (size_t r = col + 1; r < n; ++r) {
-            const double f = m[r][col] / m[col][col];
+        if (pivot != col) {
+            std::swap_ranges(m.begin() + static_cast<long>(pivot * n),
+                             m.begin() + static_cast<long>(pivot * n + n),
+                             m.begin() + static_cast<long>(col * n));
+            std::swap_ranges(r.begin() + static_cast<long>(pivot * k),
+                             r.begin() + static_cast<long>(pivot * k + k),
+                             r.begin() + static_cast<long>(col * k));
+        }
+        const double* pivotRow = &m[col * n];
+        for (size_t row = col + 1; row < n; ++row) {
+            double* target = &m[row * n];
+            const double f = target[col] / pivotRow[col];
             if (f == 0) {
                 continue;
             }
             for (size_t c = col; c < n; ++c) {
-                m[r][c] -= f * m[col][c];
+                target[c] -= f * pivotRow[c];
             }
-            u[r] -= f * u[col];
-            v[r] -= f * v[col];
+            for (size_t c = 0; c < k; ++c) {
+                r[row * k + c] -= f * r[col * k + c];
+            }
         }
     }
     for (size_t i = n; i-- > 0;) {
-        for (size_t c = i + 1; c < n; ++c) {
-            u[i] -= m[i][c] * u[c];
-            v[i] -= m[i][c] * v[c];
+        for (size_t c = 0; c < k; ++c) {
+            double sum = r[i * k + c];
+            for (size_t j = i + 1; j < n; ++j) {
+                sum -= m[i * n + j] * r[j * k + c];
+            }
+            r[i * k + c] = sum / m[i * n + i];
         }
-        u[i] /= m[i][i];
-        v[i] /= m[i][i];
     }
     return true;
 }
 
+struct RowJob {
+    const std::vector<Point2>& centres;
+    const std::vector<double>& radiusSquared;
+    double x0, step, y;
+    int count;
+};
+
+// The body of evaluateRow, written so that the compiler vectorises the loops over the points
+// (each point's sum keeps at()'s order, so vectorising does not change a bit) and instantiated
+// once per instruction set below.
+template <typename Coefficients>
+[[gnu::always_inline]] inline void evaluateRowBody(const RowJob& job,
+                                                   const std::vector<Coefficients>& warps,
+                                                   double* const* xs, double* const* ys,
+                                                   double* phi) {
+    const int count = job.count;
+    for (size_t k = 0; k < warps.size(); ++k) {
+        const auto& w = warps[k];
+        double* __restrict u = xs[k];
+        double* __restrict v = ys[k];
+        for (int i = 0; i < count; ++i) {
+            const double px = job.x0 + i * job.step;
+            u[i] = w.a[0] + w.a[1] * px + w.a[2] * job.y;
+            v[i] = w.b[0] + w.b[1] * px + w.b[2] * job.y;
+        }
+    }
+    for (size_t j = 0; j < job.centres.size(); ++j) {
+        const double cx = job.centres[j].x;
+        const double dy = job.y - job.centres[j].y;
+        const double dyy = dy * dy;
+        const double r2 = job.radiusSquared[j];
+        for (int i = 0; i < count; ++i) {
+            const double dx = (job.x0 + i * job.step) - cx;
+            phi[i] = std::sqrt(dx * dx + dyy + r2);
+        }
+        for (size_t k = 0; k < warps.size(); ++k) {
+            const double alpha = warps[k].alpha[j];
+            const double beta = warps[k].beta[j];
+            double* __restrict u = xs[k];
+            double* __restrict v = ys[k];
+            for (int i = 0; i < count; ++i) {
+                u[i] += alpha * phi[i];
+                v[i] += beta * phi[i];
+            }
+        }
+    }
+}
+
 }  // namespace
 
-std::optional<RbfWarp> RbfWarp::fit(const std::vector<Point2>& from, const std::vector<Point2>& to,
-                                    double smoothing) {
+std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
+                                          const std::vector<const std::vector<Point2>*>& targets,
+                                          double smoothing) {
     const size_t n = from.size();
-    if (n < 3 || to.size() != n || !(smoothing >= 0) || !std::isfinite(smoothing)) {
+    if (n < 3 || targets.empty() || !(smoothing >= 0) || !std::isfinite(smoothing)) {
         return std::nullopt;
     }
-    RbfWarp w;
-    w.centres_ = from;
-    w.radiusSquared_.resize(n);
+    for (const auto* to : targets) {
+        if (to == nullptr || to->size() != n) {
+            return std::nullopt;
+        }
+    }
+    RbfWarpSet set;
+    set.centres_ = from;
+    set.radiusSquared_.resize(n);
     for (size_t j = 0; j < n; ++j) {
         double r = std::numeric_limits<double>::infinity();
         for (size_t i = 0; i < n; ++i) {
@@ -75,54 +139,115 @@ std::optional<RbfWarp> RbfWarp::fit(const std::vector<Point2>& from, const std::
                 r = std::min(r, distance(from[i], from[j]));
             }
         }
-        if (r <= 0) {
-            return std::nullopt;  // two anchors at the same place
+        if (!(r > 0) || !std::isfinite(r)) {
+            return std::nullopt;  // two anchors at the same place, or not numbers
         }
-        w.radiusSquared_[j] = r * r;
+        set.radiusSquared_[j] = r * r;
     }
-    // Unknowns: alpha_1..n, a1, a2, a3. Rows 0..n-1: interpolation; rows n..n+2: side conditions.
+    // Unknowns: alpha_1..n, a1, a2, a3. Rows 0..n-1: interpolation; rows n..n+2: side
+    // conditions. Right-hand sides: u then v of every target.
     const size_t size = n + 3;
-    std::vector<std::vector<double>> m(size, std::vector<double>(size, 0));
-    std::vector<double> u(size, 0);
-    std::vector<double> v(size, 0);
+    const size_t k = targets.size() * 2;
+    std::vector<double> m(size * size, 0);
+    std::vector<double> r(size * k, 0);
     for (size_t i = 0; i < n; ++i) {
         for (size_t j = 0; j < n; ++j) {
             const double d = distance(from[i], from[j]);
-            m[i][j] = std::sqrt(d * d + w.radiusSquared_[j]);
+            m[i * size + j] = std::sqrt(d * d + set.radiusSquared_[j]);
         }
-        m[i][i] += smoothing;
-        m[i][n] = 1;
-        m[i][n + 1] = from[i].x;
-        m[i][n + 2] = from[i].y;
-        m[n][i] = 1;
-        m[n + 1][i] = from[i].x;
-        m[n + 2][i] = from[i].y;
-        u[i] = to[i].x;
-        v[i] = to[i].y;
+        m[i * size + i] += smoothing;
+        m[i * size + n] = 1;
+        m[i * size + n + 1] = from[i].x;
+        m[i * size + n + 2] = from[i].y;
+        m[n * size + i] = 1;
+        m[(n + 1) * size + i] = from[i].x;
+        m[(n + 2) * size + i] = from[i].y;
+        for (size_t t = 0; t < targets.size(); ++t) {
+            r[i * k + 2 * t] = (*targets[t])[i].x;
+            r[i * k + 2 * t + 1] = (*targets[t])[i].y;
+        }
     }
-    if (!solve(std::move(m), u, v)) {
+    if (!solve(m, r, size, k)) {
         return std::nullopt;
     }
-    w.alpha_.assign(u.begin(), u.begin() + static_cast<long>(n));
-    w.beta_.assign(v.begin(), v.begin() + static_cast<long>(n));
-    for (int k = 0; k < 3; ++k) {
-        w.a_[k] = u[n + static_cast<size_t>(k)];
-        w.b_[k] = v[n + static_cast<size_t>(k)];
+    set.coefficients_.resize(targets.size());
+    for (size_t t = 0; t < targets.size(); ++t) {
+        Coefficients& c = set.coefficients_[t];
+        c.alpha.resize(n);
+        c.beta.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            c.alpha[i] = r[i * k + 2 * t];
+            c.beta[i] = r[i * k + 2 * t + 1];
+        }
+        for (size_t a = 0; a < 3; ++a) {
+            c.a[a] = r[(n + a) * k + 2 * t];
+            c.b[a] = r[(n + a) * k + 2 * t + 1];
+        }
+        for (const double x : c.alpha) {
+            if (!std::isfinite(x)) {
+                return std::nullopt;
+            }
+        }
     }
-    return w;
+    return set;
 }
 
-Point2 RbfWarp::operator()(Point2 p) const {
-    double x = a_[0] + a_[1] * p.x + a_[2] * p.y;
-    double y = b_[0] + b_[1] * p.x + b_[2] * p.y;
+Point2 RbfWarpSet::at(size_t k, Point2 p) const {
+    const Coefficients& w = coefficients_.at(k);
+    double x = w.a[0] + w.a[1] * p.x + w.a[2] * p.y;
+    double y = w.b[0] + w.b[1] * p.x + w.b[2] * p.y;
     for (size_t j = 0; j < centres_.size(); ++j) {
         const double dx = p.x - centres_[j].x;
         const double dy = p.y - centres_[j].y;
         const double phi = std::sqrt(dx * dx + dy * dy + radiusSquared_[j]);
-        x += alpha_[j] * phi;
-        y += beta_[j] * phi;
+        x += w.alpha[j] * phi;
+        y += w.beta[j] * phi;
     }
     return {x, y};
+}
+
+namespace {
+
+void evaluateRowPortable(const RowJob& job, const auto& warps, double* const* xs, double* const* ys,
+                         double* phi) {
+    evaluateRowBody(job, warps, xs, ys, phi);
+}
+
+#if defined(ROSTO_X86_SIMD)
+[[gnu::target("avx2")]] void evaluateRowAvx2(const RowJob& job, const auto& warps,
+                                             double* const* xs, double* const* ys, double* phi) {
+    evaluateRowBody(job, warps, xs, ys, phi);
+}
+#endif
+
+}  // namespace
+
+void RbfWarpSet::evaluateRow(double x0, double step, double y, int count, double* const* xs,
+                             double* const* ys, Simd simd) const {
+    if (count <= 0) {
+        return;
+    }
+    // Scratch for one row's kernel values; the renderer's rows are a few dozen nodes.
+    thread_local std::vector<double> phi;
+    phi.resize(static_cast<size_t>(count));
+    const RowJob job{centres_, radiusSquared_, x0, step, y, count};
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        evaluateRowAvx2(job, coefficients_, xs, ys, phi.data());
+        return;
+    }
+#endif
+    (void)simd;
+    evaluateRowPortable(job, coefficients_, xs, ys, phi.data());
+}
+
+std::optional<RbfWarp> RbfWarp::fit(const std::vector<Point2>& from, const std::vector<Point2>& to,
+                                    double smoothing) {
+    auto set = RbfWarpSet::fit(from, {&to}, smoothing);
+    if (!set) {
+        return std::nullopt;
+    }
+    return RbfWarp(std::move(*set));
 }
 
 }  // namespace rosto::synth

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "rosto/synth/detail/bilinear.hpp"
+#include "rosto/synth/detail/pixel_kernels.hpp"
 #include "rosto/synth/rbf_warp.hpp"
 
 namespace rosto::synth {
@@ -59,24 +59,46 @@ Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s) {
 
 namespace {
 
+// 24.8 fixed point. A warp fitted to anchors far outside the image can send a node anywhere;
+// ±2^16 px keeps every later product in int32 and still samples the image's edge.
 inline int32_t toFixed(double v) {
-    return static_cast<int32_t>(std::lround(v * 256));
+    constexpr double kLimit = 65536;
+    const double bounded = std::isnan(v) ? 0 : std::clamp(v, -kLimit, kLimit);
+    return static_cast<int32_t>(std::lround(bounded * 256));
+}
+
+// The widest supported path not wider than asked.
+Simd usable(Simd wanted) {
+    for (Simd s : {Simd::Avx2, Simd::Sse2}) {
+        if (wanted >= s && simdSupported(s)) {
+            return s;
+        }
+    }
+    return Simd::Scalar;
 }
 
 }  // namespace
 
-Renderer::Renderer(const ImageBase& base) : base_(base) {
+Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable(simd)) {
     const int w = base.cropWidth();
     const int h = base.cropHeight();
     gridW_ = (w - 1) / kGridStep + 2;
     gridH_ = (h - 1) / kGridStep + 2;
     map0_.resize(static_cast<size_t>(gridW_) * gridH_ * 2);
     map1_.resize(map0_.size());
+    nodeU_.resize(static_cast<size_t>(gridW_) * 2);
+    nodeV_.resize(nodeU_.size());
     rowX_.resize(static_cast<size_t>(gridW_));
     rowY_.resize(static_cast<size_t>(gridW_));
     sample0_.resize(static_cast<size_t>(w) * 4);
-    sample1_.resize(static_cast<size_t>(w) * 4);
-    mouth_.resize(static_cast<size_t>(w) * h * 4);
+    // Outside the mask's spans nothing is ever sampled: those pixels stay black.
+    mouth_.assign(static_cast<size_t>(w) * h * 4, 0);
+    // The mask's α for R, G, B and 0 for A, so that compositing is one uniform loop over the
+    // channels and leaves the face's own alpha as it was.
+    channelAlpha_.resize(mouth_.size());
+    for (size_t i = 0; i < channelAlpha_.size(); ++i) {
+        channelAlpha_[i] = i % 4 == 3 ? 0 : base.mask.pixels[i / 4];
+    }
     spanBegin_.assign(static_cast<size_t>(h), 0);
     spanEnd_.assign(static_cast<size_t>(h), 0);
     for (int y = 0; y < h; ++y) {
@@ -93,28 +115,45 @@ Renderer::Renderer(const ImageBase& base) : base_(base) {
     }
 }
 
-void Renderer::buildMap(const std::vector<Point2>& frameAnchors,
-                        const std::vector<Point2>& imageAnchors, std::vector<int32_t>& map) const {
-    // Backward mapping: for each frame pixel, where to sample the key image.
-    const auto warp = RbfWarp::fit(frameAnchors, imageAnchors);
+void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vector<Point2>* image0,
+                         const std::vector<Point2>* image1) {
+    std::vector<const std::vector<Point2>*> targets;
+    std::vector<int32_t>* maps[2] = {nullptr, nullptr};
+    if (image0 != nullptr) {
+        targets.push_back(image0);
+        maps[targets.size() - 1] = &map0_;
+    }
+    if (image1 != nullptr) {
+        targets.push_back(image1);
+        maps[targets.size() - 1] = &map1_;
+    }
+    const auto warps = RbfWarpSet::fit(frameAnchors, targets);
+    double* us[2] = {nodeU_.data(), nodeU_.data() + gridW_};
+    double* vs[2] = {nodeV_.data(), nodeV_.data() + gridW_};
     for (int gy = 0; gy < gridH_; ++gy) {
-        for (int gx = 0; gx < gridW_; ++gx) {
-            const Point2 p{static_cast<double>(gx * kGridStep),
-                           static_cast<double>(gy * kGridStep)};
-            // Degenerate in-between anchors cannot arise from two valid key poses in practice;
-            // should they, sample in place rather than fail mid-utterance.
-            const Point2 q = warp ? (*warp)(p) : p;
-            const size_t i = (static_cast<size_t>(gy) * gridW_ + gx) * 2;
-            map[i] = toFixed(q.x);
-            map[i + 1] = toFixed(q.y);
+        const double y = static_cast<double>(gy * kGridStep);
+        if (warps) {
+            warps->evaluateRow(0, kGridStep, y, gridW_, us, vs, simd_);
+        }
+        for (size_t k = 0; k < targets.size(); ++k) {
+            std::vector<int32_t>& map = *maps[k];
+            for (int gx = 0; gx < gridW_; ++gx) {
+                // Degenerate in-between anchors cannot arise from two valid key poses in
+                // practice; should they, sample in place rather than fail mid-utterance.
+                const double u = warps ? us[k][gx] : static_cast<double>(gx * kGridStep);
+                const double v = warps ? vs[k][gx] : y;
+                const size_t i = (static_cast<size_t>(gy) * gridW_ + gx) * 2;
+                map[i] = toFixed(u);
+                map[i + 1] = toFixed(v);
+            }
         }
     }
 }
 
 void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source,
-                       uint16_t* out) {
-    constexpr int kShift = 3;  // log2(kGridStep)
-    static_assert(1 << kShift == kGridStep);
+                       uint16_t* out, const uint16_t* under, uint32_t blend) {
+    static_assert(kGridStep == detail::kWarpCell);
+    constexpr int kShift = detail::kWarpCellShift;
     const int gy = y >> kShift;
     const int32_t fy = y & (kGridStep - 1);
     const size_t top = static_cast<size_t>(gy) * gridW_ * 2;
@@ -124,72 +163,50 @@ void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& 
         rowX_[gx] = (map[top + i] * (kGridStep - fy) + map[bottom + i] * fy) >> kShift;
         rowY_[gx] = (map[top + i + 1] * (kGridStep - fy) + map[bottom + i + 1] * fy) >> kShift;
     }
-    const int32_t maxX = (source.width - 1) << 8;
-    const int32_t maxY = (source.height - 1) << 8;
-    const int stride = source.width * 4;
-    const uint8_t* pixels = source.pixels.data();
-    const int begin = spanBegin_[y];
-    const int end = spanEnd_[y];
-    for (int x = begin; x < end;) {
-        // Within one grid cell the map is linear in x: step it by a constant.
-        const int gx = x >> kShift;
-        const int cellEnd = std::min(end, (gx + 1) << kShift);
-        const int32_t fx = x & (kGridStep - 1);
-        int32_t sx8 = rowX_[gx] * kGridStep + (rowX_[gx + 1] - rowX_[gx]) * fx;
-        int32_t sy8 = rowY_[gx] * kGridStep + (rowY_[gx + 1] - rowY_[gx]) * fx;
-        const int32_t dx = rowX_[gx + 1] - rowX_[gx];
-        const int32_t dy = rowY_[gx + 1] - rowY_[gx];
-        for (; x < cellEnd; ++x, sx8 += dx, sy8 += dy) {
-            const int32_t sx = std::clamp(sx8 >> kShift, 0, maxX);
-            const int32_t sy = std::clamp(sy8 >> kShift, 0, maxY);
-            const int ix = sx >> 8;
-            const int iy = sy >> 8;
-            const uint8_t* row0 = pixels + static_cast<ptrdiff_t>(iy) * stride;
-            const uint8_t* row1 = sy < maxY ? row0 + stride : row0;
-            const int x0 = ix * 4;
-            const int x1 = sx < maxX ? x0 + 4 : x0;
-            detail::bilinear(row0, row1, x0, x1, static_cast<uint32_t>(sx & 255) >> 1,
-                             static_cast<uint32_t>(sy & 255) >> 1,
-                             out + static_cast<size_t>(x) * 4);
-        }
-    }
+    detail::warpRow(simd_, {source.pixels.data(), source.width, source.height}, rowX_.data(),
+                    rowY_.data(), spanBegin_[y], spanEnd_[y], out, {under, blend});
 }
 
 void Renderer::renderMouthRows(const Pose& pose) {
     const int w = base_.cropWidth();
     const int h = base_.cropHeight();
+    const auto keys = static_cast<VisemeId>(base_.mouths.size());
+    if (pose.from < 0 || pose.from >= keys || pose.to < 0 || pose.to >= keys ||
+        pose.anchors.size() != base_.mouths[pose.from].anchors.size()) {
+        throw std::invalid_argument(
+            "Renderer: the pose names a key image or anchors the base "
+            "does not have");
+    }
     const uint32_t blend =
-        static_cast<uint32_t>(std::lround(std::clamp(pose.blend, 0.0, 1.0) * 256));
+        pose.blend > 0 ? static_cast<uint32_t>(std::lround(std::min(pose.blend, 1.0) * 256)) : 0;
     const bool useFrom = blend < 256;
     const bool useTo = blend > 0;
-    if (useFrom) {
-        buildMap(pose.anchors, base_.mouths[pose.from].anchors, map0_);
+    const synth::RgbaImage& image0 = base_.mouths[pose.from].image;
+    // A held pose is its key image as it is: no warp, no second image.
+    if (!useTo && pose.anchors == base_.mouths[pose.from].anchors && image0.width == w &&
+        image0.height == h) {
+        for (int y = 0; y < h; ++y) {
+            const size_t row = static_cast<size_t>(y) * w * 4;
+            const uint8_t* src = image0.pixels.data() + row;
+            uint16_t* dst = mouth_.data() + row;
+            for (size_t i = static_cast<size_t>(spanBegin_[y]) * 4;
+                 i < static_cast<size_t>(spanEnd_[y]) * 4; ++i) {
+                dst[i] = static_cast<uint16_t>(src[i] << 8);
+            }
+        }
+        return;
     }
-    if (useTo) {
-        buildMap(pose.anchors, base_.mouths[pose.to].anchors, map1_);
-    }
+    buildMaps(pose.anchors, useFrom ? &base_.mouths[pose.from].anchors : nullptr,
+              useTo ? &base_.mouths[pose.to].anchors : nullptr);
     for (int y = 0; y < h; ++y) {
         uint16_t* row = mouth_.data() + static_cast<size_t>(y) * w * 4;
-        // Outside the mask's span nothing is sampled: keep those pixels black.
-        std::fill(row, row + static_cast<size_t>(spanBegin_[y]) * 4, uint16_t{0});
-        std::fill(row + static_cast<size_t>(spanEnd_[y]) * 4, row + static_cast<size_t>(w) * 4,
-                  uint16_t{0});
         if (useFrom) {
-            warpRow(y, map0_, base_.mouths[pose.from].image, useTo ? sample0_.data() : row);
+            warpRow(y, map0_, image0, useTo ? sample0_.data() : row, nullptr, 256);
         }
         if (useTo) {
-            warpRow(y, map1_, base_.mouths[pose.to].image, useFrom ? sample1_.data() : row);
-        }
-        if (useFrom && useTo) {
-            const size_t begin = static_cast<size_t>(spanBegin_[y]) * 4;
-            const size_t end = static_cast<size_t>(spanEnd_[y]) * 4;
-            const uint16_t* __restrict s0 = sample0_.data();
-            const uint16_t* __restrict s1 = sample1_.data();
-            uint16_t* __restrict dst = row;
-            const uint32_t keep = 256 - blend;
-            for (size_t i = begin; i < end; ++i) {
-                dst[i] = static_cast<uint16_t>((s0[i] * keep + s1[i] * blend + 128) >> 8);
-            }
+            // dissolved over the first image's samples as it is sampled
+            warpRow(y, map1_, base_.mouths[pose.to].image, row, useFrom ? sample0_.data() : nullptr,
+                    blend);
         }
     }
 }
@@ -199,16 +216,9 @@ void Renderer::renderMouth(const Pose& pose, RgbaImage& out) {
     if (out.width != base_.cropWidth() || out.height != base_.cropHeight()) {
         out = RgbaImage(base_.cropWidth(), base_.cropHeight());
     }
-    const size_t n = static_cast<size_t>(base_.cropWidth()) * base_.cropHeight();
-    const uint16_t* __restrict src = mouth_.data();
-    uint8_t* __restrict dst = out.pixels.data();
-    for (size_t i = 0; i < n * 4; ++i) {  // uniform, so the compiler vectorises it
-        dst[i] = static_cast<uint8_t>((src[i] + 128) >> 8);
-    }
-    const uint8_t* __restrict alpha = base_.mask.pixels.data();
-    for (size_t i = 0; i < n; ++i) {
-        dst[i * 4 + 3] = alpha[i];
-    }
+    detail::mouthBytes(simd_, mouth_.data(), base_.mask.pixels.data(),
+                       static_cast<size_t>(base_.cropWidth()) * base_.cropHeight(),
+                       out.pixels.data());
 }
 
 void Renderer::renderFrame(const Pose& pose, RgbaImage& out) {
@@ -219,19 +229,12 @@ void Renderer::renderFrame(const Pose& pose, RgbaImage& out) {
     std::memcpy(out.pixels.data(), base_.face.pixels.data(), base_.face.pixels.size());
     const int w = base_.cropWidth();
     for (int y = 0; y < base_.cropHeight(); ++y) {
-        uint8_t* dst = out.at(base_.cropX, base_.cropY + y);
-        const uint16_t* src = mouth_.data() + static_cast<size_t>(y) * w * 4;
-        const uint8_t* alpha = &base_.mask.pixels[static_cast<size_t>(y) * w];
-        for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
-            // α·v + (1 − α)·b with v at 8 fractional bits and one rounding at the end
-            const uint32_t a = alpha[x];
-            for (int c = 0; c < 3; ++c) {
-                const uint32_t v = src[x * 4 + c];
-                const uint32_t b = dst[x * 4 + c];
-                dst[x * 4 + c] =
-                    static_cast<uint8_t>((v * a + b * 256 * (255 - a) + 255 * 128) / (255 * 256));
-            }
-        }
+        const size_t row = static_cast<size_t>(y) * w * 4;
+        detail::compositeRow(simd_, mouth_.data() + row, channelAlpha_.data() + row,
+                             static_cast<size_t>(spanBegin_[y]) * 4,
+                             static_cast<size_t>(spanEnd_[y]) * 4,
+                             out.at(base_.cropX, base_.cropY + y));
     }
 }
+
 }  // namespace rosto::synth

@@ -20,7 +20,7 @@ TEST(BilinearKernel, ScalarArithmeticIsTheExactWeightedSum) {
     EXPECT_EQ(out[1], (100 + 0 + 20 + 60) * 64);
 }
 
-#if defined(__SSE2__)
+#if defined(ROSTO_X86_SIMD)
 TEST(BilinearKernel, Sse2IsBitIdenticalToScalar) {
     std::mt19937 rng(1234);
     std::uniform_int_distribution<int> byte(0, 255);

@@ -35,6 +35,7 @@ struct GreyImage {
 struct Point2 {
     double x = 0;
     double y = 0;
+    bool operator==(const Point2&) const = default;
 };
 
 }  // namespace rosto::synth

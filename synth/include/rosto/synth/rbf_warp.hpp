@@ -3,33 +3,64 @@
 // The RBF spatial transform of docs/system.md: affine part plus multiquadric radial terms with a
 // per-anchor radius, fitted so that every anchor P_i maps exactly onto Q_i.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
 #include "rosto/synth/image.hpp"
+#include "rosto/synth/simd.hpp"
 
 namespace rosto::synth {
 
-class RbfWarp {
+// Warps that share their anchors `from` and differ in their targets: one system matrix, one
+// elimination, and one kernel evaluation per point and centre serve all of them. The renderer's
+// two backward maps of a frame (onto its two key images) are such a set.
+class RbfWarpSet {
   public:
-    // Fits u(P), v(P) from n >= 3 anchor pairs by solving the (n+3)x(n+3) system (same matrix
-    // for both coordinates). Returns nullopt when the anchors are degenerate (duplicates, all on
-    // one line), where the system is singular.
+    // Fits every target from n >= 3 anchor pairs by solving the (n+3)x(n+3) system. Returns
+    // nullopt when the anchors are degenerate (duplicates, all on one line), where the system is
+    // singular, or when a target's size differs from `from`'s.
     //
     // With `smoothing` λ > 0 (pixels) it is added to the diagonal of the radial block: the warp
     // no longer passes exactly through noisy points (detected landmarks) but bends less; as λ
     // grows it tends to the least-squares affine map. 0 interpolates exactly (the morph).
+    static std::optional<RbfWarpSet> fit(const std::vector<Point2>& from,
+                                         const std::vector<const std::vector<Point2>*>& targets,
+                                         double smoothing = 0);
+
+    size_t size() const { return coefficients_.size(); }
+
+    // Warp k at p.
+    Point2 at(size_t k, Point2 p) const;
+
+    // Every warp at the points (x0 + i·step, y), i < count: warp k's coordinates go to xs[k][i],
+    // ys[k][i]. The same values as at(), point by point (same operations in the same order),
+    // vectorised across the points with `simd` (which must be supported).
+    void evaluateRow(double x0, double step, double y, int count, double* const* xs,
+                     double* const* ys, Simd simd = bestSimd()) const;
+
+  private:
+    struct Coefficients {
+        std::vector<double> alpha, beta;  // radial weights for u and v
+        double a[3] = {0, 0, 0};          // u = a1 + a2 x + a3 y + ...
+        double b[3] = {0, 0, 0};
+    };
+    std::vector<Point2> centres_;
+    std::vector<double> radiusSquared_;
+    std::vector<Coefficients> coefficients_;
+};
+
+// One warp: a set of one.
+class RbfWarp {
+  public:
     static std::optional<RbfWarp> fit(const std::vector<Point2>& from,
                                       const std::vector<Point2>& to, double smoothing = 0);
 
-    Point2 operator()(Point2 p) const;
+    Point2 operator()(Point2 p) const { return set_.at(0, p); }
 
   private:
-    std::vector<Point2> centres_;
-    std::vector<double> radiusSquared_;
-    std::vector<double> alpha_, beta_;  // radial weights for u and v
-    double a_[3] = {0, 0, 0};           // u = a1 + a2 x + a3 y + ...
-    double b_[3] = {0, 0, 0};
+    explicit RbfWarp(RbfWarpSet set) : set_(std::move(set)) {}
+    RbfWarpSet set_;
 };
 
 }  // namespace rosto::synth

@@ -10,6 +10,7 @@
 
 #include "rosto/synth/image.hpp"
 #include "rosto/synth/image_base.hpp"
+#include "rosto/synth/simd.hpp"
 #include "rosto/synth/viseme_track.hpp"
 
 namespace rosto::synth {
@@ -37,8 +38,10 @@ long frameCount(double durationMs, double fps);
 
 class Renderer {
   public:
-    // Keeps a reference to `base`; allocates all scratch memory here, none per frame.
-    explicit Renderer(const ImageBase& base);
+    // Keeps a reference to `base`; allocates all scratch memory here, none per frame. `simd` is
+    // the instruction-set path (all give the same pixels); an unsupported one falls back to the
+    // widest supported.
+    explicit Renderer(const ImageBase& base, Simd simd = bestSimd());
 
     // Crop-sized mouth region for callers that composite on the GPU: RGB is the warped,
     // cross-dissolved viseme, A is the mask's α (straight alpha).
@@ -47,23 +50,31 @@ class Renderer {
     // The whole face-sized frame, mouth composited through the mask: α·v + (1 − α)·b.
     void renderFrame(const Pose& pose, RgbaImage& out);
 
+    Simd simd() const { return simd_; }
+
     static constexpr int kGridStep = 8;  // the warp is evaluated every 8 px and interpolated
 
   private:
-    void buildMap(const std::vector<Point2>& frameAnchors, const std::vector<Point2>& imageAnchors,
-                  std::vector<int32_t>& map) const;
-    void warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source, uint16_t* out);
+    // The backward maps of a frame (frame pixel → key image) onto one or two key images.
+    void buildMaps(const std::vector<Point2>& frameAnchors, const std::vector<Point2>* image0,
+                   const std::vector<Point2>* image1);
+    // One row of `source` through `map`, dissolved with weight `blend` over `under` if given.
+    void warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source, uint16_t* out,
+                 const uint16_t* under, uint32_t blend);
     void renderMouthRows(const Pose& pose);
 
     const ImageBase& base_;
+    Simd simd_;
     int gridW_ = 0;
     int gridH_ = 0;
-    std::vector<int32_t> map0_, map1_;  // per grid node: source x, y in 24.8 fixed point
-    std::vector<int32_t> rowX_, rowY_;  // one row of nodes interpolated to pixel row y
+    std::vector<int32_t> map0_, map1_;   // per grid node: source x, y in 24.8 fixed point
+    std::vector<double> nodeU_, nodeV_;  // one grid row of a map before rounding, per map
+    std::vector<int32_t> rowX_, rowY_;   // one row of nodes interpolated to pixel row y
     // Samples and the mouth result hold R, G, B, A with 8 fractional bits (value × 256).
-    std::vector<uint16_t> sample0_, sample1_;
+    std::vector<uint16_t> sample0_;
     std::vector<int> spanBegin_, spanEnd_;  // per row, the pixels with α > 0
     std::vector<uint16_t> mouth_;           // crop-sized
+    std::vector<uint8_t> channelAlpha_;     // per crop pixel and channel: α, α, α, 0
 };
 
 }  // namespace rosto::synth

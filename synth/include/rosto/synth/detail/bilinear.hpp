@@ -3,12 +3,12 @@
 // The renderer's inner kernel: one bilinear sample of an RGBA8 image at a 24.8 fixed-point
 // position, with 7-bit sub-pixel weights and exact integer sums. Two implementations with the
 // same arithmetic: SSE2 (baseline x86-64, pmaddwd does two taps per instruction) and scalar.
-// A test holds them bit-identical.
+// A test holds them bit-identical. ROSTO_X86_SIMD is the build's switch (CMake ROSTO_SIMD).
 
 #include <cstdint>
 #include <cstring>
 
-#if defined(__SSE2__)
+#if defined(ROSTO_X86_SIMD)
 #include <emmintrin.h>
 #endif
 
@@ -26,7 +26,7 @@ inline void bilinearScalar(const uint8_t* row0, const uint8_t* row1, int x0, int
     }
 }
 
-#if defined(__SSE2__)
+#if defined(ROSTO_X86_SIMD)
 inline void bilinearSse2(const uint8_t* row0, const uint8_t* row1, int x0, int x1, uint32_t fx7,
                          uint32_t fy7, uint16_t* out) {
     const auto load = [](const uint8_t* p) {
@@ -56,7 +56,7 @@ inline void bilinearSse2(const uint8_t* row0, const uint8_t* row1, int x0, int x
 
 inline void bilinear(const uint8_t* row0, const uint8_t* row1, int x0, int x1, uint32_t fx7,
                      uint32_t fy7, uint16_t* out) {
-#if defined(__SSE2__)
+#if defined(ROSTO_X86_SIMD)
     bilinearSse2(row0, row1, x0, x1, fx7, fy7, out);
 #else
     bilinearScalar(row0, row1, x0, x1, fx7, fy7, out);

@@ -1,0 +1,316 @@
+#include "rosto/synth/detail/pixel_kernels.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+
+#include "rosto/synth/detail/bilinear.hpp"
+
+#if defined(ROSTO_X86_SIMD)
+#include <immintrin.h>
+#endif
+
+namespace rosto::synth::detail {
+
+namespace {
+
+// One sample at 24.11 fixed point (the cell's linear step keeps 3 more fractional bits).
+template <bool UseSse2>
+inline void samplePixel(const WarpSource& s, int32_t sx11, int32_t sy11, uint16_t* out) {
+    const int32_t maxX = (s.width - 1) << 8;
+    const int32_t maxY = (s.height - 1) << 8;
+    const int32_t sx = std::clamp(sx11 >> kWarpCellShift, 0, maxX);
+    const int32_t sy = std::clamp(sy11 >> kWarpCellShift, 0, maxY);
+    const ptrdiff_t stride = static_cast<ptrdiff_t>(s.width) * 4;
+    const uint8_t* row0 = s.pixels + (sy >> 8) * stride;
+    const uint8_t* row1 = sy < maxY ? row0 + stride : row0;
+    const int x0 = (sx >> 8) * 4;
+    const int x1 = sx < maxX ? x0 + 4 : x0;
+    const auto fx7 = static_cast<uint32_t>(sx & 255) >> 1;
+    const auto fy7 = static_cast<uint32_t>(sy & 255) >> 1;
+#if defined(ROSTO_X86_SIMD)
+    if constexpr (UseSse2) {
+        bilinearSse2(row0, row1, x0, x1, fx7, fy7, out);
+        return;
+    }
+#endif
+    bilinearScalar(row0, row1, x0, x1, fx7, fy7, out);
+}
+
+// Pixels [begin, end) one at a time; they all lie in cells whose nodes are given.
+inline uint16_t dissolve(uint32_t under, uint32_t sample, uint32_t blend) {
+    return static_cast<uint16_t>((under * (256 - blend) + sample * blend + 128) >> 8);
+}
+
+template <bool UseSse2>
+void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY, int begin, int end,
+                uint16_t* out, const Dissolve& over) {
+    for (int x = begin; x < end;) {
+        // Within one cell the position is linear in x: step it by a constant.
+        const int g = x >> kWarpCellShift;
+        const int cellEnd = std::min(end, (g + 1) << kWarpCellShift);
+        const int32_t fx = x & (kWarpCell - 1);
+        const int32_t dx = nodeX[g + 1] - nodeX[g];
+        const int32_t dy = nodeY[g + 1] - nodeY[g];
+        int32_t sx11 = nodeX[g] * kWarpCell + dx * fx;
+        int32_t sy11 = nodeY[g] * kWarpCell + dy * fx;
+        for (; x < cellEnd; ++x, sx11 += dx, sy11 += dy) {
+            const size_t at = static_cast<size_t>(x) * 4;
+            if (over.under == nullptr) {
+                samplePixel<UseSse2>(s, sx11, sy11, out + at);
+                continue;
+            }
+            uint16_t sample[4];
+            samplePixel<UseSse2>(s, sx11, sy11, sample);
+            for (size_t c = 0; c < 4; ++c) {
+                out[at + c] = dissolve(over.under[at + c], sample[c], over.blend);
+            }
+        }
+    }
+}
+
+#if defined(ROSTO_X86_SIMD)
+// Horizontal taps of eight pixels, per channel: [left right] 16-bit pairs (RG of both taps, then
+// BA) times [(128 - fx), fx].
+[[gnu::target("avx2"), gnu::always_inline]] inline void horizontalAvx2(__m256i left, __m256i right,
+                                                                       __m256i wx,
+                                                                       __m256i* channels) {
+    const __m256i low8 = _mm256_set1_epi32(0x00ff00ff);
+    const __m256i rg = _mm256_blend_epi16(left, _mm256_slli_epi32(right, 16), 0xAA);
+    const __m256i ba = _mm256_blend_epi16(_mm256_srli_epi32(left, 16), right, 0xAA);
+    channels[0] = _mm256_madd_epi16(_mm256_and_si256(rg, low8), wx);
+    channels[1] = _mm256_madd_epi16(_mm256_and_si256(_mm256_srli_epi32(rg, 8), low8), wx);
+    channels[2] = _mm256_madd_epi16(_mm256_and_si256(ba, low8), wx);
+    channels[3] = _mm256_madd_epi16(_mm256_and_si256(_mm256_srli_epi32(ba, 8), low8), wx);
+}
+
+// The pixel pairs (p, p + 1) at eight byte offsets, split into the left and the right pixels.
+[[gnu::target("avx2"), gnu::always_inline]] inline void gatherPairsAvx2(const long long* base,
+                                                                        __m256i at, __m256i& left,
+                                                                        __m256i& right) {
+    const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    // Eight plain 64-bit loads: faster than the gather instruction on the CPUs measured.
+    alignas(32) int32_t offsets[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(offsets), at);
+    const auto* bytes = reinterpret_cast<const uint8_t*>(base);
+    const auto pair = [bytes, &offsets](int i, int j) {
+        long long p;
+        long long q;
+        std::memcpy(&p, bytes + offsets[i], 8);
+        std::memcpy(&q, bytes + offsets[j], 8);
+        return _mm_set_epi64x(q, p);
+    };
+    // [l0 r0 l1 r1 | l2 r2 l3 r3] → [l0 l1 l2 l3 | r0 r1 r2 r3], likewise pixels 4-7
+    const __m256i a = _mm256_permutevar8x32_epi32(_mm256_setr_m128i(pair(0, 1), pair(2, 3)), order);
+    const __m256i b = _mm256_permutevar8x32_epi32(_mm256_setr_m128i(pair(4, 5), pair(6, 7)), order);
+    left = _mm256_permute2x128_si256(a, b, 0x20);
+    right = _mm256_permute2x128_si256(a, b, 0x31);
+}
+
+// Eight pixels at once, one whole cell: the four taps gathered, then the same pmaddwd arithmetic
+// as bilinearSse2 on channels laid out as [c0 c1] 16-bit pairs in each 32-bit lane.
+// dissolve() on sixteen values: (u − 32768) and (s − 32768) fit signed 16-bit, so one pmaddwd
+// gives u·keep + s·blend − 32768·256 exactly.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i dissolveAvx2(const uint16_t* under,
+                                                                        __m256i sample,
+                                                                        __m256i weights) {
+    const __m256i bias = _mm256_set1_epi16(-32768);
+    const __m256i u =
+        _mm256_xor_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(under)), bias);
+    const __m256i v = _mm256_xor_si256(sample, bias);
+    const __m256i offset = _mm256_set1_epi32(32768 * 256 + 128);
+    const __m256i low = _mm256_srli_epi32(
+        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpacklo_epi16(u, v), weights), offset), 8);
+    const __m256i high = _mm256_srli_epi32(
+        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpackhi_epi16(u, v), weights), offset), 8);
+    return _mm256_packus_epi32(low, high);  // both within 128-bit lanes: the order is kept
+}
+
+[[gnu::target("avx2")]] void warpCellsAvx2(const WarpSource& s, const int32_t* nodeX,
+                                           const int32_t* nodeY, int firstCell, int cells,
+                                           uint16_t* out, const Dissolve& over) {
+    const __m256i weights =
+        _mm256_set1_epi32(static_cast<int>((over.blend << 16) | (256 - over.blend)));
+    const __m256i steps = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i zero = _mm256_setzero_si256();
+    const __m256i maxX = _mm256_set1_epi32((s.width - 1) << 8);
+    const __m256i maxY = _mm256_set1_epi32((s.height - 1) << 8);
+    const __m256i stride = _mm256_set1_epi32(s.width * 4);
+    const __m256i four = _mm256_set1_epi32(4);
+    const __m256i fraction = _mm256_set1_epi32(255);
+    const __m256i full = _mm256_set1_epi32(128);
+    const __m256i swapped = _mm256_set1_epi32(128 << 16);
+    const __m256i round = _mm256_set1_epi32(32);
+    const auto* base = reinterpret_cast<const long long*>(s.pixels);
+    for (int g = firstCell; g < firstCell + cells; ++g) {
+        const __m256i sx11 =
+            _mm256_add_epi32(_mm256_set1_epi32(nodeX[g] * kWarpCell),
+                             _mm256_mullo_epi32(_mm256_set1_epi32(nodeX[g + 1] - nodeX[g]), steps));
+        const __m256i sy11 =
+            _mm256_add_epi32(_mm256_set1_epi32(nodeY[g] * kWarpCell),
+                             _mm256_mullo_epi32(_mm256_set1_epi32(nodeY[g + 1] - nodeY[g]), steps));
+        const __m256i sx =
+            _mm256_min_epi32(_mm256_max_epi32(_mm256_srai_epi32(sx11, kWarpCellShift), zero), maxX);
+        const __m256i sy =
+            _mm256_min_epi32(_mm256_max_epi32(_mm256_srai_epi32(sy11, kWarpCellShift), zero), maxY);
+        const __m256i at00 = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(sy, 8), stride),
+                                              _mm256_slli_epi32(_mm256_srli_epi32(sx, 8), 2));
+        // Each tap pair is one 64-bit read. At the last column (fx = 0 there: the pixel alone, as
+        // in the scalar twin) the pair is read one pixel to the left with the weights swapped,
+        // so no read leaves the image; at the last row the lower pair is the upper one.
+        const __m256i inside = _mm256_cmpgt_epi32(maxX, sx);
+        const __m256i pairAt = _mm256_sub_epi32(at00, _mm256_andnot_si256(inside, four));
+        const __m256i down = _mm256_and_si256(_mm256_cmpgt_epi32(maxY, sy), stride);
+        __m256i left0;
+        __m256i right0;
+        __m256i left1;
+        __m256i right1;
+        gatherPairsAvx2(base, pairAt, left0, right0);
+        gatherPairsAvx2(base, _mm256_add_epi32(pairAt, down), left1, right1);
+        const __m256i fx = _mm256_srli_epi32(_mm256_and_si256(sx, fraction), 1);
+        const __m256i fy = _mm256_srli_epi32(_mm256_and_si256(sy, fraction), 1);
+        const __m256i wx = _mm256_blendv_epi8(
+            swapped, _mm256_or_si256(_mm256_sub_epi32(full, fx), _mm256_slli_epi32(fx, 16)),
+            inside);
+        const __m256i wy = _mm256_or_si256(_mm256_sub_epi32(full, fy), _mm256_slli_epi32(fy, 16));
+        __m256i top[4];
+        __m256i bottom[4];
+        horizontalAvx2(left0, right0, wx, top);
+        horizontalAvx2(left1, right1, wx, bottom);
+        __m256i value[4];
+        for (int c = 0; c < 4; ++c) {
+            // top, bottom <= 32640: exact as signed 16-bit
+            const __m256i pair = _mm256_or_si256(top[c], _mm256_slli_epi32(bottom[c], 16));
+            value[c] = _mm256_srli_epi32(_mm256_add_epi32(_mm256_madd_epi16(pair, wy), round), 6);
+        }
+        // value × 256 <= 65280 fits 16 bits: RG and BA as 16-bit pairs, then pixel order
+        const __m256i rg = _mm256_or_si256(value[0], _mm256_slli_epi32(value[1], 16));
+        const __m256i ba = _mm256_or_si256(value[2], _mm256_slli_epi32(value[3], 16));
+        const __m256i low = _mm256_unpacklo_epi32(rg, ba);   // pixels 0 1 | 4 5
+        const __m256i high = _mm256_unpackhi_epi32(rg, ba);  // pixels 2 3 | 6 7
+        const size_t at = static_cast<size_t>(g) * kWarpCell * 4;
+        __m256i first = _mm256_permute2x128_si256(low, high, 0x20);
+        __m256i second = _mm256_permute2x128_si256(low, high, 0x31);
+        if (over.under != nullptr) {
+            first = dissolveAvx2(over.under + at, first, weights);
+            second = dissolveAvx2(over.under + at + 16, second, weights);
+        }
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + at), first);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + at + 16), second);
+    }
+}
+#endif
+
+// The uniform loops, written for the compiler to vectorise, instantiated once per instruction set.
+[[gnu::always_inline]] inline void compositeBody(const uint16_t* __restrict mouth,
+                                                 const uint8_t* __restrict alpha, size_t begin,
+                                                 size_t end, uint8_t* __restrict dst) {
+    for (size_t i = begin; i < end; ++i) {
+        const uint32_t a = alpha[i];
+        dst[i] = static_cast<uint8_t>((mouth[i] * a + dst[i] * 256u * (255 - a) + 255 * 128) /
+                                      (255 * 256));
+    }
+}
+
+[[gnu::always_inline]] inline void mouthBytesBody(const uint16_t* __restrict mouth,
+                                                  const uint8_t* __restrict alpha, size_t n,
+                                                  uint8_t* __restrict dst) {
+    for (size_t p = 0; p < n; ++p) {
+        for (size_t c = 0; c < 3; ++c) {
+            dst[p * 4 + c] = static_cast<uint8_t>((mouth[p * 4 + c] + 128) >> 8);
+        }
+        dst[p * 4 + 3] = alpha[p];
+    }
+}
+
+void mouthBytesPortable(const uint16_t* mouth, const uint8_t* alpha, size_t n, uint8_t* dst) {
+    mouthBytesBody(mouth, alpha, n, dst);
+}
+
+void compositePortable(const uint16_t* mouth, const uint8_t* alpha, size_t begin, size_t end,
+                       uint8_t* dst) {
+    compositeBody(mouth, alpha, begin, end, dst);
+}
+
+#if defined(ROSTO_X86_SIMD)
+// Eight pixels at a time: narrow R, G, B, A with rounding, then put the mask's α in A.
+[[gnu::target("avx2")]] void mouthBytesAvx2(const uint16_t* mouth, const uint8_t* alpha, size_t n,
+                                            uint8_t* dst) {
+    const __m256i round = _mm256_set1_epi16(128);
+    const __m256i rgb = _mm256_set1_epi32(0x00ffffff);
+    size_t p = 0;
+    for (; p + 8 <= n; p += 8) {
+        const auto* src = reinterpret_cast<const __m256i*>(mouth + p * 4);
+        const __m256i lo = _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src), round), 8);
+        const __m256i hi =
+            _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src + 1), round), 8);
+        // packus works within 128-bit lanes: pixels 0 1 4 5 2 3 6 7 → 0-7
+        const __m256i bytes = _mm256_permute4x64_epi64(_mm256_packus_epi16(lo, hi), 0xd8);
+        int64_t a8;
+        std::memcpy(&a8, alpha + p, 8);
+        const __m256i a = _mm256_slli_epi32(_mm256_cvtepu8_epi32(_mm_cvtsi64_si128(a8)), 24);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + p * 4),
+                            _mm256_or_si256(_mm256_and_si256(bytes, rgb), a));
+    }
+    mouthBytesBody(mouth + p * 4, alpha + p, n - p, dst + p * 4);
+}
+
+[[gnu::target("avx2")]] void compositeAvx2(const uint16_t* mouth, const uint8_t* alpha,
+                                           size_t begin, size_t end, uint8_t* dst) {
+    compositeBody(mouth, alpha, begin, end, dst);
+}
+#endif
+
+}  // namespace
+
+void mouthBytes(Simd simd, const uint16_t* mouth, const uint8_t* alpha, size_t n, uint8_t* dst) {
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        mouthBytesAvx2(mouth, alpha, n, dst);
+        return;
+    }
+#endif
+    (void)simd;
+    mouthBytesPortable(mouth, alpha, n, dst);
+}
+
+void compositeRow(Simd simd, const uint16_t* mouth, const uint8_t* alpha, size_t begin, size_t end,
+                  uint8_t* dst) {
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        compositeAvx2(mouth, alpha, begin, end, dst);
+        return;
+    }
+#endif
+    (void)simd;
+    compositePortable(mouth, alpha, begin, end, dst);
+}
+
+void warpRow(Simd simd, const WarpSource& source, const int32_t* nodeX, const int32_t* nodeY,
+             int begin, int end, uint16_t* out, const Dissolve& over) {
+    if (begin >= end) {
+        return;
+    }
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2 && source.width >= 2) {
+        // the partial cells at both ends one pixel at a time, the whole cells eight at a time
+        const int firstCell = (begin + kWarpCell - 1) >> kWarpCellShift;
+        const int lastCell = end >> kWarpCellShift;  // one past the last whole cell
+        if (firstCell < lastCell) {
+            warpPixels<true>(source, nodeX, nodeY, begin, firstCell << kWarpCellShift, out, over);
+            warpCellsAvx2(source, nodeX, nodeY, firstCell, lastCell - firstCell, out, over);
+            warpPixels<true>(source, nodeX, nodeY, lastCell << kWarpCellShift, end, out, over);
+            return;
+        }
+        simd = Simd::Sse2;
+    }
+    if (simd == Simd::Sse2) {
+        warpPixels<true>(source, nodeX, nodeY, begin, end, out, over);
+        return;
+    }
+#endif
+    (void)simd;
+    warpPixels<false>(source, nodeX, nodeY, begin, end, out, over);
+}
+
+}  // namespace rosto::synth::detail

@@ -1,0 +1,184 @@
+// The renderer's instruction-set paths (scalar, SSE2, AVX2) must give the same bits: kernel by
+// kernel on random data, and frame by frame through the whole renderer.
+
+#include "rosto/synth/detail/pixel_kernels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "rosto/synth/renderer.hpp"
+#include "support/synthetic_base.hpp"
+#include "synth/helpers.hpp"
+
+namespace rosto::synth {
+namespace {
+
+std::vector<Simd> supportedPaths() {
+    std::vector<Simd> out;
+    for (Simd s : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
+        if (simdSupported(s)) {
+            out.push_back(s);
+        } else {
+            std::cout << "[ INFO ] this build or CPU has no " << simdName(s) << " path\n";
+        }
+    }
+    return out;
+}
+
+template <typename T>
+std::vector<T> randomBytes(std::mt19937& rng, size_t n, int maxValue) {
+    std::uniform_int_distribution<int> value(0, maxValue);
+    std::vector<T> out(n);
+    for (auto& v : out) {
+        v = static_cast<T>(value(rng));
+    }
+    return out;
+}
+
+TEST(PixelKernels, WarpRowIsTheSameOnEveryPath) {
+    std::mt19937 rng(99);
+    for (int trial = 0; trial < 400; ++trial) {
+        // odd sizes, a one-column image now and then, and positions far outside the image so
+        // that clamping at every edge is exercised
+        const int w = trial % 37 == 0 ? 1 : 2 + static_cast<int>(rng() % 70);
+        const int h = 1 + static_cast<int>(rng() % 40);
+        auto pixels = randomBytes<uint8_t>(rng, static_cast<size_t>(w) * h * 4, 255);
+        if (trial % 5 == 0) {
+            std::fill(pixels.begin(), pixels.end(), 0);
+        }
+        const int width = 8 + static_cast<int>(rng() % 90);
+        const int nodes = width / detail::kWarpCell + 2;
+        std::uniform_int_distribution<int32_t> position(-20 * 256, (std::max(w, h) + 20) * 256);
+        std::vector<int32_t> nodeX(static_cast<size_t>(nodes));
+        std::vector<int32_t> nodeY(nodeX.size());
+        for (int g = 0; g < nodes; ++g) {
+            nodeX[g] = position(rng);
+            nodeY[g] = position(rng);
+        }
+        const int begin = static_cast<int>(rng() % static_cast<unsigned>(width));
+        const int end = begin + static_cast<int>(rng() % static_cast<unsigned>(width - begin + 1));
+        std::vector<uint16_t> expected(static_cast<size_t>(width) * 4, 7);
+        detail::warpRow(Simd::Scalar, {pixels.data(), w, h}, nodeX.data(), nodeY.data(), begin, end,
+                        expected.data());
+        for (Simd simd : supportedPaths()) {
+            std::vector<uint16_t> got(expected.size(), 7);
+            detail::warpRow(simd, {pixels.data(), w, h}, nodeX.data(), nodeY.data(), begin, end,
+                            got.data());
+            ASSERT_EQ(got, expected) << simdName(simd) << " trial " << trial;
+        }
+    }
+}
+
+// The scalar dissolve on values worked by hand: the key image's samples, then the other's over
+// them.
+TEST(PixelKernels, DissolveIsTheWeightedMeanOfTheTwoSamples) {
+    const uint8_t white[8] = {255, 255, 255, 255, 255, 255, 255, 255};
+    const int32_t nodes[2] = {0, 0};  // both pixels sample the top-left pixel exactly
+    const uint16_t under[8] = {0, 100 * 256, 65280, 0, 0, 0, 0, 0};
+    uint16_t out[8];
+    detail::warpRow(Simd::Scalar, {white, 2, 1}, nodes, nodes, 0, 2, out, {under, 64});
+    EXPECT_EQ(out[0], (255 * 256 * 64 + 128) >> 8);                    // 1/4 of white
+    EXPECT_EQ(out[1], (100 * 256 * 192 + 255 * 256 * 64 + 128) >> 8);  // 3/4 of 100, 1/4 of 255
+    EXPECT_EQ(out[2], 65280);
+    detail::warpRow(Simd::Scalar, {white, 2, 1}, nodes, nodes, 0, 2, out, {under, 0});
+    EXPECT_EQ(out[1], 100 * 256) << "blend 0 keeps what was there";
+}
+
+TEST(PixelKernels, CompositeAndNarrowingAreTheSameOnEveryPath) {
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 200; ++trial) {
+        const size_t n = 1 + rng() % 300;  // pixels
+        const auto s0 = randomBytes<uint16_t>(rng, n * 4, 65280);
+        const auto alpha = randomBytes<uint8_t>(rng, n * 4, 255);
+        const auto face = randomBytes<uint8_t>(rng, n * 4, 255);
+        const size_t begin = rng() % (n * 4);
+        const size_t end = begin + rng() % (n * 4 - begin + 1);
+        std::vector<uint8_t> composited = face;
+        std::vector<uint8_t> narrowed(n * 4, 1);
+        detail::compositeRow(Simd::Scalar, s0.data(), alpha.data(), begin, end, composited.data());
+        detail::mouthBytes(Simd::Scalar, s0.data(), alpha.data(), n, narrowed.data());
+        for (Simd simd : supportedPaths()) {
+            std::vector<uint8_t> c = face;
+            std::vector<uint8_t> m(n * 4, 1);
+            detail::compositeRow(simd, s0.data(), alpha.data(), begin, end, c.data());
+            detail::mouthBytes(simd, s0.data(), alpha.data(), n, m.data());
+            ASSERT_EQ(c, composited) << simdName(simd) << " trial " << trial;
+            ASSERT_EQ(m, narrowed) << simdName(simd) << " trial " << trial;
+        }
+    }
+    // the scalar arithmetic itself, on values worked by hand
+    const uint16_t a[4] = {100 * 256, 255 * 256, 0, 65280};
+    const uint8_t alphaHalf[4] = {255, 0, 128, 0};
+    uint8_t under[4] = {0, 77, 0, 200};
+    detail::compositeRow(Simd::Scalar, a, alphaHalf, 0, 4, under);
+    EXPECT_EQ(under[0], 100);  // opaque: the mouth
+    EXPECT_EQ(under[1], 77);   // transparent: the face
+    EXPECT_EQ(under[2], 0);    // half of 0 and 0
+    uint8_t narrow[16];
+    detail::mouthBytes(Simd::Scalar, a, alphaHalf, 1, narrow);
+    EXPECT_EQ(narrow[0], 100);
+    EXPECT_EQ(narrow[1], 255);
+    EXPECT_EQ(narrow[3], 255) << "A is the mask's α, not the sample's";
+    EXPECT_EQ(under[3], 200);
+}
+
+TEST(PixelKernels, EveryPathRendersTheSameFrames) {
+    // a crop whose width is not a multiple of the 8-pixel cell, so spans end inside cells
+    const ImageBase base =
+        test::makeSyntheticBase(test::shippedTables(), {150, 140, 11, 23, 117, 91});
+    const VisemeTrack track =
+        buildVisemeTrack(test::phonesOf("p a ɾ t i d ʊ ʃ u"), test::shippedTables());
+    std::vector<Pose> poses;
+    for (double t = 0; t <= track.endMs; t += 9) {
+        poses.push_back(poseAt(track, base, t));
+    }
+    // a held pose (drawn from the key image without a warp)
+    poses.push_back(poseBetween(base, 3, 3, 0.5));
+    // and a pose whose anchors are far off, so the warp samples past every edge of the images
+    Pose far = poses[poses.size() / 2];
+    for (auto& a : far.anchors) {
+        a = {a.x * 3 - 150, a.y * 2.5 - 90};
+    }
+    poses.push_back(far);
+    Renderer reference(base, Simd::Scalar);
+    ASSERT_EQ(reference.simd(), Simd::Scalar);
+    RgbaImage expectedFrame;
+    RgbaImage expectedMouth;
+    for (Simd simd : supportedPaths()) {
+        Renderer renderer(base, simd);
+        ASSERT_EQ(renderer.simd(), simd);
+        RgbaImage frame;
+        RgbaImage mouth;
+        for (size_t i = 0; i < poses.size(); ++i) {
+            reference.renderFrame(poses[i], expectedFrame);
+            reference.renderMouth(poses[i], expectedMouth);
+            renderer.renderFrame(poses[i], frame);
+            renderer.renderMouth(poses[i], mouth);
+            ASSERT_EQ(frame.pixels, expectedFrame.pixels) << simdName(simd) << " pose " << i;
+            ASSERT_EQ(mouth.pixels, expectedMouth.pixels) << simdName(simd) << " pose " << i;
+        }
+    }
+}
+
+// A held pose is drawn straight from its key image; it must be what the warp gives for it.
+TEST(Renderer, AHeldPoseIsItsKeyImageAsTheWarpWouldDrawIt) {
+    const ImageBase base =
+        test::makeSyntheticBase(test::shippedTables(), {150, 140, 11, 23, 117, 91});
+    for (VisemeId v : {VisemeId{0}, VisemeId{5}, VisemeId{20}}) {
+        const Pose held = poseBetween(base, v, v, 0);
+        Pose warped = held;
+        for (auto& a : warped.anchors) {
+            a.x += 1e-9;  // not equal, so the renderer fits and evaluates the warp
+        }
+        Renderer renderer(base);
+        RgbaImage direct;
+        RgbaImage throughTheWarp;
+        renderer.renderFrame(held, direct);
+        renderer.renderFrame(warped, throughTheWarp);
+        EXPECT_EQ(direct.pixels, throughTheWarp.pixels) << v;
+    }
+}
+
+}  // namespace
+}  // namespace rosto::synth
