@@ -14,16 +14,19 @@
 namespace rosto::synth {
 namespace {
 
-std::vector<Simd> supportedPaths() {
-    std::vector<Simd> out;
-    for (Simd s : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
-        if (simdSupported(s)) {
-            out.push_back(s);
-        } else {
-            std::cout << "[ INFO ] this build or CPU has no " << simdName(s) << " path\n";
+const std::vector<Simd>& supportedPaths() {
+    static const std::vector<Simd> paths = [] {
+        std::vector<Simd> out;
+        for (Simd s : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
+            if (simdSupported(s)) {
+                out.push_back(s);
+            } else {
+                std::cout << "[ INFO ] this build or CPU has no " << simdName(s) << " path\n";
+            }
         }
-    }
-    return out;
+        return out;
+    }();
+    return paths;
 }
 
 template <typename T>

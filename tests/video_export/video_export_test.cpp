@@ -19,6 +19,7 @@ extern "C" {
 
 #include "rosto/espeak/espeak_speech.hpp"
 #include "rosto/synth/image_base.hpp"
+#include "rosto/synth/renderer.hpp"
 #include "rosto/tts_bridge/recorded_speech.hpp"
 #include "rosto/tts_bridge/wav.hpp"
 #include "support/speech.hpp"
@@ -36,9 +37,29 @@ struct Probe {
     double videoSeconds = 0, audioSeconds = 0;
     bool moovBeforeMdat = false;
     synth::RgbaImage firstFrame;
+    synth::RgbaImage laterFrame;  // the picture shown `later` frames after the first
 };
 
-Probe probe(const std::filesystem::path& file) {
+synth::RgbaImage toRgba(const AVFrame* frame) {
+    synth::RgbaImage out(frame->width, frame->height);
+    SwsContext* s = sws_getContext(
+        frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+        frame->height, AV_PIX_FMT_RGBA, SWS_BICUBIC, nullptr, nullptr, nullptr);
+    // libswscale may write past a row's end: an aligned, padded buffer, then copy
+    const int strideBytes = (frame->width * 4 + 63) / 64 * 64;
+    std::vector<uint8_t> rgba(static_cast<size_t>(strideBytes) * frame->height + 64);
+    uint8_t* dst[] = {rgba.data()};
+    const int stride[] = {strideBytes};
+    sws_scale(s, frame->data, frame->linesize, 0, frame->height, dst, stride);
+    sws_freeContext(s);
+    for (int y = 0; y < frame->height; ++y) {
+        std::memcpy(out.at(0, y), &rgba[static_cast<size_t>(y) * strideBytes],
+                    static_cast<size_t>(frame->width) * 4);
+    }
+    return out;
+}
+
+Probe probe(const std::filesystem::path& file, long later = 0) {
     Probe p;
     AVFormatContext* f = nullptr;
     EXPECT_EQ(avformat_open_input(&f, file.c_str(), nullptr, nullptr), 0);
@@ -67,30 +88,21 @@ Probe probe(const std::filesystem::path& file) {
     AVPacket* packet = av_packet_alloc();
     AVFrame* frame = av_frame_alloc();
     int64_t lastEnd = 0;
+    long shown = 0;
     while (av_read_frame(f, packet) >= 0) {
         if (packet->stream_index == videoIndex) {
             ++p.videoPackets;
             lastEnd = std::max(lastEnd, packet->pts + packet->duration);
-            if (p.firstFrame.pixels.empty() && avcodec_send_packet(decoder, packet) >= 0) {
-                if (avcodec_receive_frame(decoder, frame) == 0) {
-                    p.firstFrame = synth::RgbaImage(frame->width, frame->height);
-                    SwsContext* s = sws_getContext(frame->width, frame->height,
-                                                   static_cast<AVPixelFormat>(frame->format),
-                                                   frame->width, frame->height, AV_PIX_FMT_RGBA,
-                                                   SWS_BICUBIC, nullptr, nullptr, nullptr);
-                    // libswscale may write past a row's end: an aligned, padded buffer, then copy
-                    const int strideBytes = (frame->width * 4 + 63) / 64 * 64;
-                    std::vector<uint8_t> rgba(static_cast<size_t>(strideBytes) * frame->height +
-                                              64);
-                    uint8_t* dst[] = {rgba.data()};
-                    const int stride[] = {strideBytes};
-                    sws_scale(s, frame->data, frame->linesize, 0, frame->height, dst, stride);
-                    sws_freeContext(s);
-                    for (int y = 0; y < frame->height; ++y) {
-                        std::memcpy(p.firstFrame.at(0, y),
-                                    &rgba[static_cast<size_t>(y) * strideBytes],
-                                    static_cast<size_t>(frame->width) * 4);
+            // every packet decoded, the pictures counted in display order
+            if (avcodec_send_packet(decoder, packet) >= 0) {
+                while (avcodec_receive_frame(decoder, frame) == 0) {
+                    if (shown == 0) {
+                        p.firstFrame = toRgba(frame);
                     }
+                    if (shown == later) {
+                        p.laterFrame = toRgba(frame);
+                    }
+                    ++shown;
                 }
             }
         }
@@ -107,6 +119,27 @@ Probe probe(const std::filesystem::path& file) {
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     p.moovBeforeMdat = bytes.find("moov") < bytes.find("mdat");
     return p;
+}
+
+// The largest mean difference over the 8x8 blocks of the w x h region: a part of the picture put
+// in the wrong place shows in some block even where the mean over the region stays small.
+double worstBlockDifference(const synth::RgbaImage& a, int ax, int ay, const synth::RgbaImage& b,
+                            int w, int h) {
+    double worst = 0;
+    for (int by = 0; by + 8 <= h; by += 8) {
+        for (int bx = 0; bx + 8 <= w; bx += 8) {
+            double sum = 0;
+            for (int y = by; y < by + 8; ++y) {
+                for (int x = bx; x < bx + 8; ++x) {
+                    for (int c = 0; c < 3; ++c) {
+                        sum += std::abs(int(a.at(ax + x, ay + y)[c]) - int(b.at(x, y)[c]));
+                    }
+                }
+            }
+            worst = std::max(worst, sum / (8 * 8 * 3));
+        }
+    }
+    return worst;
 }
 
 const synth::PhoneticTables& tables() {
@@ -135,9 +168,34 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
     ExportOptions options;
     options.fps = 30;
-    const ExportReport r =
-        exportVideo(u, synth::buildVisemeTrack(u.phones, tables()), base, mp4, options);
-    const Probe p = probe(mp4);
+    const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables());
+    const ExportReport r = exportVideo(u, track, base, mp4, options);
+    // the frame whose mouth is farthest from the rest pose, as the renderer draws it
+    synth::Renderer renderer(base);
+    const synth::RgbaImage& rest = base.mouths[tables().restViseme()].image;
+    const auto cropOf = [&](const synth::RgbaImage& frame) {
+        synth::RgbaImage crop(base.cropWidth(), base.cropHeight());
+        for (int y = 0; y < base.cropHeight(); ++y) {
+            std::memcpy(crop.at(0, y), frame.at(base.cropX, base.cropY + y),
+                        static_cast<size_t>(base.cropWidth()) * 4);
+        }
+        return crop;
+    };
+    long later = 0;
+    double farthest = 0;
+    synth::RgbaImage expected;
+    synth::RgbaImage frame;
+    for (long i = 0; i < r.frames; ++i) {
+        renderer.renderFrame(synth::poseAt(track, base, static_cast<double>(i) * 1000 / 30), frame);
+        const double d = meanDifference(frame, base.cropX, base.cropY, rest, base.cropWidth(),
+                                        base.cropHeight());
+        if (d > farthest) {
+            farthest = d;
+            later = i;
+            expected = cropOf(frame);
+        }
+    }
+    const Probe p = probe(mp4, later);
     EXPECT_EQ(p.videoCodec, "h264");
     EXPECT_EQ(p.pixelFormat, AV_PIX_FMT_YUV420P);
     EXPECT_EQ(p.width, 600);
@@ -159,6 +217,20 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
                                       base.cropWidth(), base.cropHeight());
     EXPECT_LT(toRest, 3.0);  // H.264 at crf 20 stays within a few levels
     EXPECT_LT(toRest, toA / 2);
+    // that frame in the video is the renderer's, in the right place: only the mouth region is
+    // converted per frame
+    ASSERT_EQ(p.laterFrame.width, 600);
+    const double toFrame = meanDifference(p.laterFrame, base.cropX, base.cropY, expected,
+                                          base.cropWidth(), base.cropHeight());
+    const double laterToRest = meanDifference(p.laterFrame, base.cropX, base.cropY, rest,
+                                              base.cropWidth(), base.cropHeight());
+    const double worst = worstBlockDifference(p.laterFrame, base.cropX, base.cropY, expected,
+                                              base.cropWidth(), base.cropHeight());
+    // measured: mean 1.8, worst block 8.9 (H.264 at crf 20); with the chroma planes' rows
+    // placed as the luma's, the worst block was 18.6
+    EXPECT_LT(worst, 13.0);
+    EXPECT_LT(toFrame, 3.0);
+    EXPECT_LT(toFrame, laterToRest / 2) << "frame " << later << " looks like the rest pose";
 }
 
 TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {

@@ -238,8 +238,9 @@ class AudioFeed {
 
 // The picture of each frame: the face scaled to fit the video, letterboxed with its own
 // backdrop, then converted to yuv420p. Only the mouth-and-chin crop changes from frame to frame:
-// the whole face is scaled once, then per frame only the crop with a margin of unchanged face
-// around it (the mask makes the crop's border the base face, so no seam can show).
+// the whole face is scaled and converted once, then per frame only the crop with a margin of
+// unchanged face around it (the mask makes the crop's border the base face, so no seam can
+// show): scaled, and converted into the same place of the picture (whole chroma blocks).
 class FaceCanvas {
   public:
     FaceCanvas(const synth::ImageBase& base, int width, int height)
@@ -256,13 +257,13 @@ class FaceCanvas {
         canvas_.resize(static_cast<size_t>(canvasStride_) * height + kAlign);
         fitted_.resize(static_cast<size_t>(fittedStride_) * fitH_ + kAlign);
         source_.resize(static_cast<size_t>(sourceStride_) * base.face.height + kAlign);
-        toYuv_.reset(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height,
-                                    AV_PIX_FMT_YUV420P, SWS_FAST_BILINEAR, nullptr, nullptr,
-                                    nullptr));
+        const std::unique_ptr<SwsContext, SwsDeleter> toYuv(
+            sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
+                           SWS_FAST_BILINEAR, nullptr, nullptr, nullptr));
         const std::unique_ptr<SwsContext, SwsDeleter> toFit(
             sws_getContext(base.face.width, base.face.height, AV_PIX_FMT_RGBA, fitW_, fitH_,
                            AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr));
-        if (!toFit || !toYuv_) {
+        if (!toFit || !toYuv) {
             throw std::runtime_error("video export: cannot set up the colour conversion");
         }
         scaleInto(toFit.get(), base.face, 0, 0, base.face.width, base.face.height);
@@ -274,6 +275,9 @@ class FaceCanvas {
         yuv_->width = width;
         yuv_->height = height;
         check(av_frame_get_buffer(yuv_.get(), 0), "frame buffer");
+        const uint8_t* rows[] = {canvas_.data()};
+        const int stride[] = {canvasStride_};
+        sws_scale(toYuv.get(), rows, stride, 0, height_, yuv_->data, yuv_->linesize);
     }
 
     // The next video frame: the rendered face `frame` in place of the crop region.
@@ -281,9 +285,13 @@ class FaceCanvas {
         scaleInto(toFitRegion_.get(), frame, regionX_, regionY_, regionW_, regionH_);
         paste(scaledX_, scaledY_, scaledW_, scaledH_);
         check(av_frame_make_writable(yuv_.get()), "video frame");
-        const uint8_t* rows[] = {canvas_.data()};
+        const uint8_t* rows[] = {pixelAt(yuvX_, yuvY_)};
         const int stride[] = {canvasStride_};
-        sws_scale(toYuv_.get(), rows, stride, 0, height_, yuv_->data, yuv_->linesize);
+        uint8_t* planes[] = {
+            yuv_->data[0] + static_cast<ptrdiff_t>(yuvY_) * yuv_->linesize[0] + yuvX_,
+            yuv_->data[1] + static_cast<ptrdiff_t>(yuvY_ / 2) * yuv_->linesize[1] + yuvX_ / 2,
+            yuv_->data[2] + static_cast<ptrdiff_t>(yuvY_ / 2) * yuv_->linesize[2] + yuvX_ / 2};
+        sws_scale(regionToYuv_.get(), rows, stride, 0, yuvH_, planes, yuv_->linesize);
         return yuv_.get();
     }
 
@@ -365,7 +373,15 @@ class FaceCanvas {
         toFitRegion_.reset(sws_getContext(regionW_, regionH_, AV_PIX_FMT_RGBA, scaledW_, scaledH_,
                                           AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr,
                                           nullptr));
-        if (!toFitRegion_) {
+        // the same region in the picture, widened to whole 2x2 chroma blocks
+        yuvX_ = (offsetX_ + scaledX_) & ~1;
+        yuvY_ = (offsetY_ + scaledY_) & ~1;
+        yuvW_ = std::min(width_, (offsetX_ + scaledX_ + scaledW_ + 1) & ~1) - yuvX_;
+        yuvH_ = std::min(height_, (offsetY_ + scaledY_ + scaledH_ + 1) & ~1) - yuvY_;
+        regionToYuv_.reset(sws_getContext(yuvW_, yuvH_, AV_PIX_FMT_RGBA, yuvW_, yuvH_,
+                                          AV_PIX_FMT_YUV420P, SWS_FAST_BILINEAR, nullptr, nullptr,
+                                          nullptr));
+        if (!toFitRegion_ || !regionToYuv_) {
             throw std::runtime_error("video export: cannot set up the scaler");
         }
     }
@@ -377,8 +393,9 @@ class FaceCanvas {
     int canvasStride_ = 0, fittedStride_ = 0, sourceStride_ = 0;
     int regionX_ = 0, regionY_ = 0, regionW_ = 0, regionH_ = 0;
     int scaledX_ = 0, scaledY_ = 0, scaledW_ = 0, scaledH_ = 0;
+    int yuvX_ = 0, yuvY_ = 0, yuvW_ = 0, yuvH_ = 0;
     std::vector<uint8_t> canvas_, fitted_, source_;
-    std::unique_ptr<SwsContext, SwsDeleter> toYuv_, toFitRegion_;
+    std::unique_ptr<SwsContext, SwsDeleter> toFitRegion_, regionToYuv_;
     Frame yuv_;
 };
 
