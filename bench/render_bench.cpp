@@ -1,7 +1,8 @@
 // Renderer throughput on one core: the mouth region alone (what a GPU-compositing caller asks
 // for), the full composited frame, and a plain memcpy of as many output bytes for scale.
 // Base: the built-in presenter made by the build (600x800 face, 260x260 crop, 26 anchors); the
-// synthetic 720x960 / 320x280 base when it has not been built.
+// synthetic 720x960 / 320x280 base when it has not been built. BM_MouthRegionAnchors/N: the same
+// with N anchors (its first N, or midpoints added between them), for the cost of more anchors.
 
 #include <benchmark/benchmark.h>
 
@@ -32,8 +33,27 @@ const synth::ImageBase& base() {
     return b;
 }
 
+// The base with n anchors: its first n, or more by adding midpoints of consecutive anchors in
+// every key image (correspondences as consistent as the anchors themselves).
+synth::ImageBase withAnchors(size_t n) {
+    synth::ImageBase b = base();
+    for (auto& m : b.mouths) {
+        std::vector<synth::Point2> a = m.anchors;
+        for (size_t i = 0; a.size() < n; ++i) {
+            const synth::Point2 p = m.anchors[i % m.anchors.size()];
+            const synth::Point2 q = m.anchors[(i + 1) % m.anchors.size()];
+            a.push_back(
+                {(p.x + q.x) / 2 + static_cast<double>(i / m.anchors.size()), (p.y + q.y) / 2});
+        }
+        a.resize(n);
+        m.anchors = a;
+    }
+    b.anchorNames.resize(n, "extra");
+    return b;
+}
+
 // A sentence's worth of poses, most of them between two different key images (two warps).
-std::vector<synth::Pose> poses() {
+std::vector<synth::Pose> poses(const synth::ImageBase& on = base()) {
     synth::Transcription t;
     t.source = "bench";
     double clock = 0;
@@ -45,7 +65,7 @@ std::vector<synth::Pose> poses() {
     const synth::VisemeTrack track = synth::buildVisemeTrack(t, tables());
     std::vector<synth::Pose> out;
     for (double ms = 0; ms < track.endMs; ms += 1000.0 / 30) {
-        out.push_back(synth::poseAt(track, base(), ms));
+        out.push_back(synth::poseAt(track, on, ms));
     }
     return out;
 }
@@ -63,6 +83,41 @@ void BM_MouthRegion(benchmark::State& state) {
     state.counters["pixels"] = static_cast<double>(base().cropWidth()) * base().cropHeight();
 }
 BENCHMARK(BM_MouthRegion);
+
+void BM_MouthRegionAnchors(benchmark::State& state) {
+    const synth::ImageBase b = withAnchors(static_cast<size_t>(state.range(0)));
+    synth::Renderer renderer(b);
+    const auto all = poses(b);
+    synth::RgbaImage out;
+    size_t i = 0;
+    for (auto _ : state) {
+        renderer.renderMouth(all[i++ % all.size()], out);
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_MouthRegionAnchors)->Arg(13)->Arg(26)->Arg(60);
+
+// The full frame on each instruction-set path: 0 scalar, 1 SSE2, 2 AVX2 (the default is the
+// widest).
+void BM_FullFramePath(benchmark::State& state) {
+    const auto simd = static_cast<synth::Simd>(state.range(0));
+    if (!synth::simdSupported(simd)) {
+        state.SkipWithError((std::string("no ") + synth::simdName(simd) + " path here").c_str());
+        return;
+    }
+    synth::Renderer renderer(base(), simd);
+    const auto all = poses();
+    synth::RgbaImage out;
+    size_t i = 0;
+    for (auto _ : state) {
+        renderer.renderFrame(all[i++ % all.size()], out);
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    state.SetLabel(synth::simdName(simd));
+}
+BENCHMARK(BM_FullFramePath)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_FullFrame(benchmark::State& state) {
     synth::Renderer renderer(base());

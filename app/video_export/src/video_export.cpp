@@ -183,6 +183,9 @@ Encoder openAudio(Muxer& muxer, int sampleRate) {
             c->bit_rate = 96000;
             av_channel_layout_default(&c->ch_layout, 1);
             c->time_base = {1, sampleRate};
+            // FFmpeg's fast coder: speech at 96 kbit/s mono keeps its quality, and the default
+            // search took a tenth of the export's time
+            av_opt_set(c->priv_data, "aac_coder", "fast", 0);
         },
         "AAC encoder");
 }
@@ -262,7 +265,7 @@ class FaceCanvas {
                            SWS_FAST_BILINEAR, nullptr, nullptr, nullptr));
         const std::unique_ptr<SwsContext, SwsDeleter> toFit(
             sws_getContext(base.face.width, base.face.height, AV_PIX_FMT_RGBA, fitW_, fitH_,
-                           AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr));
+                           AV_PIX_FMT_RGBA, SWS_FAST_BILINEAR, nullptr, nullptr, nullptr));
         if (!toFit || !toYuv) {
             throw std::runtime_error("video export: cannot set up the colour conversion");
         }
@@ -371,7 +374,7 @@ class FaceCanvas {
         scaledW_ = std::min(fitW_ - scaledX_, static_cast<int>(std::lround(regionW_ * scale_)));
         scaledH_ = std::min(fitH_ - scaledY_, static_cast<int>(std::lround(regionH_ * scale_)));
         toFitRegion_.reset(sws_getContext(regionW_, regionH_, AV_PIX_FMT_RGBA, scaledW_, scaledH_,
-                                          AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr,
+                                          AV_PIX_FMT_RGBA, SWS_FAST_BILINEAR, nullptr, nullptr,
                                           nullptr));
         // the same region in the picture, widened to whole 2x2 chroma blocks
         yuvX_ = (offsetX_ + scaledX_) & ~1;
