@@ -95,6 +95,40 @@ std::optional<Point2> parsePoint(std::string_view s) {
     return Point2{*x, *y};
 }
 
+// A file the manifest names, as a path that stays inside the base's folder: a relative name
+// without "..", and no symbolic link leading out. A base copied from elsewhere must not make the
+// program open /etc/passwd or a file beside the folder.
+std::filesystem::path insideFolder(const std::filesystem::path& dir, const std::string& file) {
+    const std::filesystem::path name(file);
+    const auto refuse = [&](const std::string& why) {
+        throw core::InputError(core::text::echoed(file), 0,
+                               why + "; expected a file name inside the image base's folder");
+    };
+    if (name.is_absolute() || name.has_root_name() || name.has_root_directory()) {
+        refuse("an absolute path");
+    }
+    for (const auto& part : name) {
+        if (part == "..") {
+            refuse("a path through '..'");
+        }
+    }
+    const std::filesystem::path path = dir / name;
+    std::error_code ec;
+    const auto folder = std::filesystem::canonical(dir, ec);
+    const auto target = std::filesystem::weakly_canonical(path, ec);
+    if (!ec && !folder.empty()) {
+        const auto [end, _] =
+            std::mismatch(folder.begin(), folder.end(), target.begin(), target.end());
+        if (end != folder.end()) {
+            refuse("a link that leads out of the folder");
+        }
+    }
+    if (std::filesystem::is_directory(path, ec)) {
+        throw core::InputError(path.string(), 0, "is a folder, expected a PNG image");
+    }
+    return path;
+}
+
 // Semantic checks shared by the loader and the writer, against a crop of w x h (the loader's
 // comes from the manifest, before the mask is known good). `where(v)` names viseme v's source.
 template <typename Where>
@@ -108,9 +142,10 @@ void checkBase(const ImageBase& base, const PhoneticTables& tables, int w, int h
         problems.push_back("crop: width and height must be positive");
         return;
     }
+    // in 64 bits: the manifest's numbers are any int
     if (base.face.width > 0 &&
-        (base.cropX < 0 || base.cropY < 0 || base.cropX + w > base.face.width ||
-         base.cropY + h > base.face.height)) {
+        (base.cropX < 0 || base.cropY < 0 || int64_t{base.cropX} + w > base.face.width ||
+         int64_t{base.cropY} + h > base.face.height)) {
         problems.push_back("crop: " + sizeText(w, h) + " at (" + std::to_string(base.cropX) + ", " +
                            std::to_string(base.cropY) + ") does not fit inside the " +
                            sizeText(base.face.width, base.face.height) + " face");
@@ -274,6 +309,11 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
                 problem(line.number, kVoiceExpected);
             }
         } else if (key == "anchors") {
+            if (fields.size() - 1 > kMaxAnchors) {
+                problem(line.number, "anchors: " + std::to_string(fields.size() - 1) +
+                                         " names, at most " + std::to_string(kMaxAnchors));
+                continue;
+            }
             for (size_t i = 1; i < fields.size(); ++i) {
                 base.anchorNames.emplace_back(fields[i]);
             }
@@ -328,7 +368,7 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
             return Image();
         }
         try {
-            return reader(dir / file);
+            return reader(insideFolder(dir, file));
         } catch (const core::InputError& e) {
             problems.push_back(field + ": " + e.what());
             return Image();
@@ -343,8 +383,9 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     }
     base.eyesClosed = loadImage(readPngRgba, eyesFile, "eyes-closed");
     if (!base.eyesClosed.pixels.empty() && !base.face.pixels.empty() &&
-        (base.eyesX < 0 || base.eyesY < 0 || base.eyesX + base.eyesClosed.width > base.face.width ||
-         base.eyesY + base.eyesClosed.height > base.face.height)) {
+        (base.eyesX < 0 || base.eyesY < 0 ||
+         int64_t{base.eyesX} + base.eyesClosed.width > base.face.width ||
+         int64_t{base.eyesY} + base.eyesClosed.height > base.face.height)) {
         problems.push_back("eyes-closed (" + eyesFile +
                            "): " + sizeText(base.eyesClosed.width, base.eyesClosed.height) +
                            " at (" + std::to_string(base.eyesX) + ", " +

@@ -26,6 +26,19 @@ png_image beginRead(const std::filesystem::path& path) {
         png_image_free(&image);
         throw core::InputError(path.string(), 0, "not a readable PNG image (" + message + ")");
     }
+    // The header's size, checked before the pixels are allocated: a 100-byte file may claim
+    // 30000 x 30000.
+    if (image.width > static_cast<png_uint_32>(kMaxImageSide) ||
+        image.height > static_cast<png_uint_32>(kMaxImageSide) ||
+        static_cast<uint64_t>(image.width) * image.height > kMaxImagePixels) {
+        const std::string size = std::to_string(image.width) + "x" + std::to_string(image.height);
+        png_image_free(&image);
+        throw core::InputError(path.string(), 0,
+                               "the PNG image is " + size + ", larger than the " +
+                                   std::to_string(kMaxImageSide) + " pixels a side and " +
+                                   std::to_string(kMaxImagePixels / 1'000'000) +
+                                   " megapixels this program reads");
+    }
     return image;
 }
 

@@ -328,6 +328,8 @@ Transcription parseTextGrid(std::string_view content, const std::string& source)
         }
         const std::string label(core::text::trim(iv.label));
         const double startMs = previous != nullptr ? t.endMs() : iv.xmin * 1000;
+        checkTranscriptionBounds(source, iv.timeLine, startMs, iv.xmax * 1000 - startMs,
+                                 t.phones.size() + 1);
         t.phones.push_back(
             {label.empty() ? "#" : label, startMs, iv.xmax * 1000 - startMs, iv.line});
         previous = &iv;

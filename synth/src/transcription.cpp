@@ -9,6 +9,21 @@ std::string displayName(const std::string& path) {
     return path == "-" ? "<stdin>" : path;
 }
 
+void checkTranscriptionBounds(const std::string& source, int line, double startMs,
+                              double durationMs, size_t count) {
+    if (count > kMaxPhones) {
+        throw core::InputError(source, line,
+                               "more than " + std::to_string(kMaxPhones) +
+                                   " phones: longer than this program reads in one transcription");
+    }
+    if (!(startMs >= 0) || !(durationMs >= 0) || !(startMs + durationMs <= kMaxTranscriptionMs)) {
+        throw core::InputError(source, line,
+                               "the phone ends at " + core::text::formatMs(startMs + durationMs) +
+                                   " ms, past the longest transcription this program reads (" +
+                                   core::text::formatMs(kMaxTranscriptionMs) + " ms, 30 minutes)");
+    }
+}
+
 Transcription parsePlainPhones(std::string_view content, const std::string& source) {
     const std::string decoded = core::text::decodeTextFile(content, source);
     Transcription t;
@@ -23,8 +38,8 @@ Transcription parsePlainPhones(std::string_view content, const std::string& sour
             throw core::InputError(source, line.number,
                                    "expected 'PHONE DURATION_MS' (two fields), found " +
                                        std::to_string(fields.size()) + " field" +
-                                       (fields.size() == 1 ? "" : "s") + ": '" +
-                                       std::string(core::text::trim(line.text)) + "'");
+                                       (fields.size() == 1 ? "" : "s") + ": " +
+                                       core::text::echoed(core::text::trim(line.text)));
         }
         const auto duration = core::text::parseDecimal(fields[1]);
         if (!duration) {
@@ -35,10 +50,11 @@ Transcription parsePlainPhones(std::string_view content, const std::string& sour
                 hint = " (durations must be >= 0)";
             }
             throw core::InputError(source, line.number,
-                                   "bad duration '" + std::string(fields[1]) +
-                                       "': expected milliseconds as a number >= 0 like 85 or 85.5" +
+                                   "bad duration " + core::text::echoed(fields[1]) +
+                                       ": expected milliseconds as a number >= 0 like 85 or 85.5" +
                                        hint);
         }
+        checkTranscriptionBounds(source, line.number, clock, *duration, t.phones.size() + 1);
         t.phones.push_back({std::string(fields[0]), clock, *duration, line.number});
         clock += *duration;
     }

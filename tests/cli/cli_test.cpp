@@ -74,6 +74,27 @@ TEST(CliVisemes, MalformedFileExits2WithFileLineAndNoStdout) {
     EXPECT_THAT(r.err, HasSubstr("bad_duration.phones:2: bad duration '-5'"));
 }
 
+// Input echoed in a message never reaches the terminal raw: an escape sequence in a phone or a
+// file name, a NUL, a 2 MB symbol.
+TEST(CliMessages, ControlCharactersAreEscapedAndLongInputCut) {
+    const auto name = run({"visemes", "--phones", "no-such\x1b[2J.phones"});
+    EXPECT_EQ(name.status, kExitBadInput);
+    EXPECT_THAT(name.err, HasSubstr("no-such\\x1b[2J.phones"));
+    EXPECT_EQ(name.err.find('\x1b'), std::string::npos) << name.err;
+    const auto phone =
+        run({"visemes", "--phones", "-"}, std::string("p 60\n\x1b]0;x\x07\0 80\n", 16));
+    EXPECT_EQ(phone.status, kExitBadInput);
+    EXPECT_THAT(phone.err, HasSubstr("\\x1b]0;x\\x07"));
+    EXPECT_EQ(phone.err.find('\x07'), std::string::npos) << phone.err;
+    EXPECT_EQ(phone.err.find('\0'), std::string::npos);
+    const auto huge = run({"visemes", "--phones", "-"}, std::string(2'000'000, 'q') + " 80\n");
+    EXPECT_EQ(huge.status, kExitBadInput);
+    EXPECT_LT(huge.err.size(), 2000u) << "the symbol is cut, not echoed whole";
+    EXPECT_THAT(huge.err, HasSubstr("…"));
+    const auto command = run({"vi\x1bsemes"});
+    EXPECT_THAT(command.err, HasSubstr("unknown command 'vi\\x1bsemes'"));
+}
+
 TEST(CliVisemes, UnknownPhoneExits2AndListsAccepted) {
     const auto r = run({"visemes", "--phones", "-"}, "p 60\na 80\nQ 10\n");
     EXPECT_EQ(r.status, kExitBadInput);

@@ -52,5 +52,21 @@ TEST(FormatMs, TrimsTrailingZeros) {
     EXPECT_EQ(formatMs(0.125), "0.125");
 }
 
+// What input may put in a message: no escape sequence reaches the terminal, NUL and broken UTF-8
+// are shown as bytes, accents stay, and a long symbol is cut.
+TEST(Echoed, EscapesControlsAndCutsLongInput) {
+    EXPECT_EQ(echoed("olá"), "'olá'");
+    EXPECT_EQ(echoed(std::string("a\x1b[2Jb\0c", 8)), "'a\\x1b[2Jb\\x00c'");
+    EXPECT_EQ(echoed("\xff\xfe"), "'\\xff\\xfe'");
+    EXPECT_EQ(echoed("tab\there"), "'tab\\x09here'");
+    EXPECT_EQ(echoed(std::string(2'000'000, 'x')), "'" + std::string(60, 'x') + "…'");
+    EXPECT_EQ(echoed("çççç", 2), "'çç…'") << "cut by characters, not inside one";
+}
+
+TEST(Printable, KeepsLinesAndTabsAndCutsEachLine) {
+    EXPECT_EQ(printable("base: 2 problems:\n  a\x07\n\tb"), "base: 2 problems:\n  a\\x07\n\tb");
+    EXPECT_EQ(printable(std::string(1000, 'y') + "\nz"), std::string(400, 'y') + "…\nz");
+}
+
 }  // namespace
 }  // namespace rosto::core::text

@@ -185,6 +185,91 @@ TEST_F(ImageBaseFiles, CropOutsideTheFace) {
                 HasSubstr("crop: 80x70 at (100, 100) does not fit inside the 160x200 face"));
 }
 
+// The crop's numbers are any int: the fit check must not overflow (it once did, and the renderer
+// then read far outside the face).
+TEST_F(ImageBaseFiles, CropAtTheIntegerLimitIsRefused) {
+    replaceInManifest("crop      40 100 80 70", "crop      2147483647 2147483647 80 70");
+    EXPECT_THAT(loadError(), HasSubstr("crop: 80x70 at (2147483647, 2147483647) does not fit "
+                                       "inside the 160x200 face"));
+}
+
+// A base names its files relative to its folder and may not reach outside it.
+TEST_F(ImageBaseFiles, FilesOutsideTheFolderAreRefusedUnopened) {
+    const std::string outside = (temp.path() / "outside.png").string();
+    writePng(outside, original.face);
+    fs::create_symlink(outside, dir / "link.png");
+    fs::create_directory(dir / "folder.png");
+    std::string m = manifest;
+    const auto swap = [&](const std::string& from, const std::string& to) {
+        const auto at = m.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        m.replace(at, from.size(), to);
+    };
+    swap("visemes/01.png", outside);           // absolute
+    swap("visemes/02.png", "../outside.png");  // through ..
+    swap("visemes/03.png", "link.png");        // a link that leads out
+    swap("visemes/04.png", "folder.png");      // a folder
+    writeManifest(m);
+    const std::string e = loadError();
+    EXPECT_THAT(e, HasSubstr("viseme '#': '" + outside +
+                             "': an absolute path; expected a file "
+                             "name inside the image base's folder"));
+    EXPECT_THAT(e, HasSubstr("viseme 'p1': '../outside.png': a path through '..'"));
+    EXPECT_THAT(e, HasSubstr("viseme 'p2': 'link.png': a link that leads out of the folder"));
+    EXPECT_THAT(e, HasSubstr("folder.png: is a folder, expected a PNG image"));
+}
+
+// A link that stays inside the folder is a file of the base like any other.
+TEST_F(ImageBaseFiles, ALinkInsideTheFolderIsFollowed) {
+    fs::create_symlink("01.png", dir / "visemes" / "same.png");
+    replaceInManifest("visemes/02.png", "visemes/same.png");
+    EXPECT_NO_THROW(loadImageBase(dir, shippedTables()));
+}
+
+// A PNG header claiming a huge image is refused before anything is allocated.
+TEST_F(ImageBaseFiles, AHugeImageHeaderIsRefusedBeforeDecoding) {
+    // the signature, an IHDR of 30000 x 30000 RGBA, a token IDAT and IEND: a 63-byte file
+    const auto chunk = [](const std::string& type, const std::string& data) {
+        const std::string body = type + data;
+        uint32_t crc = 0xffffffff;
+        for (const char c : body) {
+            crc ^= static_cast<unsigned char>(c);
+            for (int k = 0; k < 8; ++k) {
+                crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1)));
+            }
+        }
+        crc ^= 0xffffffff;
+        std::string out;
+        for (const uint32_t v : {static_cast<uint32_t>(data.size()), crc}) {
+            for (int shift = 24; shift >= 0; shift -= 8) {
+                out += static_cast<char>((v >> shift) & 0xff);
+            }
+            if (out.size() == 4) {
+                out += body;
+            }
+        }
+        return out;
+    };
+    const std::string png =
+        std::string("\x89PNG\r\n\x1a\n", 8) +
+        chunk("IHDR", std::string("\0\0\x75\x30\0\0\x75\x30\x08\x06\0\0\0", 13)) +
+        chunk("IDAT", std::string("\x78\x9c\x03\0\0\0\0\x01", 8)) + chunk("IEND", "");
+    std::ofstream(dir / "face.png", std::ios::binary) << png;
+    EXPECT_THAT(loadError(), HasSubstr("face.png: the PNG image is 30000x30000, larger than the "
+                                       "8192 pixels a side and 40 megapixels this program reads"));
+}
+
+TEST_F(ImageBaseFiles, TooManyAnchorsAreRefused) {
+    std::string names = "anchors";
+    for (int i = 0; i < 65; ++i) {
+        names += " A" + std::to_string(i);
+    }
+    const auto at = manifest.find("anchors ");
+    ASSERT_NE(at, std::string::npos);
+    writeManifest(std::string(manifest).replace(at, manifest.find('\n', at) - at, names));
+    EXPECT_THAT(loadError(), HasSubstr("anchors: 65 names, at most 64"));
+}
+
 TEST_F(ImageBaseFiles, MissingAndUnknownFields) {
     replaceInManifest("consent ", "consnet ");
     const std::string e = loadError();

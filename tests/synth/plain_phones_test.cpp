@@ -74,6 +74,18 @@ TEST(PlainPhones, BadDurations) {
     EXPECT_THAT(errorOf("a 60ms\n").what(), HasSubstr("bad duration '60ms'"));
 }
 
+// Absurd durations are refused where they are read: one that fills a disk with frames, and
+// durations that sum past any real utterance (or past the double range).
+TEST(PlainPhones, DurationsPastTheLongestTranscriptionAreRefused) {
+    EXPECT_THAT(errorOf("a 100000000000000000000\n").what(),
+                HasSubstr("in.phones:1: the phone ends at 100000000000000000000 ms, past the "
+                          "longest transcription this program reads (1800000 ms, 30 minutes)"));
+    EXPECT_THAT(errorOf("a 1799999\nb 2\n").what(),
+                HasSubstr("in.phones:2: the phone ends at 1800001 ms"));
+    EXPECT_THAT(errorOf("a 1000000\nb 900000\n").what(), HasSubstr("in.phones:2: the phone ends"));
+    EXPECT_NO_THROW(parsePlainPhones("a 1000000\nb 800000\n", "in.phones")) << "30 min exactly";
+}
+
 TEST(PlainPhones, EmptyFileIsAnError) {
     EXPECT_THAT(errorOf("").what(), HasSubstr("in.phones: no phones"));
     EXPECT_THAT(errorOf("\n \r\n").what(), HasSubstr("no phones"));

@@ -242,6 +242,13 @@ TEST(TextGrid, IntervalEndingBeforeItStarts) {
     EXPECT_THAT(e.what(), HasSubstr("ends (200 ms) before it starts (250 ms)"));
 }
 
+TEST(TextGrid, TimesPastTheLongestTranscriptionAreRefused) {
+    auto text = replaced(kLong, "xmin = 0.25 \n            xmax = 0.5",
+                         "xmin = 0.25 \n            xmax = 1.7e308");
+    EXPECT_THAT(errorOf(text).what(),
+                HasSubstr("past the longest transcription this program reads (1800000 ms"));
+}
+
 TEST(TextGrid, NegativeOrFractionalCounts) {
     EXPECT_THAT(errorOf(replaced(kLong, "size = 2", "size = -1")).what(),
                 HasSubstr("whole number >= 0"));

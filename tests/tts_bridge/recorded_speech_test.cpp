@@ -84,6 +84,50 @@ TEST(Wav, RejectsWhatItCannotRead) {
     EXPECT_THROW(readWav(dir.path() / "missing.wav"), core::InputError);
 }
 
+std::string readError(const std::filesystem::path& p) {
+    try {
+        readWav(p);
+    } catch (const core::InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "read";
+    return "";
+}
+
+std::string fromHex(const std::string& hex) {
+    std::string out;
+    for (size_t i = 0; i + 1 < hex.size(); i += 2) {
+        out += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+    }
+    return out;
+}
+
+// Chunk sizes are checked against the file before anything is read through them.
+TEST(Wav, AChunkLargerThanTheFileIsNamed) {
+    test::TempDir dir;
+    // 36 bytes: an extensible 'fmt ' chunk that claims 40 bytes (it once read past the buffer)
+    std::ofstream(dir.path() / "short.wav", std::ios::binary)
+        << fromHex("524946461c00000057415645666d742028000000feff0100803e0000007d000002001000");
+    EXPECT_THAT(readError(dir.path() / "short.wav"),
+                HasSubstr("WAV 'fmt ' chunk claims 40 bytes but the file ends 16 bytes after its "
+                          "start"));
+    std::ofstream(dir.path() / "tiny.wav", std::ios::binary)
+        << fromHex("524946461c00000057415645666d74200800000001000100");
+    EXPECT_THAT(readError(dir.path() / "tiny.wav"),
+                HasSubstr("WAV 'fmt ' chunk is 8 bytes, expected at least 16"));
+}
+
+// RIFF chunks may come in any order: 'data' before 'fmt ' is a valid file.
+TEST(Wav, DataBeforeFormatIsRead) {
+    test::TempDir dir;
+    std::ofstream(dir.path() / "order.wav", std::ios::binary) << fromHex(
+        "5249464630000000574156456461746104000000e80318fc666d74201000"
+        "000001000100803e0000007d000002001000");
+    const PcmAudio a = readWav(dir.path() / "order.wav");
+    EXPECT_EQ(a.sampleRate, 16000);
+    EXPECT_EQ(a.samples, (std::vector<int16_t>{1000, -1000}));
+}
+
 TEST(RecordedSpeech, LoadsAudioWithItsPhones) {
     test::TempDir dir;
     writeWav(dir.path() / "r.wav", 16000, std::vector<int16_t>(16000, 5));  // 1 s

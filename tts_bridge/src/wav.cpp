@@ -53,8 +53,17 @@ PcmAudio readWav(const std::filesystem::path& path) {
         const size_t size = le32(d, at + 4);
         const size_t body = at + 8;
         if (id == "fmt ") {
-            if (size < 16 || body + 16 > d.size()) {
-                throw core::InputError(name, 0, "WAV 'fmt ' chunk is truncated");
+            if (size < 16) {
+                throw core::InputError(
+                    name, 0,
+                    "WAV 'fmt ' chunk is " + std::to_string(size) + " bytes, expected at least 16");
+            }
+            if (size > d.size() - body) {
+                throw core::InputError(name, 0,
+                                       "WAV 'fmt ' chunk claims " + std::to_string(size) +
+                                           " bytes but the file ends " +
+                                           std::to_string(d.size() - body) +
+                                           " bytes after its start");
             }
             format = le16(d, body);
             channels = le16(d, body + 2);
@@ -64,10 +73,10 @@ PcmAudio readWav(const std::filesystem::path& path) {
                 format = le16(d, body + 24);
             }
             haveFormat = true;
-        } else if (id == "data") {
+        } else if (id == "data" && dataAt == 0) {
+            // chunks come in any order: go on for a 'fmt ' after the data
             dataAt = body;
             dataSize = std::min(size, d.size() - body);  // tolerate a header that overstates it
-            break;
         }
         at = body + size + (size & 1);
     }

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "rosto/cli/version.hpp"
 #include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
 
 namespace rosto::cli {
 
@@ -82,7 +83,8 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
             return kExitOk;
         }
         if (args[0].rfind("-", 0) != 0 && !isCommand(app, args[0])) {
-            throw core::InputError("unknown command '" + args[0] + "' (see 'rosto --help')");
+            throw core::InputError("unknown command " + core::text::echoed(args[0]) +
+                                   " (see 'rosto --help')");
         }
         std::vector<std::string> reversed(args.rbegin(), args.rend());  // as CLI11 takes them
         app.parse(reversed);
@@ -98,13 +100,14 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
     } catch (const CLI::ParseError& e) {
         const auto chosen = app.get_subcommands();
         const std::string command = chosen.empty() ? "" : " " + chosen.front()->get_name();
-        err << "rosto" << command << ": " << e.what() << " (see 'rosto" << command << " --help')\n";
+        err << "rosto" << command << ": " << core::text::printable(e.what()) << " (see 'rosto"
+            << command << " --help')\n";
         return kExitBadInput;
     } catch (const core::InputError& e) {
-        err << "rosto: " << e.what() << '\n';
+        err << "rosto: " << core::text::printable(e.what()) << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {
-        err << "rosto: error: " << e.what() << '\n';
+        err << "rosto: error: " << core::text::printable(e.what()) << '\n';
         return kExitFailure;
     }
 }

@@ -194,6 +194,57 @@ std::string lowerAscii(std::string s) {
     return s;
 }
 
+namespace {
+
+// Appends s with control characters and invalid bytes as \xNN, at most maxChars characters.
+void appendEscaped(std::string& out, std::string_view s, size_t maxChars, bool keepTabs) {
+    size_t chars = 0;
+    for (size_t i = 0; i < s.size(); ++chars) {
+        if (chars == maxChars) {
+            out += "…";
+            return;
+        }
+        size_t next = i;
+        const int32_t cp = utf8::decodeOne(s, next);
+        const bool control = cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp < 0xa0);
+        if (control && !(keepTabs && cp == '\t')) {
+            // invalid bytes (-1) one at a time, control characters as their bytes
+            const size_t end = cp < 0 ? i + 1 : next;
+            for (; i < end; ++i) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(s[i]));
+                out += hex;
+            }
+            continue;
+        }
+        out.append(s.substr(i, next - i));
+        i = next;
+    }
+}
+
+}  // namespace
+
+std::string echoed(std::string_view s, size_t maxChars) {
+    std::string out = "'";
+    appendEscaped(out, s, maxChars, false);
+    return out + "'";
+}
+
+std::string printable(std::string_view message, size_t maxLineChars) {
+    std::string out;
+    size_t start = 0;
+    while (true) {
+        const size_t end = message.find('\n', start);
+        appendEscaped(out, message.substr(start, end == std::string_view::npos ? end : end - start),
+                      maxLineChars, true);
+        if (end == std::string_view::npos) {
+            return out;
+        }
+        out += '\n';
+        start = end + 1;
+    }
+}
+
 std::string formatMs(double ms) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.3f", ms);

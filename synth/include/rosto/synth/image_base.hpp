@@ -14,6 +14,8 @@
 namespace rosto::synth {
 
 inline constexpr int kImageBaseFormatVersion = 1;
+// The most anchors a base may name: the RBF system is (n + 3)², solved per frame.
+inline constexpr size_t kMaxAnchors = 64;
 inline constexpr const char* kManifestName = "manifest.txt";
 
 struct MouthImage {

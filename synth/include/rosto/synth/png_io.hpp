@@ -2,12 +2,17 @@
 
 // The one adapter between synth and an image file format (libpng's simplified API).
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
 #include "rosto/synth/image.hpp"
 
 namespace rosto::synth {
+
+// The largest PNG image read: a side and a pixel count (an image base's face is well below).
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr uint64_t kMaxImagePixels = 40'000'000;
 
 // Throws InputError naming the file when it is missing or not a readable PNG.
 RgbaImage readPngRgba(const std::filesystem::path& path);

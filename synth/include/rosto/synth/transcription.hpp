@@ -10,6 +10,12 @@
 
 namespace rosto::synth {
 
+// The longest transcription read (an utterance, a recording's TextGrid) and the most phones in
+// it: far beyond any kiosk's sentence, and small enough that frames, samples and times stay
+// bounded. Times past it are refused where they are read.
+inline constexpr double kMaxTranscriptionMs = 30 * 60 * 1000.0;
+inline constexpr size_t kMaxPhones = 100'000;
+
 struct TimedPhone {
     std::string symbol;  // as written in the source ("#" for silence)
     double startMs = 0;
@@ -36,5 +42,10 @@ Transcription parsePlainPhones(std::string_view content, const std::string& sour
 Transcription parseTextGrid(std::string_view content, const std::string& source);
 
 std::string displayName(const std::string& path);  // "<stdin>" for "-"
+
+// Throws InputError (source:line) if the phone starting at `startMs` with `durationMs` ends past
+// kMaxTranscriptionMs, or if `count` phones are more than kMaxPhones.
+void checkTranscriptionBounds(const std::string& source, int line, double startMs,
+                              double durationMs, size_t count);
 
 }  // namespace rosto::synth

@@ -45,6 +45,15 @@ bool isDigits(std::string_view s);
 // A-Z turned to a-z; every other byte (UTF-8 included) unchanged.
 std::string lowerAscii(std::string s);
 
+// `s` as it may be echoed in a message: quoted, control characters, NUL and bytes that are not
+// UTF-8 written as \xNN (a terminal never receives an escape sequence from input), and cut after
+// about `maxChars` characters with "…".
+std::string echoed(std::string_view s, size_t maxChars = 60);
+
+// A message for a terminal or a log: as echoed() but line by line and without the quotes, line
+// breaks and tabs kept, each line cut after `maxLineChars` characters.
+std::string printable(std::string_view message, size_t maxLineChars = 400);
+
 // Formats milliseconds with at most three decimals and no trailing zeros ("85", "85.5").
 std::string formatMs(double ms);
 
