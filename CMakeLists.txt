@@ -36,11 +36,29 @@ if(ROSTO_WERROR)
   target_compile_options(rosto_warnings INTERFACE -Werror)
 endif()
 
+# Sanitizer builds for developers and CI, e.g. -DROSTO_SANITIZE=address,undefined: undefined
+# behaviour stops the test (no recovery). Third-party libraries' own leaks are suppressed with
+# the justified entries of tools/lsan.supp (LSAN_OPTIONS=suppressions=...).
+set(ROSTO_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+if(ROSTO_SANITIZE)
+  add_compile_options(-fsanitize=${ROSTO_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${ROSTO_SANITIZE})
+endif()
+# The libFuzzer harnesses of tests/fuzz (clang): every library instrumented for coverage.
+option(ROSTO_FUZZ "Build the libFuzzer harnesses (clang; use with ROSTO_SANITIZE)" OFF)
+if(ROSTO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_subdirectory(synth)
 add_subdirectory(tts_bridge)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+if(ROSTO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(ROSTO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -70,31 +70,35 @@ std::vector<synth::Pose> poses(const synth::ImageBase& on = base()) {
     return out;
 }
 
-void BM_MouthRegion(benchmark::State& state) {
-    synth::Renderer renderer(base());
-    const auto all = poses();
+enum class Output { Mouth, Frame };
+
+// Renders the sentence's poses round and round; items = frames.
+void renderLoop(benchmark::State& state, synth::Renderer& renderer,
+                const std::vector<synth::Pose>& all, Output output) {
     synth::RgbaImage out;
     size_t i = 0;
     for (auto _ : state) {
-        renderer.renderMouth(all[i++ % all.size()], out);
+        if (output == Output::Mouth) {
+            renderer.renderMouth(all[i++ % all.size()], out);
+        } else {
+            renderer.renderFrame(all[i++ % all.size()], out);
+        }
         benchmark::DoNotOptimize(out.pixels.data());
     }
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));  // frames
-    state.counters["pixels"] = static_cast<double>(base().cropWidth()) * base().cropHeight();
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    state.counters["pixels"] = static_cast<double>(out.width) * out.height;
+}
+
+void BM_MouthRegion(benchmark::State& state) {
+    synth::Renderer renderer(base());
+    renderLoop(state, renderer, poses(), Output::Mouth);
 }
 BENCHMARK(BM_MouthRegion);
 
 void BM_MouthRegionAnchors(benchmark::State& state) {
     const synth::ImageBase b = withAnchors(static_cast<size_t>(state.range(0)));
     synth::Renderer renderer(b);
-    const auto all = poses(b);
-    synth::RgbaImage out;
-    size_t i = 0;
-    for (auto _ : state) {
-        renderer.renderMouth(all[i++ % all.size()], out);
-        benchmark::DoNotOptimize(out.pixels.data());
-    }
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    renderLoop(state, renderer, poses(b), Output::Mouth);
 }
 BENCHMARK(BM_MouthRegionAnchors)->Arg(13)->Arg(26)->Arg(60);
 
@@ -107,29 +111,14 @@ void BM_FullFramePath(benchmark::State& state) {
         return;
     }
     synth::Renderer renderer(base(), simd);
-    const auto all = poses();
-    synth::RgbaImage out;
-    size_t i = 0;
-    for (auto _ : state) {
-        renderer.renderFrame(all[i++ % all.size()], out);
-        benchmark::DoNotOptimize(out.pixels.data());
-    }
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    renderLoop(state, renderer, poses(), Output::Frame);
     state.SetLabel(synth::simdName(simd));
 }
 BENCHMARK(BM_FullFramePath)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_FullFrame(benchmark::State& state) {
     synth::Renderer renderer(base());
-    const auto all = poses();
-    synth::RgbaImage out;
-    size_t i = 0;
-    for (auto _ : state) {
-        renderer.renderFrame(all[i++ % all.size()], out);
-        benchmark::DoNotOptimize(out.pixels.data());
-    }
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
-    state.counters["pixels"] = static_cast<double>(base().face.width) * base().face.height;
+    renderLoop(state, renderer, poses(), Output::Frame);
 }
 BENCHMARK(BM_FullFrame);
 

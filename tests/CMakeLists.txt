@@ -21,16 +21,20 @@ target_compile_definitions(rosto_photo_session_support PUBLIC ${ROSTO_TEST_DEFIN
 target_link_libraries(rosto_photo_session_support PUBLIC rosto_photo_builder rosto_synth
                       PRIVATE rosto_warnings)
 
-# rosto_add_tests(LIBRARY SOURCES... [LINK more...]): LIBRARY_tests from tests/LIBRARY/.
+# rosto_add_tests(LIBRARY [PRESENTER] SOURCES... [LINK more...]): LIBRARY_tests from
+# tests/LIBRARY/. PRESENTER: the tests use the built-in presenter, so the program is built first
+# (the others build without it, as the sanitizer run of tools/sanitize.sh does).
 function(rosto_add_tests library)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "PRESENTER" "" "SOURCES;LINK" ${ARGN})
   list(TRANSFORM ARG_SOURCES PREPEND ${library}/)
   add_executable(${library}_tests ${ARG_SOURCES})
   target_compile_definitions(${library}_tests PRIVATE ${ROSTO_TEST_DEFINITIONS})
   target_include_directories(${library}_tests PRIVATE .)
   target_link_libraries(${library}_tests PRIVATE rosto_${library} rosto_test_support ${ARG_LINK}
                                                  rosto_warnings GTest::gtest_main GTest::gmock)
-  add_dependencies(${library}_tests presenter)
+  if(ARG_PRESENTER)
+    add_dependencies(${library}_tests presenter)
+  endif()
   gtest_discover_tests(${library}_tests)
 endfunction()
 
@@ -56,17 +60,17 @@ rosto_add_tests(audio_output SOURCES portaudio_player_test.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG_FOR_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil
                   libswscale)
-rosto_add_tests(video_export SOURCES video_export_test.cpp
+rosto_add_tests(video_export PRESENTER SOURCES video_export_test.cpp
                 LINK rosto_espeak rosto_tts_bridge PkgConfig::FFMPEG_FOR_TESTS)
-rosto_add_tests(presenter SOURCES presenter_test.cpp fidelity_test.cpp)
+rosto_add_tests(presenter PRESENTER SOURCES presenter_test.cpp fidelity_test.cpp)
 rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp photo_test.cpp LINK rosto_synth)
-rosto_add_tests(photo_builder SOURCES landmarks_test.cpp capture_guide_test.cpp registration_test.cpp
+rosto_add_tests(photo_builder PRESENTER SOURCES landmarks_test.cpp capture_guide_test.cpp registration_test.cpp
                 base_builder_test.cpp session_test.cpp
                 LINK rosto_ui rosto_synth rosto_espeak rosto_photo_session_support)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
-rosto_add_tests(kiosk SOURCES kiosk_test.cpp LINK rosto_espeak rosto_ui rosto_synth)
-rosto_add_tests(cli SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
+rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp LINK rosto_espeak rosto_ui rosto_synth)
+rosto_add_tests(cli PRESENTER SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
                 video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp
                 landmarks_command_test.cpp build_base_command_test.cpp
                 LINK rosto_tts_bridge rosto_synth rosto_ui rosto_photo_session_support)

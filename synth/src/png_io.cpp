@@ -13,15 +13,19 @@ namespace rosto::synth {
 
 namespace {
 
-png_image beginRead(const std::filesystem::path& path) {
+// `bytes` empty: read the file at `path`; else decode `bytes` (path only names them).
+png_image beginRead(const std::filesystem::path& path, std::string_view bytes = {}) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
+    if (bytes.empty() && !std::filesystem::is_regular_file(path, ec)) {
         throw core::InputError(path.string(), 0, "file not found (expected a PNG image)");
     }
     png_image image;
     std::memset(&image, 0, sizeof image);
     image.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    const bool begun = bytes.empty()
+                           ? png_image_begin_read_from_file(&image, path.c_str())
+                           : png_image_begin_read_from_memory(&image, bytes.data(), bytes.size());
+    if (!begun) {
         const std::string message = image.message;
         png_image_free(&image);
         throw core::InputError(path.string(), 0, "not a readable PNG image (" + message + ")");
@@ -81,6 +85,17 @@ RgbaImage readPngRgba(const std::filesystem::path& path) {
     image.format = PNG_FORMAT_RGBA;
     RgbaImage out(static_cast<int>(image.width), static_cast<int>(image.height));
     finishRead(image, path, out.pixels.data());
+    return out;
+}
+
+RgbaImage decodePngRgba(std::string_view bytes, const std::string& name) {
+    if (bytes.empty()) {
+        throw core::InputError(name, 0, "empty file (expected a PNG image)");
+    }
+    png_image image = beginRead(name, bytes);
+    image.format = PNG_FORMAT_RGBA;
+    RgbaImage out(static_cast<int>(image.width), static_cast<int>(image.height));
+    finishRead(image, name, out.pixels.data());
     return out;
 }
 

@@ -1,5 +1,7 @@
 #include "rosto/synth/transcription.hpp"
 
+#include <cmath>
+
 #include "rosto/core/error.hpp"
 #include "rosto/core/text.hpp"
 
@@ -16,10 +18,13 @@ void checkTranscriptionBounds(const std::string& source, int line, double startM
                                "more than " + std::to_string(kMaxPhones) +
                                    " phones: longer than this program reads in one transcription");
     }
-    if (!(startMs >= 0) || !(durationMs >= 0) || !(startMs + durationMs <= kMaxTranscriptionMs)) {
+    const double endMs = startMs + durationMs;
+    if (!(startMs >= 0) || !(durationMs >= 0) || !(endMs <= kMaxTranscriptionMs)) {
+        const std::string end = std::isfinite(endMs) ? core::text::formatMs(endMs) + " ms"
+                                                     : "a time beyond any number of ms";
         throw core::InputError(source, line,
-                               "the phone ends at " + core::text::formatMs(startMs + durationMs) +
-                                   " ms, past the longest transcription this program reads (" +
+                               "the phone ends at " + end +
+                                   ", past the longest transcription this program reads (" +
                                    core::text::formatMs(kMaxTranscriptionMs) + " ms, 30 minutes)");
     }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
 
 namespace rosto::synth {
 
@@ -40,9 +41,9 @@ std::vector<PhoneId> resolvePhones(const Transcription& t, const PhoneticTables&
             for (const auto& s : tables.acceptedSymbols()) {
                 accepted += (accepted.empty() ? "" : " ") + s;
             }
-            throw core::InputError(
-                t.source, p.line,
-                "unknown phone symbol '" + p.symbol + "'; accepted (IPA): " + accepted);
+            throw core::InputError(t.source, p.line,
+                                   "unknown phone symbol " + core::text::echoed(p.symbol) +
+                                       "; accepted (IPA): " + accepted);
         }
         ids.push_back(*id);
     }

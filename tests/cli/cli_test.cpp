@@ -87,9 +87,11 @@ TEST(CliMessages, ControlCharactersAreEscapedAndLongInputCut) {
     EXPECT_THAT(phone.err, HasSubstr("\\x1b]0;x\\x07"));
     EXPECT_EQ(phone.err.find('\x07'), std::string::npos) << phone.err;
     EXPECT_EQ(phone.err.find('\0'), std::string::npos);
+    EXPECT_THAT(phone.err, HasSubstr("\\x07\\x00'")) << "the NUL shown, not ending the message";
     const auto huge = run({"visemes", "--phones", "-"}, std::string(2'000'000, 'q') + " 80\n");
     EXPECT_EQ(huge.status, kExitBadInput);
     EXPECT_LT(huge.err.size(), 2000u) << "the symbol is cut, not echoed whole";
+    EXPECT_THAT(huge.err, HasSubstr("'" + std::string(60, 'q') + "…'"));
     EXPECT_THAT(huge.err, HasSubstr("…"));
     const auto command = run({"vi\x1bsemes"});
     EXPECT_THAT(command.err, HasSubstr("unknown command 'vi\\x1bsemes'"));

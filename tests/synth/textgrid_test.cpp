@@ -246,7 +246,8 @@ TEST(TextGrid, TimesPastTheLongestTranscriptionAreRefused) {
     auto text = replaced(kLong, "xmin = 0.25 \n            xmax = 0.5",
                          "xmin = 0.25 \n            xmax = 1.7e308");
     EXPECT_THAT(errorOf(text).what(),
-                HasSubstr("past the longest transcription this program reads (1800000 ms"));
+                HasSubstr("the phone ends at a time beyond any number of ms, past the longest "
+                          "transcription this program reads (1800000 ms"));
 }
 
 TEST(TextGrid, NegativeOrFractionalCounts) {

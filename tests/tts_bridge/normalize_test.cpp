@@ -249,5 +249,17 @@ TEST(Normalization, VeryLongDigitRunsAreSpelled) {
     EXPECT_EQ(normalize("conta " + digits + " fim").text, "conta " + spelled + " fim");
 }
 
+// One utterance has a longest text: beyond it the caller is told to split it, before any work.
+TEST(Normalization, TextLongerThanAnUtteranceIsRefused) {
+    EXPECT_NO_THROW(normalize(std::string(kMaxUtteranceTextBytes, 'a')));
+    try {
+        normalize(std::string(30000, '7'));
+        FAIL() << "normalised";
+    } catch (const core::InputError& e) {
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("30000 bytes, longer than one utterance may be "
+                                                   "(20000 bytes); split it into sentences"));
+    }
+}
+
 }  // namespace
 }  // namespace rosto::tts_bridge

@@ -642,6 +642,12 @@ std::pair<size_t, size_t> NormalizedText::originalSpan(size_t offset, size_t len
 }
 
 NormalizedText Normalizer::normalize(std::string_view text) const {
+    if (text.size() > kMaxUtteranceTextBytes) {
+        throw core::InputError(
+            "the text", 0,
+            std::to_string(text.size()) + " bytes, longer than one utterance may be (" +
+                std::to_string(kMaxUtteranceTextBytes) + " bytes); split it into sentences");
+    }
     NormalizedText out;
     const std::string input(text);
     size_t verbatimStart = 0;

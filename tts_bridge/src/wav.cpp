@@ -10,14 +10,14 @@ namespace rosto::tts_bridge {
 
 namespace {
 
-uint32_t le32(const std::string& s, size_t at) {
+uint32_t le32(std::string_view s, size_t at) {
     return static_cast<uint32_t>(static_cast<unsigned char>(s[at])) |
            static_cast<uint32_t>(static_cast<unsigned char>(s[at + 1])) << 8 |
            static_cast<uint32_t>(static_cast<unsigned char>(s[at + 2])) << 16 |
            static_cast<uint32_t>(static_cast<unsigned char>(s[at + 3])) << 24;
 }
 
-uint16_t le16(const std::string& s, size_t at) {
+uint16_t le16(std::string_view s, size_t at) {
     return static_cast<uint16_t>(static_cast<unsigned char>(s[at]) |
                                  static_cast<unsigned char>(s[at + 1]) << 8);
 }
@@ -36,8 +36,10 @@ void put16(std::string& s, uint16_t v) {
 }  // namespace
 
 PcmAudio readWav(const std::filesystem::path& path) {
-    const std::string name = path.string();
-    const std::string d = core::readFile(path);
+    return parseWav(core::readFile(path), path.string());
+}
+
+PcmAudio parseWav(std::string_view d, const std::string& name) {
     if (d.size() < 12 || d.compare(0, 4, "RIFF") != 0 || d.compare(8, 4, "WAVE") != 0) {
         throw core::InputError(name, 0, "not a WAV file (no RIFF/WAVE header)");
     }
@@ -49,7 +51,7 @@ PcmAudio readWav(const std::filesystem::path& path) {
     size_t dataAt = 0;
     size_t dataSize = 0;
     for (size_t at = 12; at + 8 <= d.size();) {
-        const std::string id = d.substr(at, 4);
+        const std::string_view id = d.substr(at, 4);
         const size_t size = le32(d, at + 4);
         const size_t body = at + 8;
         if (id == "fmt ") {

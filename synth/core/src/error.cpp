@@ -1,5 +1,7 @@
 #include "rosto/core/error.hpp"
 
+#include "rosto/core/text.hpp"
+
 namespace rosto::core {
 
 namespace {
@@ -11,7 +13,9 @@ std::string formatLocation(const std::string& source, int line, const std::strin
     if (!text.empty()) {
         text.append(": ");
     }
-    return text.append(message);
+    // Escaped here, once for every message: a NUL would end what() early, a control character
+    // would reach the terminal or the journal.
+    return text::printable(text.append(message));
 }
 }  // namespace
 
@@ -22,6 +26,6 @@ InputError::InputError(std::string source, int line, const std::string& message)
       detail_(message) {}
 
 InputError::InputError(const std::string& message)
-    : std::runtime_error(message), detail_(message) {}
+    : std::runtime_error(text::printable(message)), detail_(message) {}
 
 }  // namespace rosto::core

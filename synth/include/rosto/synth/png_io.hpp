@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "rosto/synth/image.hpp"
 
@@ -16,6 +17,9 @@ inline constexpr uint64_t kMaxImagePixels = 40'000'000;
 
 // Throws InputError naming the file when it is missing or not a readable PNG.
 RgbaImage readPngRgba(const std::filesystem::path& path);
+
+// The same from a PNG file's bytes; `name` is the source named in errors.
+RgbaImage decodePngRgba(std::string_view bytes, const std::string& name);
 // Requires a greyscale PNG (colour type grey, 8 bit): masks are data, not pictures to convert.
 GreyImage readPngGrey(const std::filesystem::path& path);
 

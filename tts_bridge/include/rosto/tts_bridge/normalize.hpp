@@ -28,12 +28,17 @@ struct NormalizedText {
     std::pair<size_t, size_t> originalSpan(size_t offset, size_t length) const;
 };
 
+// The longest text spoken as one utterance: pages of a kiosk's prompts, and a bound on the
+// normaliser's and the synthesiser's work for one call.
+inline constexpr size_t kMaxUtteranceTextBytes = 20'000;
+
 class Normalizer {
   public:
     // The word lists of `file`; InputError (file:line) on a malformed or incomplete file.
     static Normalizer load(const std::filesystem::path& file);
     static Normalizer parse(std::string_view content, const std::string& source);
 
+    // InputError when `text` is longer than kMaxUtteranceTextBytes.
     NormalizedText normalize(std::string_view text) const;
 
     // Cardinal number in words, 0 .. 999 999 999 999 ("mil duzentos e trinta e quatro").
