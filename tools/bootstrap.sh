@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One-command setup on Debian 12: installs the missing packages, builds into build/, then runs
-# the main job (demo) or the whole test suite (test). Safe to run again: it only installs what
+# the main job (demo) or the whole test suite (test; in CI also the sanitizer suites and the
+# fuzzers). Safe to run again: it only installs what
 # is missing and rebuilds incrementally.
 set -euo pipefail
 
@@ -67,4 +68,10 @@ if [[ $mode == demo ]]; then
     done
     exit "$status"
 fi
-exec ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+# CI (and a developer who asks) also runs the input-reading suites under the sanitizers and
+# every fuzzer for a short while from its seed corpus.
+if [[ ${CI:-} == true || ${ROSTO_FULL_CHECKS:-} == 1 ]]; then
+    tools/sanitize.sh
+    tools/fuzz.sh 20
+fi
