@@ -44,6 +44,10 @@ if(ROSTO_SANITIZE)
   add_compile_options(-fsanitize=${ROSTO_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${ROSTO_SANITIZE})
+  # GCC 12 reports -Wmaybe-uninitialized inside libstdc++'s <regex> and <functional> once ASan
+  # instruments them (false positives in library code, seen in tools/sanitize.sh with -Werror);
+  # the normal build keeps the warning.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 # The libFuzzer harnesses of tests/fuzz (clang): every library instrumented for coverage.
 option(ROSTO_FUZZ "Build the libFuzzer harnesses (clang; use with ROSTO_SANITIZE)" OFF)

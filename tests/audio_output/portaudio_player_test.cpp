@@ -39,6 +39,9 @@ void useAlsaConfig(const std::filesystem::path& dir, const std::string& conf) {
     std::ofstream(dir / "asound.conf") << conf;
     ::setenv("ALSA_CONFIG_PATH",
              ("/usr/share/alsa/alsa.conf:" + (dir / "asound.conf").string()).c_str(), 1);
+    // a user's ~/.asoundrc (loaded by alsa.conf) must not add a device the test does not expect
+    ::setenv("HOME", dir.c_str(), 1);
+    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
 }
 
 // ALSA's default device writes what it plays to `file` (raw mono int16), then discards it.

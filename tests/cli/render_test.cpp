@@ -10,6 +10,7 @@
 #include "rosto/cli/cli.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "support/cli_run.hpp"
+#include "support/scoped_env.hpp"
 #include "support/synthetic_base.hpp"
 #include "support/temp_dir.hpp"
 
@@ -120,6 +121,8 @@ TEST_F(RenderCommand, BadArgumentsExit2) {
 }
 
 TEST_F(RenderCommand, WithoutBaseUsesTheBuiltInPresenter) {
+    // whatever the user's environment says, restored afterwards
+    const test::ScopedEnv noUserPresenter("ROSTO_PRESENTER_DIR", nullptr);
     const auto frames = temp.path() / "builtin";
     const auto r = run({"render", "--phones", phones, "--fps", "10", "--frames", frames.string()});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -127,10 +130,11 @@ TEST_F(RenderCommand, WithoutBaseUsesTheBuiltInPresenter) {
     EXPECT_EQ(first.width, 600);  // the built-in presenter's face
     EXPECT_EQ(first.height, 800);
 
-    ::setenv("ROSTO_PRESENTER_DIR", (temp.path() / "nowhere").c_str(), 1);
-    const auto missing = run(
-        {"render", "--phones", phones, "--fps", "10", "--frames", (temp.path() / "m").string()});
-    ::unsetenv("ROSTO_PRESENTER_DIR");
+    const auto missing = [&] {
+        const test::ScopedEnv nowhere("ROSTO_PRESENTER_DIR", (temp.path() / "nowhere").c_str());
+        return run({"render", "--phones", phones, "--fps", "10", "--frames",
+                    (temp.path() / "m").string()});
+    }();
     EXPECT_EQ(missing.status, 2);
     EXPECT_THAT(missing.err, HasSubstr("nowhere: image base folder not found"));
 }

@@ -60,6 +60,38 @@ double referenceSample(const RgbaImage& img, Point2 q, int c) {
     return top * (1 - fy) + bottom * fy;
 }
 
+// The pose at time t written out from docs/system.md, not through poseAt: the keys around t, the
+// position s between them, the ease 3s² − 2s³ on both coordinates of every anchor, the dissolve
+// by the same ease.
+Pose referencePose(const VisemeTrack& track, const ImageBase& base, double t) {
+    Pose pose;
+    size_t k = 0;
+    while (k + 1 < track.keys.size() && track.keys[k + 1].timeMs <= t) {
+        ++k;
+    }
+    if (t < track.keys.front().timeMs || k + 1 >= track.keys.size()) {
+        const KeyPose& only =
+            t < track.keys.front().timeMs ? track.keys.front() : track.keys.back();
+        pose.from = pose.to = only.viseme;
+        pose.anchors = base.mouths[only.viseme].anchors;
+        return pose;
+    }
+    const KeyPose& k0 = track.keys[k];
+    const KeyPose& k1 = track.keys[k + 1];
+    const double s = (t - k0.timeMs) / (k1.timeMs - k0.timeMs);
+    const double h = s * s * (3 - 2 * s);
+    pose.from = k0.viseme;
+    pose.to = k1.viseme;
+    pose.blend = k0.viseme == k1.viseme ? 0 : h;
+    const auto& a0 = base.mouths[k0.viseme].anchors;
+    const auto& a1 = base.mouths[k1.viseme].anchors;
+    for (size_t i = 0; i < a0.size(); ++i) {
+        pose.anchors.push_back(
+            {a0[i].x + (a1[i].x - a0[i].x) * h, a0[i].y + (a1[i].y - a0[i].y) * h});
+    }
+    return pose;
+}
+
 RgbaImage referenceFrame(const ImageBase& base, const Pose& pose) {
     RgbaImage out = base.face;
     const auto w0 = RbfWarp::fit(pose.anchors, base.mouths[pose.from].anchors);
@@ -99,9 +131,8 @@ TEST(Renderer, GoldenFramesMatchTheExactReferenceWithin1Lsb) {
     RgbaImage frame;
     int frames = 0;
     for (double t = 0; t <= track.endMs; t += 13) {
-        const Pose pose = poseAt(track, base, t);
-        renderer.renderFrame(pose, frame);
-        const RgbaImage expected = referenceFrame(base, pose);
+        renderer.renderFrame(poseAt(track, base, t), frame);
+        const RgbaImage expected = referenceFrame(base, referencePose(track, base, t));
         ASSERT_EQ(frame.width, expected.width);
         EXPECT_LE(maxChannelDifference(frame, expected), 1) << "t = " << t << " ms";
         ++frames;
@@ -202,14 +233,18 @@ TEST(Renderer, FramesBetweenKeyPosesDiffer) {
 
 TEST(PoseAt, HermiteAnchorsBetweenKeys) {
     const ImageBase base = test::makeSyntheticBase(shippedTables(), {120, 120, 20, 30, 80, 70});
-    const VisemeTrack track = trackOf("m a");
+    const VisemeTrack track = trackOf("u i");  // rounded to spread: the corners move in x
     const auto& a0 = base.mouths[track.keys[1].viseme].anchors;
     const auto& a1 = base.mouths[track.keys[2].viseme].anchors;
     const Pose quarter = poseAt(track, base, 75);  // s = 0.25 between 50 and 150
     const double h = 3 * 0.0625 - 2 * 0.015625;
+    bool xMoves = false;
     for (size_t i = 0; i < a0.size(); ++i) {
-        EXPECT_NEAR(quarter.anchors[i].y, a0[i].y + (a1[i].y - a0[i].y) * h, 1e-12);
+        EXPECT_NEAR(quarter.anchors[i].x, a0[i].x + (a1[i].x - a0[i].x) * h, 1e-12) << i;
+        EXPECT_NEAR(quarter.anchors[i].y, a0[i].y + (a1[i].y - a0[i].y) * h, 1e-12) << i;
+        xMoves = xMoves || std::abs(a1[i].x - a0[i].x) > 1;
     }
+    ASSERT_TRUE(xMoves) << "the test needs anchors that move in x too";
     EXPECT_NEAR(quarter.blend, h, 1e-12) << "the dissolve follows the motion";
     // before the start and after the end: rest
     EXPECT_EQ(poseAt(track, base, -10).from, shippedTables().restViseme());

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "rosto/core/error.hpp"
+#include "rosto/core/utf8.hpp"
 #include "rosto/synth/transcription.hpp"
 
 namespace rosto::synth {
@@ -152,6 +153,30 @@ TEST(TextGrid, Utf16LittleEndianWithBom) {
     const auto t = parseTextGrid(utf16, "in.TextGrid");
     ASSERT_EQ(t.phones.size(), 3u);
     EXPECT_EQ(t.phones[1].symbol, "ʃ");
+}
+
+// Big-endian UTF-16 with its byte-order mark (some editors save it so), with a character outside
+// the BMP in a label as a surrogate pair.
+TEST(TextGrid, Utf16BigEndianWithBom) {
+    const std::string utf8 = replaced(replaced(kShort, "\"p\"", "\"ʃ\""), "\"a\"", "\"a𝄞\"");
+    std::string utf16 = "\xFE\xFF";
+    const auto unit = [&](uint32_t u) {
+        utf16 += static_cast<char>(u >> 8);
+        utf16 += static_cast<char>(u & 0xFF);
+    };
+    for (const int32_t cp : core::utf8::decodeAll(utf8)) {
+        if (cp >= 0x10000) {
+            unit(0xD800 + ((static_cast<uint32_t>(cp) - 0x10000) >> 10));
+            unit(0xDC00 + ((static_cast<uint32_t>(cp) - 0x10000) & 0x3FF));
+        } else {
+            unit(static_cast<uint32_t>(cp));
+        }
+    }
+    const auto t = parseTextGrid(utf16, "in.TextGrid");
+    ASSERT_EQ(t.phones.size(), 3u);
+    EXPECT_EQ(t.phones[1].symbol, "ʃ");
+    EXPECT_EQ(t.phones[2].symbol, "a𝄞");
+    EXPECT_DOUBLE_EQ(t.endMs(), 500);
 }
 
 TEST(TextGrid, TierNamedPhoneAnyCase) {

@@ -90,6 +90,10 @@ const Case kCases[] = {
     {"302 parcelas", "trezentas e duas parcelas"},
     {"3 opções", "três opções"},
     {"1 passagem", "uma passagem"},
+    // a decimal is read as a number, not agreed with the noun after it
+    {"2,5 horas", "dois vírgula cinco horas"},
+    {"1,5 hora", "um vírgula cinco hora"},
+    {"21,2 pessoas", "vinte e um vírgula dois pessoas"},
     // money
     {"R$ 1.234,56", "mil duzentos e trinta e quatro reais e cinquenta e seis centavos"},
     {"R$ 1,00", "um real"},

@@ -137,6 +137,17 @@ TEST(RecordedSpeech, LoadsAudioWithItsPhones) {
     EXPECT_EQ(u.phones.phones.size(), 2u);
 }
 
+// The 5 % boundary itself: 50 ms on a 1000 ms recording is accepted either way, 51 ms is not.
+TEST(RecordedSpeech, FivePercentIsTheBoundary) {
+    test::TempDir dir;
+    writeWav(dir.path() / "r.wav", 16000, std::vector<int16_t>(16000, 5));
+    EXPECT_NO_THROW(loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(1050)));
+    EXPECT_NO_THROW(loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(950)));
+    EXPECT_THROW(loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(1051)),
+                 core::InputError);
+    EXPECT_THROW(loadRecordedUtterance(dir.path() / "r.wav", phonesLasting(949)), core::InputError);
+}
+
 TEST(RecordedSpeech, MismatchOver5PercentSaysByHowMuch) {
     test::TempDir dir;
     writeWav(dir.path() / "r.wav", 16000, std::vector<int16_t>(16000, 5));

@@ -258,6 +258,62 @@ TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
     EXPECT_GT(centre[0], centre[2]);  // skin
 }
 
+// An export that fails half-way (here the progress callback throws, as a full disk would in
+// the muxer) leaves neither the video nor a partial file, and an older file of that name as it was.
+TEST(VideoExport, AFailureHalfWayLeavesNoFileAndKeepsTheOldOne) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "half.mp4";
+    std::ofstream(mp4) << "an older video";
+    const synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
+    const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    ExportOptions options;
+    double reached = 0;
+    options.progress = [&](double done) {
+        reached = done;
+        if (done > 0.5) {
+            throw std::runtime_error("disk full");
+        }
+    };
+    EXPECT_THROW(exportVideo(u, synth::buildVisemeTrack(u.phones, tables()), base, mp4, options),
+                 std::runtime_error);
+    EXPECT_GT(reached, 0.5) << "the failure came half-way, not before the first frame";
+    std::vector<std::string> left;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+        left.push_back(entry.path().filename().string());
+    }
+    EXPECT_EQ(left, std::vector<std::string>{"half.mp4"}) << "no partial file";
+    std::ifstream in(mp4);
+    const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(kept, "an older video");
+}
+
+// The WAV writer read back by FFmpeg, not by the project's own reader: what another program sees.
+TEST(WavWriter, FfmpegReadsWhatItWrote) {
+    test::TempDir dir;
+    const auto file = dir.path() / "x.wav";
+    const std::vector<int16_t> samples = {0, 1000, -1000, 32767, -32768, 7};
+    tts_bridge::writeWav(file, 22050, samples);
+    AVFormatContext* f = nullptr;
+    ASSERT_EQ(avformat_open_input(&f, file.c_str(), nullptr, nullptr), 0);
+    ASSERT_GE(avformat_find_stream_info(f, nullptr), 0);
+    ASSERT_EQ(f->nb_streams, 1u);
+    const AVCodecParameters* c = f->streams[0]->codecpar;
+    EXPECT_EQ(std::string(avcodec_get_name(c->codec_id)), "pcm_s16le");
+    EXPECT_EQ(c->sample_rate, 22050);
+    EXPECT_EQ(c->ch_layout.nb_channels, 1);
+    std::vector<int16_t> read;
+    AVPacket* packet = av_packet_alloc();
+    while (av_read_frame(f, packet) >= 0) {
+        for (int i = 0; i + 1 < packet->size; i += 2) {
+            read.push_back(static_cast<int16_t>(packet->data[i] | packet->data[i + 1] << 8));
+        }
+        av_packet_unref(packet);
+    }
+    av_packet_free(&packet);
+    avformat_close_input(&f);
+    EXPECT_EQ(read, samples);
+}
+
 // A caller's mistake is refused before any file is made.
 TEST(VideoExport, RefusesImpossibleOptionsAndWritesNothing) {
     test::TempDir dir;
