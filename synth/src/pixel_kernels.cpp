@@ -37,11 +37,12 @@ inline void samplePixel(const WarpSource& s, int32_t sx11, int32_t sy11, uint16_
     bilinearScalar(row0, row1, x0, x1, fx7, fy7, out);
 }
 
-// Pixels [begin, end) one at a time; they all lie in cells whose nodes are given.
+// A sample dissolved over what is under it, blend/256 of the sample.
 inline uint16_t dissolve(uint32_t under, uint32_t sample, uint32_t blend) {
     return static_cast<uint16_t>((under * (256 - blend) + sample * blend + 128) >> 8);
 }
 
+// Pixels [begin, end) one at a time; they all lie in cells whose nodes are given.
 template <bool UseSse2>
 void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY, int begin, int end,
                 uint16_t* out, const Dissolve& over) {
@@ -107,8 +108,6 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     right = _mm256_permute2x128_si256(a, b, 0x31);
 }
 
-// Eight pixels at once, one whole cell: the four taps gathered, then the same pmaddwd arithmetic
-// as bilinearSse2 on channels laid out as [c0 c1] 16-bit pairs in each 32-bit lane.
 // dissolve() on sixteen values: (u − 32768) and (s − 32768) fit signed 16-bit, so one pmaddwd
 // gives u·keep + s·blend − 32768·256 exactly.
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256i dissolveAvx2(const uint16_t* under,
@@ -126,6 +125,8 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     return _mm256_packus_epi32(low, high);  // both within 128-bit lanes: the order is kept
 }
 
+// Eight pixels at once, one whole cell: the tap pairs read, then the same pmaddwd arithmetic as
+// bilinearSse2 on channels laid out as [c0 c1] 16-bit pairs in each 32-bit lane.
 [[gnu::target("avx2")]] void warpCellsAvx2(const WarpSource& s, const int32_t* nodeX,
                                            const int32_t* nodeY, int firstCell, int cells,
                                            uint16_t* out, const Dissolve& over) {
