@@ -86,14 +86,14 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
 }
 
 // The pixel pairs (p, p + 1) at eight byte offsets, split into the left and the right pixels.
-[[gnu::target("avx2"), gnu::always_inline]] inline void gatherPairsAvx2(const long long* base,
-                                                                        __m256i at, __m256i& left,
-                                                                        __m256i& right) {
+[[gnu::target("avx2"), gnu::always_inline]] inline void loadPairsAvx2(const uint8_t* bytes,
+                                                                      __m256i at, __m256i& left,
+                                                                      __m256i& right) {
     const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
-    // Eight plain 64-bit loads: faster than the gather instruction on the CPUs measured.
+    // Eight plain 64-bit loads: faster than vpgatherdq on the machine measured (2241 vs 2019
+    // mouth frames/s).
     alignas(32) int32_t offsets[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(offsets), at);
-    const auto* bytes = reinterpret_cast<const uint8_t*>(base);
     const auto pair = [bytes, &offsets](int i, int j) {
         long long p;
         long long q;
@@ -142,7 +142,6 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     const __m256i full = _mm256_set1_epi32(128);
     const __m256i swapped = _mm256_set1_epi32(128 << 16);
     const __m256i round = _mm256_set1_epi32(32);
-    const auto* base = reinterpret_cast<const long long*>(s.pixels);
     for (int g = firstCell; g < firstCell + cells; ++g) {
         const __m256i sx11 =
             _mm256_add_epi32(_mm256_set1_epi32(nodeX[g] * kWarpCell),
@@ -166,8 +165,8 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
         __m256i right0;
         __m256i left1;
         __m256i right1;
-        gatherPairsAvx2(base, pairAt, left0, right0);
-        gatherPairsAvx2(base, _mm256_add_epi32(pairAt, down), left1, right1);
+        loadPairsAvx2(s.pixels, pairAt, left0, right0);
+        loadPairsAvx2(s.pixels, _mm256_add_epi32(pairAt, down), left1, right1);
         const __m256i fx = _mm256_srli_epi32(_mm256_and_si256(sx, fraction), 1);
         const __m256i fy = _mm256_srli_epi32(_mm256_and_si256(sy, fraction), 1);
         const __m256i wx = _mm256_blendv_epi8(

@@ -54,6 +54,14 @@ void finishRead(png_image& image, const std::filesystem::path& path, void* buffe
     }
 }
 
+// The pixels of a begun read, as RGBA.
+RgbaImage finishRgba(png_image& image, const std::filesystem::path& path) {
+    image.format = PNG_FORMAT_RGBA;
+    RgbaImage out(static_cast<int>(image.width), static_cast<int>(image.height));
+    finishRead(image, path, out.pixels.data());
+    return out;
+}
+
 // libpng's description of an image `width` x `height` in `format`, to write.
 png_image describe(int width, int height, png_uint_32 format) {
     png_image image;
@@ -82,10 +90,7 @@ void writeImage(const std::filesystem::path& path, const Image& img, png_uint_32
 
 RgbaImage readPngRgba(const std::filesystem::path& path) {
     png_image image = beginRead(path);
-    image.format = PNG_FORMAT_RGBA;
-    RgbaImage out(static_cast<int>(image.width), static_cast<int>(image.height));
-    finishRead(image, path, out.pixels.data());
-    return out;
+    return finishRgba(image, path);
 }
 
 RgbaImage decodePngRgba(std::string_view bytes, const std::string& name) {
@@ -93,10 +98,7 @@ RgbaImage decodePngRgba(std::string_view bytes, const std::string& name) {
         throw core::InputError(name, 0, "empty file (expected a PNG image)");
     }
     png_image image = beginRead(name, bytes);
-    image.format = PNG_FORMAT_RGBA;
-    RgbaImage out(static_cast<int>(image.width), static_cast<int>(image.height));
-    finishRead(image, name, out.pixels.data());
-    return out;
+    return finishRgba(image, name);
 }
 
 GreyImage readPngGrey(const std::filesystem::path& path) {

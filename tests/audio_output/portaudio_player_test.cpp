@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/quiet_audio.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::audio_output {
@@ -37,11 +38,7 @@ synth::Utterance tone(double seconds, int rate = 22050) {
 // (each test runs in a process of its own).
 void useAlsaConfig(const std::filesystem::path& dir, const std::string& conf) {
     std::ofstream(dir / "asound.conf") << conf;
-    ::setenv("ALSA_CONFIG_PATH",
-             ("/usr/share/alsa/alsa.conf:" + (dir / "asound.conf").string()).c_str(), 1);
-    // a user's ~/.asoundrc (loaded by alsa.conf) must not add a device the test does not expect
-    ::setenv("HOME", dir.c_str(), 1);
-    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+    test::useAlsaConfigFile(dir, dir / "asound.conf");
 }
 
 // ALSA's default device writes what it plays to `file` (raw mono int16), then discards it.

@@ -14,16 +14,16 @@ namespace rosto::test {
 // ALSA reads its own alsa.conf, then ours; HOME and XDG_CONFIG_HOME point into the test's folder
 // so that a user's ~/.asoundrc (which alsa.conf loads) cannot define a device the test does not
 // expect.
-inline void useAlsaConfigFile(const TempDir& dir, const std::filesystem::path& conf) {
+inline void useAlsaConfigFile(const std::filesystem::path& dir, const std::filesystem::path& conf) {
     ::setenv("ALSA_CONFIG_PATH", ("/usr/share/alsa/alsa.conf:" + conf.string()).c_str(), 1);
-    ::setenv("HOME", dir.path().c_str(), 1);
-    ::setenv("XDG_CONFIG_HOME", dir.path().c_str(), 1);
+    ::setenv("HOME", dir.c_str(), 1);
+    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
 }
 
 inline void useAlsaNullDevice(const TempDir& dir) {
     std::ofstream(dir.path() / "null.conf")
         << "pcm.!default { type null }\nctl.!default { type hw card 0 }\n";
-    useAlsaConfigFile(dir, dir.path() / "null.conf");
+    useAlsaConfigFile(dir.path(), dir.path() / "null.conf");
 }
 
 // Points ALSA at a sound card that does not exist: the player finds no device and goes on
@@ -31,7 +31,7 @@ inline void useAlsaNullDevice(const TempDir& dir) {
 inline void useNoSoundCard(const TempDir& dir) {
     std::ofstream(dir.path() / "none.conf")
         << "pcm.!default { type hw card 42 }\nctl.!default { type hw card 42 }\n";
-    useAlsaConfigFile(dir, dir.path() / "none.conf");
+    useAlsaConfigFile(dir.path(), dir.path() / "none.conf");
 }
 
 }  // namespace rosto::test

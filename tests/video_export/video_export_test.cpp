@@ -20,6 +20,7 @@ extern "C" {
 #include "rosto/espeak/espeak_speech.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/renderer.hpp"
+#include "rosto/synth/resample.hpp"
 #include "rosto/tts_bridge/recorded_speech.hpp"
 #include "rosto/tts_bridge/wav.hpp"
 #include "support/speech.hpp"
@@ -173,14 +174,6 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     // the frame whose mouth is farthest from the rest pose, as the renderer draws it
     synth::Renderer renderer(base);
     const synth::RgbaImage& rest = base.mouths[tables().restViseme()].image;
-    const auto cropOf = [&](const synth::RgbaImage& frame) {
-        synth::RgbaImage crop(base.cropWidth(), base.cropHeight());
-        for (int y = 0; y < base.cropHeight(); ++y) {
-            std::memcpy(crop.at(0, y), frame.at(base.cropX, base.cropY + y),
-                        static_cast<size_t>(base.cropWidth()) * 4);
-        }
-        return crop;
-    };
     long later = 0;
     double farthest = 0;
     synth::RgbaImage expected;
@@ -192,7 +185,8 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
         if (d > farthest) {
             farthest = d;
             later = i;
-            expected = cropOf(frame);
+            expected =
+                synth::cropOf(frame, base.cropX, base.cropY, base.cropWidth(), base.cropHeight());
         }
     }
     const Probe p = probe(mp4, later);

@@ -104,7 +104,7 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
             << command << " --help')\n";
         return kExitBadInput;
     } catch (const core::InputError& e) {
-        err << "rosto: " << core::text::printable(e.what()) << '\n';
+        err << "rosto: " << e.what() << '\n';  // escaped when it was made
         return kExitBadInput;
     } catch (const std::exception& e) {
         err << "rosto: error: " << core::text::printable(e.what()) << '\n';
