@@ -54,7 +54,8 @@ rosto_add_tests(synth SOURCES
   pixel_kernels_test.cpp)
 rosto_add_tests(tts_bridge SOURCES normalize_test.cpp recorded_speech_test.cpp
                 LINK rosto_espeak)
-rosto_add_tests(espeak SOURCES espeak_phonemes_test.cpp espeak_speech_test.cpp)
+rosto_add_tests(espeak SOURCES espeak_phonemes_test.cpp espeak_speech_test.cpp
+                voice_settings_test.cpp)
 rosto_add_tests(playback SOURCES playback_test.cpp)
 rosto_add_tests(audio_output SOURCES portaudio_player_test.cpp)
 find_package(PkgConfig REQUIRED)

@@ -3,6 +3,7 @@
 add_library(rosto_espeak STATIC
   src/espeak_phonemes.cpp
   src/espeak_speech.cpp
+  src/voice_settings.cpp
 )
 target_include_directories(rosto_espeak PUBLIC include)
 find_library(ESPEAK_NG_LIBRARY NAMES espeak-ng REQUIRED)

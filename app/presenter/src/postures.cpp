@@ -9,7 +9,11 @@ namespace rosto::presenter {
 std::vector<Posture> loadPostures(const std::filesystem::path& file,
                                   const synth::PhoneticTables& tables) {
     const std::string name = file.string();
-    const std::string content = core::text::decodeTextFile(core::readFile(name), name);
+    return parsePostures(core::text::decodeTextFile(core::readFile(name), name), name, tables);
+}
+
+std::vector<Posture> parsePostures(std::string_view content, const std::string& name,
+                                   const synth::PhoneticTables& tables) {
     std::vector<Posture> postures(tables.visemes().size());
     std::vector<int> lineOf(tables.visemes().size(), 0);
     for (const auto& line : core::text::statementLines(content)) {

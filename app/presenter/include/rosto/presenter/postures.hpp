@@ -4,6 +4,8 @@
 // config/presenter/postures.txt).
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "rosto/synth/phonetic_tables.hpp"
@@ -25,5 +27,8 @@ struct Posture {
 // when a line is malformed, a value out of range, or a viseme missing or repeated.
 std::vector<Posture> loadPostures(const std::filesystem::path& file,
                                   const synth::PhoneticTables& tables);
+// The same from the file's decoded text; `name` is the file named in errors.
+std::vector<Posture> parsePostures(std::string_view content, const std::string& name,
+                                   const synth::PhoneticTables& tables);
 
 }  // namespace rosto::presenter

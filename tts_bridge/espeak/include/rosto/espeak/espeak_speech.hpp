@@ -4,18 +4,11 @@
 #include <string>
 
 #include "rosto/espeak/espeak_phonemes.hpp"
+#include "rosto/espeak/voice_settings.hpp"
 #include "rosto/synth/speech.hpp"
 #include "rosto/tts_bridge/normalize.hpp"
 
 namespace rosto::espeak {
-
-struct VoiceSettings {
-    std::string voice = "pt-br";  // never "pt": that is European Portuguese, another phoneme table
-    std::string variant;          // an eSpeak NG voice variant ("f3": a woman's voice); none: ""
-    int rateWpm = 165;            // eSpeak's range 80..450
-    int pitch = 50;               // 0..100
-    int volume = 100;             // 0..200
-};
 
 // Text → utterance with eSpeak NG in-process (plain text, never SSML). eSpeak keeps global state,
 // so every instance shares one engine behind a lock; synthesis is sentence by sentence, so long
