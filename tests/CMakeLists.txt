@@ -73,7 +73,7 @@ rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.
 rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp LINK rosto_espeak rosto_ui rosto_synth)
 rosto_add_tests(cli PRESENTER SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
                 video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp
-                landmarks_command_test.cpp build_base_command_test.cpp
+                landmarks_command_test.cpp build_base_command_test.cpp data_folder_test.cpp
                 LINK rosto_tts_bridge rosto_synth rosto_ui rosto_photo_session_support)
 
 # The real executable, run as a user runs it: it finds its data beside itself (no

@@ -15,6 +15,7 @@ add_library(rosto_cli STATIC
   src/presenter_command.cpp
   src/progress_bar.cpp
   src/render_command.cpp
+  src/soak_command.cpp
   src/speech_commands.cpp
   src/track_format.cpp
   src/visemes_command.cpp

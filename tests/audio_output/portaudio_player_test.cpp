@@ -56,15 +56,27 @@ std::vector<int16_t> readRaw(const std::filesystem::path& file) {
     return samples;
 }
 
+// Waits, on the steady clock, until `done` or 30 s have passed: a loaded machine may take long to
+// schedule the audio thread, and the devices used here are not paced, so the wait ends as soon as
+// the callback has run. True when `done`.
+template <typename Done>
+bool waitFor(Done done) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!done()) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            return false;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+}
+
 // Plays `u` and waits until the player says all of it was heard.
 void playToTheEnd(PortAudioPlayer& player, const synth::Utterance& u,
                   const std::vector<std::string>& warnings) {
     player.play(u);
     ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
-    for (int i = 0; i < 500 && !player.finished(); ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    EXPECT_TRUE(player.finished());
+    EXPECT_TRUE(waitFor([&] { return player.finished(); }));
     EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
 }
 
@@ -196,14 +208,18 @@ TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
         playToTheEnd(player, u, warnings);
     }
     const std::vector<int16_t> samples = readRaw(played);
-    // PortAudio primes the device with silence first
+    // Silence first (PortAudio primes the device with it; how much depends on the buffer sizes
+    // ALSA chose, so no fixed bound), then exactly the utterance (whose samples are never 0), then
+    // only silence.
     const auto first =
         std::find_if(samples.begin(), samples.end(), [](int16_t v) { return v != 0; });
     ASSERT_NE(first, samples.end());
     const auto priming = static_cast<size_t>(first - samples.begin());
-    EXPECT_LE(priming, 4096u);
+    EXPECT_LE(priming, samples.size() / 2) << "more silence before the utterance than after it";
     ASSERT_GE(samples.size() - priming, u.samples.size());
     EXPECT_TRUE(std::equal(u.samples.begin(), u.samples.end(), first)) << "priming " << priming;
+    EXPECT_TRUE(std::all_of(first + static_cast<long>(u.samples.size()), samples.end(),
+                            [](int16_t v) { return v == 0; }));
     EXPECT_TRUE(warnings.empty());
 }
 
@@ -305,11 +321,10 @@ TEST(PortAudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {
     const synth::Utterance u = tone(2.0);
     player.play(u);
     ASSERT_FALSE(player.usingWallClock()) << "the device should open";
-    for (int i = 0; i < 300 && !player.usingWallClock(); ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        player.heardMs();
-    }
-    ASSERT_TRUE(player.usingWallClock());
+    ASSERT_TRUE(waitFor([&] {
+        player.heardMs();  // the player notices the loss when it is asked the time
+        return player.usingWallClock();
+    }));
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_THAT(warnings[0], HasSubstr("stopped mid-utterance"));
     // the utterance goes on from where it was, against the wall clock, to its end

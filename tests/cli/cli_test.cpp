@@ -2,6 +2,7 @@
 
 #include "rosto/cli/cli.hpp"
 #include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +10,9 @@
 #include <regex>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace rosto::cli {
@@ -146,6 +150,23 @@ TEST(CliDemo, SpeaksTheGreetingAndExplainsItsVisemes) {
     EXPECT_THAT(r.out, HasSubstr("\tdʒ\tʃ1\t14\tU\tI\tonset\n"));
     // "que posso": Brazilian "que" is [kɪ], so p sees (I, U): p1
     EXPECT_THAT(r.out, HasSubstr("\tp\tp1\t2\tI\tU\tonset\n"));
+}
+
+TEST(CliDemo, RefusesToWriteIntoAFolderThatIsNotEmpty) {
+    test::TempDir dir;
+    const auto mine = dir.path() / "notes.txt";
+    std::ofstream(mine) << "minhas notas";
+    const auto r = run({"demo", "--out", dir.path().string()});
+    EXPECT_EQ(r.status, kExitBadInput);
+    EXPECT_THAT(r.err, HasSubstr(dir.path().string() +
+                                 ": demo: the folder is not empty; refusing to write into it "
+                                 "(use --force)"));
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
+                            std::filesystem::directory_iterator()),
+              1);  // nothing added
+    std::ifstream in(mine);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "minhas notas");
 }
 
 TEST(Cli, HelpListsEveryCommandAndEachHasItsOwn) {

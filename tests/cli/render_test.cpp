@@ -135,8 +135,10 @@ TEST_F(RenderCommand, WithoutBaseUsesTheBuiltInPresenter) {
         return run({"render", "--phones", phones, "--fps", "10", "--frames",
                     (temp.path() / "m").string()});
     }();
-    EXPECT_EQ(missing.status, 2);
-    EXPECT_THAT(missing.err, HasSubstr("nowhere: image base folder not found"));
+    // the environment points at the wrong place: an environment failure that names the variable
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_THAT(missing.err, HasSubstr("ROSTO_PRESENTER_DIR is '"));
+    EXPECT_THAT(missing.err, HasSubstr("nowhere', which has no manifest.txt"));
 }
 
 TEST_F(RenderCommand, BrokenBaseOrTranscriptionWritesNothing) {

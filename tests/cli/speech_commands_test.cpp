@@ -1,12 +1,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <sstream>
 
 #include "rosto/cli/cli.hpp"
 #include "rosto/tts_bridge/wav.hpp"
 #include "support/cli_run.hpp"
 #include "support/pitch.hpp"
+#include "support/quiet_audio.hpp"
 #include "support/synthetic_base.hpp"
 #include "support/temp_dir.hpp"
 
@@ -98,6 +100,89 @@ TEST(CliSay, SpeaksWithThePresentersVoice) {
     ASSERT_EQ(run({"say", text, "--wav", other, "--base", plain.string()}).status, 0);
     const auto settings = tts_bridge::readWav(other);
     EXPECT_LT(test::medianF0(settings.samples, settings.sampleRate), 140);
+}
+
+// With no sound card the player keeps time on the wall clock: the face is shown for as long
+// as the speech lasts and the A/V statistics are printed.
+TEST(CliSay, PlayPrintsTheAvOffsetOfTheFramesShown) {
+    test::TempDir dir;
+    test::useNoSoundCard(dir);
+    const auto r = run({"say", "Olá, bom dia!", "--play"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m,
+        std::regex(
+            "A/V offset \\(audio lag\\) over ([0-9]+) frames at 60 Hz: mean [-+][0-9.]+ ms, "
+            "worst [-+][0-9.]+ ms \\(range [-+][0-9.]+ \\.\\. [-+][0-9.]+\\); ATSC IS-191 "
+            "window -15/\\+45 ms: (within|OUTSIDE); clock: wall clock \\(no audio device\\)")))
+        << r.out;
+    EXPECT_GT(std::stoi(m[1]), 30);  // about a second of speech at 60 Hz
+    EXPECT_THAT(r.err, HasSubstr("going on against the wall clock, without sound"));
+}
+
+TEST(CliSay, BargeInStopsTheAudioWhereAsked) {
+    test::TempDir dir;
+    test::useNoSoundCard(dir);
+    const auto r =
+        run({"say", "Olá, bom dia! Em que posso ajudar?", "--play", "--barge-in-at", "400"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m, std::regex("barge-in at 400 ms: audio stopped at ([0-9.]+) ms\n")))
+        << r.out;
+    EXPECT_NEAR(std::stod(m[1]), 400, 60);
+    EXPECT_THAT(run({"say", "Olá", "--barge-in-at", "-3", "--play"}).status, kExitBadInput);
+}
+
+// The bar is drawn only on a terminal and only for work long enough to need one.
+TEST(CliSay, AnExportDrawsAProgressBarOnATerminal) {
+    test::TempDir dir;
+    const std::string text = "Bom dia! O seu voo para Recife sai às nove horas, do portão doze.";
+    const auto exportTo = [&](const std::string& name, bool terminal) {
+        std::istringstream in;
+        std::ostringstream out;
+        std::ostringstream err;
+        const int status =
+            runCli({"say", text, "--out", (dir.path() / name).string()}, in, out, err, terminal);
+        EXPECT_EQ(status, 0) << err.str();
+        return err.str();
+    };
+    const std::string bar = exportTo("a.mp4", true);
+    // each redraw: a carriage return, 30 cells filled in proportion, the percentage
+    const std::regex redraw("\\r  exporting \\[(#*)(\\.*)\\] +([0-9]+)%");
+    int redraws = 0;
+    int last = -1;
+    for (auto it = std::sregex_iterator(bar.begin(), bar.end(), redraw);
+         it != std::sregex_iterator(); ++it, ++redraws) {
+        const int percent = std::stoi((*it)[3]);
+        EXPECT_EQ((*it)[1].length() + (*it)[2].length(), 30u);
+        EXPECT_EQ(static_cast<int>((*it)[1].length()), percent * 30 / 100);
+        EXPECT_GT(percent, last);  // forward only
+        last = percent;
+    }
+    EXPECT_GT(redraws, 20);
+    EXPECT_EQ(last, 100);
+    EXPECT_THAT(bar, testing::EndsWith("100%\n"));
+    EXPECT_EQ(exportTo("b.mp4", false), "");  // not a terminal: nothing drawn
+}
+
+TEST(CliSoak, ReportsTheResidentMemoryOverTheWholePath) {
+    test::TempDir dir;
+    test::useAlsaNullDevice(dir);
+    const auto r = run({"soak", "--utterances", "3", "--every", "1", "--warm-up", "1"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("soak: 3 utterances, "));
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m,
+        std::regex("soak: utterances=3 frames=([0-9]+) audio_s=[0-9.]+ rss_start_kb=([0-9]+) "
+                   "rss_after_warm_up_kb=[0-9]+ rss_end_kb=[0-9]+ rss_max_kb=[0-9]+ "
+                   "growth_after_warm_up_kb=-?[0-9]+\n")))
+        << r.out;
+    EXPECT_GT(std::stol(m[1]), 20);    // every frame of three sentences at 25 fps
+    EXPECT_GT(std::stol(m[2]), 1000);  // a real figure, not a missing one
+    EXPECT_EQ(run({"soak", "--utterances", "0"}).status, kExitBadInput);
 }
 
 }  // namespace

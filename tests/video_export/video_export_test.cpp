@@ -245,11 +245,51 @@ TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
     EXPECT_EQ(p.height, 720);
     EXPECT_NEAR(p.audioSeconds, u.audioMs() / 1000, 0.05);
     EXPECT_NEAR(p.videoSeconds, p.audioSeconds, 1.0 / 25 + 1e-3);
-    // letterboxed: the left edge is the face's background, not stretched skin
-    const uint8_t* edge = p.firstFrame.at(10, 360);
-    const uint8_t* centre = p.firstFrame.at(640, 360);
-    EXPECT_GT(edge[2], edge[0]);      // blue-grey backdrop
-    EXPECT_GT(centre[0], centre[2]);  // skin
+    // Letterboxed, not stretched: the 600x800 face scaled by 0.9 to 540x720 in the middle
+    // (x 370..909), each bar row the colour of the face's edge in that row, carried outwards.
+    const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    const synth::RgbaImage& video = p.firstFrame;
+    const auto near = [](const uint8_t* a, const uint8_t* b, int tolerance) {
+        return std::abs(a[0] - b[0]) <= tolerance && std::abs(a[1] - b[1]) <= tolerance &&
+               std::abs(a[2] - b[2]) <= tolerance;
+    };
+    int unevenRows = 0;
+    int offColourRows = 0;
+    for (int y = 4; y < 716; y += 8) {
+        // far from the face (x < 360, x > 920) the row is one colour
+        for (const int x0 : {0, 921}) {
+            for (int x = x0; x < x0 + 359; x += 3) {
+                if (!near(video.at(x, y), video.at(x0 + 179, y), 6)) {
+                    ++unevenRows;
+                    break;
+                }
+            }
+        }
+        // that of the face's own edge (the backdrop), where the edge above it is backdrop too
+        if (y < 300 && !near(video.at(100, y), base.face.at(0, y * 10 / 9), 10)) {
+            ++offColourRows;
+        }
+    }
+    EXPECT_EQ(unevenRows, 0);
+    EXPECT_EQ(offColourRows, 0);
+    // the skin of the cheeks in the row through the mouth, where the scale puts it
+    const auto skinSpan = [](const synth::RgbaImage& image, int y) {
+        int left = -1;
+        int right = -1;
+        for (int x = 0; x < image.width; ++x) {
+            const uint8_t* px = image.at(x, y);
+            if (px[0] > px[2] + 40) {
+                left = left < 0 ? x : left;
+                right = x;
+            }
+        }
+        return std::pair(left, right);
+    };
+    const auto [faceLeft, faceRight] = skinSpan(base.face, 600);
+    const auto [videoLeft, videoRight] = skinSpan(video, 540);
+    ASSERT_GT(faceLeft, 0);
+    EXPECT_NEAR(videoLeft, 370 + faceLeft * 0.9, 3);
+    EXPECT_NEAR(videoRight, 370 + faceRight * 0.9, 3);
 }
 
 // An export that fails half-way (here the progress callback throws, as a full disk would in

@@ -40,6 +40,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addLandmarksCommand(app, io);
     addCaptureGuideCommand(app, io);
     addBuildBaseCommand(app, io);
+    addSoakCommand(app, io);
     app.add_subcommand("version", "print the version")->callback([&io] {
         io.out << "rosto " << kVersion << '\n';
     });

@@ -22,5 +22,6 @@ void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
 void addLandmarksCommand(CLI::App& app, const Io& io);      // landmarks_command.cpp
 void addCaptureGuideCommand(CLI::App& app, const Io& io);   // capture_guide_command.cpp
 void addBuildBaseCommand(CLI::App& app, const Io& io);      // build_base_command.cpp
+void addSoakCommand(CLI::App& app, const Io& io);           // soak_command.cpp
 
 }  // namespace rosto::cli

@@ -8,15 +8,23 @@ namespace rosto::cli {
 
 namespace {
 
+const char* environmentValue(const char* name) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0' ? value : nullptr;
+}
+
 // `environment` if set, else `relativeToBin` (relative to the executable's folder, so a moved
-// build tree or install keeps working) when it holds `marker`.
+// build tree or install keeps working), when it holds `marker`.
 std::optional<std::filesystem::path> findFolder(const char* environment,
                                                 const std::filesystem::path& relativeToBin,
                                                 const std::filesystem::path& marker) {
-    if (const char* env = std::getenv(environment); env != nullptr && *env != '\0') {
-        return std::filesystem::path(env);
-    }
     std::error_code ec;
+    if (const char* env = environmentValue(environment)) {
+        if (std::filesystem::is_regular_file(std::filesystem::path(env) / marker, ec)) {
+            return std::filesystem::path(env);
+        }
+        return std::nullopt;
+    }
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (ec) {
         return std::nullopt;
@@ -38,9 +46,22 @@ std::optional<std::filesystem::path> findBuiltInPresenter() {
     return findFolder("ROSTO_PRESENTER_DIR", "../share/rosto/presenter", "manifest.txt");
 }
 
+namespace {
+
+// Names the variable when it is what points at the wrong place.
+void requireEnvironmentFolderHolds(const char* environment, const char* marker) {
+    if (const char* env = environmentValue(environment)) {
+        throw std::runtime_error(std::string(environment) + " is '" + env + "', which has no " +
+                                 marker + ": point it at a folder that does, or unset it");
+    }
+}
+
+}  // namespace
+
 std::filesystem::path requireConfigDir() {
     const auto dir = findConfigDir();
     if (!dir) {
+        requireEnvironmentFolderHolds("ROSTO_CONFIG_DIR", kTablesRelativePath);
         throw std::runtime_error(
             "cannot find the data folder (share/rosto/config/phonetics/pt-br.visemes beside the "
             "program's bin/ folder); set ROSTO_CONFIG_DIR or pass --tables FILE");
@@ -51,6 +72,7 @@ std::filesystem::path requireConfigDir() {
 std::filesystem::path requireBuiltInPresenter() {
     const auto dir = findBuiltInPresenter();
     if (!dir) {
+        requireEnvironmentFolderHolds("ROSTO_PRESENTER_DIR", "manifest.txt");
         throw std::runtime_error(
             "the built-in presenter was not found (share/rosto/presenter beside the program's "
             "bin/ folder, made at build time); pass --base DIR or set ROSTO_PRESENTER_DIR");
