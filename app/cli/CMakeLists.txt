@@ -31,7 +31,7 @@ endif()
 target_link_libraries(rosto_cli
   PUBLIC rosto_core
   PRIVATE rosto_warnings CLI11::CLI11 rosto_synth rosto_tts_bridge rosto_espeak rosto_playback
-          rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue rosto_kiosk rosto_ui
+          rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue rosto_kiosk rosto_service rosto_ui
           rosto_photo_builder)
 
 add_executable(rosto src/main.cpp)

@@ -1,7 +1,8 @@
 # The kiosk's loop: the dialogue engine, speech in a worker thread, the face on the audio clock,
 # the screen. Third-party code only through the libraries below it.
 add_library(rosto_kiosk STATIC src/kiosk.cpp src/speech_worker.cpp src/idle_life.cpp
-                             src/demo_customer.cpp src/frame_stats.cpp src/session_recording.cpp)
+                             src/demo_customer.cpp src/frame_stats.cpp src/session_recording.cpp
+                             src/kiosk_config.cpp)
 target_include_directories(rosto_kiosk PUBLIC include PRIVATE src)
 find_package(Threads REQUIRED)
 target_link_libraries(rosto_kiosk PUBLIC rosto_dialogue rosto_synth rosto_playback

@@ -77,6 +77,30 @@ TEST(Kiosk, DemoModePlaysTheScriptByItself) {
     EXPECT_GT(p[0], p[2] + 40) << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
 }
 
+// Without --script the operator's kiosk.conf says what to run (on a terminal /etc/rosto's);
+// its mistakes stop the kiosk before it opens the screen.
+TEST(Kiosk, TheOperatorsConfigChoosesTheScriptAndItsMistakesAreNamed) {
+    test::TempDir dir;
+    test::useAlsaNullDevice(dir);
+    std::filesystem::copy_file(kBanco, dir.path() / "meu.yaml");
+    std::filesystem::copy(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/data",
+                          dir.path() / "data");
+    const auto conf = dir.path() / "kiosk.conf";
+    std::ofstream(conf) << "; o do caixa 3\nscript meu.yaml\nvolume 2\n";
+    const auto r =
+        runKiosk({"kiosk", "--config", conf.string(), "--windowed", "640x480", "--run-for", "1"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("rosto: kiosk: started: script " +
+                                 (dir.path() / "meu.yaml").string() + ", screen 640x480"));
+    EXPECT_THAT(r.err, HasSubstr("rosto: kiosk: stopped after "));
+
+    std::ofstream(conf) << "script meu.yaml\nvolume 11\n";
+    const auto bad = run({"kiosk", "--config", conf.string()});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_THAT(bad.err, HasSubstr(conf.string() + ":2: volume: expected a whole number from 1 "
+                                                   "to 8, found '11'"));
+}
+
 // --record: the session as an MP4 (picture and sound), never over a file that is there;
 // --screenshots: a PNG of each screen, named by its order and node.
 TEST(Kiosk, RecordsTheSessionAndAScreenshotOfEachScreenAndNeverOverwrites) {

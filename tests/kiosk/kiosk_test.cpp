@@ -82,6 +82,9 @@ struct Harness {
             };
         }
         in.warn = [this](const std::string& w) { warnings.push_back(w); };
+        in.log = [this](const std::string& line) { log.push_back(line); };
+        in.heartbeat = [this] { ++heartbeats; };
+        in.stopRequested = [this] { return stopNow; };
         options.width = width;
         options.height = height;
         options.hour = 10;
@@ -127,6 +130,9 @@ struct Harness {
     int stops = 0;
     double gain = -1;
     std::vector<std::string> warnings;
+    std::vector<std::string> log;
+    int heartbeats = 0;
+    bool stopNow = false;
     std::unique_ptr<Kiosk> kiosk;
 };
 
@@ -447,6 +453,74 @@ TEST(Kiosk, WithoutASoundCardTheSessionGoesOnWithCaptionsAndOneWarning) {
     EXPECT_EQ(h.kiosk->engine().currentNode(), "conta_extrato");
     ASSERT_EQ(h.warnings.size(), 1u);
     EXPECT_THAT(h.warnings[0], HasSubstr("no output device"));
+}
+
+// The operator's log: the session's course in one-line records, and nothing of what the customer
+// typed or was read back to them.
+TEST(Kiosk, TheLogRecordsTheSessionButNeverWhatTheCustomerTyped) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateKey("F1");  // Saldo: the account number, a secret slot
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
+        h.kiosk->display().simulateKey(digit);
+    }
+    h.step();
+    h.kiosk->display().simulateKey("Enter");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    std::vector<std::string> said = {h.kiosk->said()};  // "... terminado em 3 1. Está correto?"
+    h.kiosk->display().simulateKey("1");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    said.push_back(h.kiosk->said());
+    // nobody answers on "mais": a re-prompt, then back to the start
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->passes() == 1; }, 20, 0.05));
+
+    std::string all;
+    for (const auto& line : h.log) {
+        EXPECT_EQ(line.find('\n'), std::string::npos) << "one line per record: " << line;
+        all += line + "\n";
+    }
+    EXPECT_THAT(all, HasSubstr("utterance 1 at node "));
+    EXPECT_THAT(all, HasSubstr("at node conta_saldo: "));
+    EXPECT_THAT(all, HasSubstr("ms of audio, first frame "));
+    EXPECT_THAT(all, HasSubstr("no answer at node mais"));
+    EXPECT_THAT(all, HasSubstr("customer session ended"));
+    for (const std::string secret : {"907531", "07531", "7531", "3 1", "•", "três", "um."}) {
+        EXPECT_EQ(all.find(secret), std::string::npos) << "'" << secret << "' in the log:\n" << all;
+    }
+    for (const auto& text : said) {
+        ASSERT_FALSE(text.empty());
+        EXPECT_EQ(all.find(text), std::string::npos) << "said text in the log: " << text;
+    }
+}
+
+TEST(Kiosk, AStopRequestEndsTheLoopAtTheNextFrameAndEveryFrameIsAHeartbeat) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    for (int i = 0; i < 30; ++i) {
+        ASSERT_TRUE(h.step());
+    }
+    const int beats = h.heartbeats;
+    EXPECT_GE(beats, 30);  // one per frame shown (more while the speech was being made)
+    h.stopNow = true;
+    EXPECT_FALSE(h.step()) << "a SIGTERM ends the session at the next frame";
+    EXPECT_EQ(h.heartbeats, beats + 1);
+    EXPECT_THAT(h.log.back(), HasSubstr("stop requested"));
+}
+
+TEST(Kiosk, TheOperatorsVolumeIsTheOneAtStart) {
+    KioskOptions o;
+    o.volumeLevel = 3;
+    Harness h("banco.yaml", 1280, 720, o);
+    h.step();
+    EXPECT_EQ(h.kiosk->volumeLevel(), 3);
+    EXPECT_DOUBLE_EQ(h.gain, volumeGain(3));
 }
 
 }  // namespace

@@ -142,7 +142,7 @@ synth::ImageBase loadBase(const std::string& dir, const synth::PhoneticTables& t
 }
 
 espeak::VoiceSettings loadVoiceSettings() {
-    const auto path = requireConfigDir() / kSettingsRelativePath;
+    const auto path = operatorFile(kSettingsRelativePath);
     const std::string name = path.string();
     return espeak::parseVoiceSettings(core::text::decodeTextFile(core::readFile(path), name), name);
 }

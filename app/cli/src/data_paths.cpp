@@ -80,4 +80,20 @@ std::filesystem::path requireBuiltInPresenter() {
     return *dir;
 }
 
+std::filesystem::path operatorFile(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!environmentValue("ROSTO_CONFIG_DIR")) {
+        const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+        if (!ec) {
+            const auto prefix = exe.parent_path().parent_path();
+            const auto etc =
+                prefix == "/usr" ? std::filesystem::path("/etc/rosto") : prefix / "etc" / "rosto";
+            if (std::filesystem::is_regular_file(etc / file, ec)) {
+                return etc / file;
+            }
+        }
+    }
+    return requireConfigDir() / file;
+}
+
 }  // namespace rosto::cli

@@ -16,9 +16,16 @@ std::optional<std::filesystem::path> findBuiltInPresenter();
 std::filesystem::path requireConfigDir();
 std::filesystem::path requireBuiltInPresenter();
 
+// The operator's folder (settings.conf, kiosk.conf): ROSTO_CONFIG_DIR when set; else the
+// installation's: /etc/rosto for a program in /usr/bin, PREFIX/etc/rosto for one in
+// PREFIX/bin; else (a build tree) the data folder. `file` there, or the data folder's own
+// `file` when the operator has none.
+std::filesystem::path operatorFile(const std::filesystem::path& file);
+
 // Files inside the data folder.
 inline constexpr const char* kTablesRelativePath = "phonetics/pt-br.visemes";
 inline constexpr const char* kSettingsRelativePath = "settings.conf";
+inline constexpr const char* kKioskConfigRelativePath = "kiosk.conf";
 inline constexpr const char* kPosturesRelativePath = "presenter/postures.txt";
 inline constexpr const char* kNormalizerRelativePath = "speech/pt-br.normalizer";
 

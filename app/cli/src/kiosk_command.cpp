@@ -5,16 +5,22 @@
 #include "commands.hpp"
 #include "data_paths.hpp"
 #include "rosto/core/error.hpp"
+#include "rosto/core/file_io.hpp"
 #include "rosto/core/log.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/kiosk/kiosk.hpp"
+#include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/presenter/presenter.hpp"
+#include "rosto/service/systemd.hpp"
+#include "rosto/service/watchdog.hpp"
 
 namespace rosto::cli {
 
 void addKioskCommand(CLI::App& app, const Io& io) {
     struct Options {
         std::string script;
+        std::string config;
         std::string base;
         std::string windowed;
         kiosk::KioskOptions kiosk;
@@ -31,9 +37,15 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         "Escape goes back to the start; * or R repeats, + and - set the volume, # or L "
         "toggles lip-reading mode. Without a display: SDL_VIDEODRIVER=offscreen or "
         "xvfb-run.");
-    command->add_option("--script", o->script, "the dialogue script")
-        ->type_name("FILE")
-        ->required();
+    command
+        ->add_option("--script", o->script,
+                     "the dialogue script (default: the one kiosk.conf names)")
+        ->type_name("FILE");
+    command
+        ->add_option("--config", o->config,
+                     "the operator's kiosk.conf (default: /etc/rosto/kiosk.conf on an installed "
+                     "terminal)")
+        ->type_name("FILE");
     command->add_option("--base", o->base, "image base folder (default: the built-in presenter)")
         ->type_name("DIR");
     command->add_option("--windowed", o->windowed, "a window of this size instead of full screen")
@@ -63,6 +75,21 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         ->check(CLI::Range(0, 23));
     addTablesOption(*command, o->tables);
     command->callback([o, &io] {
+        if (o->script.empty() || !o->config.empty()) {
+            // the operator's choices: which script, presenter and volume
+            const std::filesystem::path file = o->config.empty()
+                                                   ? operatorFile(kKioskConfigRelativePath)
+                                                   : std::filesystem::path(o->config);
+            const kiosk::KioskConfig config = kiosk::parseKioskConfig(
+                core::text::decodeTextFile(core::readFile(file), file.string()), file);
+            if (o->script.empty()) {
+                o->script = config.script.string();
+            }
+            if (o->base.empty()) {
+                o->base = config.presenter;
+            }
+            o->kiosk.volumeLevel = config.volumeLevel;
+        }
         if (!o->screenshot.empty()) {
             checkCanWrite(o->screenshot, true);  // a screenshot is made again and again
             o->kiosk.screenshot = o->screenshot;
@@ -111,7 +138,31 @@ void addKioskCommand(CLI::App& app, const Io& io) {
             return std::make_unique<espeak::EspeakSpeech>(
                 makeSpeech(io, voice, rate * (slow ? 0.7 : 1.0)));
         };
+        // Under systemd: ready once the first frame is on the screen, a watchdog ping from the
+        // loop, and a clean stop on SIGTERM. One-line records on stderr, for the journal.
+        inputs.log = [&io](const std::string& line) {
+            io.err << "rosto: kiosk: " << line << std::endl;
+        };
+        std::optional<service::WatchdogPinger> watchdog;
+        if (const auto interval = service::systemdWatchdogIntervalS()) {
+            watchdog.emplace(*interval, core::steadySeconds,
+                             [] { service::notifySystemd("WATCHDOG=1"); });
+            inputs.log("systemd watchdog: a ping every " +
+                       core::text::formatMs(watchdog->periodS() * 1000) + " ms");
+        }
+        inputs.heartbeat = [&watchdog, ready = false]() mutable {
+            if (!ready) {
+                service::notifySystemd("READY=1");
+                ready = true;
+            }
+            if (watchdog) {
+                watchdog->alive();
+            }
+        };
+        service::stopOnTerminationSignals();
+        inputs.stopRequested = [] { return service::stopRequested(); };
         kiosk::runKiosk(inputs, o->kiosk, io.out);
+        service::notifySystemd("STOPPING=1");
     });
 }
 

@@ -66,6 +66,12 @@ struct Kiosk::Impl {
     void screenshotOfScreen();
     void setVolume(int level);
     void warnAboutMissingGlyphs();
+    void record(const std::string& line) const {
+        if (in.log) {
+            in.log(line);
+        }
+    }
+    void recordUtteranceHeard();
 
     KioskInputs in;
     KioskOptions o;
@@ -84,6 +90,7 @@ struct Kiosk::Impl {
     std::string typed;
     bool lipReading = false;
     int volume = kDefaultVolumeLevel;
+    int startVolume = kDefaultVolumeLevel;  // the operator's, again after each customer
 
     // speech: waiting for the worker, then playing
     struct Pending {
@@ -98,6 +105,8 @@ struct Kiosk::Impl {
     bool promptHeardReported = true;
     double decidedAt = 0;
     bool awaitingFirstFrame = false;
+    size_t avFrom = 0;             // this utterance's first entry in stats.avMs
+    std::string utteranceNode;     // the node whose words are being said
     std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
     double leadMs = 8;             // how long drawing a frame takes, smoothed
     std::string said;
@@ -174,7 +183,10 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
       demoCustomer(*in.script) {
     start = in.clock();
     reply.caption = kInvitation;
-    player->setVolume(volumeGain(volume));
+    if (o.volumeLevel > 0) {
+        startVolume = std::clamp(o.volumeLevel, 1, kVolumeLevels);
+    }
+    setVolume(startVolume);
     if (!o.record.empty()) {
         recording = std::make_unique<SessionRecording>(o.record, screen.width, screen.height,
                                                        in.sampleRate);
@@ -271,7 +283,9 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
             servingCustomer = false;
             ++passes;
             lipReading = false;
-            setVolume(kDefaultVolumeLevel);
+            setVolume(startVolume);
+            record("customer session ended at node " + reply.node + "; passes " +
+                   std::to_string(passes));
             nextInvitationAt = t + kFirstInvitationS;
         }
     } else if (!servingCustomer) {
@@ -421,9 +435,35 @@ void Kiosk::Impl::startReadySpeech() {
     promptHeardReported = false;
     decidedAt = pending->decidedAt;
     awaitingFirstFrame = true;
+    avFrom = stats.avMs.size();
+    utteranceNode = reply.node.empty() ? "welcome" : reply.node;
     said = pending->text;
     ++utterances;
     pending.reset();
+}
+
+// "utterance 12 at node pedir_senha: 2310 ms of audio, first frame 35 ms after the decision,
+// A/V mean 6.1 ms, worst 14.0 ms over 57 frames"
+void Kiosk::Impl::recordUtteranceHeard() {
+    if (!in.log || !speaking) {
+        return;
+    }
+    double sum = 0;
+    double worst = 0;
+    const size_t n = stats.avMs.size() - std::min(avFrom, stats.avMs.size());
+    for (size_t i = stats.avMs.size() - n; i < stats.avMs.size(); ++i) {
+        sum += stats.avMs[i];
+        worst = std::max(worst, stats.avMs[i]);
+    }
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "utterance %d at node %s: %.0f ms of audio, first frame %.0f ms after the "
+                  "decision, A/V mean %.1f ms, worst %.1f ms over %zu frames%s",
+                  utterances, utteranceNode.c_str(), speaking->audioMs(),
+                  stats.firstFrameMs.empty() ? 0.0 : stats.firstFrameMs.back(),
+                  n > 0 ? sum / static_cast<double>(n) : 0.0, worst, n,
+                  player->usingWallClock() ? " (wall clock: no audio device)" : "");
+    record(line);
 }
 
 // The mouth on the audio clock while speaking, at rest otherwise; blinks and breath always.
@@ -432,6 +472,7 @@ void Kiosk::Impl::updateFace(double t) {
     if (speaking && !heardAll) {
         if (player->finished()) {
             heardAll = true;
+            recordUtteranceHeard();
         } else {
             // the frame shows what will be heard when it reaches the screen, one drawing later
             poseMs = std::min(player->heardMs() + leadMs, speaking->audioMs());
@@ -533,7 +574,10 @@ bool Kiosk::step() {
     }
     if (!k.speakingNow() && !k.pending) {
         if (const auto r = k.engine.tick(t)) {
+            const std::string from = k.reply.node.empty() ? "welcome" : k.reply.node;
             k.apply(*r, t);
+            k.record("no answer at node " + from +
+                     (k.engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
         }
     }
     // after the goodbye, the welcome screen again
@@ -549,6 +593,9 @@ bool Kiosk::step() {
     k.updateFace(t);
     k.compose();
     k.display.show(k.frame);
+    if (k.in.heartbeat) {
+        k.in.heartbeat();
+    }
     const double shown = k.now();
     if (k.poseMs) {
         // the frame is on the screen now: how far the sound has moved past what it shows
@@ -587,6 +634,10 @@ bool Kiosk::step() {
         k.running = false;
     }
     if (k.o.passes > 0 && k.passes >= k.o.passes && !k.speakingNow() && !k.pending) {
+        k.running = false;
+    }
+    if (k.running && k.in.stopRequested && k.in.stopRequested()) {
+        k.record("stop requested: ending the session");
         k.running = false;
     }
     return k.running;
@@ -650,9 +701,18 @@ int Kiosk::passes() const {
 
 void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out) {
     Kiosk kiosk(inputs, options);
+    if (inputs.log) {
+        const ui::Screen s = kiosk.display().screen();
+        inputs.log("started: script " + inputs.script->file + ", screen " +
+                   std::to_string(s.width) + "x" + std::to_string(s.height) +
+                   (options.demo ? ", demo mode" : ""));
+    }
     while (kiosk.step()) {
     }
     kiosk.finish(out);
+    if (inputs.log) {
+        inputs.log("stopped after " + std::to_string(kiosk.utterances()) + " utterances");
+    }
 }
 
 }  // namespace rosto::kiosk

@@ -40,6 +40,7 @@ struct KioskOptions {
     bool stats = false;                   // one line of figures at the end
     int hour = -1;                        // the hour for {saudacao}; -1: the terminal's clock
     bool pace = true;                     // wait for the next refresh (false: tests step freely)
+    int volumeLevel = 0;  // 1..kVolumeLevels at start and after each customer; 0: the default
 };
 
 // What the kiosk needs from outside: the script, the image base and its tables, a way to make
@@ -57,6 +58,14 @@ struct KioskInputs {
     int sampleRate = 22050;  // of the speech, to open the audio stream ahead of it
     core::Clock clock = core::steadySeconds;
     core::WarningSink warn;
+    // One-line records for the operator's log (the journal): the start, each utterance with its
+    // A/V figures, timeouts, customers' sessions ending, the stop. Node names and figures only:
+    // never what a customer typed or what was said back to them. Empty: none.
+    core::WarningSink log;
+    // Called once for every frame shown (the service's watchdog: a hung loop stops calling it).
+    std::function<void()> heartbeat;
+    // Asked once a frame: true ends the session cleanly (a SIGTERM); empty: never.
+    std::function<bool()> stopRequested;
 };
 
 // Volume steps on screen and keys: 3 dB each, from -21 dB to full.

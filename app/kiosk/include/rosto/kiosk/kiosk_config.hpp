@@ -1,0 +1,22 @@
+#pragma once
+
+// The operator's kiosk configuration (/etc/rosto/kiosk.conf on a terminal): which script, which
+// presenter, the volume. "KEY VALUE" lines, ';' comment lines.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace rosto::kiosk {
+
+struct KioskConfig {
+    std::filesystem::path script;  // relative names are relative to the file's folder
+    std::string presenter;         // "" or "default": the script's own, else an image base folder
+    int volumeLevel = 0;           // 1..8; 0: the default
+};
+
+// InputError naming `file` and the line for an unknown key, a repeated one, a value out of range
+// or no script at all.
+KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::path& file);
+
+}  // namespace rosto::kiosk

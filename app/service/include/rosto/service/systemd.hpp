@@ -1,0 +1,23 @@
+#pragma once
+
+// Talking to systemd (sd_notify): a no-op where the program was not started by it.
+
+#include <optional>
+#include <string>
+
+namespace rosto::service {
+
+// The watchdog interval systemd asks this process for (WatchdogSec=, as WATCHDOG_USEC), in
+// seconds; none when there is no watchdog or it is meant for another process.
+std::optional<double> systemdWatchdogIntervalS();
+
+// Sends `state` ("READY=1", "STOPPING=1", "WATCHDOG=1", "STATUS=...") to systemd's notification
+// socket; false when there is none (not a Type=notify service).
+bool notifySystemd(const std::string& state);
+
+// A SIGTERM or SIGINT asks the kiosk to stop (a flag the loop reads each frame); the default
+// action comes back after the first, so a second signal ends a process that no longer answers.
+void stopOnTerminationSignals();
+bool stopRequested();
+
+}  // namespace rosto::service

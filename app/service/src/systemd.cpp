@@ -1,0 +1,45 @@
+#include "rosto/service/systemd.hpp"
+
+#include <systemd/sd-daemon.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdint>
+
+namespace rosto::service {
+
+namespace {
+
+std::atomic<bool> stopFlag{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void onTerminationSignal(int signal) {
+    stopFlag.store(true);
+    std::signal(signal, SIG_DFL);
+}
+
+}  // namespace
+
+std::optional<double> systemdWatchdogIntervalS() {
+    uint64_t usec = 0;
+    if (sd_watchdog_enabled(0, &usec) <= 0 || usec == 0) {
+        return std::nullopt;
+    }
+    return static_cast<double>(usec) / 1e6;
+}
+
+bool notifySystemd(const std::string& state) {
+    return sd_notify(0, state.c_str()) > 0;
+}
+
+void stopOnTerminationSignals() {
+    stopFlag.store(false);
+    std::signal(SIGTERM, onTerminationSignal);
+    std::signal(SIGINT, onTerminationSignal);
+}
+
+bool stopRequested() {
+    return stopFlag.load();
+}
+
+}  // namespace rosto::service
