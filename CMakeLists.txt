@@ -59,6 +59,7 @@ add_subdirectory(synth)
 add_subdirectory(tts_bridge)
 add_subdirectory(ui)
 add_subdirectory(app)
+include(tools/packaging/packaging.cmake)
 
 if(ROSTO_FUZZ)
   add_subdirectory(tests/fuzz)

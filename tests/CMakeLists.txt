@@ -121,3 +121,19 @@ add_test(NAME install.runs_from_its_prefix
                  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test
                  -DSAMPLE=${PROJECT_SOURCE_DIR}/config/samples/ola-bom-dia.phones
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_layout.cmake)
+
+# The Debian package as a terminal gets it: built with CPack from this build, then checked by
+# tools/check-package.sh (file list, conffiles, lintian, the unit, the manual, and the program
+# unpacked into a folder of its own running from its installed data and /etc/rosto).
+add_test(NAME package.deb_installs_and_runs
+         COMMAND bash -c "rm -rf \"$1\" && cpack --config \"$2\" -G DEB -B \"$1\" >/dev/null && \
+                          \"$3\" \"$1\"/rosto_*.deb"
+                 package-test ${CMAKE_CURRENT_BINARY_DIR}/package-test
+                 ${CMAKE_BINARY_DIR}/CPackConfig.cmake
+                 ${PROJECT_SOURCE_DIR}/tools/check-package.sh)
+set_tests_properties(package.deb_installs_and_runs PROPERTIES TIMEOUT 300)
+
+# systemctl stop: SIGTERM ends the kiosk cleanly within a second.
+add_test(NAME kiosk.sigterm_stops_within_a_second
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kiosk_sigterm.sh $<TARGET_FILE:rosto>
+                 ${PROJECT_SOURCE_DIR}/config/scripts/banco.yaml)

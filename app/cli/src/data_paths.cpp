@@ -85,9 +85,11 @@ std::filesystem::path operatorFile(const std::filesystem::path& file) {
     if (!environmentValue("ROSTO_CONFIG_DIR")) {
         const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
         if (!ec) {
+            // PREFIX/bin/rosto: /usr's files are in /etc (and ROOT/usr's, a package unpacked
+            // into ROOT, in ROOT/etc), any other prefix's in PREFIX/etc
             const auto prefix = exe.parent_path().parent_path();
-            const auto etc =
-                prefix == "/usr" ? std::filesystem::path("/etc/rosto") : prefix / "etc" / "rosto";
+            const auto etc = prefix.filename() == "usr" ? prefix.parent_path() / "etc" / "rosto"
+                                                        : prefix / "etc" / "rosto";
             if (std::filesystem::is_regular_file(etc / file, ec)) {
                 return etc / file;
             }

@@ -17,9 +17,9 @@ std::filesystem::path requireConfigDir();
 std::filesystem::path requireBuiltInPresenter();
 
 // The operator's folder (settings.conf, kiosk.conf): ROSTO_CONFIG_DIR when set; else the
-// installation's: /etc/rosto for a program in /usr/bin, PREFIX/etc/rosto for one in
-// PREFIX/bin; else (a build tree) the data folder. `file` there, or the data folder's own
-// `file` when the operator has none.
+// installation's: /etc/rosto for a program in /usr/bin (ROOT/etc/rosto in ROOT/usr/bin),
+// PREFIX/etc/rosto for one in PREFIX/bin; else (a build tree) the data folder. `file` there, or the
+// data folder's own `file` when the operator has none.
 std::filesystem::path operatorFile(const std::filesystem::path& file);
 
 // Files inside the data folder.
