@@ -192,6 +192,9 @@ TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
         EXPECT_LE(std::abs(after[i]), std::abs(u.samples[2560 + i]) + 1) << i;
         if (i >= fade) {
             EXPECT_EQ(after[i], 0) << i;
+        } else {  // a straight ramp from the signal down to nothing over the fade
+            EXPECT_NEAR(after[i], u.samples[2560 + i] * (1.0 - static_cast<double>(i) / fade), 1.0)
+                << i;
         }
     }
     EXPECT_LT(after.size(), fade + 2 * 256 + 1);  // done at the next buffer after the fade
@@ -225,6 +228,34 @@ TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
 
 // A session's utterances go out through one stream: ALSA's file PCM would start its file anew
 // if the stream were reopened, so both utterances in the file, in order, prove it stayed open.
+// stop() reaches the device: of a 30 s utterance (ALSA's file PCM takes it in about a third of a
+// second, unpaced) only the part before the stop and its fade are played.
+TEST(PortAudioPlayer, StopEndsWhatTheDevicePlaysWithAFade) {
+    test::TempDir dir;
+    const auto played = dir.path() / "played.raw";
+    useAlsaFilePcm(dir.path(), played);
+    std::vector<std::string> warnings;
+    const synth::Utterance u = tone(30);
+    {
+        PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+        player.prepare(22050);
+        player.play(u);
+        player.stop();
+        EXPECT_TRUE(waitFor([&] { return player.finished(); }));
+        EXPECT_LT(player.stoppedAtMs(), 20000);
+    }
+    const std::vector<int16_t> samples = readRaw(played);
+    const auto last =
+        std::find_if(samples.rbegin(), samples.rend(), [](int16_t v) { return v != 0; });
+    ASSERT_NE(last, samples.rend());
+    const auto first =
+        std::find_if(samples.begin(), samples.end(), [](int16_t v) { return v != 0; });
+    const size_t heard =
+        static_cast<size_t>(samples.rend() - last) - static_cast<size_t>(first - samples.begin());
+    EXPECT_LT(heard, u.samples.size() * 2 / 3) << "the stop did not reach the device";
+    EXPECT_TRUE(warnings.empty());
+}
+
 TEST(PortAudioPlayer, KeepsOneStreamOpenAcrossUtterances) {
     test::TempDir dir;
     const auto played = dir.path() / "played.raw";

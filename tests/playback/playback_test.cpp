@@ -125,5 +125,56 @@ TEST_F(SyncLoop, BargeInSilencesAndTheMouthMorphsToRest) {
     EXPECT_LT(difference(frames.back(), rest), 0.5);
 }
 
+TEST(AvStats, MeanRangeAndWorstKeepTheirSigns) {
+    AvStats stats;
+    for (const double lag : {4.0, -20.0, 10.0, 6.0}) {
+        stats.add(lag);
+    }
+    EXPECT_EQ(stats.frames, 4);
+    EXPECT_DOUBLE_EQ(stats.meanLagMs, 0.0);
+    EXPECT_DOUBLE_EQ(stats.minLagMs, -20.0);
+    EXPECT_DOUBLE_EQ(stats.maxLagMs, 10.0);
+    EXPECT_DOUBLE_EQ(stats.worstLagMs, -20.0) << "the largest in magnitude, audio early";
+    EXPECT_FALSE(stats.withinAtsc()) << "audio 20 ms early is outside -15";
+    AvStats late;
+    late.add(30);
+    late.add(44);
+    EXPECT_DOUBLE_EQ(late.meanLagMs, 37);
+    EXPECT_TRUE(late.withinAtsc());
+    late.add(46);
+    EXPECT_FALSE(late.withinAtsc());
+}
+
+// A frame that took longer than a refresh is dropped: the next one is rendered for the refresh
+// after, never shown late for a moment already past.
+TEST_F(SyncLoop, AFrameTooLateForItsRefreshIsDroppedNotShownStale) {
+    const synth::Utterance u = tone(1.0);
+    const synth::VisemeTrack track =
+        trackOf({{"p", 0, 300, 0}, {"a", 300, 400, 0}, {"#", 700, 300, 0}});
+    const double period = 1.0 / 60;
+    std::vector<double> shownAt;  // the frames drawn in time
+    int frames = 0;
+    bool slow = false;
+    SinkTo sink([&](const synth::RgbaImage&) {
+        if (!slow) {
+            shownAt.push_back(fakeNow);
+        }
+    });
+    const auto stats =
+        playWithFace(u, track, base, tables.restViseme(), player, {}, &sink,
+                     {[&] { return fakeNow; },
+                      [&](double until) {
+                          // every fifth frame takes 2.5 refreshes to draw and misses its own
+                          slow = ++frames % 5 == 0;
+                          fakeNow = std::max(fakeNow + (slow ? 2.5 * period : 0.004), until);
+                      }});
+    ASSERT_GT(shownAt.size(), 20u);
+    for (size_t i = 1; i < shownAt.size(); ++i) {
+        const double refreshes = (shownAt[i] - shownAt[0]) / period;
+        EXPECT_NEAR(refreshes, std::round(refreshes), 1e-6) << "frame " << i << " off its refresh";
+    }
+    EXPECT_GT(stats.frames, 20);
+}
+
 }  // namespace
 }  // namespace rosto::playback

@@ -58,6 +58,10 @@ void PlaybackState::submit(const std::vector<int16_t>& samples, uint32_t generat
     hasIncoming = true;
 }
 
+size_t fadeSamples(int sampleRate) {
+    return static_cast<size_t>(sampleRate * playback::kStopFadeMs / 1000);
+}
+
 double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate) {
     return bufferStart + (streamTime - dacTime) * sampleRate;
 }
@@ -82,7 +86,7 @@ void fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dac
         s.stoppedAt = std::min(position, count);
         s.stoppedAtSample.store(s.stoppedAt, std::memory_order_release);
     }
-    const size_t fade = static_cast<size_t>(s.sampleRate * playback::kStopFadeMs / 1000);
+    const size_t fade = fadeSamples(s.sampleRate);
     const size_t end = s.stoppedAt == kNotStopped ? count : std::min(count, s.stoppedAt + fade);
     const float volume = s.gain.load(std::memory_order_relaxed);
     for (unsigned long i = 0; i < frames; ++i) {
@@ -215,7 +219,12 @@ void PortAudioPlayer::setVolume(double gain) {
 }
 
 double PortAudioPlayer::endMs() const {
-    return stopped_ ? stoppedAtMs() + playback::kStopFadeMs : durationMs_;
+    // the fade in whole samples, as the callback plays it (220 at 22 050 Hz: 9.98 ms, not 10),
+    // or the end would never be heard and the player never finished
+    return stopped_ ? std::min(durationMs_,
+                               stoppedAtMs() + static_cast<double>(fadeSamples(sampleRate_)) *
+                                                   1000 / sampleRate_)
+                    : durationMs_;
 }
 
 double PortAudioPlayer::heardMs() {

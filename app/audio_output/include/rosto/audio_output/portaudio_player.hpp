@@ -25,6 +25,9 @@ namespace rosto::audio_output {
 // sample of the buffer that reaches the DAC at `dacTime` (stream time, seconds).
 double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate);
 
+// The barge-in fade (playback::kStopFadeMs) in whole samples at `sampleRate`.
+size_t fadeSamples(int sampleRate);
+
 // What the callback shares with the player. Exposed so tests can drive the callback directly.
 struct PlaybackState {
     // The hand-over: written by submit() under the lock, taken by the callback with try_lock.
