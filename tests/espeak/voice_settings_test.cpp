@@ -47,6 +47,9 @@ TEST(VoiceSettings, BadLinesNameTheFileLineAndWhatWasExpected) {
                 HasSubstr("settings.conf:2: rate: expected a whole number from 80 to 450"));
     EXPECT_THAT(errorOf("pitch 50.5"), HasSubstr("settings.conf:1: pitch: expected a whole"));
     EXPECT_THAT(errorOf("volume 1e308"), HasSubstr("expected a whole number from 0 to 200"));
+    EXPECT_THAT(errorOf("pitch 101"), HasSubstr("pitch: expected a whole number from 0 to 100"));
+    EXPECT_THAT(errorOf("volume 201"), HasSubstr("volume: expected a whole number from 0 to 200"));
+    EXPECT_THAT(errorOf("rate 79"), HasSubstr("rate: expected a whole number from 80 to 450"));
     EXPECT_THAT(errorOf("voice pt"), HasSubstr("European Portuguese"));
     EXPECT_THAT(errorOf("variant f3;rm"), HasSubstr("variant: expected an eSpeak NG voice"));
     EXPECT_THAT(errorOf("speed 3"), HasSubstr("settings.conf:1: unknown setting 'speed'"));

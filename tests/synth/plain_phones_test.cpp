@@ -86,6 +86,16 @@ TEST(PlainPhones, DurationsPastTheLongestTranscriptionAreRefused) {
     EXPECT_NO_THROW(parsePlainPhones("a 1000000\nb 800000\n", "in.phones")) << "30 min exactly";
 }
 
+TEST(PlainPhones, MoreThanTheMostPhonesIsRefusedAtTheFirstOneTooMany) {
+    std::string many;
+    for (int i = 0; i < 100000; ++i) {
+        many += "a 1\n";
+    }
+    EXPECT_NO_THROW(parsePlainPhones(many, "in.phones")) << "100 000 phones exactly";
+    EXPECT_THAT(errorOf(many + "a 1\n").what(),
+                HasSubstr("in.phones:100001: more than 100000 phones"));
+}
+
 TEST(PlainPhones, EmptyFileIsAnError) {
     EXPECT_THAT(errorOf("").what(), HasSubstr("in.phones: no phones"));
     EXPECT_THAT(errorOf("\n \r\n").what(), HasSubstr("no phones"));

@@ -117,6 +117,34 @@ TEST(RbfWarp, SmoothingTradesExactnessForFollowingTheAffineTrend) {
     EXPECT_FALSE(RbfWarp::fit(from, to, -1).has_value());
 }
 
+// The grid rows of the renderer are evaluated vectorised: the same values as at(), point by point,
+// on every instruction-set path, for both warps of a set.
+TEST(RbfWarpSet, EvaluateRowGivesWhatAtGivesOnEveryPath) {
+    const auto set = RbfWarpSet::fit(kMouth, {&kOpen, &kMouth});
+    ASSERT_TRUE(set.has_value());
+    for (const Simd simd : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
+        if (!simdSupported(simd)) {
+            continue;
+        }
+        for (const double y : {-20.0, 0.0, 117.5, 300.0}) {
+            const int count = 37;
+            std::vector<double> x0(count), y0(count), x1(count), y1(count);
+            double* xs[] = {x0.data(), x1.data()};
+            double* ys[] = {y0.data(), y1.data()};
+            set->evaluateRow(-11.0, 8.0, y, count, xs, ys, simd);
+            for (int i = 0; i < count; ++i) {
+                const Point2 p{-11.0 + i * 8.0, y};
+                const Point2 a = set->at(0, p);
+                const Point2 b = set->at(1, p);
+                EXPECT_EQ(x0[i], a.x) << i;
+                EXPECT_EQ(y0[i], a.y) << i;
+                EXPECT_EQ(x1[i], b.x) << i;
+                EXPECT_EQ(y1[i], b.y) << i;
+            }
+        }
+    }
+}
+
 TEST(RbfWarp, RejectsDegenerateAnchors) {
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {0, 0}, {5, 5}}, {{0, 0}, {1, 1}, {5, 5}}).has_value());
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}})

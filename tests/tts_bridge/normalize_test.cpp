@@ -155,6 +155,8 @@ const Case kCases[] = {
     {"A consulta é no dia 5/6 às 8h.", "A consulta é no dia cinco de junho às oito horas."},
     // not a date, not a time: read as numbers
     {"32/13", "trinta e dois/treze"},
+    {"12/13", "doze/treze"},      // month 13: a fraction-like pair, not a date
+    {"00/12", "zero zero/doze"},  // day 0: not a date; "00" read as written
     {"25h", "25h"},
 };
 

@@ -67,6 +67,16 @@ TEST(Wav, StereoIsAveragedToMono) {
     EXPECT_EQ(a.samples, (std::vector<int16_t>{200, -100, 32767}));
 }
 
+std::string readError(const std::filesystem::path& p) {
+    try {
+        readWav(p);
+    } catch (const core::InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "read";
+    return "";
+}
+
 TEST(Wav, RejectsWhatItCannotRead) {
     test::TempDir dir;
     std::ofstream(dir.path() / "text.wav") << "hello";
@@ -79,19 +89,13 @@ TEST(Wav, RejectsWhatItCannotRead) {
         EXPECT_THAT(e.what(),
                     HasSubstr("unsupported WAV encoding (format 3, 32 bit); expected 16-bit PCM"));
     }
+    // 16 bits but not PCM (format 6, A-law, as an encoder may mislabel it): refused by its tag
+    writeRawWav(dir.path() / "alaw16.wav", 16000, 1, {0, 0}, 16, 6);
+    EXPECT_THAT(readError(dir.path() / "alaw16.wav"),
+                HasSubstr("unsupported WAV encoding (format 6, 16 bit); expected 16-bit PCM"));
     writeRawWav(dir.path() / "6ch.wav", 16000, 6, {0, 0, 0, 0, 0, 0});
     EXPECT_THROW(readWav(dir.path() / "6ch.wav"), core::InputError);
     EXPECT_THROW(readWav(dir.path() / "missing.wav"), core::InputError);
-}
-
-std::string readError(const std::filesystem::path& p) {
-    try {
-        readWav(p);
-    } catch (const core::InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "read";
-    return "";
 }
 
 std::string fromHex(const std::string& hex) {

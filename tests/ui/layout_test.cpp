@@ -140,6 +140,9 @@ TEST(Layout, ThePortraitScreenStacksFaceCaptionsEntryAndOptions) {
     EXPECT_LT(l.options.back().rect.bottom(), l.repeat.y);
     EXPECT_GT(l.face.height, 1920 / 4) << "the face is large";
     EXPECT_EQ(l.options.front().sideKey, "");
+    // centred across the screen, the customer in front of it
+    EXPECT_NEAR(l.face.x + l.face.width / 2.0, 540, 1);
+    EXPECT_GT(l.face.x, 0);
 }
 
 TEST(Layout, TheFaceKeepsItsAspectAndIsNeverEnlargedBeyondTheLimit) {
