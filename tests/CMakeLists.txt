@@ -70,8 +70,9 @@ rosto_add_tests(photo_builder PRESENTER SOURCES landmarks_test.cpp capture_guide
                 LINK rosto_ui rosto_synth rosto_espeak rosto_photo_session_support)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp
                 scripts_test.cpp LINK rosto_espeak rosto_synth)
-rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp kiosk_config_test.cpp
+rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp kiosk_config_test.cpp kiosk_parts_test.cpp
                 LINK rosto_espeak rosto_ui rosto_synth)
+target_include_directories(kiosk_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/kiosk/src)
 rosto_add_tests(service SOURCES watchdog_test.cpp systemd_test.cpp)
 rosto_add_tests(cli PRESENTER SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
                 video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp

@@ -41,6 +41,18 @@ TEST(Fidelity, KeysAreNearlyExactAndHalfWayIsTheHardest) {
     EXPECT_LT(middle.meanPsnrDb, keys.meanPsnrDb - 3);
     ASSERT_EQ(middle.worst.size(), 4u);
     EXPECT_LE(middle.worst[0].psnrDb, middle.worst[3].psnrDb) << "worst first";
+    // decibels of pixel error as PSNR counts them (10 log10 of peak^2 / MSE): an in-between of
+    // this presenter is some 10 to 40 dB from its truth, not the 99 of identical pixels
+    EXPECT_GT(middle.meanPsnrDb, 10);
+    EXPECT_LT(middle.meanPsnrDb, 45);
+    // each pair is kept at its worst position: no position alone measures it worse
+    for (const FidelitySample& w : middle.worst) {
+        for (const double s : {0.25, 0.5, 0.75}) {
+            const FidelityReport one =
+                measureFidelity(tables, postures(), base, half, {s}, 1, {{w.from, w.to}});
+            EXPECT_GE(one.meanPsnrDb, w.psnrDb - 1e-9) << w.from << ">" << w.to << " at " << s;
+        }
+    }
     EXPECT_THAT(fidelityLine(middle, tables),
                 MatchesRegex("fidelity: pairs=4 s=0.25,0.5,0.75 mean_psnr_db=[0-9.]+ "
                              "worst_psnr_db=[0-9.]+ worst_pair=[^>]+>[^ ]+"));

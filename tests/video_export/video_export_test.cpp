@@ -37,6 +37,8 @@ struct Probe {
     long videoPackets = 0;
     double videoSeconds = 0, audioSeconds = 0;
     bool moovBeforeMdat = false;
+    int64_t audioBitRate = 0;
+    double worstInterleaveSeconds = 0;  // how far one stream's packets run ahead of the other's
     synth::RgbaImage firstFrame;
     synth::RgbaImage laterFrame;  // the picture shown `later` frames after the first
 };
@@ -82,6 +84,7 @@ Probe probe(const std::filesystem::path& file, long later = 0) {
         } else if (c->codec_type == AVMEDIA_TYPE_AUDIO) {
             p.audioCodec = avcodec_get_name(c->codec_id);
             p.sampleRate = c->sample_rate;
+            p.audioBitRate = c->bit_rate;
             p.audioSeconds =
                 static_cast<double>(f->streams[i]->duration) * av_q2d(f->streams[i]->time_base);
         }
@@ -90,7 +93,15 @@ Probe probe(const std::filesystem::path& file, long later = 0) {
     AVFrame* frame = av_frame_alloc();
     int64_t lastEnd = 0;
     long shown = 0;
+    double lastVideoS = -1, lastAudioS = -1;
     while (av_read_frame(f, packet) >= 0) {
+        const double at =
+            static_cast<double>(packet->dts) * av_q2d(f->streams[packet->stream_index]->time_base);
+        (packet->stream_index == videoIndex ? lastVideoS : lastAudioS) = at;
+        if (lastVideoS >= 0 && lastAudioS >= 0) {
+            p.worstInterleaveSeconds =
+                std::max(p.worstInterleaveSeconds, std::abs(lastVideoS - lastAudioS));
+        }
         if (packet->stream_index == videoIndex) {
             ++p.videoPackets;
             lastEnd = std::max(lastEnd, packet->pts + packet->duration);
@@ -195,6 +206,9 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     EXPECT_EQ(p.width, 600);
     EXPECT_EQ(p.height, 800);
     EXPECT_EQ(p.audioCodec, "aac");
+    EXPECT_GE(p.audioBitRate, 64000) << "speech stays intelligible";
+    // the muxer gets both streams as they are made: no more than a frame or so apart in the file
+    EXPECT_LT(p.worstInterleaveSeconds, 0.25);
     EXPECT_EQ(p.sampleRate, 22050);
     EXPECT_TRUE(p.moovBeforeMdat) << "not faststart";
     EXPECT_NEAR(p.videoSeconds, p.audioSeconds, 1.0 / 30 + 1e-3);  // within one frame
@@ -290,6 +304,25 @@ TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
     ASSERT_GT(faceLeft, 0);
     EXPECT_NEAR(videoLeft, 370 + faceLeft * 0.9, 3);
     EXPECT_NEAR(videoRight, 370 + faceRight * 0.9, 3);
+}
+
+// A recording whose sound goes on after its last phone (within the 5 % the timing may miss):
+// the video lasts as long as the sound, the face at rest at the end.
+TEST(VideoExport, TheVideoLastsAsLongAsTheSound) {
+    test::TempDir dir;
+    synth::Utterance spoken = test::speech().speak("Obrigada, até logo.");
+    const double phonesMs = spoken.audioMs();
+    spoken.samples.resize(spoken.samples.size() * 104 / 100, 0);  // 4 % of silence after it
+    tts_bridge::writeWav(dir.path() / "rec.wav", spoken.sampleRate, spoken.samples);
+    const synth::Utterance u =
+        tts_bridge::loadRecordedUtterance(dir.path() / "rec.wav", spoken.phones);
+    const auto mp4 = dir.path() / "rec.mp4";
+    exportVideo(u, synth::buildVisemeTrack(u.phones, tables()),
+                synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables()), mp4, {});
+    const Probe p = probe(mp4);
+    EXPECT_GT(u.audioMs(), phonesMs + 30);
+    EXPECT_NEAR(p.audioSeconds, u.audioMs() / 1000, 0.05);
+    EXPECT_GE(p.videoSeconds, u.audioMs() / 1000 - 1.0 / 25) << "the picture ends before the sound";
 }
 
 // An export that fails half-way (here the progress callback throws, as a full disk would in

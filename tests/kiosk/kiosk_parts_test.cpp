@@ -1,0 +1,81 @@
+// The kiosk's small parts, from its own folder: the --stats figures, the breathing, the demo's
+// typing.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "demo_customer.hpp"
+#include "frame_stats.hpp"
+#include "idle_life.hpp"
+#include "rosto/dialogue/script.hpp"
+
+namespace rosto::kiosk {
+namespace {
+
+double figure(const std::string& line, const std::string& name) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(line, m, std::regex(" " + name + "=([0-9.]+)"))) << line;
+    return m.empty() ? -1 : std::stod(m[1]);
+}
+
+TEST(FrameStats, MeanP99AndWorstOfTheFrameTimes) {
+    FrameStats stats;
+    for (int i = 0; i < 98; ++i) {
+        stats.frameMs.push_back(10);
+    }
+    stats.frameMs.push_back(50);
+    stats.frameMs.push_back(90);
+    const std::string line = stats.line(3);
+    EXPECT_DOUBLE_EQ(figure(line, "frames"), 100);
+    EXPECT_NEAR(figure(line, "mean_ms"), (98 * 10 + 50 + 90) / 100.0, 0.005);
+    EXPECT_NEAR(figure(line, "p99_ms"), 90, 0.005);  // the 99th of 100 sorted, counted from 0
+    EXPECT_NEAR(figure(line, "worst_ms"), 90, 0.005);
+    EXPECT_DOUBLE_EQ(figure(line, "utterances"), 3);
+}
+
+TEST(IdleLife, BreathingRaisesTheHeadByAtMostItsDepthOnceAPeriod) {
+    double lowest = 2, highest = 0;
+    for (double t = 0; t < IdleLife::kBreathPeriodS; t += 0.01) {
+        const double z = IdleLife::breathZoom(t);
+        lowest = std::min(lowest, z);
+        highest = std::max(highest, z);
+    }
+    EXPECT_NEAR(lowest, 1.0, 1e-9);
+    EXPECT_NEAR(highest, 1.0 + IdleLife::kBreathZoom, 1e-7);
+    EXPECT_NEAR(IdleLife::breathZoom(IdleLife::kBreathPeriodS / 2), 1.0 + IdleLife::kBreathZoom,
+                1e-12);
+    EXPECT_NEAR(IdleLife::breathZoom(IdleLife::kBreathPeriodS), 1.0, 1e-12);
+}
+
+// The demo's fictional input is what each question of the shipped scripts accepts.
+TEST(DemoCustomer, TypesValuesEveryShippedQuestionAccepts) {
+    int asks = 0;
+    for (const char* name : {"banco.yaml", "aeroporto.yaml", "clinica.yaml"}) {
+        const dialogue::LoadResult r =
+            dialogue::loadScript(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/" + name);
+        ASSERT_TRUE(r.script.has_value()) << name;
+        for (const auto& node : r.script->nodes) {
+            if (!node.ask) {
+                continue;
+            }
+            ++asks;
+            const dialogue::Ask& ask = *node.ask;
+            const std::string value = demoValue(ask);
+            if (ask.length > 0) {
+                EXPECT_EQ(value.size(), static_cast<size_t>(ask.length))
+                    << name << " " << node.name;
+            }
+            if (ask.kind == dialogue::InputKind::Digits && (ask.min || ask.max)) {
+                const long long v = std::stoll(value);
+                EXPECT_GE(v, ask.min.value_or(v)) << name << " " << node.name;
+                EXPECT_LE(v, ask.max.value_or(v)) << name << " " << node.name;
+            }
+        }
+    }
+    EXPECT_GE(asks, 5);
+}
+
+}  // namespace
+}  // namespace rosto::kiosk
