@@ -162,12 +162,21 @@ std::string join(const std::string& a, const std::string& separator, const std::
     return a.empty() ? b : b.empty() ? a : a + separator + b;
 }
 
+// join(s, " ", word) in place: words appended one by one cost linear time, not quadratic (a
+// 20 000-digit code read digit by digit).
+void appendWord(std::string& s, const std::string& word) {
+    if (!word.empty() && !s.empty()) {
+        s += ' ';
+    }
+    s += word;
+}
+
 // Digits one by one ("sete sete"); anything else in `digits` is skipped.
 std::string spellDigits(const Normalizer::Words& w, std::string_view digits) {
     std::string s;
     for (const char c : digits) {
         if (isDigit(c)) {
-            s = join(s, " ", w.units[c - '0']);
+            appendWord(s, w.units[c - '0']);
         }
     }
     return s;
@@ -364,7 +373,7 @@ std::string Normalizer::ordinal(int n, Gender gender) const {
         if (gender == Gender::Feminine && !part.empty() && part.back() == 'o') {
             part.back() = 'a';
         }
-        s = join(s, " ", part);
+        appendWord(s, part);
     }
     return s;
 }
@@ -420,7 +429,7 @@ std::string decimalPart(const Normalizer& n, const Normalizer::Words& w,
     std::string s;
     size_t i = 0;
     while (i + 1 < digits.size() && digits[i] == '0') {
-        s = join(s, " ", w.units[0]);
+        appendWord(s, w.units[0]);
         ++i;
     }
     if (digits.size() - i > 3) {
@@ -595,7 +604,7 @@ std::vector<Rule> makeRules(const Normalizer::Words& words) {
              }
              std::string s;
              for (const char c : code) {
-                 s = join(s, " ", letterName(w, c));
+                 appendWord(s, letterName(w, c));
              }
              return s;
          }});
