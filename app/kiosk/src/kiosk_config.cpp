@@ -12,33 +12,21 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
     const std::string name = file.string();
     KioskConfig config;
     std::set<std::string> seen;
-    for (const auto& line : core::text::statementLines(content)) {
-        const auto fields = core::text::splitFields(line.text);
-        if (fields.size() != 2) {
-            throw core::InputError(name, line.number, "expected 'KEY VALUE'");
-        }
-        const std::string key(fields[0]);
-        const std::string value(fields[1]);
+    for (const auto& setting : core::text::settingLines(content, name)) {
+        const std::string& key = setting.key;
         if (!seen.insert(key).second) {
-            throw core::InputError(name, line.number, key + ": given twice");
+            throw core::InputError(name, setting.line, key + ": given twice");
         }
         if (key == "script") {
-            const std::filesystem::path script(value);
+            const std::filesystem::path script(setting.value);
             config.script = script.is_absolute() ? script : file.parent_path() / script;
         } else if (key == "presenter") {
-            config.presenter = value == "default" ? "" : value;
+            config.presenter = setting.value == "default" ? "" : setting.value;
         } else if (key == "volume") {
-            const auto v = core::text::parseDecimal(value);
-            if (!v || *v < 1 || *v > kVolumeLevels || *v != static_cast<int>(*v)) {
-                throw core::InputError(name, line.number,
-                                       "volume: expected a whole number from 1 to " +
-                                           std::to_string(kVolumeLevels) + ", found '" + value +
-                                           "'");
-            }
-            config.volumeLevel = static_cast<int>(*v);
+            config.volumeLevel = core::text::wholeNumberSetting(setting, 1, kVolumeLevels, name);
         } else {
             throw core::InputError(
-                name, line.number,
+                name, setting.line,
                 "unknown key '" + key + "'; expected script, presenter or volume");
         }
     }

@@ -261,4 +261,26 @@ std::string formatMs(double ms) {
     return s;
 }
 
+std::vector<Setting> settingLines(std::string_view content, const std::string& source) {
+    std::vector<Setting> settings;
+    for (const auto& line : statementLines(content)) {
+        const auto fields = splitFields(line.text);
+        if (fields.size() != 2) {
+            throw InputError(source, line.number, "expected 'KEY VALUE'");
+        }
+        settings.push_back({line.number, std::string(fields[0]), std::string(fields[1])});
+    }
+    return settings;
+}
+
+int wholeNumberSetting(const Setting& setting, int low, int high, const std::string& source) {
+    const auto v = parseDecimal(setting.value);
+    if (!v || *v < low || *v > high || *v != static_cast<int>(*v)) {
+        throw InputError(source, setting.line,
+                         setting.key + ": expected a whole number from " + std::to_string(low) +
+                             " to " + std::to_string(high) + ", found '" + setting.value + "'");
+    }
+    return static_cast<int>(*v);
+}
+
 }  // namespace rosto::core::text

@@ -27,6 +27,19 @@ std::vector<std::string_view> splitFields(std::string_view line);
 
 std::string_view trim(std::string_view s);
 
+// The "KEY VALUE" statements of a settings file (settings.conf, kiosk.conf); InputError naming
+// `source` and the line for a statement of another shape.
+struct Setting {
+    int line;
+    std::string key;
+    std::string value;
+};
+std::vector<Setting> settingLines(std::string_view content, const std::string& source);
+
+// The setting's value as a whole number from `low` to `high`; InputError "KEY: expected a whole
+// number from LOW to HIGH, found 'VALUE'" otherwise.
+int wholeNumberSetting(const Setting& setting, int low, int high, const std::string& source);
+
 // Returns the byte offset of the first invalid UTF-8 sequence, or nullopt when valid.
 std::optional<size_t> findInvalidUtf8(std::string_view s);
 
