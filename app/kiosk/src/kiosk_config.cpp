@@ -4,7 +4,6 @@
 
 #include "rosto/core/error.hpp"
 #include "rosto/core/text.hpp"
-#include "rosto/kiosk/kiosk.hpp"
 
 namespace rosto::kiosk {
 

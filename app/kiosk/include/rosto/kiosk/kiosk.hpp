@@ -15,6 +15,7 @@
 #include "rosto/core/log.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/playback/audio_clock.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
@@ -68,9 +69,6 @@ struct KioskInputs {
     std::function<bool()> stopRequested;
 };
 
-// Volume steps on screen and keys: 3 dB each, from -21 dB to full.
-inline constexpr int kVolumeLevels = 8;
-inline constexpr int kDefaultVolumeLevel = 6;
 double volumeGain(int level);
 
 class Kiosk {

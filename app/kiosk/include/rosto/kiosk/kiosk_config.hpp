@@ -9,6 +9,10 @@
 
 namespace rosto::kiosk {
 
+// Volume steps on screen and keys: 3 dB each, from -21 dB to full.
+inline constexpr int kVolumeLevels = 8;
+inline constexpr int kDefaultVolumeLevel = 6;
+
 struct KioskConfig {
     std::filesystem::path script;  // relative names are relative to the file's folder
     std::string presenter;         // "" or "default": the script's own, else an image base folder
