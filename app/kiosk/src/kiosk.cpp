@@ -105,7 +105,9 @@ struct Kiosk::Impl {
     bool promptHeardReported = true;
     double decidedAt = 0;
     bool awaitingFirstFrame = false;
-    size_t avFrom = 0;             // this utterance's first entry in stats.avMs
+    // this utterance's figures, for its log record (kept as sums: a kiosk runs for months)
+    double avSumMs = 0, avWorstMs = 0, firstFrameMs = 0;
+    long avFrames = 0;
     std::string utteranceNode;     // the node whose words are being said
     std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
     double leadMs = 8;             // how long drawing a frame takes, smoothed
@@ -435,7 +437,8 @@ void Kiosk::Impl::startReadySpeech() {
     promptHeardReported = false;
     decidedAt = pending->decidedAt;
     awaitingFirstFrame = true;
-    avFrom = stats.avMs.size();
+    avSumMs = avWorstMs = firstFrameMs = 0;
+    avFrames = 0;
     utteranceNode = reply.node.empty() ? "welcome" : reply.node;
     said = pending->text;
     ++utterances;
@@ -448,20 +451,13 @@ void Kiosk::Impl::recordUtteranceHeard() {
     if (!in.log || !speaking) {
         return;
     }
-    double sum = 0;
-    double worst = 0;
-    const size_t n = stats.avMs.size() - std::min(avFrom, stats.avMs.size());
-    for (size_t i = stats.avMs.size() - n; i < stats.avMs.size(); ++i) {
-        sum += stats.avMs[i];
-        worst = std::max(worst, stats.avMs[i]);
-    }
     char line[256];
     std::snprintf(line, sizeof line,
                   "utterance %d at node %s: %.0f ms of audio, first frame %.0f ms after the "
                   "decision, A/V mean %.1f ms, worst %.1f ms over %zu frames%s",
-                  utterances, utteranceNode.c_str(), speaking->audioMs(),
-                  stats.firstFrameMs.empty() ? 0.0 : stats.firstFrameMs.back(),
-                  n > 0 ? sum / static_cast<double>(n) : 0.0, worst, n,
+                  utterances, utteranceNode.c_str(), speaking->audioMs(), firstFrameMs,
+                  avFrames > 0 ? avSumMs / static_cast<double>(avFrames) : 0.0, avWorstMs,
+                  static_cast<size_t>(avFrames),
                   player->usingWallClock() ? " (wall clock: no audio device)" : "");
     record(line);
 }
@@ -601,12 +597,21 @@ bool Kiosk::step() {
         // the frame is on the screen now: how far the sound has moved past what it shows
         const double heard = k.player->heardMs();
         if (heard < k.speaking->audioMs()) {
-            k.stats.avMs.push_back(std::abs(heard - *k.poseMs));
+            const double av = std::abs(heard - *k.poseMs);
+            k.avSumMs += av;
+            k.avWorstMs = std::max(k.avWorstMs, av);
+            ++k.avFrames;
+            if (k.o.stats) {  // every frame's figure only when asked: a kiosk runs for months
+                k.stats.avMs.push_back(av);
+            }
             k.leadMs = std::clamp(0.9 * k.leadMs + 0.1 * (heard - (*k.poseMs - k.leadMs)), 0.0,
                                   2 * kFramePeriodS * 1000);
         }
         if (k.awaitingFirstFrame && *k.poseMs > 0) {
-            k.stats.firstFrameMs.push_back((shown - k.decidedAt) * 1000);
+            k.firstFrameMs = (shown - k.decidedAt) * 1000;
+            if (k.o.stats) {
+                k.stats.firstFrameMs.push_back(k.firstFrameMs);
+            }
             k.awaitingFirstFrame = false;
         }
     }
@@ -624,7 +629,9 @@ bool Kiosk::step() {
     }
     const double end = k.now();
     if (k.previousFrame > 0 || end > 0) {
-        k.stats.frameMs.push_back((end - k.previousFrame) * 1000);
+        if (k.o.stats) {
+            k.stats.frameMs.push_back((end - k.previousFrame) * 1000);
+        }
         if (end - k.previousFrame > 1.5 * kFramePeriodS) {
             ++k.stats.late;
         }
