@@ -653,6 +653,11 @@ bool Kiosk::step() {
 void Kiosk::finish(std::ostream& out) {
     Impl& k = *impl_;
     k.stopSpeech();
+    // The fade-out is heard before the stream closes (closing aborts what is queued): a SIGTERM
+    // ends the speech without a click. Bounded, as a device that stopped never finishes.
+    for (int i = 0; i < 100 && k.speaking && !k.player->finished(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
     if (!k.o.screenshot.empty()) {
         k.display.saveScreenshot(k.o.screenshot);
     }
