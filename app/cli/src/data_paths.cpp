@@ -8,6 +8,16 @@ namespace rosto::cli {
 
 namespace {
 
+// The folder of the running program (PREFIX/bin); none where /proc cannot say.
+std::optional<std::filesystem::path> programFolder() {
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) {
+        return std::nullopt;
+    }
+    return exe.parent_path();
+}
+
 const char* environmentValue(const char* name) {
     const char* value = std::getenv(name);
     return value != nullptr && *value != '\0' ? value : nullptr;
@@ -25,11 +35,11 @@ std::optional<std::filesystem::path> findFolder(const char* environment,
         }
         return std::nullopt;
     }
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) {
+    const auto bin = programFolder();
+    if (!bin) {
         return std::nullopt;
     }
-    const auto candidate = exe.parent_path() / relativeToBin;
+    const auto candidate = *bin / relativeToBin;
     if (std::filesystem::is_regular_file(candidate / marker, ec)) {
         return candidate.lexically_normal();
     }
@@ -82,17 +92,14 @@ std::filesystem::path requireBuiltInPresenter() {
 
 std::filesystem::path operatorFile(const std::filesystem::path& file) {
     std::error_code ec;
-    if (!environmentValue("ROSTO_CONFIG_DIR")) {
-        const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-        if (!ec) {
-            // PREFIX/bin/rosto: /usr's files are in /etc (and ROOT/usr's, a package unpacked
-            // into ROOT, in ROOT/etc), any other prefix's in PREFIX/etc
-            const auto prefix = exe.parent_path().parent_path();
-            const auto etc = prefix.filename() == "usr" ? prefix.parent_path() / "etc" / "rosto"
-                                                        : prefix / "etc" / "rosto";
-            if (std::filesystem::is_regular_file(etc / file, ec)) {
-                return etc / file;
-            }
+    if (const auto bin = programFolder(); bin && !environmentValue("ROSTO_CONFIG_DIR")) {
+        // PREFIX/bin/rosto: /usr's files are in /etc (and ROOT/usr's, a package unpacked into
+        // ROOT, in ROOT/etc), any other prefix's in PREFIX/etc
+        const auto prefix = bin->parent_path();
+        const auto etc = prefix.filename() == "usr" ? prefix.parent_path() / "etc" / "rosto"
+                                                    : prefix / "etc" / "rosto";
+        if (std::filesystem::is_regular_file(etc / file, ec)) {
+            return etc / file;
         }
     }
     return requireConfigDir() / file;

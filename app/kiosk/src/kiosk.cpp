@@ -72,6 +72,8 @@ struct Kiosk::Impl {
         }
     }
     void recordUtteranceHeard();
+    // The screen shown, by its node's name ("welcome" before a customer), for logs and files.
+    std::string screenName() const { return reply.node.empty() ? "welcome" : reply.node; }
 
     KioskInputs in;
     KioskOptions o;
@@ -439,7 +441,7 @@ void Kiosk::Impl::startReadySpeech() {
     awaitingFirstFrame = true;
     avSumMs = avWorstMs = firstFrameMs = 0;
     avFrames = 0;
-    utteranceNode = reply.node.empty() ? "welcome" : reply.node;
+    utteranceNode = screenName();
     said = pending->text;
     ++utterances;
     pending.reset();
@@ -542,7 +544,7 @@ void Kiosk::Impl::screenshotOfScreen() {
     if (o.screenshotDir.empty() || !poseMs || !speaking) {
         return;
     }
-    const std::string name = reply.node.empty() ? "welcome" : reply.node;
+    const std::string name = screenName();
     if (name == screenshotOfNode || *poseMs < speaking->audioMs() / 2) {
         return;
     }
@@ -570,7 +572,7 @@ bool Kiosk::step() {
     }
     if (!k.speakingNow() && !k.pending) {
         if (const auto r = k.engine.tick(t)) {
-            const std::string from = k.reply.node.empty() ? "welcome" : k.reply.node;
+            const std::string from = k.screenName();
             k.apply(*r, t);
             k.record("no answer at node " + from +
                      (k.engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
