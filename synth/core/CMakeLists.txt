@@ -7,6 +7,7 @@ add_library(rosto_core STATIC
   src/file_io.cpp
   src/clock.cpp
   src/log.cpp
+  src/process.cpp
 )
 target_include_directories(rosto_core PUBLIC include)
 target_link_libraries(rosto_core PRIVATE rosto_warnings)

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -13,6 +12,7 @@
 #include "commands.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/core/log.hpp"
+#include "rosto/core/process.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/playback/playback.hpp"
 #include "rosto/synth/renderer.hpp"
@@ -22,16 +22,8 @@ namespace rosto::cli {
 
 namespace {
 
-// VmRSS of /proc/self/status in kB (0 where there is none: not Linux).
 long residentKb() {
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line)) {
-        if (line.rfind("VmRSS:", 0) == 0) {
-            return std::strtol(line.c_str() + 6, nullptr, 10);
-        }
-    }
-    return 0;
+    return static_cast<long>(core::processStatusKb("VmRSS"));
 }
 
 // Varied kiosk sentences: greetings, amounts, flight codes, dates, times, long codes, so that

@@ -2,20 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+
+#include "rosto/core/process.hpp"
 
 namespace rosto::kiosk {
 
 double statusMb(const std::string& field) {
-    std::ifstream status("/proc/self/status");
-    std::string name;
-    while (status >> name) {
-        double kb = 0;
-        if (name == field + ":" && status >> kb) {
-            return kb / 1024;
-        }
-    }
-    return 0;
+    return core::processStatusKb(field) / 1024;
 }
 
 namespace {
