@@ -286,5 +286,27 @@ TEST_F(EngineTest, RandomEventsNeverLeaveTheScript) {
     }
 }
 
+// The validator refuses a circle of message nodes; should an unvalidated script reach the engine
+// with one, the reply still comes, after a bounded number of them.
+TEST(Engine, ACircleOfMessagesInAnUnvalidatedScriptEndsAfterABoundedNumberOfHops) {
+    Script script;
+    script.start = "um";
+    for (const auto& [name, next] : {std::pair{"um", "dois"}, std::pair{"dois", "um"}}) {
+        Node node;
+        node.name = name;
+        node.say.alternatives = {std::string("Mensagem ") + name + "."};
+        node.say.at = {Position{}};
+        node.next = next;
+        script.nodes.push_back(node);
+    }
+    ASSERT_FALSE(validate(script).empty()) << "the validator should refuse this script";
+    Engine engine(script, [] { return 9; });
+    const Reply r = engine.handle({Kind::Arrive, ""}, 1);
+    // the engine's bound: 32 messages said on the way, then the node reached is presented
+    EXPECT_EQ(r.entered.size(), 33u);
+    EXPECT_THAT(r.say, HasSubstr("Mensagem um. Mensagem dois."));
+    EXPECT_LT(r.say.size(), 33u * 20);
+}
+
 }  // namespace
 }  // namespace rosto::dialogue

@@ -9,6 +9,7 @@
 #include "demo_customer.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
+#include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
 
 namespace rosto::kiosk {
@@ -75,6 +76,66 @@ TEST(DemoCustomer, TypesValuesEveryShippedQuestionAccepts) {
         }
     }
     EXPECT_GE(asks, 5);
+}
+
+// Choosing options in turn never reaches the goodbye of this script (at <b> the turn is always
+// even: back to the menu); after its dozen actions the demo must take the shortest way there,
+// menu → a → b → fim, so that the pass ends.
+TEST(DemoCustomer, AfterItsActionsTakesTheShortestWayToTheEnd) {
+    const dialogue::LoadResult loaded = dialogue::parseScript(R"(
+service: Teste
+start: menu
+nodes:
+  menu:
+    say: "Menu."
+    options:
+      - { key: 1, label: "A", next: a }
+      - { key: 2, label: "Menu", next: menu }
+  a:
+    say: "A."
+    options:
+      - { key: 1, label: "Menu", next: menu }
+      - { key: 2, label: "B", next: b }
+  b:
+    say: "B."
+    options:
+      - { key: 1, label: "Menu", next: menu }
+      - { key: 2, label: "Fim", next: fim }
+  fim:
+    end: true
+    say: "Até logo!"
+)",
+                                                              "teste.yaml", ".");
+    ASSERT_TRUE(loaded.ok()) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].format());
+    const dialogue::Script& script = *loaded.script;
+    dialogue::Engine engine(script, [] { return 9; });
+    DemoCustomer customer(script);
+    dialogue::Reply reply;
+    std::vector<std::string> path;
+    double t = 0;
+    int actions = 0;
+    for (; actions < 40; ++actions) {
+        t += 10;
+        const DemoAction a = customer.next(reply, engine, t);
+        if (a.kind == DemoAction::Kind::Touch) {
+            reply = engine.handle({dialogue::Event::Kind::Arrive, ""}, t);
+        } else {
+            ASSERT_EQ(a.kind, DemoAction::Kind::Keys) << "at action " << actions;
+            ASSERT_EQ(a.keys.size(), 1u);
+            const size_t i = std::stoul(a.keys[0].substr(1)) - 1;  // F1 is the first choice
+            ASSERT_LT(i, reply.choices.size()) << a.keys[0];
+            reply = engine.handle({dialogue::Event::Kind::Key, reply.choices[i].key}, t);
+        }
+        path.push_back(reply.node);
+        if (engine.onWelcomeScreen()) {
+            break;
+        }
+    }
+    ASSERT_TRUE(engine.onWelcomeScreen()) << "the pass did not end in 40 actions";
+    ASSERT_GE(path.size(), 4u);
+    EXPECT_EQ(std::vector<std::string>(path.end() - 3, path.end()),
+              (std::vector<std::string>{"a", "b", "fim"}));
+    EXPECT_LE(actions, DemoCustomer::kActionsPerPass + 4);
 }
 
 }  // namespace
