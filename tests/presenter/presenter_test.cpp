@@ -206,6 +206,60 @@ TEST(Presenter, DrawnAtHalfSizeIsTheSameFaceWithItsGeometryScaled) {
     EXPECT_LT(difference / (half.face.width * half.face.height * 3), 2.0);
 }
 
+// The mask is what lets a key image through: everything a posture changes must lie where it is
+// fully opaque, or the composited frame is not the face the posture draws (a jaw that drags the
+// cheeks beyond the mask shows as a seam). Outside the mask each key image is the rest face.
+TEST(Presenter, EveryPostureChangesTheFaceOnlyInsideTheMask) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(base.mouths.size()); ++v) {
+        const synth::RgbaImage& key = base.mouths[v].image;
+        int worst = 0, worstX = 0, worstY = 0;
+        for (int y = 0; y < key.height; ++y) {
+            for (int x = 0; x < key.width; ++x) {
+                const int alpha = base.mask.at(x, y);
+                for (int c = 0; c < 3; ++c) {
+                    // what compositing leaves of the difference, in 8-bit steps
+                    const int d = std::abs(key.at(x, y)[c] -
+                                           base.face.at(base.cropX + x, base.cropY + y)[c]) *
+                                  (255 - alpha) / 255;
+                    if (d > worst) {
+                        worst = d, worstX = x, worstY = y;
+                    }
+                }
+            }
+        }
+        EXPECT_LE(worst, 2) << tables().visemes()[static_cast<size_t>(v)].name << " differs by "
+                            << worst << " at (" << worstX << ", " << worstY << ") of the crop";
+    }
+}
+
+// The anchors come from the posture's geometry, the pixels from its drawing: the lips must be
+// drawn where the anchors say. Measured down the mouth's centre column: the first lip-coloured
+// pixel is the upper lip's outer edge (P1), the first not lip-coloured below it the upper lip's
+// inner edge (I1: teeth, the dark of the mouth, or the line where closed lips meet).
+TEST(PresenterGeometry, TheLipsAreDrawnWhereTheAnchorsSay) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    // Lips are redder than skin (R - G about 70-80 against at most 55) and not as dark as the
+    // line where closed lips meet.
+    const auto lip = [](const uint8_t* p) { return p[0] >= 140 && p[0] - p[1] >= 62; };
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(base.mouths.size()); ++v) {
+        const auto& name = tables().visemes()[static_cast<size_t>(v)].name;
+        const synth::MouthImage& m = base.mouths[v];
+        const int x = static_cast<int>(std::lround(m.anchors[0].x));
+        int y = static_cast<int>(m.anchors[0].y) - 12;
+        while (y < m.image.height && !lip(m.image.at(x, y))) {
+            ++y;
+        }
+        const int outer = y;
+        while (y < m.image.height && lip(m.image.at(x, y))) {
+            ++y;
+        }
+        const int inner = y;
+        EXPECT_NEAR(outer, m.anchors[0].y, 1.5) << name << ": the upper lip's outer edge";
+        EXPECT_NEAR(inner, m.anchors[11].y, 1.5) << name << ": the upper lip's inner edge";
+    }
+}
+
 TEST(PresenterSize, FittingKeepsTheAspectAndTheFaceInside) {
     const PresenterSize s = PresenterSize::fitting(1080, 1000);
     EXPECT_LE(s.faceWidth(), 1080);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rosto::presenter {
 
@@ -94,31 +95,48 @@ double smoothstep(double e) {
     return e * e * (3 - 2 * e);
 }
 
-// The jaw carries the chin down; the effect fades towards the cheeks so the face outline beside
-// the crop never moves.
+// The jaw carries the chin down; the effect fades towards the cheeks and is nothing 100 px from
+// the centre, inside the mask's opaque part, so that no posture changes a pixel the mask blends
+// with the base face (Presenter.EveryPostureChangesTheFaceOnlyInsideTheMask).
 synth::Point2 jawDeform(synth::Point2 p, double jawDrop) {
     const double vertical = smoothstep((p.y - 555) / (kChinY - 555));
-    const double dx = (p.x - kCentreX) / 105;
+    const double dx = (p.x - kCentreX) / 100;
     const double horizontal = std::max(0.0, 1 - dx * dx);
     return {p.x, p.y + jawDrop * vertical * horizontal};
 }
 
+// A point of the cubic p0 c1 c2 p3 at t.
+synth::Point2 cubicAt(synth::Point2 p0, synth::Point2 c1, synth::Point2 c2, synth::Point2 p3,
+                      double t) {
+    const double a = (1 - t) * (1 - t) * (1 - t), b = 3 * t * (1 - t) * (1 - t),
+                 c = 3 * t * t * (1 - t), d = t * t * t;
+    return {a * p0.x + b * c1.x + c * c2.x + d * p3.x, a * p0.y + b * c1.y + c * c2.y + d * p3.y};
+}
+
+// The face outline's right half, top to chin, as cubic segments; the left half is its mirror.
+constexpr synth::Point2 kHeadRight[] = {{300, 112}, {395, 112},   {468, 190}, {470, 320},
+                                        {474, 430}, {464, 510},   {436, 565}, {406, 620},
+                                        {356, 650}, {300, kChinY}};
+
 void headPath(cairo_t* cr, double jawDrop) {
-    // Right half, top to chin, as cubic segments; the left half is its mirror.
-    const synth::Point2 right[] = {{395, 112}, {468, 190}, {470, 320}, {474, 430},   {464, 510},
-                                   {436, 565}, {406, 620}, {356, 650}, {300, kChinY}};
-    const auto d = [&](synth::Point2 p) { return jawDeform(p, jawDrop); };
-    cairo_new_path(cr);
-    cairo_move_to(cr, 300, 112);
-    for (int i = 0; i < 9; i += 3) {
-        const synth::Point2 a = d(right[i]), b = d(right[i + 1]), c = d(right[i + 2]);
-        cairo_curve_to(cr, a.x, a.y, b.x, b.y, c.x, c.y);
+    // The outline's points are deformed, not the curves' control points: a moved control point
+    // would bend the whole segment up to the cheek, beyond the mask (a seam in the frame), and
+    // the jaw anchors (jawOutlineY) are taken from the same deformed points.
+    constexpr int kSteps = 48;
+    std::vector<synth::Point2> right;
+    for (int i = 0; i + 3 < 10; i += 3) {
+        for (int k = i == 0 ? 0 : 1; k <= kSteps; ++k) {
+            right.push_back(jawDeform(cubicAt(kHeadRight[i], kHeadRight[i + 1], kHeadRight[i + 2],
+                                              kHeadRight[i + 3], static_cast<double>(k) / kSteps),
+                                      jawDrop));
+        }
     }
-    for (int i = 7; i >= 0; i -= 3) {
-        const auto mirror = [&](int k) { return d(synth::Point2{600 - right[k].x, right[k].y}); };
-        const synth::Point2 a = mirror(i), b = mirror(i - 1);
-        const synth::Point2 c = i - 2 >= 0 ? mirror(i - 2) : synth::Point2{300, 112};
-        cairo_curve_to(cr, a.x, a.y, b.x, b.y, c.x, c.y);
+    cairo_new_path(cr);
+    for (size_t k = 0; k < right.size(); ++k) {
+        (k == 0 ? cairo_move_to : cairo_line_to)(cr, right[k].x, right[k].y);
+    }
+    for (size_t k = right.size() - 1; k-- > 1;) {
+        cairo_line_to(cr, 600 - right[k].x, right[k].y);
     }
     cairo_close_path(cr);
 }
@@ -429,8 +447,10 @@ struct Lips {
         return std::pow(1 - u * u, 0.6) * (1 + 0.22 * std::exp(-std::pow((a - 0.3) / 0.15, 2)) -
                                            0.12 * std::exp(-std::pow(u / 0.1, 2)));
     }
-    double upperOuter(double u) const { return line(u) - tU * bow(u); }
+    // The opening lifts the whole upper lip, so it keeps its height (lifting only its inner edge
+    // would thin it to nothing at the centre of a wide [a], teeth against the skin).
     double upperInner(double u) const { return line(u) - 0.25 * ap * envelope(u); }
+    double upperOuter(double u) const { return upperInner(u) - tU * bow(u); }
     double lowerInner(double u) const { return line(u) + 0.75 * ap * envelope(u); }
     double lowerOuter(double u) const {
         return lowerInner(u) + tL * std::pow(1 - u * u, 0.5) * (1 - 0.35 * tuck);
@@ -607,15 +627,11 @@ synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper) {
 }
 
 double jawOutlineY(double x, double jawDrop) {
-    const synth::Point2 p0{436, 565}, c1{406, 620}, c2{356, 650}, p3{300, kChinY};
     const double target = x < kCentreX ? 600 - x : x;
-    synth::Point2 previous = jawDeform(p0, jawDrop);
+    synth::Point2 previous = jawDeform(kHeadRight[6], jawDrop);
     for (int i = 1; i <= 400; ++i) {
-        const double t = i / 400.0;
-        const double a = (1 - t) * (1 - t) * (1 - t), b = 3 * t * (1 - t) * (1 - t),
-                     c = 3 * t * t * (1 - t), d = t * t * t;
         const synth::Point2 q = jawDeform(
-            {a * p0.x + b * c1.x + c * c2.x + d * p3.x, a * p0.y + b * c1.y + c * c2.y + d * p3.y},
+            cubicAt(kHeadRight[6], kHeadRight[7], kHeadRight[8], kHeadRight[9], i / 400.0),
             jawDrop);
         if ((previous.x - target) * (q.x - target) <= 0 && previous.x != q.x) {
             const double f = (target - previous.x) / (q.x - previous.x);
@@ -641,7 +657,7 @@ MouthGeometry mouthGeometry(const Posture& p) {
     const double bow0 = 1 + 0.22 * std::exp(-4.0) - 0.12;  // the cupid's bow at the centre
     g.upperInnerY = kLipLineY - 0.25 * ap;
     g.lowerInnerY = kLipLineY + 0.75 * ap;
-    g.upperOuterY = kLipLineY - tU * bow0;
+    g.upperOuterY = g.upperInnerY - tU * bow0;
     g.lowerOuterY = g.lowerInnerY + tL * (1 - 0.35 * p.tuck);
     return g;
 }
