@@ -113,6 +113,19 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
         spanBegin_[y] = std::min(first, last);
         spanEnd_[y] = last;
     }
+    // Pixel row y interpolates between node rows y / 8 and y / 8 + 1, pixel x between node
+    // columns x / 8 and x / 8 + 1.
+    nodeBegin_.assign(static_cast<size_t>(gridH_), gridW_);
+    nodeEnd_.assign(static_cast<size_t>(gridH_), 0);
+    for (int y = 0; y < h; ++y) {
+        if (spanBegin_[y] >= spanEnd_[y]) {
+            continue;
+        }
+        for (const int gy : {y / kGridStep, y / kGridStep + 1}) {
+            nodeBegin_[gy] = std::min(nodeBegin_[gy], spanBegin_[y] / kGridStep);
+            nodeEnd_[gy] = std::max(nodeEnd_[gy], (spanEnd_[y] - 1) / kGridStep + 2);
+        }
+    }
 }
 
 void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vector<Point2>* image0,
@@ -128,20 +141,27 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
         maps[targets.size() - 1] = &map1_;
     }
     const auto warps = RbfWarpSet::fit(frameAnchors, targets);
-    double* us[2] = {nodeU_.data(), nodeU_.data() + gridW_};
-    double* vs[2] = {nodeV_.data(), nodeV_.data() + gridW_};
     for (int gy = 0; gy < gridH_; ++gy) {
+        const int begin = nodeBegin_[gy];
+        const int end = nodeEnd_[gy];
+        if (begin >= end) {
+            continue;
+        }
         const double y = static_cast<double>(gy * kGridStep);
+        // node gx's values at us[k][gx - begin]
+        double* us[2] = {nodeU_.data(), nodeU_.data() + gridW_};
+        double* vs[2] = {nodeV_.data(), nodeV_.data() + gridW_};
         if (warps) {
-            warps->evaluateRow(0, kGridStep, y, gridW_, us, vs, simd_);
+            warps->evaluateRow(static_cast<double>(begin * kGridStep), kGridStep, y, end - begin,
+                               us, vs, simd_);
         }
         for (size_t k = 0; k < targets.size(); ++k) {
             std::vector<int32_t>& map = *maps[k];
-            for (int gx = 0; gx < gridW_; ++gx) {
+            for (int gx = begin; gx < end; ++gx) {
                 // Degenerate in-between anchors cannot arise from two valid key poses in
                 // practice; should they, sample in place rather than fail mid-utterance.
-                const double u = warps ? us[k][gx] : static_cast<double>(gx * kGridStep);
-                const double v = warps ? vs[k][gx] : y;
+                const double u = warps ? us[k][gx - begin] : static_cast<double>(gx * kGridStep);
+                const double v = warps ? vs[k][gx - begin] : y;
                 const size_t i = (static_cast<size_t>(gy) * gridW_ + gx) * 2;
                 map[i] = toFixed(u);
                 map[i + 1] = toFixed(v);
