@@ -44,6 +44,8 @@ void BM_Export30sAt720p(benchmark::State& state) {
         rosto::video_export::exportVideo(u, track, base, out, options);
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         state.SetIterationTime(seconds);
+        // what a faster encoder setting costs: the same quality (crf) in more bytes
+        state.counters["file_kb"] = static_cast<double>(std::filesystem::file_size(out)) / 1024;
     }
     std::filesystem::remove(out);
     state.counters["audio_s"] = u.audioMs() / 1000;
