@@ -7,7 +7,7 @@
 #     VmRSS sampled every 30 s.
 # Each prints its RSS at the start, after warm-up and at the end; the script fails (exit 1) when
 # either grew more than 1024 kB after warm-up. Needs the build in build/.
-#   tools/soak.sh [UTTERANCES] [KIOSK_SECONDS]
+#   tools/soak.sh [UTTERANCES] [KIOSK_SECONDS]     (0 skips that part: tools/soak.sh 0 3600)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 utterances=${1:-10000}
@@ -21,13 +21,16 @@ printf 'pcm.!default { type null }\nctl.!default { type hw card 0 }\n' >"$work/n
 export ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:$work/null.conf HOME=$work
 failed=0
 
-build/bin/rosto soak --utterances "$utterances" --warm-up $((utterances / 10)) \
-    --every $(((utterances + 19) / 20)) 2>"$work/soak.log" | tee "$work/soak.out"
-growth=$(sed -n 's/.*growth_after_warm_up_kb=\(-\?[0-9]*\).*/\1/p' "$work/soak.out")
-if [[ -z $growth ]] || ((growth > limitKb)); then
-    echo "soak: FAILED: the per-utterance path grew ${growth:-?} kB after warm-up (limit $limitKb)"
-    tail -5 "$work/soak.log"
-    failed=1
+if ((utterances > 0)); then
+    build/bin/rosto soak --utterances "$utterances" --warm-up $((utterances / 10)) \
+        --every $(((utterances + 19) / 20)) 2>"$work/soak.log" | tee "$work/soak.out"
+    growth=$(sed -n 's/.*growth_after_warm_up_kb=\(-\?[0-9]*\).*/\1/p' "$work/soak.out")
+    if [[ -z $growth ]] || ((growth > limitKb)); then
+        echo "soak: FAILED: the per-utterance path grew ${growth:-?} kB after warm-up" \
+            "(limit $limitKb)"
+        tail -5 "$work/soak.log"
+        failed=1
+    fi
 fi
 
 if ((kioskSeconds > 0)); then
