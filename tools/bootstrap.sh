@@ -69,7 +69,7 @@ if [[ $mode == demo ]]; then
     exit "$status"
 fi
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
-# CI (and a developer who asks) also runs the input-reading suites under the sanitizers and
+# CI (and a developer who asks) also runs the library suites under the sanitizers and
 # every fuzzer for a short while from its seed corpus.
 if [[ ${CI:-} == true || ${ROSTO_FULL_CHECKS:-} == 1 ]]; then
     tools/sanitize.sh
