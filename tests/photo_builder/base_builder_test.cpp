@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
@@ -141,7 +142,35 @@ TEST_F(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
     writeBuild(result, tables, dir.path() / "luciano", false);
     const synth::ImageBase base = synth::loadImageBase(dir.path() / "luciano", tables);
     EXPECT_EQ(base.consent, options().consent);
-    EXPECT_EQ(base.anchorNames.size(), 21u);
+    EXPECT_EQ(base.anchorNames.size(), 29u);
+    // The inner lip anchors, detected by dlib: in every key image between the outer lips, and
+    // each upper and lower pair at least 2 px apart (where the lips meet they coincide, and the
+    // warp would be singular).
+    const auto named = [&](const char* name) {
+        const auto at = std::find(base.anchorNames.begin(), base.anchorNames.end(), name);
+        return static_cast<size_t>(at - base.anchorNames.begin());
+    };
+    ASSERT_LT(named("I6"), base.anchorNames.size());
+    for (const auto& m : base.mouths) {
+        const auto& a = m.anchors;
+        EXPECT_GT(a[named("I1")].y, a[named("P1")].y);
+        EXPECT_LT(a[named("I2")].y, a[named("P2")].y);
+        for (const auto& [upper, lower] :
+             {std::pair{"I1", "I2"}, std::pair{"I3", "I4"}, std::pair{"I5", "I6"}}) {
+            EXPECT_GE(a[named(lower)].y - a[named(upper)].y, 2.0 - 1e-3) << upper;
+        }
+    }
+    // and every transition's in-between warp can be fitted
+    for (const auto& from : base.mouths) {
+        for (const auto& to : base.mouths) {
+            std::vector<synth::Point2> half(from.anchors.size());
+            for (size_t i = 0; i < half.size(); ++i) {
+                half[i] = {(from.anchors[i].x + to.anchors[i].x) / 2,
+                           (from.anchors[i].y + to.anchors[i].y) / 2};
+            }
+            ASSERT_TRUE(synth::RbfWarpSet::fit(half, {&from.anchors, &to.anchors}).has_value());
+        }
+    }
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "luciano" / "contact-sheet.png"));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "luciano" / "report.txt"));
     std::ifstream html(dir.path() / "luciano" / "report.html");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rosto::photo_builder::geometry {
 
@@ -53,13 +54,27 @@ std::vector<Point2> mouthAnchors(const Landmarks& f) {
             p5 = f[i];
         }
     }
-    return {p1,    p2,    p3,    p4,    p5,    f[5],  f[11], f[49],
-            f[50], f[52], f[53], f[55], f[56], f[58], f[59]};
+    std::vector<Point2> anchors = {p1,    p2,    p3,    p4,    p5,    f[5],  f[11], f[49], f[50],
+                                   f[52], f[53], f[55], f[56], f[58], f[59], f[6],  f[10]};
+    // I1-I6: the inner lip contour, upper and lower, at the centre and half-way to each corner.
+    // They keep the opening's edges in place while it grows or shrinks; on a closed mouth each
+    // pair coincides, which would make the warp singular, so a pair is kept 2 px apart about
+    // its midpoint (as the built-in presenter does).
+    for (const auto& [upper, lower] : {std::pair{62, 66}, std::pair{61, 67}, std::pair{63, 65}}) {
+        const Point2 top = f[static_cast<size_t>(upper)];
+        const Point2 bottom = f[static_cast<size_t>(lower)];
+        const double gap = std::max(2.0, bottom.y - top.y);
+        const double middle = (top.y + bottom.y) / 2;
+        anchors.push_back({top.x, middle - gap / 2});
+        anchors.push_back({bottom.x, middle + gap / 2});
+    }
+    return anchors;
 }
 
 std::vector<std::string> anchorNames() {
-    return {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "L1", "L2", "L3", "L4",
-            "L5", "L6", "L7", "L8", "E1", "E2", "E3", "E4", "E5", "E6"};
+    return {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "L1", "L2", "L3",
+            "L4", "L5", "L6", "L7", "L8", "J3", "J4", "I1", "I2", "I3",
+            "I4", "I5", "I6", "E1", "E2", "E3", "E4", "E5", "E6"};
 }
 
 std::vector<Point2> borderAnchors(int cropWidth, int cropHeight) {

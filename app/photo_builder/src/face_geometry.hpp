@@ -11,8 +11,9 @@
 
 namespace rosto::photo_builder::geometry {
 
-// P1-P5 of docs/system.md, then J1, J2 on the jaw line (it moves with the jaw) and L1-L8 on the
-// outer lip contour, in the landmarks' coordinates. P3 is the person's right mouth corner
+// P1-P5 of docs/system.md, then J1, J2 on the jaw line (it moves with the jaw), L1-L8 on the
+// outer lip contour, J3, J4 on the jaw line nearer the chin and I1-I6 on the inner lip contour
+// (pairs kept 2 px apart), in the landmarks' coordinates. P3 is the person's right mouth corner
 // (iBUG 49: the photo's left), as in the built-in presenter.
 std::vector<synth::Point2> mouthAnchors(const Landmarks& face);
 // Their names, then E1-E6: fixed points on the crop's border (corners and the sides half-way
