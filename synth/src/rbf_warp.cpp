@@ -1,5 +1,6 @@
 #include "rosto/synth/rbf_warp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -116,6 +117,12 @@ template <typename Coefficients>
 }
 
 }  // namespace
+
+std::pair<Point2, Point2> keptApart(Point2 upper, Point2 lower, double minGap) {
+    const double gap = std::max(minGap, lower.y - upper.y);
+    const double middle = (upper.y + lower.y) / 2;
+    return {{upper.x, middle - gap / 2}, {lower.x, middle + gap / 2}};
+}
 
 std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
                                           const std::vector<const std::vector<Point2>*>& targets,

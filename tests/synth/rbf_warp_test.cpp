@@ -153,5 +153,22 @@ TEST(RbfWarp, RejectsDegenerateAnchors) {
     EXPECT_FALSE(RbfWarp::fit(kMouth, {{0, 0}}).has_value());
 }
 
+TEST(KeptApart, PointsThatMeetAreSpreadAboutTheirMiddleAndOthersLeftAsTheyAre) {
+    const auto [a, b] = keptApart({10, 50.5}, {12, 50.5}, 2.0);
+    EXPECT_EQ(a.x, 10);
+    EXPECT_EQ(b.x, 12);
+    EXPECT_DOUBLE_EQ(a.y, 49.5);
+    EXPECT_DOUBLE_EQ(b.y, 51.5);
+    const auto [c, d] = keptApart({10, 40}, {10, 45}, 2.0);  // already 5 px apart
+    EXPECT_DOUBLE_EQ(c.y, 40);
+    EXPECT_DOUBLE_EQ(d.y, 45);
+    // and with them the warp can be fitted where one place for both could not
+    const std::vector<Point2> from = {{0, 0}, {100, 0}, {0, 100}, {100, 100}, a, b};
+    EXPECT_TRUE(RbfWarp::fit(from, from).has_value());
+    EXPECT_FALSE(
+        RbfWarp::fit({{0, 0}, {100, 0}, {0, 100}, {100, 100}, {11, 50.5}, {11, 50.5}}, from)
+            .has_value());
+}
+
 }  // namespace
 }  // namespace rosto::synth

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "rosto/synth/rbf_warp.hpp"
+
 namespace rosto::photo_builder::geometry {
 
 namespace {
@@ -61,12 +63,10 @@ std::vector<Point2> mouthAnchors(const Landmarks& f) {
     // pair coincides, which would make the warp singular, so a pair is kept 2 px apart about
     // its midpoint (as the built-in presenter does).
     for (const auto& [upper, lower] : {std::pair{62, 66}, std::pair{61, 67}, std::pair{63, 65}}) {
-        const Point2 top = f[static_cast<size_t>(upper)];
-        const Point2 bottom = f[static_cast<size_t>(lower)];
-        const double gap = std::max(2.0, bottom.y - top.y);
-        const double middle = (top.y + bottom.y) / 2;
-        anchors.push_back({top.x, middle - gap / 2});
-        anchors.push_back({bottom.x, middle + gap / 2});
+        const auto [top, bottom] =
+            synth::keptApart(f[static_cast<size_t>(upper)], f[static_cast<size_t>(lower)], 2.0);
+        anchors.push_back(top);
+        anchors.push_back(bottom);
     }
     return anchors;
 }

@@ -9,6 +9,7 @@
 #include "cairo_image.hpp"
 #include "face_drawing.hpp"
 #include "rosto/synth/mask.hpp"
+#include "rosto/synth/rbf_warp.hpp"
 #include "rosto/synth/resample.hpp"
 
 namespace rosto::presenter {
@@ -100,17 +101,14 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
         for (const double dx : {-120.0, 120.0, -40.0, 40.0}) {
             m.anchors.push_back(at(kCentreX + dx, jawOutlineY(kCentreX + dx, g.jawDrop)));
         }
-        const double innerGap = std::max(2.0, g.lowerInnerY - g.upperInnerY);
-        const double innerMid = (g.upperInnerY + g.lowerInnerY) / 2;
-        m.anchors.push_back(at(g.centreX, innerMid - innerGap / 2));
-        m.anchors.push_back(at(g.centreX, innerMid + innerGap / 2));
+        const auto addInnerPair = [&](synth::Point2 top, synth::Point2 bottom) {
+            const auto [upper, lower] = synth::keptApart(top, bottom, 2.0);
+            m.anchors.push_back(at(upper.x, upper.y));
+            m.anchors.push_back(at(lower.x, lower.y));
+        };
+        addInnerPair({g.centreX, g.upperInnerY}, {g.centreX, g.lowerInnerY});
         for (const double u : {-0.5, 0.5}) {
-            const synth::Point2 top = innerLipPoint(p, u, true);
-            const synth::Point2 bottom = innerLipPoint(p, u, false);
-            const double gap = std::max(2.0, bottom.y - top.y);
-            const double mid = (top.y + bottom.y) / 2;
-            m.anchors.push_back(at(top.x, mid - gap / 2));
-            m.anchors.push_back(at(top.x, mid + gap / 2));
+            addInnerPair(innerLipPoint(p, u, true), innerLipPoint(p, u, false));
         }
         for (const synth::Point2 c :
              {synth::Point2{250, 684}, synth::Point2{300, 690}, synth::Point2{350, 684}}) {

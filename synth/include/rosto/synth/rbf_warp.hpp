@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "rosto/synth/image.hpp"
@@ -49,6 +50,11 @@ class RbfWarpSet {
     std::vector<double> radiusSquared_;
     std::vector<Coefficients> coefficients_;
 };
+
+// Two anchors that may meet (the inner edges of the lips where they close): kept at least
+// `minGap` apart vertically about their midpoint, each at its own x, since two anchors at one
+// place make the warp singular. Apart already, they are returned as they are.
+std::pair<Point2, Point2> keptApart(Point2 upper, Point2 lower, double minGap);
 
 // One warp: a set of one.
 class RbfWarp {
