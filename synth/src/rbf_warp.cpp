@@ -10,8 +10,12 @@ namespace rosto::synth {
 
 namespace {
 
-double distance(Point2 a, Point2 b) {
-    return std::hypot(a.x - b.x, a.y - b.y);
+// Squared, as the kernel uses it: std::hypot's care for overflow cost a fifth of a 60-anchor
+// frame, and anchors are pixel coordinates.
+double squaredDistance(Point2 a, Point2 b) {
+    const double dx = a.x - b.x;
+    const double dy = a.y - b.y;
+    return dx * dx + dy * dy;
 }
 
 // Solves M X = R for the columns of R by Gaussian elimination with partial pivoting, in place.
@@ -140,16 +144,16 @@ std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
     set.centres_ = from;
     set.radiusSquared_.resize(n);
     for (size_t j = 0; j < n; ++j) {
-        double r = std::numeric_limits<double>::infinity();
+        double r2 = std::numeric_limits<double>::infinity();
         for (size_t i = 0; i < n; ++i) {
             if (i != j) {
-                r = std::min(r, distance(from[i], from[j]));
+                r2 = std::min(r2, squaredDistance(from[i], from[j]));
             }
         }
-        if (!(r > 0) || !std::isfinite(r)) {
+        if (!(r2 > 0) || !std::isfinite(r2)) {
             return std::nullopt;  // two anchors at the same place, or not numbers
         }
-        set.radiusSquared_[j] = r * r;
+        set.radiusSquared_[j] = r2;
     }
     // Unknowns: alpha_1..n, a1, a2, a3. Rows 0..n-1: interpolation; rows n..n+2: side
     // conditions. Right-hand sides: u then v of every target.
@@ -159,8 +163,7 @@ std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
     std::vector<double> r(size * k, 0);
     for (size_t i = 0; i < n; ++i) {
         for (size_t j = 0; j < n; ++j) {
-            const double d = distance(from[i], from[j]);
-            m[i * size + j] = std::sqrt(d * d + set.radiusSquared_[j]);
+            m[i * size + j] = std::sqrt(squaredDistance(from[i], from[j]) + set.radiusSquared_[j]);
         }
         m[i * size + i] += smoothing;
         m[i * size + n] = 1;
