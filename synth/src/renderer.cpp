@@ -91,7 +91,7 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
     rowX_.resize(static_cast<size_t>(gridW_));
     rowY_.resize(static_cast<size_t>(gridW_));
     sample0_.resize(static_cast<size_t>(w) * 4);
-    // Outside the mask's spans nothing is ever sampled: those pixels stay black.
+    // Outside the spans nothing is ever sampled: those pixels stay black.
     mouth_.assign(static_cast<size_t>(w) * h * 4, 0);
     // The mask's α for R, G, B and 0 for A, so that compositing is one uniform loop over the
     // channels and leaves the face's own alpha as it was.
@@ -110,8 +110,10 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
                 last = x + 1;
             }
         }
-        spanBegin_[y] = std::min(first, last);
-        spanEnd_[y] = last;
+        // Whole cells: the vector paths then never fall back to one pixel at a time at the ends
+        // (a fifth of the work). The extra pixels have α = 0: they change no frame.
+        spanBegin_[y] = std::min(first, last) / kGridStep * kGridStep;
+        spanEnd_[y] = std::min(w, (last + kGridStep - 1) / kGridStep * kGridStep);
     }
     // Pixel row y interpolates between node rows y / 8 and y / 8 + 1, pixel x between node
     // columns x / 8 and x / 8 + 1.
@@ -178,7 +180,12 @@ void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& 
     const int32_t fy = y & (kGridStep - 1);
     const size_t top = static_cast<size_t>(gy) * gridW_ * 2;
     const size_t bottom = top + static_cast<size_t>(gridW_) * 2;
-    for (int gx = 0; gx < gridW_; ++gx) {
+    if (spanBegin_[y] >= spanEnd_[y]) {
+        return;
+    }
+    // only the nodes the span's pixels interpolate between
+    const int nodeEnd = std::min(gridW_, (spanEnd_[y] - 1) / kGridStep + 2);
+    for (int gx = spanBegin_[y] / kGridStep; gx < nodeEnd; ++gx) {
         const size_t i = static_cast<size_t>(gx) * 2;
         rowX_[gx] = (map[top + i] * (kGridStep - fy) + map[bottom + i] * fy) >> kShift;
         rowY_[gx] = (map[top + i + 1] * (kGridStep - fy) + map[bottom + i + 1] * fy) >> kShift;

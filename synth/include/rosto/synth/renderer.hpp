@@ -72,7 +72,7 @@ class Renderer {
     std::vector<int32_t> rowX_, rowY_;   // one row of nodes interpolated to pixel row y
     // Samples and the mouth result hold R, G, B, A with 8 fractional bits (value × 256).
     std::vector<uint16_t> sample0_;
-    std::vector<int> spanBegin_, spanEnd_;  // per row, the pixels with α > 0
+    std::vector<int> spanBegin_, spanEnd_;  // per row, whole cells holding the pixels with α > 0
     // per grid row, the nodes [nodeBegin_, nodeEnd_) some pixel of a span interpolates from;
     // the warp is evaluated only there (the others stay 0 and are never sampled with)
     std::vector<int> nodeBegin_, nodeEnd_;
