@@ -21,7 +21,9 @@ option(ROSTO_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
 # the compiler there is no SSE2 either: how the product builds and runs on a CPU without it.
 option(ROSTO_SIMD "Build the renderer's SIMD paths" ON)
 if(NOT ROSTO_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  add_compile_options(-mno-sse2)
+  # x87 arithmetic keeps 80 bits until a value is stored; -ffloat-store rounds every named
+  # value to double as SSE2 does, so the vectorised and the pointwise warp give the same bits.
+  add_compile_options(-mno-sse2 -ffloat-store)
 endif()
 
 # One interface target carries the project's warning policy so every library gets the same flags.

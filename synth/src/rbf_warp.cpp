@@ -209,7 +209,8 @@ Point2 RbfWarpSet::at(size_t k, Point2 p) const {
     for (size_t j = 0; j < centres_.size(); ++j) {
         const double dx = p.x - centres_[j].x;
         const double dy = p.y - centres_[j].y;
-        const double phi = std::sqrt(dx * dx + dy * dy + radiusSquared_[j]);
+        const double dyy = dy * dy;  // as evaluateRow rounds it
+        const double phi = std::sqrt(dx * dx + dyy + radiusSquared_[j]);
         x += w.alpha[j] * phi;
         y += w.beta[j] * phi;
     }
