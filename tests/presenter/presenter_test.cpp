@@ -6,12 +6,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "rosto/core/error.hpp"
 #include "rosto/synth/image_base.hpp"
+#include "rosto/synth/renderer.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::presenter {
@@ -45,6 +47,12 @@ const fs::path& generated() {
 
 const Posture& postureOf(const std::string& viseme) {
     return postures()[*tables().findViseme(viseme)];
+}
+
+size_t indexOf(const synth::ImageBase& base, const std::string& anchor) {
+    const auto at = std::find(base.anchorNames.begin(), base.anchorNames.end(), anchor);
+    EXPECT_NE(at, base.anchorNames.end()) << "no anchor " << anchor;
+    return at == base.anchorNames.end() ? 0 : static_cast<size_t>(at - base.anchorNames.begin());
 }
 
 std::string bytesOf(const fs::path& p) {
@@ -257,6 +265,52 @@ TEST(PresenterGeometry, TheLipsAreDrawnWhereTheAnchorsSay) {
         const int inner = y;
         EXPECT_NEAR(outer, m.anchors[0].y, 1.5) << name << ": the upper lip's outer edge";
         EXPECT_NEAR(inner, m.anchors[11].y, 1.5) << name << ": the upper lip's inner edge";
+        // L1-L4 half-way to the corners: the first lip pixel coming down onto the upper lip, or
+        // up onto the lower one, from 12 px outside it (for [f v] the upper teeth cover the
+        // lower lip there: teeth, whitish, count as the mouth's edge too)
+        const auto mouth = [&](const uint8_t* p) {
+            return lip(p) || (p[0] >= 170 && std::abs(p[0] - p[2]) < 30);
+        };
+        for (const auto& [anchor, step] :
+             {std::pair{"L1", 1}, std::pair{"L2", -1}, std::pair{"L3", 1}, std::pair{"L4", -1}}) {
+            const synth::Point2 q = m.anchors[indexOf(base, anchor)];
+            const int column = static_cast<int>(std::lround(q.x));
+            int row = static_cast<int>(std::lround(q.y)) - 12 * step;
+            while (row >= 0 && row < m.image.height && !mouth(m.image.at(column, row))) {
+                row += step;
+            }
+            EXPECT_NEAR(row, q.y, 1.5) << name << ": " << anchor << " on the outer lip contour";
+        }
+    }
+}
+
+// The nose does not move with the mouth: half-way between the rest and the widest [a], the
+// nostrils of the frame are the rest face's, not the two key images' warped apart and dissolved
+// (which drew two pairs, 20 levels off at their edges).
+TEST(Presenter, TheNostrilsStayStillThroughATransition) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    synth::Renderer renderer(base);
+    synth::RgbaImage frame;
+    for (const auto& [from, to] :
+         {std::pair{"#", "a"}, std::pair{"p1", "ɛ"}, std::pair{"u", "i1"}}) {
+        renderer.renderFrame(
+            synth::poseBetween(base, *tables().findViseme(from), *tables().findViseme(to), 0.5),
+            frame);
+        int worst = 0;
+        for (const char* anchor : {"N1", "N2"}) {
+            const synth::Point2 n = base.mouths[0].anchors[indexOf(base, anchor)];
+            const int cx = base.cropX + static_cast<int>(std::lround(n.x));
+            const int cy = base.cropY + static_cast<int>(std::lround(n.y));
+            for (int y = cy - 6; y <= cy + 6; ++y) {
+                for (int x = cx - 10; x <= cx + 10; ++x) {
+                    for (int c = 0; c < 3; ++c) {
+                        worst =
+                            std::max(worst, std::abs(frame.at(x, y)[c] - base.face.at(x, y)[c]));
+                    }
+                }
+            }
+        }
+        EXPECT_LE(worst, 4) << from << " > " << to << ": the nostrils moved";
     }
 }
 

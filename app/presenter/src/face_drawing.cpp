@@ -367,8 +367,9 @@ void drawNose(cairo_t* cr) {
     for (const double side : {-1.0, 1.0}) {
         // the sides of the bridge, in shade on the side away from the light
         softSpot(cr, kCentreX + side * 17, 430, 9, 44, kSkinDeep, side < 0 ? 0.10 : 0.20);
-        softSpot(cr, kCentreX + side * 21, 481, 14, 12, kSkinDeep, 0.22);          // alae
-        softSpot(cr, kCentreX + side * 13, 491, 7.5, 4, {0.28, 0.14, 0.12}, 0.8);  // nostrils
+        softSpot(cr, kCentreX + side * 21, 481, 14, 12, kSkinDeep, 0.22);  // alae
+        const synth::Point2 nostril = kNostrils[side < 0 ? 0 : 1];
+        softSpot(cr, nostril.x, nostril.y, 7.5, 4, {0.28, 0.14, 0.12}, 0.8);
         softSpot(cr, kCentreX + side * 8, 520, 3.5, 13, kSkinShade, 0.10);  // philtrum ridges
         // a hint of the nasolabial fold, no line
         softSpot(cr, kCentreX + side * 58, 528, 7, 30, kSkinDeep, 0.07);
@@ -624,6 +625,11 @@ void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed) {
 synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper) {
     const Lips l = lipsOf(posture);
     return {l.x(u), upper ? l.upperInner(u) : l.lowerInner(u)};
+}
+
+synth::Point2 outerLipPoint(const Posture& posture, double u, bool upper) {
+    const Lips l = lipsOf(posture);
+    return {l.x(u), upper ? l.upperOuter(u) : l.lowerOuter(u)};
 }
 
 double jawOutlineY(double x, double jawDrop) {

@@ -12,6 +12,8 @@ namespace rosto::presenter {
 inline constexpr double kDesignWidth = 600;
 inline constexpr double kDesignHeight = 800;
 inline constexpr double kCentreX = 300;
+// The nostrils' centres, presenter's right then left; the nose does not move with the mouth.
+inline constexpr synth::Point2 kNostrils[2] = {{kCentreX - 13, 491}, {kCentreX + 13, 491}};
 
 // The whole face for `posture`, eyes open or closed.
 void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed);
@@ -19,6 +21,9 @@ void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed);
 // A point of the inner lip contour (upper or lower lip) at u in -1..1 across the mouth (0 the
 // centre), as the mouth is drawn.
 synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper);
+
+// The same on the outer lip contour, the vermilion's edge against the skin.
+synth::Point2 outerLipPoint(const Posture& posture, double u, bool upper);
 
 // y of the (jaw-deformed) face outline at x, on the lower right segment or its mirror.
 double jawOutlineY(double x, double jawDrop);

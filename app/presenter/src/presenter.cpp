@@ -65,9 +65,15 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     // opening's edges in place while it grows or shrinks (on a closed mouth each pair is kept
     // 2 px apart: one place would make the warp singular). Measured with --fidelity: the centre
     // pair gained 0.27 dB, the side pairs 1.22 dB more; pairs at 0.8 of the way nothing.
-    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4",
-                        "J5", "J6", "I1", "I2", "I3", "I4", "I5", "I6", "C1",
-                        "C2", "C3", "E1", "E2", "E3", "E4", "E5", "E6"};
+    // L1-L4 on the outer lip contour half-way to each corner (L1 upper, L2 lower on the image's
+    // left; L3, L4 on its right) put the vermilion's edge of both key images on one line, where
+    // P1-P4 alone left two upper-lip and two lower-lip outlines half-way through a transition
+    // (the figure did not move: 35.66 dB with them, 35.67 without).
+    // N1, N2 fixed on the nostrils, which the nose keeps still: without them the warps of the two
+    // key images moved them apart and a transition showed two pairs of nostrils (+0.05 dB).
+    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4", "J5", "J6",
+                        "I1", "I2", "I3", "I4", "I5", "I6", "L1", "L2", "L3", "L4", "C1",
+                        "C2", "C3", "N1", "N2", "E1", "E2", "E3", "E4", "E5", "E6"};
     base.cropX = size.cropX();
     base.cropY = size.cropY();
     base.face = render(postures[tables.restViseme()], false, size);
@@ -110,9 +116,18 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
         for (const double u : {-0.5, 0.5}) {
             addInnerPair(innerLipPoint(p, u, true), innerLipPoint(p, u, false));
         }
+        for (const double u : {-0.5, 0.5}) {
+            for (const bool upper : {true, false}) {
+                const synth::Point2 q = outerLipPoint(p, u, upper);
+                m.anchors.push_back(at(q.x, q.y));
+            }
+        }
         for (const synth::Point2 c :
              {synth::Point2{250, 684}, synth::Point2{300, 690}, synth::Point2{350, 684}}) {
             m.anchors.push_back(at(c.x, c.y));
+        }
+        for (const synth::Point2 n : kNostrils) {
+            m.anchors.push_back(at(n.x, n.y));
         }
         const double w = size.cropWidth() - 1;
         const double h = size.cropHeight() - 1;
