@@ -284,6 +284,27 @@ TEST(PresenterGeometry, TheLipsAreDrawnWhereTheAnchorsSay) {
     }
 }
 
+// The collar stays where it is while the chin comes down to within 8 px of it: C1, C3 and C4-C9
+// are on its top edge (C2 inside it, at the centre), the first collar-white pixel coming down
+// from the skin above, in every key image.
+TEST(PresenterGeometry, TheCollarAnchorsAreOnItsTopEdge) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    const auto collar = [](const uint8_t* p) { return p[0] >= 200 && p[2] >= 200; };
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(base.mouths.size()); ++v) {
+        const auto& name = tables().visemes()[static_cast<size_t>(v)].name;
+        const synth::MouthImage& m = base.mouths[v];
+        for (const char* anchor : {"C1", "C3", "C4", "C5", "C6", "C7", "C8", "C9"}) {
+            const synth::Point2 q = m.anchors[indexOf(base, anchor)];
+            const int column = static_cast<int>(std::lround(q.x));
+            int row = static_cast<int>(std::lround(q.y)) - 10;
+            while (row < m.image.height && !collar(m.image.at(column, row))) {
+                ++row;
+            }
+            EXPECT_NEAR(row, q.y, 1.5) << name << ": " << anchor << " on the collar's edge";
+        }
+    }
+}
+
 // The nose does not move with the mouth: half-way between the rest and the widest [a], the
 // nostrils of the frame are the rest face's, not the two key images' warped apart and dissolved
 // (which drew two pairs, 20 levels off at their edges).

@@ -58,9 +58,10 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     // Ana is a woman: eSpeak NG's female3 variant of pt-br, median F0 about 206 Hz (the default
     // voice is about 100 Hz), in the usual female range of 165-255 Hz.
     base.voice = {"f3", -1};
-    // P1-P5 of the method; J1-J6 on the jaw outline, which moves with the jaw; C1-C3 fixed on the
-    // collar's top edge and E1-E6 on the crop's border, so that the warp leaves the collar and the
-    // edges where they are (a collar dragged along by the chin shows twice once dissolved).
+    // P1-P5 of the method; J1-J6 on the jaw outline, which moves with the jaw; C1-C9 fixed on the
+    // collar's top edge (C2 just inside it) and E1-E6 on the crop's border, so that the warp
+    // leaves the collar and the edges where they are (a collar dragged along by the chin shows
+    // twice once dissolved; C4-C9 between C1-C3, where the edge still sagged, gained 0.18 dB).
     // I1-I6 on the inner lip contour, at the centre and half-way to each corner, keep the
     // opening's edges in place while it grows or shrinks (on a closed mouth each pair is kept
     // 2 px apart: one place would make the warp singular). Measured with --fidelity: the centre
@@ -71,9 +72,10 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     // (the figure did not move: 35.66 dB with them, 35.67 without).
     // N1, N2 fixed on the nostrils, which the nose keeps still: without them the warps of the two
     // key images moved them apart and a transition showed two pairs of nostrils (+0.05 dB).
-    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4", "J5", "J6",
-                        "I1", "I2", "I3", "I4", "I5", "I6", "L1", "L2", "L3", "L4", "C1",
-                        "C2", "C3", "N1", "N2", "E1", "E2", "E3", "E4", "E5", "E6"};
+    base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4", "J5",
+                        "J6", "I1", "I2", "I3", "I4", "I5", "I6", "L1", "L2", "L3",
+                        "L4", "C1", "C2", "C3", "C4", "C5", "C6", "C7", "C8", "C9",
+                        "N1", "N2", "E1", "E2", "E3", "E4", "E5", "E6"};
     base.cropX = size.cropX();
     base.cropY = size.cropY();
     base.face = render(postures[tables.restViseme()], false, size);
@@ -125,6 +127,9 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
         for (const synth::Point2 c :
              {synth::Point2{250, 684}, synth::Point2{300, 690}, synth::Point2{350, 684}}) {
             m.anchors.push_back(at(c.x, c.y));
+        }
+        for (const double x : {262.0, 275.0, 287.0, 312.0, 325.0, 337.0}) {
+            m.anchors.push_back(at(x, 684));
         }
         for (const synth::Point2 n : kNostrils) {
             m.anchors.push_back(at(n.x, n.y));
