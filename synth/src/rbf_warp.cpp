@@ -10,8 +10,8 @@ namespace rosto::synth {
 
 namespace {
 
-// Squared, as the kernel uses it: std::hypot's care for overflow cost a fifth of a 60-anchor
-// frame, and anchors are pixel coordinates.
+// Squared, as the kernel uses it: std::hypot's care for overflow took 8 % of a 60-anchor frame,
+// and anchors are pixel coordinates.
 double squaredDistance(Point2 a, Point2 b) {
     const double dx = a.x - b.x;
     const double dy = a.y - b.y;

@@ -111,7 +111,8 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
             }
         }
         // Whole cells: the vector paths then never fall back to one pixel at a time at the ends
-        // (a fifth of the work). The extra pixels have α = 0: they change no frame.
+        // (7 % of a mouth frame's time went there). The extra pixels have α = 0: they change no
+        // frame.
         spanBegin_[y] = std::min(first, last) / kGridStep * kGridStep;
         spanEnd_[y] = std::min(w, (last + kGridStep - 1) / kGridStep * kGridStep);
     }
