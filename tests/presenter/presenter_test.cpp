@@ -253,8 +253,10 @@ TEST(PresenterGeometry, TheLipsAreDrawnWhereTheAnchorsSay) {
     for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(base.mouths.size()); ++v) {
         const auto& name = tables().visemes()[static_cast<size_t>(v)].name;
         const synth::MouthImage& m = base.mouths[v];
-        const int x = static_cast<int>(std::lround(m.anchors[0].x));
-        int y = static_cast<int>(m.anchors[0].y) - 12;
+        const synth::Point2 p1 = m.anchors[indexOf(base, "P1")];
+        const synth::Point2 i1 = m.anchors[indexOf(base, "I1")];
+        const int x = static_cast<int>(std::lround(p1.x));
+        int y = static_cast<int>(p1.y) - 12;
         while (y < m.image.height && !lip(m.image.at(x, y))) {
             ++y;
         }
@@ -263,8 +265,8 @@ TEST(PresenterGeometry, TheLipsAreDrawnWhereTheAnchorsSay) {
             ++y;
         }
         const int inner = y;
-        EXPECT_NEAR(outer, m.anchors[0].y, 1.5) << name << ": the upper lip's outer edge";
-        EXPECT_NEAR(inner, m.anchors[11].y, 1.5) << name << ": the upper lip's inner edge";
+        EXPECT_NEAR(outer, p1.y, 1.5) << name << ": the upper lip's outer edge";
+        EXPECT_NEAR(inner, i1.y, 1.5) << name << ": the upper lip's inner edge";
         // L1-L4 half-way to the corners: the first lip pixel coming down onto the upper lip, or
         // up onto the lower one, from 12 px outside it (for [f v] the upper teeth cover the
         // lower lip there: teeth, whitish, count as the mouth's edge too)

@@ -165,8 +165,8 @@ void drawBody(cairo_t* cr) {
     cairo_move_to(cr, 238, 698);
     cairo_curve_to(cr, 262, 708, 282, 736, 300, 776);
     cairo_curve_to(cr, 318, 736, 338, 708, 362, 698);
-    cairo_line_to(cr, 350, 684);
-    cairo_line_to(cr, 250, 684);
+    cairo_line_to(cr, kCentreX + kCollarHalfWidth, kCollarTopY);
+    cairo_line_to(cr, kCentreX - kCollarHalfWidth, kCollarTopY);
     cairo_close_path(cr);
     fillLinear(cr, 240, 680, 360, 760, {{0, {0.97, 0.97, 0.98}, 1}, {1, {0.80, 0.82, 0.86}, 1}});
     cairo_new_path(cr);

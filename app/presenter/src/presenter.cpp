@@ -124,12 +124,13 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
                 m.anchors.push_back(at(q.x, q.y));
             }
         }
-        for (const synth::Point2 c :
-             {synth::Point2{250, 684}, synth::Point2{300, 690}, synth::Point2{350, 684}}) {
+        for (const synth::Point2 c : {synth::Point2{kCentreX - kCollarHalfWidth, kCollarTopY},
+                                      synth::Point2{kCentreX, kCollarTopY + 6},
+                                      synth::Point2{kCentreX + kCollarHalfWidth, kCollarTopY}}) {
             m.anchors.push_back(at(c.x, c.y));
         }
-        for (const double x : {262.0, 275.0, 287.0, 312.0, 325.0, 337.0}) {
-            m.anchors.push_back(at(x, 684));
+        for (const double dx : {-38.0, -25.0, -13.0, 12.0, 25.0, 37.0}) {  // as measured
+            m.anchors.push_back(at(kCentreX + dx, kCollarTopY));
         }
         for (const synth::Point2 n : kNostrils) {
             m.anchors.push_back(at(n.x, n.y));
