@@ -21,10 +21,13 @@ double squaredDistance(Point2 a, Point2 b) {
 // Solves M X = R for the columns of R by Gaussian elimination with partial pivoting, in place.
 // M is n×n and R n×k, both row-major. Partial pivoting keeps the multiquadric system (symmetric,
 // indefinite because of the side conditions) stable at the 30-60 anchors a base may carry.
-bool solve(std::vector<double>& m, std::vector<double>& r, size_t n, size_t k) {
+// Instantiated once per instruction set below: the row updates vectorise element by element (no
+// fused multiply-add), so every path gives the same bits.
+[[gnu::always_inline]] inline bool solveBody(double* __restrict m, double* __restrict r, size_t n,
+                                             size_t k) {
     double scale = 0;
-    for (const double x : m) {
-        scale = std::max(scale, std::abs(x));
+    for (size_t i = 0; i < n * n; ++i) {
+        scale = std::max(scale, std::abs(m[i]));
     }
     const double tiny = scale * 1e-12;
     for (size_t col = 0; col < n; ++col) {
@@ -38,16 +41,12 @@ bool solve(std::vector<double>& m, std::vector<double>& r, size_t n, size_t k) {
             return false;
         }
         if (pivot != col) {
-            std::swap_ranges(m.begin() + static_cast<long>(pivot * n),
-                             m.begin() + static_cast<long>(pivot * n + n),
-                             m.begin() + static_cast<long>(col * n));
-            std::swap_ranges(r.begin() + static_cast<long>(pivot * k),
-                             r.begin() + static_cast<long>(pivot * k + k),
-                             r.begin() + static_cast<long>(col * k));
+            std::swap_ranges(m + pivot * n, m + pivot * n + n, m + col * n);
+            std::swap_ranges(r + pivot * k, r + pivot * k + k, r + col * k);
         }
-        const double* pivotRow = &m[col * n];
+        const double* pivotRow = m + col * n;
         for (size_t row = col + 1; row < n; ++row) {
-            double* target = &m[row * n];
+            double* target = m + row * n;
             const double f = target[col] / pivotRow[col];
             if (f == 0) {
                 continue;
@@ -70,6 +69,27 @@ bool solve(std::vector<double>& m, std::vector<double>& r, size_t n, size_t k) {
         }
     }
     return true;
+}
+
+bool solvePortable(double* m, double* r, size_t n, size_t k) {
+    return solveBody(m, r, n, k);
+}
+
+#if defined(ROSTO_X86_SIMD)
+// The elimination is 8.6 % of a 60-anchor frame on the SSE2 path (perf).
+[[gnu::target("avx2")]] bool solveAvx2(double* m, double* r, size_t n, size_t k) {
+    return solveBody(m, r, n, k);
+}
+#endif
+
+bool solve(std::vector<double>& m, std::vector<double>& r, size_t n, size_t k, Simd simd) {
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        return solveAvx2(m.data(), r.data(), n, k);
+    }
+#endif
+    (void)simd;
+    return solvePortable(m.data(), r.data(), n, k);
 }
 
 struct RowJob {
@@ -130,7 +150,7 @@ std::pair<Point2, Point2> keptApart(Point2 upper, Point2 lower, double minGap) {
 
 std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
                                           const std::vector<const std::vector<Point2>*>& targets,
-                                          double smoothing) {
+                                          double smoothing, Simd simd) {
     const size_t n = from.size();
     if (n < 3 || targets.empty() || !(smoothing >= 0) || !std::isfinite(smoothing)) {
         return std::nullopt;
@@ -177,7 +197,7 @@ std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
             r[i * k + 2 * t + 1] = (*targets[t])[i].y;
         }
     }
-    if (!solve(m, r, size, k)) {
+    if (!solve(m, r, size, k, simd)) {
         return std::nullopt;
     }
     set.coefficients_.resize(targets.size());

@@ -143,7 +143,7 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
         targets.push_back(image1);
         maps[targets.size() - 1] = &map1_;
     }
-    const auto warps = RbfWarpSet::fit(frameAnchors, targets);
+    const auto warps = RbfWarpSet::fit(frameAnchors, targets, 0, simd_);
     for (int gy = 0; gy < gridH_; ++gy) {
         const int begin = nodeBegin_[gy];
         const int end = nodeEnd_[gy];

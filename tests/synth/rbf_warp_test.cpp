@@ -145,6 +145,43 @@ TEST(RbfWarpSet, EvaluateRowGivesWhatAtGivesOnEveryPath) {
     }
 }
 
+// The elimination is vectorised per instruction set; the warp must not depend on which.
+TEST(RbfWarpSet, FitGivesTheSameWarpOnEveryPath) {
+    // sixty anchors, as many as a detailed base carries, on a wobbly ring and its inside
+    std::vector<Point2> from;
+    std::vector<Point2> to;
+    for (int i = 0; i < 60; ++i) {
+        const double t = i * 0.61;
+        const double radius = 40 + 25 * std::sin(i * 1.7) + (i % 3) * 9;
+        from.push_back({130 + radius * std::cos(t), 120 + radius * std::sin(t)});
+        to.push_back(
+            {from.back().x + 3 * std::sin(i * 0.9), from.back().y + 5 * std::cos(i * 1.3)});
+    }
+    const auto scalar = RbfWarpSet::fit(from, {&to, &from}, 0, Simd::Scalar);
+    ASSERT_TRUE(scalar.has_value());
+    int compared = 0;
+    for (const Simd simd : {Simd::Sse2, Simd::Avx2}) {
+        if (!simdSupported(simd)) {
+            continue;
+        }
+        const auto other = RbfWarpSet::fit(from, {&to, &from}, 0, simd);
+        ASSERT_TRUE(other.has_value()) << simdName(simd);
+        for (int y = 0; y <= 260; y += 13) {
+            for (int x = 0; x <= 260; x += 13) {
+                const Point2 p{static_cast<double>(x), static_cast<double>(y)};
+                for (size_t k = 0; k < 2; ++k) {
+                    EXPECT_EQ(other->at(k, p).x, scalar->at(k, p).x) << simdName(simd);
+                    EXPECT_EQ(other->at(k, p).y, scalar->at(k, p).y) << simdName(simd);
+                }
+            }
+        }
+        ++compared;
+    }
+    if (compared == 0) {
+        GTEST_SKIP() << "only the scalar path is built here: nothing to compare it with";
+    }
+}
+
 TEST(RbfWarp, RejectsDegenerateAnchors) {
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {0, 0}, {5, 5}}, {{0, 0}, {1, 1}, {5, 5}}).has_value());
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}})

@@ -25,9 +25,12 @@ class RbfWarpSet {
     // With `smoothing` λ > 0 (pixels) it is added to the diagonal of the radial block: the warp
     // no longer passes exactly through noisy points (detected landmarks) but bends less; as λ
     // grows it tends to the least-squares affine map. 0 interpolates exactly (the morph).
+    //
+    // `simd` (which must be supported) vectorises the elimination; every path gives the same
+    // coefficients, bit for bit.
     static std::optional<RbfWarpSet> fit(const std::vector<Point2>& from,
                                          const std::vector<const std::vector<Point2>*>& targets,
-                                         double smoothing = 0);
+                                         double smoothing = 0, Simd simd = bestSimd());
 
     size_t size() const { return coefficients_.size(); }
 
