@@ -142,7 +142,7 @@ TEST_F(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
     writeBuild(result, tables, dir.path() / "luciano", false);
     const synth::ImageBase base = synth::loadImageBase(dir.path() / "luciano", tables);
     EXPECT_EQ(base.consent, options().consent);
-    EXPECT_EQ(base.anchorNames.size(), 29u);
+    EXPECT_EQ(base.anchorNames.size(), 32u);  // with N1-N3: this crop reaches the nose
     // The inner lip anchors, detected by dlib: in every key image between the outer lips, and
     // each upper and lower pair at least 2 px apart (where the lips meet they coincide, and the
     // warp would be singular).
@@ -485,6 +485,65 @@ TEST(BuildBaseOptions, RefusesWithoutConsent) {
         EXPECT_THAT(e.what(), HasSubstr("--consent: required"));
         EXPECT_THAT(e.what(), HasSubstr("LGPD"));
     }
+}
+
+// The nose does not move with the mouth: half-way through every transition it is where the base
+// face has it. Without anchors on it the two key images' warps carried it apart (7.4 px from <i1>
+// to <u>), and the mask's fading band, which reaches it, showed two noses.
+TEST_F(BuildBase, TheNoseStaysStillThroughEveryTransition) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
+    const BuildResult result =
+        buildBase(readSession(photos, tables), options(), detector(), tables);
+    ASSERT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
+    const synth::ImageBase& base = result.base;
+    EXPECT_NE(std::find(base.anchorNames.begin(), base.anchorNames.end(), "N1"),
+              base.anchorNames.end())
+        << "the crop reaches the nose: it should be anchored";
+    // the nose's base where dlib finds it on the base face (iBUG 32, 34, 36)
+    const auto faces = detector().detect(base.face);
+    ASSERT_EQ(faces.size(), 1u);
+    const std::vector<synth::Point2> nose = {faces[0].points[31], faces[0].points[33],
+                                             faces[0].points[35]};
+    synth::Renderer renderer(base);
+    const auto n = static_cast<synth::VisemeId>(base.mouths.size());
+    std::vector<synth::RgbaImage> held(static_cast<size_t>(n));
+    for (synth::VisemeId v = 0; v < n; ++v) {
+        renderer.renderFrame({v, v, 0, base.mouths[static_cast<size_t>(v)].anchors},
+                             held[static_cast<size_t>(v)]);
+    }
+    synth::RgbaImage frame;
+    int worst = 0;
+    std::string worstPair;
+    for (synth::VisemeId a = 0; a < n; ++a) {
+        for (synth::VisemeId b = 0; b < n; ++b) {
+            if (a == b) {
+                continue;
+            }
+            renderer.renderFrame(synth::poseBetween(base, a, b, 0.5), frame);
+            // a box about the nose's base, each pixel against the base face
+            for (const synth::Point2 p : nose) {
+                for (int dy = -4; dy <= 4; ++dy) {
+                    for (int dx = -4; dx <= 4; ++dx) {
+                        const int x = static_cast<int>(p.x) + dx;
+                        const int y = static_cast<int>(p.y) + dy;
+                        for (int c = 0; c < 3; ++c) {
+                            // half-way, the two key images' noses dissolved where they are
+                            const int mean = (held[static_cast<size_t>(a)].at(x, y)[c] +
+                                              held[static_cast<size_t>(b)].at(x, y)[c] + 1) /
+                                             2;
+                            const int d = std::abs(frame.at(x, y)[c] - mean);
+                            if (d > worst) {
+                                worst = d;
+                                worstPair = tables.visemes()[static_cast<size_t>(a)].name + " > " +
+                                            tables.visemes()[static_cast<size_t>(b)].name;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_LE(worst, 8) << worstPair;  // 34 at <f1> > <a> without the nose's anchors
 }
 
 }  // namespace

@@ -569,6 +569,22 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     built.consent = report.consent;
     built.voice = options.voice;
     built.anchorNames = geometry::anchorNames();
+    // N1-N3 fixed on the nose's base, in every key image where the base face has it (registration
+    // put every photo's nose there), when the crop reaches it: the mask's fading band often does,
+    // and without them the two key images' warps carried the nose apart half-way through a
+    // transition (7.4 px from <i1> to <u> on the test portrait): two noses, faintly.
+    std::vector<Point2> nose;
+    for (const Point2 p : geometry::noseAnchors(baseFace)) {
+        nose.push_back({p.x - crop.x, p.y - crop.y});
+    }
+    if (!std::all_of(nose.begin(), nose.end(), [&](Point2 p) {
+            return p.x >= 1 && p.y >= 1 && p.x <= crop.w - 2 && p.y <= crop.h - 2;
+        })) {
+        nose.clear();
+    } else {
+        const auto names = geometry::noseAnchorNames();
+        built.anchorNames.insert(built.anchorNames.end(), names.begin(), names.end());
+    }
     built.cropX = crop.x;
     built.cropY = crop.y;
     built.mask = synth::buildMask(crop.w, crop.h, toCrop(inner), toCrop(outer));
@@ -599,6 +615,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         for (const Point2 p : geometry::borderAnchors(crop.w, crop.h)) {
             m.anchors.push_back(p);
         }
+        m.anchors.insert(m.anchors.end(), nose.begin(), nose.end());
         built.mouths.push_back(std::move(m));
     }
     if (eyes.ok) {

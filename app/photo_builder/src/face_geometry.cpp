@@ -77,6 +77,14 @@ std::vector<std::string> anchorNames() {
             "I4", "I5", "I6", "E1", "E2", "E3", "E4", "E5", "E6"};
 }
 
+std::vector<Point2> noseAnchors(const Landmarks& f) {
+    return {f[31], f[33], f[35]};
+}
+
+std::vector<std::string> noseAnchorNames() {
+    return {"N1", "N2", "N3"};
+}
+
 std::vector<Point2> borderAnchors(int cropWidth, int cropHeight) {
     const double w = cropWidth - 1;
     const double h = cropHeight - 1;

@@ -21,6 +21,11 @@ std::vector<synth::Point2> mouthAnchors(const Landmarks& face);
 std::vector<std::string> anchorNames();
 std::vector<synth::Point2> borderAnchors(int cropWidth, int cropHeight);
 
+// N1-N3: the nose's base (iBUG 32, 34, 36: the wings and where the columella meets the lip),
+// which the mouth does not move; the builder fixes them where the base face has them.
+std::vector<synth::Point2> noseAnchors(const Landmarks& face);
+std::vector<std::string> noseAnchorNames();
+
 // The points the mask must cover: the outer lips and the lower jaw line (iBUG 5-13, 49-60).
 std::vector<synth::Point2> mouthAndChin(const Landmarks& face);
 
