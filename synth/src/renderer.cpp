@@ -46,7 +46,9 @@ Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s) {
     // The dissolve follows the motion. Measured with make-presenter --fidelity: mean PSNR 34.23
     // dB so; 34.43 with the ease applied once more (sharper), 33.15 switching at half-way. The
     // sharper curve's 0.2 dB cost smoothness: the largest change between two frames grew by a
-    // fifth (SyncLoop.BargeInSilencesAndTheMouthMorphsToRest), so it is not used.
+    // fifth (SyncLoop.BargeInSilencesAndTheMouthMorphsToRest), so it is not used. Sharper only
+    // inside the mouth's opening (38 anchors, every tenth pair): 35.46 → 35.76 dB, but that needs
+    // an opening mask per key image and a dissolve weight per pixel; not done yet.
     pose.blend = from == to ? 0 : h;
     const auto& a0 = base.mouths[from].anchors;
     const auto& a1 = base.mouths[to].anchors;
