@@ -42,6 +42,17 @@ inline uint16_t dissolve(uint32_t under, uint32_t sample, uint32_t blend) {
     return static_cast<uint16_t>((under * (256 - blend) + sample * blend + 128) >> 8);
 }
 
+// The dissolve's weight at one pixel (Dissolve in pixel_kernels.hpp): sharper inside the opening.
+inline uint32_t pixelBlend(uint32_t underA, uint32_t sampleA, const Dissolve& over) {
+    if (underA + sampleA == 2 * 65280) {
+        return over.blend;  // both outside any opening (A ≤ 65280): what the formula gives, sooner
+    }
+    const uint32_t o =
+        ((65280 - underA) * (256 - over.blend) + (65280 - sampleA) * over.blend + 128) >> 8;
+    return static_cast<uint32_t>(static_cast<int32_t>(over.blend) +
+                                 ((over.sharpen * static_cast<int32_t>(o >> 8) + 128) >> 8));
+}
+
 // Pixels [begin, end) one at a time; they all lie in cells whose nodes are given.
 template <bool UseSse2>
 void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY, int begin, int end,
@@ -63,8 +74,9 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
             }
             uint16_t sample[4];
             samplePixel<UseSse2>(s, sx11, sy11, sample);
+            const uint32_t blend = pixelBlend(over.under[at + 3], sample[3], over);
             for (size_t c = 0; c < 4; ++c) {
-                out[at + c] = dissolve(over.under[at + c], sample[c], over.blend);
+                out[at + c] = dissolve(over.under[at + c], sample[c], blend);
             }
         }
     }
@@ -123,6 +135,58 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     const __m256i high = _mm256_srli_epi32(
         _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpackhi_epi16(u, v), weights), offset), 8);
     return _mm256_packus_epi32(low, high);  // both within 128-bit lanes: the order is kept
+}
+
+// dissolveAvx2 with each pixel's own weight (pixelBlend): four pixels, their A in the top 16 bits
+// of each 64-bit lane.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i dissolvePerPixelAvx2(
+    const uint16_t* under, __m256i sample, const Dissolve& over) {
+    const __m256i u = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(under));
+    const __m256i full = _mm256_set1_epi64x(65280);
+    // 65280 − A in the low 32 bits of each 64-bit lane, 0 in the high ones
+    const __m256i o0 = _mm256_sub_epi64(full, _mm256_srli_epi64(u, 48));
+    const __m256i o1 = _mm256_sub_epi64(full, _mm256_srli_epi64(sample, 48));
+    const __m256i o = _mm256_srli_epi32(
+        _mm256_add_epi32(
+            _mm256_add_epi32(
+                _mm256_mullo_epi32(o0, _mm256_set1_epi32(static_cast<int>(256 - over.blend))),
+                _mm256_mullo_epi32(o1, _mm256_set1_epi32(static_cast<int>(over.blend)))),
+            _mm256_set1_epi32(128)),
+        8);
+    const __m256i t = _mm256_add_epi32(
+        _mm256_set1_epi32(static_cast<int>(over.blend)),
+        _mm256_srai_epi32(_mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(o, 8),
+                                                              _mm256_set1_epi32(over.sharpen)),
+                                           _mm256_set1_epi32(128)),
+                          8));
+    // [256 − t, t] as 16-bit pairs; dword 0 of each 128-bit lane is its first pixel's, dword 2
+    // its second's: unpacklo takes the first pixel's channels, unpackhi the second's
+    const __m256i w =
+        _mm256_or_si256(_mm256_sub_epi32(_mm256_set1_epi32(256), t), _mm256_slli_epi32(t, 16));
+    const __m256i bias = _mm256_set1_epi16(-32768);
+    const __m256i ub = _mm256_xor_si256(u, bias);
+    const __m256i sb = _mm256_xor_si256(sample, bias);
+    const __m256i offset = _mm256_set1_epi32(32768 * 256 + 128);
+    const __m256i low = _mm256_srli_epi32(
+        _mm256_add_epi32(
+            _mm256_madd_epi16(_mm256_unpacklo_epi16(ub, sb), _mm256_shuffle_epi32(w, 0x00)),
+            offset),
+        8);
+    const __m256i high = _mm256_srli_epi32(
+        _mm256_add_epi32(
+            _mm256_madd_epi16(_mm256_unpackhi_epi16(ub, sb), _mm256_shuffle_epi32(w, 0xAA)),
+            offset),
+        8);
+    return _mm256_packus_epi32(low, high);
+}
+
+// Whether all eight pixels at `a` and `b` (four each) are opaque: outside every opening.
+[[gnu::target("avx2"), gnu::always_inline]] inline bool opaqueAvx2(__m256i a, __m256i b) {
+    const __m256i full = _mm256_set1_epi16(static_cast<int16_t>(65280));
+    const int mask = _mm256_movemask_epi8(
+        _mm256_and_si256(_mm256_cmpeq_epi16(a, full), _mm256_cmpeq_epi16(b, full)));
+    constexpr auto kAlphaBytes = static_cast<int>(0xC0C0C0C0u);
+    return (mask & kAlphaBytes) == kAlphaBytes;
 }
 
 // Eight pixels at once, one whole cell: the tap pairs read, then the same pmaddwd arithmetic as
@@ -192,8 +256,17 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
         __m256i first = _mm256_permute2x128_si256(low, high, 0x20);
         __m256i second = _mm256_permute2x128_si256(low, high, 0x31);
         if (over.under != nullptr) {
-            first = dissolveAvx2(over.under + at, first, weights);
-            second = dissolveAvx2(over.under + at + 16, second, weights);
+            const uint16_t* under = over.under + at;
+            if (over.sharpen == 0 ||
+                (opaqueAvx2(first, second) &&
+                 opaqueAvx2(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(under)),
+                            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(under + 16))))) {
+                first = dissolveAvx2(under, first, weights);
+                second = dissolveAvx2(under + 16, second, weights);
+            } else {
+                first = dissolvePerPixelAvx2(under, first, over);
+                second = dissolvePerPixelAvx2(under + 16, second, over);
+            }
         }
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + at), first);
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + at + 16), second);

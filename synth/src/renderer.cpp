@@ -46,9 +46,8 @@ Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s) {
     // The dissolve follows the motion. Measured with make-presenter --fidelity: mean PSNR 34.23
     // dB so; 34.43 with the ease applied once more (sharper), 33.15 switching at half-way. The
     // sharper curve's 0.2 dB cost smoothness: the largest change between two frames grew by a
-    // fifth (SyncLoop.BargeInSilencesAndTheMouthMorphsToRest), so it is not used. Sharper only
-    // inside the mouth's opening (38 anchors, every tenth pair): 35.46 → 35.76 dB, but that needs
-    // an opening mask per key image and a dissolve weight per pixel; not done yet.
+    // fifth (SyncLoop.BargeInSilencesAndTheMouthMorphsToRest), so it is not used. The renderer
+    // sharpens it inside the mouth's opening only (renderMouthRows).
     pose.blend = from == to ? 0 : h;
     const auto& a0 = base.mouths[from].anchors;
     const auto& a1 = base.mouths[to].anchors;
@@ -176,7 +175,7 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
 }
 
 void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source,
-                       uint16_t* out, const uint16_t* under, uint32_t blend) {
+                       uint16_t* out, const uint16_t* under, uint32_t blend, int32_t sharpen) {
     static_assert(kGridStep == detail::kWarpCell);
     constexpr int kShift = detail::kWarpCellShift;
     const int gy = y >> kShift;
@@ -194,7 +193,7 @@ void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& 
         rowY_[gx] = (map[top + i + 1] * (kGridStep - fy) + map[bottom + i + 1] * fy) >> kShift;
     }
     detail::warpRow(simd_, {source.pixels.data(), source.width, source.height}, rowX_.data(),
-                    rowY_.data(), spanBegin_[y], spanEnd_[y], out, {under, blend});
+                    rowY_.data(), spanBegin_[y], spanEnd_[y], out, {under, blend, sharpen});
 }
 
 void Renderer::renderMouthRows(const Pose& pose) {
@@ -211,6 +210,13 @@ void Renderer::renderMouthRows(const Pose& pose) {
         pose.blend > 0 ? static_cast<uint32_t>(std::lround(std::min(pose.blend, 1.0) * 256)) : 0;
     const bool useFrom = blend < 256;
     const bool useTo = blend > 0;
+    // Inside the mouth's opening (where a key image's alpha marks it) the dissolve follows the
+    // ease once more: the inside of the mouth switches faster than the skin.
+    const int32_t sharpen =
+        useFrom && useTo
+            ? static_cast<int32_t>(std::lround(hermiteEase(std::min(pose.blend, 1.0)) * 256)) -
+                  static_cast<int32_t>(blend)
+            : 0;
     const synth::RgbaImage& image0 = base_.mouths[pose.from].image;
     // A held pose is its key image as it is: no warp, no second image.
     if (!useTo && pose.anchors == base_.mouths[pose.from].anchors && image0.width == w &&
@@ -231,12 +237,12 @@ void Renderer::renderMouthRows(const Pose& pose) {
     for (int y = 0; y < h; ++y) {
         uint16_t* row = mouth_.data() + static_cast<size_t>(y) * w * 4;
         if (useFrom) {
-            warpRow(y, map0_, image0, useTo ? sample0_.data() : row, nullptr, 256);
+            warpRow(y, map0_, image0, useTo ? sample0_.data() : row, nullptr, 256, 0);
         }
         if (useTo) {
             // dissolved over the first image's samples as it is sampled
             warpRow(y, map1_, base_.mouths[pose.to].image, row, useFrom ? sample0_.data() : nullptr,
-                    blend);
+                    blend, sharpen);
         }
     }
 }

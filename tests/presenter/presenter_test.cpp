@@ -241,6 +241,39 @@ TEST(Presenter, EveryPostureChangesTheFaceOnlyInsideTheMask) {
     }
 }
 
+// Each key image's alpha marks its mouth's opening (0 inside, 255 elsewhere), which the renderer
+// dissolves faster than the skin: down the centre column it is 0 between I1 and I2 — the upper
+// and lower lips' inner edges — and 255 beyond them; a closed mouth has none.
+TEST(Presenter, KeyImagesMarkTheMouthsOpeningInTheirAlpha) {
+    const synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    const auto indexOf = [&](const char* name) {
+        return static_cast<size_t>(
+            std::find(base.anchorNames.begin(), base.anchorNames.end(), name) -
+            base.anchorNames.begin());
+    };
+    const size_t i1 = indexOf("I1");
+    const size_t i2 = indexOf("I2");
+    ASSERT_LT(i2, base.anchorNames.size());
+    int open = 0;
+    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(base.mouths.size()); ++v) {
+        const synth::MouthImage& m = base.mouths[v];
+        const std::string& name = tables().visemes()[static_cast<size_t>(v)].name;
+        const int x = static_cast<int>(std::lround(m.anchors[i1].x));
+        const double upper = m.anchors[i1].y;
+        const double lower = m.anchors[i2].y;
+        for (int y = 0; y < m.image.height; ++y) {
+            const int a = m.image.at(x, y)[3];
+            if (y < upper - 1.5 || y > lower + 1.5 || lower - upper < 2.5) {
+                EXPECT_EQ(a, 255) << name << " at row " << y << ": not in its opening";
+            } else if (y > upper + 1.5 && y < lower - 1.5) {
+                EXPECT_EQ(a, 0) << name << " at row " << y << ": inside its opening";
+            }
+        }
+        open += lower - upper >= 2.5;
+    }
+    EXPECT_GT(open, 25) << "most visemes open the mouth";
+}
+
 // The anchors come from the posture's geometry, the pixels from its drawing: the lips must be
 // drawn where the anchors say. Measured down the mouth's centre column: the first lip-coloured
 // pixel is the upper lip's outer edge (P1), the first not lip-coloured below it the upper lip's

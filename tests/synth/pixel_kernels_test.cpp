@@ -61,13 +61,35 @@ TEST(PixelKernels, WarpRowIsTheSameOnEveryPath) {
         }
         const int begin = static_cast<int>(rng() % static_cast<unsigned>(width));
         const int end = begin + static_cast<int>(rng() % static_cast<unsigned>(width - begin + 1));
+        // every other trial dissolves over samples already there, now and then with a sharper
+        // weight inside the opening; opaque rows (alpha 255 under and in the image) take the
+        // vector paths' shortcut
+        std::vector<uint16_t> under =
+            randomBytes<uint16_t>(rng, static_cast<size_t>(width) * 4, 65280);
+        detail::Dissolve over;
+        if (trial % 2 == 1) {
+            over.under = under.data();
+            over.blend = static_cast<uint32_t>(rng() % 257);
+            if (trial % 4 == 1) {
+                const int low = -static_cast<int>(over.blend);
+                over.sharpen = low + static_cast<int>(rng() % 257);  // blend + sharpen in 0..256
+            }
+            if (trial % 8 == 1) {
+                for (size_t i = 3; i < pixels.size(); i += 4) {
+                    pixels[i] = 255;
+                }
+                for (size_t i = 3; i < under.size(); i += 4) {
+                    under[i] = 65280;
+                }
+            }
+        }
         std::vector<uint16_t> expected(static_cast<size_t>(width) * 4, 7);
         detail::warpRow(Simd::Scalar, {pixels.data(), w, h}, nodeX.data(), nodeY.data(), begin, end,
-                        expected.data());
+                        expected.data(), over);
         for (Simd simd : supportedPaths()) {
             std::vector<uint16_t> got(expected.size(), 7);
             detail::warpRow(simd, {pixels.data(), w, h}, nodeX.data(), nodeY.data(), begin, end,
-                            got.data());
+                            got.data(), over);
             ASSERT_EQ(got, expected) << simdName(simd) << " trial " << trial;
         }
     }
@@ -86,6 +108,14 @@ TEST(PixelKernels, DissolveIsTheWeightedMeanOfTheTwoSamples) {
     EXPECT_EQ(out[2], 65280);
     detail::warpRow(Simd::Scalar, {white, 2, 1}, nodes, nodes, 0, 2, out, {under, 0});
     EXPECT_EQ(out[1], 100 * 256) << "blend 0 keeps what was there";
+    // Inside the opening (the sample's alpha 0, and what is under it too) the weight moves by
+    // `sharpen`; where only the sample is, by the sample's share (blend / 256) of it.
+    const uint8_t open[8] = {255, 255, 255, 0, 255, 255, 255, 0};
+    const uint16_t inside[8] = {0, 0, 0, 0, 0, 0, 0, 65280};
+    detail::warpRow(Simd::Scalar, {open, 2, 1}, nodes, nodes, 0, 2, out, {inside, 64, 40});
+    EXPECT_EQ(out[0], (255 * 256 * 104 + 128) >> 8) << "blend 64 + 40";
+    // pixel 1: o = (0·192 + 65280·64 + 128) >> 8 = 16320, t = 64 + ((40·63 + 128) >> 8) = 74
+    EXPECT_EQ(out[4], (255 * 256 * 74 + 128) >> 8);
 }
 
 TEST(PixelKernels, CompositeAndNarrowingAreTheSameOnEveryPath) {

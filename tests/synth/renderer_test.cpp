@@ -140,6 +140,64 @@ TEST(Renderer, GoldenFramesMatchTheExactReferenceWithin1Lsb) {
     EXPECT_GT(frames, 50);
 }
 
+// Where the key images mark the mouth's opening in their alpha, the inside dissolves by the ease
+// once more (it switches faster than the skin): deep inside, the frame is the exact reference with
+// that weight; away from the opening, the reference with the motion's.
+TEST(Renderer, InsideTheMouthsOpeningTheDissolveFollowsTheEaseOnceMore) {
+    ImageBase base = smoothBase();  // its crop is 64x48
+    const int left = 18, right = 46, top = 14, bottom = 34;
+    for (auto& m : base.mouths) {
+        for (int y = top; y < bottom; ++y) {
+            for (int x = left; x < right; ++x) {
+                m.image.at(x, y)[3] = 0;
+            }
+        }
+    }
+    const VisemeId from = *shippedTables().findViseme("p1");
+    const VisemeId to = *shippedTables().findViseme("a");
+    const Pose pose = poseBetween(base, from, to, 0.3);
+    Pose sharper = pose;
+    sharper.blend = hermiteEase(pose.blend);
+    Renderer renderer(base);
+    RgbaImage frame;
+    renderer.renderFrame(pose, frame);
+    const RgbaImage inside = referenceFrame(base, sharper);
+    const RgbaImage outside = referenceFrame(base, pose);
+    const auto w0 = RbfWarp::fit(pose.anchors, base.mouths[from].anchors);
+    const auto w1 = RbfWarp::fit(pose.anchors, base.mouths[to].anchors);
+    ASSERT_TRUE(w0 && w1);
+    const auto within = [&](Point2 q, double margin) {
+        return q.x >= left + margin && q.x <= right - 1 - margin && q.y >= top + margin &&
+               q.y <= bottom - 1 - margin;
+    };
+    int deep = 0, away = 0, distinct = 0;
+    for (int y = 0; y < base.cropHeight(); ++y) {
+        for (int x = 0; x < base.cropWidth(); ++x) {
+            const Point2 p{static_cast<double>(x), static_cast<double>(y)};
+            const Point2 q0 = (*w0)(p);
+            const Point2 q1 = (*w1)(p);
+            const int fx = base.cropX + x;
+            const int fy = base.cropY + y;
+            for (int c = 0; c < 3; ++c) {
+                if (within(q0, 1.5) && within(q1, 1.5)) {
+                    EXPECT_LE(std::abs(frame.at(fx, fy)[c] - inside.at(fx, fy)[c]), 1)
+                        << x << "," << y;
+                    deep += c == 0;
+                    distinct +=
+                        c == 0 && std::abs(inside.at(fx, fy)[c] - outside.at(fx, fy)[c]) > 2;
+                } else if (!within(q0, -2) && !within(q1, -2)) {
+                    EXPECT_LE(std::abs(frame.at(fx, fy)[c] - outside.at(fx, fy)[c]), 1)
+                        << x << "," << y;
+                    away += c == 0;
+                }
+            }
+        }
+    }
+    EXPECT_GT(deep, 100);
+    EXPECT_GT(away, 500);
+    EXPECT_GT(distinct, 20) << "the two weights must give frames apart, or this shows nothing";
+}
+
 TEST(Renderer, FrameAtAKeyPoseIsThatVisemeComposited) {
     const ImageBase base = test::makeSyntheticBase(shippedTables(), {120, 120, 20, 30, 80, 70});
     const VisemeTrack track = trackOf("p a ɾ t i d ʊ");

@@ -195,8 +195,13 @@ std::string captureGuideHtml(const std::vector<CaptureStep>& steps,
         out << "<tr><td>" << file << "</td><td>&lt;" << html::escape(s.viseme) << "&gt;</td><td><b>"
             << html::escape(s.word) << "</b></td><td>" << html::escape(s.hold) << "</td><td>";
         if (i < example.mouths.size()) {
+            // opaque: a key image's alpha may mark the mouth's opening, not transparency
+            synth::RgbaImage mouth = example.mouths[i].image;
+            for (size_t p = 3; p < mouth.pixels.size(); p += 4) {
+                mouth.pixels[p] = 255;
+            }
             out << "<img alt=\"" << html::escape(s.viseme) << "\" src=\"data:image/png;base64,"
-                << html::base64(synth::encodePng(example.mouths[i].image)) << "\">";
+                << html::base64(synth::encodePng(mouth)) << "\">";
         }
         out << "</td></tr>\n";
     }

@@ -622,6 +622,17 @@ void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed) {
     drawHairFront(cr);
 }
 
+void fillOpening(cairo_t* cr, const Posture& posture) {
+    const Lips l = lipsOf(posture);
+    if (l.g.lowerInnerY - l.g.upperInnerY <= 0.5) {
+        return;  // closed: drawMouth draws no inside either
+    }
+    bandPath(
+        cr, l, [&](double u) { return l.upperInner(u); },
+        [&](double u) { return l.lowerInner(u); });
+    cairo_fill(cr);
+}
+
 synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper) {
     const Lips l = lipsOf(posture);
     return {l.x(u), upper ? l.upperInner(u) : l.lowerInner(u)};

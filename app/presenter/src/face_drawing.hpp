@@ -22,6 +22,9 @@ inline constexpr synth::Point2 kNostrils[2] = {{kCentreX - 13, 491}, {kCentreX +
 // The whole face for `posture`, eyes open or closed.
 void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed);
 
+// Fills the mouth's opening for `posture` (between the inner lip contours) with the source.
+void fillOpening(cairo_t* cr, const Posture& posture);
+
 // A point of the inner lip contour (upper or lower lip) at u in -1..1 across the mouth (0 the
 // centre), as the mouth is drawn.
 synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper);

@@ -28,6 +28,29 @@ synth::RgbaImage render(const Posture& posture, bool eyesClosed, const Presenter
     return toImage(surface.get());
 }
 
+// The key image's alpha marks the mouth's opening, 0 inside and 255 outside (antialiased), so
+// that the renderer can dissolve the inside of the mouth faster than the skin.
+void markOpening(synth::RgbaImage& key, const Posture& posture, const PresenterSize& size) {
+    Surface mask(cairo_image_surface_create(CAIRO_FORMAT_A8, key.width, key.height),
+                 cairo_surface_destroy);
+    {
+        const Context cr = makeContext(mask.get());
+        cairo_translate(cr.get(), -size.cropX(), -size.cropY());
+        cairo_scale(cr.get(), size.faceWidth() / kDesignWidth, size.faceHeight() / kDesignHeight);
+        cairo_set_source_rgba(cr.get(), 0, 0, 0, 1);
+        fillOpening(cr.get(), posture);
+    }
+    cairo_surface_flush(mask.get());
+    const unsigned char* data = cairo_image_surface_get_data(mask.get());
+    const int stride = cairo_image_surface_get_stride(mask.get());
+    for (int y = 0; y < key.height; ++y) {
+        for (int x = 0; x < key.width; ++x) {
+            key.at(x, y)[3] =
+                static_cast<uint8_t>(255 - data[static_cast<ptrdiff_t>(y) * stride + x]);
+        }
+    }
+}
+
 synth::Contour ellipse(double cx, double cy, double rx, double ry) {
     synth::Contour c;
     for (int i = 0; i < 128; ++i) {
@@ -96,6 +119,7 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
         synth::MouthImage m;
         m.image = synth::cropOf(render(p, false, size), size.cropX(), size.cropY(),
                                 size.cropWidth(), size.cropHeight());
+        markOpening(m.image, p, size);
         const MouthGeometry g = mouthGeometry(p);
         const auto at = [&](double x, double y) { return synth::Point2{x * s - ox, y * s - oy}; };
         // P3 is the presenter's right corner: the image's left.

@@ -58,9 +58,9 @@ class Renderer {
     // The backward maps of a frame (frame pixel → key image) onto one or two key images.
     void buildMaps(const std::vector<Point2>& frameAnchors, const std::vector<Point2>* image0,
                    const std::vector<Point2>* image1);
-    // One row of `source` through `map`, dissolved with weight `blend` over `under` if given.
+    // One row of `source` through `map`, dissolved over `under` if given (detail::Dissolve).
     void warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source, uint16_t* out,
-                 const uint16_t* under, uint32_t blend);
+                 const uint16_t* under, uint32_t blend, int32_t sharpen);
     void renderMouthRows(const Pose& pose);
 
     const ImageBase& base_;

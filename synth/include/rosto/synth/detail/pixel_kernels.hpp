@@ -21,10 +21,17 @@ struct WarpSource {
 };
 
 // A cross-dissolve over samples already in a row (values × 256): each new sample s lands as
-// (u·(256 − blend) + s·blend + 128) >> 8 over the value u found at under[i]. No `under`: s as is.
+// (u·(256 − t) + s·t + 128) >> 8 over the value u found at under[i]. No `under`: s as is.
+//
+// t is `blend`, moved by `sharpen` where the pixel is inside the mouth's opening. A key image
+// marks its opening in its alpha (255 outside, 0 inside), so each pixel's opening is
+//   o = (o0·(256 − blend) + o1·blend + 128) >> 8,  o0 = 65280 − A(under), o1 = 65280 − A(s),
+// and t = blend + ((sharpen·(o >> 8) + 128) >> 8), arithmetically shifted. blend + sharpen must
+// lie in 0..256. Opaque key images, or sharpen 0, give t = blend everywhere.
 struct Dissolve {
     const uint16_t* under = nullptr;
     uint32_t blend = 256;  // 0..256
+    int32_t sharpen = 0;
 };
 
 // Samples pixels [begin, end) of one output row. nodeX/nodeY give the source position (24.8
