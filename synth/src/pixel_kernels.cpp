@@ -121,19 +121,21 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
 }
 
 // dissolve() on sixteen values: (u − 32768) and (s − 32768) fit signed 16-bit, so one pmaddwd
-// gives u·keep + s·blend − 32768·256 exactly.
+// gives u·keep + s·blend − 32768·256 exactly. The [keep, blend] pairs of the first pixel of each
+// 128-bit lane (its four channels) in `first`, of the second in `second`.
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256i dissolveAvx2(const uint16_t* under,
                                                                         __m256i sample,
-                                                                        __m256i weights) {
+                                                                        __m256i first,
+                                                                        __m256i second) {
     const __m256i bias = _mm256_set1_epi16(-32768);
     const __m256i u =
         _mm256_xor_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(under)), bias);
     const __m256i v = _mm256_xor_si256(sample, bias);
     const __m256i offset = _mm256_set1_epi32(32768 * 256 + 128);
     const __m256i low = _mm256_srli_epi32(
-        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpacklo_epi16(u, v), weights), offset), 8);
+        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpacklo_epi16(u, v), first), offset), 8);
     const __m256i high = _mm256_srli_epi32(
-        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpackhi_epi16(u, v), weights), offset), 8);
+        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpackhi_epi16(u, v), second), offset), 8);
     return _mm256_packus_epi32(low, high);  // both within 128-bit lanes: the order is kept
 }
 
@@ -160,24 +162,11 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
                                            _mm256_set1_epi32(128)),
                           8));
     // [256 − t, t] as 16-bit pairs; dword 0 of each 128-bit lane is its first pixel's, dword 2
-    // its second's: unpacklo takes the first pixel's channels, unpackhi the second's
+    // its second's
     const __m256i w =
         _mm256_or_si256(_mm256_sub_epi32(_mm256_set1_epi32(256), t), _mm256_slli_epi32(t, 16));
-    const __m256i bias = _mm256_set1_epi16(-32768);
-    const __m256i ub = _mm256_xor_si256(u, bias);
-    const __m256i sb = _mm256_xor_si256(sample, bias);
-    const __m256i offset = _mm256_set1_epi32(32768 * 256 + 128);
-    const __m256i low = _mm256_srli_epi32(
-        _mm256_add_epi32(
-            _mm256_madd_epi16(_mm256_unpacklo_epi16(ub, sb), _mm256_shuffle_epi32(w, 0x00)),
-            offset),
-        8);
-    const __m256i high = _mm256_srli_epi32(
-        _mm256_add_epi32(
-            _mm256_madd_epi16(_mm256_unpackhi_epi16(ub, sb), _mm256_shuffle_epi32(w, 0xAA)),
-            offset),
-        8);
-    return _mm256_packus_epi32(low, high);
+    return dissolveAvx2(under, sample, _mm256_shuffle_epi32(w, 0x00),
+                        _mm256_shuffle_epi32(w, 0xAA));
 }
 
 // Whether all eight pixels at `a` and `b` (four each) are opaque: outside every opening.
@@ -261,8 +250,8 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
                 (opaqueAvx2(first, second) &&
                  opaqueAvx2(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(under)),
                             _mm256_loadu_si256(reinterpret_cast<const __m256i*>(under + 16))))) {
-                first = dissolveAvx2(under, first, weights);
-                second = dissolveAvx2(under + 16, second, weights);
+                first = dissolveAvx2(under, first, weights, weights);
+                second = dissolveAvx2(under + 16, second, weights, weights);
             } else {
                 first = dissolvePerPixelAvx2(under, first, over);
                 second = dissolvePerPixelAvx2(under + 16, second, over);
