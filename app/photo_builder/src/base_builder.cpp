@@ -608,9 +608,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         m.image = synth::cropOf(g.region, crop.x - region.x, crop.y - region.y, crop.w, crop.h);
         // opaque: a key image's alpha marks the mouth's opening (docs/image-base.md), which a
         // photo's own transparency must not pass for
-        for (size_t i = 3; i < m.image.pixels.size(); i += 4) {
-            m.image.pixels[i] = 255;
-        }
+        m.image.makeOpaque();
         matchLight(baseCrop, inBand, m.image, r);
         r.sharpness = ops::sharpness(m.image, full);
         for (const Point2 p : geometry::mouthAnchors(g.points)) {

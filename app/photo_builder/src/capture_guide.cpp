@@ -197,9 +197,7 @@ std::string captureGuideHtml(const std::vector<CaptureStep>& steps,
         if (i < example.mouths.size()) {
             // opaque: a key image's alpha may mark the mouth's opening, not transparency
             synth::RgbaImage mouth = example.mouths[i].image;
-            for (size_t p = 3; p < mouth.pixels.size(); p += 4) {
-                mouth.pixels[p] = 255;
-            }
+            mouth.makeOpaque();
             out << "<img alt=\"" << html::escape(s.viseme) << "\" src=\"data:image/png;base64,"
                 << html::base64(synth::encodePng(mouth)) << "\">";
         }

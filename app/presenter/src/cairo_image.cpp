@@ -5,9 +5,8 @@
 
 namespace rosto::presenter {
 
-Surface makeSurface(int width, int height) {
-    Surface s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height),
-              cairo_surface_destroy);
+Surface makeSurface(int width, int height, cairo_format_t format) {
+    Surface s(cairo_image_surface_create(format, width, height), cairo_surface_destroy);
     if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) {
         throw std::runtime_error("cannot create a " + std::to_string(width) + "x" +
                                  std::to_string(height) + " drawing surface");

@@ -14,7 +14,8 @@ namespace rosto::presenter {
 using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
-Surface makeSurface(int width, int height);
+// ARGB32 unless told; throws when Cairo cannot make it.
+Surface makeSurface(int width, int height, cairo_format_t format = CAIRO_FORMAT_ARGB32);
 Context makeContext(cairo_surface_t* surface);
 
 // The region (x0, y0, w, h) of `image` as a Cairo surface.

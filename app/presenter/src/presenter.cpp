@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "cairo_image.hpp"
 #include "face_drawing.hpp"
@@ -33,12 +31,7 @@ synth::RgbaImage render(const Posture& posture, bool eyesClosed, const Presenter
 // The key image's alpha marks the mouth's opening, 0 inside and 255 outside (antialiased), so
 // that the renderer can dissolve the inside of the mouth faster than the skin.
 void markOpening(synth::RgbaImage& key, const Posture& posture, const PresenterSize& size) {
-    Surface mask(cairo_image_surface_create(CAIRO_FORMAT_A8, key.width, key.height),
-                 cairo_surface_destroy);
-    if (cairo_surface_status(mask.get()) != CAIRO_STATUS_SUCCESS) {
-        throw std::runtime_error("cannot create a " + std::to_string(key.width) + "x" +
-                                 std::to_string(key.height) + " mask surface");
-    }
+    const Surface mask = makeSurface(key.width, key.height, CAIRO_FORMAT_A8);
     {
         const Context cr = makeContext(mask.get());
         cairo_translate(cr.get(), -size.cropX(), -size.cropY());

@@ -18,6 +18,13 @@ struct RgbaImage {
     const uint8_t* at(int x, int y) const {
         return &pixels[(static_cast<std::size_t>(y) * width + x) * 4];
     }
+    // Every pixel's alpha 255: for a key image whose alpha would otherwise be read as the mouth's
+    // opening (docs/image-base.md).
+    void makeOpaque() {
+        for (std::size_t i = 3; i < pixels.size(); i += 4) {
+            pixels[i] = 255;
+        }
+    }
 };
 
 // 8-bit single channel (the transparency mask: 255 = viseme fully visible).
