@@ -546,5 +546,54 @@ TEST_F(BuildBase, TheNoseStaysStillThroughEveryTransition) {
     EXPECT_LE(worst, 8) << worstPair;  // 34 at <f1> > <a> without the nose's anchors
 }
 
+// Each key image's alpha marks its mouth's opening (docs/image-base.md), from dlib's inner lip
+// points: the renderer dissolves the inside of the mouth faster than the skin where it is marked.
+TEST_F(BuildBase, KeyImagesMarkTheMouthsOpeningBetweenTheInnerLips) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
+    const BuildResult result =
+        buildBase(readSession(photos, tables), options(), detector(), tables);
+    ASSERT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
+    const synth::ImageBase& base = result.base;
+    const auto named = [&](const char* name) {
+        const auto at = std::find(base.anchorNames.begin(), base.anchorNames.end(), name);
+        return static_cast<size_t>(at - base.anchorNames.begin());
+    };
+    // How many pixels each key image marks wholly inside its opening; every pixel it marks at
+    // all lies between its mouth corners and its outer lips, and a wholly marked one is off the
+    // lips' outer edges.
+    const auto wholly = [&](const char* viseme) {
+        const synth::MouthImage& m = base.mouths[*tables.findViseme(viseme)];
+        const auto& a = m.anchors;
+        long count = 0;
+        for (int y = 0; y < m.image.height; ++y) {
+            for (int x = 0; x < m.image.width; ++x) {
+                const uint8_t alpha = m.image.at(x, y)[3];
+                if (alpha == 255) {
+                    continue;
+                }
+                EXPECT_TRUE(x >= a[named("P3")].x - 1 && x <= a[named("P4")].x + 1 &&
+                            y >= a[named("P1")].y && y <= a[named("P2")].y)
+                    << viseme << ": (" << x << ", " << y << ") is not inside the lips";
+                if (alpha == 0) {
+                    ++count;
+                    // inside the lips' flesh: a lip is several pixels thick
+                    EXPECT_TRUE(y >= a[named("P1")].y + 2 && y <= a[named("P2")].y - 2)
+                        << viseme << ": (" << x << ", " << y << ") is on the lips";
+                }
+            }
+        }
+        return count;
+    };
+    // The test session's mouths open little (the portrait's closed lips moved apart; dlib puts
+    // the inner lips 1-3 px apart): the open vowels mark a few dozen pixels, the closed mouths
+    // none wholly.
+    for (const char* open : {"a", "ɐ", "ɔ", "k2"}) {
+        EXPECT_GE(wholly(open), 20) << open;
+    }
+    for (const char* closed : {"#", "p1", "s2"}) {
+        EXPECT_EQ(wholly(closed), 0) << closed;
+    }
+}
+
 }  // namespace
 }  // namespace rosto::photo_builder

@@ -71,6 +71,69 @@ TEST(PhotoOps, ShrinkRoundsEachBlocksMeanToTheNearest) {
     EXPECT_EQ(small.at(1, 0)[3], 255);
 }
 
+// The inner lips (iBUG 61-68) of a mouth `open` px open at the centre, corners at x 100 and 140.
+Landmarks faceWithMouthOpen(double open) {
+    Landmarks f = faceWithEyes(0.3, 0.3);
+    f[60] = {100, 300};
+    f[64] = {140, 300};
+    const double xs[3] = {110, 120, 130}, shape[3] = {0.7, 1, 0.7};
+    for (size_t i = 0; i < 3; ++i) {
+        f[61 + i] = {xs[i], 300 - open / 2 * shape[i]};  // upper, left to right
+        f[67 - i] = {xs[i], 300 + open / 2 * shape[i]};  // lower, right to left from 65
+    }
+    return f;
+}
+
+TEST(FaceGeometry, TheOpeningIsASmoothCurveThroughTheInnerLips) {
+    const Landmarks f = faceWithMouthOpen(12);
+    const synth::Contour c = geometry::innerLipContour(f);
+    ASSERT_EQ(c.size(), 32u);
+    for (size_t i = 0; i < 8; ++i) {
+        EXPECT_NEAR(c[i * 4].x, f[60 + i].x, 1e-9) << "through landmark " << 61 + i;
+        EXPECT_NEAR(c[i * 4].y, f[60 + i].y, 1e-9) << "through landmark " << 61 + i;
+    }
+    // half-way between iBUG 62 and 63 (upper, x 115) the curve bulges above the straight chord
+    const synth::Point2 mid = c[6];
+    EXPECT_NEAR(mid.x, 115, 0.5);
+    EXPECT_LT(mid.y, (f[61].y + f[62].y) / 2 - 0.1);
+}
+
+TEST(PhotoOps, AnOpeningMarksTheShareOfEachPixelItCovers) {
+    synth::RgbaImage image(30, 30);
+    image.makeOpaque();
+    // pixel centres are at whole numbers: x = 10 is half inside
+    ops::markOpening(image, {{10, 10}, {20, 10}, {20, 20}, {10, 20}});
+    EXPECT_EQ(image.at(15, 15)[3], 0);
+    EXPECT_EQ(image.at(10, 15)[3], 127);
+    EXPECT_EQ(image.at(10, 10)[3], 191) << "a quarter covered";
+    EXPECT_EQ(image.at(9, 15)[3], 255);
+    EXPECT_EQ(image.at(21, 21)[3], 255);
+    EXPECT_EQ(image.at(15, 15)[0], 0) << "colour untouched";
+
+    // a closed mouth: the inner lips meet, nothing is marked
+    synth::RgbaImage closed(200, 400);
+    closed.makeOpaque();
+    ops::markOpening(closed, geometry::innerLipContour(faceWithMouthOpen(0)));
+    for (size_t i = 3; i < closed.pixels.size(); i += 4) {
+        ASSERT_EQ(closed.pixels[i], 255) << "pixel " << i / 4;
+    }
+    // open: the middle is marked, the lips are not
+    ops::markOpening(closed, geometry::innerLipContour(faceWithMouthOpen(12)));
+    EXPECT_EQ(closed.at(120, 300)[3], 0);
+    EXPECT_EQ(closed.at(120, 293)[3], 255);
+    EXPECT_EQ(closed.at(96, 300)[3], 255);
+
+    // points off the image, or far off (a hostile hand-points file), write nothing outside it
+    synth::RgbaImage small(8, 8);
+    small.makeOpaque();
+    ops::markOpening(small, {{-5, -5}, {1e300, -5}, {1e300, 1e300}, {-5, 1e300}});
+    EXPECT_EQ(small.at(7, 7)[3], 0);
+    synth::RgbaImage untouched(8, 8);
+    untouched.makeOpaque();
+    ops::markOpening(untouched, {{-50, -50}, {-40, -50}, {-40, -40}});
+    EXPECT_EQ(untouched.at(0, 0)[3], 255);
+}
+
 TEST(Registration, ReferencePointsAreDistinctAndNeverTheLipsOrJaw) {
     const auto& indices = referencePointIndices();
     EXPECT_EQ(std::set<int>(indices.begin(), indices.end()).size(), indices.size());

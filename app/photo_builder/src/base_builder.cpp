@@ -606,9 +606,11 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         PhotoReport& r = report.photos[static_cast<size_t>(v) + 1];
         synth::MouthImage m;
         m.image = synth::cropOf(g.region, crop.x - region.x, crop.y - region.y, crop.w, crop.h);
-        // opaque: a key image's alpha marks the mouth's opening (docs/image-base.md), which a
-        // photo's own transparency must not pass for
+        // A key image's alpha marks the mouth's opening (docs/image-base.md), so that the
+        // renderer dissolves the inside of the mouth faster than the skin; a photo's own
+        // transparency must not pass for it.
         m.image.makeOpaque();
+        ops::markOpening(m.image, toCrop(geometry::innerLipContour(g.points)));
         matchLight(baseCrop, inBand, m.image, r);
         r.sharpness = ops::sharpness(m.image, full);
         for (const Point2 p : geometry::mouthAnchors(g.points)) {

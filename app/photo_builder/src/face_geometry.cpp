@@ -91,6 +91,25 @@ std::vector<Point2> borderAnchors(int cropWidth, int cropHeight) {
     return {{0, 0}, {w, 0}, {0, h * 0.55}, {w, h * 0.55}, {0, h}, {w, h}};
 }
 
+synth::Contour innerLipContour(const Landmarks& f) {
+    constexpr size_t kFirst = 60, kCount = 8;
+    constexpr int kSteps = 4;  // points per landmark: the curve stays within 0.1 px of a finer one
+    const auto at = [&](size_t i) { return f[kFirst + i % kCount]; };
+    synth::Contour c;
+    for (size_t i = 0; i < kCount; ++i) {
+        const Point2 p0 = at(i + kCount - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
+        for (int k = 0; k < kSteps; ++k) {
+            const double t = static_cast<double>(k) / kSteps, t2 = t * t, t3 = t2 * t;
+            const auto blend = [&](double q0, double q1, double q2, double q3) {
+                return 0.5 * (2 * q1 + (q2 - q0) * t + (2 * q0 - 5 * q1 + 4 * q2 - q3) * t2 +
+                              (3 * q1 - q0 - 3 * q2 + q3) * t3);
+            };
+            c.push_back({blend(p0.x, p1.x, p2.x, p3.x), blend(p0.y, p1.y, p2.y, p3.y)});
+        }
+    }
+    return c;
+}
+
 std::vector<Point2> mouthAndChin(const Landmarks& f) {
     std::vector<Point2> points;
     for (size_t i = 4; i <= 12; ++i) {

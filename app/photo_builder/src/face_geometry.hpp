@@ -26,6 +26,10 @@ std::vector<synth::Point2> borderAnchors(int cropWidth, int cropHeight);
 std::vector<synth::Point2> noseAnchors(const Landmarks& face);
 std::vector<std::string> noseAnchorNames();
 
+// The mouth's opening: the inner lip contour (iBUG 61-68) as a closed Catmull-Rom curve, a few
+// points per landmark, so that the opening is not an octagon. Zero area on a closed mouth.
+synth::Contour innerLipContour(const Landmarks& face);
+
 // The points the mask must cover: the outer lips and the lower jaw line (iBUG 5-13, 49-60).
 std::vector<synth::Point2> mouthAndChin(const Landmarks& face);
 

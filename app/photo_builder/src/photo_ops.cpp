@@ -87,4 +87,34 @@ double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) 
     return sumSquares / static_cast<double>(n) - mean * mean;
 }
 
+void markOpening(synth::RgbaImage& image, const synth::Contour& opening) {
+    if (opening.size() < 3) {
+        return;
+    }
+    double x0 = opening[0].x, y0 = opening[0].y, x1 = x0, y1 = y0;
+    for (const synth::Point2 p : opening) {
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    // A pixel covers its centre ± 0.5; landmarks a hostile file gave may lie anywhere.
+    const int left = std::max(0, static_cast<int>(std::floor(std::max(-1.0, x0))));
+    const int top = std::max(0, static_cast<int>(std::floor(std::max(-1.0, y0))));
+    const int right = std::min(image.width - 1, static_cast<int>(std::ceil(std::min(1e6, x1))));
+    const int bottom = std::min(image.height - 1, static_cast<int>(std::ceil(std::min(1e6, y1))));
+    constexpr int kSamples = 4;
+    for (int y = top; y <= bottom; ++y) {
+        for (int x = left; x <= right; ++x) {
+            int covered = 0;
+            for (int sy = 0; sy < kSamples; ++sy) {
+                for (int sx = 0; sx < kSamples; ++sx) {
+                    covered += synth::insideContour(opening, {x - 0.5 + (sx + 0.5) / kSamples,
+                                                              y - 0.5 + (sy + 0.5) / kSamples});
+                }
+            }
+            uint8_t& a = image.at(x, y)[3];
+            a = std::min(a, static_cast<uint8_t>(255 - (255 * covered + 8) / 16));
+        }
+    }
+}
+
 }  // namespace rosto::photo_builder::ops

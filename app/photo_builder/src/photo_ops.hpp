@@ -4,6 +4,7 @@
 // warp, sharpness. Internal to the photo builder.
 
 #include "rosto/synth/image.hpp"
+#include "rosto/synth/mask.hpp"
 #include "rosto/synth/rbf_warp.hpp"
 
 namespace rosto::photo_builder::ops {
@@ -22,5 +23,10 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
 // Variance of the Laplacian of the luminance where `weight` is 255 (a sharpness figure: a
 // blurred photo has little high-frequency energy). `weight` is as large as `image`.
 double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight);
+
+// Marks the mouth's opening in the alpha of a key image (docs/image-base.md): 255 minus the
+// share of each pixel that `opening` covers (4×4 samples), so a sliver of zero width marks
+// nothing. Only pixels near the opening are written.
+void markOpening(synth::RgbaImage& image, const synth::Contour& opening);
 
 }  // namespace rosto::photo_builder::ops
