@@ -97,7 +97,22 @@ struct RowJob {
     const std::vector<double>& radiusSquared;
     double x0, step, y;
     int count;
+    const double* const* kept;  // per centre, its kernel values kept by the caller, or null
 };
+
+// Centre j's kernel values along the row: the one place they are computed, so that values a
+// caller kept are the same bits as values computed again.
+[[gnu::always_inline]] inline void kernelValues(const RowJob& job, size_t j,
+                                                double* __restrict phi) {
+    const double cx = job.centres[j].x;
+    const double dy = job.y - job.centres[j].y;
+    const double dyy = dy * dy;
+    const double r2 = job.radiusSquared[j];
+    for (int i = 0; i < job.count; ++i) {
+        const double dx = (job.x0 + i * job.step) - cx;
+        phi[i] = std::sqrt(dx * dx + dyy + r2);
+    }
+}
 
 // The body of evaluateRow, written so that the compiler vectorises the loops over the points
 // (each point's sum keeps at()'s order, so vectorising does not change a bit) and instantiated
@@ -119,13 +134,10 @@ template <typename Coefficients>
         }
     }
     for (size_t j = 0; j < job.centres.size(); ++j) {
-        const double cx = job.centres[j].x;
-        const double dy = job.y - job.centres[j].y;
-        const double dyy = dy * dy;
-        const double r2 = job.radiusSquared[j];
-        for (int i = 0; i < count; ++i) {
-            const double dx = (job.x0 + i * job.step) - cx;
-            phi[i] = std::sqrt(dx * dx + dyy + r2);
+        const double* values = job.kept != nullptr ? job.kept[j] : nullptr;
+        if (values == nullptr) {
+            kernelValues(job, j, phi);
+            values = phi;
         }
         for (size_t k = 0; k < warps.size(); ++k) {
             const double alpha = warps[k].alpha[j];
@@ -133,8 +145,8 @@ template <typename Coefficients>
             double* __restrict u = xs[k];
             double* __restrict v = ys[k];
             for (int i = 0; i < count; ++i) {
-                u[i] += alpha * phi[i];
-                v[i] += beta * phi[i];
+                u[i] += alpha * values[i];
+                v[i] += beta * values[i];
             }
         }
     }
@@ -244,24 +256,48 @@ void evaluateRowPortable(const RowJob& job, const auto& warps, double* const* xs
     evaluateRowBody(job, warps, xs, ys, phi);
 }
 
+void kernelValuesPortable(const RowJob& job, size_t j, double* phi) {
+    kernelValues(job, j, phi);
+}
+
 #if defined(ROSTO_X86_SIMD)
 [[gnu::target("avx2")]] void evaluateRowAvx2(const RowJob& job, const auto& warps,
                                              double* const* xs, double* const* ys, double* phi) {
     evaluateRowBody(job, warps, xs, ys, phi);
 }
+
+[[gnu::target("avx2")]] void kernelValuesAvx2(const RowJob& job, size_t j, double* phi) {
+    kernelValues(job, j, phi);
+}
 #endif
 
 }  // namespace
 
+void RbfWarpSet::kernelRow(size_t j, double x0, double step, double y, int count, double* phi,
+                           Simd simd) const {
+    if (count <= 0 || j >= centres_.size()) {
+        return;
+    }
+    const RowJob job{centres_, radiusSquared_, x0, step, y, count, nullptr};
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        kernelValuesAvx2(job, j, phi);
+        return;
+    }
+#endif
+    (void)simd;
+    kernelValuesPortable(job, j, phi);
+}
+
 void RbfWarpSet::evaluateRow(double x0, double step, double y, int count, double* const* xs,
-                             double* const* ys, Simd simd) const {
+                             double* const* ys, Simd simd, const double* const* kept) const {
     if (count <= 0) {
         return;
     }
     // Scratch for one row's kernel values; the renderer's rows are a few dozen nodes.
     thread_local std::vector<double> phi;
     phi.resize(static_cast<size_t>(count));
-    const RowJob job{centres_, radiusSquared_, x0, step, y, count};
+    const RowJob job{centres_, radiusSquared_, x0, step, y, count, kept};
 #if defined(ROSTO_X86_SIMD)
     if (simd == Simd::Avx2) {
         evaluateRowAvx2(job, coefficients_, xs, ys, phi.data());

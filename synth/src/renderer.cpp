@@ -117,6 +117,19 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
         spanBegin_[y] = std::min(first, last) / kGridStep * kGridStep;
         spanEnd_[y] = std::min(w, (last + kGridStep - 1) / kGridStep * kGridStep);
     }
+    // An anchor where every key image has it is where every frame has it.
+    const size_t anchors = base.mouths.empty() ? 0 : base.mouths[0].anchors.size();
+    kept_.resize(anchors);
+    keptRow_.assign(anchors, nullptr);
+    for (size_t j = 0; j < anchors; ++j) {
+        const Point2 p = base.mouths[0].anchors[j];
+        if (std::all_of(base.mouths.begin(), base.mouths.end(), [&](const MouthImage& m) {
+                return m.anchors.size() == anchors && m.anchors[j].x == p.x &&
+                       m.anchors[j].y == p.y;
+            })) {
+            kept_[j].values.resize(static_cast<size_t>(gridW_) * gridH_);
+        }
+    }
     // Pixel row y interpolates between node rows y / 8 and y / 8 + 1, pixel x between node
     // columns x / 8 and x / 8 + 1.
     nodeBegin_.assign(static_cast<size_t>(gridH_), gridW_);
@@ -145,6 +158,33 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
         maps[targets.size() - 1] = &map1_;
     }
     const auto warps = RbfWarpSet::fit(frameAnchors, targets, 0, simd_);
+    const bool keeping = warps && warps->centreCount() == kept_.size();
+    if (keeping) {
+        for (size_t j = 0; j < kept_.size(); ++j) {
+            KeptKernel& k = kept_[j];
+            if (k.values.empty()) {
+                continue;
+            }
+            const Point2 c = warps->centre(j);
+            const double r2 = warps->radiusSquared(j);
+            if (k.valid && c.x == k.centre.x && c.y == k.centre.y && r2 == k.radiusSquared) {
+                continue;
+            }
+            for (int gy = 0; gy < gridH_; ++gy) {
+                if (nodeBegin_[gy] < nodeEnd_[gy]) {
+                    warps->kernelRow(j, static_cast<double>(nodeBegin_[gy] * kGridStep), kGridStep,
+                                     static_cast<double>(gy * kGridStep),
+                                     nodeEnd_[gy] - nodeBegin_[gy],
+                                     k.values.data() + static_cast<size_t>(gy) * gridW_ +
+                                         static_cast<size_t>(nodeBegin_[gy]),
+                                     simd_);
+                }
+            }
+            k.centre = c;
+            k.radiusSquared = r2;
+            k.valid = true;
+        }
+    }
     for (int gy = 0; gy < gridH_; ++gy) {
         const int begin = nodeBegin_[gy];
         const int end = nodeEnd_[gy];
@@ -156,8 +196,14 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
         double* us[2] = {nodeU_.data(), nodeU_.data() + gridW_};
         double* vs[2] = {nodeV_.data(), nodeV_.data() + gridW_};
         if (warps) {
+            for (size_t j = 0; keeping && j < kept_.size(); ++j) {
+                keptRow_[j] = kept_[j].values.empty()
+                                  ? nullptr
+                                  : kept_[j].values.data() + static_cast<size_t>(gy) * gridW_ +
+                                        static_cast<size_t>(begin);
+            }
             warps->evaluateRow(static_cast<double>(begin * kGridStep), kGridStep, y, end - begin,
-                               us, vs, simd_);
+                               us, vs, simd_, keeping ? keptRow_.data() : nullptr);
         }
         for (size_t k = 0; k < targets.size(); ++k) {
             std::vector<int32_t>& map = *maps[k];

@@ -145,6 +145,43 @@ TEST(RbfWarpSet, EvaluateRowGivesWhatAtGivesOnEveryPath) {
     }
 }
 
+// Kernel values a caller kept (kernelRow) stand in for computing them: the same values bit for
+// bit, on every path; and they are what is used (a planted row changes the result).
+TEST(RbfWarpSet, KeptKernelRowsGiveTheSameRow) {
+    const auto set = RbfWarpSet::fit(kMouth, {&kOpen, &kMouth});
+    ASSERT_TRUE(set.has_value());
+    ASSERT_EQ(set->centreCount(), kMouth.size());
+    const int count = 29;
+    for (const Simd simd : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
+        if (!simdSupported(simd)) {
+            continue;
+        }
+        const double y = 117.0;
+        std::vector<std::vector<double>> rows(set->centreCount(), std::vector<double>(count));
+        std::vector<const double*> kept(set->centreCount(), nullptr);
+        for (size_t j = 0; j < set->centreCount(); j += 2) {  // every other centre kept
+            set->kernelRow(j, -16.0, 8.0, y, count, rows[j].data(), simd);
+            kept[j] = rows[j].data();
+        }
+        std::vector<double> u0(count), v0(count), u1(count), v1(count);
+        std::vector<double> ku0(count), kv0(count), ku1(count), kv1(count);
+        double* us[] = {u0.data(), u1.data()};
+        double* vs[] = {v0.data(), v1.data()};
+        double* kus[] = {ku0.data(), ku1.data()};
+        double* kvs[] = {kv0.data(), kv1.data()};
+        set->evaluateRow(-16.0, 8.0, y, count, us, vs, simd);
+        set->evaluateRow(-16.0, 8.0, y, count, kus, kvs, simd, kept.data());
+        EXPECT_EQ(u0, ku0);
+        EXPECT_EQ(v0, kv0);
+        EXPECT_EQ(u1, ku1);
+        EXPECT_EQ(v1, kv1);
+        rows[0][3] += 1;
+        set->evaluateRow(-16.0, 8.0, y, count, kus, kvs, simd, kept.data());
+        EXPECT_NE(ku0[3], u0[3]) << "the kept row is not used";
+        EXPECT_EQ(ku0[4], u0[4]);
+    }
+}
+
 // The elimination is vectorised per instruction set; the warp must not depend on which.
 TEST(RbfWarpSet, FitGivesTheSameWarpOnEveryPath) {
     // sixty anchors, as many as a detailed base carries, on a wobbly ring and its inside

@@ -278,6 +278,54 @@ TEST(Renderer, SameInputsGiveBitIdenticalPixels) {
     EXPECT_EQ(fa.pixels, fb.pixels);
 }
 
+// The renderer keeps the kernel values of anchors that no key image moves (a base's border and
+// collar). Its frames are those of a renderer that cannot keep them (the same base but for one
+// key image the frames never use, whose corners are moved), bit for bit; and a frame whose
+// anchors move one of them is rendered as a new renderer renders it.
+TEST(Renderer, AnchorsTheKeyImagesHoldStillGiveTheSameFramesAndMayStillMove) {
+    ImageBase base = smoothBase();
+    const double w = base.cropWidth() - 1, h = base.cropHeight() - 1;
+    for (auto& m : base.mouths) {
+        for (const Point2 corner : {Point2{0, 0}, Point2{w, 0}, Point2{0, h}, Point2{w, h}}) {
+            m.anchors.push_back(corner);
+        }
+    }
+    const VisemeTrack track = trackOf("p a ɾ t i");
+    const VisemeId unused = *shippedTables().findViseme("ɔ");
+    for (const KeyPose& k : track.keys) {
+        ASSERT_NE(k.viseme, unused);
+    }
+    ImageBase moving = base;
+    for (size_t i = moving.mouths[unused].anchors.size() - 4;
+         i < moving.mouths[unused].anchors.size(); ++i) {
+        moving.mouths[unused].anchors[i].x += 0.5;
+    }
+    Renderer renderer(base);
+    Renderer computing(moving);
+    RgbaImage frame, expected;
+    int frames = 0;
+    for (double t = 0; t <= track.endMs; t += 17) {
+        renderer.renderFrame(poseAt(track, base, t), frame);
+        computing.renderFrame(poseAt(track, moving, t), expected);
+        ASSERT_EQ(frame.pixels, expected.pixels) << "t = " << t << " ms";
+        ++frames;
+    }
+    EXPECT_GT(frames, 20);
+
+    Pose moved = poseAt(track, base, 60);
+    moved.anchors.back() = {w - 6, h - 9};  // a corner pulled inwards
+    Renderer fresh(base);
+    fresh.renderFrame(moved, expected);
+    renderer.renderFrame(moved, frame);
+    EXPECT_EQ(frame.pixels, expected.pixels);
+    computing.renderFrame(moved, expected);
+    EXPECT_EQ(frame.pixels, expected.pixels);
+    // and back: the corner where the key images have it again
+    renderer.renderFrame(poseAt(track, base, 60), frame);
+    computing.renderFrame(poseAt(track, moving, 60), expected);
+    EXPECT_EQ(frame.pixels, expected.pixels);
+}
+
 TEST(Renderer, FramesBetweenKeyPosesDiffer) {
     const ImageBase base = test::makeSyntheticBase(shippedTables(), {120, 120, 20, 30, 80, 70});
     const VisemeTrack track = trackOf("m a");  // keys: # 0, p1 50, a 150, # 200

@@ -40,8 +40,24 @@ class RbfWarpSet {
     // Every warp at the points (x0 + i·step, y), i < count: warp k's coordinates go to xs[k][i],
     // ys[k][i]. The same values as at(), point by point (same operations in the same order),
     // vectorised across the points with `simd` (which must be supported).
+    //
+    // `kept`, when given, holds for each centre j either null or centre j's kernel values at
+    // these points as kernelRow gave them for a set whose centre j and radius were the same
+    // (a caller that evaluates the same points frame after frame keeps those of the centres that
+    // do not move): they are used instead of computing them again, with the same result.
     void evaluateRow(double x0, double step, double y, int count, double* const* xs,
-                     double* const* ys, Simd simd = bestSimd()) const;
+                     double* const* ys, Simd simd = bestSimd(),
+                     const double* const* kept = nullptr) const;
+
+    // Centre j's kernel values at the points (x0 + i·step, y), i < count, into phi: what
+    // evaluateRow computes for it, bit for bit.
+    void kernelRow(size_t j, double x0, double step, double y, int count, double* phi,
+                   Simd simd = bestSimd()) const;
+
+    size_t centreCount() const { return centres_.size(); }
+    Point2 centre(size_t j) const { return centres_.at(j); }
+    // Centre j's multiquadric radius squared: its squared distance to the nearest other centre.
+    double radiusSquared(size_t j) const { return radiusSquared_.at(j); }
 
   private:
     struct Coefficients {

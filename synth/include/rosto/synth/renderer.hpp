@@ -78,6 +78,17 @@ class Renderer {
     std::vector<int> nodeBegin_, nodeEnd_;
     std::vector<uint16_t> mouth_;        // crop-sized
     std::vector<uint8_t> channelAlpha_;  // per crop pixel and channel: α, α, α, 0
+    // The kernel values at every grid node of the anchors no key image moves (the collar, the
+    // crop's border, the nose: half of the built-in presenter's), for the centre and radius
+    // they were computed with; computed again only when a frame's differ.
+    struct KeptKernel {
+        Point2 centre;
+        double radiusSquared = 0;
+        bool valid = false;
+        std::vector<double> values;  // per grid node; empty for an anchor the key images move
+    };
+    std::vector<KeptKernel> kept_;
+    std::vector<const double*> keptRow_;  // per anchor, one grid row's kept values, or null
 };
 
 }  // namespace rosto::synth
