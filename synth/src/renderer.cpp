@@ -65,7 +65,7 @@ namespace {
 inline int32_t toFixed(double v) {
     constexpr double kLimit = 65536;
     const double bounded = std::isnan(v) ? 0 : std::clamp(v, -kLimit, kLimit);
-    return static_cast<int32_t>(std::lround(bounded * 256));
+    return detail::roundHalfAwayFromZero(bounded * 256);
 }
 
 // The widest supported path not wider than asked.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "rosto/synth/renderer.hpp"
@@ -116,6 +117,37 @@ TEST(PixelKernels, DissolveIsTheWeightedMeanOfTheTwoSamples) {
     EXPECT_EQ(out[0], (255 * 256 * 104 + 128) >> 8) << "blend 64 + 40";
     // pixel 1: o = (0·192 + 65280·64 + 128) >> 8 = 16320, t = 64 + ((40·63 + 128) >> 8) = 74
     EXPECT_EQ(out[4], (255 * 256 * 74 + 128) >> 8);
+}
+
+// The grid nodes' rounding is std::lround's, halves and all.
+TEST(PixelKernels, RoundingIsLroundsEverywhere) {
+    std::vector<double> values = {0.0,
+                                  -0.0,
+                                  0.5,
+                                  -0.5,
+                                  1.5,
+                                  -1.5,
+                                  2.5,
+                                  -2.5,
+                                  0.49999999999999994,
+                                  -0.49999999999999994,
+                                  1e-300,
+                                  16777216.5,
+                                  -16777216.5,
+                                  16777215.999999998,
+                                  2147483647.0,
+                                  -2147483647.0};
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> wide(-16777216.0, 16777216.0);
+    std::uniform_int_distribution<int> whole(-100000, 100000);
+    for (int i = 0; i < 200000; ++i) {
+        values.push_back(wide(random));
+        values.push_back(whole(random) + 0.5);  // exact halves
+        values.push_back(std::nextafter(whole(random) + 0.5, 0.0));
+    }
+    for (const double v : values) {
+        ASSERT_EQ(detail::roundHalfAwayFromZero(v), std::lround(v)) << std::hexfloat << v;
+    }
 }
 
 TEST(PixelKernels, CompositeAndNarrowingAreTheSameOnEveryPath) {
