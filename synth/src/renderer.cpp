@@ -85,8 +85,10 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
     const int h = base.cropHeight();
     gridW_ = (w - 1) / kGridStep + 2;
     gridH_ = (h - 1) / kGridStep + 2;
-    map0_.resize(static_cast<size_t>(gridW_) * gridH_ * 2);
-    map1_.resize(map0_.size());
+    for (NodeMap* m : {&map0_, &map1_}) {
+        m->x.resize(static_cast<size_t>(gridW_) * gridH_);
+        m->y.resize(m->x.size());
+    }
     nodeU_.resize(static_cast<size_t>(gridW_) * 2);
     nodeV_.resize(nodeU_.size());
     rowX_.resize(static_cast<size_t>(gridW_));
@@ -148,7 +150,7 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
 void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vector<Point2>* image0,
                          const std::vector<Point2>* image1) {
     std::vector<const std::vector<Point2>*> targets;
-    std::vector<int32_t>* maps[2] = {nullptr, nullptr};
+    NodeMap* maps[2] = {nullptr, nullptr};
     if (image0 != nullptr) {
         targets.push_back(image0);
         maps[targets.size() - 1] = &map0_;
@@ -206,38 +208,77 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
                                us, vs, simd_, keeping ? keptRow_.data() : nullptr);
         }
         for (size_t k = 0; k < targets.size(); ++k) {
-            std::vector<int32_t>& map = *maps[k];
+            NodeMap& map = *maps[k];
             for (int gx = begin; gx < end; ++gx) {
                 // Degenerate in-between anchors cannot arise from two valid key poses in
                 // practice; should they, sample in place rather than fail mid-utterance.
                 const double u = warps ? us[k][gx - begin] : static_cast<double>(gx * kGridStep);
                 const double v = warps ? vs[k][gx - begin] : y;
-                const size_t i = (static_cast<size_t>(gy) * gridW_ + gx) * 2;
-                map[i] = toFixed(u);
-                map[i + 1] = toFixed(v);
+                const size_t i = static_cast<size_t>(gy) * gridW_ + gx;
+                map.x[i] = toFixed(u);
+                map.y[i] = toFixed(v);
             }
         }
     }
 }
 
-void Renderer::warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source,
-                       uint16_t* out, const uint16_t* under, uint32_t blend, int32_t sharpen) {
+namespace {
+
+// Nodes [begin, end) of a row of nodes between node rows `top` and `bottom`, at fy / 8 of the
+// way: written once, instantiated per instruction set (it was 2.6 % of a mouth frame unvectorised).
+[[gnu::always_inline]] inline void nodesBetweenBody(const int32_t* __restrict top,
+                                                    const int32_t* __restrict bottom, int32_t fy,
+                                                    int begin, int end, int32_t* __restrict out) {
+    constexpr int kShift = detail::kWarpCellShift;
+    for (int g = begin; g < end; ++g) {
+        out[g] = (top[g] * (detail::kWarpCell - fy) + bottom[g] * fy) >> kShift;
+    }
+}
+
+void nodesBetweenPortable(const int32_t* top, const int32_t* bottom, int32_t fy, int begin, int end,
+                          int32_t* out) {
+    nodesBetweenBody(top, bottom, fy, begin, end, out);
+}
+
+#if defined(ROSTO_X86_SIMD)
+[[gnu::target("avx2")]] void nodesBetweenAvx2(const int32_t* top, const int32_t* bottom, int32_t fy,
+                                              int begin, int end, int32_t* out) {
+    nodesBetweenBody(top, bottom, fy, begin, end, out);
+}
+#endif
+
+void nodesBetween(Simd simd, const int32_t* top, const int32_t* bottom, int32_t fy, int begin,
+                  int end, int32_t* out) {
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        nodesBetweenAvx2(top, bottom, fy, begin, end, out);
+        return;
+    }
+#endif
+    (void)simd;
+    nodesBetweenPortable(top, bottom, fy, begin, end, out);
+}
+
+}  // namespace
+
+void Renderer::warpRow(int y, const NodeMap& map, const RgbaImage& source, uint16_t* out,
+                       const uint16_t* under, uint32_t blend, int32_t sharpen) {
     static_assert(kGridStep == detail::kWarpCell);
     constexpr int kShift = detail::kWarpCellShift;
     const int gy = y >> kShift;
     const int32_t fy = y & (kGridStep - 1);
-    const size_t top = static_cast<size_t>(gy) * gridW_ * 2;
-    const size_t bottom = top + static_cast<size_t>(gridW_) * 2;
+    const size_t top = static_cast<size_t>(gy) * gridW_;
+    const size_t bottom = top + static_cast<size_t>(gridW_);
     if (spanBegin_[y] >= spanEnd_[y]) {
         return;
     }
     // only the nodes the span's pixels interpolate between
+    const int nodeBegin = spanBegin_[y] / kGridStep;
     const int nodeEnd = std::min(gridW_, (spanEnd_[y] - 1) / kGridStep + 2);
-    for (int gx = spanBegin_[y] / kGridStep; gx < nodeEnd; ++gx) {
-        const size_t i = static_cast<size_t>(gx) * 2;
-        rowX_[gx] = (map[top + i] * (kGridStep - fy) + map[bottom + i] * fy) >> kShift;
-        rowY_[gx] = (map[top + i + 1] * (kGridStep - fy) + map[bottom + i + 1] * fy) >> kShift;
-    }
+    nodesBetween(simd_, map.x.data() + top, map.x.data() + bottom, fy, nodeBegin, nodeEnd,
+                 rowX_.data());
+    nodesBetween(simd_, map.y.data() + top, map.y.data() + bottom, fy, nodeBegin, nodeEnd,
+                 rowY_.data());
     detail::warpRow(simd_, {source.pixels.data(), source.width, source.height}, rowX_.data(),
                     rowY_.data(), spanBegin_[y], spanEnd_[y], out, {under, blend, sharpen});
 }

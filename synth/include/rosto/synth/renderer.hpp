@@ -58,8 +58,12 @@ class Renderer {
     // The backward maps of a frame (frame pixel → key image) onto one or two key images.
     void buildMaps(const std::vector<Point2>& frameAnchors, const std::vector<Point2>* image0,
                    const std::vector<Point2>* image1);
+    // per grid node: source x, y in 24.8 fixed point, row after row
+    struct NodeMap {
+        std::vector<int32_t> x, y;
+    };
     // One row of `source` through `map`, dissolved over `under` if given (detail::Dissolve).
-    void warpRow(int y, const std::vector<int32_t>& map, const RgbaImage& source, uint16_t* out,
+    void warpRow(int y, const NodeMap& map, const RgbaImage& source, uint16_t* out,
                  const uint16_t* under, uint32_t blend, int32_t sharpen);
     void renderMouthRows(const Pose& pose);
 
@@ -67,7 +71,7 @@ class Renderer {
     Simd simd_;
     int gridW_ = 0;
     int gridH_ = 0;
-    std::vector<int32_t> map0_, map1_;   // per grid node: source x, y in 24.8 fixed point
+    NodeMap map0_, map1_;
     std::vector<double> nodeU_, nodeV_;  // one grid row of a map before rounding, per map
     std::vector<int32_t> rowX_, rowY_;   // one row of nodes interpolated to pixel row y
     // Samples and the mouth result hold R, G, B, A with 8 fractional bits (value × 256).
