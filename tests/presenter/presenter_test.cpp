@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "rosto/core/error.hpp"
+#include "rosto/presenter/contact_sheet.hpp"
 #include "rosto/synth/image_base.hpp"
+#include "rosto/synth/png_io.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "support/temp_dir.hpp"
 
@@ -278,6 +280,32 @@ TEST(Presenter, KeyImagesMarkTheMouthsOpeningInTheirAlpha) {
 // drawn where the anchors say. Measured down the mouth's centre column: the first lip-coloured
 // pixel is the upper lip's outer edge (P1), the first not lip-coloured below it the upper lip's
 // inner edge (I1: teeth, the dark of the mouth, or the line where closed lips meet).
+// With its anchors, the contact sheet outlines each key image's opening in green (what an
+// operator checks after a photo session); opaque key images have none to outline.
+TEST(ContactSheet, OutlinesTheOpeningsTheKeyImagesMark) {
+    const auto greenPixels = [](const synth::ImageBase& base) {
+        test::TempDir dir;
+        ContactSheetOptions options;
+        options.anchors = true;
+        writeContactSheet(base, tables(), dir.path() / "sheet.png", options);
+        const synth::RgbaImage sheet = synth::readPngRgba(dir.path() / "sheet.png");
+        long green = 0;
+        for (int y = 0; y < sheet.height; ++y) {
+            for (int x = 0; x < sheet.width; ++x) {
+                const uint8_t* p = sheet.at(x, y);
+                green += p[0] < 70 && p[1] > 160 && p[2] < 110;
+            }
+        }
+        return green;
+    };
+    synth::ImageBase base = synth::loadImageBase(generated(), tables());
+    EXPECT_GT(greenPixels(base), 500);
+    for (auto& m : base.mouths) {
+        m.image.makeOpaque();
+    }
+    EXPECT_EQ(greenPixels(base), 0);
+}
+
 TEST(PresenterGeometry, TheLipsAreDrawnWhereTheAnchorsSay) {
     const synth::ImageBase base = synth::loadImageBase(generated(), tables());
     // Lips are redder than skin (R - G about 70-80 against at most 55) and not as dark as the

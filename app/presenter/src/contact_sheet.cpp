@@ -99,6 +99,25 @@ void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables
         cairo_paint(cr.get());
         cairo_restore(cr.get());
         if (options.anchors) {
+            // the opening's edge: marked pixels (α < 128) beside unmarked ones, so that whoever
+            // checks a photo session sees where dlib put the inner lips
+            const synth::RgbaImage& key = base.mouths[v].image;
+            const auto marked = [&](int px, int py) {
+                return px >= 0 && py >= 0 && px < key.width && py < key.height &&
+                       key.at(px, py)[3] < 128;
+            };
+            cairo_set_source_rgb(cr.get(), 0.1, 0.8, 0.25);
+            for (int py = 0; py < key.height; ++py) {
+                for (int px = 0; px < key.width; ++px) {
+                    if (marked(px, py) && !(marked(px - 1, py) && marked(px + 1, py) &&
+                                            marked(px, py - 1) && marked(px, py + 1))) {
+                        cairo_rectangle(cr.get(), x + (px + base.cropX - regionX - 0.5) * scale,
+                                        y + (py + base.cropY - regionY - 0.5) * scale,
+                                        std::max(1.0, scale), std::max(1.0, scale));
+                    }
+                }
+            }
+            cairo_fill(cr.get());
             for (size_t a = 0; a < base.mouths[v].anchors.size(); ++a) {
                 const synth::Point2 p = base.mouths[v].anchors[a];
                 const bool method = a < base.anchorNames.size() &&

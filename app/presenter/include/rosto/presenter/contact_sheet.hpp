@@ -9,8 +9,10 @@
 namespace rosto::presenter {
 
 struct ContactSheetOptions {
-    bool anchors = false;  // the anchors drawn on each viseme (P1-P5 red, the others blue)
-    std::string note;      // printed under the grid (the base's consent), wrapped
+    // the anchors drawn on each viseme (P1-P5 red, the others blue), and the edge of the mouth's
+    // opening its key image marks (green)
+    bool anchors = false;
+    std::string note;  // printed under the grid (the base's consent), wrapped
 };
 
 // All visemes of `base`, composited on the face and labelled with index and name, as one PNG
