@@ -119,17 +119,21 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
         spanBegin_[y] = std::min(first, last) / kGridStep * kGridStep;
         spanEnd_[y] = std::min(w, (last + kGridStep - 1) / kGridStep * kGridStep);
     }
-    // An anchor where every key image has it is where every frame has it.
+    // An anchor where every key image has it is where every frame has it. At most 32 MiB of
+    // kept values (the built-in presenter needs 0.2): a huge crop computes the rest every frame.
     const size_t anchors = base.mouths.empty() ? 0 : base.mouths[0].anchors.size();
+    const size_t nodes = static_cast<size_t>(gridW_) * gridH_;
+    size_t keepable = (size_t{32} << 20) / sizeof(double) / nodes;
     kept_.resize(anchors);
     keptRow_.assign(anchors, nullptr);
-    for (size_t j = 0; j < anchors; ++j) {
+    for (size_t j = 0; j < anchors && keepable > 0; ++j) {
         const Point2 p = base.mouths[0].anchors[j];
         if (std::all_of(base.mouths.begin(), base.mouths.end(), [&](const MouthImage& m) {
                 return m.anchors.size() == anchors && m.anchors[j].x == p.x &&
                        m.anchors[j].y == p.y;
             })) {
-            kept_[j].values.resize(static_cast<size_t>(gridW_) * gridH_);
+            kept_[j].values.resize(nodes);
+            --keepable;
         }
     }
     // Pixel row y interpolates between node rows y / 8 and y / 8 + 1, pixel x between node
