@@ -133,20 +133,62 @@ template <typename Coefficients>
             v[i] = w.b[0] + w.b[1] * px + w.b[2] * job.y;
         }
     }
-    for (size_t j = 0; j < job.centres.size(); ++j) {
-        const double* values = job.kept != nullptr ? job.kept[j] : nullptr;
-        if (values == nullptr) {
-            kernelValues(job, j, phi);
-            values = phi;
+    // Four centres at a time, each point's sum still in the centres' order: a point's u and v
+    // are read and written once per four centres instead of once per centre.
+    constexpr size_t kBlock = 4;
+    const size_t n = job.centres.size();
+    for (size_t j0 = 0; j0 < n; j0 += kBlock) {
+        const size_t m = std::min(kBlock, n - j0);
+        const double* values[kBlock];
+        for (size_t b = 0; b < kBlock; ++b) {
+            if (b >= m) {
+                values[b] = nullptr;
+                continue;
+            }
+            values[b] = job.kept != nullptr ? job.kept[j0 + b] : nullptr;
+            if (values[b] == nullptr) {
+                double* row = phi + b * static_cast<size_t>(count);
+                kernelValues(job, j0 + b, row);
+                values[b] = row;
+            }
         }
         for (size_t k = 0; k < warps.size(); ++k) {
-            const double alpha = warps[k].alpha[j];
-            const double beta = warps[k].beta[j];
+            const auto& w = warps[k];
             double* __restrict u = xs[k];
             double* __restrict v = ys[k];
-            for (int i = 0; i < count; ++i) {
-                u[i] += alpha * values[i];
-                v[i] += beta * values[i];
+            if (m == kBlock) {
+                const double a0 = w.alpha[j0], a1 = w.alpha[j0 + 1], a2 = w.alpha[j0 + 2],
+                             a3 = w.alpha[j0 + 3];
+                const double b0 = w.beta[j0], b1 = w.beta[j0 + 1], b2 = w.beta[j0 + 2],
+                             b3 = w.beta[j0 + 3];
+                const double* __restrict p0 = values[0];
+                const double* __restrict p1 = values[1];
+                const double* __restrict p2 = values[2];
+                const double* __restrict p3 = values[3];
+                for (int i = 0; i < count; ++i) {
+                    double x = u[i];
+                    double y = v[i];
+                    x += a0 * p0[i];
+                    y += b0 * p0[i];
+                    x += a1 * p1[i];
+                    y += b1 * p1[i];
+                    x += a2 * p2[i];
+                    y += b2 * p2[i];
+                    x += a3 * p3[i];
+                    y += b3 * p3[i];
+                    u[i] = x;
+                    v[i] = y;
+                }
+                continue;
+            }
+            for (size_t b = 0; b < m; ++b) {
+                const double alpha = w.alpha[j0 + b];
+                const double beta = w.beta[j0 + b];
+                const double* __restrict p = values[b];
+                for (int i = 0; i < count; ++i) {
+                    u[i] += alpha * p[i];
+                    v[i] += beta * p[i];
+                }
             }
         }
     }
@@ -296,7 +338,7 @@ void RbfWarpSet::evaluateRow(double x0, double step, double y, int count, double
     }
     // Scratch for one row's kernel values; the renderer's rows are a few dozen nodes.
     thread_local std::vector<double> phi;
-    phi.resize(static_cast<size_t>(count));
+    phi.resize(static_cast<size_t>(count) * 4);  // four rows: evaluateRowBody's block
     const RowJob job{centres_, radiusSquared_, x0, step, y, count, kept};
 #if defined(ROSTO_X86_SIMD)
     if (simd == Simd::Avx2) {
