@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "face_geometry.hpp"
@@ -87,13 +88,13 @@ Landmarks faceWithMouthOpen(double open) {
 TEST(FaceGeometry, TheOpeningIsASmoothCurveThroughTheInnerLips) {
     const Landmarks f = faceWithMouthOpen(12);
     const synth::Contour c = geometry::innerLipContour(f);
-    ASSERT_EQ(c.size(), 32u);
+    ASSERT_EQ(c.size(), 64u);
     for (size_t i = 0; i < 8; ++i) {
-        EXPECT_NEAR(c[i * 4].x, f[60 + i].x, 1e-9) << "through landmark " << 61 + i;
-        EXPECT_NEAR(c[i * 4].y, f[60 + i].y, 1e-9) << "through landmark " << 61 + i;
+        EXPECT_NEAR(c[i * 8].x, f[60 + i].x, 1e-9) << "through landmark " << 61 + i;
+        EXPECT_NEAR(c[i * 8].y, f[60 + i].y, 1e-9) << "through landmark " << 61 + i;
     }
     // half-way between iBUG 62 and 63 (upper, x 115) the curve bulges above the straight chord
-    const synth::Point2 mid = c[6];
+    const synth::Point2 mid = c[12];
     EXPECT_NEAR(mid.x, 115, 0.5);
     EXPECT_LT(mid.y, (f[61].y + f[62].y) / 2 - 0.1);
 }
@@ -128,6 +129,33 @@ TEST(PhotoOps, AnOpeningMarksTheShareOfEachPixelItCovers) {
     small.makeOpaque();
     ops::markOpening(small, {{-5, -5}, {1e300, -5}, {1e300, 1e300}, {-5, 1e300}});
     EXPECT_EQ(small.at(7, 7)[3], 0);
+    // any outline, even a self-crossing one: each pixel's share as synth::insideContour counts
+    // its 4×4 samples
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> coordinate(-3.0, 43.0);
+    for (int shape = 0; shape < 20; ++shape) {
+        synth::Contour star;
+        for (int k = 0; k < 3 + shape % 9; ++k) {
+            star.push_back({coordinate(random), coordinate(random)});
+        }
+        synth::RgbaImage marked(40, 40);
+        marked.makeOpaque();
+        ops::markOpening(marked, star);
+        for (int y = 0; y < 40; ++y) {
+            for (int x = 0; x < 40; ++x) {
+                int inside = 0;
+                for (int sy = 0; sy < 4; ++sy) {
+                    for (int sx = 0; sx < 4; ++sx) {
+                        inside += synth::insideContour(
+                            star, {x - 0.375 + 0.25 * sx, y - 0.375 + 0.25 * sy});
+                    }
+                }
+                ASSERT_EQ(marked.at(x, y)[3], 255 - (255 * inside + 8) / 16)
+                    << "shape " << shape << " at (" << x << ", " << y << ")";
+            }
+        }
+    }
+
     synth::RgbaImage untouched(8, 8);
     untouched.makeOpaque();
     ops::markOpening(untouched, {{-50, -50}, {-40, -50}, {-40, -40}});

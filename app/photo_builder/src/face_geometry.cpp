@@ -93,7 +93,8 @@ std::vector<Point2> borderAnchors(int cropWidth, int cropHeight) {
 
 synth::Contour innerLipContour(const Landmarks& f) {
     constexpr size_t kFirst = 60, kCount = 8;
-    constexpr int kSteps = 4;  // points per landmark: the curve stays within 0.1 px of a finer one
+    // points per landmark: within 0.25 px of a finer curve for a mouth 140 px wide, 60 px open
+    constexpr int kSteps = 8;
     const auto at = [&](size_t i) { return f[kFirst + i % kCount]; };
     synth::Contour c;
     for (size_t i = 0; i < kCount; ++i) {

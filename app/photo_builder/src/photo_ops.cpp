@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rosto::photo_builder::ops {
 
@@ -88,31 +89,54 @@ double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) 
 }
 
 void markOpening(synth::RgbaImage& image, const synth::Contour& opening) {
-    if (opening.size() < 3) {
+    if (opening.size() < 3 || image.width <= 0) {
         return;
     }
-    double x0 = opening[0].x, y0 = opening[0].y, x1 = x0, y1 = y0;
+    double y0 = opening[0].y, y1 = y0;
     for (const synth::Point2 p : opening) {
-        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
-        x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+        y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
     }
-    // A pixel covers its centre ± 0.5; landmarks a hostile file gave may lie anywhere.
-    const int left = std::max(0, static_cast<int>(std::floor(std::max(-1.0, x0))));
-    const int top = std::max(0, static_cast<int>(std::floor(std::max(-1.0, y0))));
-    const int right = std::min(image.width - 1, static_cast<int>(std::ceil(std::min(1e6, x1))));
-    const int bottom = std::min(image.height - 1, static_cast<int>(std::ceil(std::min(1e6, y1))));
+    // Scanlines, 4 per pixel row, each crossing the outline where synth::insideContour's even-odd
+    // rule says; 4 samples per pixel along them. The work is the rows times the edges plus the
+    // pixels covered, whatever the points (a hostile hand-points file may put them anywhere).
     constexpr int kSamples = 4;
+    const int top = std::max(0, static_cast<int>(std::floor(std::max(-1.0, y0))));
+    const int bottom = std::min(image.height - 1, static_cast<int>(std::ceil(std::min(1e6, y1))));
+    const double samplesPerRow = static_cast<double>(image.width) * kSamples;
+    std::vector<uint8_t> covered(static_cast<size_t>(image.width));
+    std::vector<double> crossings;
     for (int y = top; y <= bottom; ++y) {
-        for (int x = left; x <= right; ++x) {
-            int covered = 0;
-            for (int sy = 0; sy < kSamples; ++sy) {
-                for (int sx = 0; sx < kSamples; ++sx) {
-                    covered += synth::insideContour(opening, {x - 0.5 + (sx + 0.5) / kSamples,
-                                                              y - 0.5 + (sy + 0.5) / kSamples});
+        std::fill(covered.begin(), covered.end(), uint8_t{0});
+        bool any = false;
+        for (int sy = 0; sy < kSamples; ++sy) {
+            const double ys = y - 0.5 + (sy + 0.5) / kSamples;
+            crossings.clear();
+            for (size_t k = 0, l = opening.size() - 1; k < opening.size(); l = k++) {
+                const synth::Point2 a = opening[k], b = opening[l];
+                if ((a.y > ys) != (b.y > ys)) {
+                    crossings.push_back((b.x - a.x) * (ys - a.y) / (b.y - a.y) + a.x);
                 }
             }
+            std::sort(crossings.begin(), crossings.end());
+            for (size_t k = 0; k + 1 < crossings.size(); k += 2) {
+                // sample g of the row lies at g / 4 − 0.375, inside from crossing k up to k + 1
+                const auto at = [&](double x) {
+                    return static_cast<int>(
+                        std::clamp(std::ceil((x + 0.375) * kSamples), 0.0, samplesPerRow));
+                };
+                for (int g = at(crossings[k]), end = at(crossings[k + 1]); g < end; ++g) {
+                    ++covered[static_cast<size_t>(g / kSamples)];
+                    any = true;
+                }
+            }
+        }
+        if (!any) {
+            continue;
+        }
+        for (int x = 0; x < image.width; ++x) {
             uint8_t& a = image.at(x, y)[3];
-            a = std::min(a, static_cast<uint8_t>(255 - (255 * covered + 8) / 16));
+            a = std::min(a, static_cast<uint8_t>(255 - (255 * covered[static_cast<size_t>(x)] + 8) /
+                                                           (kSamples * kSamples)));
         }
     }
 }

@@ -25,8 +25,8 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
 double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight);
 
 // Marks the mouth's opening in the alpha of a key image (docs/image-base.md): 255 minus the
-// share of each pixel that `opening` covers (4×4 samples), so a sliver of zero width marks
-// nothing. Only pixels near the opening are written.
+// share of each pixel that `opening` covers (4×4 samples, inside by synth::insideContour's
+// rule), so a sliver of zero width marks nothing.
 void markOpening(synth::RgbaImage& image, const synth::Contour& opening);
 
 }  // namespace rosto::photo_builder::ops
