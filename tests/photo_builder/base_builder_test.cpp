@@ -110,6 +110,12 @@ class BuildBase : public ::testing::Test {
             GTEST_SKIP() << test::kNoSharedFace;
         }
     }
+    // The session made from the test portrait (every viseme's mouth shape moved onto it),
+    // written to `photos` and built.
+    BuildResult buildTheTestSession() const {
+        test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
+        return buildBase(readSession(photos, tables), options(), detector(), tables);
+    }
     std::optional<Portrait> face;
     const synth::PhoneticTables& tables = test::shippedTables();
     test::TempDir dir;
@@ -117,9 +123,7 @@ class BuildBase : public ::testing::Test {
 };
 
 TEST_F(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
-    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
-    const BuildResult result =
-        buildBase(readSession(photos, tables), options(), detector(), tables);
+    const BuildResult result = buildTheTestSession();
     std::cout << reportText(result.report);
     const BuildReport& r = result.report;
     ASSERT_FALSE(r.failed()) << findings(r, Severity::Error);
@@ -438,9 +442,7 @@ TEST_F(BuildBase, HandMarkedPointsStandInForDetection) {
 // Nothing is half-written: an existing folder is kept unless --force, and --force replaces only
 // an image base; a build that fails to write leaves no temporary folder.
 TEST_F(BuildBase, TheOutputFolderIsNeverLeftHalfWritten) {
-    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
-    const BuildResult result =
-        buildBase(readSession(photos, tables), options(), detector(), tables);
+    const BuildResult result = buildTheTestSession();
     ASSERT_FALSE(result.report.failed());
     const auto error = [&](const std::filesystem::path& out, bool force) {
         try {
@@ -491,9 +493,7 @@ TEST(BuildBaseOptions, RefusesWithoutConsent) {
 // face has it. Without anchors on it the two key images' warps carried it apart (7.4 px from <i1>
 // to <u>), and the mask's fading band, which reaches it, showed two noses.
 TEST_F(BuildBase, TheNoseStaysStillThroughEveryTransition) {
-    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
-    const BuildResult result =
-        buildBase(readSession(photos, tables), options(), detector(), tables);
+    const BuildResult result = buildTheTestSession();
     ASSERT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
     const synth::ImageBase& base = result.base;
     EXPECT_NE(std::find(base.anchorNames.begin(), base.anchorNames.end(), "N1"),
@@ -549,9 +549,7 @@ TEST_F(BuildBase, TheNoseStaysStillThroughEveryTransition) {
 // Each key image's alpha marks its mouth's opening (docs/image-base.md), from dlib's inner lip
 // points: the renderer dissolves the inside of the mouth faster than the skin where it is marked.
 TEST_F(BuildBase, KeyImagesMarkTheMouthsOpeningBetweenTheInnerLips) {
-    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
-    const BuildResult result =
-        buildBase(readSession(photos, tables), options(), detector(), tables);
+    const BuildResult result = buildTheTestSession();
     ASSERT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
     const synth::ImageBase& base = result.base;
     const auto named = [&](const char* name) {
