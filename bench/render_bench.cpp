@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "rosto/synth/image_base.hpp"
+#include "rosto/synth/rbf_warp.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "support/synthetic_base.hpp"
 
@@ -101,6 +102,22 @@ void BM_MouthRegionAnchors(benchmark::State& state) {
     renderLoop(state, renderer, poses(b), Output::Mouth);
 }
 BENCHMARK(BM_MouthRegionAnchors)->Arg(13)->Arg(26)->Arg(60);
+
+// The fit alone, with N anchors: the frame's two warps onto its key images, solved from the
+// in-between anchors (the part of a frame that grows with the anchors as n³); items = fits.
+void BM_WarpFit(benchmark::State& state) {
+    const synth::ImageBase b = withAnchors(static_cast<size_t>(state.range(0)));
+    const std::vector<synth::Pose> all = poses(b);
+    size_t i = 0;
+    for (auto _ : state) {
+        const synth::Pose& pose = all[i++ % all.size()];
+        auto warps = synth::RbfWarpSet::fit(
+            pose.anchors, {&b.mouths[pose.from].anchors, &b.mouths[pose.to].anchors});
+        benchmark::DoNotOptimize(warps);
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_WarpFit)->Arg(13)->Arg(60);
 
 // The full frame on each instruction-set path: 0 scalar, 1 SSE2, 2 AVX2 (the default is the
 // widest).

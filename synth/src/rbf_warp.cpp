@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "rosto/synth/simd.hpp"
@@ -10,86 +11,195 @@ namespace rosto::synth {
 
 namespace {
 
-// Squared, as the kernel uses it: std::hypot's care for overflow took 8 % of a 60-anchor frame,
-// and anchors are pixel coordinates.
-double squaredDistance(Point2 a, Point2 b) {
-    const double dx = a.x - b.x;
-    const double dy = a.y - b.y;
-    return dx * dx + dy * dy;
+// The system [M | R] of a fit, built and solved in one block of rows `stride` doubles apart:
+// M is n×n (the kernel block, the side conditions), R the right-hand sides from column n on.
+// R is padded with zero columns to a multiple of four, the stride is a multiple of four and the
+// block 32-byte aligned, so that rows and their updates start on whole vectors (see solveBody).
+struct System {
+    size_t n = 0, k = 0, stride = 0;
+    double* a = nullptr;
+    double* factors = nullptr;  // n doubles of scratch for the elimination
+    double& at(size_t row, size_t col) { return a[row * stride + col]; }
+};
+
+// Per thread, reused: a 63-unknown system is 32 KB, built every frame.
+System systemScratch(size_t n, size_t k) {
+    thread_local std::vector<double> storage;
+    System s;
+    s.n = n;
+    s.k = (k + 3) / 4 * 4;
+    s.stride = (n + s.k + 3) / 4 * 4;
+    storage.assign(n * s.stride + n + 4, 0.0);
+    auto address = reinterpret_cast<std::uintptr_t>(storage.data());
+    s.a = storage.data() + ((32 - address % 32) % 32) / sizeof(double);
+    s.factors = s.a + n * s.stride;
+    return s;
 }
 
-// Solves M X = R for the columns of R by Gaussian elimination with partial pivoting, in place.
-// M is n×n and R n×k, both row-major. Partial pivoting keeps the multiquadric system (symmetric,
-// indefinite because of the side conditions) stable at the 30-60 anchors a base may carry.
-// Instantiated once per instruction set below: the row updates vectorise element by element (no
-// fused multiply-add), so every path gives the same bits.
-[[gnu::always_inline]] inline bool solveBody(double* __restrict m, double* __restrict r, size_t n,
-                                             size_t k) {
-    double scale = 0;
-    for (size_t i = 0; i < n * n; ++i) {
-        scale = std::max(scale, std::abs(m[i]));
+// The radial block of the fit's system from anchors xs, ys (m of them): each centre's radius
+// squared (its squared distance to the nearest other one) into r2, then
+// sqrt(|p_i − p_j|² + r2_j) at (i, j). False when two anchors coincide or are not numbers.
+// Instantiated per instruction set below: the loops vectorise element by element, and the
+// square root is exact, so every path gives the same bits.
+[[gnu::always_inline]] inline bool radialBlockBody(const double* __restrict xs,
+                                                   const double* __restrict ys, size_t m,
+                                                   double* __restrict r2, double* __restrict a,
+                                                   size_t stride) {
+    for (size_t j = 0; j < m; ++j) {
+        r2[j] = std::numeric_limits<double>::infinity();
     }
-    const double tiny = scale * 1e-12;
-    for (size_t col = 0; col < n; ++col) {
-        size_t pivot = col;
-        for (size_t row = col + 1; row < n; ++row) {
-            if (std::abs(m[row * n + col]) > std::abs(m[pivot * n + col])) {
-                pivot = row;
-            }
+    for (size_t i = 0; i < m; ++i) {
+        double* __restrict row = a + i * stride;
+        const double xi = xs[i];
+        const double yi = ys[i];
+        for (size_t j = 0; j < m; ++j) {
+            const double dx = xi - xs[j];
+            const double dy = yi - ys[j];
+            row[j] = dx * dx + dy * dy;
         }
-        if (std::abs(m[pivot * n + col]) <= tiny) {
+        row[i] = std::numeric_limits<double>::infinity();  // a centre is not its own neighbour
+        for (size_t j = 0; j < m; ++j) {
+            r2[j] = std::min(row[j], r2[j]);
+        }
+    }
+    for (size_t j = 0; j < m; ++j) {
+        if (!(r2[j] > 0) || !std::isfinite(r2[j])) {
             return false;
         }
-        if (pivot != col) {
-            std::swap_ranges(m + pivot * n, m + pivot * n + n, m + col * n);
-            std::swap_ranges(r + pivot * k, r + pivot * k + k, r + col * k);
-        }
-        const double* pivotRow = m + col * n;
-        for (size_t row = col + 1; row < n; ++row) {
-            double* target = m + row * n;
-            const double f = target[col] / pivotRow[col];
-            if (f == 0) {
-                continue;
-            }
-            for (size_t c = col; c < n; ++c) {
-                target[c] -= f * pivotRow[c];
-            }
-            for (size_t c = 0; c < k; ++c) {
-                r[row * k + c] -= f * r[col * k + c];
-            }
-        }
     }
-    for (size_t i = n; i-- > 0;) {
-        for (size_t c = 0; c < k; ++c) {
-            double sum = r[i * k + c];
-            for (size_t j = i + 1; j < n; ++j) {
-                sum -= m[i * n + j] * r[j * k + c];
-            }
-            r[i * k + c] = sum / m[i * n + i];
+    for (size_t i = 0; i < m; ++i) {
+        double* __restrict row = a + i * stride;
+        row[i] = 0;
+        for (size_t j = 0; j < m; ++j) {
+            row[j] = std::sqrt(row[j] + r2[j]);
         }
     }
     return true;
 }
 
-bool solvePortable(double* m, double* r, size_t n, size_t k) {
-    return solveBody(m, r, n, k);
+// Solves the system by Gaussian elimination with partial pivoting, in place: R's columns become
+// the unknowns. Partial pivoting keeps the multiquadric system (not symmetric: each column has
+// its centre's radius; indefinite because of the side conditions) stable at the 30-60 anchors a
+// base may carry. Instantiated once per instruction set below: the row updates vectorise element
+// by element (no fused multiply-add), so every path gives the same bits.
+[[gnu::always_inline]] inline bool solveBody(double* __restrict a, size_t n, size_t k,
+                                             size_t stride, double* __restrict factors) {
+    // The largest magnitude, kept per column in four lanes so that the loop vectorises: the
+    // maximum does not depend on the order it is taken in.
+    double lanes[4] = {0, 0, 0, 0};
+    for (size_t i = 0; i < n; ++i) {
+        const double* row = a + i * stride;
+        size_t j = 0;
+        for (; j + 4 <= n; j += 4) {
+            for (size_t q = 0; q < 4; ++q) {
+                lanes[q] = std::max(lanes[q], std::abs(row[j + q]));
+            }
+        }
+        for (; j < n; ++j) {
+            lanes[0] = std::max(lanes[0], std::abs(row[j]));
+        }
+    }
+    const double scale = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
+    const double tiny = scale * 1e-12;
+    for (size_t col = 0; col < n; ++col) {
+        size_t pivot = col;
+        for (size_t row = col + 1; row < n; ++row) {
+            if (std::abs(a[row * stride + col]) > std::abs(a[pivot * stride + col])) {
+                pivot = row;
+            }
+        }
+        if (std::abs(a[pivot * stride + col]) <= tiny) {
+            return false;
+        }
+        if (pivot != col) {
+            std::swap_ranges(a + pivot * stride, a + pivot * stride + stride, a + col * stride);
+        }
+        const double* pivotRow = a + col * stride;
+        // From the vector holding column col: the columns left of it are eliminated and never
+        // read again, so updating them too changes no result and spares a partial first vector.
+        const size_t first = col / 4 * 4;
+        // The rows' factors first, so that their divisions vectorise instead of each row
+        // waiting for its own.
+        for (size_t row = col + 1; row < n; ++row) {
+            factors[row] = a[row * stride + col];
+        }
+        const double pivotValue = pivotRow[col];
+        for (size_t row = col + 1; row < n; ++row) {
+            factors[row] /= pivotValue;
+        }
+        for (size_t row = col + 1; row < n; ++row) {
+            double* target = a + row * stride;
+            const double f = factors[row];
+            if (f == 0) {
+                continue;
+            }
+            for (size_t c = first; c < stride; ++c) {
+                target[c] -= f * pivotRow[c];
+            }
+        }
+    }
+    // Back substitution, four right-hand sides at once in a register (k is a multiple of
+    // four), each still summed in j's order.
+    for (size_t i = n; i-- > 0;) {
+        for (size_t c0 = n; c0 < n + k; c0 += 4) {
+            double* __restrict x = a + i * stride + c0;
+            double sum[4] = {x[0], x[1], x[2], x[3]};
+            for (size_t j = i + 1; j < n; ++j) {
+                const double m = a[i * stride + j];
+                const double* __restrict known = a + j * stride + c0;
+                for (size_t q = 0; q < 4; ++q) {
+                    sum[q] -= m * known[q];
+                }
+            }
+            for (size_t q = 0; q < 4; ++q) {
+                x[q] = sum[q] / a[i * stride + i];
+            }
+        }
+    }
+    return true;
+}
+
+bool radialBlockPortable(const double* xs, const double* ys, size_t m, double* r2, double* a,
+                         size_t stride) {
+    return radialBlockBody(xs, ys, m, r2, a, stride);
+}
+
+bool solvePortable(double* a, size_t n, size_t k, size_t stride, double* factors) {
+    return solveBody(a, n, k, stride, factors);
 }
 
 #if defined(ROSTO_X86_SIMD)
-// The elimination is 8.6 % of a 60-anchor frame on the SSE2 path (perf).
-[[gnu::target("avx2")]] bool solveAvx2(double* m, double* r, size_t n, size_t k) {
-    return solveBody(m, r, n, k);
+// The elimination was 8.6 % of a 60-anchor frame on the SSE2 path, the radial block's square
+// roots 1.9 % unvectorised (perf).
+[[gnu::target("avx2")]] bool radialBlockAvx2(const double* xs, const double* ys, size_t m,
+                                             double* r2, double* a, size_t stride) {
+    return radialBlockBody(xs, ys, m, r2, a, stride);
+}
+
+[[gnu::target("avx2")]] bool solveAvx2(double* a, size_t n, size_t k, size_t stride,
+                                       double* factors) {
+    return solveBody(a, n, k, stride, factors);
 }
 #endif
 
-bool solve(std::vector<double>& m, std::vector<double>& r, size_t n, size_t k, Simd simd) {
+bool radialBlock(const double* xs, const double* ys, size_t m, double* r2, System& s, Simd simd) {
 #if defined(ROSTO_X86_SIMD)
     if (simd == Simd::Avx2) {
-        return solveAvx2(m.data(), r.data(), n, k);
+        return radialBlockAvx2(xs, ys, m, r2, s.a, s.stride);
     }
 #endif
     (void)simd;
-    return solvePortable(m.data(), r.data(), n, k);
+    return radialBlockPortable(xs, ys, m, r2, s.a, s.stride);
+}
+
+bool solve(System& s, Simd simd) {
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        return solveAvx2(s.a, s.n, s.k, s.stride, s.factors);
+    }
+#endif
+    (void)simd;
+    return solvePortable(s.a, s.n, s.k, s.stride, s.factors);
 }
 
 struct RowJob {
@@ -217,41 +327,33 @@ std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
     RbfWarpSet set;
     set.centres_ = from;
     set.radiusSquared_.resize(n);
-    for (size_t j = 0; j < n; ++j) {
-        double r2 = std::numeric_limits<double>::infinity();
-        for (size_t i = 0; i < n; ++i) {
-            if (i != j) {
-                r2 = std::min(r2, squaredDistance(from[i], from[j]));
-            }
-        }
-        if (!(r2 > 0) || !std::isfinite(r2)) {
-            return std::nullopt;  // two anchors at the same place, or not numbers
-        }
-        set.radiusSquared_[j] = r2;
-    }
     // Unknowns: alpha_1..n, a1, a2, a3. Rows 0..n-1: interpolation; rows n..n+2: side
     // conditions. Right-hand sides: u then v of every target.
     const size_t size = n + 3;
     const size_t k = targets.size() * 2;
-    std::vector<double> m(size * size, 0);
-    std::vector<double> r(size * k, 0);
+    System system = systemScratch(size, k);
+    std::vector<double> xs(n), ys(n);
     for (size_t i = 0; i < n; ++i) {
-        for (size_t j = 0; j < n; ++j) {
-            m[i * size + j] = std::sqrt(squaredDistance(from[i], from[j]) + set.radiusSquared_[j]);
-        }
-        m[i * size + i] += smoothing;
-        m[i * size + n] = 1;
-        m[i * size + n + 1] = from[i].x;
-        m[i * size + n + 2] = from[i].y;
-        m[n * size + i] = 1;
-        m[(n + 1) * size + i] = from[i].x;
-        m[(n + 2) * size + i] = from[i].y;
+        xs[i] = from[i].x;
+        ys[i] = from[i].y;
+    }
+    if (!radialBlock(xs.data(), ys.data(), n, set.radiusSquared_.data(), system, simd)) {
+        return std::nullopt;  // two anchors at the same place, or not numbers
+    }
+    for (size_t i = 0; i < n; ++i) {
+        system.at(i, i) += smoothing;
+        system.at(i, n) = 1;
+        system.at(i, n + 1) = from[i].x;
+        system.at(i, n + 2) = from[i].y;
+        system.at(n, i) = 1;
+        system.at(n + 1, i) = from[i].x;
+        system.at(n + 2, i) = from[i].y;
         for (size_t t = 0; t < targets.size(); ++t) {
-            r[i * k + 2 * t] = (*targets[t])[i].x;
-            r[i * k + 2 * t + 1] = (*targets[t])[i].y;
+            system.at(i, size + 2 * t) = (*targets[t])[i].x;
+            system.at(i, size + 2 * t + 1) = (*targets[t])[i].y;
         }
     }
-    if (!solve(m, r, size, k, simd)) {
+    if (!solve(system, simd)) {
         return std::nullopt;
     }
     set.coefficients_.resize(targets.size());
@@ -260,12 +362,12 @@ std::optional<RbfWarpSet> RbfWarpSet::fit(const std::vector<Point2>& from,
         c.alpha.resize(n);
         c.beta.resize(n);
         for (size_t i = 0; i < n; ++i) {
-            c.alpha[i] = r[i * k + 2 * t];
-            c.beta[i] = r[i * k + 2 * t + 1];
+            c.alpha[i] = system.at(i, size + 2 * t);
+            c.beta[i] = system.at(i, size + 2 * t + 1);
         }
         for (size_t a = 0; a < 3; ++a) {
-            c.a[a] = r[(n + a) * k + 2 * t];
-            c.b[a] = r[(n + a) * k + 2 * t + 1];
+            c.a[a] = system.at(n + a, size + 2 * t);
+            c.b[a] = system.at(n + a, size + 2 * t + 1);
         }
         for (const double x : c.alpha) {
             if (!std::isfinite(x)) {

@@ -219,6 +219,53 @@ TEST(RbfWarpSet, FitGivesTheSameWarpOnEveryPath) {
     }
 }
 
+// The right-hand sides of a set are solved side by side in one padded block: each warp of a set
+// of one, two or three is the warp fitted to its target alone, bit for bit, and maps every anchor
+// onto that target, for anchor counts on and off the block's multiples of four, on every path.
+TEST(RbfWarpSet, EachWarpOfASetIsItsTargetsOwnFit) {
+    for (const size_t n : {3u, 5u, 8u, 13u, 38u, 61u}) {
+        std::vector<Point2> from;
+        std::vector<std::vector<Point2>> targets(3);
+        for (size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) * 0.83;
+            const double radius = 30 + 20 * std::sin(static_cast<double>(i) * 2.3);
+            from.push_back({150 + radius * std::cos(t), 110 + radius * std::sin(t)});
+            for (size_t k = 0; k < targets.size(); ++k) {
+                const double wobble =
+                    static_cast<double>(k + 1) *
+                    std::sin(static_cast<double>(i) * 1.1 + static_cast<double>(k));
+                targets[k].push_back({from.back().x + wobble, from.back().y - 2 * wobble});
+            }
+        }
+        for (const Simd simd : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
+            if (!simdSupported(simd)) {
+                continue;
+            }
+            for (size_t count = 1; count <= targets.size(); ++count) {
+                std::vector<const std::vector<Point2>*> of;
+                for (size_t k = 0; k < count; ++k) {
+                    of.push_back(&targets[k]);
+                }
+                const auto set = RbfWarpSet::fit(from, of, 0, simd);
+                ASSERT_TRUE(set.has_value()) << n << " anchors, " << count << " targets";
+                ASSERT_EQ(set->size(), count);
+                for (size_t k = 0; k < count; ++k) {
+                    const auto alone = RbfWarpSet::fit(from, {&targets[k]}, 0, simd);
+                    ASSERT_TRUE(alone.has_value());
+                    for (size_t i = 0; i < n; ++i) {
+                        const Point2 p = set->at(k, from[i]);
+                        EXPECT_NEAR(p.x, targets[k][i].x, 1e-6) << n << " anchors, warp " << k;
+                        EXPECT_NEAR(p.y, targets[k][i].y, 1e-6) << n << " anchors, warp " << k;
+                        const Point2 between{from[i].x + 3.5, from[i].y - 1.25};
+                        EXPECT_EQ(p.x, alone->at(0, from[i]).x);
+                        EXPECT_EQ(set->at(k, between).y, alone->at(0, between).y);
+                    }
+                }
+            }
+        }
+    }
+}
+
 TEST(RbfWarp, RejectsDegenerateAnchors) {
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {0, 0}, {5, 5}}, {{0, 0}, {1, 1}, {5, 5}}).has_value());
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}})
