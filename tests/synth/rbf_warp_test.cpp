@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace rosto::synth {
 namespace {
@@ -272,6 +273,20 @@ TEST(RbfWarp, RejectsDegenerateAnchors) {
                      .has_value());
     EXPECT_FALSE(RbfWarp::fit({{0, 0}, {1, 0}}, {{0, 0}, {1, 0}}).has_value());
     EXPECT_FALSE(RbfWarp::fit(kMouth, {{0, 0}}).has_value());
+    // an anchor that is not a number, or not finite, first, in the middle or last
+    for (const double bad :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        for (const size_t at : {size_t{0}, size_t{2}, kMouth.size() - 1}) {
+            std::vector<Point2> from = kMouth;
+            from[at].y = bad;
+            for (const Simd simd : {Simd::Scalar, Simd::Sse2, Simd::Avx2}) {
+                if (simdSupported(simd)) {
+                    EXPECT_FALSE(RbfWarpSet::fit(from, {&kOpen}, 0, simd).has_value())
+                        << bad << " at " << at << ", " << simdName(simd);
+                }
+            }
+        }
+    }
 }
 
 TEST(KeptApart, PointsThatMeetAreSpreadAboutTheirMiddleAndOthersLeftAsTheyAre) {
