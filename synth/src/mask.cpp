@@ -8,13 +8,11 @@ namespace rosto::synth {
 
 bool insideContour(const Contour& c, Point2 p) {
     bool inside = false;
-    for (size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
-        const Point2 a = c[i];
-        const Point2 b = c[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
+    forEachCrossing(c, p.y, [&](double x) {
+        if (p.x < x) {
             inside = !inside;
         }
-    }
+    });
     return inside;
 }
 

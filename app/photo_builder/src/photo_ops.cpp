@@ -97,8 +97,9 @@ void markOpening(synth::RgbaImage& image, const synth::Contour& opening) {
         y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
     }
     // Scanlines, 4 per pixel row, each crossing the outline where synth::insideContour's even-odd
-    // rule says; 4 samples per pixel along them. The work is the rows times the edges plus the
-    // pixels covered, whatever the points (a hostile hand-points file may put them anywhere).
+    // rule says (the same crossings); 4 samples per pixel along them. The work is the rows times
+    // the edges plus the pixels covered, whatever the points (a hostile hand-points file may put
+    // them anywhere).
     constexpr int kSamples = 4;
     const int top = std::max(0, static_cast<int>(std::floor(std::max(-1.0, y0))));
     const int bottom = std::min(image.height - 1, static_cast<int>(std::ceil(std::min(1e6, y1))));
@@ -111,12 +112,7 @@ void markOpening(synth::RgbaImage& image, const synth::Contour& opening) {
         for (int sy = 0; sy < kSamples; ++sy) {
             const double ys = y - 0.5 + (sy + 0.5) / kSamples;
             crossings.clear();
-            for (size_t k = 0, l = opening.size() - 1; k < opening.size(); l = k++) {
-                const synth::Point2 a = opening[k], b = opening[l];
-                if ((a.y > ys) != (b.y > ys)) {
-                    crossings.push_back((b.x - a.x) * (ys - a.y) / (b.y - a.y) + a.x);
-                }
-            }
+            synth::forEachCrossing(opening, ys, [&](double x) { crossings.push_back(x); });
             std::sort(crossings.begin(), crossings.end());
             for (size_t k = 0; k + 1 < crossings.size(); k += 2) {
                 // sample g of the row lies at g / 4 − 0.375, inside from crossing k up to k + 1
