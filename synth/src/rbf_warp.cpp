@@ -11,6 +11,12 @@ namespace rosto::synth {
 
 namespace {
 
+// The multiquadric kernel at offset (dx, dy) from a centre of radius² r2, given dy²: the one
+// formula at() and the row evaluation share, so that both give the same bits.
+inline double multiquadric(double dx, double dyy, double r2) {
+    return std::sqrt(dx * dx + dyy + r2);
+}
+
 // The system [M | R] of a fit, built and solved in one block of rows `stride` doubles apart:
 // M is n×n (the kernel block, the side conditions), R the right-hand sides from column n on.
 // R is padded with zero columns to a multiple of four, the stride is a multiple of four and the
@@ -220,7 +226,7 @@ struct RowJob {
     const double r2 = job.radiusSquared[j];
     for (int i = 0; i < job.count; ++i) {
         const double dx = (job.x0 + i * job.step) - cx;
-        phi[i] = std::sqrt(dx * dx + dyy + r2);
+        phi[i] = multiquadric(dx, dyy, r2);
     }
 }
 
@@ -385,8 +391,7 @@ Point2 RbfWarpSet::at(size_t k, Point2 p) const {
     for (size_t j = 0; j < centres_.size(); ++j) {
         const double dx = p.x - centres_[j].x;
         const double dy = p.y - centres_[j].y;
-        const double dyy = dy * dy;  // as evaluateRow rounds it
-        const double phi = std::sqrt(dx * dx + dyy + radiusSquared_[j]);
+        const double phi = multiquadric(dx, dy * dy, radiusSquared_[j]);
         x += w.alpha[j] * phi;
         y += w.beta[j] * phi;
     }
