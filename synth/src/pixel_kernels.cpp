@@ -83,41 +83,48 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
 }
 
 #if defined(ROSTO_X86_SIMD)
-// Horizontal taps of eight pixels, per channel: [left right] 16-bit pairs (RG of both taps, then
-// BA) times [(128 - fx), fx].
-[[gnu::target("avx2"), gnu::always_inline]] inline void horizontalAvx2(__m256i left, __m256i right,
-                                                                       __m256i wx,
-                                                                       __m256i* channels) {
-    const __m256i low8 = _mm256_set1_epi32(0x00ff00ff);
-    const __m256i rg = _mm256_blend_epi16(left, _mm256_slli_epi32(right, 16), 0xAA);
-    const __m256i ba = _mm256_blend_epi16(_mm256_srli_epi32(left, 16), right, 0xAA);
-    channels[0] = _mm256_madd_epi16(_mm256_and_si256(rg, low8), wx);
-    channels[1] = _mm256_madd_epi16(_mm256_and_si256(_mm256_srli_epi32(rg, 8), low8), wx);
-    channels[2] = _mm256_madd_epi16(_mm256_and_si256(ba, low8), wx);
-    channels[3] = _mm256_madd_epi16(_mm256_and_si256(_mm256_srli_epi32(ba, 8), low8), wx);
-}
-
-// The pixel pairs (p, p + 1) at eight byte offsets, split into the left and the right pixels.
-[[gnu::target("avx2"), gnu::always_inline]] inline void loadPairsAvx2(const uint8_t* bytes,
-                                                                      __m256i at, __m256i& left,
-                                                                      __m256i& right) {
-    const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
-    // Eight plain 64-bit loads: faster than vpgatherdq on the machine measured (2241 vs 2019
-    // mouth frames/s).
-    alignas(32) int32_t offsets[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(offsets), at);
-    const auto pair = [bytes, &offsets](int i, int j) {
+// The pixel pairs (p, p + 1) at the four byte offsets `offsets[0..3]`, in pixel order:
+// [p0 pair, p1 pair | p2 pair, p3 pair].
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i loadPairsAvx2(const uint8_t* bytes,
+                                                                         const int32_t* offsets) {
+    // Plain 64-bit loads: faster than vpgatherdq on the machine measured (2241 vs 2019 mouth
+    // frames/s).
+    const auto pair = [bytes, offsets](int i) {
         long long p;
         long long q;
         std::memcpy(&p, bytes + offsets[i], 8);
-        std::memcpy(&q, bytes + offsets[j], 8);
+        std::memcpy(&q, bytes + offsets[i + 1], 8);
         return _mm_set_epi64x(q, p);
     };
-    // [l0 r0 l1 r1 | l2 r2 l3 r3] → [l0 l1 l2 l3 | r0 r1 r2 r3], likewise pixels 4-7
-    const __m256i a = _mm256_permutevar8x32_epi32(_mm256_setr_m128i(pair(0, 1), pair(2, 3)), order);
-    const __m256i b = _mm256_permutevar8x32_epi32(_mm256_setr_m128i(pair(4, 5), pair(6, 7)), order);
-    left = _mm256_permute2x128_si256(a, b, 0x20);
-    right = _mm256_permute2x128_si256(a, b, 0x31);
+    return _mm256_setr_m128i(pair(0), pair(2));
+}
+
+// The horizontal taps of four pixels: l·(128 − fx) + r·fx per channel, less 128·128, as signed
+// 16-bit in the pixels' RGBA order. pmaddubsw multiplies unsigned weights (0-128) by signed
+// bytes, so the pixels are taken less 128: both products together stay within ±16384, exact.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i horizontalAvx2(__m256i pairs,
+                                                                          __m256i wx) {
+    // [l r] of each channel side by side: lR rR lG rG lB rB lA rA
+    const __m256i interleave =
+        _mm256_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15, 0, 4, 1, 5, 2, 6, 3,
+                         7, 8, 12, 9, 13, 10, 14, 11, 15);
+    const __m256i centred =
+        _mm256_xor_si256(_mm256_shuffle_epi8(pairs, interleave), _mm256_set1_epi8(-128));
+    return _mm256_maddubs_epi16(wx, centred);
+}
+
+// The vertical taps of four pixels from their horizontal ones (horizontalAvx2's, less 128·128),
+// with each pixel's [(128 − fy), fy] 16-bit pair in the dwords of `low` (pixels 0 and 2) and
+// `high` (1 and 3): value × 256 per channel, the pixels' RGBA order.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i verticalAvx2(__m256i top, __m256i bottom,
+                                                                        __m256i low, __m256i high) {
+    // the bias (128·128 · (128 − fy + fy)) back, and the scalar twin's rounding
+    const __m256i offset = _mm256_set1_epi32(128 * 128 * 128 + 32);
+    const __m256i v0 = _mm256_srli_epi32(
+        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpacklo_epi16(top, bottom), low), offset), 6);
+    const __m256i v1 = _mm256_srli_epi32(
+        _mm256_add_epi32(_mm256_madd_epi16(_mm256_unpackhi_epi16(top, bottom), high), offset), 6);
+    return _mm256_packus_epi32(v0, v1);  // <= 65280; within 128-bit lanes: the order is kept
 }
 
 // dissolve() on sixteen values: (u − 32768) and (s − 32768) fit signed 16-bit, so one pmaddwd
@@ -178,8 +185,9 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     return (mask & kAlphaBytes) == kAlphaBytes;
 }
 
-// Eight pixels at once, one whole cell: the tap pairs read, then the same pmaddwd arithmetic as
-// bilinearSse2 on channels laid out as [c0 c1] 16-bit pairs in each 32-bit lane.
+// Eight pixels at once, one whole cell: the tap pairs read, then bilinearScalar's sums, the
+// horizontal ones by pmaddubsw on bytes (all four channels of a pixel in one 64-bit lane, no
+// unpacking into channels), the vertical ones by pmaddwd.
 [[gnu::target("avx2")]] void warpCellsAvx2(const WarpSource& s, const int32_t* nodeX,
                                            const int32_t* nodeY, int firstCell, int cells,
                                            uint16_t* out, const Dissolve& over) {
@@ -193,8 +201,7 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     const __m256i four = _mm256_set1_epi32(4);
     const __m256i fraction = _mm256_set1_epi32(255);
     const __m256i full = _mm256_set1_epi32(128);
-    const __m256i swapped = _mm256_set1_epi32(128 << 16);
-    const __m256i round = _mm256_set1_epi32(32);
+    const __m256i swapped = _mm256_set1_epi32(128 << 8);
     for (int g = firstCell; g < firstCell + cells; ++g) {
         const __m256i sx11 =
             _mm256_add_epi32(_mm256_set1_epi32(nodeX[g] * kWarpCell),
@@ -214,36 +221,32 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
         const __m256i inside = _mm256_cmpgt_epi32(maxX, sx);
         const __m256i pairAt = _mm256_sub_epi32(at00, _mm256_andnot_si256(inside, four));
         const __m256i down = _mm256_and_si256(_mm256_cmpgt_epi32(maxY, sy), stride);
-        __m256i left0;
-        __m256i right0;
-        __m256i left1;
-        __m256i right1;
-        loadPairsAvx2(s.pixels, pairAt, left0, right0);
-        loadPairsAvx2(s.pixels, _mm256_add_epi32(pairAt, down), left1, right1);
+        alignas(32) int32_t upper[8];
+        alignas(32) int32_t lower[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(upper), pairAt);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(lower), _mm256_add_epi32(pairAt, down));
         const __m256i fx = _mm256_srli_epi32(_mm256_and_si256(sx, fraction), 1);
         const __m256i fy = _mm256_srli_epi32(_mm256_and_si256(sy, fraction), 1);
-        const __m256i wx = _mm256_blendv_epi8(
-            swapped, _mm256_or_si256(_mm256_sub_epi32(full, fx), _mm256_slli_epi32(fx, 16)),
-            inside);
+        // [(128 − fx), fx] as bytes, twice in each dword; at the last column [0, 128]
+        const __m256i wx16 = _mm256_blendv_epi8(
+            swapped, _mm256_or_si256(_mm256_sub_epi32(full, fx), _mm256_slli_epi32(fx, 8)), inside);
+        const __m256i wx = _mm256_or_si256(wx16, _mm256_slli_epi32(wx16, 16));
         const __m256i wy = _mm256_or_si256(_mm256_sub_epi32(full, fy), _mm256_slli_epi32(fy, 16));
-        __m256i top[4];
-        __m256i bottom[4];
-        horizontalAvx2(left0, right0, wx, top);
-        horizontalAvx2(left1, right1, wx, bottom);
-        __m256i value[4];
-        for (int c = 0; c < 4; ++c) {
-            // top, bottom <= 32640: exact as signed 16-bit
-            const __m256i pair = _mm256_or_si256(top[c], _mm256_slli_epi32(bottom[c], 16));
-            value[c] = _mm256_srli_epi32(_mm256_add_epi32(_mm256_madd_epi16(pair, wy), round), 6);
-        }
-        // value × 256 <= 65280 fits 16 bits: RG and BA as 16-bit pairs, then pixel order
-        const __m256i rg = _mm256_or_si256(value[0], _mm256_slli_epi32(value[1], 16));
-        const __m256i ba = _mm256_or_si256(value[2], _mm256_slli_epi32(value[3], 16));
-        const __m256i low = _mm256_unpacklo_epi32(rg, ba);   // pixels 0 1 | 4 5
-        const __m256i high = _mm256_unpackhi_epi32(rg, ba);  // pixels 2 3 | 6 7
+        const __m256i wx0 =
+            _mm256_permutevar8x32_epi32(wx, _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
+        const __m256i wx1 =
+            _mm256_permutevar8x32_epi32(wx, _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7));
+        __m256i first = verticalAvx2(
+            horizontalAvx2(loadPairsAvx2(s.pixels, upper), wx0),
+            horizontalAvx2(loadPairsAvx2(s.pixels, lower), wx0),
+            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2)),
+            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(1, 1, 1, 1, 3, 3, 3, 3)));
+        __m256i second = verticalAvx2(
+            horizontalAvx2(loadPairsAvx2(s.pixels, upper + 4), wx1),
+            horizontalAvx2(loadPairsAvx2(s.pixels, lower + 4), wx1),
+            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(4, 4, 4, 4, 6, 6, 6, 6)),
+            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(5, 5, 5, 5, 7, 7, 7, 7)));
         const size_t at = static_cast<size_t>(g) * kWarpCell * 4;
-        __m256i first = _mm256_permute2x128_si256(low, high, 0x20);
-        __m256i second = _mm256_permute2x128_si256(low, high, 0x31);
         if (over.under != nullptr) {
             const uint16_t* under = over.under + at;
             if (over.sharpen == 0 ||
