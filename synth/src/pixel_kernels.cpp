@@ -202,6 +202,9 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     const __m256i fraction = _mm256_set1_epi32(255);
     const __m256i full = _mm256_set1_epi32(128);
     const __m256i swapped = _mm256_set1_epi32(128 << 8);
+    // each of pixels 0-3 (4-7) in both dwords of its 64-bit lane
+    const __m256i pixels0 = _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3);
+    const __m256i pixels1 = _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7);
     for (int g = firstCell; g < firstCell + cells; ++g) {
         const __m256i sx11 =
             _mm256_add_epi32(_mm256_set1_epi32(nodeX[g] * kWarpCell),
@@ -225,6 +228,9 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
         alignas(32) int32_t lower[8];
         _mm256_store_si256(reinterpret_cast<__m256i*>(upper), pairAt);
         _mm256_store_si256(reinterpret_cast<__m256i*>(lower), _mm256_add_epi32(pairAt, down));
+        // Read back from memory: left to itself the compiler takes them out of the registers with
+        // vpextrd, two micro-ops each (1-2 % slower on the machine measured).
+        asm("" : : "r"(upper), "r"(lower) : "memory");
         const __m256i fx = _mm256_srli_epi32(_mm256_and_si256(sx, fraction), 1);
         const __m256i fy = _mm256_srli_epi32(_mm256_and_si256(sy, fraction), 1);
         // [(128 − fx), fx] as bytes, twice in each dword; at the last column [0, 128]
@@ -232,20 +238,18 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
             swapped, _mm256_or_si256(_mm256_sub_epi32(full, fx), _mm256_slli_epi32(fx, 8)), inside);
         const __m256i wx = _mm256_or_si256(wx16, _mm256_slli_epi32(wx16, 16));
         const __m256i wy = _mm256_or_si256(_mm256_sub_epi32(full, fy), _mm256_slli_epi32(fy, 16));
-        const __m256i wx0 =
-            _mm256_permutevar8x32_epi32(wx, _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
-        const __m256i wx1 =
-            _mm256_permutevar8x32_epi32(wx, _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7));
-        __m256i first = verticalAvx2(
-            horizontalAvx2(loadPairsAvx2(s.pixels, upper), wx0),
-            horizontalAvx2(loadPairsAvx2(s.pixels, lower), wx0),
-            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2)),
-            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(1, 1, 1, 1, 3, 3, 3, 3)));
-        __m256i second = verticalAvx2(
-            horizontalAvx2(loadPairsAvx2(s.pixels, upper + 4), wx1),
-            horizontalAvx2(loadPairsAvx2(s.pixels, lower + 4), wx1),
-            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(4, 4, 4, 4, 6, 6, 6, 6)),
-            _mm256_permutevar8x32_epi32(wy, _mm256_setr_epi32(5, 5, 5, 5, 7, 7, 7, 7)));
+        const __m256i wx0 = _mm256_permutevar8x32_epi32(wx, pixels0);
+        const __m256i wx1 = _mm256_permutevar8x32_epi32(wx, pixels1);
+        const __m256i wy0 = _mm256_permutevar8x32_epi32(wy, pixels0);
+        const __m256i wy1 = _mm256_permutevar8x32_epi32(wy, pixels1);
+        __m256i first =
+            verticalAvx2(horizontalAvx2(loadPairsAvx2(s.pixels, upper), wx0),
+                         horizontalAvx2(loadPairsAvx2(s.pixels, lower), wx0),
+                         _mm256_shuffle_epi32(wy0, 0x00), _mm256_shuffle_epi32(wy0, 0xAA));
+        __m256i second =
+            verticalAvx2(horizontalAvx2(loadPairsAvx2(s.pixels, upper + 4), wx1),
+                         horizontalAvx2(loadPairsAvx2(s.pixels, lower + 4), wx1),
+                         _mm256_shuffle_epi32(wy1, 0x00), _mm256_shuffle_epi32(wy1, 0xAA));
         const size_t at = static_cast<size_t>(g) * kWarpCell * 4;
         if (over.under != nullptr) {
             const uint16_t* under = over.under + at;
