@@ -6,13 +6,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
+#include "support/paced_audio.hpp"
 #include "support/quiet_audio.hpp"
 #include "support/temp_dir.hpp"
 
@@ -200,6 +203,89 @@ TEST(Callback, BargeInFadesOutWithinTenMilliseconds) {
     EXPECT_LT(after.size(), fade + 2 * 256 + 1);  // done at the next buffer after the fade
 }
 
+// A device that plays at the real rate, simulated buffer by buffer: the callback runs every
+// 256 samples of stream time (late by `lateS` once, an underrun), each buffer reaching the DAC
+// `latencyS` after the callback (as PulseAudio reports it, or, with `reportsDac` false, as the
+// player reckons it from the latency). Returns the heard sample of utterance 1 at the end of each
+// period until `untilS` of stream time.
+std::vector<double> heardOnAPacedDevice(const synth::Utterance& u, double latencyS, bool reportsDac,
+                                        double untilS, double lateAtS = -1, double lateS = 0) {
+    PlaybackState s;
+    s.sampleRate = u.sampleRate;
+    s.submit(u.samples, 1);
+    std::vector<int16_t> buffer(256);
+    std::vector<double> heard;
+    const double period = 256.0 / u.sampleRate;
+    bool wasLate = false;
+    for (double now = 1.0; now < 1.0 + untilS; now += period) {
+        if (!wasLate && lateAtS >= 0 && now - 1.0 >= lateAtS) {
+            now += lateS;  // the callback comes late; the device played silence meanwhile
+            wasLate = true;
+        }
+        fillBuffer(s, buffer.data(), buffer.size(),
+                   bufferDacTime(reportsDac ? now + latencyS : 0, now, latencyS));
+        const std::optional<double> sample =
+            heardSampleOf(s.latestTiming(), 1, u.samples.size(), now + period, u.sampleRate);
+        heard.push_back(sample.value_or(-1));
+    }
+    return heard;
+}
+
+// On a paced device the end is heard one latency after the last sample was delivered: the
+// buffers of silence after it must still say how far the utterance's time has gone (they said
+// "the utterance's end, one latency from now" for ever, and the kiosk waited for ever).
+TEST(Callback, OnAPacedDeviceTheEndIsHeardOneLatencyAfterDelivery) {
+    const synth::Utterance u = tone(0.5);
+    const double count = static_cast<double>(u.samples.size());
+    for (const double latency : {0.02, 0.2, 2.0}) {
+        for (const bool reportsDac : {true, false}) {
+            const std::vector<double> heard = heardOnAPacedDevice(u, latency, reportsDac, 5.0);
+            SCOPED_TRACE("latency " + std::to_string(latency) +
+                         (reportsDac ? "" : ", no DAC time"));
+            ASSERT_FALSE(heard.empty());
+            EXPECT_DOUBLE_EQ(heard.back(), count);
+            EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end()));
+            // half-way through, what is heard is half a second minus the latency into it
+            const double period = 256.0 / u.sampleRate;
+            const auto at = [&](double t) { return heard[static_cast<size_t>(t / period)]; };
+            EXPECT_NEAR(at(0.25 + latency), 0.25 * u.sampleRate, 256 + 1);
+            EXPECT_LT(at(0.45 + latency), count);
+            EXPECT_DOUBLE_EQ(at(0.55 + latency), count);
+        }
+    }
+}
+
+// An underrun (the callback 300 ms late) does not keep the end from being heard.
+TEST(Callback, AnUnderrunStillReachesTheEnd) {
+    const synth::Utterance u = tone(0.5);
+    const std::vector<double> heard = heardOnAPacedDevice(u, 0.1, true, 3.0, 0.2, 0.3);
+    EXPECT_DOUBLE_EQ(heard.back(), static_cast<double>(u.samples.size()));
+}
+
+TEST(Callback, BufferDacTimeIsTheReportedOneOrOneLatencyFromNow) {
+    EXPECT_DOUBLE_EQ(bufferDacTime(12.5, 12.0, 0.3), 12.5);
+    EXPECT_DOUBLE_EQ(bufferDacTime(0, 12.0, 0.3), 12.3);
+}
+
+TEST(Callback, NoHeardSampleBeforeTheUtteranceIsTaken) {
+    BufferTiming t;
+    t.generation = 3;
+    EXPECT_FALSE(heardSampleOf(t, 4, 100, 1.0, 22050).has_value());
+    t.generation = 4;
+    t.delivered = 50;
+    EXPECT_DOUBLE_EQ(heardSampleOf(t, 4, 100, 1.0, 22050).value(), 50);  // never past delivery
+}
+
+TEST(StallWatch, StallsOnlyWhenTheHeardTimeStandsStillLongerThanTheLimit) {
+    StallWatch watch(3.0);
+    EXPECT_FALSE(watch.stalled(0, 10.0));
+    EXPECT_FALSE(watch.stalled(0, 12.9));  // the stream's first buffers, held by the server
+    EXPECT_FALSE(watch.stalled(40, 13.5));
+    EXPECT_FALSE(watch.stalled(40, 16.4));
+    EXPECT_TRUE(watch.stalled(40, 16.6));
+    EXPECT_FALSE(watch.stalled(41, 16.7));  // moving again
+}
+
 TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
     test::TempDir dir;
     const auto played = dir.path() / "played.raw";
@@ -365,6 +451,74 @@ TEST(PortAudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {
     EXPECT_NEAR(player.heardMs(), std::min(u.audioMs(), from + 500), 1e-6);
     fakeNow += 2.0;
     EXPECT_TRUE(player.finished());
+}
+
+// The paced device: utterances one after another on one stream, each heard to its end on the
+// audio clock, as long as it lasts (within the device's latency and its start-up stall).
+TEST(PacedDevice, EveryUtteranceIsHeardToItsEndOnOneStream) {
+    test::TempDir dir;
+    ROSTO_PACED_DEVICE(sink, dir);
+    std::vector<std::string> warnings;
+    PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+    player.prepare(22050);
+    for (const double seconds : {0.6, 0.4, 0.8}) {
+        const synth::Utterance u = tone(seconds);
+        const auto started = std::chrono::steady_clock::now();
+        playToTheEnd(player, u, warnings);
+        const double took =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        EXPECT_GE(took, seconds * 0.95) << "a paced device takes the utterance's own time";
+        EXPECT_FALSE(player.usingWallClock());
+    }
+    EXPECT_TRUE(warnings.empty()) << warnings[0];
+}
+
+// A barge-in on the paced device: finished within the fade plus the device's latency.
+TEST(PacedDevice, AStopIsFinishedAfterTheFade) {
+    test::TempDir dir;
+    ROSTO_PACED_DEVICE(sink, dir);
+    std::vector<std::string> warnings;
+    PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+    player.prepare(22050);
+    const synth::Utterance u = tone(5.0);
+    player.play(u);
+    ASSERT_TRUE(waitFor([&] { return player.heardMs() > 300; }));
+    player.stop();
+    EXPECT_TRUE(waitFor([&] { return player.finished(); }));
+    EXPECT_LT(player.heardMs(), 4000);
+    EXPECT_NEAR(player.heardMs(), player.stoppedAtMs() + playback::kStopFadeMs, 0.5);
+    EXPECT_TRUE(warnings.empty()) << warnings[0];
+}
+
+// A device that stops taking samples mid-utterance (its sink suspended) does not hold the
+// session: after kStallS the utterance goes on against the wall clock, with one warning.
+TEST(PacedDevice, ASuspendedDeviceFallsBackToTheWallClock) {
+    test::TempDir dir;
+    ROSTO_PACED_DEVICE(sink, dir);
+    std::vector<std::string> warnings;
+    PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
+    player.prepare(22050);
+    const synth::Utterance u = tone(8.0);
+    player.play(u);
+    ASSERT_TRUE(waitFor([&] { return player.heardMs() > 300; }));
+    if (!sink.suspend(true)) {
+        GTEST_SKIP() << "pactl could not suspend the sink (Debian: pulseaudio-utils)";
+    }
+    const double heardBefore = player.heardMs();
+    EXPECT_TRUE(waitFor([&] {
+        player.heardMs();  // the player notices the stall when it is asked the time
+        return player.usingWallClock();
+    }));
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_THAT(warnings[0], HasSubstr("stalled mid-utterance"));
+    EXPECT_LT(player.heardMs(), heardBefore + 1000) << "the utterance goes on from the stall";
+    EXPECT_TRUE(waitFor([&] { return player.finished(); }));
+    EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+    sink.suspend(false);
+    // the device is used again for the next utterance
+    const synth::Utterance next = tone(0.3);
+    playToTheEnd(player, next, warnings);
+    EXPECT_FALSE(player.usingWallClock());
 }
 
 }  // namespace

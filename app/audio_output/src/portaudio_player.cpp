@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace rosto::audio_output {
 
@@ -42,10 +43,9 @@ void silenceAudioLibraries() {
 int onAudio(const void*, void* output, unsigned long frames, const PaStreamCallbackTimeInfo* time,
             PaStreamCallbackFlags, void* user) {
     auto* state = static_cast<PlaybackState*>(user);
-    // Some host APIs report no DAC time; then the buffer is heard one latency after now.
-    const double dac =
-        time->outputBufferDacTime > 0 ? time->outputBufferDacTime : time->currentTime;
-    fillBuffer(*state, static_cast<int16_t*>(output), frames, dac);
+    fillBuffer(*state, static_cast<int16_t*>(output), frames,
+               bufferDacTime(time->outputBufferDacTime, time->currentTime,
+                             state->latencyS.load(std::memory_order_relaxed)));
     return paContinue;  // the stream plays silence between utterances
 }
 
@@ -64,6 +64,44 @@ size_t fadeSamples(int sampleRate) {
 
 double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate) {
     return bufferStart + (streamTime - dacTime) * sampleRate;
+}
+
+double bufferDacTime(double reportedDac, double currentTime, double latencyS) {
+    return reportedDac > 0 ? reportedDac : currentTime + latencyS;
+}
+
+BufferTiming PlaybackState::latestTiming() const {
+    BufferTiming t;
+    for (;;) {
+        const uint32_t before = sequence.load(std::memory_order_acquire);
+        t.generation = timedGeneration.load(std::memory_order_relaxed);
+        t.dacTime = dacTime.load(std::memory_order_relaxed);
+        t.bufferStart = bufferStart.load(std::memory_order_relaxed);
+        t.delivered = delivered.load(std::memory_order_relaxed);
+        std::atomic_thread_fence(std::memory_order_acquire);
+        if ((before & 1u) == 0 && sequence.load(std::memory_order_relaxed) == before) {
+            return t;
+        }
+    }
+}
+
+std::optional<double> heardSampleOf(const BufferTiming& t, uint32_t generation, size_t count,
+                                    double streamTime, int sampleRate) {
+    if (t.generation != generation) {
+        return std::nullopt;  // the callback has not taken this utterance yet
+    }
+    return std::clamp(heardSample(t.bufferStart, t.dacTime, streamTime, sampleRate), 0.0,
+                      std::min(t.delivered, static_cast<double>(count)));
+}
+
+bool StallWatch::stalled(double heardMs, double now) {
+    if (!watching_ || heardMs > lastHeardMs_) {
+        watching_ = true;
+        lastHeardMs_ = heardMs;
+        since_ = now;
+        return false;
+    }
+    return now - since_ > limitS_;
 }
 
 void fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dacTime) {
@@ -102,7 +140,11 @@ void fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dac
         out[i] = gain == 1.0 ? s.current[index]
                              : static_cast<int16_t>(std::lround(s.current[index] * gain));
     }
-    s.next = std::min(position + frames, std::max(end, position));
+    // The position runs on through the silence after the end, so that the buffers' timing keeps
+    // saying which sample of the utterance's time line reaches the DAC when: on a device whose
+    // DAC time is ahead of its stream time (PulseAudio's, by its latency) the end of the
+    // utterance is heard only once the silence after it is on its way.
+    s.next = position + frames;
     // Publish which utterance and sample this buffer starts with and when it reaches the DAC.
     const uint32_t sequence = s.sequence.load(std::memory_order_relaxed);
     s.sequence.store(sequence + 1, std::memory_order_relaxed);
@@ -119,7 +161,7 @@ void fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dac
 }
 
 PortAudioPlayer::PortAudioPlayer(core::WarningSink warn, core::Clock wallClock)
-    : warn_(std::move(warn)), wall_(std::move(wallClock)) {}
+    : warn_(std::move(warn)), clock_(std::move(wallClock)), wall_(clock_) {}
 
 PortAudioPlayer::~PortAudioPlayer() {
     closeStream();
@@ -188,6 +230,7 @@ bool PortAudioPlayer::openStream(int sampleRate) {
     }
     if (const PaStreamInfo* info = Pa_GetStreamInfo(stream_)) {
         latencyMs_ = info->outputLatency * 1000;
+        state_.latencyS.store(info->outputLatency, std::memory_order_relaxed);
     }
     lastWarning_.clear();  // the device works (again): a later loss is news
     return true;
@@ -212,6 +255,7 @@ void PortAudioPlayer::play(const synth::Utterance& u) {
     // Handed over first: a stream opened here starts with the utterance, not with silence.
     state_.submit(u.samples, generation_);
     openStream(u.sampleRate);
+    stall_ = StallWatch(kStallS + latencyMs_ / 1000);
 }
 
 void PortAudioPlayer::setVolume(double gain) {
@@ -235,37 +279,25 @@ double PortAudioPlayer::heardMs() {
     if (stream_ == nullptr || generation_ == 0) {
         return 0;
     }
-    uint32_t before = 0;
-    uint32_t generation = 0;
-    double dac = 0;
-    double start = 0;
-    double delivered = 0;
-    for (;;) {
-        before = state_.sequence.load(std::memory_order_acquire);
-        generation = state_.timedGeneration.load(std::memory_order_relaxed);
-        dac = state_.dacTime.load(std::memory_order_relaxed);
-        start = state_.bufferStart.load(std::memory_order_relaxed);
-        delivered = state_.delivered.load(std::memory_order_relaxed);
-        std::atomic_thread_fence(std::memory_order_acquire);
-        if ((before & 1u) == 0 && state_.sequence.load(std::memory_order_relaxed) == before) {
-            break;
-        }
-    }
+    const BufferTiming timing = state_.latestTiming();
     if (Pa_IsStreamActive(stream_) != 1) {
         fallBackToWallClock("audio: the output device stopped mid-utterance", lastHeardMs_);
         return wall_.heardMs();
     }
-    if (generation != generation_) {
-        return 0;  // the callback has not taken this utterance yet
-    }
-    const double sample =
-        std::clamp(heardSample(start, dac, Pa_GetStreamTime(stream_), sampleRate_), 0.0,
-                   std::min(delivered, static_cast<double>(count_)));
+    const std::optional<double> sample =
+        heardSampleOf(timing, generation_, count_, Pa_GetStreamTime(stream_), sampleRate_);
     // A clock never runs backwards: a late buffer's DAC time can put the estimate a few ms behind
     // the last one; hold it instead.
-    const double ms = std::max(lastHeardMs_, sample * 1000 / sampleRate_);
+    const double ms =
+        std::min(std::max(lastHeardMs_, sample ? *sample * 1000 / sampleRate_ : 0.0), end);
     lastHeardMs_ = ms;
-    return std::min(ms, end);
+    // A device that takes no more samples (suspended, stalled) must not hold the session: the
+    // utterance goes on against the wall clock from what was heard.
+    if (ms < end && stall_.stalled(ms, clock_())) {
+        fallBackToWallClock("audio: the output device stalled mid-utterance", ms);
+        return wall_.heardMs();
+    }
+    return ms;
 }
 
 bool PortAudioPlayer::finished() {

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,46 @@ namespace rosto::audio_output {
 // sample of the buffer that reaches the DAC at `dacTime` (stream time, seconds).
 double heardSample(double bufferStart, double dacTime, double streamTime, int sampleRate);
 
+// When a buffer reaches the DAC: as the host API reports it, or, where it reports none (0), one
+// output latency after the callback's current time.
+double bufferDacTime(double reportedDac, double currentTime, double latencyS);
+
 // The barge-in fade (playback::kStopFadeMs) in whole samples at `sampleRate`.
 size_t fadeSamples(int sampleRate);
+
+// The timing of the latest buffer the callback filled: which utterance, its first sample (counted
+// on through the silence after the utterance's end), how many of the utterance's samples were
+// delivered, and when the buffer reaches the DAC (stream time, seconds).
+struct BufferTiming {
+    uint32_t generation = 0;
+    double dacTime = 0;
+    double bufferStart = 0;
+    double delivered = 0;
+};
+
+// The sample of utterance `generation` (of `count` samples) heard at `streamTime`; nothing while
+// the latest buffer is of an earlier utterance.
+std::optional<double> heardSampleOf(const BufferTiming& timing, uint32_t generation, size_t count,
+                                    double streamTime, int sampleRate);
+
+// Notices a clock that stopped: stalled() once the heard time has not moved for `limitS` seconds
+// of `now`.
+class StallWatch {
+  public:
+    explicit StallWatch(double limitS = 0) : limitS_(limitS) {}
+    bool stalled(double heardMs, double now);
+
+  private:
+    double limitS_;
+    bool watching_ = false;
+    double lastHeardMs_ = 0;
+    double since_ = 0;
+};
+
+// How long the heard time may stand still mid-utterance, beyond the output latency, before the
+// player goes on against the wall clock. PulseAudio holds the first buffers of a stream for up to
+// two seconds.
+inline constexpr double kStallS = 3;
 
 // What the callback shares with the player. Exposed so tests can drive the callback directly.
 struct PlaybackState {
@@ -56,6 +95,10 @@ struct PlaybackState {
     std::atomic<double> dacTime{0};
     std::atomic<double> bufferStart{0};
     std::atomic<double> delivered{0};
+    std::atomic<double> latencyS{0};  // the stream's output latency, once it is open
+
+    // The latest buffer's timing, read consistently.
+    BufferTiming latestTiming() const;
 
     // Queues `samples` as utterance number `generation` (> every earlier one).
     void submit(const std::vector<int16_t>& samples, uint32_t generation);
@@ -93,6 +136,7 @@ class PortAudioPlayer : public playback::AudioClock {
     double endMs() const;
 
     core::WarningSink warn_;
+    core::Clock clock_;              // seconds: the stall watch's, and the fallback's
     playback::WallClockAudio wall_;  // the time while there is no device
     PlaybackState state_;
     void* stream_ = nullptr;
@@ -106,7 +150,8 @@ class PortAudioPlayer : public playback::AudioClock {
     double latencyMs_ = 0;
     bool stopped_ = false;
     double stopMs_ = 0;
-    double lastHeardMs_ = 0;   // the audio clock is kept monotonic
+    double lastHeardMs_ = 0;  // the audio clock is kept monotonic
+    StallWatch stall_;
     std::string lastWarning_;  // a kiosk without a device warns once, not at every utterance
 };
 
