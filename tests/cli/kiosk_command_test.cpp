@@ -7,10 +7,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <regex>
 
 #include "rosto/synth/png_io.hpp"
 #include "support/cli_run.hpp"
+#include "support/paced_audio.hpp"
 #include "support/quiet_audio.hpp"
 #include "support/temp_dir.hpp"
 
@@ -125,6 +128,49 @@ TEST(Kiosk, RecordsTheSessionAndAScreenshotOfEachScreenAndNeverOverwrites) {
     EXPECT_THAT(again.err, HasSubstr("sessao.mp4"));
     EXPECT_EQ(std::filesystem::file_size(mp4), size) << "the first recording is kept";
 }
+
+// One customer's whole pass of a shipped script by the demo, on the paced sound device (a
+// PulseAudio null sink, as a terminal plays): every utterance is heard to its end on the audio
+// clock and the session goes round to the welcome screen. On this device the kiosk once stopped
+// after its first sentence.
+class PacedKiosk : public ::testing::TestWithParam<std::string> {};
+
+double statsFigure(const std::string& out, const std::string& name) {
+    std::smatch m;
+    if (!std::regex_search(out, m, std::regex(" " + name + "=([0-9.]+)"))) {
+        ADD_FAILURE() << "no " << name << " in: " << out;
+        return -1;
+    }
+    return std::stod(m[1]);
+}
+
+TEST_P(PacedKiosk, TheDemoCustomerIsServedToTheEndOnTheAudioClock) {
+    test::TempDir dir;
+    ROSTO_PACED_DEVICE(sink, dir);
+    ::setenv("SDL_VIDEODRIVER", "dummy", 1);  // software drawing: the device sets the pace
+    const std::string script = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/" + GetParam();
+    const auto r = run({"kiosk", "--script", script, "--windowed", "1024x768", "--demo", "--passes",
+                        "1", "--run-for", "400", "--stats", "--hour", "10"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::cout << r.out;  // the figures on the audio clock, for whoever reads the test's log
+    EXPECT_DOUBLE_EQ(statsFigure(r.out, "passes"), 1) << "the session did not go round";
+    EXPECT_GE(statsFigure(r.out, "utterances"), 4);
+    EXPECT_DOUBLE_EQ(statsFigure(r.out, "wall_clock_utterances"), 0)
+        << "an utterance was not heard on the device: " << r.err;
+    EXPECT_THAT(r.err, ::testing::Not(HasSubstr("audio:"))) << "the player warned";
+    // every utterance started was heard to its end and logged
+    const std::regex heardLine(R"(utterance \d+ at node)");
+    const std::ptrdiff_t heard = std::distance(
+        std::sregex_iterator(r.err.begin(), r.err.end(), heardLine), std::sregex_iterator());
+    EXPECT_EQ(heard, static_cast<std::ptrdiff_t>(statsFigure(r.out, "utterances")));
+    EXPECT_LE(statsFigure(r.out, "av_p99_ms"), 45) << "ATSC IS-191: audio at most 45 ms late";
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScripts, PacedKiosk,
+                         ::testing::Values("banco.yaml", "aeroporto.yaml", "clinica.yaml"),
+                         [](const ::testing::TestParamInfo<std::string>& script) {
+                             return script.param.substr(0, script.param.find('.'));
+                         });
 
 }  // namespace
 }  // namespace rosto::cli

@@ -28,12 +28,18 @@ TEST(FrameStats, MeanP99AndWorstOfTheFrameTimes) {
     }
     stats.frameMs.push_back(50);
     stats.frameMs.push_back(90);
-    const std::string line = stats.line(3);
+    stats.avMs = {2, 4, 9};
+    stats.wallClockUtterances = 1;
+    const std::string line = stats.line(3, 2);
     EXPECT_DOUBLE_EQ(figure(line, "frames"), 100);
     EXPECT_NEAR(figure(line, "mean_ms"), (98 * 10 + 50 + 90) / 100.0, 0.005);
     EXPECT_NEAR(figure(line, "p99_ms"), 90, 0.005);  // the 99th of 100 sorted, counted from 0
     EXPECT_NEAR(figure(line, "worst_ms"), 90, 0.005);
     EXPECT_DOUBLE_EQ(figure(line, "utterances"), 3);
+    EXPECT_NEAR(figure(line, "av_mean_ms"), 5, 0.05);
+    EXPECT_NEAR(figure(line, "av_worst_ms"), 9, 0.05);
+    EXPECT_DOUBLE_EQ(figure(line, "wall_clock_utterances"), 1);
+    EXPECT_DOUBLE_EQ(figure(line, "passes"), 2);
 }
 
 TEST(IdleLife, BreathingRaisesTheHeadByAtMostItsDepthOnceAPeriod) {

@@ -34,7 +34,7 @@ Summary summarise(std::vector<double> values) {
 
 }  // namespace
 
-std::string FrameStats::line(int utterances) const {
+std::string FrameStats::line(int utterances, int passes) const {
     const Summary frames = summarise(frameMs);
     const Summary first = summarise(firstFrameMs);
     const Summary av = summarise(avMs);
@@ -42,9 +42,11 @@ std::string FrameStats::line(int utterances) const {
     std::snprintf(text, sizeof text,
                   "kiosk stats: frames=%zu mean_ms=%.2f p99_ms=%.2f worst_ms=%.2f late=%d "
                   "rss_mb=%.1f rss_anon_mb=%.1f utterances=%d first_frame_ms_worst=%.1f "
-                  "first_frame_ms_mean=%.1f av_worst_ms=%.1f av_p99_ms=%.1f\n",
+                  "first_frame_ms_mean=%.1f av_worst_ms=%.1f av_p99_ms=%.1f av_mean_ms=%.1f "
+                  "wall_clock_utterances=%d passes=%d\n",
                   frames.count, frames.mean, frames.p99, frames.worst, late, statusMb("VmRSS"),
-                  statusMb("RssAnon"), utterances, first.worst, first.mean, av.worst, av.p99);
+                  statusMb("RssAnon"), utterances, first.worst, first.mean, av.worst, av.p99,
+                  av.mean, wallClockUtterances, passes);
     return text;
 }
 

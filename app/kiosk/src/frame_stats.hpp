@@ -13,11 +13,12 @@ struct FrameStats {
     int late = 0;                      // more than 1.5 refreshes after the previous frame
     std::vector<double> firstFrameMs;  // the engine's decision to the first frame with sound heard
     std::vector<double> avMs;          // |sound heard − mouth shown| once a frame is presented
+    int wallClockUtterances = 0;       // heard on the wall clock: no device, or it stalled
 
     // "kiosk stats: frames=… mean_ms=… p99_ms=… worst_ms=… late=… rss_mb=… rss_anon_mb=…
-    // utterances=… first_frame_ms_worst=… first_frame_ms_mean=… av_worst_ms=… av_p99_ms=…",
-    // newline-terminated.
-    std::string line(int utterances) const;
+    // utterances=… first_frame_ms_worst=… first_frame_ms_mean=… av_worst_ms=… av_p99_ms=…
+    // av_mean_ms=… wall_clock_utterances=… passes=…", newline-terminated.
+    std::string line(int utterances, int passes) const;
 };
 
 // A figure of /proc/self/status in MB ("VmRSS"; "RssAnon": the process's own memory, without

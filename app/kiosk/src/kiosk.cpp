@@ -470,6 +470,9 @@ void Kiosk::Impl::updateFace(double t) {
     if (speaking && !heardAll) {
         if (player->finished()) {
             heardAll = true;
+            if (player->usingWallClock()) {
+                ++stats.wallClockUtterances;
+            }
             recordUtteranceHeard();
         } else {
             // the frame shows what will be heard when it reaches the screen, one drawing later
@@ -672,7 +675,7 @@ void Kiosk::finish(std::ostream& out) {
         out << line;
     }
     if (k.o.stats) {
-        out << k.stats.line(k.utterances);
+        out << k.stats.line(k.utterances, k.passes);
     }
 }
 
