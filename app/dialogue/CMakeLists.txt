@@ -9,6 +9,7 @@ add_library(rosto_dialogue STATIC
   src/engine.cpp
   src/dot.cpp
   src/session.cpp
+  src/secret.cpp
 )
 target_include_directories(rosto_dialogue PUBLIC include PRIVATE src)
 find_package(yaml-cpp REQUIRED)

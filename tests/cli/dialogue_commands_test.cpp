@@ -60,10 +60,50 @@ TEST(Dialogue, ReplaysATranscriptAndNeverEchoesASecret) {
                         events.string(), "--hour", "9"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_THAT(r.out, HasSubstr("[inicio] Bom dia! Eu sou a Ana, do Banco Exemplo."));
-    EXPECT_THAT(r.out, HasSubstr("> ******\n"));
+    EXPECT_THAT(r.out, HasSubstr("> ****\n"));  // a fixed width: not even the length shows
     EXPECT_THAT(r.out, HasSubstr("R$ 1.234,56"));
     EXPECT_THAT(r.out, HasSubstr("[despedida] Obrigada por usar o Banco Exemplo."));
     EXPECT_THAT(r.out, Not(HasSubstr("123456")));
+}
+
+// The review's script: the goodbye reads back a code and a secret CPF. Repetir on the welcome
+// screen after it says the invitation, not the last customer's words; a secret typed at the
+// confirmation or after "Precisa de mais tempo?" is masked as well.
+const char* kReservaScript = R"(service: Teste
+start: inicio
+nodes:
+  inicio: { say: "Olá. Escolha.", options: [ { key: 1, label: "Reserva", next: pedir } ] }
+  pedir: { ask: { slot: loc, kind: code, length: 6 }, say: "Digite o localizador.", next: pedir_cpf }
+  pedir_cpf: { ask: { slot: cpf, kind: cpf, secret: true, confirm: true }, say: "Digite o CPF.", next: pronto }
+  pronto: { say: "Reserva {loc} do CPF {cpf} confirmada.", next: fim }
+  fim: { end: true, say: "Até logo." }
+)";
+
+TEST(Dialogue, RepeatOnTheWelcomeScreenNeverSaysTheLastCustomersWords) {
+    test::TempDir dir;
+    const auto script = dir.path() / "reserva.yaml";
+    std::ofstream(script) << kReservaScript;
+    const auto r =
+        run({"dialogue", "--script", script.string()}, "1\nXK7P2Q\n52998224725\n1\nrepetir\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const size_t cleared = r.out.find("(dados do cliente apagados)");
+    ASSERT_NE(cleared, std::string::npos) << r.out;
+    const std::string after = r.out.substr(cleared);
+    EXPECT_THAT(after, Not(HasSubstr("X K 7 P 2 Q"))) << r.out;
+    EXPECT_THAT(after, Not(HasSubstr("XK7P2Q"))) << r.out;
+    EXPECT_THAT(after, Not(HasSubstr("25"))) << r.out;
+    EXPECT_THAT(after, HasSubstr("Toque na tela para começar")) << r.out;
+}
+
+TEST(Dialogue, ASecretTypedAtItsConfirmationOrAfterMoreTimeIsMasked) {
+    test::TempDir dir;
+    const auto script = dir.path() / "reserva.yaml";
+    std::ofstream(script) << kReservaScript;
+    const auto r = run({"dialogue", "--script", script.string()},
+                       "1\nXK7P2Q\n52998224725\n52998224725\ntimeout\ntimeout\n52998224725\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, Not(HasSubstr("52998224725"))) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("> XK7P2Q\n")) << "what is not secret is shown";
 }
 
 // --speak goes through eSpeak NG and the audio output (ALSA's null device here: not paced, so

@@ -259,6 +259,78 @@ TEST_F(EngineTest, RepeatSaysTheLastReplyAgain) {
     EXPECT_EQ(act(Kind::Repeat).say, first.say);
 }
 
+// After a goodbye that read values back, the next person at the welcome screen who presses
+// Repetir hears the invitation, never the last customer's words; a touch on the goodbye goes
+// straight to the welcome screen.
+TEST_F(EngineTest, RepeatOnTheWelcomeScreenSaysTheInvitationNotTheLastCustomersWords) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    act(Kind::Input, "123456");
+    const Reply goodbye = act(Kind::Key, "1");
+    ASSERT_THAT(goodbye.say, HasSubstr("com final 5 6"));
+    ASSERT_TRUE(engine.onWelcomeScreen());
+    const Reply again = act(Kind::Repeat);
+    EXPECT_EQ(again.screen, Reply::Screen::Welcome);
+    EXPECT_EQ(again.say, kInvitation);
+    EXPECT_EQ(again.caption, kInvitation);
+    EXPECT_FALSE(again.personal);
+    const Reply touched = act(Kind::BargeIn);
+    EXPECT_EQ(touched.screen, Reply::Screen::Welcome);
+    EXPECT_TRUE(touched.stopSpeech);
+    EXPECT_TRUE(touched.say.empty());
+    EXPECT_EQ(touched.caption.find("5"), std::string::npos) << touched.caption;
+}
+
+// What carries something of the customer is marked, so that the kiosk forgets it with them.
+TEST_F(EngineTest, RepliesThatCarryTheCustomersValuesAreMarkedPersonal) {
+    EXPECT_FALSE(act(Kind::Arrive).personal);
+    EXPECT_FALSE(act(Kind::Key, "1").personal);
+    EXPECT_TRUE(act(Kind::Input, "123456").personal) << "the read-back";
+    EXPECT_TRUE(act(Kind::Key, "1").personal) << "the balance of the account 'com final 5 6'";
+    EXPECT_FALSE(act(Kind::Arrive).personal);
+}
+
+// The person who comes at a hand-off asks again; the terminal keeps nothing once it is called.
+TEST(Engine, AHandOffForgetsTheCustomersValues) {
+    test::ScriptFixture fixture(R"(
+start: conta
+nodes:
+  conta:
+    ask: { slot: conta, kind: digits, length: 6 }
+    say: "Digite a conta."
+    next: atendente
+  atendente: { handoff: true, say: "A conta {conta} será atendida por um colega." }
+)");
+    Engine engine(fixture.script(), [] { return 9; });
+    engine.handle({Kind::Arrive, ""}, 1);
+    const Reply handoff = engine.handle({Kind::Input, "907531"}, 2);
+    EXPECT_EQ(handoff.screen, Reply::Screen::Handoff);
+    EXPECT_THAT(handoff.say, HasSubstr("907531")) << "said once, as the node asks";
+    EXPECT_TRUE(handoff.slotsCleared);
+    EXPECT_TRUE(engine.slots().empty());
+}
+
+// Two characters of a short secret would give it away: nothing of it is said or shown.
+TEST(Engine, AShortSecretIsNeverHintedAt) {
+    test::ScriptFixture fixture(R"(
+start: pin
+nodes:
+  pin:
+    ask: { slot: pin, kind: digits, length: 4, secret: true, confirm: true }
+    say: "Digite a senha."
+    next: fim
+  fim: { end: true, say: "Senha {pin} anotada." }
+)");
+    Engine engine(fixture.script(), [] { return 9; });
+    engine.handle({Kind::Arrive, ""}, 1);
+    const Reply confirm = engine.handle({Kind::Input, "4821"}, 2);
+    EXPECT_EQ(confirm.say, "Você digitou um número sigiloso. Está correto?");
+    EXPECT_EQ(confirm.caption, "Você digitou um número •••. Está correto?");
+    const Reply end = engine.handle({Kind::Key, "1"}, 3);
+    EXPECT_EQ(end.say, "Senha sigiloso anotada.");
+    EXPECT_EQ(end.caption.find("21"), std::string::npos);
+}
+
 // Thousands of random customers never crash the engine nor take it to a node that does not
 // exist; the welcome screen always has no slot.
 TEST_F(EngineTest, RandomEventsNeverLeaveTheScript) {

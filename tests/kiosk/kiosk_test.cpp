@@ -151,6 +151,56 @@ TEST(Kiosk, ATouchOnTheWelcomeScreenGreetsAndASideKeyChooses) {
     EXPECT_EQ(h.kiosk->engine().currentNode(), "conta_extrato");
 }
 
+// The review's finding: after a goodbye that read the account back, Repetir on the welcome
+// screen said the last customer's words again. Now the session's end forgets them: the speech
+// that carried them, what was typed, the caption; Repetir says the invitation.
+TEST(Kiosk, TheEndOfASessionForgetsTheCustomer) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateKey("F1");  // Saldo: the account number, a secret
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
+        h.kiosk->display().simulateKey(digit);
+    }
+    h.step();
+    h.kiosk->display().simulateKey("Enter");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_THAT(h.kiosk->said(), HasSubstr("3 1")) << "the read-back of the account";
+    EXPECT_GE(h.kiosk->personalSpeechKept(), 1u);
+    h.kiosk->display().simulateKey("Escape");  // the red key: back to the start, forgotten
+    h.step();
+    EXPECT_EQ(h.kiosk->personalSpeechKept(), 0u);
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->said().find("3 1"), std::string::npos);
+    // the whole way again, to the goodbye
+    h.kiosk->display().simulateKey("F1");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
+        h.kiosk->display().simulateKey(digit);
+    }
+    h.step();
+    h.kiosk->display().simulateKey("Enter");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateKey("1");  // confirmed: the balance of the account "com final 3 1"
+    h.step();
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
+    ASSERT_TRUE(h.stepUntil(
+        [&] { return h.kiosk->lastFrame().caption == "Toque na tela para começar"; }, 30, 0.05));
+    EXPECT_EQ(h.kiosk->personalSpeechKept(), 0u);
+    EXPECT_EQ(h.kiosk->said().find("3 1"), std::string::npos) << h.kiosk->said();
+    h.kiosk->display().simulateKey("Repeat");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->said(), "Toque na tela para começar");
+    EXPECT_EQ(h.kiosk->lastFrame().caption, "Toque na tela para começar");
+}
+
 TEST(Kiosk, ATouchOnAnOptionsButtonChoosesIt) {
     Harness h("banco.yaml", 1080, 1920);  // portrait: no side keys, touch only
     h.kiosk->display().simulateTouch(0.5, 0.3);

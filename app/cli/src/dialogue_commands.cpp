@@ -49,7 +49,7 @@ std::string describeInput(const dialogue::InputRequest& in) {
 // What the attendant does, as text: the node, the caption, the buttons, the input asked for.
 void print(const dialogue::Reply& r, std::ostream& out) {
     if (r.screen == dialogue::Reply::Screen::Welcome) {
-        if (!r.caption.empty()) {
+        if (!r.caption.empty() && r.caption != dialogue::kInvitation) {
             out << "[fim] " << r.caption << '\n';
         }
         out << "[boas-vindas] Toque na tela para começar"
@@ -203,10 +203,9 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
             if (action.empty() || action[0] == '#') {
                 continue;
             }
-            const auto& before = session.last();
-            const bool secret = before.input && before.input->secret &&
-                                session.engine().currentNode() == before.node;
-            io.out << "> " << (secret ? std::string(action.size(), '*') : action) << '\n';
+            // a secret's place is masked whatever is typed there, at a fixed width: not even
+            // its length is shown
+            io.out << "> " << (session.engine().atSecretQuestion() ? "****" : action) << '\n';
             const auto reply = session.act(action);
             if (!reply) {
                 io.out << "     (nada acontece na tela de boas-vindas)\n";

@@ -87,11 +87,6 @@ std::optional<std::string> parseInput(const Ask& ask, const std::string& raw) {
     return std::nullopt;
 }
 
-// The last two characters, spaced, for a secret value: said "terminado em 4 5", shown "•••45".
-std::string lastTwo(const std::string& value) {
-    return value.size() <= 2 ? value : value.substr(value.size() - 2);
-}
-
 std::string spaced(const std::string& s) {
     std::string out;
     for (const char c : s) {
@@ -99,6 +94,16 @@ std::string spaced(const std::string& s) {
         out += c;
     }
     return out;
+}
+
+// The last two characters of a secret value, said "com final 4 5", shown "•••45"; nothing of a
+// value shorter than kMinSecretToHint, where two characters would give too much of it away.
+std::string lastTwo(const std::string& value) {
+    return value.size() < kMinSecretToHint ? std::string() : value.substr(value.size() - 2);
+}
+
+std::string secretSpoken(const std::string& value) {
+    return value.size() < kMinSecretToHint ? "sigiloso" : "com final " + spaced(lastTwo(value));
 }
 
 const std::vector<Choice>& yesNoChoices() {
@@ -109,12 +114,16 @@ const std::vector<Choice>& yesNoChoices() {
 }  // namespace
 
 Engine::Engine(const Script& script, std::function<int()> localHour)
-    : script_(script), localHour_(std::move(localHour)) {
+    : script_(script), localHour_(std::move(localHour)), last_(welcome()) {
     for (const auto& n : script_.nodes) {
         if (n.ask && n.ask->secret) {
             secretSlots_.insert(n.ask->slot);
         }
     }
+}
+
+bool Engine::atSecretQuestion() const {
+    return phase_ != Phase::Welcome && current().ask && current().ask->secret;
 }
 
 const Node& Engine::current() const {
@@ -138,10 +147,11 @@ void Engine::promptHeard(double decidedS, double nowS) {
     }
 }
 
-std::pair<std::string, std::string> Engine::render(const std::string& text) const {
+Engine::Rendered Engine::render(const std::string& text) const {
     const PlaceholderScan scan = scanPlaceholders(text);
-    std::string say;
-    std::string caption;
+    Rendered out;
+    std::string& say = out.say;
+    std::string& caption = out.caption;
     size_t from = 0;
     for (const auto& p : scan.found) {
         say += text.substr(from, p.offset - from);
@@ -152,12 +162,15 @@ std::pair<std::string, std::string> Engine::render(const std::string& text) cons
         if (p.name == kGreetingPlaceholder) {
             spoken = shown = greetingAt(localHour_ ? localHour_() : 9);
         } else if (const auto slot = slots_.find(p.name); slot != slots_.end()) {
+            std::string value = fromSecret(slot->second);
             if (secretSlots_.count(p.name)) {
-                spoken = "com final " + spaced(lastTwo(slot->second));
-                shown = "com final •••" + lastTwo(slot->second);
+                spoken = secretSpoken(value);
+                shown = lastTwo(value).empty() ? "•••" : "com final •••" + lastTwo(value);
             } else {
-                spoken = shown = formatValue(p.format, slot->second).value_or(slot->second);
+                spoken = shown = formatValue(p.format, value).value_or(value);
             }
+            wipe(value);
+            out.personal = true;
         } else if (const auto data = script_.data.find(p.name); data != script_.data.end()) {
             spoken = shown = formatValue(p.format, data->second).value_or(data->second);
         }
@@ -166,7 +179,14 @@ std::pair<std::string, std::string> Engine::render(const std::string& text) cons
     }
     say += text.substr(from);
     caption += text.substr(from);
-    return {say, caption};
+    return out;
+}
+
+Reply Engine::welcome() const {
+    Reply r;
+    r.screen = Reply::Screen::Welcome;
+    r.say = r.caption = kInvitation;
+    return r;
 }
 
 std::string Engine::nextAlternative(const Node& node, const Speech& speech,
@@ -181,9 +201,10 @@ std::string Engine::nextAlternative(const Node& node, const Speech& speech,
 Reply Engine::present(const Node& node, const std::string& text, std::string prefixCaption) {
     Reply r;
     r.node = node.name;
-    const auto [say, caption] = render(text);
-    r.say = say;
-    r.caption = prefixCaption.empty() ? caption : prefixCaption + " " + caption;
+    const Rendered rendered = render(text);
+    r.say = rendered.say;
+    r.caption = prefixCaption.empty() ? rendered.caption : prefixCaption + " " + rendered.caption;
+    r.personal = rendered.personal;
     r.bargeIn = node.bargeIn;
     if (node.handoff) {
         r.screen = Reply::Screen::Handoff;
@@ -206,6 +227,7 @@ Reply Engine::present(const Node& node, const std::string& text, std::string pre
 
 Reply Engine::enter(std::string name, double nowS, std::string prefix) {
     std::string prefixCaption;
+    bool prefixPersonal = false;
     std::vector<std::string> entered;
     for (int hop = 0;; ++hop) {
         const Node* n = script_.find(name);
@@ -221,9 +243,10 @@ Reply Engine::enter(std::string name, double nowS, std::string prefix) {
         const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end;
         if (message && !n->next.empty() && hop < kMaxHops) {
             // Say it and go on: its words come first in the next node's speech.
-            const auto [say, caption] = render(text);
-            prefix += (prefix.empty() ? "" : " ") + say;
-            prefixCaption += (prefixCaption.empty() ? "" : " ") + caption;
+            const Rendered rendered = render(text);
+            prefix += (prefix.empty() ? "" : " ") + rendered.say;
+            prefixCaption += (prefixCaption.empty() ? "" : " ") + rendered.caption;
+            prefixPersonal = prefixPersonal || rendered.personal;
             name = n->next;
             continue;
         }
@@ -232,14 +255,18 @@ Reply Engine::enter(std::string name, double nowS, std::string prefix) {
         if (!prefix.empty()) {
             r.say = prefix + " " + r.say;
         }
-        if (n->end) {
+        r.personal = r.personal || prefixPersonal;
+        // The end of a session (a goodbye, or the hand-off to a person) forgets the customer
+        // once the reply is made: what it says back was the last use of the slots.
+        if (n->end || n->handoff) {
             slots_.clear();
-            phase_ = Phase::Welcome;
+            pending_.clear();
             r.slotsCleared = true;
-        } else {
-            phase_ = n->handoff ? Phase::Handoff : Phase::Waiting;
         }
-        last_ = r;
+        phase_ = n->end ? Phase::Welcome : n->handoff ? Phase::Handoff : Phase::Waiting;
+        // Repetir after a goodbye (on the welcome screen) says the invitation, never the last
+        // customer's words; at a hand-off it says the hand-off again.
+        last_ = n->end ? welcome() : r;
         return r;
     }
 }
@@ -255,7 +282,7 @@ Reply Engine::reset(double nowS, const std::string& farewell) {
     r.say = farewell;
     r.caption = farewell;
     r.slotsCleared = true;
-    last_ = r;
+    last_ = welcome();
     return r;
 }
 
@@ -286,33 +313,36 @@ Reply Engine::reprompt(const Speech& escalation, int& count, double nowS) {
 
 Reply Engine::confirmQuestion(const Node& node) {
     const Ask& ask = *node.ask;
+    std::string value = fromSecret(pending_);
     std::string spoken;
     std::string shown;
     if (ask.secret) {
-        spoken = "um número com final " + spaced(lastTwo(pending_));
-        shown = "um número com final •••" + lastTwo(pending_);
+        spoken = "um número " + secretSpoken(value);
+        shown =
+            lastTwo(value).empty() ? "um número •••" : "um número com final •••" + lastTwo(value);
     } else {
         switch (ask.kind) {
             case InputKind::Cpf:
-                spoken = pending_.substr(0, 3) + "." + pending_.substr(3, 3) + "." +
-                         pending_.substr(6, 3) + "-" + pending_.substr(9, 2);
+                spoken = value.substr(0, 3) + "." + value.substr(3, 3) + "." + value.substr(6, 3) +
+                         "-" + value.substr(9, 2);
                 break;
             case InputKind::Date:
-                spoken = formatValue(Format::Date, pending_).value_or(pending_);
+                spoken = formatValue(Format::Date, value).value_or(value);
                 break;
             case InputKind::Digits:
             case InputKind::Code:
-                spoken = spaced(pending_);
+                spoken = spaced(value);
                 break;
             case InputKind::DayOfMonth:
-                spoken = "dia " + pending_;
+                spoken = "dia " + value;
                 break;
             case InputKind::YesNo:
-                spoken = pending_;
+                spoken = value;
                 break;
         }
         shown = spoken;
     }
+    wipe(value);
     Reply r;
     r.node = node.name;
     r.screen = Reply::Screen::Menu;
@@ -320,25 +350,30 @@ Reply Engine::confirmQuestion(const Node& node) {
     r.caption = "Você digitou " + shown + ". Está correto?";
     r.choices = yesNoChoices();
     r.bargeIn = node.bargeIn;
+    r.personal = true;
     last_ = r;
     return r;
 }
 
 Reply Engine::accept(const Node& node, const std::string& value, double nowS) {
     if (node.ask->confirm) {
-        pending_ = value;
+        pending_ = toSecret(value);
         phase_ = Phase::Confirming;
         return confirmQuestion(node);
     }
-    slots_[node.ask->slot] = value;
+    slots_[node.ask->slot] = toSecret(value);
     return enter(node.next, nowS);
 }
 
 Reply Engine::handle(const Event& event, double nowS) {
     if (phase_ == Phase::Welcome) {
-        if (event.kind == Event::Kind::Repeat || event.kind == Event::Kind::BargeIn) {
-            Reply r = last_;
-            r.stopSpeech = event.kind == Event::Kind::BargeIn;
+        if (event.kind == Event::Kind::Repeat) {
+            return last_;
+        }
+        if (event.kind == Event::Kind::BargeIn) {  // on the goodbye: the welcome screen at once
+            Reply r = welcome();
+            r.say.clear();
+            r.stopSpeech = true;
             return r;
         }
         slots_.clear();
@@ -419,7 +454,7 @@ Reply Engine::handle(const Event& event, double nowS) {
     for (const auto& o : n.options) {
         if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
             for (const auto& [slot, chosen] : o.set) {
-                slots_[slot] = chosen;
+                slots_[slot] = toSecret(chosen);
             }
             return enter(o.next, nowS);
         }

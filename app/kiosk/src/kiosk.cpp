@@ -27,7 +27,7 @@ namespace rosto::kiosk {
 namespace {
 
 constexpr double kFramePeriodS = 1.0 / 60;
-constexpr const char* kInvitation = "Toque na tela para começar";
+using dialogue::kInvitation;
 // The attract screen speaks its invitation now and then, never every few seconds.
 constexpr double kFirstInvitationS = 45;
 constexpr double kInvitationEveryS = 150;
@@ -53,7 +53,8 @@ struct Kiosk::Impl {
     double now() const { return in.clock() - start; }
     bool speakingNow() const { return speaking != nullptr && !heardAll; }
     void apply(const dialogue::Reply& r, double t);
-    void say(const std::string& text, double t);
+    void say(const std::string& text, double t, bool personal = false);
+    void forgetCustomer();
     void stopSpeech();
     void prefetchAfter(const dialogue::Reply& r, double t);
     void onEvent(const ui::InputEvent& e, double t);
@@ -88,8 +89,8 @@ struct Kiosk::Impl {
     IdleLife idle;
     double start = 0;
 
-    dialogue::Reply reply;  // what the screen shows
-    std::string typed;
+    dialogue::Reply reply;         // what the screen shows
+    dialogue::SecretString typed;  // what the customer is typing, not yet sent
     bool lipReading = false;
     int volume = kDefaultVolumeLevel;
     int startVolume = kDefaultVolumeLevel;  // the operator's, again after each customer
@@ -99,6 +100,7 @@ struct Kiosk::Impl {
         std::string text;
         bool slow = false;
         double decidedAt = 0;
+        bool personal = false;
     };
     std::optional<Pending> pending;
     std::shared_ptr<const synth::Utterance> speaking;
@@ -114,6 +116,7 @@ struct Kiosk::Impl {
     std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
     double leadMs = 8;             // how long drawing a frame takes, smoothed
     std::string said;
+    bool saidPersonal = false;
     int utterances = 0;
 
     // the face
@@ -238,19 +241,38 @@ void Kiosk::Impl::stopSpeech() {
     pending.reset();
 }
 
-void Kiosk::Impl::say(const std::string& text, double t) {
+void Kiosk::Impl::say(const std::string& text, double t, bool personal) {
     stopSpeech();
-    pending = Pending{text, lipReading, t};
-    worker.request(text, lipReading);
+    pending = Pending{text, lipReading, t, personal};
+    worker.request(text, lipReading, personal);
+}
+
+// The end of a customer's session: nothing of them stays in the kiosk for the next one to see,
+// hear or find in memory (what they typed, the speech that said their values back, the words
+// on the screen are the welcome screen's).
+void Kiosk::Impl::forgetCustomer() {
+    dialogue::wipe(typed);
+    worker.forgetPersonal();
+    if (saidPersonal) {
+        dialogue::wipe(said);
+        saidPersonal = false;
+        if (speaking && heardAll) {
+            speaking.reset();
+        }
+    }
+    if (pending && pending->personal) {
+        pending.reset();
+    }
 }
 
 // The replies the customer's next action can bring, made while this one plays: a copy of the
 // engine is asked, so the guess is exactly what the engine will say (slots, alternatives).
 void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
-    std::vector<std::string> texts;
+    std::vector<SpeechWorker::Text> texts;
     const auto ask = [&](const dialogue::Event& e) {
         dialogue::Engine probe = engine;
-        texts.push_back(probe.handle(e, t).say);
+        const dialogue::Reply next = probe.handle(e, t);
+        texts.push_back({next.say, next.personal});
     };
     if (engine.onWelcomeScreen()) {
         ask({dialogue::Event::Kind::Arrive, ""});
@@ -259,12 +281,12 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
         ask({dialogue::Event::Kind::Key, c.key});
     }
     if (reply.input && reply.choices.empty() && !typed.empty()) {
-        ask({dialogue::Event::Kind::Input, typed});  // the read-back, should Enter come now
+        ask({dialogue::Event::Kind::Input, dialogue::fromSecret(typed)});  // should Enter come now
     }
     if (const auto due = engine.nextDeadline()) {
         dialogue::Engine probe = engine;
         if (const auto later = probe.tick(*due)) {
-            texts.push_back(later->say);
+            texts.push_back({later->say, later->personal});
         }
     }
     worker.prefetch(texts, lipReading);
@@ -275,7 +297,10 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
         stopSpeech();
     }
     if (r.node != reply.node || r.screen != reply.screen) {
-        typed.clear();
+        dialogue::wipe(typed);
+    }
+    if (r.slotsCleared) {
+        forgetCustomer();
     }
     reply = r;
     replyAt = t;
@@ -296,7 +321,7 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
         servingCustomer = true;
     }
     if (!r.say.empty()) {
-        say(r.say, t);
+        say(r.say, t, r.personal);
     }
     prefetchAfter(reply, t);
 }
@@ -368,7 +393,7 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
         choose(static_cast<size_t>(key[1] - '1'));
     } else if (key == "Enter") {
         if (typing && !typed.empty()) {
-            customer(dialogue::Event::Kind::Input, typed, t);
+            customer(dialogue::Event::Kind::Input, dialogue::fromSecret(typed), t);
         }
     } else if (key == "Backspace") {
         if (!typed.empty()) {
@@ -377,7 +402,7 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
     } else if (typing) {
         stopSpeech();  // typing while the question is read: the customer knows it
         if (typed.size() < kMaxTyped) {
-            typed += key;
+            typed.append(key.data(), key.size());
             const int length = reply.input->length;
             if (length == 0 || typed.size() >= static_cast<size_t>(length)) {
                 prefetchAfter(reply, t);
@@ -443,6 +468,7 @@ void Kiosk::Impl::startReadySpeech() {
     avFrames = 0;
     utteranceNode = screenName();
     said = pending->text;
+    saidPersonal = pending->personal;
     ++utterances;
     pending.reset();
 }
@@ -587,6 +613,7 @@ bool Kiosk::step() {
         dialogue::Reply welcome;
         welcome.caption = kInvitation;
         k.apply(welcome, t);
+        k.forgetCustomer();  // the goodbye that said values back has been heard
     }
     k.attract(t);
     k.demo(t);
@@ -714,6 +741,9 @@ int Kiosk::volumeLevel() const {
 }
 int Kiosk::passes() const {
     return impl_->passes;
+}
+size_t Kiosk::personalSpeechKept() const {
+    return impl_->worker.kept(true);
 }
 
 void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out) {

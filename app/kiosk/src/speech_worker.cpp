@@ -29,12 +29,12 @@ std::list<SpeechWorker::Entry>::iterator SpeechWorker::find(const std::string& t
                         [&](const Entry& e) { return e.text == text && e.slow == slow; });
 }
 
-void SpeechWorker::request(const std::string& text, bool slow) {
+void SpeechWorker::request(const std::string& text, bool slow, bool personal) {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (find(text, slow) != cache_.end()) {
         return;
     }
-    const Job job{text, slow, true};
+    const Job job{text, slow, true, personal};
     if (working_ && *working_ == job) {
         working_->wanted = true;
         return;
@@ -47,12 +47,12 @@ void SpeechWorker::request(const std::string& text, bool slow) {
     wake_.notify_all();
 }
 
-void SpeechWorker::prefetch(const std::vector<std::string>& texts, bool slow) {
+void SpeechWorker::prefetch(const std::vector<Text>& texts, bool slow) {
     const std::lock_guard<std::mutex> lock(mutex_);
     std::erase_if(queue_, [](const Job& j) { return !j.wanted; });
     size_t added = 0;
-    for (const auto& text : texts) {
-        const Job job{text, slow, false};
+    for (const auto& [text, personal] : texts) {
+        const Job job{text, slow, false, personal};
         if (added < kMaxGuesses && !text.empty() && find(text, slow) == cache_.end() &&
             std::find(queue_.begin(), queue_.end(), job) == queue_.end() &&
             !(working_ && *working_ == job)) {
@@ -82,6 +82,29 @@ bool SpeechWorker::failed(const std::string& text, bool slow) {
     }
     failures_.erase(it);
     return true;
+}
+
+void SpeechWorker::forgetPersonal() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::erase_if(queue_, [](const Job& j) { return j.personal; });
+    std::erase_if(failures_, [](const Job& j) { return j.personal; });
+    if (working_ && working_->personal) {
+        abandon_.request_stop();  // not kept when it is done
+    }
+    for (auto it = cache_.begin(); it != cache_.end();) {
+        if (it->personal) {
+            cacheBytes_ -= it->utterance->samples.size() * sizeof(int16_t);
+            it = cache_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+size_t SpeechWorker::kept(bool personalOnly) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return static_cast<size_t>(std::count_if(
+        cache_.begin(), cache_.end(), [&](const Entry& e) { return e.personal || !personalOnly; }));
 }
 
 size_t SpeechWorker::made() const {
@@ -134,9 +157,9 @@ void SpeechWorker::run(std::stop_token stop) {
         }
         if (made) {
             ++made_;
-            keep({job.text, job.slow, std::move(made)});
+            keep({job.text, job.slow, job.personal, std::move(made)});
         } else if (wanted) {
-            failures_.push_back({job.text, job.slow, true});
+            failures_.push_back({job.text, job.slow, true, job.personal});
             if (warn_) {
                 warn_("speech: " + error + "; shown as captions only");
             }

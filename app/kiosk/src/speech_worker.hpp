@@ -33,10 +33,21 @@ class SpeechWorker {
     SpeechWorker(const SpeechWorker&) = delete;
     SpeechWorker& operator=(const SpeechWorker&) = delete;
 
+    // A text to say, and whether it carries something of the customer (a slot's value, a
+    // read-back): such speech is forgotten when the customer's session ends.
+    struct Text {
+        std::string text;
+        bool personal = false;
+    };
+
     // Wanted now: before every guess; a guess being made is abandoned for it.
-    void request(const std::string& text, bool slow);
+    void request(const std::string& text, bool slow, bool personal = false);
     // Likely next: made when nothing is wanted now; replaces the earlier guesses.
-    void prefetch(const std::vector<std::string>& texts, bool slow);
+    void prefetch(const std::vector<Text>& texts, bool slow);
+    // Drops every ready, queued or half-made utterance that carries something of the customer.
+    void forgetPersonal();
+    // Ready utterances kept, personal ones among them (for tests).
+    size_t kept(bool personalOnly) const;
     // The utterance for `text` if it is ready.
     std::shared_ptr<const synth::Utterance> ready(const std::string& text, bool slow);
     // True (once) when `text` could not be made: the kiosk goes on with captions.
@@ -49,11 +60,13 @@ class SpeechWorker {
         std::string text;
         bool slow = false;
         bool wanted = false;  // requested, not guessed
+        bool personal = false;
         bool operator==(const Job& o) const { return text == o.text && slow == o.slow; }
     };
     struct Entry {
         std::string text;
         bool slow = false;
+        bool personal = false;
         std::shared_ptr<const synth::Utterance> utterance;
     };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rosto/dialogue/script.hpp"
+#include "rosto/dialogue/secret.hpp"
 
 namespace rosto::dialogue {
 
@@ -51,6 +52,7 @@ struct Reply {
     bool bargeIn = true;        // the customer may interrupt this speech
     bool stopSpeech = false;    // answer to a barge-in that the node allows
     bool slotsCleared = false;  // privacy: nothing of the customer is kept
+    bool personal = false;      // `say` carries something of the customer (a slot, a read-back)
 };
 
 class Engine {
@@ -72,9 +74,12 @@ class Engine {
     std::optional<double> nextDeadline() const;
 
     // Inspection, for tests and the text runner.
-    const std::map<std::string, std::string>& slots() const { return slots_; }
+    const SecretSlots& slots() const { return slots_; }
     const std::string& currentNode() const { return node_; }
     bool onWelcomeScreen() const { return phase_ == Phase::Welcome; }
+    // The customer is at a question with a secret answer (asked, confirming it, or asked whether
+    // they need more time): whatever they type now is to be masked.
+    bool atSecretQuestion() const;
 
   private:
     enum class Phase { Welcome, Waiting, Confirming, MoreTime, Handoff };
@@ -85,7 +90,12 @@ class Engine {
     Reply reprompt(const Speech& escalation, int& count, double nowS);
     Reply accept(const Node& node, const std::string& value, double nowS);
     Reply confirmQuestion(const Node& node);
-    std::pair<std::string, std::string> render(const std::string& text) const;
+    struct Rendered {
+        std::string say, caption;
+        bool personal = false;  // a slot's value is in it
+    };
+    Rendered render(const std::string& text) const;
+    Reply welcome() const;
     std::string nextAlternative(const Node& node, const Speech& speech, const std::string& which);
     const Node& current() const;
     void restartTimers(double nowS);
@@ -95,8 +105,8 @@ class Engine {
     std::function<int()> localHour_;
     Phase phase_ = Phase::Welcome;
     std::string node_;
-    std::map<std::string, std::string> slots_;
-    std::string pending_;  // a value read back for confirmation
+    SecretSlots slots_;
+    SecretString pending_;  // a value read back for confirmation
     int noinputCount_ = 0;
     int nomatchCount_ = 0;
     std::map<std::string, size_t> turns_;  // alternatives said so far, per node and speech
@@ -108,5 +118,7 @@ class Engine {
 // The engine's fixed sentences (what a script does not say itself).
 inline constexpr const char* kMoreTimeQuestion = "Precisa de mais tempo?";
 inline constexpr const char* kGoodbye = "Obrigada pela visita. Até logo!";
+// The welcome screen's invitation: what Repetir says there (never the last customer's words).
+inline constexpr const char* kInvitation = "Toque na tela para começar";
 
 }  // namespace rosto::dialogue

@@ -105,6 +105,17 @@ inline constexpr size_t kMaxOptions = 8;
 // A button label longer than this does not fit a side-key button in large type.
 inline constexpr size_t kMaxLabelCharacters = 28;
 
+// Bounds on what a script may ask of the terminal, so that a mistaken or hostile script is
+// refused at once instead of exhausting it. Each is far beyond a real script (the shipped ones
+// have 13 to 19 nodes, sentences under 300 characters, files under 6 KB).
+inline constexpr size_t kMaxScriptBytes = size_t{1} << 20;
+inline constexpr size_t kMaxNodes = 2000;
+inline constexpr size_t kMaxAlternatives = 16;         // sentences said in turn by one speech
+inline constexpr size_t kMaxSentenceCharacters = 600;  // about 40 s of speech
+inline constexpr size_t kMaxNameCharacters = 64;       // node and slot names
+// A secret is hinted at by its last two characters only when at least four stay hidden.
+inline constexpr size_t kMinSecretToHint = 6;
+
 struct LoadResult {
     std::optional<Script> script;  // present when there is no error
     std::vector<Diagnostic> diagnostics;

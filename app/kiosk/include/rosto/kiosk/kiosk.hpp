@@ -98,6 +98,8 @@ class Kiosk {
     bool lipReading() const;
     int volumeLevel() const;
     int passes() const;  // customers served (returns to the welcome screen)
+    // Ready utterances kept that carry something of a customer (a slot, a read-back).
+    size_t personalSpeechKept() const;
 
   private:
     struct Impl;
