@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "dialogue/dialogue_support.hpp"
 
 namespace rosto::dialogue {
@@ -174,6 +176,120 @@ TEST(ScriptCheck, LongLabelsAreAWarningNotAnError) {
     EXPECT_TRUE(f.result.ok());
     EXPECT_THAT(f.messages(), HasSubstr("roteiro.yaml:6:9: warning: node 'inicio': the label "
                                         "'Consultar o saldo da conta corrente' has 35 characters"));
+}
+
+// A circle of nodes that only speak is reported once, from its node written first.
+TEST(ScriptCheck, ACircleOfMessagesIsReportedOnce) {
+    const std::string m =
+        messagesOf(base("    options:\n      - { key: 1, label: \"Saldo\", next: b }\n",
+                        "  a:\n    say: \"A.\"\n    next: b\n  b:\n    say: \"B.\"\n    next: c\n"
+                        "  c:\n    say: \"C.\"\n    next: a\n"));
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:10:3: error: nodes a → b → c → a go round without "
+                             "waiting for the customer"));
+    EXPECT_EQ(m.find("go round"), m.rfind("go round")) << m;
+}
+
+// A script is the operator's, but it runs on a public terminal: what would exhaust the terminal
+// or reach outside the script's folder is refused, with the place.
+TEST(ScriptCheck, YamlAliasesAreRefused) {
+    EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio:\n    say: &ola \"Olá!\"\n"
+                           "    options:\n      - { key: 1, label: \"Saldo\", next: fim }\n"
+                           "  fim:\n    end: true\n    say: *ola\n"),
+                HasSubstr("roteiro.yaml:9:10: error: YAML aliases (*name) are not accepted"));
+}
+
+// The review's bomb: one 100 KB anchor used 2000 times (279 MB once accepted).
+TEST(ScriptCheck, AnAliasBombIsRefusedBeforeItIsExpanded) {
+    std::string yaml = "start: inicio\nnodes:\n  inicio:\n    say: &big \"" +
+                       std::string(100000, 'a') + "\"\n    noinput: [";
+    for (int i = 0; i < 2000; ++i) {
+        yaml += i ? ", *big" : "*big";
+    }
+    yaml += "]\n    next: inicio\n";
+    const test::ScriptFixture f(yaml);
+    EXPECT_FALSE(f.result.ok());
+    EXPECT_THAT(f.messages(), HasSubstr("YAML aliases (*name) are not accepted"));
+}
+
+TEST(ScriptCheck, TooManyNodesAreRefused) {
+    std::string yaml = "start: n0\nnodes:\n";
+    for (int i = 0; i < 10000; ++i) {
+        yaml += "  n" + std::to_string(i) + ": { say: \"Mensagem.\", next: n" +
+                std::to_string(i + 1) + " }\n";
+    }
+    yaml += "  n10000: { end: true, say: \"Fim.\" }\n";
+    EXPECT_THAT(messagesOf(yaml), HasSubstr("roteiro.yaml:3:3: error: nodes: 10001 nodes, more "
+                                            "than 2000"));
+}
+
+// The longest chain allowed passes, and every check of it: the validator is linear in it.
+TEST(ScriptCheck, TheLongestChainOfMessagesAllowedIsChecked) {
+    std::string yaml = "start: n0\nnodes:\n";
+    for (size_t i = 0; i + 1 < kMaxNodes; ++i) {
+        yaml += "  n" + std::to_string(i) + ": { say: \"Mensagem.\", next: n" +
+                std::to_string(i + 1) + " }\n";
+    }
+    yaml += "  n" + std::to_string(kMaxNodes - 1) + ": { end: true, say: \"Fim.\" }\n";
+    const test::ScriptFixture f(yaml);
+    EXPECT_TRUE(f.result.ok()) << f.messages();
+    EXPECT_EQ(f.script().nodes.size(), kMaxNodes);
+}
+
+TEST(ScriptCheck, SentencesAndAlternativesAreBounded) {
+    EXPECT_THAT(messagesOf(base(
+                    "", "  longo:\n    say: \"" + std::string(601, 'a') + "\"\n    next: fim\n")),
+                HasSubstr("say: a sentence of 601 characters, more than 600"));
+    std::string many = "    noinput: [";
+    for (int i = 0; i < 17; ++i) {
+        many += i ? ", \"Oi.\"" : "\"Oi.\"";
+    }
+    EXPECT_THAT(messagesOf(base(many + "]\n    options:\n      - { key: 1, label: \"Saldo\", "
+                                       "next: fim }\n")),
+                HasSubstr("noinput: 17 sentences, more than 16 said in turn"));
+}
+
+// Names reach the operator's log (a forged journal line) and file names (a path).
+TEST(ScriptCheck, NamesAreLowerCaseLettersDigitsAndUnderscores) {
+    for (const std::string name : {"\"a\\nrosto: kiosk: started\"", "\"../x\"", "Inicio", "a-b"}) {
+        EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio:\n    say: \"Oi.\"\n    next: " +
+                               name + "\n  " + name + ": { end: true, say: \"Fim.\" }\n"),
+                    HasSubstr("error: node name '"))
+            << name;
+    }
+    EXPECT_THAT(messagesOf(base("    ask: { slot: \"Conta/1\", kind: digits }\n    next: fim\n")),
+                HasSubstr("error: slot 'Conta/1': expected a name of 1 to 64 lower-case letters"));
+}
+
+TEST(ScriptCheck, TheDataFileAndThePresenterStayInsideTheScriptsFolder) {
+    EXPECT_THAT(messagesOf("data: /etc/passwd\n" + base()),
+                HasSubstr("roteiro.yaml:1:7: error: data: '/etc/passwd' must be a path inside "
+                          "the script's folder"));
+    EXPECT_THAT(messagesOf("data: ../dados.yaml\n" + base()),
+                HasSubstr("data: '../dados.yaml' must be a path inside the script's folder"));
+    EXPECT_THAT(messagesOf("presenter: /tmp\n" + base()),
+                HasSubstr("presenter: '/tmp' must be a path inside the script's folder"));
+    {
+        test::ScriptFixture f("data: fora.yaml\n" + base());
+        std::filesystem::create_symlink("/etc/hostname", f.dir.path() / "fora.yaml");
+        f.result = loadScript(f.dir.path() / "roteiro.yaml");
+        EXPECT_THAT(f.messages(), HasSubstr("data: 'fora.yaml' leads out of the script's folder"));
+    }
+    {
+        test::ScriptFixture f("data: dados.yaml\n" + base(), "saldo: \"10\"\n");
+        std::filesystem::permissions(f.dir.path() / "dados.yaml",
+                                     std::filesystem::perms::others_write,
+                                     std::filesystem::perm_options::add);
+        f.result = loadScript(f.dir.path() / "roteiro.yaml");
+        EXPECT_THAT(f.messages(), HasSubstr("data: 'dados.yaml' can be changed by other users"));
+    }
+}
+
+TEST(ScriptCheck, AShortSecretIsAWarning) {
+    const test::ScriptFixture f(
+        base("    ask: { slot: pin, kind: digits, length: 4, secret: true }\n    next: fim\n"));
+    EXPECT_TRUE(f.result.ok());
+    EXPECT_THAT(f.messages(), HasSubstr("warning: node 'inicio': a secret that can be shorter "
+                                        "than 6 characters"));
 }
 
 TEST(ScriptCheck, EveryProblemOfAFileIsReportedAtOnce) {

@@ -1,11 +1,15 @@
 // Reading a script with yaml-cpp (used here and nowhere else): every node and value keeps the
 // line and column it was written at, every problem is collected, none stops the reading.
 
+#include <sys/stat.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
+#include <sstream>
 
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
@@ -130,11 +134,23 @@ class Reader {
         Speech s;
         const auto add = [&](const YAML::Node& item) {
             if (const auto t = text(item, what)) {
+                if (const size_t c = characters(*t); c > kMaxSentenceCharacters) {
+                    error(at(item), what + ": a sentence of " + std::to_string(c) +
+                                        " characters, more than " +
+                                        std::to_string(kMaxSentenceCharacters) +
+                                        " (split it into nodes: a caption must fit the screen)");
+                    return;
+                }
                 s.alternatives.push_back(*t);
                 s.at.push_back(at(item));
             }
         };
         if (n.IsSequence()) {
+            if (n.size() > kMaxAlternatives) {
+                error(at(n), what + ": " + std::to_string(n.size()) + " sentences, more than " +
+                                 std::to_string(kMaxAlternatives) + " said in turn");
+                return s;
+            }
             for (const auto& item : n) {
                 add(item);
             }
@@ -145,6 +161,21 @@ class Reader {
             add(n);
         }
         return s;
+    }
+
+    // A node's or a slot's name reaches the operator's log and the screenshots' file names:
+    // lower-case letters, digits and _ only.
+    bool name(const YAML::Node& n, const std::string& value, const std::string& what) {
+        const bool plain = !value.empty() && value.size() <= kMaxNameCharacters &&
+                           std::all_of(value.begin(), value.end(), [](char c) {
+                               return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+                           });
+        if (!plain) {
+            error(at(n), what + " '" + printable(value) + "': expected a name of 1 to " +
+                             std::to_string(kMaxNameCharacters) +
+                             " lower-case letters a-z, digits and _");
+        }
+        return plain;
     }
 
     Timeouts timeouts(const YAML::Node& n, Timeouts t) {
@@ -162,6 +193,26 @@ class Reader {
     const std::string& file() const { return file_; }
 
   private:
+    static size_t characters(const std::string& utf8) {
+        return static_cast<size_t>(std::count_if(utf8.begin(), utf8.end(), [](char c) {
+            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+        }));
+    }
+    // A name as it can be shown in one line of a message: control characters as \xNN.
+    static std::string printable(const std::string& s) {
+        std::string out;
+        for (const char c : s.substr(0, kMaxNameCharacters)) {
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned>(c) & 0xFF);
+                out += hex;
+            } else {
+                out += c;
+            }
+        }
+        return s.size() > kMaxNameCharacters ? out + "…" : out;
+    }
+
     static std::string trimmed(double v) {
         std::string s = std::to_string(v);
         s.erase(s.find_last_not_of('0') + 1);
@@ -191,7 +242,7 @@ Ask readAsk(Reader& r, const YAML::Node& n) {
     for (const auto& [key, value] :
          r.entries(n, {"slot", "kind", "length", "min", "max", "secret", "confirm"}, "ask")) {
         if (key == "slot") {
-            if (const auto t = r.text(value, "slot")) {
+            if (const auto t = r.text(value, "slot"); t && r.name(value, *t, "slot")) {
                 ask.slot = *t;
                 haveSlot = true;
             }
@@ -241,7 +292,7 @@ Option readOption(Reader& r, const YAML::Node& n) {
     for (const auto& [key, value] : r.entries(n, {"key", "label", "next", "set"}, "option")) {
         if (key == "set") {
             for (const auto& [slot, v] : r.entries(value, {}, "set", true)) {
-                if (const auto t = r.text(v, slot)) {
+                if (const auto t = r.text(v, slot); t && r.name(v, slot, "set: slot")) {
                     o.set[slot] = *t;
                 }
             }
@@ -315,9 +366,61 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
     return node;
 }
 
+// What `data:` or `presenter:` names must stay inside the script's own folder (a script copied
+// to a terminal brings its files along; it never reaches elsewhere on the machine): a relative
+// path without "..", that resolves (symbolic links followed) inside the folder, to something no
+// other user may change. The path to use, or nothing with the problem reported.
+std::optional<std::filesystem::path> insideFolder(Reader& r, const std::filesystem::path& folder,
+                                                  const std::string& written, bool directory,
+                                                  const std::string& what, const Position& where) {
+    namespace fs = std::filesystem;
+    const fs::path relative(written);
+    const std::string quoted = "'" + written + "'";
+    const auto refuse = [&](const std::string& why) {
+        r.error(where, what + ": " + why);
+        return std::nullopt;
+    };
+    if (relative.empty() || relative.is_absolute() ||
+        std::any_of(relative.begin(), relative.end(),
+                    [](const fs::path& p) { return p == ".."; })) {
+        return refuse(quoted +
+                      " must be a path inside the script's folder (no '/' at the start, no '..')");
+    }
+    std::error_code e;
+    const fs::path base = fs::canonical(folder.empty() ? fs::path(".") : folder, e);
+    const fs::path target = e ? fs::path() : fs::canonical(base / relative, e);
+    if (e) {
+        return refuse("cannot open " + std::string(directory ? "folder " : "file ") + quoted +
+                      " (" + e.message() + ")");
+    }
+    const auto [end, _] = std::mismatch(base.begin(), base.end(), target.begin(), target.end());
+    if (end != base.end()) {
+        return refuse(quoted + " leads out of the script's folder (a symbolic link to " +
+                      target.string() + ")");
+    }
+    struct stat info {};
+    if (::stat(target.c_str(), &info) != 0) {
+        return refuse("cannot open " + quoted);
+    }
+    if (directory != S_ISDIR(info.st_mode)) {
+        return refuse(quoted + (directory ? " is not a folder" : " is not a file"));
+    }
+    if ((info.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+        char mode[8];
+        std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(info.st_mode & 07777));
+        return refuse(quoted + " can be changed by other users (mode " + mode +
+                      "); make it writable by its owner only (chmod go-w)");
+    }
+    return base / relative;
+}
+
 void readData(Reader& r, Script& script, const std::filesystem::path& folder,
               const Position& where) {
-    const std::filesystem::path path = folder / script.dataFile;
+    const auto resolved = insideFolder(r, folder, script.dataFile, false, "data", where);
+    if (!resolved) {
+        return;
+    }
+    const std::filesystem::path path = *resolved;
     std::string bytes;
     try {
         bytes = core::readFile(path);
@@ -349,6 +452,41 @@ void readData(Reader& r, Script& script, const std::filesystem::path& folder,
     }
 }
 
+// Where the first alias (*name) is used, if any: found from the parser's events before the
+// document is built.
+std::optional<YAML::Mark> firstAlias(const std::string& text) {
+    class Finder : public YAML::EventHandler {
+      public:
+        std::optional<YAML::Mark> alias;
+        void OnDocumentStart(const YAML::Mark&) override {}
+        void OnDocumentEnd() override {}
+        void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+        void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+            if (!alias) {
+                alias = mark;
+            }
+        }
+        void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                      const std::string&) override {}
+        void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                             YAML::EmitterStyle::value) override {}
+        void OnSequenceEnd() override {}
+        void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                        YAML::EmitterStyle::value) override {}
+        void OnMapEnd() override {}
+    };
+    std::istringstream in(text);
+    Finder finder;
+    try {
+        YAML::Parser parser(in);
+        while (!finder.alias && parser.HandleNextDocument(finder)) {
+        }
+    } catch (const YAML::Exception&) {
+        // the syntax error is reported when the document is built
+    }
+    return finder.alias;
+}
+
 }  // namespace
 
 const Node* Script::find(const std::string& name) const {
@@ -377,6 +515,18 @@ LoadResult parseScript(const std::string& text, const std::string& file,
     Reader r(file, result.diagnostics);
     Script script;
     script.file = file;
+    if (text.size() > kMaxScriptBytes) {
+        r.error({file, 1, 1}, "the script has " + std::to_string(text.size()) +
+                                  " bytes, more than " + std::to_string(kMaxScriptBytes) +
+                                  " (a script of 200 nodes has about 30 000)");
+        return result;
+    }
+    if (const auto alias = firstAlias(text)) {
+        r.error({file, alias->line + 1, alias->column + 1},
+                "YAML aliases (*name) are not accepted in a script: write the text out where it "
+                "is used (an alias repeats what it names, as often as it is used)");
+        return result;
+    }
     YAML::Node root;
     try {
         root = YAML::Load(text);
@@ -386,6 +536,7 @@ LoadResult parseScript(const std::string& text, const std::string& file,
     }
     bool haveNodes = false;
     Position dataAt;
+    Position presenterAt;
     // timeouts first: the nodes' overrides start from the script's values
     if (root.IsMap() && root["timeouts"]) {
         script.timeouts = r.timeouts(root["timeouts"], script.timeouts);
@@ -402,6 +553,7 @@ LoadResult parseScript(const std::string& text, const std::string& file,
                 script.service = *t;
             } else if (key == "presenter") {
                 script.presenter = *t;
+                presenterAt = r.at(value);
             } else if (key == "data") {
                 script.dataFile = *t;
                 dataAt = r.at(value);
@@ -421,6 +573,11 @@ LoadResult parseScript(const std::string& text, const std::string& file,
                 r.error(r.at(value), "nodes: expected the nodes by name");
                 continue;
             }
+            if (value.size() > kMaxNodes) {
+                r.error(r.at(value), "nodes: " + std::to_string(value.size()) +
+                                         " nodes, more than " + std::to_string(kMaxNodes));
+                return result;
+            }
             std::set<std::string> names;
             for (auto it = value.begin(); it != value.end(); ++it) {
                 if (!it->first.IsScalar()) {
@@ -428,6 +585,9 @@ LoadResult parseScript(const std::string& text, const std::string& file,
                     continue;
                 }
                 const std::string name = it->first.Scalar();
+                if (!r.name(it->first, name, "node name")) {
+                    continue;
+                }
                 if (!names.insert(name).second) {
                     r.error(r.at(it->first), "node '" + name + "' defined twice");
                     continue;
@@ -445,6 +605,12 @@ LoadResult parseScript(const std::string& text, const std::string& file,
         }
         if (!script.dataFile.empty()) {
             readData(r, script, folder, dataAt);
+        }
+        if (script.presenter != "default") {
+            if (const auto dir =
+                    insideFolder(r, folder, script.presenter, true, "presenter", presenterAt)) {
+                script.presenter = dir->string();
+            }
         }
     }
     for (auto& d : validate(script)) {
@@ -467,7 +633,7 @@ LoadResult parseScript(const std::string& text, const std::string& file,
 LoadResult loadScript(const std::filesystem::path& file) {
     std::string text;
     try {
-        text = core::readFile(file, std::size_t{4} << 20);
+        text = core::readFile(file, kMaxScriptBytes);
     } catch (const core::InputError& e) {
         // Built member by member: GCC 12 at -O3 warns (maybe-uninitialized, a false positive)
         // on the brace-initialised temporary.

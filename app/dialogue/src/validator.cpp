@@ -58,6 +58,26 @@ bool fits(Format format, InputKind kind) {
     return false;
 }
 
+// The fewest characters an answer to `ask` can have.
+size_t shortestAnswer(const Ask& ask) {
+    switch (ask.kind) {
+        case InputKind::Cpf:
+            return 11;
+        case InputKind::Date:
+            return 8;
+        case InputKind::DayOfMonth:
+        case InputKind::YesNo:
+            return 1;
+        case InputKind::Digits:
+        case InputKind::Code:
+            if (ask.length > 0) {
+                return static_cast<size_t>(ask.length);
+            }
+            return ask.min ? std::to_string(*ask.min).size() : 1;
+    }
+    return 1;
+}
+
 class Validator {
   public:
     explicit Validator(const Script& s) : s_(s) {}
@@ -172,6 +192,11 @@ class Validator {
         }
         if (n.ask && n.ask->kind == InputKind::YesNo && n.ask->secret) {
             warning(n.ask->at, where + ": a yes/no answer is never secret");
+        } else if (n.ask && n.ask->secret && shortestAnswer(*n.ask) < kMinSecretToHint) {
+            warning(n.ask->at, where + ": a secret that can be shorter than " +
+                                   std::to_string(kMinSecretToHint) +
+                                   " characters: nothing of it is said or shown back, not even "
+                                   "its last two (they would give too much of it away)");
         }
     }
 
@@ -222,25 +247,49 @@ class Validator {
     }
 
     // Nodes that only speak and go on must not go round in a circle: the attendant would talk
-    // for ever without waiting for the customer.
+    // for ever without waiting for the customer. Each such node has one way on, so one walk from
+    // each node not yet seen finds every circle, each node walked once (a script of thousands of
+    // nodes is checked in linear time). A circle is reported once, at its node written first.
     void checkMessageLoops() {
+        const auto onward = [&](const Node* n) -> const Node* {
+            if (!n->options.empty() || n->ask || n->next.empty()) {
+                return nullptr;
+            }
+            const auto it = byName_.find(n->next);
+            return it == byName_.end() ? nullptr : it->second;
+        };
+        enum class Seen { No, OnThisWalk, Done };
+        std::map<const Node*, Seen> seen;
+        std::map<const Node*, size_t> order;
+        for (const auto& n : s_.nodes) {
+            order[&n] = order.size();
+        }
         for (const auto& first : s_.nodes) {
-            const Node* n = &first;
-            std::vector<std::string> path;
-            while (n != nullptr && n->options.empty() && !n->ask && !n->next.empty() &&
-                   path.size() <= s_.nodes.size()) {
-                path.push_back(n->name);
-                const auto it = byName_.find(n->next);
-                n = it == byName_.end() ? nullptr : it->second;
-                if (n == &first) {
+            std::vector<const Node*> walk;
+            for (const Node* n = &first; n != nullptr && seen[n] == Seen::No; n = onward(n)) {
+                seen[n] = Seen::OnThisWalk;
+                walk.push_back(n);
+                const Node* next = onward(n);
+                if (next != nullptr && seen[next] == Seen::OnThisWalk) {
+                    std::vector<const Node*> circle(std::find(walk.begin(), walk.end(), next),
+                                                    walk.end());
+                    std::rotate(circle.begin(),
+                                std::min_element(circle.begin(), circle.end(),
+                                                 [&](const Node* a, const Node* b) {
+                                                     return order[a] < order[b];
+                                                 }),
+                                circle.end());
                     std::string loop;
-                    for (const auto& name : path) {
-                        loop += name + " → ";
+                    for (const Node* c : circle) {
+                        loop += c->name + " → ";
                     }
-                    error(first.at, "nodes " + loop + first.name +
-                                        " go round without waiting for the customer");
+                    error(circle.front()->at, "nodes " + loop + circle.front()->name +
+                                                  " go round without waiting for the customer");
                     break;
                 }
+            }
+            for (const Node* n : walk) {
+                seen[n] = Seen::Done;
             }
         }
     }
@@ -259,40 +308,49 @@ class Validator {
                 }
             }
         }
+        // A worklist: a node is looked at again only when what arrives at it shrank, and a set
+        // only ever shrinks, so a long chain costs its length, not its square.
         std::map<const Node*, Slots> in;
+        std::map<const Node*, bool> reached;
         for (const auto& n : s_.nodes) {
-            in[&n] = n.name == s_.start ? Slots{} : all;
+            in[&n] = all;
         }
-        // a node nothing leads to keeps "all": it is reported as unreachable instead
-        bool changed = true;
-        for (int round = 0; changed && round < 1000; ++round) {
-            changed = false;
-            std::map<const Node*, std::optional<Slots>> next;
-            for (const auto& n : s_.nodes) {
-                for (const auto& [target, filled] : successors(n)) {
-                    Slots arriving = in[&n];
-                    arriving.insert(filled.begin(), filled.end());
-                    auto& acc = next[target];
-                    if (!acc) {
-                        acc = arriving;
-                    } else {
-                        Slots meet;
-                        std::set_intersection(acc->begin(), acc->end(), arriving.begin(),
-                                              arriving.end(), std::inserter(meet, meet.begin()));
-                        acc = meet;
+        std::deque<const Node*> work;
+        if (const auto start = byName_.find(s_.start); start != byName_.end()) {
+            in[start->second] = {};
+            reached[start->second] = true;
+            work.push_back(start->second);
+        }
+        std::set<const Node*> queued(work.begin(), work.end());
+        while (!work.empty()) {
+            const Node* n = work.front();
+            work.pop_front();
+            queued.erase(n);
+            for (const auto& [target, filled] : successors(*n)) {
+                if (target->name == s_.start) {
+                    continue;  // the start begins with nothing, whatever leads back to it
+                }
+                Slots arriving = in[n];
+                arriving.insert(filled.begin(), filled.end());
+                Slots& acc = in[target];
+                Slots meet;
+                if (!reached[target]) {
+                    meet = std::move(arriving);
+                    reached[target] = true;
+                } else {
+                    std::set_intersection(acc.begin(), acc.end(), arriving.begin(), arriving.end(),
+                                          std::inserter(meet, meet.begin()));
+                    if (meet == acc) {
+                        continue;
                     }
                 }
-            }
-            for (const auto& n : s_.nodes) {
-                if (n.name == s_.start || !next[&n]) {
-                    continue;
-                }
-                if (*next[&n] != in[&n]) {
-                    in[&n] = *next[&n];
-                    changed = true;
+                acc = std::move(meet);
+                if (queued.insert(target).second) {
+                    work.push_back(target);
                 }
             }
         }
+        // a node nothing leads to keeps "all": it is reported as unreachable instead
         return in;
     }
 
