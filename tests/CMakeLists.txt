@@ -135,6 +135,12 @@ add_test(NAME package.deb_installs_and_runs
                  ${PROJECT_SOURCE_DIR}/tools/check-package.sh)
 set_tests_properties(package.deb_installs_and_runs PROPERTIES TIMEOUT 300)
 
+# A crash leaves no copy of what a customer typed: no core file.
+add_test(NAME privacy.no_core_dump_of_customer_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_core_dump.sh $<TARGET_FILE:rosto>
+                 ${PROJECT_SOURCE_DIR}/config)
+set_tests_properties(privacy.no_core_dump_of_customer_input PROPERTIES SKIP_RETURN_CODE 77)
+
 # systemctl stop: SIGTERM ends the kiosk cleanly within a second.
 add_test(NAME kiosk.sigterm_stops_within_a_second
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kiosk_sigterm.sh $<TARGET_FILE:rosto>

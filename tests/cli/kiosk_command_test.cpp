@@ -122,11 +122,37 @@ TEST(Kiosk, RecordsTheSessionAndAScreenshotOfEachScreenAndNeverOverwrites) {
     ASSERT_TRUE(std::filesystem::exists(mp4));
     EXPECT_GT(std::filesystem::file_size(mp4), 20000u);
     EXPECT_TRUE(std::filesystem::exists(screens / "01-inicio.png"));
+    // readable by the kiosk's own user alone, whatever the umask
+    using std::filesystem::perms;
+    const perms others = perms::group_all | perms::others_all;
+    EXPECT_EQ(std::filesystem::status(mp4).permissions() & others, perms::none);
+    EXPECT_EQ(std::filesystem::status(screens / "01-inicio.png").permissions() & others,
+              perms::none);
+    EXPECT_EQ(std::filesystem::status(screens).permissions() & others, perms::none);
     const auto size = std::filesystem::file_size(mp4);
     const auto again = runKiosk(args);
     EXPECT_EQ(again.status, 2);
     EXPECT_THAT(again.err, HasSubstr("sessao.mp4"));
     EXPECT_EQ(std::filesystem::file_size(mp4), size) << "the first recording is kept";
+}
+
+// A real session's picture and sound are the customers': not recorded unless the operator says
+// so knowingly.
+TEST(Kiosk, RecordsRealCustomersOnlyWhenAllowed) {
+    test::TempDir dir;
+    test::useNoSoundCard(dir);
+    const auto mp4 = dir.path() / "real.mp4";
+    for (const char* what : {"--record", "--screenshots", "--screenshot"}) {
+        const std::string file = (dir.path() / (std::string(what + 2) + ".out")).string();
+        const auto r = run({"kiosk", "--script", kBanco, "--run-for", "1", what, file});
+        EXPECT_EQ(r.status, 2) << what;
+        EXPECT_THAT(r.err, HasSubstr("--allow-customer-recording")) << what;
+        EXPECT_FALSE(std::filesystem::exists(file)) << what;
+    }
+    const auto r = runKiosk({"kiosk", "--script", kBanco, "--windowed", "320x240", "--run-for", "1",
+                             "--record", mp4.string(), "--allow-customer-recording"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(mp4));
 }
 
 // One customer's whole pass of a shipped script by the demo, on the paced sound device (a

@@ -16,6 +16,7 @@
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/session.hpp"
+#include "rosto/service/systemd.hpp"
 
 namespace rosto::cli {
 
@@ -174,6 +175,7 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
     command->add_option("--hour", o->hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
     command->callback([o, &io] {
+        service::forbidCoreDumps();  // what is typed here is a customer's, as on the kiosk
         const auto script = loadScriptReporting(o->script, io.err);
         if (!script) {
             throw core::InputError(o->script + ": the script has errors; nothing was run");

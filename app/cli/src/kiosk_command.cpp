@@ -1,5 +1,7 @@
 // rosto kiosk: the attendant on the screen, running a dialogue script.
 
+#include <sys/stat.h>
+
 #include <memory>
 
 #include "commands.hpp"
@@ -28,6 +30,7 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         std::string screenshots;
         std::string record;
         std::string tables;
+        bool allowCustomerRecording = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
@@ -69,12 +72,26 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         ->type_name("DIR");
     command->add_option("--record", o->record, "write what the screen shows, with the sound")
         ->type_name("FILE.mp4");
+    command->add_flag("--allow-customer-recording", o->allowCustomerRecording,
+                      "allow --record, --screenshot and --screenshots outside --demo: they keep "
+                      "what real customers saw and heard (files readable by their owner only)");
     command->add_flag("--stats", o->kiosk.stats,
                       "print frame times, late frames, memory and speech latency at the end");
     command->add_option("--hour", o->kiosk.hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
     addTablesOption(*command, o->tables);
     command->callback([o, &io] {
+        // Nothing a customer typed may leave the process: no core dump, and whatever is written
+        // (recordings, screenshots) readable by the kiosk's own user alone.
+        service::forbidCoreDumps();
+        ::umask(0077);
+        if ((!o->record.empty() || !o->screenshots.empty() || !o->screenshot.empty()) &&
+            !o->kiosk.demo && !o->allowCustomerRecording) {
+            throw core::InputError(
+                "kiosk: --record, --screenshot and --screenshots keep what real customers saw "
+                "and heard; they are for --demo, or give --allow-customer-recording to record "
+                "real sessions knowingly");
+        }
         if (o->script.empty() || !o->config.empty()) {
             // the operator's choices: which script, presenter and volume
             const std::filesystem::path file = o->config.empty()

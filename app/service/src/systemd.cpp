@@ -1,5 +1,7 @@
 #include "rosto/service/systemd.hpp"
 
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <systemd/sd-daemon.h>
 
 #include <atomic>
@@ -40,6 +42,12 @@ void stopOnTerminationSignals() {
 
 bool stopRequested() {
     return stopFlag.load();
+}
+
+bool forbidCoreDumps() {
+    const rlimit none{0, 0};
+    const bool limited = ::setrlimit(RLIMIT_CORE, &none) == 0;
+    return ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0) == 0 && limited;
 }
 
 }  // namespace rosto::service

@@ -20,4 +20,9 @@ bool notifySystemd(const std::string& state);
 void stopOnTerminationSignals();
 bool stopRequested();
 
+// The process writes no core dump (RLIMIT_CORE 0) and is not dumpable (no core, no ptrace by
+// another process of the same user): a crash of the kiosk leaves no copy of what customers
+// typed on disk. False when the system refused.
+bool forbidCoreDumps();
+
 }  // namespace rosto::service
