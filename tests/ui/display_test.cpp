@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 
@@ -14,13 +15,14 @@
 namespace rosto::ui {
 namespace {
 
-std::unique_ptr<Display> openOffscreen(int width, int height) {
+std::unique_ptr<Display> openOffscreen(int width, int height, bool lockedDown = false) {
     for (const char* driver : {"offscreen", "dummy"}) {
         ::setenv("SDL_VIDEODRIVER", driver, 1);
         try {
             Display::Options o;
             o.width = width;
             o.height = height;
+            o.lockedDown = lockedDown;
             return std::make_unique<Display>(o);
         } catch (const std::runtime_error&) {
         }
@@ -57,6 +59,27 @@ int inkIn(const synth::RgbaImage& shot, const Rect& rect) {
         }
     }
     return ink;
+}
+
+// Alt+F4 (or the window manager's close) ends a developer's window, never a customer's
+// terminal; keys still reach the attendant.
+TEST(Display, ALockedDownDisplayIgnoresRequestsToClose) {
+    for (const bool locked : {false, true}) {
+        auto display = openOffscreen(320, 240, locked);
+        if (!display) {
+            GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+        }
+        display->simulateCloseRequest();
+        display->simulateKey("5");
+        const std::vector<InputEvent> events = display->poll();
+        const bool quit = std::any_of(events.begin(), events.end(), [](const InputEvent& e) {
+            return e.kind == InputEvent::Kind::Quit;
+        });
+        EXPECT_EQ(quit, !locked) << (locked ? "locked down" : "a developer's window");
+        EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const InputEvent& e) {
+            return e.kind == InputEvent::Kind::Key && e.key == "5";
+        }));
+    }
 }
 
 TEST(Display, DrawsTheFaceCaptionsAndLabelledButtonsAndSavesWhatItShowed) {

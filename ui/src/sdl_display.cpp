@@ -61,6 +61,7 @@ struct Display::Impl {
     };
     Picture face, mouth, eyes;
     bool cursorShown = false;
+    bool lockedDown = false;
     Uint32 cursorMovedAt = 0;
     int width = 0;
     int height = 0;
@@ -299,6 +300,11 @@ void Display::open(const Options& options) {
         fail("SDL could not create the screen's texture");
     }
     SDL_ShowCursor(SDL_DISABLE);
+    impl_->lockedDown = options.lockedDown;
+    if (options.lockedDown) {
+        SDL_SetHint(SDL_HINT_GRAB_KEYBOARD, "1");
+        SDL_SetWindowKeyboardGrab(impl_->window, SDL_TRUE);
+    }
 }
 
 Display::~Display() {
@@ -499,7 +505,9 @@ std::vector<InputEvent> Display::poll() {
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
         if (e.type == SDL_QUIT) {
-            events.push_back({InputEvent::Kind::Quit, "", 0, 0});
+            if (!impl_->lockedDown) {  // no key leads a customer out of the attendant
+                events.push_back({InputEvent::Kind::Quit, "", 0, 0});
+            }
         } else if (e.type == SDL_FINGERDOWN) {
             events.push_back({InputEvent::Kind::Touch, "",
                               static_cast<int>(e.tfinger.x * static_cast<float>(impl_->width)),
@@ -568,6 +576,12 @@ void Display::simulateTouch(double x, double y) {
     e.tfinger.x = static_cast<float>(x);
     e.tfinger.y = static_cast<float>(y);
     e.tfinger.pressure = 1;
+    SDL_PushEvent(&e);
+}
+
+void Display::simulateCloseRequest() {
+    SDL_Event e{};
+    e.type = SDL_QUIT;
     SDL_PushEvent(&e);
 }
 

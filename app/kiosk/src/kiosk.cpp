@@ -171,6 +171,8 @@ ui::Display::Options displayOptions(const KioskOptions& o) {
     ui::Display::Options d;
     d.width = o.width;
     d.height = o.height;
+    // full screen for customers: locked; a window, or the demo, is a developer's or a showroom's
+    d.lockedDown = !o.demo && (o.width <= 0 || o.height <= 0);
     return d;
 }
 }  // namespace

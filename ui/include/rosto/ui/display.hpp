@@ -71,6 +71,10 @@ class Display {
         int height = 0;
         std::string title = "Rosto";
         std::filesystem::path font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+        // A customer's terminal: the keyboard grabbed by the window (the desktop's shortcuts do
+        // not reach the window manager) and a request to close it (Alt+F4, the window manager)
+        // ignored; the operator stops the kiosk with a signal (systemctl stop).
+        bool lockedDown = false;
     };
 
     // Opens the window; std::runtime_error with a message that says how to run without a
@@ -104,6 +108,8 @@ class Display {
     // and the demo mode, through the same translation as real input.
     void simulateKey(const std::string& key);
     void simulateTouch(double x, double y);
+    // What Alt+F4 or the window manager's close button sends.
+    void simulateCloseRequest();
 
   private:
     void open(const Options& options);
