@@ -76,6 +76,22 @@ if command -v systemd-analyze >/dev/null; then
         fail "systemd-analyze verify: $(cat "$work/verify")"
     [[ ! -s $work/verify ]] || fail "systemd-analyze verify: $(cat "$work/verify")"
     echo "check-package: systemd-analyze verify rosto-kiosk.service: clean"
+    # the unit's exposure (0 safe ... 10 exposed): at most 4.0, "OK"
+    (cd "$work/units" && systemd-analyze security --offline=true --no-pager rosto-kiosk.service) \
+        >"$work/security" 2>&1 || true
+    score=$(sed -n 's/.*Overall exposure level for rosto-kiosk.service: \([0-9.]*\).*/\1/p' \
+        "$work/security")
+    [[ -n $score ]] || fail "systemd-analyze security gave no score: $(tail -3 "$work/security")"
+    awk -v s="$score" 'BEGIN { exit !(s <= 4.0) }' ||
+        fail "systemd-analyze security: exposure $score, more than 4.0"
+    echo "check-package: systemd-analyze security rosto-kiosk.service: exposure $score"
+    # what keeps a customer's input in the process and the console the attendant's
+    for setting in LimitCORE=0 UMask=0077 StandardInput=tty TTYReset=yes TTYVHangup=yes \
+        TTYVTDisallocate=yes DevicePolicy=closed SystemCallFilter=@system-service \
+        ProtectKernelLogs=yes ProtectClock=yes RestrictNamespaces=yes IPAddressDeny=any; do
+        grep -qx "$setting" "$work/units/rosto-kiosk.service" ||
+            fail "the unit does not set $setting"
+    done
 else
     echo "check-package: systemd-analyze is not installed: the unit is not checked"
 fi
