@@ -68,7 +68,16 @@ class PulseNullSink {
             argv.push_back(a.data());
         }
         argv.push_back(nullptr);
-        if (::posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+        // The server is not the program under test: a sanitizer preloaded into the tests is
+        // not preloaded into it.
+        std::vector<char*> env;
+        for (char** e = environ; *e != nullptr; ++e) {
+            if (std::string(*e).rfind("LD_PRELOAD=", 0) != 0) {
+                env.push_back(*e);
+            }
+        }
+        env.push_back(nullptr);
+        if (::posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), env.data()) != 0) {
             pid_ = -1;
             why_ = "pulseaudio could not be started";
             return;
@@ -113,8 +122,8 @@ class PulseNullSink {
     // Suspends (true) or resumes the sink, as a power manager or another program can: a device
     // that stops taking samples. False where pactl is missing or refused.
     bool suspend(bool on) const {
-        const std::string command = "pactl -s '" + server_ + "' suspend-sink nulls " +
-                                    (on ? "1" : "0") + " >/dev/null 2>&1";
+        const std::string command = "env -u LD_PRELOAD pactl -s '" + server_ +
+                                    "' suspend-sink nulls " + (on ? "1" : "0") + " >/dev/null 2>&1";
         return std::system(command.c_str()) == 0;
     }
 
