@@ -4,13 +4,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <regex>
+#include <thread>
 
 #include "demo_customer.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "speech_worker.hpp"
 
 namespace rosto::kiosk {
 namespace {
@@ -40,6 +45,88 @@ TEST(FrameStats, MeanP99AndWorstOfTheFrameTimes) {
     EXPECT_NEAR(figure(line, "av_worst_ms"), 9, 0.05);
     EXPECT_DOUBLE_EQ(figure(line, "wall_clock_utterances"), 1);
     EXPECT_DOUBLE_EQ(figure(line, "passes"), 2);
+}
+
+// Speech made by hand: each text takes as long as the test says (`release`), and the
+// utterance's samples count its characters.
+struct HeldSpeech {
+    std::mutex mutex;
+    std::condition_variable changed;
+    bool held = false;
+    int started = 0;
+
+    SpeechWorker::MakeSpeech maker() {
+        return [this](bool) -> std::unique_ptr<synth::SpeechSource> {
+            struct Source : synth::SpeechSource {
+                HeldSpeech* owner;
+                explicit Source(HeldSpeech* o) : owner(o) {}
+                synth::Utterance speak(const std::string& text, std::stop_token) override {
+                    std::unique_lock<std::mutex> lock(owner->mutex);
+                    ++owner->started;
+                    owner->changed.notify_all();
+                    owner->changed.wait(lock, [this] { return !owner->held; });
+                    synth::Utterance u;
+                    u.sampleRate = 22050;
+                    u.text = text;
+                    u.samples.assign(text.size(), 1);
+                    return u;
+                }
+            };
+            return std::make_unique<Source>(this);
+        };
+    }
+    void hold(bool on) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        held = on;
+        changed.notify_all();
+    }
+    void waitStarted(int n) {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return started >= n; });
+    }
+};
+
+template <typename Done>
+bool within(double seconds, Done done) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!done()) {
+        if (std::chrono::steady_clock::now() > end) {
+            return false;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+}
+
+TEST(SpeechWorker, ForgetsWhatCarriesTheCustomerAndKeepsTheRest) {
+    HeldSpeech speech;
+    SpeechWorker worker(speech.maker(), nullptr);
+    worker.prefetch({{"Bom dia!", false}, {"A conta com final 3 1.", true}}, false);
+    ASSERT_TRUE(within(10, [&] { return worker.kept(false) == 2; }));
+    EXPECT_EQ(worker.kept(true), 1u);
+    worker.forgetPersonal();
+    EXPECT_EQ(worker.kept(true), 0u);
+    EXPECT_EQ(worker.kept(false), 1u);
+    EXPECT_NE(worker.ready("Bom dia!", false), nullptr);
+    EXPECT_EQ(worker.ready("A conta com final 3 1.", false), nullptr);
+}
+
+// The goodbye that reads values back is often being made ahead when the session ends: it is
+// not kept, and asked for at once afterwards it is made anew, not folded into the abandoned job
+// (which the kiosk would wait for for ever).
+TEST(SpeechWorker, ASentenceForgottenWhileBeingMadeIsMadeAnewWhenAskedFor) {
+    HeldSpeech speech;
+    speech.hold(true);
+    SpeechWorker worker(speech.maker(), nullptr);
+    worker.prefetch({{"Saldo da conta com final 3 1. Até logo!", true}}, false);
+    speech.waitStarted(1);
+    worker.forgetPersonal();
+    worker.request("Saldo da conta com final 3 1. Até logo!", false, true);
+    speech.hold(false);
+    EXPECT_TRUE(within(10, [&] {
+        return worker.ready("Saldo da conta com final 3 1. Até logo!", false) != nullptr;
+    }));
+    EXPECT_EQ(worker.made(), 1u) << "the abandoned one is not counted as made";
 }
 
 TEST(IdleLife, BreathingRaisesTheHeadByAtMostItsDepthOnceAPeriod) {

@@ -159,16 +159,20 @@ TEST(Kiosk, TheEndOfASessionForgetsTheCustomer) {
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
-    h.kiosk->display().simulateKey("F1");  // Saldo: the account number, a secret
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
-    for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
-        h.kiosk->display().simulateKey(digit);
-    }
-    h.step();
-    h.kiosk->display().simulateKey("Enter");
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
+    // Saldo, then the account number (a secret) typed and sent: its read-back is said
+    const auto typeTheAccount = [&h] {
+        h.kiosk->display().simulateKey("F1");
+        h.step();
+        EXPECT_TRUE(h.speakUntilDone());
+        for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
+            h.kiosk->display().simulateKey(digit);
+        }
+        h.step();
+        h.kiosk->display().simulateKey("Enter");
+        h.step();
+        EXPECT_TRUE(h.speakUntilDone());
+    };
+    typeTheAccount();
     ASSERT_THAT(h.kiosk->said(), HasSubstr("3 1")) << "the read-back of the account";
     EXPECT_GE(h.kiosk->personalSpeechKept(), 1u);
     h.kiosk->display().simulateKey("Escape");  // the red key: back to the start, forgotten
@@ -177,16 +181,7 @@ TEST(Kiosk, TheEndOfASessionForgetsTheCustomer) {
     ASSERT_TRUE(h.speakUntilDone());
     EXPECT_EQ(h.kiosk->said().find("3 1"), std::string::npos);
     // the whole way again, to the goodbye
-    h.kiosk->display().simulateKey("F1");
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
-    for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
-        h.kiosk->display().simulateKey(digit);
-    }
-    h.step();
-    h.kiosk->display().simulateKey("Enter");
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
+    typeTheAccount();
     h.kiosk->display().simulateKey("1");  // confirmed: the balance of the account "com final 3 1"
     h.step();
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));

@@ -90,6 +90,7 @@ void SpeechWorker::forgetPersonal() {
     std::erase_if(failures_, [](const Job& j) { return j.personal; });
     if (working_ && working_->personal) {
         abandon_.request_stop();  // not kept when it is done
+        working_.reset();         // and a request for the same text now is made anew
     }
     for (auto it = cache_.begin(); it != cache_.end();) {
         if (it->personal) {
