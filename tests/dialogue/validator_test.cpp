@@ -238,7 +238,7 @@ TEST(ScriptCheck, TheLongestChainOfMessagesAllowedIsChecked) {
 TEST(ScriptCheck, SentencesAndAlternativesAreBounded) {
     EXPECT_THAT(messagesOf(base(
                     "", "  longo:\n    say: \"" + std::string(601, 'a') + "\"\n    next: fim\n")),
-                HasSubstr("say: a sentence of 601 characters, more than 600"));
+                HasSubstr("node 'longo': a sentence of 601 characters, more than 600"));
     std::string many = "    noinput: [";
     for (int i = 0; i < 17; ++i) {
         many += i ? ", \"Oi.\"" : "\"Oi.\"";
@@ -253,7 +253,7 @@ TEST(ScriptCheck, NamesAreLowerCaseLettersDigitsAndUnderscores) {
     for (const std::string name : {"\"a\\nrosto: kiosk: started\"", "\"../x\"", "Inicio", "a-b"}) {
         EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio:\n    say: \"Oi.\"\n    next: " +
                                name + "\n  " + name + ": { end: true, say: \"Fim.\" }\n"),
-                    HasSubstr("error: node name '"))
+                    HasSubstr("error: node name '"))  // quoted, control characters as \\xNN
             << name;
     }
     EXPECT_THAT(messagesOf(base("    ask: { slot: \"Conta/1\", kind: digits }\n    next: fim\n")),

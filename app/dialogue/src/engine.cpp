@@ -106,6 +106,10 @@ std::string secretSpoken(const std::string& value) {
     return value.size() < kMinSecretToHint ? "sigiloso" : "com final " + spaced(lastTwo(value));
 }
 
+std::string secretShown(const std::string& value) {
+    return value.size() < kMinSecretToHint ? "•••" : "com final •••" + lastTwo(value);
+}
+
 const std::vector<Choice>& yesNoChoices() {
     static const std::vector<Choice> c = {{"1", "Sim"}, {"2", "Não"}};
     return c;
@@ -165,7 +169,7 @@ Engine::Rendered Engine::render(const std::string& text) const {
             std::string value = fromSecret(slot->second);
             if (secretSlots_.count(p.name)) {
                 spoken = secretSpoken(value);
-                shown = lastTwo(value).empty() ? "•••" : "com final •••" + lastTwo(value);
+                shown = secretShown(value);
             } else {
                 spoken = shown = formatValue(p.format, value).value_or(value);
             }
@@ -318,8 +322,7 @@ Reply Engine::confirmQuestion(const Node& node) {
     std::string shown;
     if (ask.secret) {
         spoken = "um número " + secretSpoken(value);
-        shown =
-            lastTwo(value).empty() ? "um número •••" : "um número com final •••" + lastTwo(value);
+        shown = "um número " + secretShown(value);
     } else {
         switch (ask.kind) {
             case InputKind::Cpf:

@@ -13,6 +13,7 @@
 
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "suggest.hpp"
 
@@ -134,13 +135,6 @@ class Reader {
         Speech s;
         const auto add = [&](const YAML::Node& item) {
             if (const auto t = text(item, what)) {
-                if (const size_t c = characters(*t); c > kMaxSentenceCharacters) {
-                    error(at(item), what + ": a sentence of " + std::to_string(c) +
-                                        " characters, more than " +
-                                        std::to_string(kMaxSentenceCharacters) +
-                                        " (split it into nodes: a caption must fit the screen)");
-                    return;
-                }
                 s.alternatives.push_back(*t);
                 s.at.push_back(at(item));
             }
@@ -171,8 +165,8 @@ class Reader {
                                return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
                            });
         if (!plain) {
-            error(at(n), what + " '" + printable(value) + "': expected a name of 1 to " +
-                             std::to_string(kMaxNameCharacters) +
+            error(at(n), what + " " + core::text::echoed(value, kMaxNameCharacters) +
+                             ": expected a name of 1 to " + std::to_string(kMaxNameCharacters) +
                              " lower-case letters a-z, digits and _");
         }
         return plain;
@@ -193,26 +187,6 @@ class Reader {
     const std::string& file() const { return file_; }
 
   private:
-    static size_t characters(const std::string& utf8) {
-        return static_cast<size_t>(std::count_if(utf8.begin(), utf8.end(), [](char c) {
-            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-        }));
-    }
-    // A name as it can be shown in one line of a message: control characters as \xNN.
-    static std::string printable(const std::string& s) {
-        std::string out;
-        for (const char c : s.substr(0, kMaxNameCharacters)) {
-            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
-                char hex[8];
-                std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned>(c) & 0xFF);
-                out += hex;
-            } else {
-                out += c;
-            }
-        }
-        return s.size() > kMaxNameCharacters ? out + "…" : out;
-    }
-
     static std::string trimmed(double v) {
         std::string s = std::to_string(v);
         s.erase(s.find_last_not_of('0') + 1);

@@ -146,6 +146,17 @@ class Validator {
                 error(n.say.at[i], where + ": empty speech");
             }
         }
+        for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
+            for (size_t i = 0; i < speech->alternatives.size(); ++i) {
+                if (const size_t c = characters(speech->alternatives[i]);
+                    c > kMaxSentenceCharacters) {
+                    error(i < speech->at.size() ? speech->at[i] : n.at,
+                          where + ": a sentence of " + std::to_string(c) +
+                              " characters, more than " + std::to_string(kMaxSentenceCharacters) +
+                              " (split it into nodes: a caption must fit the screen)");
+                }
+            }
+        }
         if (!n.options.empty() && n.ask) {
             error(n.at, where + ": shows options and asks for input; a node does one of them");
         }
@@ -260,9 +271,9 @@ class Validator {
         };
         enum class Seen { No, OnThisWalk, Done };
         std::map<const Node*, Seen> seen;
-        std::map<const Node*, size_t> order;
-        for (const auto& n : s_.nodes) {
-            order[&n] = order.size();
+        std::map<const Node*, size_t> order;  // as written
+        for (size_t i = 0; i < s_.nodes.size(); ++i) {
+            order[&s_.nodes[i]] = i;
         }
         for (const auto& first : s_.nodes) {
             std::vector<const Node*> walk;
