@@ -256,6 +256,11 @@ TEST(ScriptCheck, NamesAreLowerCaseLettersDigitsAndUnderscores) {
                     HasSubstr("error: node name '"))  // quoted, control characters as \\xNN
             << name;
     }
+    // every message about it stays on its own line
+    const std::string forged = messagesOf(
+        "start: inicio\nnodes:\n  inicio:\n    say: \"Oi.\"\n    next: \"a\\nrosto: x\"\n");
+    EXPECT_THAT(forged, HasSubstr("next: no node named 'a\\x0arosto: x'"));
+    EXPECT_THAT(forged, Not(HasSubstr("\nrosto: x")));
     EXPECT_THAT(messagesOf(base("    ask: { slot: \"Conta/1\", kind: digits }\n    next: fim\n")),
                 HasSubstr("error: slot 'Conta/1': expected a name of 1 to 64 lower-case letters"));
 }

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "rosto/core/text.hpp"
 #include "rosto/dialogue/placeholders.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "suggest.hpp"
@@ -87,7 +88,8 @@ class Validator {
             byName_[n.name] = &n;
         }
         if (!s_.start.empty() && !byName_.count(s_.start)) {
-            error(s_.startAt, "start: no node named '" + s_.start + "'" + suggestion(s_.start));
+            error(s_.startAt,
+                  "start: no node named " + core::text::echoed(s_.start) + suggestion(s_.start));
         }
         checkTimeouts(s_.timeouts, {s_.file, 1, 1}, "timeouts");
         for (const auto& n : s_.nodes) {
@@ -122,7 +124,7 @@ class Validator {
 
     void checkReference(const std::string& target, const Position& at, const std::string& what) {
         if (!target.empty() && !byName_.count(target)) {
-            error(at, what + ": no node named '" + target + "'" + suggestion(target));
+            error(at, what + ": no node named " + core::text::echoed(target) + suggestion(target));
         }
     }
 
