@@ -11,6 +11,7 @@
 #include "rosto/core/log.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/dialogue/secret.hpp"
 #include "rosto/kiosk/kiosk.hpp"
 #include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/presenter/presenter.hpp"
@@ -83,7 +84,17 @@ void addKioskCommand(CLI::App& app, const Io& io) {
     command->callback([o, &io] {
         // Nothing a customer typed may leave the process: no core dump, and whatever is written
         // (recordings, screenshots) readable by the kiosk's own user alone.
-        service::forbidCoreDumps();
+        const core::WarningSink warn = core::warningsTo(io.err);
+        if (!service::forbidCoreDumps()) {
+            warn(
+                "kiosk: core dumps could not be turned off; a crash may leave customers' input "
+                "on disk (set LimitCORE=0)");
+        }
+        if (!dialogue::secret_memory::locked()) {
+            warn(
+                "kiosk: the memory for customers' input could not be locked against swap (raise "
+                "LimitMEMLOCK, or run without swap)");
+        }
         ::umask(0077);
         if ((!o->record.empty() || !o->screenshots.empty() || !o->screenshot.empty()) &&
             !o->kiosk.demo && !o->allowCustomerRecording) {
@@ -147,7 +158,7 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         inputs.script = &*script;
         inputs.base = &base;
         inputs.tables = &tables;
-        inputs.warn = core::warningsTo(io.err);
+        inputs.warn = warn;
         const synth::PresenterVoice voice = base.voice;
         const double rate = script->voiceRate;
         inputs.makeSpeech = [&io, voice, rate](bool slow) {
