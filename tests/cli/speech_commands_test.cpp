@@ -1,12 +1,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <regex>
 #include <sstream>
 
 #include "rosto/cli/cli.hpp"
 #include "rosto/tts_bridge/wav.hpp"
 #include "support/cli_run.hpp"
+#include "support/paced_audio.hpp"
 #include "support/pitch.hpp"
 #include "support/quiet_audio.hpp"
 #include "support/synthetic_base.hpp"
@@ -17,6 +19,7 @@ namespace {
 
 using test::run;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::vector<std::string> column(const std::string& table, size_t index, bool skipHeader) {
     std::vector<std::string> values;
@@ -119,6 +122,24 @@ TEST(CliSay, PlayPrintsTheAvOffsetOfTheFramesShown) {
         << r.out;
     EXPECT_GT(std::stoi(m[1]), 30);  // about a second of speech at 60 Hz
     EXPECT_THAT(r.err, HasSubstr("going on against the wall clock, without sound"));
+}
+
+// On the paced device (a PulseAudio null sink) the speech is heard on the audio clock, as on a
+// terminal, to its end, within ATSC's window.
+TEST(CliSay, PlayOnThePacedDeviceIsInSyncOnTheAudioClock) {
+    test::TempDir dir;
+    ROSTO_PACED_DEVICE(sink, dir);
+    const auto r = run({"say", "Olá, bom dia! Em que posso ajudar?", "--play"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::cout << r.out;  // the figures, for whoever reads the test's log
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m,
+        std::regex("over ([0-9]+) frames at 60 Hz: .* ATSC IS-191 window -15/\\+45 ms: within; "
+                   "clock: audio device")))
+        << r.out;
+    EXPECT_GT(std::stoi(m[1]), 90) << "about two seconds of speech at 60 Hz";
+    EXPECT_THAT(r.err, Not(HasSubstr("audio:"))) << "the player warned";
 }
 
 TEST(CliSay, BargeInStopsTheAudioWhereAsked) {
