@@ -6,7 +6,6 @@ set(ROSTO_TEST_DEFINITIONS
   ROSTO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   ROSTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ROSTO_BUILT_PRESENTER_DIR="${ROSTO_PRESENTER_DIR}"
-  ROSTO_SHARED_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/testdata"
 )
 
 # Procedural image bases for the renderer's tests and the benchmarks.
@@ -14,7 +13,7 @@ add_library(rosto_test_support STATIC support/synthetic_base.cpp)
 target_include_directories(rosto_test_support PUBLIC .)
 target_link_libraries(rosto_test_support PUBLIC rosto_synth PRIVATE rosto_warnings)
 
-# Photo sessions made from the shared test portrait, for the photo builder's tests and benchmark.
+# Photo sessions made from the test portrait, for the photo builder's tests and benchmark.
 add_library(rosto_photo_session_support STATIC support/photo_session.cpp)
 target_include_directories(rosto_photo_session_support PUBLIC .)
 target_compile_definitions(rosto_photo_session_support PUBLIC ${ROSTO_TEST_DEFINITIONS})

@@ -24,19 +24,14 @@ using ::testing::HasSubstr;
 
 const std::string kConsent = "Retrato de teste CC0 1.0 (MAX-Facial-Recognizer), só para testes";
 
-// A session of the test portrait in `dir`/fotos; false when the portrait is not there.
-bool writeSession(const std::filesystem::path& dir) {
-    const auto file = test::sharedFace("luciano.png");
-    if (!file) {
-        return false;
-    }
+// A session of the test portrait in `dir`/fotos.
+void writeSession(const std::filesystem::path& dir) {
     const photo_builder::LandmarkDetector detector;
-    const synth::RgbaImage portrait = ui::loadPhoto(*file).image;
+    const synth::RgbaImage portrait = ui::loadPhoto(test::testFace("luciano.png")).image;
     const auto& tables = test::shippedTables();
     const synth::ImageBase shapes = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables);
     test::writeSession(portrait, detector.detect(portrait).at(0).points, shapes, tables,
                        dir / "fotos");
-    return true;
 }
 
 TEST(BuildBaseCommand, RefusesWithoutConsentBeforeReadingAPhoto) {
@@ -63,9 +58,7 @@ TEST(BuildBaseCommand, NamesEveryMissingPhotoAndWritesNothing) {
 
 TEST(BuildBaseCommand, BuildsABaseTheOtherCommandsTake) {
     test::TempDir dir;
-    if (!writeSession(dir.path())) {
-        GTEST_SKIP() << test::kNoSharedFace;
-    }
+    writeSession(dir.path());
     const std::string photos = (dir.path() / "fotos").string();
     const std::string out = (dir.path() / "luciano").string();
     const auto r = run({"build-base", photos, "--out", out, "--name", "Luciano", "--consent",

@@ -45,12 +45,8 @@ struct Portrait {
 };
 
 std::optional<Portrait> portrait() {
-    const auto file = test::sharedFace("luciano.png");
-    if (!file) {
-        return std::nullopt;
-    }
     Portrait p;
-    p.image = ui::loadPhoto(*file).image;
+    p.image = ui::loadPhoto(test::testFace("luciano.png")).image;
     const auto faces = detector().detect(p.image);
     if (faces.empty()) {
         return std::nullopt;
@@ -100,15 +96,13 @@ std::string findings(const BuildReport& r, Severity s) {
     return out;
 }
 
-// Each test gets the test portrait (or is skipped), the shipped tables and a folder of its own;
-// `photos` is where its session goes.
+// Each test gets the test portrait, the shipped tables and a folder of its own; `photos` is where
+// its session goes.
 class BuildBase : public ::testing::Test {
   protected:
     void SetUp() override {
         face = portrait();
-        if (!face) {
-            GTEST_SKIP() << test::kNoSharedFace;
-        }
+        ASSERT_TRUE(face) << "dlib found no face on the test portrait";
     }
     // The session made from the test portrait (every viseme's mouth shape moved onto it),
     // written to `photos` and built.

@@ -19,6 +19,7 @@
 
 #include "rosto/core/error.hpp"
 #include "rosto/ui/photo.hpp"
+#include "support/face_photos.hpp"
 
 namespace rosto::photo_builder {
 namespace {
@@ -154,9 +155,9 @@ TEST(FacePose, FromTheEyeLineAndTheNosesPlaceBetweenTheJawsSides) {
 
 // On a real frontal portrait, turned on the photo by 20°: frontal, then not.
 TEST(FacePose, APortraitTiltedOnThePhotoIsNotFrontal) {
-    const auto file = std::filesystem::path(ROSTO_SHARED_TESTDATA_DIR) / "faces/luciano.png";
-    if (!std::filesystem::exists(file) || !std::filesystem::exists(kDefaultModel)) {
-        GTEST_SKIP() << "needs " << file << " (../shared/testdata) and " << kDefaultModel;
+    const auto file = test::testFace("luciano.png");
+    if (!std::filesystem::exists(kDefaultModel)) {
+        GTEST_SKIP() << "needs " << kDefaultModel << " (Debian: libdlib-data)";
     }
     const synth::RgbaImage photo = ui::loadPhoto(file).image;
     const auto upright = detector().detect(photo);

@@ -16,12 +16,8 @@ namespace rosto::photo_builder {
 namespace {
 
 TEST(Registration, AMovedPortraitRegistersBackWithinAPixel) {
-    const auto portrait = test::sharedFace("luciano.png");
-    if (!portrait) {
-        GTEST_SKIP() << test::kNoSharedFace;
-    }
     const LandmarkDetector detector;
-    const synth::RgbaImage original = ui::loadPhoto(*portrait).image;
+    const synth::RgbaImage original = ui::loadPhoto(test::testFace("luciano.png")).image;
     const auto baseFaces = detector.detect(original);
     ASSERT_EQ(baseFaces.size(), 1u);
     for (const test::Similarity t :

@@ -1,6 +1,6 @@
 #pragma once
 
-// Real-face test material: the shared test portrait when it is there, and photos made from it by
+// Real-face test material: the CC0 test portrait of tests/data/faces/, and photos made from it by
 // known geometric transforms.
 
 #include <algorithm>
@@ -14,16 +14,10 @@
 
 namespace rosto::test {
 
-inline constexpr const char* kNoSharedFace =
-    "needs ../shared/testdata/faces/luciano.png (the shared test portrait)";
-
-inline std::optional<std::filesystem::path> sharedFace(const char* name) {
-    const std::filesystem::path file =
-        std::filesystem::path(ROSTO_SHARED_TESTDATA_DIR) / "faces" / name;
-    if (!std::filesystem::exists(file)) {
-        return std::nullopt;
-    }
-    return file;
+// A face of the repository's test material (tests/data/faces/README.md says whose, and under
+// which licence).
+inline std::filesystem::path testFace(const char* name) {
+    return std::filesystem::path(ROSTO_TEST_DATA_DIR) / "faces" / name;
 }
 
 // p → scale · R(degrees) · p + (dx, dy), about the origin.

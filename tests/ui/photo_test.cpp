@@ -182,11 +182,7 @@ TEST(Photo, RefusesAHugeDeclaredJpegBeforeDecoding) {
 }
 
 TEST(Photo, ReadsAPortraitPng) {
-    const auto file = std::filesystem::path(ROSTO_SHARED_TESTDATA_DIR) / "faces/luciano.png";
-    if (!std::filesystem::exists(file)) {
-        GTEST_SKIP() << file << " is missing (../shared/testdata)";
-    }
-    const Photo photo = loadPhoto(file);
+    const Photo photo = loadPhoto(std::filesystem::path(ROSTO_TEST_DATA_DIR) / "faces/luciano.png");
     EXPECT_EQ(photo.image.width, 400);
     EXPECT_EQ(photo.image.height, 400);
     EXPECT_EQ(photo.exifOrientation, 1);
