@@ -43,17 +43,13 @@ synth::RgbaImage phoneSized(const synth::RgbaImage& image, double k, int height)
 }
 
 // The session folder for photos of `side` pixels wide (0: the portrait's own size).
-const std::filesystem::path* session(int side) {
+const std::filesystem::path& session(int side) {
     static test::TempDir dir;
     static std::map<int, std::filesystem::path> made;
     if (const auto it = made.find(side); it != made.end()) {
-        return &it->second;
+        return it->second;
     }
-    const auto file = test::sharedFace("luciano.png");
-    if (!file) {
-        return nullptr;
-    }
-    const synth::RgbaImage portrait = ui::loadPhoto(*file).image;
+    const synth::RgbaImage portrait = ui::loadPhoto(test::testFace("luciano.png")).image;
     const auto points = detector().detect(portrait).at(0).points;
     const synth::ImageBase shapes = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
     const auto folder = dir.path() / std::to_string(side);
@@ -68,22 +64,18 @@ const std::filesystem::path* session(int side) {
                 << ui::encodeJpeg(big, 90);
         }
     }
-    return &(made[side] = folder);
+    return made[side] = folder;
 }
 
 void BM_BuildBase(benchmark::State& state) {
-    const auto* folder = session(static_cast<int>(state.range(0)));
-    if (folder == nullptr) {
-        state.SkipWithError("needs ../shared/testdata/faces/luciano.png");
-        return;
-    }
+    const auto& folder = session(static_cast<int>(state.range(0)));
     const synth::ImageBase shapes = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
     photo_builder::BuildOptions options;
     options.consent = "benchmark";
     options.expectedShapes = &shapes;
     options.threads = static_cast<unsigned>(state.range(1));
     for (auto _ : state) {
-        const auto result = photo_builder::buildBase(photo_builder::readSession(*folder, tables()),
+        const auto result = photo_builder::buildBase(photo_builder::readSession(folder, tables()),
                                                      options, detector(), tables());
         if (result.report.failed()) {
             state.SkipWithError(photo_builder::reportText(result.report).c_str());
