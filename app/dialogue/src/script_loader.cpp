@@ -1,7 +1,6 @@
 // Reading a script with yaml-cpp (used here and nowhere else): every node and value keeps the
 // line and column it was written at, every problem is collected, none stops the reading.
 
-#include <sys/stat.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -372,16 +371,18 @@ std::optional<std::filesystem::path> insideFolder(Reader& r, const std::filesyst
         return refuse(quoted + " leads out of the script's folder (a symbolic link to " +
                       target.string() + ")");
     }
-    struct stat info {};
-    if (::stat(target.c_str(), &info) != 0) {
+    const fs::file_status info = fs::status(target, e);
+    if (e) {
         return refuse("cannot open " + quoted);
     }
-    if (directory != S_ISDIR(info.st_mode)) {
+    if (directory != fs::is_directory(info)) {
         return refuse(quoted + (directory ? " is not a folder" : " is not a file"));
     }
-    if ((info.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+    if ((info.permissions() & (fs::perms::group_write | fs::perms::others_write)) !=
+        fs::perms::none) {
         char mode[8];
-        std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(info.st_mode & 07777));
+        std::snprintf(mode, sizeof mode, "%04o",
+                      static_cast<unsigned>(info.permissions() & fs::perms::mask));
         return refuse(quoted + " can be changed by other users (mode " + mode +
                       "); make it writable by its owner only (chmod go-w)");
     }

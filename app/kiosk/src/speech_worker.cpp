@@ -9,6 +9,11 @@ namespace {
 constexpr size_t kMaxGuesses = 12;
 }
 
+// What a kept utterance counts against the cache's bound.
+size_t SpeechWorker::bytesOf(const Entry& entry) {
+    return entry.utterance->samples.size() * sizeof(int16_t);
+}
+
 SpeechWorker::SpeechWorker(MakeSpeech make, core::WarningSink warn, size_t maxBytes)
     : make_(std::move(make)),
       warn_(std::move(warn)),
@@ -94,7 +99,7 @@ void SpeechWorker::forgetPersonal() {
     }
     for (auto it = cache_.begin(); it != cache_.end();) {
         if (it->personal) {
-            cacheBytes_ -= it->utterance->samples.size() * sizeof(int16_t);
+            cacheBytes_ -= bytesOf(*it);
             it = cache_.erase(it);
         } else {
             ++it;
@@ -114,10 +119,10 @@ size_t SpeechWorker::made() const {
 }
 
 void SpeechWorker::keep(Entry entry) {
-    cacheBytes_ += entry.utterance->samples.size() * sizeof(int16_t);
+    cacheBytes_ += bytesOf(entry);
     cache_.push_front(std::move(entry));
     while (cacheBytes_ > maxBytes_ && cache_.size() > 1) {
-        cacheBytes_ -= cache_.back().utterance->samples.size() * sizeof(int16_t);
+        cacheBytes_ -= bytesOf(cache_.back());
         cache_.pop_back();
     }
 }

@@ -73,6 +73,7 @@ class SpeechWorker {
     void run(std::stop_token stop);
     std::list<Entry>::iterator find(const std::string& text, bool slow);
     void keep(Entry entry);
+    static size_t bytesOf(const Entry& entry);
 
     MakeSpeech make_;
     core::WarningSink warn_;
