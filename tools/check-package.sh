@@ -17,7 +17,7 @@ dpkg-deb -c "$deb" | awk '{ print $6 }' | sed 's|^\./||' >"$work/files"
 for expected in usr/bin/rosto usr/share/rosto/config/phonetics/pt-br.visemes \
     usr/share/rosto/config/speech/pt-br.normalizer usr/share/rosto/presenter/manifest.txt \
     usr/share/man/man1/rosto.1.gz usr/share/doc/rosto/copyright usr/share/doc/rosto/changelog.gz \
-    etc/rosto/kiosk.conf etc/rosto/settings.conf etc/rosto/scripts/banco.yaml \
+    etc/rosto/kiosk.conf etc/rosto/settings.conf etc/rosto/wording.conf etc/rosto/scripts/banco.yaml \
     lib/systemd/system/rosto-kiosk.service usr/lib/sysusers.d/rosto.conf; do
     grep -qx "$expected" "$work/files" || fail "not in the package: $expected"
 done
@@ -25,7 +25,8 @@ if grep -q "/build/\|^home/\|^work/" "$work/files"; then
     fail "a build path in the package: $(grep "/build/\|^home/\|^work/" "$work/files" | head -1)"
 fi
 dpkg-deb --ctrl-tarfile "$deb" | tar -x -C "$work" ./conffiles
-for conffile in /etc/rosto/kiosk.conf /etc/rosto/settings.conf /etc/rosto/scripts/banco.yaml; do
+for conffile in /etc/rosto/kiosk.conf /etc/rosto/settings.conf /etc/rosto/wording.conf \
+    /etc/rosto/scripts/banco.yaml; do
     grep -qx "$conffile" "$work/conffiles" || fail "not a conffile: $conffile"
 done
 echo "check-package: $(wc -l <"$work/files") entries, $(wc -l <"$work/conffiles") conffiles"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Soak (not part of CI): does the resident memory stay flat over a long run?
 #  1. `rosto soak`: UTTERANCES (default 10000) varied sentences through the whole per-utterance
-#     path in one process (normalise, eSpeak NG, viseme track, every frame rendered, audio played
-#     through PortAudio to ALSA's null device, every seventh interrupted);
+#     path in one process (normalise, eSpeak NG, viseme track, the mouth drawn on the audio clock
+#     as the kiosk draws it, audio played through PortAudio to ALSA's null device, every seventh
+#     interrupted);
 #  2. the kiosk in demo mode offscreen (SDL dummy driver) for KIOSK_SECONDS (default 3600), its
 #     VmRSS sampled every 30 s.
 # Each prints its RSS at the start, after warm-up and at the end; the script fails (exit 1) when

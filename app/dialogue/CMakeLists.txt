@@ -10,6 +10,7 @@ add_library(rosto_dialogue STATIC
   src/dot.cpp
   src/session.cpp
   src/secret.cpp
+  src/wording.cpp
 )
 target_include_directories(rosto_dialogue PUBLIC include PRIVATE src)
 find_package(yaml-cpp REQUIRED)

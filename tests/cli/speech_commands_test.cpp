@@ -188,20 +188,22 @@ TEST(CliSay, AnExportDrawsAProgressBarOnATerminal) {
     EXPECT_EQ(exportTo("b.mp4", false), "");  // not a terminal: nothing drawn
 }
 
+// On a device that plays in real time (the paced null sink), so that the mouth is drawn at every
+// frame as the kiosk draws it; ALSA's null device would race through the sound.
 TEST(CliSoak, ReportsTheResidentMemoryOverTheWholePath) {
     test::TempDir dir;
-    test::useAlsaNullDevice(dir);
-    const auto r = run({"soak", "--utterances", "3", "--every", "1", "--warm-up", "1"});
+    ROSTO_PACED_DEVICE(sink, dir);
+    const auto r = run({"soak", "--utterances", "2", "--every", "1", "--warm-up", "1"});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_THAT(r.out, HasSubstr("soak: 3 utterances, "));
+    EXPECT_THAT(r.out, HasSubstr("soak: 2 utterances, "));
     std::smatch m;
     ASSERT_TRUE(std::regex_search(
         r.out, m,
-        std::regex("soak: utterances=3 frames=([0-9]+) audio_s=[0-9.]+ rss_start_kb=([0-9]+) "
+        std::regex("soak: utterances=2 frames=([0-9]+) audio_s=[0-9.]+ rss_start_kb=([0-9]+) "
                    "rss_after_warm_up_kb=[0-9]+ rss_end_kb=[0-9]+ rss_max_kb=[0-9]+ "
                    "growth_after_warm_up_kb=-?[0-9]+\n")))
         << r.out;
-    EXPECT_GT(std::stol(m[1]), 20);    // every frame of three sentences at 25 fps
+    EXPECT_GT(std::stol(m[1]), 20);    // the frames of two sentences at 25 fps
     EXPECT_GT(std::stol(m[2]), 1000);  // a real figure, not a missing one
     EXPECT_EQ(run({"soak", "--utterances", "0"}).status, kExitBadInput);
 }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "dialogue/dialogue_support.hpp"
+#include "support/wording.hpp"
 
 namespace rosto::dialogue {
 namespace {
@@ -59,7 +60,7 @@ nodes:
 struct EngineTest : ::testing::Test {
     test::ScriptFixture fixture{kBank, "saldo: \"1234.56\"\n"};
     int hour = 9;
-    Engine engine{fixture.script(), [this] { return hour; }};
+    Engine engine{fixture.script(), test::shippedWording(), [this] { return hour; }};
     double now = 100;
 
     Reply act(Kind kind, const std::string& value = "") {
@@ -187,7 +188,7 @@ TEST_F(EngineTest, ANodesOwnTimeoutsOverrideTheScripts) {
     EXPECT_EQ(engine.nextDeadline(), now + 5);
     EXPECT_EQ(engine.tick(now + 5)->say, "Digite a data.")
         << "no noinput prompt: the question again";
-    EXPECT_EQ(engine.tick(now + 20)->say, kMoreTimeQuestion);
+    EXPECT_EQ(engine.tick(now + 20)->say, "Precisa de mais tempo?");
     EXPECT_TRUE(engine.tick(now + 45)->slotsCleared);
 }
 
@@ -208,7 +209,7 @@ TEST_F(EngineTest, MoreTimeNoSaysGoodbyeAndClearsEverything) {
     act(Kind::Input, "123456");
     engine.tick(now + 30);
     const Reply bye = engine.handle({Kind::Key, "2"}, now + 31);
-    EXPECT_EQ(bye.say, kGoodbye);
+    EXPECT_EQ(bye.say, "Obrigada pela visita. Até logo!");
     EXPECT_TRUE(engine.onWelcomeScreen());
     EXPECT_TRUE(engine.slots().empty());
 }
@@ -271,8 +272,8 @@ TEST_F(EngineTest, RepeatOnTheWelcomeScreenSaysTheInvitationNotTheLastCustomersW
     ASSERT_TRUE(engine.onWelcomeScreen());
     const Reply again = act(Kind::Repeat);
     EXPECT_EQ(again.screen, Reply::Screen::Welcome);
-    EXPECT_EQ(again.say, kInvitation);
-    EXPECT_EQ(again.caption, kInvitation);
+    EXPECT_EQ(again.say, "Toque na tela para começar");
+    EXPECT_EQ(again.caption, "Toque na tela para começar");
     EXPECT_FALSE(again.personal);
     const Reply touched = act(Kind::BargeIn);
     EXPECT_EQ(touched.screen, Reply::Screen::Welcome);
@@ -301,7 +302,7 @@ nodes:
     next: atendente
   atendente: { handoff: true, say: "A conta {conta} será atendida por um colega." }
 )");
-    Engine engine(fixture.script(), [] { return 9; });
+    Engine engine(fixture.script(), test::shippedWording(), [] { return 9; });
     engine.handle({Kind::Arrive, ""}, 1);
     const Reply handoff = engine.handle({Kind::Input, "907531"}, 2);
     EXPECT_EQ(handoff.screen, Reply::Screen::Handoff);
@@ -321,7 +322,7 @@ nodes:
     next: fim
   fim: { end: true, say: "Senha {pin} anotada." }
 )");
-    Engine engine(fixture.script(), [] { return 9; });
+    Engine engine(fixture.script(), test::shippedWording(), [] { return 9; });
     engine.handle({Kind::Arrive, ""}, 1);
     const Reply confirm = engine.handle({Kind::Input, "4821"}, 2);
     EXPECT_EQ(confirm.say, "Você digitou um número sigiloso. Está correto?");
@@ -372,7 +373,7 @@ TEST(Engine, ACircleOfMessagesInAnUnvalidatedScriptEndsAfterABoundedNumberOfHops
         script.nodes.push_back(node);
     }
     ASSERT_FALSE(validate(script).empty()) << "the validator should refuse this script";
-    Engine engine(script, [] { return 9; });
+    Engine engine(script, test::shippedWording(), [] { return 9; });
     const Reply r = engine.handle({Kind::Arrive, ""}, 1);
     // the engine's bound: 32 messages said on the way, then the node reached is presented
     EXPECT_EQ(r.entered.size(), 33u);

@@ -14,6 +14,7 @@
 #include "rosto/synth/phonetic_tables.hpp"
 #include "rosto/synth/viseme_track.hpp"
 #include "support/speech.hpp"
+#include "support/wording.hpp"
 
 namespace rosto::dialogue {
 namespace {
@@ -27,7 +28,7 @@ class ShippedScript : public ::testing::TestWithParam<std::string> {
     // Every reply of the script's transcript (tests/dialogue/transcripts/NAME.events), the
     // greeting first, at `hour`.
     std::vector<Reply> replay(const Script& script, int hour) const {
-        Session session(script, [hour] { return hour; });
+        Session session(script, test::shippedWording(), [hour] { return hour; });
         std::vector<Reply> replies{session.begin()};
         std::istringstream lines(core::readFile(std::string(ROSTO_TEST_DATA_DIR) +
                                                 "/../dialogue/transcripts/" + GetParam() +
@@ -102,8 +103,8 @@ TEST_P(ShippedScript, EverySentenceIsSpeakable) {
             }
         }
     }
-    said.insert(kMoreTimeQuestion);
-    said.insert(kGoodbye);
+    said.insert(test::shippedWording().moreTime);
+    said.insert(test::shippedWording().goodbye);
     EXPECT_GE(said.size(), 20u);
     for (const auto& text : said) {
         EXPECT_EQ(text.find('{'), std::string::npos) << "unrendered: " << text;

@@ -16,6 +16,7 @@
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "speech_worker.hpp"
+#include "support/wording.hpp"
 
 namespace rosto::kiosk {
 namespace {
@@ -201,7 +202,7 @@ nodes:
                                                               "teste.yaml", ".");
     ASSERT_TRUE(loaded.ok()) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].format());
     const dialogue::Script& script = *loaded.script;
-    dialogue::Engine engine(script, [] { return 9; });
+    dialogue::Engine engine(script, test::shippedWording(), [] { return 9; });
     DemoCustomer customer(script);
     dialogue::Reply reply;
     std::vector<std::string> path;
@@ -215,8 +216,10 @@ nodes:
         } else {
             ASSERT_EQ(a.kind, DemoAction::Kind::Keys) << "at action " << actions;
             ASSERT_EQ(a.keys.size(), 1u);
-            const size_t i = std::stoul(a.keys[0].substr(1)) - 1;  // F1 is the first choice
-            ASSERT_LT(i, reply.choices.size()) << a.keys[0];
+            const auto side = ui::sideKeyIndex(a.keys[0]);  // F1 is the first choice
+            ASSERT_TRUE(side.has_value()) << ui::nameOf(a.keys[0]);
+            const size_t i = static_cast<size_t>(*side);
+            ASSERT_LT(i, reply.choices.size()) << ui::nameOf(a.keys[0]);
             reply = engine.handle({dialogue::Event::Kind::Key, reply.choices[i].key}, t);
         }
         path.push_back(reply.node);

@@ -13,14 +13,18 @@
 #include <set>
 #include <thread>
 
+#include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/playback/playback.hpp"
 #include "rosto/synth/png_io.hpp"
+#include "rosto/synth/viseme_track.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
 #include "support/quiet_audio.hpp"
 #include "support/speech.hpp"
 #include "support/tables.hpp"
 #include "support/temp_dir.hpp"
+#include "support/wording.hpp"
 
 namespace rosto::kiosk {
 namespace {
@@ -65,8 +69,23 @@ struct Harness {
                      int height = 1080, KioskOptions options = {}, bool realAudio = false)
         : dialogue(script(scriptName)) {
         ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+        ui::Display::Options screen;
+        screen.width = width;
+        screen.height = height;
+        display = std::make_unique<ui::Display>(screen);
+        if (realAudio) {
+            auto player = std::make_unique<audio_output::PortAudioPlayer>(
+                [this](const std::string& w) { warnings.push_back(w); });
+            player->prepare(22050);
+            audio = std::move(player);
+        } else {
+            audio = std::make_unique<TestAudio>([this] { return now; }, stops, gain);
+        }
         KioskInputs in;
+        in.display = display.get();
+        in.audio = audio.get();
         in.script = &dialogue;
+        in.wording = &test::shippedWording();
         in.base = &presenter();
         in.tables = &tables();
         in.makeSpeech = [](bool slow) {
@@ -76,17 +95,10 @@ struct Harness {
             return std::make_unique<espeak::EspeakSpeech>(test::speech(v));
         };
         in.clock = [this] { return now; };
-        if (!realAudio) {
-            in.makeAudio = [this] {
-                return std::make_unique<TestAudio>([this] { return now; }, stops, gain);
-            };
-        }
         in.warn = [this](const std::string& w) { warnings.push_back(w); };
         in.log = [this](const std::string& line) { log.push_back(line); };
         in.heartbeat = [this] { ++heartbeats; };
         in.stopRequested = [this] { return stopNow; };
-        options.width = width;
-        options.height = height;
         options.hour = 10;
         options.pace = false;
         kiosk = std::make_unique<Kiosk>(in, options);
@@ -117,6 +129,12 @@ struct Harness {
         stepUntil([&] { return kiosk->speaking(); }, 5);
         return stepUntil([&] { return !kiosk->speaking() && !kiosk->preparing(); }, 30);
     }
+    // A key by the product's name for it ("F2", "7", "Enter").
+    void press(std::string_view name) {
+        const auto key = ui::keyNamed(name);
+        ASSERT_TRUE(key.has_value()) << name;
+        kiosk->display().simulateKey(*key);
+    }
     void touch(const ui::Rect& r) {
         const double w = width();
         const double h = height();
@@ -126,6 +144,8 @@ struct Harness {
     int height() const { return kiosk->display().screen().height; }
 
     dialogue::Script dialogue;
+    std::unique_ptr<ui::Display> display;
+    std::unique_ptr<playback::AudioClock> audio;
     double now = 0;
     int stops = 0;
     double gain = -1;
@@ -146,7 +166,7 @@ TEST(Kiosk, ATouchOnTheWelcomeScreenGreetsAndASideKeyChooses) {
     EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio");
     EXPECT_THAT(h.kiosk->said(), HasSubstr("Bom dia! Eu sou a Ana"));
     ASSERT_TRUE(h.speakUntilDone());
-    h.kiosk->display().simulateKey("F2");  // the second option: Extrato
+    h.press("F2");  // the second option: Extrato
     h.step();
     EXPECT_EQ(h.kiosk->engine().currentNode(), "conta_extrato");
 }
@@ -161,35 +181,35 @@ TEST(Kiosk, TheEndOfASessionForgetsTheCustomer) {
     ASSERT_TRUE(h.speakUntilDone());
     // Saldo, then the account number (a secret) typed and sent: its read-back is said
     const auto typeTheAccount = [&h] {
-        h.kiosk->display().simulateKey("F1");
+        h.press("F1");
         h.step();
         EXPECT_TRUE(h.speakUntilDone());
         for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
-            h.kiosk->display().simulateKey(digit);
+            h.press(digit);
         }
         h.step();
-        h.kiosk->display().simulateKey("Enter");
+        h.press("Enter");
         h.step();
         EXPECT_TRUE(h.speakUntilDone());
     };
     typeTheAccount();
     ASSERT_THAT(h.kiosk->said(), HasSubstr("3 1")) << "the read-back of the account";
     EXPECT_GE(h.kiosk->personalSpeechKept(), 1u);
-    h.kiosk->display().simulateKey("Escape");  // the red key: back to the start, forgotten
+    h.press("Escape");  // the red key: back to the start, forgotten
     h.step();
     EXPECT_EQ(h.kiosk->personalSpeechKept(), 0u);
     ASSERT_TRUE(h.speakUntilDone());
     EXPECT_EQ(h.kiosk->said().find("3 1"), std::string::npos);
     // the whole way again, to the goodbye
     typeTheAccount();
-    h.kiosk->display().simulateKey("1");  // confirmed: the balance of the account "com final 3 1"
+    h.press("1");  // confirmed: the balance of the account "com final 3 1"
     h.step();
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
     ASSERT_TRUE(h.stepUntil(
         [&] { return h.kiosk->lastFrame().caption == "Toque na tela para começar"; }, 30, 0.05));
     EXPECT_EQ(h.kiosk->personalSpeechKept(), 0u);
     EXPECT_EQ(h.kiosk->said().find("3 1"), std::string::npos) << h.kiosk->said();
-    h.kiosk->display().simulateKey("Repeat");
+    h.press("Repeat");
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     EXPECT_EQ(h.kiosk->said(), "Toque na tela para começar");
@@ -207,7 +227,7 @@ TEST(Kiosk, ATouchOnAnOptionsButtonChoosesIt) {
     EXPECT_EQ(h.kiosk->engine().currentNode(), "cartao_cpf");
 }
 
-TEST(Kiosk, ATouchWhileSpeakingStopsTheSpeechAndTheMouthRests) {
+TEST(Kiosk, ATouchWhileSpeakingStopsTheSpeechAndTheMouthClosesToRest) {
     Harness h;
     h.kiosk->display().simulateTouch(0.5, 0.3);
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
@@ -217,10 +237,79 @@ TEST(Kiosk, ATouchWhileSpeakingStopsTheSpeechAndTheMouthRests) {
     h.touch(h.kiosk->layout().face);  // not a button: a barge-in
     h.step();
     EXPECT_EQ(h.stops, 1);
+    EXPECT_NE(h.kiosk->lastFrame().mouth.image, nullptr) << "no snap: the mouth closes";
     ASSERT_TRUE(h.stepUntil([&] { return !h.kiosk->speaking(); }, 0.2));
-    h.step();
-    EXPECT_EQ(h.kiosk->lastFrame().mouth.image, nullptr) << "the base face's mouth at rest";
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->lastFrame().mouth.image == nullptr; }, 0.3))
+        << "the base face's mouth at rest";
     EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "a barge-in answers, not moves";
+}
+
+// `rosto say --play` (playWithFace) and the kiosk stop the same utterance at the same moment:
+// the frames that close the mouth are the same frames. Both run on a clock of the test's own at
+// 60 frames a second; the kiosk's frame for media time t + 1/60 is say --play's frame drawn at
+// t for the refresh after.
+TEST(Kiosk, ABargeInClosesTheMouthAsSayPlayDoes) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    h.stepUntil([] { return false; }, 1.0);  // the kiosk's drawing lead has settled
+    ASSERT_TRUE(h.kiosk->speaking());
+    h.touch(h.kiosk->layout().face);
+    h.step();  // the barge-in's own frame
+    ASSERT_EQ(h.stops, 1);
+    const double bargeInMs = h.audio->stoppedAtMs();  // the utterance time the touch stopped
+    std::vector<synth::RgbaImage> kioskFrames;
+    while (kioskFrames.size() < 60) {
+        h.step();
+        if (h.kiosk->lastFrame().mouth.image == nullptr) {
+            break;
+        }
+        kioskFrames.push_back(*h.kiosk->lastFrame().mouth.image);
+    }
+    ASSERT_GE(kioskFrames.size(), 4u) << "the mouth closes over frames, not at once";
+    ASSERT_LT(kioskFrames.size(), 60u) << "and comes to rest";
+
+    const synth::Utterance& u = *h.kiosk->utterance();
+    double fakeNow = 0;
+    playback::WallClockAudio audio([&] { return fakeNow; });
+    playback::PlaybackOptions options;
+    options.bargeInAt = core::Millis(bargeInMs - 0.5);
+    std::vector<synth::RgbaImage> sayFrames;
+    struct Collect : playback::FrameSink {
+        std::vector<synth::RgbaImage>* frames = nullptr;
+        double* now = nullptr;
+        double from = 0;
+        void present(const synth::RgbaImage& mouth) override {
+            if (*now * 1000 > from) {
+                frames->push_back(mouth);
+            }
+        }
+    } sink;
+    sink.frames = &sayFrames;
+    sink.now = &fakeNow;
+    sink.from = bargeInMs + 1;  // the frames drawn from the barge-in on
+    playback::playWithFace(u, synth::buildVisemeTrack(u.phones, tables()), presenter(),
+                           tables().restViseme(), audio, options, &sink,
+                           {[&] { return fakeNow; }, [&](double until) { fakeNow = until; }});
+    ASSERT_FALSE(sayFrames.empty());
+    EXPECT_NEAR(static_cast<double>(kioskFrames.size()), static_cast<double>(sayFrames.size()), 1);
+    const auto difference = [](const synth::RgbaImage& a, const synth::RgbaImage& b) {
+        double sum = 0;
+        for (size_t i = 0; i < a.pixels.size(); ++i) {
+            sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+        }
+        return sum / static_cast<double>(a.pixels.size());
+    };
+    const size_t n = std::min(kioskFrames.size(), sayFrames.size());
+    for (size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(kioskFrames[i].pixels.size(), sayFrames[i].pixels.size());
+        // The first is drawn by the kiosk for the end of the stop's fade (its lead has settled
+        // near zero on this clock) and by say --play for the refresh after the stop: a few ms
+        // apart, so only close. From the second on both follow the wall clock from the end of
+        // the fade: the same frames.
+        EXPECT_LT(difference(kioskFrames[i], sayFrames[i]), i == 0 ? 0.5 : 0.01)
+            << "closing frame " << i;
+    }
 }
 
 TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
@@ -228,19 +317,19 @@ TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
-    h.kiosk->display().simulateKey("F1");  // Saldo: the account number
+    h.press("F1");  // Saldo: the account number
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     ASSERT_EQ(h.kiosk->engine().currentNode(), "conta_saldo");
     for (const char* digit : {"1", "2", "3", "4", "5", "6"}) {
-        h.kiosk->display().simulateKey(digit);
+        h.press(digit);
     }
     h.step();
     EXPECT_EQ(*h.kiosk->lastFrame().entry, "••••••") << "a secret slot is masked";
-    h.kiosk->display().simulateKey("Enter");
+    h.press("Enter");
     h.step();
     ASSERT_THAT(h.kiosk->lastFrame().caption, HasSubstr("•••56. Está correto?"));
-    h.kiosk->display().simulateKey("1");  // confirmed
+    h.press("1");  // confirmed
     h.step();
     ASSERT_EQ(h.kiosk->engine().slots().count("conta"), 1u) << h.kiosk->lastFrame().caption;
     // on "mais": silence, a re-prompt, then the node's fail: the goodbye, every slot cleared
@@ -259,7 +348,7 @@ TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
-    h.kiosk->display().simulateKey("F1");
+    h.press("F1");
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     since = h.now;
@@ -281,8 +370,8 @@ TEST(Kiosk, LipReadingModeEnlargesTheMouthSlowsTheSpeechAndEndsWithTheSession) {
     ASSERT_TRUE(h.speakUntilDone());
     const double normalMs = h.kiosk->utterance()->audioMs();
     const ui::Layout before = h.kiosk->layout();
-    h.kiosk->display().simulateKey("LipReading");
-    h.kiosk->display().simulateKey("Repeat");
+    h.press("LipReading");
+    h.press("Repeat");
     h.step();
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
     EXPECT_TRUE(h.kiosk->lipReading());
@@ -363,7 +452,7 @@ TEST(Kiosk, VolumeKeysAndButtonsStepTheGainWithinItsRange) {
     h.step();
     EXPECT_DOUBLE_EQ(h.gain, volumeGain(kDefaultVolumeLevel));
     for (int i = 0; i < 10; ++i) {
-        h.kiosk->display().simulateKey("VolumeDown");
+        h.press("VolumeDown");
     }
     h.step();
     EXPECT_EQ(h.kiosk->volumeLevel(), 1);
@@ -460,18 +549,22 @@ TEST(Kiosk, WarnsOfCharactersTheScreensFontCannotDraw) {
     ASSERT_TRUE(loaded.script) << (loaded.diagnostics.empty() ? ""
                                                               : loaded.diagnostics[0].format());
     ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+    ui::Display::Options screen;
+    screen.width = 640;
+    screen.height = 480;
+    ui::Display display(screen);
+    playback::WallClockAudio audio;
     KioskInputs in;
+    in.display = &display;
+    in.audio = &audio;
     in.script = &*loaded.script;
+    in.wording = &test::shippedWording();
     in.base = &presenter();
     in.tables = &tables();
     in.makeSpeech = [](bool) { return std::make_unique<espeak::EspeakSpeech>(test::speech()); };
-    in.makeAudio = [] { return std::make_unique<playback::WallClockAudio>(); };
     std::vector<std::string> warnings;
     in.warn = [&](const std::string& w) { warnings.push_back(w); };
-    KioskOptions o;
-    o.width = 640;
-    o.height = 480;
-    Kiosk k(in, o);
+    Kiosk k(in, KioskOptions{});
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_THAT(warnings[0], HasSubstr("emoji.yaml:6:"));
     EXPECT_THAT(warnings[0], HasSubstr("Sair 中"));
@@ -492,7 +585,7 @@ TEST(Kiosk, WithoutASoundCardTheSessionGoesOnWithCaptionsAndOneWarning) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     ASSERT_FALSE(h.kiosk->speaking());
-    h.kiosk->display().simulateKey("F2");
+    h.press("F2");
     h.step();
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
     EXPECT_EQ(h.kiosk->engine().currentNode(), "conta_extrato");
@@ -507,18 +600,18 @@ TEST(Kiosk, TheLogRecordsTheSessionButNeverWhatTheCustomerTyped) {
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
-    h.kiosk->display().simulateKey("F1");  // Saldo: the account number, a secret slot
+    h.press("F1");  // Saldo: the account number, a secret slot
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     for (const char* digit : {"9", "0", "7", "5", "3", "1"}) {
-        h.kiosk->display().simulateKey(digit);
+        h.press(digit);
     }
     h.step();
-    h.kiosk->display().simulateKey("Enter");
+    h.press("Enter");
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     std::vector<std::string> said = {h.kiosk->said()};  // "... terminado em 3 1. Está correto?"
-    h.kiosk->display().simulateKey("1");
+    h.press("1");
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     said.push_back(h.kiosk->said());

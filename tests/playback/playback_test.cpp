@@ -90,7 +90,7 @@ TEST_F(SyncLoop, BargeInSilencesAndTheMouthMorphsToRest) {
     std::vector<double> at;
     const double start = fakeNow;
     PlaybackOptions options;
-    options.bargeInAtMs = 600;  // while the mouth opens for the long [a]
+    options.bargeInAt = core::Millis(600);  // while the mouth opens for the long [a]
     SinkTo sink([&](const synth::RgbaImage& f) {
         frames.push_back(f);
         at.push_back((fakeNow - start) * 1000);

@@ -70,14 +70,14 @@ TEST(Display, ALockedDownDisplayIgnoresRequestsToClose) {
             GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
         }
         display->simulateCloseRequest();
-        display->simulateKey("5");
+        display->simulateKey(Key::Digit5);
         const std::vector<InputEvent> events = display->poll();
         const bool quit = std::any_of(events.begin(), events.end(), [](const InputEvent& e) {
             return e.kind == InputEvent::Kind::Quit;
         });
         EXPECT_EQ(quit, !locked) << (locked ? "locked down" : "a developer's window");
         EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const InputEvent& e) {
-            return e.kind == InputEvent::Kind::Key && e.key == "5";
+            return e.kind == InputEvent::Kind::Key && e.key == Key::Digit5;
         }));
     }
 }
@@ -301,10 +301,12 @@ TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {
         GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
     }
     display->poll();  // whatever the window system sent at start
-    const std::vector<std::string> keys = {"7",         "F3",         "Enter",
-                                           "Backspace", "Escape",     "Repeat",
-                                           "VolumeUp",  "VolumeDown", "LipReading"};
-    for (const auto& key : keys) {
+    // every key the product knows, through SDL's translation and back
+    std::vector<Key> keys;
+    for (int k = 0; k <= static_cast<int>(Key::LipReading); ++k) {
+        keys.push_back(static_cast<Key>(k));
+    }
+    for (const Key key : keys) {
         display->simulateKey(key);
     }
     display->simulateTouch(0.25, 0.5);
@@ -312,12 +314,39 @@ TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {
     ASSERT_EQ(events.size(), keys.size() + 1);
     for (size_t i = 0; i < keys.size(); ++i) {
         EXPECT_EQ(events[i].kind, InputEvent::Kind::Key);
-        EXPECT_EQ(events[i].key, keys[i]);
+        EXPECT_EQ(events[i].key, keys[i]) << nameOf(keys[i]);
     }
     EXPECT_EQ(events.back().kind, InputEvent::Kind::Touch);
     EXPECT_EQ(events.back().x, 200);
     EXPECT_EQ(events.back().y, 300);
-    EXPECT_THROW(display->simulateKey("F9"), std::invalid_argument);
+}
+
+TEST(Keys, NamesDigitsAndSideKeys) {
+    EXPECT_EQ(nameOf(Key::Digit0), "0");
+    EXPECT_EQ(nameOf(Key::Digit9), "9");
+    EXPECT_EQ(nameOf(Key::F3), "F3");
+    EXPECT_EQ(nameOf(Key::LipReading), "LipReading");
+    EXPECT_EQ(keyNamed("VolumeDown"), Key::VolumeDown);
+    EXPECT_EQ(keyNamed("Enter"), Key::Enter);
+    EXPECT_FALSE(keyNamed("F9").has_value());
+    EXPECT_FALSE(keyNamed("").has_value());
+    EXPECT_EQ(digitKey(7), Key::Digit7);
+    EXPECT_EQ(digitOf(Key::Digit7), 7);
+    EXPECT_FALSE(digitOf(Key::F1).has_value());
+    EXPECT_EQ(sideKey(0), Key::F1);
+    EXPECT_EQ(sideKeyIndex(Key::F8), 7);
+    EXPECT_FALSE(sideKeyIndex(Key::Enter).has_value());
+    EXPECT_THROW(sideKey(8), std::invalid_argument);
+    EXPECT_THROW(digitKey(10), std::invalid_argument);
+}
+
+TEST(Rect, ContainsAPointInsideItsEdges) {
+    const Rect r{10, 20, 30, 40};
+    EXPECT_TRUE(r.contains(10, 20));
+    EXPECT_TRUE(r.contains(39, 59));
+    EXPECT_FALSE(r.contains(40, 30)) << "the right edge is outside";
+    EXPECT_FALSE(r.contains(20, 60)) << "the bottom edge is outside";
+    EXPECT_FALSE(r.contains(9, 30));
 }
 
 }  // namespace

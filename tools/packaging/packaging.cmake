@@ -37,7 +37,7 @@ install(CODE "
     set(root \"\${CMAKE_INSTALL_PREFIX}\")
   endif()
   file(INSTALL \"${PROJECT_SOURCE_DIR}/config/settings.conf\" \"${PROJECT_SOURCE_DIR}/config/kiosk.conf\"
-       DESTINATION \"\${root}/etc/rosto\")
+       \"${PROJECT_SOURCE_DIR}/config/wording.conf\" DESTINATION \"\${root}/etc/rosto\")
   file(INSTALL \"${PROJECT_SOURCE_DIR}/config/scripts/\" DESTINATION \"\${root}/etc/rosto/scripts\")
   file(INSTALL \"${ROSTO_PACKAGING_DIR}/rosto-kiosk.service\"
        DESTINATION \"\${root}/lib/systemd/system\")
@@ -48,7 +48,7 @@ install(FILES ${ROSTO_PACKAGING_DIR}/rosto.sysusers DESTINATION lib/sysusers.d R
 # operator's files as conffiles (an upgrade never overwrites what the operator changed).
 file(GLOB_RECURSE ROSTO_SCRIPTS RELATIVE ${PROJECT_SOURCE_DIR}/config/scripts
      ${PROJECT_SOURCE_DIR}/config/scripts/*)
-set(ROSTO_CONFFILES "/etc/rosto/settings.conf\n/etc/rosto/kiosk.conf\n")
+set(ROSTO_CONFFILES "/etc/rosto/settings.conf\n/etc/rosto/kiosk.conf\n/etc/rosto/wording.conf\n")
 foreach(script IN LISTS ROSTO_SCRIPTS)
   string(APPEND ROSTO_CONFFILES "/etc/rosto/scripts/${script}\n")
 endforeach()

@@ -458,43 +458,69 @@ namespace {
 
 constexpr Uint32 kCursorHidesAfterMs = 3000;
 
-// The product's name for a key, "" for keys it does not use.
-std::string keyName(SDL_Keycode k) {
+// The product's key for a hardware key, nothing for keys it does not use.
+std::optional<Key> keyOf(SDL_Keycode k) {
     if (k >= SDLK_0 && k <= SDLK_9) {
-        return std::string(1, static_cast<char>('0' + (k - SDLK_0)));
+        return digitKey(static_cast<int>(k - SDLK_0));
     }
     if (k >= SDLK_KP_1 && k <= SDLK_KP_9) {
-        return std::string(1, static_cast<char>('1' + (k - SDLK_KP_1)));
+        return digitKey(static_cast<int>(k - SDLK_KP_1) + 1);
     }
     if (k >= SDLK_F1 && k <= SDLK_F8) {
-        return "F" + std::to_string(k - SDLK_F1 + 1);
+        return sideKey(static_cast<int>(k - SDLK_F1));
     }
     switch (k) {
         case SDLK_KP_0:
-            return "0";
+            return Key::Digit0;
         case SDLK_RETURN:
         case SDLK_KP_ENTER:
-            return "Enter";
+            return Key::Enter;
         case SDLK_BACKSPACE:
-            return "Backspace";
+            return Key::Backspace;
         case SDLK_ESCAPE:
-            return "Escape";
+            return Key::Escape;
         case SDLK_ASTERISK:
         case SDLK_KP_MULTIPLY:
         case SDLK_r:
-            return "Repeat";
+            return Key::Repeat;
         case SDLK_PLUS:
         case SDLK_EQUALS:  // + without Shift on most layouts
         case SDLK_KP_PLUS:
-            return "VolumeUp";
+            return Key::VolumeUp;
         case SDLK_MINUS:
         case SDLK_KP_MINUS:
-            return "VolumeDown";
+            return Key::VolumeDown;
         case SDLK_HASH:
         case SDLK_l:
-            return "LipReading";
+            return Key::LipReading;
         default:
-            return "";
+            return std::nullopt;
+    }
+}
+
+// The hardware key simulated for a product key: the one a terminal's PIN pad sends.
+SDL_Keycode keycodeOf(Key key) {
+    if (const auto d = digitOf(key)) {
+        return SDLK_0 + *d;
+    }
+    if (const auto i = sideKeyIndex(key)) {
+        return SDLK_F1 + *i;
+    }
+    switch (key) {
+        case Key::Enter:
+            return SDLK_RETURN;
+        case Key::Backspace:
+            return SDLK_BACKSPACE;
+        case Key::Escape:
+            return SDLK_ESCAPE;
+        case Key::Repeat:
+            return SDLK_KP_MULTIPLY;
+        case Key::VolumeUp:
+            return SDLK_KP_PLUS;
+        case Key::VolumeDown:
+            return SDLK_KP_MINUS;
+        default:
+            return SDLK_HASH;  // Key::LipReading
     }
 }
 
@@ -506,14 +532,14 @@ std::vector<InputEvent> Display::poll() {
     while (SDL_PollEvent(&e)) {
         if (e.type == SDL_QUIT) {
             if (!impl_->lockedDown) {  // no key leads a customer out of the attendant
-                events.push_back({InputEvent::Kind::Quit, "", 0, 0});
+                events.push_back({InputEvent::Kind::Quit, Key::Escape, 0, 0});
             }
         } else if (e.type == SDL_FINGERDOWN) {
-            events.push_back({InputEvent::Kind::Touch, "",
+            events.push_back({InputEvent::Kind::Touch, Key::Escape,
                               static_cast<int>(e.tfinger.x * static_cast<float>(impl_->width)),
                               static_cast<int>(e.tfinger.y * static_cast<float>(impl_->height))});
         } else if (e.type == SDL_MOUSEBUTTONDOWN && e.button.which != SDL_TOUCH_MOUSEID) {
-            events.push_back({InputEvent::Kind::Touch, "", e.button.x, e.button.y});
+            events.push_back({InputEvent::Kind::Touch, Key::Escape, e.button.x, e.button.y});
         } else if (e.type == SDL_MOUSEMOTION && e.motion.which != SDL_TOUCH_MOUSEID) {
             if (!impl_->cursorShown) {
                 SDL_ShowCursor(SDL_ENABLE);
@@ -521,8 +547,8 @@ std::vector<InputEvent> Display::poll() {
             }
             impl_->cursorMovedAt = SDL_GetTicks();
         } else if (e.type == SDL_KEYDOWN && e.key.repeat == 0) {
-            if (std::string key = keyName(e.key.keysym.sym); !key.empty()) {
-                events.push_back({InputEvent::Kind::Key, std::move(key), 0, 0});
+            if (const auto key = keyOf(e.key.keysym.sym)) {
+                events.push_back({InputEvent::Kind::Key, *key, 0, 0});
             }
         }
     }
@@ -545,27 +571,10 @@ void Display::capture(std::vector<uint8_t>& rgba) const {
     }
 }
 
-void Display::simulateKey(const std::string& key) {
-    SDL_Keycode k = SDLK_UNKNOWN;
-    if (key.size() == 1 && key[0] >= '0' && key[0] <= '9') {
-        k = SDLK_0 + (key[0] - '0');
-    } else if (key.size() == 2 && key[0] == 'F' && key[1] >= '1' && key[1] <= '8') {
-        k = SDLK_F1 + (key[1] - '1');
-    } else {
-        for (const SDL_Keycode candidate :
-             {SDLK_RETURN, SDLK_BACKSPACE, SDLK_ESCAPE, SDLK_KP_MULTIPLY, SDLK_KP_PLUS,
-              SDLK_KP_MINUS, SDLK_HASH}) {
-            if (keyName(candidate) == key) {
-                k = candidate;
-            }
-        }
-    }
-    if (k == SDLK_UNKNOWN) {
-        throw std::invalid_argument("simulateKey: no key '" + key + "'");
-    }
+void Display::simulateKey(Key key) {
     SDL_Event e{};
     e.type = SDL_KEYDOWN;
-    e.key.keysym.sym = k;
+    e.key.keysym.sym = keycodeOf(key);
     e.key.state = SDL_PRESSED;
     SDL_PushEvent(&e);
 }

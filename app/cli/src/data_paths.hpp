@@ -26,6 +26,7 @@ std::filesystem::path operatorFile(const std::filesystem::path& file);
 inline constexpr const char* kTablesRelativePath = "phonetics/pt-br.visemes";
 inline constexpr const char* kSettingsRelativePath = "settings.conf";
 inline constexpr const char* kKioskConfigRelativePath = "kiosk.conf";
+inline constexpr const char* kWordingRelativePath = "wording.conf";
 inline constexpr const char* kPosturesRelativePath = "presenter/postures.txt";
 inline constexpr const char* kNormalizerRelativePath = "speech/pt-br.normalizer";
 

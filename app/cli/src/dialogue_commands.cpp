@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "data_paths.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
@@ -48,12 +49,12 @@ std::string describeInput(const dialogue::InputRequest& in) {
 }
 
 // What the attendant does, as text: the node, the caption, the buttons, the input asked for.
-void print(const dialogue::Reply& r, std::ostream& out) {
+void print(const dialogue::Reply& r, const dialogue::Wording& wording, std::ostream& out) {
     if (r.screen == dialogue::Reply::Screen::Welcome) {
-        if (!r.caption.empty() && r.caption != dialogue::kInvitation) {
+        if (!r.caption.empty() && r.caption != wording.invitation) {
             out << "[fim] " << r.caption << '\n';
         }
-        out << "[boas-vindas] Toque na tela para começar"
+        out << "[boas-vindas] " << wording.invitation
             << (r.slotsCleared ? " (dados do cliente apagados)" : "") << '\n';
         return;
     }
@@ -186,14 +187,15 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
         }
         std::istream& in = o->events.empty() ? io.in : fromFile;
         const int hour = o->hour;
-        dialogue::Session session(*script,
+        const dialogue::Wording wording = dialogue::loadWording(operatorFile(kWordingRelativePath));
+        dialogue::Session session(*script, wording,
                                   [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
         std::unique_ptr<Speaker> speaker;
         if (o->speak) {
             speaker = std::make_unique<Speaker>(io);
         }
         const auto show = [&](const dialogue::Reply& r) {
-            print(r, io.out);
+            print(r, wording, io.out);
             if (speaker) {
                 speaker->say(r.say);
             }

@@ -3,9 +3,11 @@
 #include <sys/stat.h>
 
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "data_paths.hpp"
+#include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/log.hpp"
@@ -17,23 +19,174 @@
 #include "rosto/presenter/presenter.hpp"
 #include "rosto/service/systemd.hpp"
 #include "rosto/service/watchdog.hpp"
+#include "rosto/ui/display.hpp"
 
 namespace rosto::cli {
 
-void addKioskCommand(CLI::App& app, const Io& io) {
-    struct Options {
-        std::string script;
-        std::string config;
-        std::string base;
-        std::string windowed;
-        kiosk::KioskOptions kiosk;
-        std::string screenshot;
-        std::string screenshots;
-        std::string record;
-        std::string tables;
-        bool allowCustomerRecording = false;
+namespace {
+
+struct KioskCommandOptions {
+    std::string script;
+    std::string config;
+    std::string base;
+    std::string windowed;
+    kiosk::KioskOptions kiosk;
+    std::string screenshot;
+    std::string screenshots;
+    std::string record;
+    std::string tables;
+    bool allowCustomerRecording = false;
+};
+
+// Nothing a customer typed may leave the process: no core dump, and whatever is written
+// (recordings, screenshots) readable by the kiosk's own user alone.
+void keepCustomersInputInside(const core::WarningSink& warn) {
+    if (!service::forbidCoreDumps()) {
+        warn(
+            "kiosk: core dumps could not be turned off; a crash may leave customers' input "
+            "on disk (set LimitCORE=0)");
+    }
+    if (!dialogue::secret_memory::locked()) {
+        warn(
+            "kiosk: the memory for customers' input could not be locked against swap (raise "
+            "LimitMEMLOCK, or run without swap)");
+    }
+    ::umask(0077);
+}
+
+// The operator's choices: which script, presenter and volume.
+void applyOperatorConfig(KioskCommandOptions& o) {
+    const std::filesystem::path file =
+        o.config.empty() ? operatorFile(kKioskConfigRelativePath) : std::filesystem::path(o.config);
+    const kiosk::KioskConfig config = kiosk::parseKioskConfig(
+        core::text::decodeTextFile(core::readFile(file), file.string()), file);
+    if (o.script.empty()) {
+        o.script = config.script.string();
+    }
+    if (o.base.empty()) {
+        o.base = config.presenter;
+    }
+    o.kiosk.volumeLevel = config.volumeLevel;
+}
+
+// Recordings and screenshots: only where allowed, never over what the user has.
+void checkOutputs(KioskCommandOptions& o) {
+    if ((!o.record.empty() || !o.screenshots.empty() || !o.screenshot.empty()) && !o.kiosk.demo &&
+        !o.allowCustomerRecording) {
+        throw core::InputError(
+            "kiosk: --record, --screenshot and --screenshots keep what real customers saw "
+            "and heard; they are for --demo, or give --allow-customer-recording to record "
+            "real sessions knowingly");
+    }
+    if (!o.screenshot.empty()) {
+        checkCanWrite(o.screenshot, true);  // a screenshot is made again and again
+        o.kiosk.screenshot = o.screenshot;
+    }
+    if (!o.record.empty()) {
+        checkCanWrite(o.record, false);  // a recording is never overwritten
+        o.kiosk.record = o.record;
+    }
+    if (!o.screenshots.empty()) {
+        std::error_code ec;
+        if (std::filesystem::exists(o.screenshots, ec) &&
+            !std::filesystem::is_directory(o.screenshots, ec)) {
+            throw core::InputError(o.screenshots, 0, "is a file, expected a folder");
+        }
+        o.kiosk.screenshotDir = o.screenshots;
+    }
+}
+
+// A customer's terminal is full screen and locked; a window, or the demo, is a developer's or
+// a showroom's.
+ui::Display::Options displayOptions(const KioskCommandOptions& o) {
+    ui::Display::Options d;
+    if (!o.windowed.empty()) {
+        std::tie(d.width, d.height) = parseVideoSize(o.windowed);
+    }
+    d.lockedDown = !o.kiosk.demo && o.windowed.empty();
+    return d;
+}
+
+// Under systemd: ready once the first frame is on the screen, a watchdog ping from the loop,
+// and a clean stop on SIGTERM. One-line records on stderr, for the journal.
+void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::WatchdogPinger>& watchdog,
+                       const Io& io) {
+    inputs.log = [&io](const std::string& line) {
+        io.err << "rosto: kiosk: " << line << std::endl;
     };
-    auto o = std::make_shared<Options>();
+    if (const auto interval = service::systemdWatchdogIntervalS()) {
+        watchdog.emplace(*interval, core::steadySeconds,
+                         [] { service::notifySystemd("WATCHDOG=1"); });
+        inputs.log("systemd watchdog: a ping every " +
+                   core::text::formatMs(watchdog->periodS() * 1000) + " ms");
+    }
+    inputs.heartbeat = [&watchdog, ready = false]() mutable {
+        if (!ready) {
+            service::notifySystemd("READY=1");
+            ready = true;
+        }
+        if (watchdog) {
+            watchdog->alive();
+        }
+    };
+    service::stopOnTerminationSignals();
+    inputs.stopRequested = [] { return service::stopRequested(); };
+}
+
+void runKioskCommand(KioskCommandOptions& o, const Io& io) {
+    const core::WarningSink warn = core::warningsTo(io.err);
+    keepCustomersInputInside(warn);
+    checkOutputs(o);
+    if (o.script.empty() || !o.config.empty()) {
+        applyOperatorConfig(o);
+    }
+    const auto script = loadScriptReporting(o.script, io.err);
+    if (!script) {
+        throw core::InputError(o.script + ": the script has errors; the kiosk does not start");
+    }
+    const dialogue::Wording wording = dialogue::loadWording(operatorFile(kWordingRelativePath));
+    const synth::PhoneticTables tables = loadTables(o.tables);
+    kiosk::KioskInputs inputs;
+    const std::string baseDir =
+        o.base.empty() && script->presenter != "default" ? script->presenter : o.base;
+    const synth::ImageBase base = loadBase(baseDir, tables);
+    if (baseDir.empty()) {  // the built-in presenter: drawn again at the size shown
+        inputs.drawBaseAt = [&tables, &base](double scale) {
+            const auto postures =
+                presenter::loadPostures(requireConfigDir() / kPosturesRelativePath, tables);
+            const presenter::PresenterSize design;  // the size `base` was drawn at
+            const double shown = scale * base.face.width / design.faceWidth();
+            return presenter::makePresenter(tables, postures, presenter::PresenterSize{shown});
+        };
+    }
+    inputs.script = &*script;
+    inputs.wording = &wording;
+    inputs.base = &base;
+    inputs.tables = &tables;
+    inputs.warn = warn;
+    const synth::PresenterVoice voice = base.voice;
+    const double rate = script->voiceRate;
+    inputs.makeSpeech = [&io, voice, rate](bool slow) {
+        // lip-reading mode: 30 % slower, so that each mouth shape is held longer
+        return std::make_unique<espeak::EspeakSpeech>(
+            makeSpeech(io, voice, rate * (slow ? 0.7 : 1.0)));
+    };
+    ui::Display display(displayOptions(o));
+    // the stream opens ahead of the first sentence, at the speech's rate
+    audio_output::PortAudioPlayer player(warn);
+    player.prepare(inputs.sampleRate);
+    inputs.display = &display;
+    inputs.audio = &player;
+    std::optional<service::WatchdogPinger> watchdog;
+    serveUnderSystemd(inputs, watchdog, io);
+    kiosk::runKiosk(inputs, o.kiosk, io.out);
+    service::notifySystemd("STOPPING=1");
+}
+
+}  // namespace
+
+void addKioskCommand(CLI::App& app, const Io& io) {
+    auto o = std::make_shared<KioskCommandOptions>();
     CLI::App* command = app.add_subcommand(
         "kiosk", "the attendant on the screen, running a dialogue script (full screen)");
     command->footer(
@@ -81,117 +234,7 @@ void addKioskCommand(CLI::App& app, const Io& io) {
     command->add_option("--hour", o->kiosk.hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
     addTablesOption(*command, o->tables);
-    command->callback([o, &io] {
-        // Nothing a customer typed may leave the process: no core dump, and whatever is written
-        // (recordings, screenshots) readable by the kiosk's own user alone.
-        const core::WarningSink warn = core::warningsTo(io.err);
-        if (!service::forbidCoreDumps()) {
-            warn(
-                "kiosk: core dumps could not be turned off; a crash may leave customers' input "
-                "on disk (set LimitCORE=0)");
-        }
-        if (!dialogue::secret_memory::locked()) {
-            warn(
-                "kiosk: the memory for customers' input could not be locked against swap (raise "
-                "LimitMEMLOCK, or run without swap)");
-        }
-        ::umask(0077);
-        if ((!o->record.empty() || !o->screenshots.empty() || !o->screenshot.empty()) &&
-            !o->kiosk.demo && !o->allowCustomerRecording) {
-            throw core::InputError(
-                "kiosk: --record, --screenshot and --screenshots keep what real customers saw "
-                "and heard; they are for --demo, or give --allow-customer-recording to record "
-                "real sessions knowingly");
-        }
-        if (o->script.empty() || !o->config.empty()) {
-            // the operator's choices: which script, presenter and volume
-            const std::filesystem::path file = o->config.empty()
-                                                   ? operatorFile(kKioskConfigRelativePath)
-                                                   : std::filesystem::path(o->config);
-            const kiosk::KioskConfig config = kiosk::parseKioskConfig(
-                core::text::decodeTextFile(core::readFile(file), file.string()), file);
-            if (o->script.empty()) {
-                o->script = config.script.string();
-            }
-            if (o->base.empty()) {
-                o->base = config.presenter;
-            }
-            o->kiosk.volumeLevel = config.volumeLevel;
-        }
-        if (!o->screenshot.empty()) {
-            checkCanWrite(o->screenshot, true);  // a screenshot is made again and again
-            o->kiosk.screenshot = o->screenshot;
-        }
-        if (!o->record.empty()) {
-            checkCanWrite(o->record, false);  // a recording is never overwritten
-            o->kiosk.record = o->record;
-        }
-        if (!o->screenshots.empty()) {
-            std::error_code ec;
-            if (std::filesystem::exists(o->screenshots, ec) &&
-                !std::filesystem::is_directory(o->screenshots, ec)) {
-                throw core::InputError(o->screenshots, 0, "is a file, expected a folder");
-            }
-            o->kiosk.screenshotDir = o->screenshots;
-        }
-        if (!o->windowed.empty()) {
-            std::tie(o->kiosk.width, o->kiosk.height) = parseVideoSize(o->windowed);
-        }
-        const auto script = loadScriptReporting(o->script, io.err);
-        if (!script) {
-            throw core::InputError(o->script + ": the script has errors; the kiosk does not start");
-        }
-        const synth::PhoneticTables tables = loadTables(o->tables);
-        kiosk::KioskInputs inputs;
-        const std::string baseDir =
-            o->base.empty() && script->presenter != "default" ? script->presenter : o->base;
-        const synth::ImageBase base = loadBase(baseDir, tables);
-        if (baseDir.empty()) {  // the built-in presenter: drawn again at the size shown
-            inputs.drawBaseAt = [&tables, &base](double scale) {
-                const auto postures =
-                    presenter::loadPostures(requireConfigDir() / kPosturesRelativePath, tables);
-                const presenter::PresenterSize design;  // the size `base` was drawn at
-                const double shown = scale * base.face.width / design.faceWidth();
-                return presenter::makePresenter(tables, postures, presenter::PresenterSize{shown});
-            };
-        }
-        inputs.script = &*script;
-        inputs.base = &base;
-        inputs.tables = &tables;
-        inputs.warn = warn;
-        const synth::PresenterVoice voice = base.voice;
-        const double rate = script->voiceRate;
-        inputs.makeSpeech = [&io, voice, rate](bool slow) {
-            // lip-reading mode: 30 % slower, so that each mouth shape is held longer
-            return std::make_unique<espeak::EspeakSpeech>(
-                makeSpeech(io, voice, rate * (slow ? 0.7 : 1.0)));
-        };
-        // Under systemd: ready once the first frame is on the screen, a watchdog ping from the
-        // loop, and a clean stop on SIGTERM. One-line records on stderr, for the journal.
-        inputs.log = [&io](const std::string& line) {
-            io.err << "rosto: kiosk: " << line << std::endl;
-        };
-        std::optional<service::WatchdogPinger> watchdog;
-        if (const auto interval = service::systemdWatchdogIntervalS()) {
-            watchdog.emplace(*interval, core::steadySeconds,
-                             [] { service::notifySystemd("WATCHDOG=1"); });
-            inputs.log("systemd watchdog: a ping every " +
-                       core::text::formatMs(watchdog->periodS() * 1000) + " ms");
-        }
-        inputs.heartbeat = [&watchdog, ready = false]() mutable {
-            if (!ready) {
-                service::notifySystemd("READY=1");
-                ready = true;
-            }
-            if (watchdog) {
-                watchdog->alive();
-            }
-        };
-        service::stopOnTerminationSignals();
-        inputs.stopRequested = [] { return service::stopRequested(); };
-        kiosk::runKiosk(inputs, o->kiosk, io.out);
-        service::notifySystemd("STOPPING=1");
-    });
+    command->callback([o, &io] { runKioskCommand(*o, io); });
 }
 
 }  // namespace rosto::cli

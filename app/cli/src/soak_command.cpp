@@ -8,14 +8,14 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "commands.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/core/process.hpp"
 #include "rosto/core/text.hpp"
-#include "rosto/playback/playback.hpp"
-#include "rosto/synth/renderer.hpp"
+#include "rosto/playback/speech_in_sync.hpp"
 #include "rosto/synth/viseme_track.hpp"
 
 namespace rosto::cli {
@@ -99,6 +99,32 @@ class SentenceMaker {
     std::mt19937 random_;
 };
 
+// One utterance as the kiosk shows it: SpeechInSync stepped once a frame, the mouth drawn with
+// the lead it has learnt; `bargeIn` stops it half-way, as a touch would. The frames drawn.
+long speakAsTheKioskDoes(playback::SpeechInSync& sync, const synth::Utterance& u,
+                         synth::VisemeTrack track, double fps, bool bargeIn,
+                         synth::RgbaImage& mouth) {
+    using std::chrono::steady_clock;
+    const core::Millis half(u.audioMs() / 2);
+    const auto period = std::chrono::duration_cast<steady_clock::duration>(core::Seconds(1 / fps));
+    // a device whose clock never advances must not hold the soak for ever
+    const auto deadline = steady_clock::now() + std::chrono::duration_cast<steady_clock::duration>(
+                                                    core::Millis(track.endMs) + core::Seconds(5));
+    sync.start(u, std::move(track));
+    auto next = steady_clock::now();
+    long frames = 0;
+    while (sync.draw(sync.estimatedLead(), mouth) && steady_clock::now() < deadline) {
+        ++frames;
+        next += period;
+        std::this_thread::sleep_until(next);
+        sync.shown();
+        if (bargeIn && !sync.interrupted() && sync.mediaTime() >= half) {
+            sync.interrupt();
+        }
+    }
+    return frames;
+}
+
 }  // namespace
 
 void addSoakCommand(CLI::App& app, const Io& io) {
@@ -116,10 +142,12 @@ void addSoakCommand(CLI::App& app, const Io& io) {
         "soak", "run the kiosk's per-utterance path many times and report the resident memory");
     command->footer(
         "Each utterance: a varied kiosk sentence normalised and spoken by eSpeak NG, its viseme "
-        "track, every frame rendered at --fps, and the audio played through PortAudio with the "
-        "face (every seventh one interrupted half-way, as a touch would). Prints the resident "
+        "track, and the audio played through PortAudio with the mouth drawn on its clock at --fps, "
+        "as the kiosk does (every seventh one interrupted half-way, as a touch would). Prints the "
+        "resident "
         "memory (VmRSS) every --every utterances and, at the end, at the start, after --warm-up "
-        "utterances and at the end. Point ALSA at a null device to run faster than real time.");
+        "utterances and at the end. Point ALSA at a null device to run faster than real time (the "
+        "mouth follows the audio clock, so fewer frames are drawn).");
     command->add_option("--utterances", o->utterances, "how many (default 10000)")
         ->check(CLI::Range(1L, 10000000L));
     command->add_option("--every", o->every, "report every N utterances (default 500)")
@@ -139,8 +167,8 @@ void addSoakCommand(CLI::App& app, const Io& io) {
         const synth::ImageBase base = loadBase(o->base, tables);
         auto speech = makeSpeech(io, base.voice);
         audio_output::PortAudioPlayer player(core::warningsTo(io.err));
-        synth::Renderer renderer(base);
-        synth::RgbaImage frame;
+        playback::SpeechInSync sync(base, tables.restViseme(), player);
+        synth::RgbaImage mouth;
         SentenceMaker sentences(o->seed);
         const long warmUp = std::min(o->warmUp, o->utterances);
         const long startKb = residentKb();
@@ -150,19 +178,8 @@ void addSoakCommand(CLI::App& app, const Io& io) {
         double audioMs = 0;
         for (long i = 1; i <= o->utterances; ++i) {
             const synth::Utterance u = speech.speak(sentences.next());
-            const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables);
-            const long count = synth::frameCount(track.endMs - track.startMs, o->fps);
-            for (long f = 0; f < count; ++f) {
-                renderer.renderFrame(
-                    synth::poseAt(track, base,
-                                  track.startMs + static_cast<double>(f) * 1000 / o->fps),
-                    frame);
-            }
-            playback::PlaybackOptions options;
-            if (i % 7 == 0) {
-                options.bargeInAtMs = u.audioMs() / 2;
-            }
-            playback::playWithFace(u, track, base, tables.restViseme(), player, options);
+            const long count = speakAsTheKioskDoes(
+                sync, u, synth::buildVisemeTrack(u.phones, tables), o->fps, i % 7 == 0, mouth);
             frames += count;
             audioMs += u.audioMs();
             const long kb = residentKb();

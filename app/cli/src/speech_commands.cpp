@@ -174,7 +174,9 @@ void addSayCommand(CLI::App& app, const Io& io) {
         if (o->play) {
             audio_output::PortAudioPlayer player(core::warningsTo(io.err));
             playback::PlaybackOptions playback;
-            playback.bargeInAtMs = o->bargeInAt;
+            if (o->bargeInAt) {
+                playback.bargeInAt = core::Millis(*o->bargeInAt);
+            }
             const playback::AvStats stats =
                 playback::playWithFace(u, track, *base, tables.restViseme(), player, playback);
             report << avOffsetLine(stats, u, playback, player.usingWallClock());

@@ -102,23 +102,10 @@ std::string lastTwo(const std::string& value) {
     return value.size() < kMinSecretToHint ? std::string() : value.substr(value.size() - 2);
 }
 
-std::string secretSpoken(const std::string& value) {
-    return value.size() < kMinSecretToHint ? "sigiloso" : "com final " + spaced(lastTwo(value));
-}
-
-std::string secretShown(const std::string& value) {
-    return value.size() < kMinSecretToHint ? "•••" : "com final •••" + lastTwo(value);
-}
-
-const std::vector<Choice>& yesNoChoices() {
-    static const std::vector<Choice> c = {{"1", "Sim"}, {"2", "Não"}};
-    return c;
-}
-
 }  // namespace
 
-Engine::Engine(const Script& script, std::function<int()> localHour)
-    : script_(script), localHour_(std::move(localHour)), last_(welcome()) {
+Engine::Engine(const Script& script, const Wording& wording, std::function<int()> localHour)
+    : script_(script), wording_(wording), localHour_(std::move(localHour)), last_(welcome()) {
     for (const auto& n : script_.nodes) {
         if (n.ask && n.ask->secret) {
             secretSlots_.insert(n.ask->slot);
@@ -186,10 +173,25 @@ Engine::Rendered Engine::render(const std::string& text) const {
     return out;
 }
 
+// A secret value said back by its last two digits, or not at all when it is shorter than
+// kMinSecretToHint, where two characters would give too much of it away.
+std::string Engine::secretSpoken(const std::string& value) const {
+    return value.size() < kMinSecretToHint ? wording_.undisclosed
+                                           : wording_.endingIn + " " + spaced(lastTwo(value));
+}
+
+std::string Engine::secretShown(const std::string& value) const {
+    return value.size() < kMinSecretToHint ? "•••" : wording_.endingIn + " •••" + lastTwo(value);
+}
+
+std::vector<Choice> Engine::yesNoChoices() const {
+    return {{"1", wording_.yes}, {"2", wording_.no}};
+}
+
 Reply Engine::welcome() const {
     Reply r;
     r.screen = Reply::Screen::Welcome;
-    r.say = r.caption = kInvitation;
+    r.say = r.caption = wording_.invitation;
     return r;
 }
 
@@ -321,8 +323,8 @@ Reply Engine::confirmQuestion(const Node& node) {
     std::string spoken;
     std::string shown;
     if (ask.secret) {
-        spoken = "um número " + secretSpoken(value);
-        shown = "um número " + secretShown(value);
+        spoken = wording_.aNumber + " " + secretSpoken(value);
+        shown = wording_.aNumber + " " + secretShown(value);
     } else {
         switch (ask.kind) {
             case InputKind::Cpf:
@@ -337,7 +339,7 @@ Reply Engine::confirmQuestion(const Node& node) {
                 spoken = spaced(value);
                 break;
             case InputKind::DayOfMonth:
-                spoken = "dia " + value;
+                spoken = wording_.day + " " + value;
                 break;
             case InputKind::YesNo:
                 spoken = value;
@@ -349,8 +351,8 @@ Reply Engine::confirmQuestion(const Node& node) {
     Reply r;
     r.node = node.name;
     r.screen = Reply::Screen::Menu;
-    r.say = "Você digitou " + spoken + ". Está correto?";
-    r.caption = "Você digitou " + shown + ". Está correto?";
+    r.say = wording_.readBackOf(spoken);
+    r.caption = wording_.readBackOf(shown);
     r.choices = yesNoChoices();
     r.bargeIn = node.bargeIn;
     r.personal = true;
@@ -416,7 +418,7 @@ Reply Engine::handle(const Event& event, double nowS) {
                 return last_;
             }
             if (!*yes) {
-                return reset(nowS, kGoodbye);
+                return reset(nowS, wording_.goodbye);
             }
             phase_ = pending_.empty() ? Phase::Waiting : Phase::Confirming;
             if (phase_ == Phase::Confirming) {
@@ -492,7 +494,7 @@ std::optional<Reply> Engine::tick(double nowS) {
         Reply r;
         r.node = node_;
         r.screen = Reply::Screen::Menu;
-        r.say = r.caption = kMoreTimeQuestion;
+        r.say = r.caption = wording_.moreTime;
         r.choices = yesNoChoices();
         last_ = r;
         return r;

@@ -4,8 +4,8 @@
 
 namespace rosto::dialogue {
 
-Session::Session(const Script& script, std::function<int()> localHour)
-    : engine_(script, std::move(localHour)) {}
+Session::Session(const Script& script, const Wording& wording, std::function<int()> localHour)
+    : engine_(script, wording, std::move(localHour)) {}
 
 const Reply& Session::begin() {
     last_ = engine_.handle({Event::Kind::Arrive, ""}, now_);

@@ -83,7 +83,7 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
     const dialogue::Node* node = script_.find(engine.currentNode());
     if (reply.screen == dialogue::Reply::Screen::Handoff) {
         a.kind = DemoAction::Kind::Keys;  // the attendant came and went: from the start
-        a.keys = {"Escape"};
+        a.keys = {ui::Key::Escape};
     } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
         const std::string value = demoValue(*node->ask);
         if (value.find_first_not_of("0123456789") != std::string::npos) {
@@ -91,9 +91,9 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
             a.text = value;
         } else {
             for (const char c : value) {
-                typing_.emplace_back(1, c);
+                typing_.push_back(ui::digitKey(c - '0'));
             }
-            typing_.emplace_back("Enter");
+            typing_.push_back(ui::Key::Enter);
             nextAt_ = t;
             return next(reply, engine, t);
         }
@@ -115,7 +115,7 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
             }
         }
         a.kind = DemoAction::Kind::Keys;
-        a.keys = {"F" + std::to_string(i + 1)};
+        a.keys = {ui::sideKey(static_cast<int>(i))};
     }
     return a;
 }

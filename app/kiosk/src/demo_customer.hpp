@@ -11,14 +11,15 @@
 
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/ui/keys.hpp"
 
 namespace rosto::kiosk {
 
 struct DemoAction {
     enum class Kind { Wait, Touch, Keys, Input };
     Kind kind = Kind::Wait;
-    std::vector<std::string> keys;  // Keys: pressed in this frame ("F2", "Escape", "7")
-    std::string text;               // Input: letters, typed on the touch keyboard
+    std::vector<ui::Key> keys;  // Keys: pressed in this frame
+    std::string text;           // Input: letters, typed on the touch keyboard
 };
 
 class DemoCustomer {
@@ -37,7 +38,7 @@ class DemoCustomer {
     const dialogue::Script& script_;
     std::map<std::string, int> stepsToAnEnd_;
     double nextAt_ = 2;
-    std::vector<std::string> typing_;  // keys still to press, in turn
+    std::vector<ui::Key> typing_;  // keys still to press, in turn
     size_t turn_ = 0;
     int actions_ = 0;  // in this pass
 };

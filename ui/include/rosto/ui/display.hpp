@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rosto/synth/image.hpp"
+#include "rosto/ui/keys.hpp"
 #include "rosto/ui/layout.hpp"
 
 namespace rosto::ui {
@@ -57,10 +58,8 @@ struct Frame {
 struct InputEvent {
     enum class Kind { Key, Touch, Quit };
     Kind kind = Kind::Key;
-    // "0".."9", "F1".."F8", "Enter", "Backspace", "Escape"; the attendant's own keys:
-    // "Repeat" (* or R), "VolumeUp" (+), "VolumeDown" (-), "LipReading" (# or L)
-    std::string key;
-    int x = 0;  // touch or click, in screen pixels
+    ui::Key key = ui::Key::Escape;  // Kind::Key
+    int x = 0;                      // touch or click, in screen pixels
     int y = 0;
 };
 
@@ -103,10 +102,10 @@ class Display {
     // The last frame shown, as RGBA rows (width × height × 4 bytes), for recording.
     void capture(std::vector<uint8_t>& rgba) const;
 
-    // Puts a key press (any key InputEvent names) or a finger on
-    // the glass (normalised 0..1) into SDL's own event queue, as the hardware would: for tests
-    // and the demo mode, through the same translation as real input.
-    void simulateKey(const std::string& key);
+    // Puts a key press or a finger on the glass (normalised 0..1) into SDL's own event queue,
+    // as the hardware would: for tests and the demo mode, through the same translation as real
+    // input.
+    void simulateKey(Key key);
     void simulateTouch(double x, double y);
     // What Alt+F4 or the window manager's close button sends.
     void simulateCloseRequest();

@@ -21,6 +21,9 @@ struct Rect {
 
     int right() const { return x + width; }
     int bottom() const { return y + height; }
+    bool contains(int px, int py) const {
+        return px >= x && px < right() && py >= y && py < bottom();
+    }
     bool contains(const Rect& r) const {
         return r.x >= x && r.y >= y && r.right() <= right() && r.bottom() <= bottom();
     }

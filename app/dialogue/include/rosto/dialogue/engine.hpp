@@ -13,6 +13,7 @@
 
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/secret.hpp"
+#include "rosto/dialogue/wording.hpp"
 
 namespace rosto::dialogue {
 
@@ -59,7 +60,8 @@ class Engine {
   public:
     // `localHour` gives the hour (0-23) for {saudacao}; the kiosk passes the terminal's clock,
     // tests a fixed hour.
-    Engine(const Script& script, std::function<int()> localHour);
+    // `script` and `wording` must outlive the engine and its copies.
+    Engine(const Script& script, const Wording& wording, std::function<int()> localHour);
 
     // What the customer did at `nowS` (seconds on the caller's clock).
     Reply handle(const Event& event, double nowS);
@@ -100,7 +102,12 @@ class Engine {
     const Node& current() const;
     void restartTimers(double nowS);
 
+    std::string secretSpoken(const std::string& value) const;
+    std::string secretShown(const std::string& value) const;
+    std::vector<Choice> yesNoChoices() const;
+
     const Script& script_;
+    const Wording& wording_;
     std::set<std::string> secretSlots_;  // slots some question marks secret
     std::function<int()> localHour_;
     Phase phase_ = Phase::Welcome;
@@ -114,11 +121,5 @@ class Engine {
     double lastPromptS_ = 0;
     Reply last_;
 };
-
-// The engine's fixed sentences (what a script does not say itself).
-inline constexpr const char* kMoreTimeQuestion = "Precisa de mais tempo?";
-inline constexpr const char* kGoodbye = "Obrigada pela visita. Até logo!";
-// The welcome screen's invitation: what Repetir says there (never the last customer's words).
-inline constexpr const char* kInvitation = "Toque na tela para começar";
 
 }  // namespace rosto::dialogue

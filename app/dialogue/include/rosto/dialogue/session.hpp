@@ -15,7 +15,7 @@ namespace rosto::dialogue {
 
 class Session {
   public:
-    Session(const Script& script, std::function<int()> localHour);
+    Session(const Script& script, const Wording& wording, std::function<int()> localHour);
 
     // The customer arrives: the first reply.
     const Reply& begin();

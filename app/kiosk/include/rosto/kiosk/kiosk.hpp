@@ -1,9 +1,9 @@
 #pragma once
 
 // The kiosk: the dialogue engine, speech, the face in sync with the audio clock, and the screen,
-// in one loop. The loop owns the display; speech is made in a worker thread (what is wanted now
-// first, then the likely next prompts), so a frame never waits for it; the audio stream stays
-// open for the whole run and its clock drives the mouth and the captions.
+// in one loop. The loop alone draws on the display; speech is made in a worker thread (what is
+// wanted now first, then the likely next prompts), so a frame never waits for it; the audio stream
+// stays open for the whole run and its clock drives the mouth and the captions.
 
 #include <filesystem>
 #include <functional>
@@ -15,6 +15,7 @@
 #include "rosto/core/log.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/dialogue/wording.hpp"
 #include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/playback/audio_clock.hpp"
 #include "rosto/synth/image_base.hpp"
@@ -30,8 +31,6 @@ struct Layout;
 namespace rosto::kiosk {
 
 struct KioskOptions {
-    int width = 0;  // 0: full screen
-    int height = 0;
     bool demo = false;                    // plays the script by itself: options, fictional input
     int passes = 0;                       // demo: stop after this many customers (0: never)
     double runForS = 0;                   // 0: until closed
@@ -46,17 +45,19 @@ struct KioskOptions {
 
 // What the kiosk needs from outside: the script, the image base and its tables, a way to make
 // speech (eSpeak NG with the presenter's voice, in production; `slow` for lip-reading mode), the
-// audio output and the clock.
+// screen, the audio output and the clock. The kiosk makes none of these itself.
 struct KioskInputs {
+    ui::Display* display = nullptr;         // open for the kiosk's whole life
+    playback::AudioClock* audio = nullptr;  // its stream open ahead of the first sentence
     const dialogue::Script* script = nullptr;
+    const dialogue::Wording* wording = nullptr;  // the attendant's own words
     const synth::ImageBase* base = nullptr;
     const synth::PhoneticTables* tables = nullptr;
     std::function<std::unique_ptr<synth::SpeechSource>(bool slow)> makeSpeech;
     // For a drawn presenter: `base` drawn `scale` times larger (the kiosk asks when the screen
     // shows the face larger than `base` is); empty for a photographic base.
     std::function<synth::ImageBase(double scale)> drawBaseAt;
-    std::function<std::unique_ptr<playback::AudioClock>()> makeAudio;  // default: PortAudio
-    int sampleRate = 22050;  // of the speech, to open the audio stream ahead of it
+    int sampleRate = 22050;  // of the speech, for a recording's sound
     core::Clock clock = core::steadySeconds;
     core::WarningSink warn;
     // One-line records for the operator's log (the journal): the start, each utterance with its
@@ -73,7 +74,7 @@ double volumeGain(int level);
 
 class Kiosk {
   public:
-    // Opens the display and the audio stream; throws std::runtime_error without a display.
+    // std::invalid_argument without a display, an audio output, a script, a base or tables.
     Kiosk(const KioskInputs& inputs, const KioskOptions& options);
     ~Kiosk();
     Kiosk(const Kiosk&) = delete;

@@ -1,8 +1,7 @@
 #pragma once
 
-// Speech played with the face in sync: the audio clock is the master; each frame is rendered for
-// the moment it will be on screen (the next display refresh) and, at that moment, its time is
-// compared with the audio time being heard.
+// Speech played with the face in sync, in a loop of its own: SpeechInSync stepped at every
+// display refresh, each frame drawn for the refresh it will be shown at.
 
 #include <functional>
 #include <optional>
@@ -10,28 +9,14 @@
 #include "rosto/core/clock.hpp"
 #include "rosto/playback/audio_clock.hpp"
 #include "rosto/playback/frame_sink.hpp"
-#include "rosto/synth/image_base.hpp"
-#include "rosto/synth/renderer.hpp"
-#include "rosto/synth/viseme_track.hpp"
+#include "rosto/playback/speech_in_sync.hpp"
 
 namespace rosto::playback {
 
-// Audio lag per frame: the frame's time minus the audio time heard when it is shown. ATSC IS-191
-// allows audio at most 15 ms early (lag -15) and 45 ms late (lag +45).
-struct AvStats {
-    int frames = 0;
-    double meanLagMs = 0;
-    double worstLagMs = 0;  // largest in magnitude, with its sign
-    double minLagMs = 0;
-    double maxLagMs = 0;
-    bool withinAtsc() const { return frames > 0 && minLagMs >= -15 && maxLagMs <= 45; }
-    void add(double lagMs);
-};
-
 struct PlaybackOptions {
     double refreshHz = 60;
-    std::optional<double> bargeInAtMs;  // stop the speech there (a customer touched the screen)
-    double restRampMs = 120;
+    std::optional<core::Millis> bargeInAt;  // stop the speech there (a customer touched it)
+    core::Millis restRamp{120};
 };
 
 // How the loop waits for a display refresh: `now` (seconds) and `sleepUntil` (an instant on

@@ -1,0 +1,143 @@
+#pragma once
+
+// The kiosk's state, shared by its parts: kiosk.cpp (the frame loop), kiosk_input.cpp (what the
+// customer does), kiosk_speech.cpp (what the attendant says and when) and kiosk_screen.cpp
+// (what the screen shows).
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "demo_customer.hpp"
+#include "frame_stats.hpp"
+#include "idle_life.hpp"
+#include "rosto/dialogue/secret.hpp"
+#include "rosto/kiosk/kiosk.hpp"
+#include "rosto/playback/speech_in_sync.hpp"
+#include "rosto/ui/display.hpp"
+#include "rosto/ui/layout.hpp"
+#include "session_recording.hpp"
+#include "speech_worker.hpp"
+
+namespace rosto::kiosk {
+
+inline constexpr core::Seconds kFramePeriod{1.0 / 60};
+// The attract screen's first invitation, after start and after each customer.
+inline constexpr double kFirstInvitationS = 45;
+
+struct Kiosk::Impl {
+    Impl(const KioskInputs& inputs, const KioskOptions& options);
+
+    double now() const { return in.clock() - start; }
+    bool speakingNow() const { return speaking != nullptr && !heardAll; }
+    bool quiet() const { return !speakingNow() && !pending; }
+
+    // the frame, in its order (kiosk.cpp)
+    void advanceDialogue(double t);
+    void present();
+    void measureShown(double shown);
+    void paceAndTime();
+    bool keepsRunning();
+
+    // what the customer does (kiosk_input.cpp)
+    void onEvent(const ui::InputEvent& e, double t);
+    void onTouch(int x, int y, double t);
+    void onKey(ui::Key key, double t);
+    void customer(dialogue::Event::Kind kind, const std::string& value, double t);
+    void choose(size_t i, double t);
+    void toggleLipReading(double t);
+    void demo(double t);
+
+    // what the attendant says (kiosk_speech.cpp)
+    void apply(const dialogue::Reply& r, double t);
+    void say(const std::string& text, double t, bool personal = false);
+    void stopSpeech();
+    void forgetCustomer();
+    void prefetchAfter(const dialogue::Reply& r, double t);
+    void attract(double t);
+    void startReadySpeech();
+    void noteHeardAll();
+    void recordUtteranceHeard();
+    void setVolume(int level);
+
+    // what the screen shows (kiosk_screen.cpp)
+    void updateFace(double t);
+    void compose();
+    void screenshotOfScreen();
+    void warnAboutMissingGlyphs();
+
+    // One line for the operator's log (not the MP4 of `o.record`).
+    void log(const std::string& line) const {
+        if (in.log) {
+            in.log(line);
+        }
+    }
+    // The screen shown, by its node's name ("welcome" before a customer), for logs and files.
+    std::string screenName() const { return reply.node.empty() ? "welcome" : reply.node; }
+
+    KioskInputs in;
+    KioskOptions o;
+    ui::Display& display;
+    playback::AudioClock& player;
+    ui::Screen screen;
+    std::optional<synth::ImageBase> drawn;  // the drawn presenter at the size it is shown
+    const synth::ImageBase* base = nullptr;
+    dialogue::Engine engine;
+    playback::SpeechInSync sync;
+    SpeechWorker worker;
+    IdleLife idle;
+    double start = 0;
+
+    dialogue::Reply reply;         // what the screen shows
+    dialogue::SecretString typed;  // what the customer is typing, not yet sent
+    bool lipReading = false;
+    int volume = kDefaultVolumeLevel;
+    int startVolume = kDefaultVolumeLevel;  // the operator's, again after each customer
+
+    // speech: waiting for the worker, then playing
+    struct Pending {
+        std::string text;
+        bool slow = false;
+        double decidedAt = 0;
+        bool personal = false;
+    };
+    std::optional<Pending> pending;
+    std::shared_ptr<const synth::Utterance> speaking;
+    bool heardAll = true;
+    bool promptHeardReported = true;
+    double decidedAt = 0;
+    bool awaitingFirstFrame = false;
+    double firstFrameMs = 0;
+    std::string utteranceNode;     // the node whose words are being said
+    std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
+    std::string said;
+    bool saidPersonal = false;
+    int utterances = 0;
+
+    // the face
+    synth::RgbaImage mouth;
+    unsigned long mouthVersion = 0;
+
+    ui::Layout layout;
+    ui::Frame frame;
+
+    // the attract screen, the demo, the passes
+    double nextInvitationAt = 0;
+    std::mt19937 random{7};
+    DemoCustomer demoCustomer;
+    double replyAt = 0;
+    bool servingCustomer = false;
+    int passes = 0;
+
+    // recording and screenshots
+    std::unique_ptr<SessionRecording> recording;
+    std::string screenshotOfNode;  // the screen already saved
+    int screenshots = 0;
+
+    FrameStats stats;
+    double previousFrame = 0;
+    bool running = true;
+};
+
+}  // namespace rosto::kiosk

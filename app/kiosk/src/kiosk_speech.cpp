@@ -1,0 +1,186 @@
+// What the attendant says and when: the engine's replies applied, speech asked of the worker
+// and started on the audio clock when ready, the invitation on the attract screen.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "kiosk_impl.hpp"
+#include "rosto/synth/viseme_track.hpp"
+
+namespace rosto::kiosk {
+
+namespace {
+// The attract screen speaks its invitation now and then, never every few seconds.
+constexpr double kInvitationEveryS = 150;
+}  // namespace
+
+double volumeGain(int level) {
+    const int l = std::clamp(level, 1, kVolumeLevels);
+    return std::pow(10.0, -3.0 * (kVolumeLevels - l) / 20);
+}
+
+void Kiosk::Impl::setVolume(int level) {
+    volume = std::clamp(level, 1, kVolumeLevels);
+    player.setVolume(volumeGain(volume));
+}
+
+// A barge-in, a new reply or typing: the sound stops and the mouth closes to rest from where it
+// is, as in `rosto say --play`.
+void Kiosk::Impl::stopSpeech() {
+    if (speakingNow()) {
+        sync.interrupt();
+    }
+    pending.reset();
+}
+
+void Kiosk::Impl::say(const std::string& text, double t, bool personal) {
+    stopSpeech();
+    pending = Pending{text, lipReading, t, personal};
+    worker.request(text, lipReading, personal);
+}
+
+// The end of a customer's session: nothing of them stays in the kiosk for the next one to see,
+// hear or find in memory (what they typed, the speech that said their values back, the words
+// on the screen are the welcome screen's).
+void Kiosk::Impl::forgetCustomer() {
+    dialogue::wipe(typed);
+    worker.forgetPersonal();
+    if (saidPersonal) {
+        dialogue::wipe(said);
+        saidPersonal = false;
+        if (speaking && heardAll) {
+            speaking.reset();
+        }
+    }
+    if (pending && pending->personal) {
+        pending.reset();
+    }
+}
+
+// The replies the customer's next action can bring, made while this one plays: a copy of the
+// engine is asked, so the guess is exactly what the engine will say (slots, alternatives).
+void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
+    std::vector<SpeechWorker::Text> texts;
+    const auto ask = [&](const dialogue::Event& e) {
+        dialogue::Engine probe = engine;
+        const dialogue::Reply next = probe.handle(e, t);
+        texts.push_back({next.say, next.personal});
+    };
+    if (engine.onWelcomeScreen()) {
+        ask({dialogue::Event::Kind::Arrive, ""});
+    }
+    for (const auto& c : r.choices) {
+        ask({dialogue::Event::Kind::Key, c.key});
+    }
+    if (reply.input && reply.choices.empty() && !typed.empty()) {
+        ask({dialogue::Event::Kind::Input, dialogue::fromSecret(typed)});  // should Enter come now
+    }
+    if (const auto due = engine.nextDeadline()) {
+        dialogue::Engine probe = engine;
+        if (const auto later = probe.tick(*due)) {
+            texts.push_back({later->say, later->personal});
+        }
+    }
+    worker.prefetch(texts, lipReading);
+}
+
+void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
+    if (r.stopSpeech) {
+        stopSpeech();
+    }
+    if (r.node != reply.node || r.screen != reply.screen) {
+        dialogue::wipe(typed);
+    }
+    if (r.slotsCleared) {
+        forgetCustomer();
+    }
+    reply = r;
+    replyAt = t;
+    if (r.screen == dialogue::Reply::Screen::Welcome && r.caption.empty()) {
+        reply.caption = in.wording->invitation;
+    }
+    if (engine.onWelcomeScreen()) {
+        if (servingCustomer) {  // the session is over: its settings go with it
+            servingCustomer = false;
+            ++passes;
+            lipReading = false;
+            setVolume(startVolume);
+            log("customer session ended at node " + reply.node + "; passes " +
+                std::to_string(passes));
+            nextInvitationAt = t + kFirstInvitationS;
+        }
+    } else if (!servingCustomer) {
+        servingCustomer = true;
+    }
+    if (!r.say.empty()) {
+        say(r.say, t, r.personal);
+    }
+    prefetchAfter(reply, t);
+}
+
+void Kiosk::Impl::attract(double t) {
+    if (!engine.onWelcomeScreen() || !quiet() || t < nextInvitationAt) {
+        return;
+    }
+    say(in.wording->invitation, t);
+    nextInvitationAt =
+        t + kInvitationEveryS * std::uniform_real_distribution<double>(0.8, 1.2)(random);
+}
+
+void Kiosk::Impl::startReadySpeech() {
+    if (!pending) {
+        return;
+    }
+    if (worker.failed(pending->text, pending->slow)) {
+        pending.reset();  // captions only; the worker warned
+        return;
+    }
+    auto u = worker.ready(pending->text, pending->slow);
+    if (!u) {
+        return;
+    }
+    speaking = std::move(u);
+    sync.start(*speaking, synth::buildVisemeTrack(speaking->phones, *in.tables));
+    heardAll = false;
+    promptHeardReported = false;
+    decidedAt = pending->decidedAt;
+    awaitingFirstFrame = true;
+    firstFrameMs = 0;
+    utteranceNode = screenName();
+    said = pending->text;
+    saidPersonal = pending->personal;
+    ++utterances;
+    pending.reset();
+}
+
+// The sound has all been heard: counted, and its record written.
+void Kiosk::Impl::noteHeardAll() {
+    if (!speaking || heardAll || !sync.heardAll()) {
+        return;
+    }
+    heardAll = true;
+    if (player.usingWallClock()) {
+        ++stats.wallClockUtterances;
+    }
+    recordUtteranceHeard();
+}
+
+// "utterance 12 at node pedir_senha: 2310 ms of audio, first frame 35 ms after the decision,
+// A/V mean 6.1 ms, worst 14.0 ms over 57 frames"
+void Kiosk::Impl::recordUtteranceHeard() {
+    if (!in.log || !speaking) {
+        return;
+    }
+    const playback::AvStats& av = sync.stats();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "utterance %d at node %s: %.0f ms of audio, first frame %.0f ms after the "
+                  "decision, A/V mean %.1f ms, worst %.1f ms over %d frames%s",
+                  utterances, utteranceNode.c_str(), speaking->audioMs(), firstFrameMs,
+                  av.meanAbsLagMs, std::abs(av.worstLagMs), av.frames,
+                  player.usingWallClock() ? " (wall clock: no audio device)" : "");
+    log(line);
+}
+
+}  // namespace rosto::kiosk
