@@ -14,6 +14,7 @@ extern "C" {
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <tuple>
 
@@ -208,6 +209,8 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     EXPECT_EQ(p.audioCodec, "aac");
     EXPECT_GE(p.audioBitRate, 64000) << "speech stays intelligible";
     // the muxer gets both streams as they are made: no more than a frame or so apart in the file
+    std::cout << "utterance export: streams interleaved within " << p.worstInterleaveSeconds
+              << " s\n";
     EXPECT_LT(p.worstInterleaveSeconds, 0.25);
     EXPECT_EQ(p.sampleRate, 22050);
     EXPECT_TRUE(p.moovBeforeMdat) << "not faststart";
@@ -434,6 +437,10 @@ TEST(ScreenRecorder, WritesTheFramesAndSoundItIsGiven) {
     ASSERT_FALSE(p.firstFrame.pixels.empty());
     EXPECT_NEAR(p.firstFrame.at(160, 120)[0], 200, 12);
     EXPECT_NEAR(p.firstFrame.at(160, 120)[2], 40, 12);
+    // the sound written beside the pictures it goes with, as in an utterance's export
+    std::cout << "screen recording: streams interleaved within " << p.worstInterleaveSeconds
+              << " s\n";
+    EXPECT_LT(p.worstInterleaveSeconds, 0.25);
 }
 
 TEST(ScreenRecorder, ScalesLargeScreensAndLeavesNothingWhenNotFinished) {
