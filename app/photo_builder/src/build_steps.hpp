@@ -1,0 +1,102 @@
+#pragma once
+
+// The build's steps on single photos, for base_builder.cpp: observing a photo (landmarks, pose,
+// size), registering it onto the base face, matching its light, and the check that each photo
+// shows its viseme. Each step adds what it finds to the photo's report.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rosto/photo_builder/base_builder.hpp"
+#include "rosto/photo_builder/registration.hpp"
+#include "rosto/synth/image.hpp"
+
+namespace rosto::photo_builder {
+
+// Sized to the text: "%.1f"-style patterns with up to three numbers.
+std::string format(const char* pattern, double a, double b = 0, double c = 0);
+void add(PhotoReport& r, Severity s, std::string text);
+
+struct Box {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
+// The box from (x0, y0) to (x1, y1), whole pixels, inside a width x height image.
+Box clampedBox(double x0, double y0, double x1, double y1, int width, int height);
+
+struct Observed {
+    PhotoReport report;
+    std::optional<Landmarks> points;  // in `image` coordinates
+    synth::RgbaImage image;           // the upright photo, reduced by `factor`
+    int factor = 1;
+};
+
+// Reads a photo, finds its landmarks (or takes the hand-marked ones) and reduces it so that its
+// eyes are `targetIod` apart (or, for the base face, at most options.maxInterOcular).
+Observed observe(const std::filesystem::path& file, const std::string& role, double targetIod,
+                 const BuildOptions& options, const LandmarkDetector& detector);
+
+// A viseme photo once registered: its mouth region in base-face pixels and its landmarks there.
+struct Registered {
+    synth::RgbaImage region;  // the working region of the base face
+    Landmarks points{};
+    bool ok = false;
+};
+
+// Registers an observed photo onto the base face and resamples `region` of it into `out`,
+// with the photo's landmarks moved onto the base face; false (and an Error) when it cannot be.
+bool registerPhoto(Observed& o, const Landmarks& baseFace, const Box& region,
+                   const char* regionName, Registered& out);
+
+// One gain per channel bringing `image`'s mean over the band to `reference`'s there (both the
+// same size), applied to all of `image`; a warning when the light or the colour was far off.
+template <typename InBand>
+void matchLight(const synth::RgbaImage& reference, InBand inBand, synth::RgbaImage& image,
+                PhotoReport& r) {
+    std::array<double, 3> want{0, 0, 0}, have{0, 0, 0};
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            if (inBand(x, y)) {
+                for (size_t c = 0; c < 3; ++c) {
+                    want[c] += reference.at(x, y)[c];
+                    have[c] += image.at(x, y)[c];
+                }
+            }
+        }
+    }
+    for (size_t c = 0; c < 3; ++c) {
+        r.gain[c] = have[c] > 0 ? std::clamp(want[c] / have[c], 0.5, 2.0) : 1.0;
+    }
+    for (size_t i = 0; i < image.pixels.size(); i += 4) {
+        for (size_t c = 0; c < 3; ++c) {
+            image.pixels[i + c] = static_cast<uint8_t>(
+                std::clamp(std::lround(image.pixels[i + c] * r.gain[c]), 0L, 255L));
+        }
+    }
+    const double exposure = (r.gain[0] + r.gain[1] + r.gain[2]) / 3;
+    const double balance =
+        std::max({r.gain[0], r.gain[1], r.gain[2]}) / std::min({r.gain[0], r.gain[1], r.gain[2]});
+    if (exposure < 0.8 || exposure > 1.25) {
+        add(r, Severity::Warning,
+            format("lit very differently from the base face (brightness corrected ×%.2f): the "
+                   "same light for every photo",
+                   exposure));
+    } else if (balance > 1.12) {
+        add(r, Severity::Warning,
+            format("colour differs from the base face (white balance corrected: R ×%.2f, G ×%.2f, "
+                   "B ×%.2f): a fixed white balance for every photo",
+                   r.gain[0], r.gain[1], r.gain[2]));
+    }
+}
+
+// Mislabelled or missed shots: a warning on each photo whose mouth does not have its viseme's
+// shape, compared with the other photos.
+void checkShapes(const std::vector<Registered>& registered, const synth::ImageBase& expected,
+                 const synth::PhoneticTables& tables, std::vector<PhotoReport>& photos);
+
+}  // namespace rosto::photo_builder
