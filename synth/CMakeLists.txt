@@ -13,6 +13,8 @@ add_library(rosto_synth STATIC
   src/resample.cpp
   src/mask.cpp
   src/image_base.cpp
+  src/manifest.cpp
+  src/presenter_voice.cpp
   src/renderer.cpp
   src/simd.cpp
   src/pixel_kernels.cpp

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "manifest.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/text.hpp"
@@ -28,31 +29,6 @@ size_t ImageBase::memoryBytes() const {
 
 namespace {
 
-constexpr const char* kVoiceExpected =
-    "voice: expected 'voice VARIANT [pitch N]' (an eSpeak NG variant such as f3: letters, digits, "
-    "_ or -; pitch 0 to 100)";
-
-// "voice VARIANT [pitch N]"
-std::optional<PresenterVoice> parseVoiceFields(const std::vector<std::string_view>& fields) {
-    const bool shape = fields.size() == 2 || (fields.size() == 4 && fields[2] == "pitch");
-    const std::string variant = fields.size() > 1 ? std::string(fields[1]) : "";
-    const bool named = isVoiceVariantName(variant);
-    std::optional<int> pitch = -1;
-    if (fields.size() == 4) {
-        pitch = std::nullopt;
-        int v = 0;
-        const auto [end, ec] =
-            std::from_chars(fields[3].data(), fields[3].data() + fields[3].size(), v);
-        if (ec == std::errc() && end == fields[3].data() + fields[3].size() && v >= 0 && v <= 100) {
-            pitch = v;
-        }
-    }
-    if (!shape || !named || !pitch) {
-        return std::nullopt;
-    }
-    return PresenterVoice{variant, *pitch};
-}
-
 std::string sizeText(int w, int h) {
     return std::to_string(w) + "x" + std::to_string(h);
 }
@@ -63,36 +39,6 @@ std::string pointText(Point2 p) {
         .append(", ")
         .append(core::text::formatMs(p.y))
         .append(")");
-}
-
-std::optional<int> parseInt(std::string_view s) {
-    int value = 0;
-    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (ec != std::errc() || ptr != s.data() + s.size()) {
-        return std::nullopt;
-    }
-    return value;
-}
-
-std::optional<Point2> parsePoint(std::string_view s) {
-    const auto comma = s.find(',');
-    if (comma == std::string_view::npos) {
-        return std::nullopt;
-    }
-    const auto number = [](std::string_view part) -> std::optional<double> {
-        double v = 0;
-        const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
-        if (ec != std::errc() || ptr != part.data() + part.size() || !std::isfinite(v)) {
-            return std::nullopt;
-        }
-        return v;
-    };
-    const auto x = number(s.substr(0, comma));
-    const auto y = number(s.substr(comma + 1));
-    if (!x || !y) {
-        return std::nullopt;
-    }
-    return Point2{*x, *y};
 }
 
 // A file the manifest names, as a path that stays inside the base's folder: a relative name
@@ -181,6 +127,48 @@ void checkBase(const ImageBase& base, const PhoneticTables& tables, int w, int h
     }
 }
 
+// The images the manifest names, each checked against what the manifest says of it; a problem
+// for each that cannot be read or does not fit.
+void loadImages(const std::filesystem::path& dir, const PhoneticTables& tables, Manifest& m,
+                std::vector<std::string>& problems) {
+    const auto loadImage = [&](auto reader, const std::string& file, const std::string& field) {
+        using Image = decltype(reader(std::filesystem::path()));
+        if (file.empty()) {
+            return Image();
+        }
+        try {
+            return reader(insideFolder(dir, file));
+        } catch (const core::InputError& e) {
+            problems.push_back(field + ": " + e.what());
+            return Image();
+        }
+    };
+    ImageBase& base = m.base;
+    base.face = loadImage(readPngRgba, m.faceFile, "face");
+    base.mask = loadImage(readPngGrey, m.maskFile, "mask");
+    if (!base.mask.pixels.empty() && (base.mask.width != m.cropW || base.mask.height != m.cropH)) {
+        problems.push_back("mask (" + m.maskFile + "): image is " +
+                           sizeText(base.mask.width, base.mask.height) +
+                           ", expected the crop size " + sizeText(m.cropW, m.cropH));
+    }
+    base.eyesClosed = loadImage(readPngRgba, m.eyesFile, "eyes-closed");
+    if (!base.eyesClosed.pixels.empty() && !base.face.pixels.empty() &&
+        (base.eyesX < 0 || base.eyesY < 0 ||
+         int64_t{base.eyesX} + base.eyesClosed.width > base.face.width ||
+         int64_t{base.eyesY} + base.eyesClosed.height > base.face.height)) {
+        problems.push_back("eyes-closed (" + m.eyesFile +
+                           "): " + sizeText(base.eyesClosed.width, base.eyesClosed.height) +
+                           " at (" + std::to_string(base.eyesX) + ", " +
+                           std::to_string(base.eyesY) + ") does not fit inside the face");
+    }
+    for (VisemeId v = 0; v < static_cast<VisemeId>(m.present.size()); ++v) {
+        if (m.present[v]) {
+            base.mouths[v].image =
+                loadImage(readPngRgba, m.mouthFile[v], "viseme '" + tables.visemes()[v].name + "'");
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> validateImageBase(const ImageBase& base, const PhoneticTables& tables) {
@@ -211,195 +199,15 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
     if (!std::filesystem::exists(manifestPath, ec)) {
         throw core::InputError(manifestName, 0, "cannot open the image base manifest");
     }
-    const std::string content =
-        core::text::decodeTextFile(core::readFile(manifestPath), manifestName);
-
     std::vector<std::string> problems;
-    const auto problem = [&](int line, const std::string& message) {
-        problems.push_back(manifestName + ":" + std::to_string(line) + ": " + message);
-    };
-
-    ImageBase base;
-    base.mouths.resize(tables.visemes().size());
-    std::vector<bool> present(tables.visemes().size(), false);
-    std::vector<std::string> mouthFile(tables.visemes().size());
-    std::vector<int> mouthLine(tables.visemes().size(), 0);
-    std::map<std::string, int> keyLine;
-    std::string faceFile;
-    std::string maskFile;
-    std::string eyesFile;
-    int cropW = 0;
-    int cropH = 0;
-    bool sawVersion = false;
-
-    for (const auto& line : core::text::statementLines(content)) {
-        // Whole-line comments only: free text (consent, source) may contain ';'.
-        const std::string_view body = line.text;
-        const auto fields = core::text::splitFields(body);
-        const std::string key(fields[0]);
-        const std::string rest(core::text::trim(body.substr(key.size())));
-        if (!sawVersion) {
-            if (key != "rosto-image-base" || fields.size() != 2) {
-                throw core::InputError(manifestName, line.number,
-                                       "expected 'rosto-image-base " +
-                                           std::to_string(kImageBaseFormatVersion) +
-                                           "' as the first line");
-            }
-            if (fields[1] != std::to_string(kImageBaseFormatVersion)) {
-                throw core::InputError(manifestName, line.number,
-                                       "unsupported image base format version '" +
-                                           std::string(fields[1]) +
-                                           "' (this program reads version " +
-                                           std::to_string(kImageBaseFormatVersion) + ")");
-            }
-            sawVersion = true;
-            continue;
-        }
-        if (key != "viseme") {
-            if (keyLine.count(key)) {
-                problem(line.number,
-                        key + ": given twice (first at line " + std::to_string(keyLine[key]) + ")");
-                continue;
-            }
-            keyLine[key] = line.number;
-        }
-        if (key == "presenter" || key == "source" || key == "consent") {
-            if (rest.empty()) {
-                problem(line.number, key + ": empty");
-            }
-            (key == "presenter" ? base.presenter
-             : key == "source"  ? base.source
-                                : base.consent) = rest;
-        } else if (key == "face" || key == "mask") {
-            if (fields.size() != 2) {
-                problem(line.number, key + ": expected one file name");
-            } else {
-                (key == "face" ? faceFile : maskFile) = std::string(fields[1]);
-            }
-        } else if (key == "crop") {
-            std::optional<int> v[4];
-            for (size_t i = 0; i < 4 && i + 1 < fields.size(); ++i) {
-                v[i] = parseInt(fields[i + 1]);
-            }
-            if (fields.size() != 5 || !v[0] || !v[1] || !v[2] || !v[3] || *v[2] <= 0 ||
-                *v[3] <= 0) {
-                problem(line.number,
-                        "crop: expected 'crop X Y WIDTH HEIGHT' in whole pixels, size > 0");
-            } else {
-                base.cropX = *v[0];
-                base.cropY = *v[1];
-                cropW = *v[2];
-                cropH = *v[3];
-            }
-        } else if (key == "eyes-closed") {
-            const auto x = fields.size() == 4 ? parseInt(fields[2]) : std::nullopt;
-            const auto y = fields.size() == 4 ? parseInt(fields[3]) : std::nullopt;
-            if (!x || !y) {
-                problem(line.number,
-                        "eyes-closed: expected 'eyes-closed FILE X Y' (X Y: top-left on the face)");
-            } else {
-                eyesFile = std::string(fields[1]);
-                base.eyesX = *x;
-                base.eyesY = *y;
-            }
-        } else if (key == "voice") {
-            if (const auto voice = parseVoiceFields(fields)) {
-                base.voice = *voice;
-            } else {
-                problem(line.number, kVoiceExpected);
-            }
-        } else if (key == "anchors") {
-            if (fields.size() - 1 > kMaxAnchors) {
-                problem(line.number, "anchors: " + std::to_string(fields.size() - 1) +
-                                         " names, at most " + std::to_string(kMaxAnchors));
-                continue;
-            }
-            for (size_t i = 1; i < fields.size(); ++i) {
-                base.anchorNames.emplace_back(fields[i]);
-            }
-        } else if (key == "viseme") {
-            if (fields.size() < 3) {
-                problem(line.number, "viseme: expected 'viseme NAME FILE X,Y...'");
-                continue;
-            }
-            const auto id = tables.findViseme(fields[1]);
-            if (!id) {
-                problem(line.number, "viseme '" + std::string(fields[1]) +
-                                         "': not a viseme of the phonetic tables");
-                continue;
-            }
-            if (present[*id]) {
-                problem(line.number, "viseme '" + std::string(fields[1]) +
-                                         "': given twice (first at line " +
-                                         std::to_string(mouthLine[*id]) + ")");
-                continue;
-            }
-            present[*id] = true;
-            mouthLine[*id] = line.number;
-            mouthFile[*id] = std::string(fields[2]);
-            for (size_t i = 3; i < fields.size(); ++i) {
-                const auto p = parsePoint(fields[i]);
-                if (!p) {
-                    problem(line.number, "viseme '" + std::string(fields[1]) + "': anchor '" +
-                                             std::string(fields[i]) + "' is not X,Y");
-                } else {
-                    base.mouths[*id].anchors.push_back(*p);
-                }
-            }
-        } else {
-            problem(line.number, "unknown field '" + key +
-                                     "'; expected presenter, source, consent, voice, face, mask, "
-                                     "crop, eyes-closed, anchors or viseme");
-        }
-    }
-    if (!sawVersion) {
-        throw core::InputError(manifestName, 0, "empty manifest");
-    }
-    for (const char* required :
-         {"presenter", "source", "consent", "face", "mask", "crop", "anchors"}) {
-        if (!keyLine.count(required)) {
-            problems.push_back(manifestName + ": " + required + ": missing");
-        }
-    }
-
-    const auto loadImage = [&](auto reader, const std::string& file, const std::string& field) {
-        using Image = decltype(reader(std::filesystem::path()));
-        if (file.empty()) {
-            return Image();
-        }
-        try {
-            return reader(insideFolder(dir, file));
-        } catch (const core::InputError& e) {
-            problems.push_back(field + ": " + e.what());
-            return Image();
-        }
-    };
-    base.face = loadImage(readPngRgba, faceFile, "face");
-    base.mask = loadImage(readPngGrey, maskFile, "mask");
-    if (!base.mask.pixels.empty() && (base.mask.width != cropW || base.mask.height != cropH)) {
-        problems.push_back("mask (" + maskFile + "): image is " +
-                           sizeText(base.mask.width, base.mask.height) +
-                           ", expected the crop size " + sizeText(cropW, cropH));
-    }
-    base.eyesClosed = loadImage(readPngRgba, eyesFile, "eyes-closed");
-    if (!base.eyesClosed.pixels.empty() && !base.face.pixels.empty() &&
-        (base.eyesX < 0 || base.eyesY < 0 ||
-         int64_t{base.eyesX} + base.eyesClosed.width > base.face.width ||
-         int64_t{base.eyesY} + base.eyesClosed.height > base.face.height)) {
-        problems.push_back("eyes-closed (" + eyesFile +
-                           "): " + sizeText(base.eyesClosed.width, base.eyesClosed.height) +
-                           " at (" + std::to_string(base.eyesX) + ", " +
-                           std::to_string(base.eyesY) + ") does not fit inside the face");
-    }
-    for (VisemeId v = 0; v < static_cast<VisemeId>(present.size()); ++v) {
-        if (present[v]) {
-            base.mouths[v].image =
-                loadImage(readPngRgba, mouthFile[v], "viseme '" + tables.visemes()[v].name + "'");
-        }
-    }
+    Manifest m =
+        readManifest(core::text::decodeTextFile(core::readFile(manifestPath), manifestName),
+                     manifestName, tables, problems);
+    loadImages(dir, tables, m, problems);
+    ImageBase& base = m.base;
     checkBase(
-        base, tables, cropW, cropH, present, [&](VisemeId v) { return mouthFile[v]; }, problems);
-
+        base, tables, m.cropW, m.cropH, m.present, [&](VisemeId v) { return m.mouthFile[v]; },
+        problems);
     if (!problems.empty()) {
         std::string message = "invalid image base (" + std::to_string(problems.size()) +
                               " problem" + (problems.size() == 1 ? "" : "s") + "):";
@@ -408,34 +216,7 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
         }
         throw core::InputError(dir.string(), 0, message);
     }
-    return base;
-}
-
-bool isVoiceVariantName(std::string_view name) {
-    return !name.empty() && name.size() <= 32 && std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-    });
-}
-
-PresenterVoice loadPresenterVoice(const std::filesystem::path& dir) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) {
-        throw core::InputError(dir.string(), 0, "image base folder not found");
-    }
-    const auto manifestPath = dir / kManifestName;
-    const std::string name = manifestPath.string();
-    const std::string content = core::text::decodeTextFile(core::readFile(manifestPath), name);
-    for (const auto& line : core::text::statementLines(content)) {
-        const auto fields = core::text::splitFields(line.text);
-        if (fields[0] == "voice") {
-            const auto voice = parseVoiceFields(fields);
-            if (!voice) {
-                throw core::InputError(name, line.number, kVoiceExpected);
-            }
-            return *voice;
-        }
-    }
-    return {};
+    return std::move(base);
 }
 
 void saveImageBase(const ImageBase& base, const PhoneticTables& tables,

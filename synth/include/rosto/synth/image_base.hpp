@@ -10,6 +10,7 @@
 
 #include "rosto/synth/image.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
+#include "rosto/synth/presenter_voice.hpp"
 
 namespace rosto::synth {
 
@@ -22,16 +23,6 @@ struct MouthImage {
     RgbaImage image;              // crop-sized
     std::vector<Point2> anchors;  // crop pixel coordinates, in the order of anchorNames
 };
-
-// The voice a presenter speaks with (a face and a voice that do not match look dubbed): an
-// eSpeak NG variant of the pt-br voice and, optionally, its base pitch. Empty: the settings'.
-struct PresenterVoice {
-    std::string variant;  // letters, digits, '_' or '-': "f3"
-    int pitch = -1;       // 0..100; -1: the settings'
-};
-
-// A name eSpeak NG can take as a voice variant: letters, digits, '_' or '-', at most 32.
-bool isVoiceVariantName(std::string_view name);
 
 struct ImageBase {
     std::string presenter;
@@ -62,9 +53,6 @@ ImageBase loadImageBase(const std::filesystem::path& dir, const PhoneticTables& 
 std::vector<std::string> validateImageBase(const ImageBase& base, const PhoneticTables& tables);
 
 // Writes a base folder (manifest, face, mask, visemes/NN.png). Refuses a non-empty folder.
-// Only the voice of the base in `dir` (its manifest's voice line), without loading the images.
-PresenterVoice loadPresenterVoice(const std::filesystem::path& dir);
-
 void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
                    const std::filesystem::path& dir);
 
