@@ -3,6 +3,8 @@
 # timing. The eSpeak NG engine is the library in espeak/.
 add_library(rosto_tts_bridge STATIC
   src/normalize.cpp
+  src/normalizer_rules.cpp
+  src/normalizer_words.cpp
   src/wav.cpp
   src/recorded_speech.cpp
 )

@@ -8,28 +8,15 @@
 #include <regex>
 #include <set>
 
+#include "normalizer_rules.hpp"
+#include "normalizer_words.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/text.hpp"
 
 namespace rosto::tts_bridge {
 
-struct Normalizer::Words {
-    std::array<std::string, 10> units, tens, hundreds;
-    std::array<std::string, 10> teens;
-    std::array<std::string, 3> unitsFeminine;  // [1] uma, [2] duas
-    std::string hundred, thousand, million, millions, billion, billions;
-    std::array<std::string, 10> ordinalUnits, ordinalTens, ordinalHundreds;
-    std::string ordinalThousand;
-    std::array<std::string, 12> months;
-    std::string firstDay, of, and_;
-    std::array<std::string, 2> currency, cents, hour, minute;  // singular, plural
-    std::string percent, decimalComma, minus, numberSign;
-    std::array<std::string, 26> letters;
-    std::vector<std::pair<std::string, std::string>> abbreviations;
-    std::set<std::string> feminine, masculine;
-    std::vector<std::string> feminineEndings;
-};
+using namespace words;
 
 namespace {
 
@@ -111,75 +98,47 @@ bool isAsciiLetters(std::string_view s) {
     });
 }
 
-bool isWordByte(char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return (u >= '0' && u <= '9') || (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || u >= 0x80;
-}
-
-bool isDigit(char c) {
-    return c >= '0' && c <= '9';
-}
-
-// The word after `pos` (skipping blanks), lower-cased, for gender agreement.
-std::string nextWord(std::string_view text, size_t pos) {
-    while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t')) {
-        ++pos;
-    }
-    size_t end = pos;
-    while (end < text.size() && isWordByte(text[end]) && !isDigit(text[end])) {
-        ++end;
-    }
-    return core::text::lowerAscii(std::string(text.substr(pos, end - pos)));
-}
-
-bool endsWith(const std::string& s, std::string_view suffix) {
-    return s.size() >= suffix.size() &&
-           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// The value of the digits of `s` (grouping points skipped). Callers read at most 12 digits as a
-// number; beyond that the value saturates instead of overflowing.
-long long parseGrouped(const std::string& s) {
-    constexpr long long kSaturated = 999'999'999'999'999LL;
-    long long v = 0;
-    for (const char c : s) {
-        if (isDigit(c)) {
-            v = v > kSaturated / 10 ? kSaturated : v * 10 + (c - '0');
+// A line's values for its key: the rest of the line as one phrase (count 0), or its words,
+// as many as the key takes; an abbreviation's expansion is the rest of the line.
+std::vector<std::string> valuesOf(const core::text::Line& line,
+                                  const std::vector<std::string_view>& fields,
+                                  const std::string& key, int count, const std::string& source) {
+    std::vector<std::string> values;
+    if (count == 0) {
+        const std::string rest(core::text::trim(line.text.substr(fields[0].size())));
+        if (rest.empty()) {
+            throw core::InputError(source, line.number, key + ": expected a word or phrase");
+        }
+        values.push_back(rest);
+    } else {
+        for (size_t i = 1; i < fields.size(); ++i) {
+            values.emplace_back(fields[i]);
+        }
+        const bool fits = count > 0               ? values.size() == static_cast<size_t>(count)
+                          : key == "abbreviation" ? values.size() >= 2
+                                                  : !values.empty();
+        if (!fits) {
+            throw core::InputError(
+                source, line.number,
+                key + ": expected " +
+                    (count > 0               ? std::to_string(count) + " words ('-' for none)"
+                     : key == "abbreviation" ? std::string("ABBREVIATION EXPANSION")
+                                             : std::string("at least one word")) +
+                    ", found " + std::to_string(values.size()));
+        }
+        if (key == "abbreviation") {
+            if (!isAsciiLetters(values[0])) {
+                throw core::InputError(source, line.number,
+                                       "abbreviation: '" + values[0] +
+                                           "' must be letters A-Z or a-z, without the point");
+            }
+            const auto after =
+                static_cast<size_t>(fields[1].data() - line.text.data()) + fields[1].size();
+            const std::string expansion(core::text::trim(line.text.substr(after)));
+            values = {values[0], expansion};
         }
     }
-    return v;
-}
-
-size_t digitCount(const std::string& s) {
-    return static_cast<size_t>(std::count_if(s.begin(), s.end(), isDigit));
-}
-
-bool exactMillions(long long n) {
-    return n >= 1000000 && n % 1000000 == 0;
-}
-
-std::string join(const std::string& a, const std::string& separator, const std::string& b) {
-    return a.empty() ? b : b.empty() ? a : a + separator + b;
-}
-
-// join(s, " ", word) in place: words appended one by one cost linear time, not quadratic (a
-// 20 000-digit code read digit by digit).
-void appendWord(std::string& s, const std::string& word) {
-    if (!word.empty() && !s.empty()) {
-        s += ' ';
-    }
-    s += word;
-}
-
-// Digits one by one ("sete sete"); anything else in `digits` is skipped.
-std::string spellDigits(const Normalizer::Words& w, std::string_view digits) {
-    std::string s;
-    for (const char c : digits) {
-        if (isDigit(c)) {
-            appendWord(s, w.units[c - '0']);
-        }
-    }
-    return s;
+    return values;
 }
 
 }  // namespace
@@ -222,42 +181,7 @@ Normalizer Normalizer::parse(std::string_view content, const std::string& source
                 key + ": given twice (first at line " + std::to_string(seen[key]) + ")");
         }
         seen.emplace(key, line.number);
-        std::vector<std::string> values;
-        if (count == 0) {
-            const std::string rest(core::text::trim(line.text.substr(fields[0].size())));
-            if (rest.empty()) {
-                throw core::InputError(source, line.number, key + ": expected a word or phrase");
-            }
-            values.push_back(rest);
-        } else {
-            for (size_t i = 1; i < fields.size(); ++i) {
-                values.emplace_back(fields[i]);
-            }
-            const bool fits = count > 0               ? values.size() == static_cast<size_t>(count)
-                              : key == "abbreviation" ? values.size() >= 2
-                                                      : !values.empty();
-            if (!fits) {
-                throw core::InputError(
-                    source, line.number,
-                    key + ": expected " +
-                        (count > 0               ? std::to_string(count) + " words ('-' for none)"
-                         : key == "abbreviation" ? std::string("ABBREVIATION EXPANSION")
-                                                 : std::string("at least one word")) +
-                        ", found " + std::to_string(values.size()));
-            }
-            if (key == "abbreviation") {
-                if (!isAsciiLetters(values[0])) {
-                    throw core::InputError(source, line.number,
-                                           "abbreviation: '" + values[0] +
-                                               "' must be letters A-Z or a-z, without the point");
-                }
-                const auto after =
-                    static_cast<size_t>(fields[1].data() - line.text.data()) + fields[1].size();
-                const std::string expansion(core::text::trim(line.text.substr(after)));
-                values = {values[0], expansion};
-            }
-        }
-        known->second.set(*words, values);
+        known->second.set(*words, valuesOf(line, fields, key, count, source));
     }
     if (!sawVersion) {
         throw core::InputError(source, 0, "empty: expected 'normalizer 1' and the word lists");
@@ -393,233 +317,6 @@ Gender Normalizer::genderOf(const std::string& noun) const {
     }
     return Gender::Masculine;
 }
-
-namespace {
-
-// One pattern of written text and how to read it; tried only at a token's start whose first
-// byte it can begin with, on a bounded window (no pattern needs more), so the cost does not grow
-// with the input and no regex runs over unbounded text.
-struct Rule {
-    std::array<bool, 256> startsWith{};
-    std::regex pattern;
-    // The replacement, or nullopt to let later rules try (e.g. an impossible date).
-    std::function<std::optional<std::string>(const Normalizer&, const Normalizer::Words&,
-                                             const std::smatch&, std::string_view rest)>
-        expand;
-};
-
-constexpr size_t kWindowBytes = 64;
-// More digits than any pattern reads as a number (grouped billions have 12).
-constexpr size_t kLongestNumberDigits = 32;
-
-std::array<bool, 256> startSet(std::string_view chars, bool digits) {
-    std::array<bool, 256> set{};
-    for (const char c : chars) {
-        set[static_cast<unsigned char>(c)] = true;
-    }
-    for (char c = '0'; digits && c <= '9'; ++c) {
-        set[static_cast<unsigned char>(c)] = true;
-    }
-    return set;
-}
-
-// Decimal part after the comma: leading zeros one by one, then the rest as a number.
-std::string decimalPart(const Normalizer& n, const Normalizer::Words& w,
-                        const std::string& digits) {
-    std::string s;
-    size_t i = 0;
-    while (i + 1 < digits.size() && digits[i] == '0') {
-        appendWord(s, w.units[0]);
-        ++i;
-    }
-    if (digits.size() - i > 3) {
-        return join(s, " ", spellDigits(w, digits.substr(i)));
-    }
-    return join(s, " ", n.cardinal(parseGrouped(digits.substr(i))));
-}
-
-std::string numberWords(const Normalizer& n, const Normalizer::Words& w, const std::string& integer,
-                        const std::string& decimals, Gender g) {
-    if (digitCount(integer) > 12 ||
-        (integer.size() > 1 && integer[0] == '0' && integer.find('.') == std::string::npos)) {
-        return spellDigits(w, integer);  // beyond billions, or a code with leading zeros
-    }
-    std::string s = n.cardinal(parseGrouped(integer), decimals.empty() ? g : Gender::Masculine);
-    if (!decimals.empty()) {
-        s += " " + w.decimalComma + " " + decimalPart(n, w, decimals);
-    }
-    return s;
-}
-
-std::string letterName(const Normalizer::Words& w, char c) {
-    if (c >= 'A' && c <= 'Z') {
-        return w.letters[static_cast<size_t>(c - 'A')];
-    }
-    if (c >= 'a' && c <= 'z') {
-        return w.letters[static_cast<size_t>(c - 'a')];
-    }
-    return isDigit(c) ? w.units[c - '0'] : "";
-}
-
-}  // namespace
-
-struct Normalizer::Rules {
-    std::vector<Rule> all;
-};
-
-namespace {
-
-using Match = const std::smatch&;
-using Result = std::optional<std::string>;
-
-std::vector<Rule> makeRules(const Normalizer::Words& words) {
-    const std::string number = R"((\d{1,3}(?:\.\d{3})+|\d+))";
-    std::vector<std::string> abbreviations;
-    for (const auto& [abbreviation, _] : words.abbreviations) {
-        abbreviations.push_back(abbreviation);  // letters only: checked when the file was read
-    }
-    // The longest first, so "Sra." is not read as "Sr" + "a.".
-    std::stable_sort(
-        abbreviations.begin(), abbreviations.end(),
-        [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
-    std::string alternatives;
-    std::string abbreviationStarts;
-    for (const auto& a : abbreviations) {
-        alternatives += (alternatives.empty() ? "" : "|") + a;
-        abbreviationStarts += a[0];
-    }
-    std::vector<Rule> r;
-    // money: R$ 1.234,56
-    r.push_back(
-        {startSet("R", false), std::regex(R"(R\$\s?)" + number + R"((?:,(\d{1,2}))?)"),
-         [](const Normalizer& n, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             if (digitCount(m[1]) > 12) {  // beyond billions: the digits, as a person reads them
-                 return spellDigits(w, m[1].str()) + " " + w.currency[1];
-             }
-             const long long reais = parseGrouped(m[1]);
-             std::string cents = m[2];
-             if (cents.size() == 1) {
-                 cents += '0';
-             }
-             const long long c = cents.empty() ? 0 : parseGrouped(cents);
-             std::string s;
-             if (reais > 0 || c == 0) {
-                 s = n.cardinal(reais) + (exactMillions(reais) ? " " + w.of : "") + " " +
-                     w.currency[reais == 1 ? 0 : 1];
-             }
-             if (c > 0) {
-                 s = join(s, " " + w.and_ + " ", n.cardinal(c) + " " + w.cents[c == 1 ? 0 : 1]);
-             }
-             return s;
-         }});
-    // CPF: 123.456.789-09, digit by digit in its groups
-    r.push_back(
-        {startSet("", true), std::regex(R"((\d{3})\.(\d{3})\.(\d{3})-(\d{2}))"),
-         [](const Normalizer&, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             return spellDigits(w, m[1].str()) + ", " + spellDigits(w, m[2].str()) + ", " +
-                    spellDigits(w, m[3].str()) + ", " + spellDigits(w, m[4].str());
-         }});
-    // phone: (11) 98765-4321
-    r.push_back(
-        {startSet("(", true), std::regex(R"((?:\((\d{2})\)\s?)?(\d{4,5})-(\d{4}))"),
-         [](const Normalizer&, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             const std::string area = m[1].matched ? spellDigits(w, m[1].str()) + ", " : "";
-             return area + spellDigits(w, m[2].str()) + ", " + spellDigits(w, m[3].str());
-         }});
-    // date: 13/12/2026, 13/12
-    r.push_back(
-        {startSet("", true), std::regex(R"((\d{1,2})/(\d{1,2})(?:/(\d{4}|\d{2}))?)"),
-         [](const Normalizer& n, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             const int day = std::stoi(m[1]);
-             const int month = std::stoi(m[2]);
-             if (day < 1 || day > 31 || month < 1 || month > 12) {
-                 return std::nullopt;
-             }
-             std::string s = (day == 1 ? w.firstDay : n.cardinal(day)) + " " + w.of + " " +
-                             w.months[static_cast<size_t>(month - 1)];
-             if (m[3].matched) {
-                 long long year = std::stoll(m[3]);
-                 if (m[3].length() == 2) {  // a kiosk's dates are near today: 00-69 → 20xx
-                     year += year < 70 ? 2000 : 1900;
-                 }
-                 s += " " + w.of + " " + n.cardinal(year);
-             }
-             return s;
-         }});
-    // time: 14h30, 14h, 14:30
-    r.push_back(
-        {startSet("", true), std::regex(R"((\d{1,2})(?:h(\d{2})?|:(\d{2})))"),
-         [](const Normalizer& n, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             const int h = std::stoi(m[1]);
-             const std::string minutes = m[2].matched ? m[2].str() : m[3].str();
-             const int min = minutes.empty() ? 0 : std::stoi(minutes);
-             if (h > 23 || min > 59) {
-                 return std::nullopt;
-             }
-             std::string s =
-                 n.cardinal(h, Gender::Feminine) + " " + w.hour[h == 1 || h == 0 ? 0 : 1];
-             if (min > 0) {
-                 s += " " + w.and_ + " " + n.cardinal(min) + " " + w.minute[min == 1 ? 0 : 1];
-             }
-             return s;
-         }});
-    // percentage: 15%, 2,5 %
-    r.push_back(
-        {startSet("", true), std::regex(number + R"((?:,(\d+))?\s?%)"),
-         [](const Normalizer& n, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             return numberWords(n, w, m[1], m[2], Gender::Masculine) + " " + w.percent;
-         }});
-    // ordinal: 1º, 2ª
-    r.push_back(
-        {startSet("", true), std::regex(R"((\d{1,4})(º|ª))"),
-         [](const Normalizer& n, const Normalizer::Words&, Match m, std::string_view) -> Result {
-             return n.ordinal(std::stoi(m[1]), m[2] == "ª" ? Gender::Feminine : Gender::Masculine);
-         }});
-    // nº 5, n.º 5
-    r.push_back({startSet("nN", false), std::regex(R"([nN]\.?º)"),
-                 [](const Normalizer&, const Normalizer::Words& w, Match,
-                    std::string_view) -> Result { return w.numberSign; }});
-    // abbreviations of the words file
-    if (!alternatives.empty()) {
-        r.push_back({startSet(abbreviationStarts, false), std::regex("(" + alternatives + R"()\.)"),
-                     [](const Normalizer&, const Normalizer::Words& w, Match m,
-                        std::string_view) -> Result {
-                         for (const auto& [abbreviation, expansion] : w.abbreviations) {
-                             if (m[1] == abbreviation) {
-                                 return expansion;
-                             }
-                         }
-                         return std::nullopt;
-                     }});
-    }
-    // flight and booking codes: LA3456, XK7P2Q (capitals and digits, both present)
-    r.push_back(
-        {startSet("ABCDEFGHIJKLMNOPQRSTUVWXYZ", true), std::regex(R"([A-Z0-9]{3,8})"),
-         [](const Normalizer&, const Normalizer::Words& w, Match m, std::string_view) -> Result {
-             const std::string code = m[0];
-             const bool letters =
-                 std::any_of(code.begin(), code.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
-             if (!letters || !std::any_of(code.begin(), code.end(), isDigit)) {
-                 return std::nullopt;
-             }
-             std::string s;
-             for (const char c : code) {
-                 appendWord(s, letterName(w, c));
-             }
-             return s;
-         }});
-    // plain numbers, with the gender of the noun that follows: 2 pessoas, 200 reais, 3,5
-    r.push_back({startSet("-", true), std::regex(R"((-?))" + number + R"((?:,(\d+))?)"),
-                 [](const Normalizer& n, const Normalizer::Words& w, Match m,
-                    std::string_view rest) -> Result {
-                     const Gender g = n.genderOf(nextWord(rest, 0));
-                     return (m[1].length() > 0 ? w.minus + " " : std::string()) +
-                            numberWords(n, w, m[2], m[3], g);
-                 }});
-    return r;
-}
-
-}  // namespace
 
 Normalizer::Normalizer(std::shared_ptr<const Words> words)
     : words_(std::move(words)), rules_(std::make_shared<Rules>(Rules{makeRules(*words_)})) {}
