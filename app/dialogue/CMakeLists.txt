@@ -3,6 +3,7 @@
 # no clock of its own.
 add_library(rosto_dialogue STATIC
   src/script_loader.cpp
+  src/node_reader.cpp
   src/validator.cpp
   src/placeholders.cpp
   src/format.cpp

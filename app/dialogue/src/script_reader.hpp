@@ -1,0 +1,204 @@
+#pragma once
+
+// The script's YAML read with positions (yaml-cpp stays in the dialogue library's sources): the
+// Reader that checks values and keeps every problem with its line and column, and the readers of
+// a node and its parts (node_reader.cpp).
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "rosto/core/text.hpp"
+#include "rosto/dialogue/script.hpp"
+#include "suggest.hpp"
+
+namespace rosto::dialogue::yaml {
+
+class Reader {
+  public:
+    Reader(std::string file, std::vector<Diagnostic>& out) : file_(std::move(file)), out_(out) {}
+
+    Position at(const YAML::Node& n) const {
+        const YAML::Mark m = n.Mark();
+        return {file_, m.line + 1, m.column + 1};
+    }
+    void error(const Position& where, const std::string& message) {
+        out_.push_back({Diagnostic::Severity::Error, where, message});
+    }
+    void warning(const Position& where, const std::string& message) {
+        out_.push_back({Diagnostic::Severity::Warning, where, message});
+    }
+
+    // The keys of map `n`, each checked against `allowed`; unknown ones are reported with the
+    // nearest allowed key, repeated ones too.
+    // `anyKey`: the keys are names of the author's (slots), not keywords.
+    std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& n,
+                                                            const std::vector<std::string>& allowed,
+                                                            const std::string& what,
+                                                            bool anyKey = false) {
+        std::vector<std::pair<std::string, YAML::Node>> result;
+        if (!n.IsMap()) {
+            error(at(n), what + ": expected a mapping of 'key: value' lines");
+            return result;
+        }
+        std::set<std::string> seen;
+        for (auto it = n.begin(); it != n.end(); ++it) {
+            const YAML::Node key = it->first;
+            if (!key.IsScalar()) {
+                error(at(key), what + ": a key must be a plain word");
+                continue;
+            }
+            const std::string name = key.Scalar();
+            if (!seen.insert(name).second) {
+                error(at(key), what + ": '" + name + "' given twice");
+                continue;
+            }
+            if (!anyKey && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+                std::string best;
+                size_t bestDistance = 3;
+                for (const auto& candidate : allowed) {
+                    const size_t d = editDistance(name, candidate);
+                    if (d < bestDistance) {
+                        bestDistance = d;
+                        best = candidate;
+                    }
+                }
+                std::string list;
+                for (const auto& candidate : allowed) {
+                    list += (list.empty() ? "" : ", ") + candidate;
+                }
+                error(at(key), "unknown key '" + name + "'" +
+                                   (best.empty() ? "" : " — did you mean " + best + "?") + " (" +
+                                   what + " takes " + list + ")");
+                continue;
+            }
+            result.emplace_back(name, it->second);
+        }
+        return result;
+    }
+
+    std::optional<std::string> text(const YAML::Node& n, const std::string& what) {
+        if (!n.IsScalar()) {
+            error(at(n), what + ": expected text");
+            return std::nullopt;
+        }
+        return n.Scalar();
+    }
+
+    std::optional<double> number(const YAML::Node& n, const std::string& what, double low,
+                                 double high) {
+        const auto t = n.IsScalar() ? std::optional(n.Scalar()) : std::nullopt;
+        double v = 0;
+        if (t) {
+            try {
+                size_t used = 0;
+                v = std::stod(*t, &used);
+                if (used != t->size() || !std::isfinite(v)) {
+                    v = NAN;
+                }
+            } catch (const std::exception&) {
+                v = NAN;
+            }
+        }
+        if (!t || std::isnan(v) || v < low || v > high) {
+            error(at(n), what + ": expected a number from " + trimmed(low) + " to " +
+                             trimmed(high) + (t ? ", found '" + *t + "'" : ""));
+            return std::nullopt;
+        }
+        return v;
+    }
+
+    std::optional<bool> boolean(const YAML::Node& n, const std::string& what) {
+        if (n.IsScalar()) {
+            const std::string& s = n.Scalar();
+            if (s == "true" || s == "yes" || s == "sim") {
+                return true;
+            }
+            if (s == "false" || s == "no" || s == "não" || s == "nao") {
+                return false;
+            }
+        }
+        error(at(n), what + ": expected true or false" +
+                         (n.IsScalar() ? ", found '" + n.Scalar() + "'" : ""));
+        return std::nullopt;
+    }
+
+    // A text or a list of texts (alternatives said in turn).
+    Speech speech(const YAML::Node& n, const std::string& what) {
+        Speech s;
+        const auto add = [&](const YAML::Node& item) {
+            if (const auto t = text(item, what)) {
+                s.alternatives.push_back(*t);
+                s.at.push_back(at(item));
+            }
+        };
+        if (n.IsSequence()) {
+            if (n.size() > kMaxAlternatives) {
+                error(at(n), what + ": " + std::to_string(n.size()) + " sentences, more than " +
+                                 std::to_string(kMaxAlternatives) + " said in turn");
+                return s;
+            }
+            for (const auto& item : n) {
+                add(item);
+            }
+            if (n.size() == 0) {
+                error(at(n), what + ": an empty list; give at least one sentence");
+            }
+        } else {
+            add(n);
+        }
+        return s;
+    }
+
+    // A node's or a slot's name reaches the operator's log and the screenshots' file names:
+    // lower-case letters, digits and _ only.
+    bool name(const YAML::Node& n, const std::string& value, const std::string& what) {
+        const bool plain = !value.empty() && value.size() <= kMaxNameCharacters &&
+                           std::all_of(value.begin(), value.end(), [](char c) {
+                               return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+                           });
+        if (!plain) {
+            error(at(n), what + " " + core::text::echoed(value, kMaxNameCharacters) +
+                             ": expected a name of 1 to " + std::to_string(kMaxNameCharacters) +
+                             " lower-case letters a-z, digits and _");
+        }
+        return plain;
+    }
+
+    Timeouts timeouts(const YAML::Node& n, Timeouts t) {
+        for (const auto& [key, value] :
+             entries(n, {"reprompt_s", "more_time_s", "reset_s"}, "timeouts")) {
+            if (const auto v = number(value, key, 3, 3600)) {
+                (key == "reprompt_s"    ? t.repromptS
+                 : key == "more_time_s" ? t.moreTimeS
+                                        : t.resetS) = *v;
+            }
+        }
+        return t;
+    }
+
+    const std::string& file() const { return file_; }
+
+  private:
+    static std::string trimmed(double v) {
+        std::string s = std::to_string(v);
+        s.erase(s.find_last_not_of('0') + 1);
+        if (!s.empty() && s.back() == '.') {
+            s.pop_back();
+        }
+        return s;
+    }
+
+    std::string file_;
+    std::vector<Diagnostic>& out_;
+};
+
+Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const Timeouts& defaults);
+
+}  // namespace rosto::dialogue::yaml
