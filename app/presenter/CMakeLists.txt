@@ -4,6 +4,8 @@
 add_library(rosto_presenter STATIC
   src/cairo_image.cpp
   src/face_drawing.cpp
+  src/mouth_drawing.cpp
+  src/paint.cpp
   src/postures.cpp
   src/presenter.cpp
   src/fidelity.cpp

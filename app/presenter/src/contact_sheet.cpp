@@ -46,6 +46,49 @@ std::vector<std::string> wrapped(const std::string& text, double width, double s
     return lines;
 }
 
+// Where a cell stands on the sheet and what part of the face it shows.
+struct Cell {
+    double x, y, scale;
+    int regionX, regionY;
+};
+
+// The opening's edge and the anchors of viseme `v` over its cell.
+void markOpeningAndAnchors(cairo_t* cr, const synth::ImageBase& base, synth::VisemeId v,
+                           const Cell& at) {
+    // the opening's edge: marked pixels (α < 128) beside unmarked ones, so that whoever
+    // checks a photo session sees where dlib put the inner lips
+    const synth::RgbaImage& key = base.mouths[v].image;
+    const auto marked = [&](int px, int py) {
+        return px >= 0 && py >= 0 && px < key.width && py < key.height && key.at(px, py)[3] < 128;
+    };
+    cairo_set_source_rgb(cr, 0.1, 0.8, 0.25);
+    for (int py = 0; py < key.height; ++py) {
+        for (int px = 0; px < key.width; ++px) {
+            if (marked(px, py) && !(marked(px - 1, py) && marked(px + 1, py) &&
+                                    marked(px, py - 1) && marked(px, py + 1))) {
+                cairo_rectangle(cr, at.x + (px + base.cropX - at.regionX - 0.5) * at.scale,
+                                at.y + (py + base.cropY - at.regionY - 0.5) * at.scale,
+                                std::max(1.0, at.scale), std::max(1.0, at.scale));
+            }
+        }
+    }
+    cairo_fill(cr);
+    for (size_t a = 0; a < base.mouths[v].anchors.size(); ++a) {
+        const synth::Point2 p = base.mouths[v].anchors[a];
+        const bool method = a < base.anchorNames.size() && base.anchorNames[a].size() == 2 &&
+                            base.anchorNames[a][0] == 'P';
+        const bool border = a < base.anchorNames.size() && base.anchorNames[a][0] == 'E';
+        if (border) {
+            continue;  // fixed on the crop's edge: the same in every cell
+        }
+        cairo_set_source_rgb(cr, method ? 0.85 : 0.1, method ? 0.1 : 0.35, method ? 0.1 : 0.9);
+        cairo_arc(cr, at.x + (p.x + base.cropX - at.regionX) * at.scale,
+                  at.y + (p.y + base.cropY - at.regionY) * at.scale, method ? 3.2 : 2.2, 0,
+                  2 * M_PI);
+        cairo_fill(cr);
+    }
+}
+
 }  // namespace
 
 void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables& tables,
@@ -99,41 +142,7 @@ void writeContactSheet(const synth::ImageBase& base, const synth::PhoneticTables
         cairo_paint(cr.get());
         cairo_restore(cr.get());
         if (options.anchors) {
-            // the opening's edge: marked pixels (α < 128) beside unmarked ones, so that whoever
-            // checks a photo session sees where dlib put the inner lips
-            const synth::RgbaImage& key = base.mouths[v].image;
-            const auto marked = [&](int px, int py) {
-                return px >= 0 && py >= 0 && px < key.width && py < key.height &&
-                       key.at(px, py)[3] < 128;
-            };
-            cairo_set_source_rgb(cr.get(), 0.1, 0.8, 0.25);
-            for (int py = 0; py < key.height; ++py) {
-                for (int px = 0; px < key.width; ++px) {
-                    if (marked(px, py) && !(marked(px - 1, py) && marked(px + 1, py) &&
-                                            marked(px, py - 1) && marked(px, py + 1))) {
-                        cairo_rectangle(cr.get(), x + (px + base.cropX - regionX - 0.5) * scale,
-                                        y + (py + base.cropY - regionY - 0.5) * scale,
-                                        std::max(1.0, scale), std::max(1.0, scale));
-                    }
-                }
-            }
-            cairo_fill(cr.get());
-            for (size_t a = 0; a < base.mouths[v].anchors.size(); ++a) {
-                const synth::Point2 p = base.mouths[v].anchors[a];
-                const bool method = a < base.anchorNames.size() &&
-                                    base.anchorNames[a].size() == 2 &&
-                                    base.anchorNames[a][0] == 'P';
-                const bool border = a < base.anchorNames.size() && base.anchorNames[a][0] == 'E';
-                if (border) {
-                    continue;  // fixed on the crop's edge: the same in every cell
-                }
-                cairo_set_source_rgb(cr.get(), method ? 0.85 : 0.1, method ? 0.1 : 0.35,
-                                     method ? 0.1 : 0.9);
-                cairo_arc(cr.get(), x + (p.x + base.cropX - regionX) * scale,
-                          y + (p.y + base.cropY - regionY) * scale, method ? 3.2 : 2.2, 0,
-                          2 * M_PI);
-                cairo_fill(cr.get());
-            }
+            markOpeningAndAnchors(cr.get(), base, v, {x, y, scale, regionX, regionY});
         }
         const auto& viseme = tables.visemes()[v];
         const std::string label =

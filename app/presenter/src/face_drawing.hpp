@@ -12,6 +12,8 @@ namespace rosto::presenter {
 inline constexpr double kDesignWidth = 600;
 inline constexpr double kDesignHeight = 800;
 inline constexpr double kCentreX = 300;
+inline constexpr double kLipLineY = 548;  // where the lips meet at rest
+inline constexpr double kChinY = 652;     // the chin's lowest point at rest
 // The shirt collar's straight top edge, kCentreX ± kCollarHalfWidth at kCollarTopY: fixed on
 // the body, which the jaw does not move.
 inline constexpr double kCollarTopY = 684;
@@ -21,6 +23,10 @@ inline constexpr synth::Point2 kNostrils[2] = {{kCentreX - 13, 491}, {kCentreX +
 
 // The whole face for `posture`, eyes open or closed.
 void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed);
+
+// The mouth for `posture`: its inside (cavity, tongue, teeth), the lips, the corners
+// (mouth_drawing.cpp).
+void drawMouth(cairo_t* cr, const Posture& posture);
 
 // Fills the mouth's opening for `posture` (between the inner lip contours) with the source.
 void fillOpening(cairo_t* cr, const Posture& posture);

@@ -59,6 +59,60 @@ synth::Contour ellipse(double cx, double cy, double rx, double ry) {
     return c;
 }
 
+// A key image's anchors for `p`, in the order of the base's anchor names (makePresenter).
+std::vector<synth::Point2> anchorsOf(const Posture& p, const PresenterSize& size) {
+    const double s = size.scale;
+    const double ox = size.cropX();
+    const double oy = size.cropY();
+    const MouthGeometry g = mouthGeometry(p);
+    const auto at = [&](double x, double y) { return synth::Point2{x * s - ox, y * s - oy}; };
+    // P3 is the presenter's right corner: the image's left.
+    std::vector<synth::Point2> anchors = {at(g.centreX, g.upperOuterY),
+                                          at(g.centreX, g.lowerOuterY),
+                                          at(g.centreX - g.halfWidth, g.cornerY),
+                                          at(g.centreX + g.halfWidth, g.cornerY),
+                                          at(g.centreX, g.chinY),
+                                          at(kCentreX - 80, jawOutlineY(kCentreX - 80, g.jawDrop)),
+                                          at(kCentreX + 80, jawOutlineY(kCentreX + 80, g.jawDrop))};
+    for (const double dx : {-120.0, 120.0, -40.0, 40.0}) {
+        anchors.push_back(at(kCentreX + dx, jawOutlineY(kCentreX + dx, g.jawDrop)));
+    }
+    const auto addInnerPair = [&](synth::Point2 top, synth::Point2 bottom) {
+        const auto [upper, lower] = synth::keptApart(top, bottom, 2.0);
+        anchors.push_back(at(upper.x, upper.y));
+        anchors.push_back(at(lower.x, lower.y));
+    };
+    addInnerPair({g.centreX, g.upperInnerY}, {g.centreX, g.lowerInnerY});
+    for (const double u : {-0.5, 0.5}) {
+        addInnerPair(innerLipPoint(p, u, true), innerLipPoint(p, u, false));
+    }
+    for (const double u : {-0.5, 0.5}) {
+        for (const bool upper : {true, false}) {
+            const synth::Point2 q = outerLipPoint(p, u, upper);
+            anchors.push_back(at(q.x, q.y));
+        }
+    }
+    for (const synth::Point2 c : {synth::Point2{kCentreX - kCollarHalfWidth, kCollarTopY},
+                                  synth::Point2{kCentreX, kCollarTopY + 6},
+                                  synth::Point2{kCentreX + kCollarHalfWidth, kCollarTopY}}) {
+        anchors.push_back(at(c.x, c.y));
+    }
+    for (const double dx : {-38.0, -25.0, -13.0, 12.0, 25.0, 37.0}) {  // as measured
+        anchors.push_back(at(kCentreX + dx, kCollarTopY));
+    }
+    for (const synth::Point2 n : kNostrils) {
+        anchors.push_back(at(n.x, n.y));
+    }
+    const double w = size.cropWidth() - 1;
+    const double h = size.cropHeight() - 1;
+    for (const synth::Point2 e :
+         {synth::Point2{0, 0}, synth::Point2{w, 0}, synth::Point2{0, h * 0.55},
+          synth::Point2{w, h * 0.55}, synth::Point2{0, h}, synth::Point2{w, h}}) {
+        anchors.push_back(e);
+    }
+    return anchors;
+}
+
 }  // namespace
 
 int PresenterSize::scaled(double designPixels) const {
@@ -83,17 +137,14 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     // P1-P5 of the method; J1-J6 on the jaw outline, which moves with the jaw; C1-C9 fixed on the
     // collar's top edge (C2 just inside it) and E1-E6 on the crop's border, so that the warp
     // leaves the collar and the edges where they are (a collar dragged along by the chin shows
-    // twice once dissolved; C4-C9 between C1-C3, where the edge still sagged, gained 0.18 dB).
-    // I1-I6 on the inner lip contour, at the centre and half-way to each corner, keep the
-    // opening's edges in place while it grows or shrinks (on a closed mouth each pair is kept
-    // 2 px apart: one place would make the warp singular). Measured with --fidelity: the centre
-    // pair gained 0.27 dB, the side pairs 1.22 dB more; pairs at 0.8 of the way nothing.
-    // L1-L4 on the outer lip contour half-way to each corner (L1 upper, L2 lower on the image's
-    // left; L3, L4 on its right) put the vermilion's edge of both key images on one line, where
-    // P1-P4 alone left two upper-lip and two lower-lip outlines half-way through a transition
-    // (the figure did not move: 35.66 dB with them, 35.67 without).
-    // N1, N2 fixed on the nostrils, which the nose keeps still: without them the warps of the two
-    // key images moved them apart and a transition showed two pairs of nostrils (+0.05 dB).
+    // twice once dissolved). I1-I6 on the inner lip contour, at the centre and half-way to each
+    // corner, keep the opening's edges in place while it grows or shrinks (on a closed mouth each
+    // pair is kept 2 px apart: one place would make the warp singular). L1-L4 on the outer lip
+    // contour half-way to each corner (L1 upper, L2 lower on the image's left; L3, L4 on its
+    // right) put the vermilion's edge of both key images on one line, where P1-P4 alone left two
+    // upper-lip and two lower-lip outlines half-way through a transition. N1, N2 fixed on the
+    // nostrils, which the nose keeps still: without them the warps of the two key images moved
+    // them apart and a transition showed two pairs of nostrils.
     base.anchorNames = {"P1", "P2", "P3", "P4", "P5", "J1", "J2", "J3", "J4", "J5",
                         "J6", "I1", "I2", "I3", "I4", "I5", "I6", "L1", "L2", "L3",
                         "L4", "C1", "C2", "C3", "C4", "C5", "C6", "C7", "C8", "C9",
@@ -111,60 +162,13 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     base.mask =
         synth::buildMask(size.cropWidth(), size.cropHeight(), ellipse(cx, 138 * s, 100 * s, 92 * s),
                          ellipse(cx, 135 * s, 129 * s, 124 * s));
-    const double ox = size.cropX();
-    const double oy = size.cropY();
     for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(tables.visemes().size()); ++v) {
         const Posture& p = postures[v];
         synth::MouthImage m;
         m.image = synth::cropOf(render(p, false, size), size.cropX(), size.cropY(),
                                 size.cropWidth(), size.cropHeight());
         markOpening(m.image, p, size);
-        const MouthGeometry g = mouthGeometry(p);
-        const auto at = [&](double x, double y) { return synth::Point2{x * s - ox, y * s - oy}; };
-        // P3 is the presenter's right corner: the image's left.
-        m.anchors = {at(g.centreX, g.upperOuterY),
-                     at(g.centreX, g.lowerOuterY),
-                     at(g.centreX - g.halfWidth, g.cornerY),
-                     at(g.centreX + g.halfWidth, g.cornerY),
-                     at(g.centreX, g.chinY),
-                     at(kCentreX - 80, jawOutlineY(kCentreX - 80, g.jawDrop)),
-                     at(kCentreX + 80, jawOutlineY(kCentreX + 80, g.jawDrop))};
-        for (const double dx : {-120.0, 120.0, -40.0, 40.0}) {
-            m.anchors.push_back(at(kCentreX + dx, jawOutlineY(kCentreX + dx, g.jawDrop)));
-        }
-        const auto addInnerPair = [&](synth::Point2 top, synth::Point2 bottom) {
-            const auto [upper, lower] = synth::keptApart(top, bottom, 2.0);
-            m.anchors.push_back(at(upper.x, upper.y));
-            m.anchors.push_back(at(lower.x, lower.y));
-        };
-        addInnerPair({g.centreX, g.upperInnerY}, {g.centreX, g.lowerInnerY});
-        for (const double u : {-0.5, 0.5}) {
-            addInnerPair(innerLipPoint(p, u, true), innerLipPoint(p, u, false));
-        }
-        for (const double u : {-0.5, 0.5}) {
-            for (const bool upper : {true, false}) {
-                const synth::Point2 q = outerLipPoint(p, u, upper);
-                m.anchors.push_back(at(q.x, q.y));
-            }
-        }
-        for (const synth::Point2 c : {synth::Point2{kCentreX - kCollarHalfWidth, kCollarTopY},
-                                      synth::Point2{kCentreX, kCollarTopY + 6},
-                                      synth::Point2{kCentreX + kCollarHalfWidth, kCollarTopY}}) {
-            m.anchors.push_back(at(c.x, c.y));
-        }
-        for (const double dx : {-38.0, -25.0, -13.0, 12.0, 25.0, 37.0}) {  // as measured
-            m.anchors.push_back(at(kCentreX + dx, kCollarTopY));
-        }
-        for (const synth::Point2 n : kNostrils) {
-            m.anchors.push_back(at(n.x, n.y));
-        }
-        const double w = size.cropWidth() - 1;
-        const double h = size.cropHeight() - 1;
-        for (const synth::Point2 e :
-             {synth::Point2{0, 0}, synth::Point2{w, 0}, synth::Point2{0, h * 0.55},
-              synth::Point2{w, h * 0.55}, synth::Point2{0, h}, synth::Point2{w, h}}) {
-            m.anchors.push_back(e);
-        }
+        m.anchors = anchorsOf(p, size);
         base.mouths.push_back(std::move(m));
     }
     return base;

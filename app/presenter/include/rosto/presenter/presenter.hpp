@@ -6,26 +6,12 @@
 
 #include <vector>
 
+#include "rosto/presenter/mouth_geometry.hpp"
 #include "rosto/presenter/postures.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
 
 namespace rosto::presenter {
-
-// Mouth geometry of a posture, in pixels of the 600x800 design.
-struct MouthGeometry {
-    double centreX = 0;
-    double lipLineY = 0;   // where the lips meet when closed
-    double halfWidth = 0;  // corner to centre
-    double cornerY = 0;
-    double upperOuterY = 0;  // at the centre: P1
-    double upperInnerY = 0;
-    double lowerInnerY = 0;
-    double lowerOuterY = 0;  // at the centre: P2
-    double chinY = 0;        // lowest point of the chin: P5
-    double jawDrop = 0;
-};
-MouthGeometry mouthGeometry(const Posture& posture);
 
 // The size the presenter is drawn at: its 600x800 design scaled by `scale` (the kiosk draws it
 // at the size it is shown, never scaling a bitmap up). Crop and eye boxes scale with it.
