@@ -25,20 +25,77 @@ std::string today() {
 
 }  // namespace
 
+namespace {
+
+struct BuildBaseOptions {
+    std::string photos;
+    std::string out;
+    std::string name;
+    std::string consent;
+    std::string points;
+    std::string model;
+    std::string tables;
+    std::string voice;
+    int pitch = -1;
+    bool force = false;
+};
+
+// The builder's options from the command line; `expected` (the built-in presenter's shapes)
+// is what the mouth-shape check compares with.
+photo_builder::BuildOptions buildOptions(const BuildBaseOptions& o,
+                                         const synth::ImageBase& expected) {
+    photo_builder::BuildOptions options;
+    options.consent = o.consent;
+    if (!o.points.empty()) {
+        options.handPoints = photo_builder::readHandPoints(o.points);
+    }
+    const auto folder = std::filesystem::absolute(o.photos).lexically_normal();
+    options.name = !o.name.empty() ? o.name
+                                   : (folder.has_filename() ? folder.filename()
+                                                            : folder.parent_path().filename())
+                                         .string();
+    options.source = "photos in " + folder.string() + ", built by rosto build-base " +
+                     std::string(kVersion) + " on " + today();
+    options.expectedShapes = &expected;
+    options.voice = {o.voice, o.voice.empty() ? -1 : o.pitch};
+    return options;
+}
+
+void runBuildBase(const BuildBaseOptions& o, const Io& io) {
+    const synth::PhoneticTables tables = loadTables(o.tables);
+    if (core::text::trim(o.consent).empty()) {
+        throw core::InputError(
+            "build-base: --consent is required: a real person's face is personal data "
+            "(biometric data is sensitive under the LGPD). Say who agreed, when and for what "
+            "use, e.g. --consent \"Maria Silva, 2026-12-01, atendente virtual dos terminais "
+            "do Banco X\"");
+    }
+    photo_builder::checkOutputFolder(o.out, o.force);
+    const photo_builder::PhotoSession session = photo_builder::readSession(o.photos, tables);
+    const synth::ImageBase expected = loadBase("", tables);
+    const photo_builder::BuildOptions options = buildOptions(o, expected);
+    const photo_builder::LandmarkDetector detector(
+        o.model.empty() ? photo_builder::kDefaultModel : std::filesystem::path(o.model));
+    const photo_builder::BuildResult result =
+        photo_builder::buildBase(session, options, detector, tables);
+    const std::string report = photo_builder::reportText(result.report);
+    if (result.report.failed()) {
+        io.err << report;
+        const int errors = result.report.count(photo_builder::Severity::Error);
+        throw core::InputError("build-base: not built (" + std::to_string(errors) +
+                               (errors == 1 ? " error" : " errors") +
+                               " in the report above); nothing was written");
+    }
+    photo_builder::writeBuild(result, tables, o.out, o.force);
+    io.out << report << "\nimage base written to " << o.out << " (face " << result.base.face.width
+           << "x" << result.base.face.height << ", mouth crop " << result.base.cropWidth() << "x"
+           << result.base.cropHeight() << "); look at contact-sheet.png and report.html there\n";
+}
+
+}  // namespace
+
 void addBuildBaseCommand(CLI::App& app, const Io& io) {
-    struct Options {
-        std::string photos;
-        std::string out;
-        std::string name;
-        std::string consent;
-        std::string points;
-        std::string model;
-        std::string tables;
-        std::string voice;
-        int pitch = -1;
-        bool force = false;
-    };
-    auto o = std::make_shared<Options>();
+    auto o = std::make_shared<BuildBaseOptions>();
     CLI::App* command = app.add_subcommand(
         "build-base", "build an image base from a photo session of a real person");
     command->footer(
@@ -75,50 +132,7 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
         ->check(CLI::Range(0, 100));
     command->add_flag("--force", o->force, "replace an existing image base in OUT");
     addTablesOption(*command, o->tables);
-    command->callback([o, &io] {
-        const synth::PhoneticTables tables = loadTables(o->tables);
-        photo_builder::BuildOptions options;
-        options.consent = o->consent;
-        if (core::text::trim(options.consent).empty()) {
-            throw core::InputError(
-                "build-base: --consent is required: a real person's face is personal data "
-                "(biometric data is sensitive under the LGPD). Say who agreed, when and for what "
-                "use, e.g. --consent \"Maria Silva, 2026-12-01, atendente virtual dos terminais "
-                "do Banco X\"");
-        }
-        photo_builder::checkOutputFolder(o->out, o->force);
-        const photo_builder::PhotoSession session = photo_builder::readSession(o->photos, tables);
-        if (!o->points.empty()) {
-            options.handPoints = photo_builder::readHandPoints(o->points);
-        }
-        const auto folder = std::filesystem::absolute(o->photos).lexically_normal();
-        options.name = !o->name.empty() ? o->name
-                                        : (folder.has_filename() ? folder.filename()
-                                                                 : folder.parent_path().filename())
-                                              .string();
-        options.source = "photos in " + folder.string() + ", built by rosto build-base " +
-                         std::string(kVersion) + " on " + today();
-        const synth::ImageBase expected = loadBase("", tables);
-        options.expectedShapes = &expected;
-        options.voice = {o->voice, o->voice.empty() ? -1 : o->pitch};
-        const photo_builder::LandmarkDetector detector(
-            o->model.empty() ? photo_builder::kDefaultModel : std::filesystem::path(o->model));
-        const photo_builder::BuildResult result =
-            photo_builder::buildBase(session, options, detector, tables);
-        const std::string report = photo_builder::reportText(result.report);
-        if (result.report.failed()) {
-            io.err << report;
-            const int errors = result.report.count(photo_builder::Severity::Error);
-            throw core::InputError("build-base: not built (" + std::to_string(errors) +
-                                   (errors == 1 ? " error" : " errors") +
-                                   " in the report above); nothing was written");
-        }
-        photo_builder::writeBuild(result, tables, o->out, o->force);
-        io.out << report << "\nimage base written to " << o->out << " (face "
-               << result.base.face.width << "x" << result.base.face.height << ", mouth crop "
-               << result.base.cropWidth() << "x" << result.base.cropHeight()
-               << "); look at contact-sheet.png and report.html there\n";
-    });
+    command->callback([o, &io] { runBuildBase(*o, io); });
 }
 
 }  // namespace rosto::cli

@@ -70,23 +70,112 @@ void addPhonesCommand(CLI::App& app, const Io& io) {
     command->callback([input, &io] { io.out << formatPlainPhones(input->read(io)); });
 }
 
+namespace {
+
+struct SayOptions {
+    std::string text;
+    CLI::Option* textOption = nullptr;
+    std::string wav;
+    std::string out;
+    bool play = false;
+    bool force = false;
+    std::string base;
+    int fps = 25;
+    std::string size;
+    std::string audio;
+    TranscriptionOptions timing;
+    std::optional<double> bargeInAt;
+    std::string tables;
+};
+
+// What `say` was asked for fits together; nothing existing is overwritten without --force.
+void checkSay(const SayOptions& o) {
+    const bool recorded = !o.audio.empty();
+    if (o.wav.empty() && o.out.empty() && !o.play) {
+        throw core::InputError("say: give --wav OUT.wav, --out OUT.mp4 and/or --play");
+    }
+    if (recorded && o.timing.given() == 0) {
+        throw core::InputError(
+            "say: --audio WAV needs its timing: --phones FILE or --textgrid FILE");
+    }
+    if (!recorded && o.timing.given() > 0) {
+        throw core::InputError("say: --phones/--textgrid go with --audio WAV (recorded speech)");
+    }
+    for (const std::string* file : {&o.wav, &o.out}) {
+        if (!file->empty()) {
+            checkCanWrite(*file, o.force);
+        }
+    }
+}
+
+void exportSay(const SayOptions& o, const Io& io, const synth::Utterance& u,
+               const synth::VisemeTrack& track, const synth::ImageBase& base,
+               std::ostream& report) {
+    video_export::ExportOptions exportOptions;
+    exportOptions.fps = o.fps;
+    if (!o.size.empty()) {
+        std::tie(exportOptions.width, exportOptions.height) = parseVideoSize(o.size);
+    }
+    if (io.errIsTerminal) {
+        exportOptions.progress = progressBar(io.err, u.audioMs());
+    }
+    const auto r = video_export::exportVideo(u, track, base, o.out, exportOptions);
+    report << o.out << ": " << r.frames << " frames at " << o.fps << " fps ("
+           << core::text::formatMs(r.videoMs) << " ms of video, " << core::text::formatMs(r.audioMs)
+           << " ms of audio)\n";
+}
+
+void playSay(const SayOptions& o, const Io& io, const synth::Utterance& u,
+             const synth::VisemeTrack& track, const synth::ImageBase& base,
+             const synth::PhoneticTables& tables, std::ostream& report) {
+    audio_output::PortAudioPlayer player(core::warningsTo(io.err));
+    playback::PlaybackOptions playback;
+    if (o.bargeInAt) {
+        playback.bargeInAt = core::Millis(*o.bargeInAt);
+    }
+    const playback::AvStats stats =
+        playback::playWithFace(u, track, base, tables.restViseme(), player, playback);
+    report << avOffsetLine(stats, u, playback, player.usingWallClock());
+    if (o.bargeInAt) {
+        report << "barge-in at " << core::text::formatMs(*o.bargeInAt) << " ms: audio stopped at "
+               << core::text::formatMs(player.stoppedAtMs()) << " ms\n";
+    }
+}
+
+void runSay(const SayOptions& o, const Io& io) {
+    checkSay(o);
+    const bool recorded = !o.audio.empty();
+    const synth::PhoneticTables tables = loadTables(o.tables);
+    // The base (read before anything is written) also names the voice; without video or
+    // playback only its manifest's voice is read.
+    std::optional<synth::ImageBase> base;
+    if (!o.out.empty() || o.play) {
+        base = loadBase(o.base, tables);
+    }
+    const synth::Utterance u = recorded
+                                   ? tts_bridge::loadRecordedUtterance(o.audio, o.timing.read(io))
+                                   : makeSpeech(io, base ? base->voice : voiceOf(o.base))
+                                         .speak(requireText(o.textOption, o.text, "say"));
+    const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables);
+    std::ostringstream report;
+    if (!o.wav.empty()) {
+        tts_bridge::writeWav(o.wav, u.sampleRate, u.samples);
+        report << o.wav << ": " << core::text::formatMs(u.audioMs()) << " ms, " << u.sampleRate
+               << " Hz, " << u.phones.phones.size() << " phones, " << u.words.size() << " words\n";
+    }
+    if (!o.out.empty()) {
+        exportSay(o, io, u, track, *base, report);
+    }
+    if (o.play) {
+        playSay(o, io, u, track, *base, tables, report);
+    }
+    io.out << report.str();
+}
+
+}  // namespace
+
 void addSayCommand(CLI::App& app, const Io& io) {
-    struct Options {
-        std::string text;
-        CLI::Option* textOption = nullptr;
-        std::string wav;
-        std::string out;
-        bool play = false;
-        bool force = false;
-        std::string base;
-        int fps = 25;
-        std::string size;
-        std::string audio;
-        TranscriptionOptions timing;
-        std::optional<double> bargeInAt;
-        std::string tables;
-    };
-    auto o = std::make_shared<Options>();
+    auto o = std::make_shared<SayOptions>();
     CLI::App* command = app.add_subcommand(
         "say", "speak a text: to a WAV, as an MP4 of the presenter, or played in sync");
     command->footer(
@@ -120,74 +209,7 @@ void addSayCommand(CLI::App& app, const Io& io) {
         ->type_name("MS")
         ->check(decimalWhere([](double v) { return v >= 0; }, "milliseconds"));
     addTablesOption(*command, o->tables);
-    command->callback([o, &io] {
-        const bool recorded = !o->audio.empty();
-        if (o->wav.empty() && o->out.empty() && !o->play) {
-            throw core::InputError("say: give --wav OUT.wav, --out OUT.mp4 and/or --play");
-        }
-        if (recorded && o->timing.given() == 0) {
-            throw core::InputError(
-                "say: --audio WAV needs its timing: --phones FILE or --textgrid FILE");
-        }
-        if (!recorded && o->timing.given() > 0) {
-            throw core::InputError(
-                "say: --phones/--textgrid go with --audio WAV (recorded speech)");
-        }
-        for (const std::string* file : {&o->wav, &o->out}) {
-            if (!file->empty()) {
-                checkCanWrite(*file, o->force);
-            }
-        }
-        const synth::PhoneticTables tables = loadTables(o->tables);
-        // The base (read before anything is written) also names the voice; without video or
-        // playback only its manifest's voice is read.
-        std::optional<synth::ImageBase> base;
-        if (!o->out.empty() || o->play) {
-            base = loadBase(o->base, tables);
-        }
-        const synth::Utterance u =
-            recorded ? tts_bridge::loadRecordedUtterance(o->audio, o->timing.read(io))
-                     : makeSpeech(io, base ? base->voice : voiceOf(o->base))
-                           .speak(requireText(o->textOption, o->text, "say"));
-        const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables);
-        std::ostringstream report;
-        if (!o->wav.empty()) {
-            tts_bridge::writeWav(o->wav, u.sampleRate, u.samples);
-            report << o->wav << ": " << core::text::formatMs(u.audioMs()) << " ms, " << u.sampleRate
-                   << " Hz, " << u.phones.phones.size() << " phones, " << u.words.size()
-                   << " words\n";
-        }
-        if (!o->out.empty()) {
-            video_export::ExportOptions exportOptions;
-            exportOptions.fps = o->fps;
-            if (!o->size.empty()) {
-                std::tie(exportOptions.width, exportOptions.height) = parseVideoSize(o->size);
-            }
-            if (io.errIsTerminal) {
-                exportOptions.progress = progressBar(io.err, u.audioMs());
-            }
-            const auto r = video_export::exportVideo(u, track, *base, o->out, exportOptions);
-            report << o->out << ": " << r.frames << " frames at " << o->fps << " fps ("
-                   << core::text::formatMs(r.videoMs) << " ms of video, "
-                   << core::text::formatMs(r.audioMs) << " ms of audio)\n";
-        }
-        if (o->play) {
-            audio_output::PortAudioPlayer player(core::warningsTo(io.err));
-            playback::PlaybackOptions playback;
-            if (o->bargeInAt) {
-                playback.bargeInAt = core::Millis(*o->bargeInAt);
-            }
-            const playback::AvStats stats =
-                playback::playWithFace(u, track, *base, tables.restViseme(), player, playback);
-            report << avOffsetLine(stats, u, playback, player.usingWallClock());
-            if (o->bargeInAt) {
-                report << "barge-in at " << core::text::formatMs(*o->bargeInAt)
-                       << " ms: audio stopped at " << core::text::formatMs(player.stoppedAtMs())
-                       << " ms\n";
-            }
-        }
-        io.out << report.str();
-    });
+    command->callback([o, &io] { runSay(*o, io); });
 }
 
 void addNormalizeCommand(CLI::App& app, const Io& io) {

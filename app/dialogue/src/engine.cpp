@@ -370,19 +370,78 @@ Reply Engine::accept(const Node& node, const std::string& value, double nowS) {
     return enter(node.next, nowS);
 }
 
+// A customer at the welcome screen: Repetir says the invitation again, a touch on the goodbye
+// brings the welcome screen at once, anything else starts a session.
+Reply Engine::atWelcome(const Event& event, double nowS) {
+    if (event.kind == Event::Kind::Repeat) {
+        return last_;
+    }
+    if (event.kind == Event::Kind::BargeIn) {
+        Reply r = welcome();
+        r.say.clear();
+        r.stopSpeech = true;
+        return r;
+    }
+    slots_.clear();
+    return enter(script_.start, nowS);
+}
+
+Reply Engine::moreTimeAnswered(const Node& n, const std::string& value, double nowS) {
+    const auto yes = yesOrNo(value);
+    if (!yes) {
+        return last_;
+    }
+    if (!*yes) {
+        return reset(nowS, wording_.goodbye);
+    }
+    phase_ = pending_.empty() ? Phase::Waiting : Phase::Confirming;
+    if (phase_ == Phase::Confirming) {
+        return confirmQuestion(n);
+    }
+    Reply r = present(n, nextAlternative(n, n.say, "say"), "");
+    last_ = r;
+    return r;
+}
+
+Reply Engine::confirmationAnswered(const Node& n, const std::string& value, double nowS) {
+    const auto yes = yesOrNo(value);
+    if (!yes) {
+        return confirmQuestion(n);
+    }
+    phase_ = Phase::Waiting;
+    if (*yes) {
+        slots_[n.ask->slot] = pending_;
+        pending_.clear();
+        return enter(n.next, nowS);
+    }
+    pending_.clear();
+    Reply r = present(n, nextAlternative(n, n.say, "say"), "");
+    last_ = r;
+    return r;
+}
+
+// The node's own answer: its question's input, or one of its options by key or label.
+Reply Engine::nodeAnswered(const Node& n, const std::string& value, double nowS) {
+    if (n.ask) {
+        if (const auto parsed = parseInput(*n.ask, value)) {
+            return accept(n, *parsed, nowS);
+        }
+        return reprompt(n.nomatch, nomatchCount_, nowS);
+    }
+    for (const auto& o : n.options) {
+        if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
+            for (const auto& [slot, chosen] : o.set) {
+                slots_[slot] = toSecret(chosen);
+            }
+            return enter(o.next, nowS);
+        }
+    }
+    return reprompt(n.nomatch, nomatchCount_, nowS);
+}
+
 Reply Engine::handle(const Event& event, double nowS) {
     if (phase_ == Phase::Welcome) {
-        if (event.kind == Event::Kind::Repeat) {
-            return last_;
-        }
-        if (event.kind == Event::Kind::BargeIn) {  // on the goodbye: the welcome screen at once
-            Reply r = welcome();
-            r.say.clear();
-            r.stopSpeech = true;
-            return r;
-        }
-        slots_.clear();
-        return enter(script_.start, nowS);
+        return atWelcome(event, nowS);
     }
     const Node& n = current();
     switch (event.kind) {
@@ -410,61 +469,18 @@ Reply Engine::handle(const Event& event, double nowS) {
             break;
     }
     restartTimers(nowS);
-    const std::string& value = event.value;
     switch (phase_) {
-        case Phase::MoreTime: {
-            const auto yes = yesOrNo(value);
-            if (!yes) {
-                return last_;
-            }
-            if (!*yes) {
-                return reset(nowS, wording_.goodbye);
-            }
-            phase_ = pending_.empty() ? Phase::Waiting : Phase::Confirming;
-            if (phase_ == Phase::Confirming) {
-                return confirmQuestion(n);
-            }
-            Reply r = present(n, nextAlternative(n, n.say, "say"), "");
-            last_ = r;
-            return r;
-        }
-        case Phase::Confirming: {
-            const auto yes = yesOrNo(value);
-            if (!yes) {
-                return confirmQuestion(n);
-            }
-            phase_ = Phase::Waiting;
-            if (*yes) {
-                slots_[n.ask->slot] = pending_;
-                pending_.clear();
-                return enter(n.next, nowS);
-            }
-            pending_.clear();
-            Reply r = present(n, nextAlternative(n, n.say, "say"), "");
-            last_ = r;
-            return r;
-        }
+        case Phase::MoreTime:
+            return moreTimeAnswered(n, event.value, nowS);
+        case Phase::Confirming:
+            return confirmationAnswered(n, event.value, nowS);
         case Phase::Handoff:
             return last_;
         case Phase::Waiting:
         case Phase::Welcome:
             break;
     }
-    if (n.ask) {
-        if (const auto parsed = parseInput(*n.ask, value)) {
-            return accept(n, *parsed, nowS);
-        }
-        return reprompt(n.nomatch, nomatchCount_, nowS);
-    }
-    for (const auto& o : n.options) {
-        if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
-            for (const auto& [slot, chosen] : o.set) {
-                slots_[slot] = toSecret(chosen);
-            }
-            return enter(o.next, nowS);
-        }
-    }
-    return reprompt(n.nomatch, nomatchCount_, nowS);
+    return nodeAnswered(n, event.value, nowS);
 }
 
 std::optional<double> Engine::nextDeadline() const {

@@ -67,17 +67,17 @@ std::string visemeLabel(const synth::PhoneticTables& tables, synth::VisemeId v) 
     return std::string(number) + " <" + tables.visemes()[v].name + ">";
 }
 
-PhotoSession readSession(const std::filesystem::path& dir, const synth::PhoneticTables& tables) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) {
-        throw core::InputError(dir.string(), 0, "photo folder not found");
-    }
-    PhotoSession session;
-    session.dir = dir;
-    session.visemes.resize(tables.visemes().size());
+namespace {
+
+// The photos put in their slots (base, eyes closed, each viseme), every problem kept.
+struct SessionFiller {
+    PhotoSession& session;
+    const synth::PhoneticTables& tables;
     std::vector<std::string> problems;
-    const auto assign = [&](std::string_view name, const std::filesystem::path& file,
-                            const std::string& where) -> bool {
+
+    // False when `name` names no slot.
+    bool assign(std::string_view name, const std::filesystem::path& file,
+                const std::string& where) {
         const auto [slot, label] = slotFor(name, session, tables);
         if (slot == nullptr) {
             return false;
@@ -89,10 +89,11 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
             *slot = file;
         }
         return true;
-    };
+    }
 
-    const auto manifest = dir / kSessionManifest;
-    if (std::filesystem::exists(manifest, ec)) {
+    // photos.txt: "base FILE", "eyes-closed FILE" or "VISEME FILE" lines.
+    void readManifest(const std::filesystem::path& dir, const std::filesystem::path& manifest) {
+        std::error_code ec;
         const std::string name = manifest.string();
         const std::string content = core::text::decodeTextFile(core::readFile(manifest), name);
         for (const auto& line : core::text::statementLines(content)) {
@@ -115,7 +116,11 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
                     "' is neither base, eyes-closed, a number 1-34 nor a viseme name");
             }
         }
-    } else {
+    }
+
+    // Without photos.txt: the files named base, olhos-fechados, 01-34 or a viseme's name.
+    void readFolder(const std::filesystem::path& dir) {
+        std::error_code ec;
         std::vector<std::filesystem::path> files;
         for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
             if (files.size() >= kMaxFolderEntries) {
@@ -139,24 +144,48 @@ PhotoSession readSession(const std::filesystem::path& dir, const synth::Phonetic
             }
         }
     }
-    if (session.base.empty()) {
-        problems.push_back(dir.string() +
-                           ": no base face (base.jpg or base.png: neutral, mouth closed)");
-    }
-    std::string missing;
-    int missingCount = 0;
-    for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(session.visemes.size()); ++v) {
-        if (session.visemes[v].empty()) {
-            missing += (missingCount++ ? ", " : "") + visemeLabel(tables, v);
+
+    // A problem for the base face or any viseme without a photo.
+    void checkComplete(const std::filesystem::path& dir) {
+        if (session.base.empty()) {
+            problems.push_back(dir.string() +
+                               ": no base face (base.jpg or base.png: neutral, mouth closed)");
+        }
+        std::string missing;
+        int missingCount = 0;
+        for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(session.visemes.size()); ++v) {
+            if (session.visemes[v].empty()) {
+                missing += (missingCount++ ? ", " : "") + visemeLabel(tables, v);
+            }
+        }
+        if (missingCount > 0) {
+            problems.push_back(dir.string() + ": " + std::to_string(missingCount) + " viseme" +
+                               (missingCount == 1 ? " has" : "s have") + " no photo: " + missing);
         }
     }
-    if (missingCount > 0) {
-        problems.push_back(dir.string() + ": " + std::to_string(missingCount) + " viseme" +
-                           (missingCount == 1 ? " has" : "s have") + " no photo: " + missing);
+};
+
+}  // namespace
+
+PhotoSession readSession(const std::filesystem::path& dir, const synth::PhoneticTables& tables) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+        throw core::InputError(dir.string(), 0, "photo folder not found");
     }
-    if (!problems.empty()) {
+    PhotoSession session;
+    session.dir = dir;
+    session.visemes.resize(tables.visemes().size());
+    SessionFiller filler{session, tables, {}};
+    const auto manifest = dir / kSessionManifest;
+    if (std::filesystem::exists(manifest, ec)) {
+        filler.readManifest(dir, manifest);
+    } else {
+        filler.readFolder(dir);
+    }
+    filler.checkComplete(dir);
+    if (!filler.problems.empty()) {
         std::string message = "the photo session is incomplete:";
-        for (const auto& p : problems) {
+        for (const auto& p : filler.problems) {
             message += "\n  " + p;
         }
         throw core::InputError(message);

@@ -102,6 +102,10 @@ class Engine {
     const Node& current() const;
     void restartTimers(double nowS);
 
+    Reply atWelcome(const Event& event, double nowS);
+    Reply moreTimeAnswered(const Node& n, const std::string& value, double nowS);
+    Reply confirmationAnswered(const Node& n, const std::string& value, double nowS);
+    Reply nodeAnswered(const Node& n, const std::string& value, double nowS);
     std::string secretSpoken(const std::string& value) const;
     std::string secretShown(const std::string& value) const;
     std::vector<Choice> yesNoChoices() const;
