@@ -176,6 +176,29 @@ bool readNodes(Reader& r, const YAML::Node& value, Script& script) {
     return true;
 }
 
+// The script's YAML, refused (with the reason reported) when it is too large, uses aliases or
+// is not YAML.
+std::optional<YAML::Node> loadYaml(const std::string& text, const std::string& file, Reader& r) {
+    if (text.size() > kMaxScriptBytes) {
+        r.error({file, 1, 1}, "the script has " + std::to_string(text.size()) +
+                                  " bytes, more than " + std::to_string(kMaxScriptBytes) +
+                                  " (a script of 200 nodes has about 30 000)");
+        return std::nullopt;
+    }
+    if (const auto alias = firstAlias(text)) {
+        r.error({file, alias->line + 1, alias->column + 1},
+                "YAML aliases (*name) are not accepted in a script: write the text out where it "
+                "is used (an alias repeats what it names, as often as it is used)");
+        return std::nullopt;
+    }
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        r.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+        return std::nullopt;
+    }
+}
+
 // The diagnostics in the order of the script's lines; the script only when none is an error.
 void finish(Script& script, LoadResult& result) {
     for (auto& d : validate(script)) {
@@ -222,25 +245,11 @@ LoadResult parseScript(const std::string& text, const std::string& file,
     Reader r(file, result.diagnostics);
     Script script;
     script.file = file;
-    if (text.size() > kMaxScriptBytes) {
-        r.error({file, 1, 1}, "the script has " + std::to_string(text.size()) +
-                                  " bytes, more than " + std::to_string(kMaxScriptBytes) +
-                                  " (a script of 200 nodes has about 30 000)");
+    const std::optional<YAML::Node> loaded = loadYaml(text, file, r);
+    if (!loaded) {
         return result;
     }
-    if (const auto alias = firstAlias(text)) {
-        r.error({file, alias->line + 1, alias->column + 1},
-                "YAML aliases (*name) are not accepted in a script: write the text out where it "
-                "is used (an alias repeats what it names, as often as it is used)");
-        return result;
-    }
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-        r.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
-        return result;
-    }
+    const YAML::Node& root = *loaded;
     bool haveNodes = false;
     Position dataAt;
     Position presenterAt;

@@ -64,6 +64,44 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
     return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0;
 }
 
+// Hand-marked points (--points) in place of, or in addition to, the detected ones; an Error
+// when neither gives all 68.
+void takeHandPoints(const BuildOptions& options, Observed& o) {
+    PhotoReport& r = o.report;
+    const auto hand = options.handPoints.find(r.file);
+    if (hand != options.handPoints.end()) {
+        std::vector<int> missing;
+        int given = 0;
+        for (size_t i = 0; i < hand->second.size(); ++i) {
+            given += hand->second[i].has_value();
+            if (!hand->second[i]) {
+                missing.push_back(static_cast<int>(i) + 1);
+            }
+        }
+        if (!o.points && !missing.empty()) {
+            add(r, Severity::Error,
+                "no face found, and the hand-marked points lack point" +
+                    std::string(missing.size() == 1 ? " " : "s ") + pointList(missing) +
+                    " (without a face all 68 are needed)");
+        } else {
+            Landmarks points = o.points.value_or(Landmarks{});
+            for (size_t i = 0; i < points.size(); ++i) {
+                if (hand->second[i]) {
+                    points[i] = *hand->second[i];
+                }
+            }
+            o.points = points;
+            r.handPoints = true;
+            add(r, Severity::Note,
+                std::to_string(given) + " of the 68 points marked by hand (--points)");
+        }
+    } else if (!o.points) {
+        add(r, Severity::Error,
+            "no face found: the face must be frontal, lit and in focus; or mark its 68 points by "
+            "hand (--points, in the format rosto landmarks prints)");
+    }
+}
+
 }  // namespace
 
 // A fixed buffer cut the longer findings short.
@@ -122,38 +160,7 @@ Observed observe(const std::filesystem::path& file, const std::string& role, dou
         add(r, Severity::Warning,
             std::to_string(faces.size()) + " faces; the largest is used (one person per photo)");
     }
-    const auto hand = options.handPoints.find(r.file);
-    if (hand != options.handPoints.end()) {
-        std::vector<int> missing;
-        int given = 0;
-        for (size_t i = 0; i < hand->second.size(); ++i) {
-            given += hand->second[i].has_value();
-            if (!hand->second[i]) {
-                missing.push_back(static_cast<int>(i) + 1);
-            }
-        }
-        if (!o.points && !missing.empty()) {
-            add(r, Severity::Error,
-                "no face found, and the hand-marked points lack point" +
-                    std::string(missing.size() == 1 ? " " : "s ") + pointList(missing) +
-                    " (without a face all 68 are needed)");
-        } else {
-            Landmarks points = o.points.value_or(Landmarks{});
-            for (size_t i = 0; i < points.size(); ++i) {
-                if (hand->second[i]) {
-                    points[i] = *hand->second[i];
-                }
-            }
-            o.points = points;
-            r.handPoints = true;
-            add(r, Severity::Note,
-                std::to_string(given) + " of the 68 points marked by hand (--points)");
-        }
-    } else if (!o.points) {
-        add(r, Severity::Error,
-            "no face found: the face must be frontal, lit and in focus; or mark its 68 points by "
-            "hand (--points, in the format rosto landmarks prints)");
-    }
+    takeHandPoints(options, o);
     if (!o.points) {
         return o;
     }

@@ -72,11 +72,13 @@ const char* kInstructions[] = {
     "autorizou, quando e para qual uso antes da sessão.",
 };
 
-}  // namespace
+using CaptureWords = std::map<std::string, std::pair<std::string, std::string>>;
 
-std::vector<CaptureStep> captureGuide(const synth::PhoneticTables& tables,
-                                      const std::filesystem::path& wordsFile) {
-    std::map<std::string, std::pair<std::string, std::string>> words;  // viseme -> word, hold
+// The words file: viseme<TAB>word<TAB>what to hold, for the visemes that are not consonants in
+// context. viseme -> word, hold.
+CaptureWords readCaptureWords(const synth::PhoneticTables& tables,
+                              const std::filesystem::path& wordsFile) {
+    CaptureWords words;
     std::istringstream lines(core::readFile(wordsFile));
     int lineNumber = 0;
     for (std::string line; std::getline(lines, line);) {
@@ -99,6 +101,14 @@ std::vector<CaptureStep> captureGuide(const synth::PhoneticTables& tables,
         }
         words[fields[0]] = {fields[1], fields[2]};
     }
+    return words;
+}
+
+}  // namespace
+
+std::vector<CaptureStep> captureGuide(const synth::PhoneticTables& tables,
+                                      const std::filesystem::path& wordsFile) {
+    const auto words = readCaptureWords(tables, wordsFile);
     std::vector<CaptureStep> steps;
     for (const auto& v : tables.visemes()) {
         CaptureStep step;

@@ -157,6 +157,28 @@ void giveAway(std::vector<Segment>& s, size_t i) {
     s.erase(s.begin() + static_cast<long>(i));
 }
 
+// Runs of pauses merged, then short inner pauses passed to their neighbours.
+void tidyPauses(std::vector<Segment>& s, double minRestPauseMs) {
+    for (size_t i = 1; i < s.size();) {
+        if (s[i].kind == Kind::Pause && s[i - 1].kind == Kind::Pause) {
+            s[i - 1].durationMs += s[i].durationMs;
+            s.erase(s.begin() + static_cast<long>(i));
+        } else {
+            ++i;
+        }
+    }
+    for (size_t i = 0; i < s.size();) {
+        const bool inner = i > 0 && i + 1 < s.size();
+        if (s[i].kind == Kind::Pause && inner && s[i].durationMs < minRestPauseMs) {
+            giveAway(s, i);
+        } else if (s[i].kind == Kind::Pause && s[i].durationMs <= 0 && s.size() > 1) {
+            s.erase(s.begin() + static_cast<long>(i));
+        } else {
+            ++i;
+        }
+    }
+}
+
 }  // namespace
 
 synth::Transcription mapEspeakPhonemes(const std::vector<RawPhoneme>& events, double endMs,
@@ -206,25 +228,7 @@ synth::Transcription mapEspeakPhonemes(const std::vector<RawPhoneme>& events, do
             ++i;
         }
     }
-    // Merge runs of pauses, then pass short inner pauses to their neighbours.
-    for (size_t i = 1; i < s.size();) {
-        if (s[i].kind == Kind::Pause && s[i - 1].kind == Kind::Pause) {
-            s[i - 1].durationMs += s[i].durationMs;
-            s.erase(s.begin() + static_cast<long>(i));
-        } else {
-            ++i;
-        }
-    }
-    for (size_t i = 0; i < s.size();) {
-        const bool inner = i > 0 && i + 1 < s.size();
-        if (s[i].kind == Kind::Pause && inner && s[i].durationMs < options.minRestPauseMs) {
-            giveAway(s, i);
-        } else if (s[i].kind == Kind::Pause && s[i].durationMs <= 0 && s.size() > 1) {
-            s.erase(s.begin() + static_cast<long>(i));
-        } else {
-            ++i;
-        }
-    }
+    tidyPauses(s, options.minRestPauseMs);
 
     synth::Transcription t;
     t.source = "eSpeak NG";
