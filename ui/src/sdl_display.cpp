@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -39,6 +40,38 @@ SDL_Rect sdl(const Rect& r) {
     return {r.x, r.y, r.width, r.height};
 }
 
+// SDL's handles, each freed by its own function when its owner goes.
+template <auto Free>
+struct Freed {
+    template <typename T>
+    void operator()(T* p) const {
+        Free(p);
+    }
+};
+using Window = std::unique_ptr<SDL_Window, Freed<SDL_DestroyWindow>>;
+using Renderer = std::unique_ptr<SDL_Renderer, Freed<SDL_DestroyRenderer>>;
+using Texture = std::unique_ptr<SDL_Texture, Freed<SDL_DestroyTexture>>;
+using Surface = std::unique_ptr<SDL_Surface, Freed<SDL_FreeSurface>>;
+using Font = std::unique_ptr<TTF_Font, Freed<TTF_CloseFont>>;
+
+// SDL's video and SDL_ttf, started for a display's life and stopped after everything made with
+// them is gone, so that SDL is left as it was found (a retry after a failure starts clean).
+struct Libraries {
+    bool video = false;
+    bool ttf = false;
+    Libraries() = default;
+    Libraries(const Libraries&) = delete;
+    Libraries& operator=(const Libraries&) = delete;
+    ~Libraries() {
+        if (ttf) {
+            TTF_Quit();
+        }
+        if (video) {
+            SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
+        }
+    }
+};
+
 void fill(SDL_Renderer* renderer, const Rect& r, SDL_Color c) {
     SDL_SetRenderDrawColor(renderer, c.r, c.g, c.b, c.a);
     const SDL_Rect rect = sdl(r);
@@ -48,13 +81,17 @@ void fill(SDL_Renderer* renderer, const Rect& r, SDL_Color c) {
 }  // namespace
 
 struct Display::Impl {
-    SDL_Window* window = nullptr;
-    SDL_Renderer* renderer = nullptr;
-    SDL_Texture* target = nullptr;  // every frame is drawn here, then copied to the window
+    // Declared in the order they are made: freed in the reverse one.
+    Libraries libraries;
+    Window windowHandle;
+    Renderer rendererHandle;
+    SDL_Window* window = nullptr;      // windowHandle's
+    SDL_Renderer* renderer = nullptr;  // rendererHandle's
+    Texture target;                    // every frame is drawn here, then copied to the window
     // The face and its layers, each uploaded only when its version changes; the mouth is a
     // streaming texture of the mouth crop's size, the face and the eyes static ones.
     struct Picture {
-        SDL_Texture* texture = nullptr;
+        Texture texture;
         int width = 0;
         int height = 0;
         std::optional<unsigned long> version;
@@ -66,46 +103,44 @@ struct Display::Impl {
     int width = 0;
     int height = 0;
     std::filesystem::path fontFile;
-    mutable std::map<int, TTF_Font*> fonts;
+    mutable std::map<int, Font> fonts;
 
     // `picture` holding `image` (version `version`), made or refreshed as needed.
     SDL_Texture* upload(Picture& picture, const synth::RgbaImage& image, unsigned long version,
                         bool streaming, bool blended) {
         if (picture.texture == nullptr || picture.width != image.width ||
             picture.height != image.height) {
-            if (picture.texture != nullptr) {
-                SDL_DestroyTexture(picture.texture);
-            }
-            picture.texture = SDL_CreateTexture(
+            picture.texture.reset(SDL_CreateTexture(
                 renderer, SDL_PIXELFORMAT_ABGR8888,
                 streaming ? SDL_TEXTUREACCESS_STREAMING : SDL_TEXTUREACCESS_STATIC, image.width,
-                image.height);
+                image.height));
             if (picture.texture == nullptr) {
                 fail("SDL could not make a texture for the face");
             }
-            SDL_SetTextureBlendMode(picture.texture,
+            SDL_SetTextureBlendMode(picture.texture.get(),
                                     blended ? SDL_BLENDMODE_BLEND : SDL_BLENDMODE_NONE);
             picture.width = image.width;
             picture.height = image.height;
             picture.version.reset();
         }
+        SDL_Texture* texture = picture.texture.get();
         if (picture.version == version) {
-            return picture.texture;
+            return texture;
         }
         const size_t row = static_cast<size_t>(image.width) * 4;
         void* pixels = nullptr;
         int pitch = 0;
-        if (streaming && SDL_LockTexture(picture.texture, nullptr, &pixels, &pitch) == 0) {
+        if (streaming && SDL_LockTexture(texture, nullptr, &pixels, &pitch) == 0) {
             for (int y = 0; y < image.height; ++y) {
                 std::memcpy(static_cast<uint8_t*>(pixels) + static_cast<size_t>(y) * pitch,
                             image.at(0, y), row);
             }
-            SDL_UnlockTexture(picture.texture);
+            SDL_UnlockTexture(texture);
         } else {
-            SDL_UpdateTexture(picture.texture, nullptr, image.pixels.data(), image.width * 4);
+            SDL_UpdateTexture(texture, nullptr, image.pixels.data(), image.width * 4);
         }
         picture.version = version;
-        return picture.texture;
+        return texture;
     }
 
     // Draws the part of `texture` (w × h, at face pixels x, y) that lies in the shown part of
@@ -137,14 +172,14 @@ struct Display::Impl {
     }
 
     TTF_Font* font(int px) const {
-        auto& f = fonts[px];
+        Font& f = fonts[px];
         if (f == nullptr) {
-            f = TTF_OpenFont(fontFile.c_str(), px);
+            f.reset(TTF_OpenFont(fontFile.c_str(), px));
             if (f == nullptr) {
                 fail("cannot open the font " + fontFile.string());
             }
         }
-        return f;
+        return f.get();
     }
 
     // `text` at (x, y) in `colour`; returns its width.
@@ -152,38 +187,53 @@ struct Display::Impl {
         if (text.empty()) {
             return 0;
         }
-        SDL_Surface* surface = TTF_RenderUTF8_Blended(font(px), text.c_str(), colour);
+        const Surface surface(TTF_RenderUTF8_Blended(font(px), text.c_str(), colour));
         if (surface == nullptr) {
             return 0;
         }
-        SDL_Texture* texture = SDL_CreateTextureFromSurface(renderer, surface);
+        const Texture texture(SDL_CreateTextureFromSurface(renderer, surface.get()));
         const SDL_Rect to{x, y, surface->w, surface->h};
-        SDL_RenderCopy(renderer, texture, nullptr, &to);
-        const int w = surface->w;
-        SDL_DestroyTexture(texture);
-        SDL_FreeSurface(surface);
-        return w;
+        SDL_RenderCopy(renderer, texture.get(), nullptr, &to);
+        return surface->w;
     }
 
-    // `text` in lines no wider than `most` pixels, broken at spaces.
-    std::vector<std::string> wrap(const std::string& text, int px, int most) const {
-        std::vector<std::string> lines;
-        std::string line;
-        size_t i = 0;
-        while (i <= text.size()) {
+    // A word of a text laid out in lines no wider than `most` pixels, broken at spaces.
+    struct Word {
+        size_t offset;  // bytes into the text
+        std::string text;
+        int x, line, width;
+    };
+
+    // The one text wrapper: captions draw its words where it puts them, button labels join
+    // them into their lines.
+    std::vector<Word> layOutWords(const std::string& text, int px, int most) const {
+        const int space = measure(" ", px);
+        std::vector<Word> words;
+        int x = 0;
+        int line = 0;
+        for (size_t i = 0; i < text.size();) {
             const size_t end = std::min(text.find(' ', i), text.size());
             const std::string word = text.substr(i, end - i);
-            const std::string longer = line.empty() ? word : line + " " + word;
-            if (!line.empty() && measure(longer, px) > most) {
-                lines.push_back(line);
-                line = word;
-            } else {
-                line = longer;
+            const int w = measure(word, px);
+            if (x > 0 && x + w > most) {
+                x = 0;
+                ++line;
             }
+            words.push_back({i, word, x, line, w});
+            x += w + space;
             i = end + 1;
         }
-        if (!line.empty()) {
-            lines.push_back(line);
+        return words;
+    }
+
+    std::vector<std::string> wrap(const std::string& text, int px, int most) const {
+        std::vector<std::string> lines;
+        for (const Word& w : layOutWords(text, px, most)) {
+            if (static_cast<size_t>(w.line) >= lines.size()) {
+                lines.push_back(w.text);
+            } else {
+                lines.back() += " " + w.text;
+            }
         }
         return lines;
     }
@@ -202,28 +252,7 @@ struct Display::Impl {
         const int px = f.captionFontPx;
         const int lineHeight = TTF_FontLineSkip(font(px));
         const int pad = px / 2;
-        const int space = measure(" ", px);
-        struct Word {
-            size_t offset;
-            std::string text;
-            int x, line, w;
-        };
-        std::vector<Word> words;
-        int x = 0;
-        int line = 0;
-        const int available = f.captionRect.width - 2 * pad;
-        for (size_t i = 0; i < f.caption.size();) {
-            const size_t end = std::min(f.caption.find(' ', i), f.caption.size());
-            const std::string word = f.caption.substr(i, end - i);
-            const int w = measure(word, px);
-            if (x > 0 && x + w > available) {
-                x = 0;
-                ++line;
-            }
-            words.push_back({i, word, x, line, w});
-            x += w + space;
-            i = end + 1;
-        }
+        const std::vector<Word> words = layOutWords(f.caption, px, f.captionRect.width - 2 * pad);
         // lines start pad / 2 below the band's top
         const int visibleLines = std::max(1, (f.captionRect.height - pad / 2) / lineHeight);
         int focusLine = 0;
@@ -243,20 +272,16 @@ struct Display::Impl {
                              w.offset < f.highlightOffset + f.highlightLength &&
                              f.highlightOffset < w.offset + w.text.size();
             if (lit) {
-                fill(renderer, {wx - 4, wy, w.w + 8, lineHeight}, kHighlight);
+                fill(renderer, {wx - 4, wy, w.width + 8, lineHeight}, kHighlight);
             }
             drawText(w.text, px, wx, wy, lit ? kHighlightText : kCaptionText);
         }
     }
 };
 
+// A failure half-way frees what was made, and SDL is left as it was found (Impl's members).
 Display::Display(const Options& options) : impl_(std::make_unique<Impl>()) {
-    try {
-        open(options);
-    } catch (...) {
-        close();  // SDL and SDL_ttf are left as they were found, so a retry starts clean
-        throw;
-    }
+    open(options);
 }
 
 void Display::open(const Options& options) {
@@ -268,34 +293,38 @@ void Display::open(const Options& options) {
             "). Where there is no screen, run the kiosk offscreen (SDL_VIDEODRIVER=offscreen "
             "rosto kiosk ...) or under a virtual X server (xvfb-run -a rosto kiosk ...)");
     }
+    impl_->libraries.video = true;
     if (TTF_Init() != 0) {
         fail("SDL_ttf could not start");
     }
+    impl_->libraries.ttf = true;
     impl_->fontFile = options.font;
     const bool fullScreen = options.width <= 0 || options.height <= 0;
-    impl_->window =
+    impl_->windowHandle.reset(
         SDL_CreateWindow(options.title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
                          fullScreen ? 1024 : options.width, fullScreen ? 768 : options.height,
-                         fullScreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
+                         fullScreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0));
+    impl_->window = impl_->windowHandle.get();
     if (impl_->window == nullptr) {
         throw std::runtime_error(
             std::string("no display: SDL could not open a window (") + SDL_GetError() +
             "). Where there is no screen, run the kiosk offscreen (SDL_VIDEODRIVER=offscreen) or "
             "under xvfb-run");
     }
-    impl_->renderer = SDL_CreateRenderer(
+    impl_->rendererHandle.reset(SDL_CreateRenderer(
         impl_->window, -1,
-        SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC | SDL_RENDERER_TARGETTEXTURE);
-    if (impl_->renderer == nullptr) {
-        impl_->renderer = SDL_CreateRenderer(impl_->window, -1,
-                                             SDL_RENDERER_SOFTWARE | SDL_RENDERER_TARGETTEXTURE);
+        SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC | SDL_RENDERER_TARGETTEXTURE));
+    if (impl_->rendererHandle == nullptr) {
+        impl_->rendererHandle.reset(SDL_CreateRenderer(
+            impl_->window, -1, SDL_RENDERER_SOFTWARE | SDL_RENDERER_TARGETTEXTURE));
     }
+    impl_->renderer = impl_->rendererHandle.get();
     if (impl_->renderer == nullptr) {
         fail("SDL could not create a renderer");
     }
     SDL_GetRendererOutputSize(impl_->renderer, &impl_->width, &impl_->height);
-    impl_->target = SDL_CreateTexture(impl_->renderer, SDL_PIXELFORMAT_ABGR8888,
-                                      SDL_TEXTUREACCESS_TARGET, impl_->width, impl_->height);
+    impl_->target.reset(SDL_CreateTexture(impl_->renderer, SDL_PIXELFORMAT_ABGR8888,
+                                          SDL_TEXTUREACCESS_TARGET, impl_->width, impl_->height));
     if (impl_->target == nullptr) {
         fail("SDL could not create the screen's texture");
     }
@@ -307,36 +336,7 @@ void Display::open(const Options& options) {
     }
 }
 
-Display::~Display() {
-    close();
-}
-
-void Display::close() {
-    for (auto& [_, f] : impl_->fonts) {
-        TTF_CloseFont(f);
-    }
-    for (Impl::Picture* p : {&impl_->face, &impl_->mouth, &impl_->eyes}) {
-        if (p->texture != nullptr) {
-            SDL_DestroyTexture(p->texture);
-        }
-        *p = Impl::Picture{};
-    }
-    if (impl_->target != nullptr) {
-        SDL_DestroyTexture(impl_->target);
-    }
-    if (impl_->renderer != nullptr) {
-        SDL_DestroyRenderer(impl_->renderer);
-    }
-    if (impl_->window != nullptr) {
-        SDL_DestroyWindow(impl_->window);
-    }
-    impl_->fonts.clear();
-    impl_->target = nullptr;
-    impl_->renderer = nullptr;
-    impl_->window = nullptr;
-    TTF_Quit();
-    SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
-}
+Display::~Display() = default;
 
 Screen Display::screen() const {
     Screen s;
@@ -377,7 +377,7 @@ std::vector<std::string> Display::labelLines(const ButtonView& b, int fontPx) co
 
 void Display::show(const Frame& f) {
     SDL_Renderer* r = impl_->renderer;
-    SDL_SetRenderTarget(r, impl_->target);
+    SDL_SetRenderTarget(r, impl_->target.get());
     fill(r, {0, 0, impl_->width, impl_->height}, kBackdrop);
     if (f.face != nullptr && f.face->width > 0) {
         const SDL_Rect clip = sdl(f.faceRect);  // breathing never draws outside the face's place
@@ -424,24 +424,23 @@ void Display::show(const Frame& f) {
                         f.entryRect.y + (f.entryRect.height - textH) / 2, kEntryText);
     }
     SDL_SetRenderTarget(r, nullptr);
-    SDL_RenderCopy(r, impl_->target, nullptr, nullptr);
+    SDL_RenderCopy(r, impl_->target.get(), nullptr, nullptr);
     SDL_RenderPresent(r);
 }
 
 void Display::saveScreenshot(const std::filesystem::path& file) const {
     SDL_Renderer* r = impl_->renderer;
-    SDL_Surface* surface = SDL_CreateRGBSurfaceWithFormat(0, impl_->width, impl_->height, 32,
-                                                          SDL_PIXELFORMAT_ABGR8888);
+    const Surface surface(SDL_CreateRGBSurfaceWithFormat(0, impl_->width, impl_->height, 32,
+                                                         SDL_PIXELFORMAT_ABGR8888));
     if (surface == nullptr) {
         fail("cannot make the screenshot");
     }
-    SDL_SetRenderTarget(r, impl_->target);
+    SDL_SetRenderTarget(r, impl_->target.get());
     const int read =
         SDL_RenderReadPixels(r, nullptr, SDL_PIXELFORMAT_ABGR8888, surface->pixels, surface->pitch);
     SDL_SetRenderTarget(r, nullptr);
     const std::string partial = file.string() + ".partial.png";
-    const bool saved = read == 0 && IMG_SavePNG(surface, partial.c_str()) == 0;
-    SDL_FreeSurface(surface);
+    const bool saved = read == 0 && IMG_SavePNG(surface.get(), partial.c_str()) == 0;
     std::error_code ec;
     if (!saved) {
         std::filesystem::remove(partial, ec);
@@ -562,7 +561,7 @@ std::vector<InputEvent> Display::poll() {
 void Display::capture(std::vector<uint8_t>& rgba) const {
     SDL_Renderer* r = impl_->renderer;
     rgba.resize(static_cast<size_t>(impl_->width) * impl_->height * 4);
-    SDL_SetRenderTarget(r, impl_->target);
+    SDL_SetRenderTarget(r, impl_->target.get());
     const int read =
         SDL_RenderReadPixels(r, nullptr, SDL_PIXELFORMAT_ABGR8888, rgba.data(), impl_->width * 4);
     SDL_SetRenderTarget(r, nullptr);

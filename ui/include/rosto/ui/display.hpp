@@ -112,7 +112,6 @@ class Display {
 
   private:
     void open(const Options& options);
-    void close();
 
     struct Impl;
     std::unique_ptr<Impl> impl_;
