@@ -87,8 +87,7 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
 // [p0 pair, p1 pair | p2 pair, p3 pair].
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256i loadPairsAvx2(const uint8_t* bytes,
                                                                          const int32_t* offsets) {
-    // Plain 64-bit loads: faster than vpgatherdq on the machine measured (2241 vs 2019 mouth
-    // frames/s).
+    // Plain 64-bit loads: faster than vpgatherdq here.
     const auto pair = [bytes, offsets](int i) {
         long long p;
         long long q;
@@ -229,7 +228,7 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
         _mm256_store_si256(reinterpret_cast<__m256i*>(upper), pairAt);
         _mm256_store_si256(reinterpret_cast<__m256i*>(lower), _mm256_add_epi32(pairAt, down));
         // Read back from memory: left to itself the compiler takes them out of the registers with
-        // vpextrd, two micro-ops each (1-2 % slower on the machine measured).
+        // vpextrd, two micro-ops each, which is slower.
         asm("" : : "r"(upper), "r"(lower) : "memory");
         const __m256i fx = _mm256_srli_epi32(_mm256_and_si256(sx, fraction), 1);
         const __m256i fy = _mm256_srli_epi32(_mm256_and_si256(sy, fraction), 1);

@@ -175,8 +175,7 @@ bool solvePortable(double* a, size_t n, size_t k, size_t stride, double* factors
 }
 
 #if defined(ROSTO_X86_SIMD)
-// The elimination was 8.6 % of a 60-anchor frame on the SSE2 path, the radial block's square
-// roots 1.9 % unvectorised (perf).
+// The elimination and the radial block's square roots, vectorised with AVX2 where it is there.
 [[gnu::target("avx2")]] bool radialBlockAvx2(const double* xs, const double* ys, size_t m,
                                              double* r2, double* a, size_t stride) {
     return radialBlockBody(xs, ys, m, r2, a, stride);

@@ -43,11 +43,8 @@ Pose poseBetween(const ImageBase& base, VisemeId from, VisemeId to, double s) {
     Pose pose;
     pose.from = from;
     pose.to = to;
-    // The dissolve follows the motion. Measured with make-presenter --fidelity: mean PSNR 34.23
-    // dB so; 34.43 with the ease applied once more (sharper), 33.15 switching at half-way. The
-    // sharper curve's 0.2 dB cost smoothness: the largest change between two frames grew by a
-    // fifth (SyncLoop.BargeInSilencesAndTheMouthMorphsToRest), so it is not used. The renderer
-    // sharpens it inside the mouth's opening only (renderMouthRows).
+    // The dissolve follows the motion: a sharper curve would look crisper but jump more from
+    // frame to frame. The renderer sharpens it inside the mouth's opening only (renderMouthRows).
     pose.blend = from == to ? 0 : h;
     const auto& a0 = base.mouths[from].anchors;
     const auto& a1 = base.mouths[to].anchors;
@@ -113,9 +110,8 @@ Renderer::Renderer(const ImageBase& base, Simd simd) : base_(base), simd_(usable
                 last = x + 1;
             }
         }
-        // Whole cells: the vector paths then never fall back to one pixel at a time at the ends
-        // (7 % of a mouth frame's time went there). The extra pixels have α = 0: they change no
-        // frame.
+        // Whole cells: the vector paths then never fall back to one pixel at a time at the ends.
+        // The extra pixels have α = 0: they change no frame.
         spanBegin_[y] = std::min(first, last) / kGridStep * kGridStep;
         spanEnd_[y] = std::min(w, (last + kGridStep - 1) / kGridStep * kGridStep);
     }
@@ -229,7 +225,7 @@ void Renderer::buildMaps(const std::vector<Point2>& frameAnchors, const std::vec
 namespace {
 
 // Nodes [begin, end) of a row of nodes between node rows `top` and `bottom`, at fy / 8 of the
-// way: written once, instantiated per instruction set (it was 2.6 % of a mouth frame unvectorised).
+// way: written once, instantiated per instruction set, so that it vectorises.
 [[gnu::always_inline]] inline void nodesBetweenBody(const int32_t* __restrict top,
                                                     const int32_t* __restrict bottom, int32_t fy,
                                                     int begin, int end, int32_t* __restrict out) {

@@ -13,8 +13,8 @@ namespace rosto::synth::detail {
 constexpr int kWarpCellShift = 3;  // the warp map has a node every 8 pixels
 constexpr int kWarpCell = 1 << kWarpCellShift;
 
-// std::lround for |x| < 2^31, inline: GCC calls the library for it, four times per grid node
-// (1.5 % of a mouth frame). x − trunc(x) is exact there, so halves go as lround sends them.
+// std::lround for |x| < 2^31, inline: GCC calls the library for it, four times per grid node.
+// x − trunc(x) is exact there, so halves go as lround sends them.
 inline int32_t roundHalfAwayFromZero(double x) {
     const auto whole = static_cast<int32_t>(x);
     const double rest = x - whole;
