@@ -80,7 +80,7 @@ void playToTheEnd(PortAudioPlayer& player, const synth::Utterance& u,
     player.play(u);
     ASSERT_FALSE(player.usingWallClock()) << (warnings.empty() ? "" : warnings[0]);
     EXPECT_TRUE(waitFor([&] { return player.finished(); }));
-    EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+    EXPECT_NEAR(player.heard().count(), u.audioMs(), 1e-6);
 }
 
 TEST(AudioClock, HeardSampleFromDacTime) {
@@ -328,7 +328,7 @@ TEST(PortAudioPlayer, StopEndsWhatTheDevicePlaysWithAFade) {
         player.play(u);
         player.stop();
         EXPECT_TRUE(waitFor([&] { return player.finished(); }));
-        EXPECT_LT(player.stoppedAtMs(), 20000);
+        EXPECT_LT(player.stoppedAt().count(), 20000);
     }
     const std::vector<int16_t> samples = readRaw(played);
     const auto last =
@@ -381,12 +381,12 @@ TEST(PortAudioPlayer, NoDeviceFallsBackToTheWallClockWithAWarning) {
     EXPECT_TRUE(player.usingWallClock());
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_THAT(warnings[0], HasSubstr("going on against the wall clock"));
-    EXPECT_DOUBLE_EQ(player.heardMs(), 0);
+    EXPECT_DOUBLE_EQ(player.heard().count(), 0);
     fakeNow += 0.1;
-    EXPECT_NEAR(player.heardMs(), 100, 1e-6);
+    EXPECT_NEAR(player.heard().count(), 100, 1e-6);
     EXPECT_FALSE(player.finished());
     fakeNow += 0.25;
-    EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+    EXPECT_NEAR(player.heard().count(), u.audioMs(), 1e-6);
     EXPECT_TRUE(player.finished());
 }
 
@@ -439,16 +439,16 @@ TEST(PortAudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {
     player.play(u);
     ASSERT_FALSE(player.usingWallClock()) << "the device should open";
     ASSERT_TRUE(waitFor([&] {
-        player.heardMs();  // the player notices the loss when it is asked the time
+        player.heard().count();  // the player notices the loss when it is asked the time
         return player.usingWallClock();
     }));
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_THAT(warnings[0], HasSubstr("stopped mid-utterance"));
     // the utterance goes on from where it was, against the wall clock, to its end
-    const double from = player.heardMs();
+    const double from = player.heard().count();
     EXPECT_LT(from, u.audioMs());
     fakeNow += 0.5;
-    EXPECT_NEAR(player.heardMs(), std::min(u.audioMs(), from + 500), 1e-6);
+    EXPECT_NEAR(player.heard().count(), std::min(u.audioMs(), from + 500), 1e-6);
     fakeNow += 2.0;
     EXPECT_TRUE(player.finished());
 }
@@ -482,11 +482,11 @@ TEST(PacedDevice, AStopIsFinishedAfterTheFade) {
     player.prepare(22050);
     const synth::Utterance u = tone(5.0);
     player.play(u);
-    ASSERT_TRUE(waitFor([&] { return player.heardMs() > 300; }));
+    ASSERT_TRUE(waitFor([&] { return player.heard().count() > 300; }));
     player.stop();
     EXPECT_TRUE(waitFor([&] { return player.finished(); }));
-    EXPECT_LT(player.heardMs(), 4000);
-    EXPECT_NEAR(player.heardMs(), player.stoppedAtMs() + playback::kStopFadeMs, 0.5);
+    EXPECT_LT(player.heard().count(), 4000);
+    EXPECT_NEAR(player.heard().count(), player.stoppedAt().count() + playback::kStopFadeMs, 0.5);
     EXPECT_TRUE(warnings.empty()) << warnings[0];
 }
 
@@ -500,20 +500,20 @@ TEST(PacedDevice, ASuspendedDeviceFallsBackToTheWallClock) {
     player.prepare(22050);
     const synth::Utterance u = tone(8.0);
     player.play(u);
-    ASSERT_TRUE(waitFor([&] { return player.heardMs() > 300; }));
+    ASSERT_TRUE(waitFor([&] { return player.heard().count() > 300; }));
     if (!sink.suspend(true)) {
         GTEST_SKIP() << "pactl could not suspend the sink (Debian: pulseaudio-utils)";
     }
-    const double heardBefore = player.heardMs();
+    const double heardBefore = player.heard().count();
     EXPECT_TRUE(waitFor([&] {
-        player.heardMs();  // the player notices the stall when it is asked the time
+        player.heard().count();  // the player notices the stall when it is asked the time
         return player.usingWallClock();
     }));
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_THAT(warnings[0], HasSubstr("stalled mid-utterance"));
-    EXPECT_LT(player.heardMs(), heardBefore + 1000) << "the utterance goes on from the stall";
+    EXPECT_LT(player.heard().count(), heardBefore + 1000) << "the utterance goes on from the stall";
     EXPECT_TRUE(waitFor([&] { return player.finished(); }));
-    EXPECT_NEAR(player.heardMs(), u.audioMs(), 1e-6);
+    EXPECT_NEAR(player.heard().count(), u.audioMs(), 1e-6);
     sink.suspend(false);
     // the device is used again for the next utterance
     const synth::Utterance next = tone(0.3);

@@ -257,7 +257,7 @@ TEST(Kiosk, ABargeInClosesTheMouthAsSayPlayDoes) {
     h.touch(h.kiosk->layout().face);
     h.step();  // the barge-in's own frame
     ASSERT_EQ(h.stops, 1);
-    const double bargeInMs = h.audio->stoppedAtMs();  // the utterance time the touch stopped
+    const double bargeInMs = h.audio->stoppedAt().count();  // the utterance time the touch stopped
     std::vector<synth::RgbaImage> kioskFrames;
     while (kioskFrames.size() < 60) {
         h.step();

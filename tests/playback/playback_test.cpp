@@ -32,19 +32,19 @@ TEST(WallClockAudio, RunsOnItsClockStopsWithAFadeAndResumesWhereTold) {
     WallClockAudio audio([&] { return now; });
     const synth::Utterance u = tone(1.0);
     audio.play(u);
-    EXPECT_DOUBLE_EQ(audio.heardMs(), 0);
+    EXPECT_DOUBLE_EQ(audio.heard().count(), 0);
     now += 0.25;
-    EXPECT_NEAR(audio.heardMs(), 250, 1e-9);
+    EXPECT_NEAR(audio.heard().count(), 250, 1e-9);
     EXPECT_FALSE(audio.finished());
     audio.stop();
-    EXPECT_NEAR(audio.stoppedAtMs(), 250, 1e-9);
+    EXPECT_NEAR(audio.stoppedAt().count(), 250, 1e-9);
     now += 1.0;
-    EXPECT_NEAR(audio.heardMs(), 250 + kStopFadeMs, 1e-9);
+    EXPECT_NEAR(audio.heard().count(), 250 + kStopFadeMs, 1e-9);
     EXPECT_TRUE(audio.finished());
     audio.continueFrom(1000, 900);
-    EXPECT_NEAR(audio.heardMs(), 900, 1e-9);
+    EXPECT_NEAR(audio.heard().count(), 900, 1e-9);
     now += 0.5;
-    EXPECT_NEAR(audio.heardMs(), 1000, 1e-9);
+    EXPECT_NEAR(audio.heard().count(), 1000, 1e-9);
     EXPECT_TRUE(audio.finished());
 }
 
@@ -99,7 +99,7 @@ TEST_F(SyncLoop, BargeInSilencesAndTheMouthMorphsToRest) {
         u, track, base, tables.restViseme(), player, options, &sink,
         {[&] { return fakeNow; }, [&](double until) { fakeNow = std::max(fakeNow, until); }});
     // audio stopped at the barge-in, and the whole show ended long before the 2 s utterance
-    EXPECT_NEAR(player.stoppedAtMs(), 600, 20);
+    EXPECT_NEAR(player.stoppedAt().count(), 600, 20);
     EXPECT_LT(at.back(),
               600 + 60 + 120 + 40);  // finish the movement, morph to rest, a frame or two
     // no snap: consecutive frames stay close, and the last one is the rest pose

@@ -273,7 +273,7 @@ double PortAudioPlayer::endMs() const {
 
 double PortAudioPlayer::heardMs() {
     if (wallClock_) {
-        return wall_.heardMs();
+        return wall_.heard().count();
     }
     const double end = endMs();
     if (stream_ == nullptr || generation_ == 0) {
@@ -282,7 +282,7 @@ double PortAudioPlayer::heardMs() {
     const BufferTiming timing = state_.latestTiming();
     if (Pa_IsStreamActive(stream_) != 1) {
         fallBackToWallClock("audio: the output device stopped mid-utterance", lastHeardMs_);
-        return wall_.heardMs();
+        return wall_.heard().count();
     }
     const std::optional<double> sample =
         heardSampleOf(timing, generation_, count_, Pa_GetStreamTime(stream_), sampleRate_);
@@ -295,7 +295,7 @@ double PortAudioPlayer::heardMs() {
     // utterance goes on against the wall clock from what was heard.
     if (ms < end && stall_.stalled(ms, clock_())) {
         fallBackToWallClock("audio: the output device stalled mid-utterance", ms);
-        return wall_.heardMs();
+        return wall_.heard().count();
     }
     return ms;
 }
@@ -332,7 +332,7 @@ void PortAudioPlayer::stop() {
 
 double PortAudioPlayer::stoppedAtMs() const {
     if (wallClock_) {
-        return wall_.stoppedAtMs();
+        return wall_.stoppedAt().count();
     }
     const size_t at = state_.stoppedAtSample.load(std::memory_order_acquire);
     if (at != kNotStopped && sampleRate_ > 0 &&

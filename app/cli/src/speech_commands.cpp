@@ -138,7 +138,7 @@ void playSay(const SayOptions& o, const Io& io, const synth::Utterance& u,
     report << avOffsetLine(stats, u, playback, player.usingWallClock());
     if (o.bargeInAt) {
         report << "barge-in at " << core::text::formatMs(*o.bargeInAt) << " ms: audio stopped at "
-               << core::text::formatMs(player.stoppedAtMs()) << " ms\n";
+               << core::text::formatMs(player.stoppedAt().count()) << " ms\n";
     }
 }
 

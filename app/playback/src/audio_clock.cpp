@@ -22,7 +22,7 @@ double WallClockAudio::endMs() const {
     return stopped_ ? std::min(durationMs_, stopMs_ + kStopFadeMs) : durationMs_;
 }
 
-double WallClockAudio::heardMs() {
+double WallClockAudio::heardMs() const {
     return std::min(endMs(), fromMs_ + (clock_() - startedAt_) * 1000);
 }
 

@@ -57,9 +57,9 @@ void SpeechInSync::interrupt() {
 core::Millis SpeechInSync::mediaTime() {
     if (finishedAt_ < 0 && audio_.finished()) {
         finishedAt_ = clock_();
-        heardAtFinish_ = core::Millis(audio_.heardMs());
+        heardAtFinish_ = audio_.heard();
     }
-    return finishedAt_ < 0 ? core::Millis(audio_.heardMs())
+    return finishedAt_ < 0 ? audio_.heard()
                            : heardAtFinish_ + core::Seconds(clock_() - finishedAt_);
 }
 
@@ -84,7 +84,7 @@ std::optional<core::Millis> SpeechInSync::shown() {
     if (!drawnFor_ || !drawnWhileRunning_ || finishedAt_ >= 0 || audio_.finished()) {
         return std::nullopt;
     }
-    const core::Millis lag = *drawnFor_ - core::Millis(audio_.heardMs());
+    const core::Millis lag = *drawnFor_ - audio_.heard();
     stats_.add(lag.count());
     lead_ = std::clamp(lead_ - 0.1 * lag, core::Millis(0), kMaxLead);
     return lag;

@@ -121,9 +121,9 @@ class PortAudioPlayer : public playback::AudioClock {
     // Copies the utterance's samples: it need not outlive the call.
     void play(const synth::Utterance& utterance) override;
     void stop() override;
-    double heardMs() override;
+    core::Millis heard() override { return core::Millis(heardMs()); }
     bool finished() override;
-    double stoppedAtMs() const override;
+    core::Millis stoppedAt() const override { return core::Millis(stoppedAtMs()); }
     bool usingWallClock() const override { return wallClock_; }
     double outputLatencyMs() const { return latencyMs_; }
     // 0..1, from the next buffer on.
@@ -133,6 +133,8 @@ class PortAudioPlayer : public playback::AudioClock {
     bool openStream(int sampleRate);
     void fallBackToWallClock(const std::string& why, double fromMs);
     void closeStream();
+    double heardMs();
+    double stoppedAtMs() const;
     double endMs() const;
 
     core::WarningSink warn_;

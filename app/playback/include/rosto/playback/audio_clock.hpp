@@ -19,12 +19,12 @@ class AudioClock {
     virtual void play(const synth::Utterance& utterance) = 0;
     // Barge-in: silence within kStopFadeMs of audio plus the output latency.
     virtual void stop() = 0;
-    // Milliseconds into the utterance being heard now; never runs backwards.
-    virtual double heardMs() = 0;
+    // How far into the utterance the sound being heard now is; never runs backwards.
+    virtual core::Millis heard() = 0;
     // Everything (or, after stop(), the fade) has been heard.
     virtual bool finished() = 0;
-    // Where the stop took effect, in ms into the utterance (after stop()).
-    virtual double stoppedAtMs() const = 0;
+    // Where the stop took effect, into the utterance (after stop()).
+    virtual core::Millis stoppedAt() const = 0;
     // True when no sound is heard and the time is the wall clock's.
     virtual bool usingWallClock() const = 0;
     // The loudness of what is played from now on, 0..1 (an output without sound ignores it).
@@ -39,15 +39,16 @@ class WallClockAudio : public AudioClock {
 
     void play(const synth::Utterance& utterance) override;
     void stop() override;
-    double heardMs() override;
+    core::Millis heard() override { return core::Millis(heardMs()); }
     bool finished() override;
-    double stoppedAtMs() const override { return stopMs_; }
+    core::Millis stoppedAt() const override { return core::Millis(stopMs_); }
     bool usingWallClock() const override { return true; }
 
     // Goes on with an utterance of `durationMs` from `fromMs`, as of now.
     void continueFrom(double durationMs, double fromMs);
 
   private:
+    double heardMs() const;
     double endMs() const;
 
     core::Clock clock_;
