@@ -11,7 +11,8 @@ seconds=${1:-20}
 shift || true
 names=("$@")
 if ((${#names[@]} == 0)); then
-    names=(phones textgrid wav png tables normalizer script manifest settings postures kiosk_config)
+    names=(phones textgrid wav png tables normalizer script manifest settings postures kiosk_config
+        wording)
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DROSTO_FUZZ=ON -DROSTO_SANITIZE=address,undefined -DROSTO_BUILD_TESTS=OFF >/dev/null
