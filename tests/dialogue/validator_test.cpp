@@ -211,6 +211,16 @@ TEST(ScriptCheck, AnAliasBombIsRefusedBeforeItIsExpanded) {
     EXPECT_THAT(f.messages(), HasSubstr("YAML aliases (*name) are not accepted"));
 }
 
+// Found by the script fuzzer: a stream yaml-cpp's parser went round in for ever when asked for
+// its next document (the alias check read them all). One document is read, as YAML::Load does.
+TEST(ScriptCheck, AMalformedStreamIsRefusedNotReadForEver) {
+    const LoadResult r =
+        loadScript(std::string(ROSTO_TEST_DATA_DIR) + "/scripts/malformed-stream.yaml");
+    EXPECT_FALSE(r.ok());
+    ASSERT_FALSE(r.diagnostics.empty());
+    EXPECT_THAT(r.diagnostics[0].format(), HasSubstr("malformed-stream.yaml:2:7: error:"));
+}
+
 TEST(ScriptCheck, TooManyNodesAreRefused) {
     std::string yaml = "start: n0\nnodes:\n";
     for (int i = 0; i < 10000; ++i) {

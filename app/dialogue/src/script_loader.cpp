@@ -137,9 +137,10 @@ std::optional<YAML::Mark> firstAlias(const std::string& text) {
     std::istringstream in(text);
     Finder finder;
     try {
+        // One document, as YAML::Load reads: asked for more, yaml-cpp 0.7 can go round for ever
+        // on a malformed stream (the script fuzzer found a 587-byte one).
         YAML::Parser parser(in);
-        while (!finder.alias && parser.HandleNextDocument(finder)) {
-        }
+        parser.HandleNextDocument(finder);
     } catch (const YAML::Exception&) {
         // the syntax error is reported when the document is built
     }
