@@ -5,15 +5,6 @@
 
 namespace rosto::tts_bridge::words {
 
-bool isWordByte(char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return (u >= '0' && u <= '9') || (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || u >= 0x80;
-}
-
-bool isDigit(char c) {
-    return c >= '0' && c <= '9';
-}
-
 std::string nextWord(std::string_view text, size_t pos) {
     while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t')) {
         ++pos;
@@ -45,19 +36,8 @@ size_t digitCount(const std::string& s) {
     return static_cast<size_t>(std::count_if(s.begin(), s.end(), isDigit));
 }
 
-bool exactMillions(long long n) {
-    return n >= 1000000 && n % 1000000 == 0;
-}
-
 std::string join(const std::string& a, const std::string& separator, const std::string& b) {
     return a.empty() ? b : b.empty() ? a : a + separator + b;
-}
-
-void appendWord(std::string& s, const std::string& word) {
-    if (!word.empty() && !s.empty()) {
-        s += ' ';
-    }
-    s += word;
 }
 
 std::string spellDigits(const Normalizer::Words& w, std::string_view digits) {

@@ -33,8 +33,14 @@ struct Normalizer::Words {
 
 namespace words {
 
-bool isWordByte(char c);
-bool isDigit(char c);
+// Inline: the normaliser asks them of every byte it reads.
+inline bool isWordByte(char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return (u >= '0' && u <= '9') || (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || u >= 0x80;
+}
+inline bool isDigit(char c) {
+    return c >= '0' && c <= '9';
+}
 // The word after `pos` (skipping blanks), lower-cased, for gender agreement.
 std::string nextWord(std::string_view text, size_t pos);
 bool endsWith(const std::string& s, std::string_view suffix);
@@ -42,11 +48,18 @@ bool endsWith(const std::string& s, std::string_view suffix);
 // number; beyond that the value saturates instead of overflowing.
 long long parseGrouped(const std::string& s);
 size_t digitCount(const std::string& s);
-bool exactMillions(long long n);
+inline bool exactMillions(long long n) {
+    return n >= 1000000 && n % 1000000 == 0;
+}
 std::string join(const std::string& a, const std::string& separator, const std::string& b);
 // join(s, " ", word) in place: words appended one by one cost linear time, not quadratic (a
 // 20 000-digit code read digit by digit).
-void appendWord(std::string& s, const std::string& word);
+inline void appendWord(std::string& s, const std::string& word) {
+    if (!word.empty() && !s.empty()) {
+        s += ' ';
+    }
+    s += word;
+}
 // Digits one by one ("sete sete"); anything else in `digits` is skipped.
 std::string spellDigits(const Normalizer::Words& w, std::string_view digits);
 
