@@ -39,6 +39,7 @@ void SpeechInSync::start(const synth::Utterance& utterance, synth::VisemeTrack t
     interrupted_ = false;
     finishedAt_ = -1;
     heardAtFinish_ = previous_ = core::Millis(0);
+    audioEnd_ = core::Millis(utterance.audioMs());
     drawnFor_.reset();
     stats_ = {};
     audio_.play(utterance);
@@ -54,13 +55,20 @@ void SpeechInSync::interrupt() {
     interrupted_ = true;
 }
 
+// The device is asked as little as it can be: on PulseAudio each question is a round trip to
+// the sound server, and the audio thread waits for it.
 core::Millis SpeechInSync::mediaTime() {
-    if (finishedAt_ < 0 && audio_.finished()) {
+    if (finishedAt_ >= 0) {
+        return heardAtFinish_ + core::Seconds(clock_() - finishedAt_);
+    }
+    const core::Millis heard = audio_.heard();
+    // before the end, and not stopped, the sound cannot have finished
+    if ((heard >= audioEnd_ || interrupted_) && audio_.finished()) {
         finishedAt_ = clock_();
         heardAtFinish_ = audio_.heard();
+        return heardAtFinish_;
     }
-    return finishedAt_ < 0 ? audio_.heard()
-                           : heardAtFinish_ + core::Seconds(clock_() - finishedAt_);
+    return heard;
 }
 
 std::optional<core::Millis> SpeechInSync::draw(core::Millis lead, synth::RgbaImage& mouth) {
@@ -81,10 +89,14 @@ std::optional<core::Millis> SpeechInSync::draw(core::Millis lead, synth::RgbaIma
 
 std::optional<core::Millis> SpeechInSync::shown() {
     // lag means something only while sound plays
-    if (!drawnFor_ || !drawnWhileRunning_ || finishedAt_ >= 0 || audio_.finished()) {
+    if (!drawnFor_ || !drawnWhileRunning_ || finishedAt_ >= 0 || interrupted_) {
         return std::nullopt;
     }
-    const core::Millis lag = *drawnFor_ - audio_.heard();
+    const core::Millis heard = audio_.heard();
+    if (heard >= audioEnd_) {
+        return std::nullopt;
+    }
+    const core::Millis lag = *drawnFor_ - heard;
     stats_.add(lag.count());
     lead_ = std::clamp(lead_ - 0.1 * lag, core::Millis(0), kMaxLead);
     return lag;

@@ -53,8 +53,9 @@ class SpeechInSync {
     // The frame drawn last is on screen now: its A/V lag, while sound is heard.
     std::optional<core::Millis> shown();
 
-    // The sound has been heard to its end (or to the end of a stop's fade).
-    bool heardAll() { return audio_.finished(); }
+    // The sound has been heard to its end (or to the end of a stop's fade), as of the last
+    // draw() or mediaTime().
+    bool heardAll() const { return finishedAt_ >= 0; }
     // The face has reached the end of its track (or of the ramp to rest).
     bool done() { return mediaTime() >= core::Millis(shown_.endMs); }
     // How long drawing a frame and putting it on screen takes, learnt from the lags measured:
@@ -74,6 +75,7 @@ class SpeechInSync {
     bool interrupted_ = false;
     double finishedAt_ = -1;  // clock_() when the sound ended, -1 while it plays
     core::Millis heardAtFinish_{0};
+    core::Millis audioEnd_{0};
     core::Millis previous_{0};
     std::optional<core::Millis> drawnFor_;  // the utterance time of the frame drawn last
     bool drawnWhileRunning_ = false;
