@@ -30,6 +30,7 @@ struct KioskCommandOptions {
     std::string config;
     std::string base;
     std::string windowed;
+    double runForS = 0;
     kiosk::KioskOptions kiosk;
     std::string screenshot;
     std::string screenshots;
@@ -134,6 +135,7 @@ void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::Watchd
 }
 
 void runKioskCommand(KioskCommandOptions& o, const Io& io) {
+    o.kiosk.runFor = core::Seconds(o.runForS);
     const core::WarningSink warn = core::warningsTo(io.err);
     keepCustomersInputInside(warn);
     checkOutputs(o);
@@ -210,7 +212,7 @@ void addKioskCommand(CLI::App& app, const Io& io) {
         ->check(videoSize());
     command->add_flag("--demo", o->kiosk.demo,
                       "play the script by itself, choosing options and typing fictional input");
-    command->add_option("--run-for", o->kiosk.runForS, "stop after this many seconds")
+    command->add_option("--run-for", o->runForS, "stop after this many seconds")
         ->type_name("S")
         ->check(decimalBetween(0, 7 * 24 * 3600, "seconds, more than 0"));
     command->add_option("--screenshot", o->screenshot, "save the last frame as a PNG")

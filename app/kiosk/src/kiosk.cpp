@@ -19,7 +19,7 @@ namespace rosto::kiosk {
 
 namespace {
 
-constexpr double kGoodbyeStaysS = 3;  // the last message stays after it is spoken
+constexpr core::Seconds kGoodbyeStays{3};  // the last message stays after it is spoken
 
 const KioskInputs& checked(const KioskInputs& in) {
     if (in.display == nullptr || in.audio == nullptr || in.script == nullptr ||
@@ -66,9 +66,9 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
              [hour = options.hour] { return hour >= 0 ? hour : dialogue::terminalHour(); }),
       sync(*base, in.tables->restViseme(), player, in.clock),
       worker(in.makeSpeech, in.warn),
-      nextInvitationAt(kFirstInvitationS),
+      nextInvitationAt(kFirstInvitation),
       demoCustomer(*in.script) {
-    start = in.clock();
+    start = core::Seconds(in.clock());
     reply.caption = in.wording->invitation;
     if (o.volumeLevel > 0) {
         startVolume = std::clamp(o.volumeLevel, 1, kVolumeLevels);
@@ -83,18 +83,18 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
     }
     warnAboutMissingGlyphs();
     // the first customer's greeting is ready before anyone touches the screen
-    prefetchAfter(reply, 0);
+    prefetchAfter(reply, core::Seconds(0));
 }
 
 // The dialogue's own time: the customer's time to answer runs once the attendant has finished
 // speaking; a timeout falls due; after the goodbye, the welcome screen again.
-void Kiosk::Impl::advanceDialogue(double t) {
+void Kiosk::Impl::advanceDialogue(core::Seconds t) {
     if (speaking && heardAll && !promptHeardReported) {
-        engine.promptHeard(decidedAt, t);
+        engine.promptHeard(decidedAt.count(), t.count());
         promptHeardReported = true;
     }
     if (quiet()) {
-        if (const auto r = engine.tick(t)) {
+        if (const auto r = engine.tick(t.count())) {
             const std::string from = screenName();
             apply(*r, t);
             log("no answer at node " + from +
@@ -102,7 +102,7 @@ void Kiosk::Impl::advanceDialogue(double t) {
         }
     }
     if (engine.onWelcomeScreen() && reply.screen != dialogue::Reply::Screen::Welcome && quiet() &&
-        t >= replyAt + kGoodbyeStaysS) {
+        t >= replyAt + kGoodbyeStays) {
         dialogue::Reply welcome;
         welcome.caption = in.wording->invitation;
         apply(welcome, t);
@@ -121,41 +121,41 @@ void Kiosk::Impl::present() {
 
 // The frame is on the screen now: how far the sound has moved past what it shows, and how long
 // the first frame of a reply took from the decision.
-void Kiosk::Impl::measureShown(double shown) {
-    if (!poseMs) {
+void Kiosk::Impl::measureShown(core::Seconds shown) {
+    if (!pose) {
         return;
     }
     if (const auto lag = sync.shown(); lag && o.stats) {
         stats.avMs.push_back(std::abs(lag->count()));  // every frame's only when asked
     }
-    if (awaitingFirstFrame && *poseMs > 0) {
-        firstFrameMs = (shown - decidedAt) * 1000;
+    if (awaitingFirstFrame) {  // the utterance's first frame is on the screen
+        firstFrame = shown - decidedAt;
         if (o.stats) {
-            stats.firstFrameMs.push_back(firstFrameMs);
+            stats.firstFrameMs.push_back(firstFrame.count());
         }
         awaitingFirstFrame = false;
     }
     if (recording) {
-        recording->advance(shown, heardAll ? nullptr : speaking.get(), utterances, poseMs,
+        recording->advance(shown.count(), heardAll ? nullptr : speaking.get(), utterances,
+                           pose ? std::optional<double>(pose->count()) : std::nullopt,
                            [this](std::vector<uint8_t>& rgba) { display.capture(rgba); });
     }
 }
 
 // Waits out the rest of the frame (where asked) and counts the frame's time.
 void Kiosk::Impl::paceAndTime() {
-    const double period = kFramePeriod.count();
     if (o.pace) {
-        const double done = now();
-        if (done - previousFrame < period) {
-            std::this_thread::sleep_for(core::Seconds(period - (done - previousFrame)));
+        const core::Seconds done = now();
+        if (done - previousFrame < kFramePeriod) {
+            std::this_thread::sleep_for(kFramePeriod - (done - previousFrame));
         }
     }
-    const double end = now();
-    if (previousFrame > 0 || end > 0) {
+    const core::Seconds end = now();
+    if (previousFrame.count() > 0 || end.count() > 0) {
         if (o.stats) {
-            stats.frameMs.push_back((end - previousFrame) * 1000);
+            stats.frameMs.push_back(core::Millis(end - previousFrame).count());
         }
-        if (end - previousFrame > 1.5 * period) {
+        if (end - previousFrame > 1.5 * kFramePeriod) {
             ++stats.late;
         }
     }
@@ -163,7 +163,7 @@ void Kiosk::Impl::paceAndTime() {
 }
 
 bool Kiosk::Impl::keepsRunning() {
-    if (o.runForS > 0 && previousFrame >= o.runForS) {
+    if (o.runFor.count() > 0 && previousFrame >= o.runFor) {
         running = false;
     }
     if (o.passes > 0 && passes >= o.passes && quiet()) {
@@ -183,7 +183,7 @@ Kiosk::~Kiosk() = default;
 
 bool Kiosk::step() {
     Impl& k = *impl_;
-    const double t = k.now();
+    const core::Seconds t = k.now();
     for (const auto& e : k.display.poll()) {
         k.onEvent(e, t);
     }
@@ -204,6 +204,7 @@ void Kiosk::finish(std::ostream& out) {
     // The fade-out is heard before the stream closes (closing aborts what is queued): a SIGTERM
     // ends the speech without a click. Bounded, as a device that stopped never finishes.
     for (int i = 0; i < 100 && k.speaking && !k.sync.heardAll(); ++i) {
+        k.sync.mediaTime();  // asks the device whether the fade has been heard
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     if (!k.o.screenshot.empty()) {

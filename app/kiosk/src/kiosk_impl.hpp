@@ -22,47 +22,49 @@
 
 namespace rosto::kiosk {
 
+// The kiosk's times are durations since its start, so that seconds and milliseconds cannot be
+// taken for each other; the dialogue engine, whose API is in seconds, gets count().
 inline constexpr core::Seconds kFramePeriod{1.0 / 60};
 // The attract screen's first invitation, after start and after each customer.
-inline constexpr double kFirstInvitationS = 45;
+inline constexpr core::Seconds kFirstInvitation{45};
 
 struct Kiosk::Impl {
     Impl(const KioskInputs& inputs, const KioskOptions& options);
 
-    double now() const { return in.clock() - start; }
+    core::Seconds now() const { return core::Seconds(in.clock()) - start; }
     bool speakingNow() const { return speaking != nullptr && !heardAll; }
     bool quiet() const { return !speakingNow() && !pending; }
 
     // the frame, in its order (kiosk.cpp)
-    void advanceDialogue(double t);
+    void advanceDialogue(core::Seconds t);
     void present();
-    void measureShown(double shown);
+    void measureShown(core::Seconds shown);
     void paceAndTime();
     bool keepsRunning();
 
     // what the customer does (kiosk_input.cpp)
-    void onEvent(const ui::InputEvent& e, double t);
-    void onTouch(int x, int y, double t);
-    void onKey(ui::Key key, double t);
-    void customer(dialogue::Event::Kind kind, const std::string& value, double t);
-    void choose(size_t i, double t);
-    void toggleLipReading(double t);
-    void demo(double t);
+    void onEvent(const ui::InputEvent& e, core::Seconds t);
+    void onTouch(int x, int y, core::Seconds t);
+    void onKey(ui::Key key, core::Seconds t);
+    void customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t);
+    void choose(size_t i, core::Seconds t);
+    void toggleLipReading(core::Seconds t);
+    void demo(core::Seconds t);
 
     // what the attendant says (kiosk_speech.cpp)
-    void apply(const dialogue::Reply& r, double t);
-    void say(const std::string& text, double t, bool personal = false);
+    void apply(const dialogue::Reply& r, core::Seconds t);
+    void say(const std::string& text, core::Seconds t, bool personal = false);
     void stopSpeech();
     void forgetCustomer();
-    void prefetchAfter(const dialogue::Reply& r, double t);
-    void attract(double t);
+    void prefetchAfter(const dialogue::Reply& r, core::Seconds t);
+    void attract(core::Seconds t);
     void startReadySpeech();
     void noteHeardAll();
     void recordUtteranceHeard();
     void setVolume(int level);
 
     // what the screen shows (kiosk_screen.cpp)
-    void updateFace(double t);
+    void updateFace(core::Seconds t);
     void compose();
     void screenshotOfScreen();
     void warnAboutMissingGlyphs();
@@ -87,7 +89,7 @@ struct Kiosk::Impl {
     playback::SpeechInSync sync;
     SpeechWorker worker;
     IdleLife idle;
-    double start = 0;
+    core::Seconds start{0};
 
     dialogue::Reply reply;         // what the screen shows
     dialogue::SecretString typed;  // what the customer is typing, not yet sent
@@ -99,18 +101,18 @@ struct Kiosk::Impl {
     struct Pending {
         std::string text;
         bool slow = false;
-        double decidedAt = 0;
+        core::Seconds decidedAt{0};
         bool personal = false;
     };
     std::optional<Pending> pending;
     std::shared_ptr<const synth::Utterance> speaking;
     bool heardAll = true;
     bool promptHeardReported = true;
-    double decidedAt = 0;
+    core::Seconds decidedAt{0};
     bool awaitingFirstFrame = false;
-    double firstFrameMs = 0;
-    std::string utteranceNode;     // the node whose words are being said
-    std::optional<double> poseMs;  // the utterance time the mouth shows in this frame
+    core::Millis firstFrame{0};        // from the decision to the first frame of its speech
+    std::string utteranceNode;         // the node whose words are being said
+    std::optional<core::Millis> pose;  // the utterance time the mouth shows in this frame
     std::string said;
     bool saidPersonal = false;
     int utterances = 0;
@@ -123,10 +125,10 @@ struct Kiosk::Impl {
     ui::Frame frame;
 
     // the attract screen, the demo, the passes
-    double nextInvitationAt = 0;
+    core::Seconds nextInvitationAt{0};
     std::mt19937 random{7};
     DemoCustomer demoCustomer;
-    double replyAt = 0;
+    core::Seconds replyAt{0};
     bool servingCustomer = false;
     int passes = 0;
 
@@ -136,7 +138,7 @@ struct Kiosk::Impl {
     int screenshots = 0;
 
     FrameStats stats;
-    double previousFrame = 0;
+    core::Seconds previousFrame{0};
     bool running = true;
 };
 

@@ -8,23 +8,23 @@ namespace {
 constexpr size_t kMaxTyped = 32;
 }  // namespace
 
-void Kiosk::Impl::customer(dialogue::Event::Kind kind, const std::string& value, double t) {
-    apply(engine.handle({kind, value}, t), t);
+void Kiosk::Impl::customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t) {
+    apply(engine.handle({kind, value}, t.count()), t);
 }
 
-void Kiosk::Impl::choose(size_t i, double t) {
+void Kiosk::Impl::choose(size_t i, core::Seconds t) {
     const bool mayAct = quiet() || reply.bargeIn;
     if (i < reply.choices.size() && mayAct) {
         customer(dialogue::Event::Kind::Key, reply.choices[i].key, t);
     }
 }
 
-void Kiosk::Impl::toggleLipReading(double t) {
+void Kiosk::Impl::toggleLipReading(core::Seconds t) {
     lipReading = !lipReading;
     prefetchAfter(reply, t);  // the next sentences in the new pace
 }
 
-void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
+void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
     switch (e.kind) {
         case ui::InputEvent::Kind::Quit:
             running = false;
@@ -40,7 +40,7 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, double t) {
 
 // The attendant's own buttons work at any time; an option only when the speech may be
 // interrupted; elsewhere a touch is a customer arriving or a barge-in.
-void Kiosk::Impl::onTouch(int x, int y, double t) {
+void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
     for (size_t i = 0; i < layout.options.size() && i < reply.choices.size(); ++i) {
         if (layout.options[i].rect.contains(x, y)) {
             choose(i, t);
@@ -62,7 +62,7 @@ void Kiosk::Impl::onTouch(int x, int y, double t) {
     }
 }
 
-void Kiosk::Impl::onKey(ui::Key key, double t) {
+void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     const bool mayAct = quiet() || reply.bargeIn;
     const bool typing = reply.input && reply.choices.empty();
     switch (key) {  // the attendant's own keys work at any time
@@ -111,11 +111,11 @@ void Kiosk::Impl::onKey(ui::Key key, double t) {
 }
 
 // The demo customer acts through the same input path as a real one (SDL's event queue).
-void Kiosk::Impl::demo(double t) {
+void Kiosk::Impl::demo(core::Seconds t) {
     if (!o.demo || !quiet()) {
         return;
     }
-    const DemoAction a = demoCustomer.next(reply, engine, t);
+    const DemoAction a = demoCustomer.next(reply, engine, t.count());
     switch (a.kind) {
         case DemoAction::Kind::Wait:
             break;

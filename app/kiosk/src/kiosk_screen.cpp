@@ -10,25 +10,24 @@ namespace rosto::kiosk {
 
 // The mouth on the audio clock while speaking (and while it closes after a stop), at rest
 // otherwise; blinks and breath always.
-void Kiosk::Impl::updateFace(double t) {
-    poseMs.reset();
+void Kiosk::Impl::updateFace(core::Seconds t) {
+    pose.reset();
     if (speaking) {
-        noteHeardAll();
         // the frame shows what will be heard when it reaches the screen, one drawing later
-        if (const auto drawnFor = sync.draw(sync.estimatedLead(), mouth)) {
-            poseMs = drawnFor->count();
+        if ((pose = sync.draw(sync.estimatedLead(), mouth))) {
             ++mouthVersion;
         }
+        noteHeardAll();
     }
     frame.face = &base->face;
     frame.faceVersion = 1;
     // without a pose, the base face's own mouth is the rest pose
     frame.mouth =
-        poseMs ? ui::FaceLayer{&mouth, mouthVersion, base->cropX, base->cropY} : ui::FaceLayer{};
-    const bool blink = idle.eyesClosed(t) && !base->eyesClosed.pixels.empty();
+        pose ? ui::FaceLayer{&mouth, mouthVersion, base->cropX, base->cropY} : ui::FaceLayer{};
+    const bool blink = idle.eyesClosed(t.count()) && !base->eyesClosed.pixels.empty();
     frame.eyes =
         blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
-    frame.faceZoom = IdleLife::breathZoom(t);
+    frame.faceZoom = IdleLife::breathZoom(t.count());
 }
 
 void Kiosk::Impl::compose() {
@@ -45,9 +44,9 @@ void Kiosk::Impl::compose() {
     frame.caption = reply.caption;
     frame.highlightOffset = frame.highlightLength = 0;
     const bool captionSpoken = speaking && reply.caption == speaking->text;
-    if (poseMs && captionSpoken) {
+    if (pose && captionSpoken) {
         for (const auto& w : speaking->words) {
-            if (w.startMs <= *poseMs) {
+            if (core::Millis(w.startMs) <= *pose) {
                 frame.highlightOffset = w.textOffset;
                 frame.highlightLength = w.textLength;
             }
@@ -84,11 +83,11 @@ void Kiosk::Impl::compose() {
 
 // One picture of each screen of the session, taken mid-sentence (the mouth open, a word lit).
 void Kiosk::Impl::screenshotOfScreen() {
-    if (o.screenshotDir.empty() || !poseMs || !speaking) {
+    if (o.screenshotDir.empty() || !pose || !speaking) {
         return;
     }
     const std::string name = screenName();
-    if (name == screenshotOfNode || *poseMs < speaking->audioMs() / 2) {
+    if (name == screenshotOfNode || *pose < core::Millis(speaking->audioMs() / 2)) {
         return;
     }
     screenshotOfNode = name;

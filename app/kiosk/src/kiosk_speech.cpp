@@ -12,7 +12,7 @@ namespace rosto::kiosk {
 
 namespace {
 // The attract screen speaks its invitation now and then, never every few seconds.
-constexpr double kInvitationEveryS = 150;
+constexpr core::Seconds kInvitationEvery{150};
 }  // namespace
 
 double volumeGain(int level) {
@@ -34,7 +34,7 @@ void Kiosk::Impl::stopSpeech() {
     pending.reset();
 }
 
-void Kiosk::Impl::say(const std::string& text, double t, bool personal) {
+void Kiosk::Impl::say(const std::string& text, core::Seconds t, bool personal) {
     stopSpeech();
     pending = Pending{text, lipReading, t, personal};
     worker.request(text, lipReading, personal);
@@ -60,11 +60,11 @@ void Kiosk::Impl::forgetCustomer() {
 
 // The replies the customer's next action can bring, made while this one plays: a copy of the
 // engine is asked, so the guess is exactly what the engine will say (slots, alternatives).
-void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
+void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, core::Seconds t) {
     std::vector<SpeechWorker::Text> texts;
     const auto ask = [&](const dialogue::Event& e) {
         dialogue::Engine probe = engine;
-        const dialogue::Reply next = probe.handle(e, t);
+        const dialogue::Reply next = probe.handle(e, t.count());
         texts.push_back({next.say, next.personal});
     };
     if (engine.onWelcomeScreen()) {
@@ -85,7 +85,7 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, double t) {
     worker.prefetch(texts, lipReading);
 }
 
-void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
+void Kiosk::Impl::apply(const dialogue::Reply& r, core::Seconds t) {
     if (r.stopSpeech) {
         stopSpeech();
     }
@@ -108,7 +108,7 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
             setVolume(startVolume);
             log("customer session ended at node " + reply.node + "; passes " +
                 std::to_string(passes));
-            nextInvitationAt = t + kFirstInvitationS;
+            nextInvitationAt = t + kFirstInvitation;
         }
     } else if (!servingCustomer) {
         servingCustomer = true;
@@ -119,13 +119,13 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, double t) {
     prefetchAfter(reply, t);
 }
 
-void Kiosk::Impl::attract(double t) {
+void Kiosk::Impl::attract(core::Seconds t) {
     if (!engine.onWelcomeScreen() || !quiet() || t < nextInvitationAt) {
         return;
     }
     say(in.wording->invitation, t);
     nextInvitationAt =
-        t + kInvitationEveryS * std::uniform_real_distribution<double>(0.8, 1.2)(random);
+        t + kInvitationEvery * std::uniform_real_distribution<double>(0.8, 1.2)(random);
 }
 
 void Kiosk::Impl::startReadySpeech() {
@@ -146,7 +146,7 @@ void Kiosk::Impl::startReadySpeech() {
     promptHeardReported = false;
     decidedAt = pending->decidedAt;
     awaitingFirstFrame = true;
-    firstFrameMs = 0;
+    firstFrame = core::Millis(0);
     utteranceNode = screenName();
     said = pending->text;
     saidPersonal = pending->personal;
@@ -177,7 +177,7 @@ void Kiosk::Impl::recordUtteranceHeard() {
     std::snprintf(line, sizeof line,
                   "utterance %d at node %s: %.0f ms of audio, first frame %.0f ms after the "
                   "decision, A/V mean %.1f ms, worst %.1f ms over %d frames%s",
-                  utterances, utteranceNode.c_str(), speaking->audioMs(), firstFrameMs,
+                  utterances, utteranceNode.c_str(), speaking->audioMs(), firstFrame.count(),
                   av.meanAbsLagMs, std::abs(av.worstLagMs), av.frames,
                   player.usingWallClock() ? " (wall clock: no audio device)" : "");
     log(line);

@@ -33,7 +33,7 @@ namespace rosto::kiosk {
 struct KioskOptions {
     bool demo = false;                    // plays the script by itself: options, fictional input
     int passes = 0;                       // demo: stop after this many customers (0: never)
-    double runForS = 0;                   // 0: until closed
+    core::Seconds runFor{0};              // 0: until closed
     std::filesystem::path screenshot;     // the last frame, as PNG, at the end
     std::filesystem::path screenshotDir;  // one PNG of each screen, mid-sentence
     std::filesystem::path record;         // the session as MP4, picture and sound
