@@ -56,8 +56,6 @@ class SpeechInSync {
     // The sound has been heard to its end (or to the end of a stop's fade), as of the last
     // draw() or mediaTime().
     bool heardAll() const { return finishedAt_ >= 0; }
-    // The face has reached the end of its track (or of the ramp to rest).
-    bool done() { return mediaTime() >= core::Millis(shown_.endMs); }
     // How long drawing a frame and putting it on screen takes, learnt from the lags measured:
     // the lead to draw with where the refresh is not known in advance.
     core::Millis estimatedLead() const { return lead_; }
