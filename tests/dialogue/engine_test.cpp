@@ -107,6 +107,86 @@ TEST_F(EngineTest, SecretInputIsConfirmedByItsLastDigitsAndNeverShownInFull) {
     EXPECT_TRUE(engine.onWelcomeScreen());
 }
 
+// The word heard is the word lit: after a secret said one way and shown another, the words of
+// the say map onto the same words of the caption, to the last.
+TEST_F(EngineTest, EveryWordSaidMapsOntoTheSameWordShownAfterASecretAsBefore) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    const Reply confirm = act(Kind::Input, "123456");
+    const Reply saldo = act(Kind::Key, "1");
+    for (const Reply* r : {&confirm, &saldo}) {
+        ASSERT_FALSE(r->pieces.empty()) << r->say;
+        std::vector<std::pair<size_t, size_t>> words;
+        for (size_t i = 0; i < r->say.size();) {
+            const size_t end = std::min(r->say.find(' ', i), r->say.size());
+            words.emplace_back(i, end - i);
+            i = end + 1;
+        }
+        for (const auto& [offset, length] : words) {
+            const std::string word = r->say.substr(offset, length);
+            const auto [at, shown] = captionSpanOf(*r, offset, length);
+            if (word == "5" || word == "6" || word == "6.") {
+                EXPECT_EQ(r->caption.substr(at, shown), "•••56") << word;
+            } else {
+                EXPECT_EQ(r->caption.substr(at, shown), word) << r->say;
+            }
+        }
+    }
+    const auto [last, length] =
+        captionSpanOf(saldo, saldo.say.rfind(' ') + 1, saldo.say.size() - saldo.say.rfind(' ') - 1);
+    EXPECT_EQ(last + length, saldo.caption.size()) << "the last word lit is the caption's last";
+}
+
+TEST(Engine, ASmallRangeIsOfferedAsButtonsALargerOneIsTyped) {
+    Ask bags;
+    bags.kind = InputKind::Digits;
+    bags.min = 0;
+    bags.max = 3;
+    EXPECT_TRUE(answeredByButtons(bags));
+    Ask passengers = bags;
+    passengers.min = 1;
+    passengers.max = 9;
+    EXPECT_FALSE(answeredByButtons(passengers)) << "nine values: the keypad";
+    Ask amount = bags;
+    amount.min = 20;
+    amount.max = 25;
+    EXPECT_FALSE(answeredByButtons(amount)) << "two digits each: the keypad";
+    Ask open = bags;
+    open.max.reset();
+    EXPECT_FALSE(answeredByButtons(open));
+
+    test::ScriptFixture fixture(R"(
+service: Teste
+start: malas
+nodes:
+  malas:
+    ask: { slot: malas, kind: digits, min: 0, max: 3 }
+    say: "Quantas malas?"
+    next: fim
+  fim:
+    end: true
+    say: "Anotei {malas} malas."
+)");
+    Engine engine(fixture.script(), test::shippedWording(), [] { return 9; });
+    const Reply ask = engine.handle({Kind::Arrive, ""}, 1);
+    ASSERT_EQ(ask.choices.size(), 4u);
+    EXPECT_EQ(ask.choices[0].key, "0");
+    EXPECT_EQ(ask.choices[3].label, "3");
+    EXPECT_TRUE(ask.input) << "still a question: its answer fills the slot";
+    EXPECT_EQ(engine.handle({Kind::Key, "2"}, 2).say, "Anotei 2 malas.");
+}
+
+TEST(Engine, WhatAnEntryExpectsIsSaidInTheCustomersWords) {
+    const Wording& w = test::shippedWording();
+    EXPECT_EQ(expectationOf({InputKind::Digits, 6, true, {}, {}}, w), "6 números");
+    EXPECT_EQ(expectationOf({InputKind::Digits, 0, false, 1, 9}, w), "Um número de 1 a 9");
+    EXPECT_EQ(expectationOf({InputKind::Cpf, 0, true, {}, {}}, w), "Os 11 números do CPF");
+    EXPECT_EQ(expectationOf({InputKind::Code, 6, false, {}, {}}, w), "6 letras ou números");
+    EXPECT_EQ(placesOf({InputKind::Cpf, 0, true, {}, {}}), 11);
+    EXPECT_EQ(placesOf({InputKind::Date, 0, false, {}, {}}), 8);
+    EXPECT_EQ(placesOf({InputKind::Digits, 0, false, 20, 1000}), 0);
+}
+
 TEST_F(EngineTest, ANoToTheReadBackAsksAgain) {
     act(Kind::Arrive);
     act(Kind::Key, "1");

@@ -29,7 +29,30 @@ const std::string kComplete =
     "button_volume_down Volume −\n"
     "button_volume_up Volume +\n"
     "button_lip_reading Leitura labial\n"
-    "button_lip_reading_on Leitura labial: ligada\n";
+    "button_lip_reading_on Leitura labial: ligada\n"
+    "key_correct Corrigir\n"
+    "key_cancel Cancelar\n"
+    "key_confirm Confirmar\n"
+    "back_to_start Voltar ao início\n"
+    "handoff_status Um atendente foi chamado. Aguarde aqui.\n"
+    "expect_digits {n} números\n"
+    "expect_range Um número de {min} a {max}\n"
+    "expect_number Um número\n"
+    "expect_cpf Os 11 números do CPF\n"
+    "expect_date Dia, mês e ano: 8 números\n"
+    "expect_day Um dia do mês, de 1 a 31\n"
+    "expect_code {n} letras ou números\n"
+    "spoken_on Navegação por voz ligada.\n"
+    "spoken_off Navegação por voz desligada.\n"
+    "spoken_option Para {opcao}, tecle {tecla}.\n"
+    "spoken_numbers Tecle {teclas}.\n"
+    "or ou\n"
+    "spoken_entry {esperado}. Tecle Confirmar.\n"
+    "spoken_welcome Tecle um número.\n"
+    "spoken_handoff Tecle zero.\n"
+    "spoken_help Os números escolhem.\n"
+    "curtain_on Tela apagada.\n"
+    "curtain_off Tela acesa.\n";
 
 std::string errorOf(const std::string& content) {
     try {
@@ -60,6 +83,7 @@ TEST(Wording, TextsRunToTheEndOfTheLine) {
     EXPECT_EQ(w.goodbye, "Até logo!");
     EXPECT_EQ(w.aNumber, "um número");
     EXPECT_EQ(w.readBackOf("dia 12"), "Você digitou dia 12. Está correto?");
+    EXPECT_EQ(Wording::filledIn(w.expectRange, {{"min", "1"}, {"max", "9"}}), "Um número de 1 a 9");
 }
 
 TEST(Wording, AMissingEmptyUnknownOrRepeatedTextNamesTheFileAndLine) {
@@ -69,12 +93,28 @@ TEST(Wording, AMissingEmptyUnknownOrRepeatedTextNamesTheFileAndLine) {
                 HasSubstr("wording.conf:5: yes: no text"));
     EXPECT_THAT(errorOf(replaced(kComplete, "day dia", "dya dia")),
                 HasSubstr("wording.conf:11: unknown key 'dya'"));
-    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:17: no: given twice"));
+    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:40: no: given twice"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "o valor")),
                 HasSubstr("wording.conf:7: read_back: expected {valor} once"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "{valor} {valor}")),
                 HasSubstr("expected {valor} once"));
     EXPECT_THAT(errorOf(replaced(kComplete, "Sim", "S\xff")), HasSubstr("not UTF-8"));
+}
+
+// An operator's copy from before a text existed still starts the kiosk: the shipped text, and
+// a warning that names the file and the key.
+TEST(Wording, AnOperatorsOlderCopyTakesTheShippedTextForAMissingKey) {
+    const Wording shipped = parseWording(kComplete, "shipped.conf");
+    std::vector<std::string> warnings;
+    const Wording w =
+        parseWording(replaced(kComplete, "key_confirm Confirmar\n", ""), "/etc/rosto/wording.conf",
+                     &shipped, [&](const std::string& m) { warnings.push_back(m); });
+    EXPECT_EQ(w.keyConfirm, "Confirmar");
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_THAT(warnings[0], HasSubstr("/etc/rosto/wording.conf: no 'key_confirm' line"));
+    EXPECT_THAT(errorOf(replaced(kComplete, "key_confirm Confirmar\n", "")),
+                HasSubstr("no 'key_confirm' line"))
+        << "without a shipped copy it is an error";
 }
 
 }  // namespace

@@ -187,7 +187,9 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
         }
         std::istream& in = o->events.empty() ? io.in : fromFile;
         const int hour = o->hour;
-        const dialogue::Wording wording = dialogue::loadWording(operatorFile(kWordingRelativePath));
+        const dialogue::Wording wording = dialogue::loadWording(
+            operatorFile(kWordingRelativePath), requireConfigDir() / kWordingRelativePath,
+            core::warningsTo(io.err));
         dialogue::Session session(*script, wording,
                                   [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
         std::unique_ptr<Speaker> speaker;

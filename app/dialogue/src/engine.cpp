@@ -96,6 +96,28 @@ std::string spaced(const std::string& s) {
     return out;
 }
 
+// The piece where `spoken` (at `sayOffset`) and `shown` (at `captionOffset`) differ, the words
+// they share at either end left out ("com final 5 6" and "com final •••56": "5 6" and "•••56").
+TextPiece differing(size_t sayOffset, const std::string& spoken, size_t captionOffset,
+                    const std::string& shown) {
+    size_t head = 0;  // bytes of whole words, each with its space, the same in both
+    for (size_t i = 0; i < spoken.size() && i < shown.size() && spoken[i] == shown[i]; ++i) {
+        if (spoken[i] == ' ') {
+            head = i + 1;
+        }
+    }
+    size_t tail = 0;
+    for (size_t i = 1; i <= spoken.size() - head && i <= shown.size() - head &&
+                       spoken[spoken.size() - i] == shown[shown.size() - i];
+         ++i) {
+        if (spoken[spoken.size() - i] == ' ') {
+            tail = i;
+        }
+    }
+    return {sayOffset + head, spoken.size() - head - tail, captionOffset + head,
+            shown.size() - head - tail};
+}
+
 // The last two characters of a secret value, said "com final 4 5", shown "•••45"; nothing of a
 // value shorter than kMinSecretToHint, where two characters would give too much of it away.
 std::string lastTwo(const std::string& value) {
@@ -165,12 +187,97 @@ Engine::Rendered Engine::render(const std::string& text) const {
         } else if (const auto data = script_.data.find(p.name); data != script_.data.end()) {
             spoken = shown = formatValue(p.format, data->second).value_or(data->second);
         }
+        if (spoken != shown) {
+            out.pieces.push_back(differing(say.size(), spoken, caption.size(), shown));
+        }
         say += spoken;
         caption += shown;
     }
     say += text.substr(from);
     caption += text.substr(from);
     return out;
+}
+
+void Engine::Rendered::append(const Rendered& next) {
+    const size_t saySpace = say.empty() || next.say.empty() ? 0 : 1;
+    const size_t captionSpace = caption.empty() || next.caption.empty() ? 0 : 1;
+    for (TextPiece p : next.pieces) {
+        p.sayOffset += say.size() + saySpace;
+        p.captionOffset += caption.size() + captionSpace;
+        pieces.push_back(p);
+    }
+    say += (saySpace ? " " : "") + next.say;
+    caption += (captionSpace ? " " : "") + next.caption;
+    personal = personal || next.personal;
+}
+
+std::pair<size_t, size_t> captionSpanOf(const Reply& reply, size_t offset, size_t length) {
+    long long shift = 0;  // caption offset - say offset, past the pieces before `offset`
+    for (const TextPiece& p : reply.pieces) {
+        if (offset >= p.sayOffset + p.sayLength) {
+            shift = static_cast<long long>(p.captionOffset + p.captionLength) -
+                    static_cast<long long>(p.sayOffset + p.sayLength);
+        } else if (offset + length > p.sayOffset) {
+            return {p.captionOffset, p.captionLength};  // a word of the piece: all of it is lit
+        } else {
+            break;
+        }
+    }
+    const long long start = static_cast<long long>(offset) + shift;
+    if (start < 0 || static_cast<size_t>(start) >= reply.caption.size()) {
+        return {reply.caption.size(), 0};
+    }
+    return {static_cast<size_t>(start),
+            std::min(length, reply.caption.size() - static_cast<size_t>(start))};
+}
+
+int placesOf(const InputRequest& input) {
+    switch (input.kind) {
+        case InputKind::Cpf:
+            return 11;
+        case InputKind::Date:
+            return 8;
+        case InputKind::DayOfMonth:
+            return 2;
+        case InputKind::Digits:
+        case InputKind::Code:
+            return input.length;
+        case InputKind::YesNo:
+            break;
+    }
+    return 0;
+}
+
+std::string expectationOf(const InputRequest& input, const Wording& wording) {
+    const auto n = std::to_string(placesOf(input));
+    switch (input.kind) {
+        case InputKind::Cpf:
+            return wording.expectCpf;
+        case InputKind::Date:
+            return wording.expectDate;
+        case InputKind::DayOfMonth:
+            return wording.expectDay;
+        case InputKind::Code:
+            return Wording::filledIn(wording.expectCode, {{"n", n}});
+        case InputKind::YesNo:
+            return {};
+        case InputKind::Digits:
+            break;
+    }
+    if (input.length > 0) {
+        return Wording::filledIn(wording.expectDigits, {{"n", n}});
+    }
+    if (input.min && input.max) {
+        return Wording::filledIn(wording.expectRange, {{"min", std::to_string(*input.min)},
+                                                       {"max", std::to_string(*input.max)}});
+    }
+    return wording.expectNumber;
+}
+
+bool answeredByButtons(const Ask& ask) {
+    return ask.kind == InputKind::Digits && ask.length == 0 && ask.min && ask.max &&
+           *ask.min >= 0 && *ask.max <= 9 && *ask.max >= *ask.min &&
+           *ask.max - *ask.min + 1 <= static_cast<long long>(kMaxOptions);
 }
 
 // A secret value said back by its last two digits, or not at all when it is shorter than
@@ -204,12 +311,18 @@ std::string Engine::nextAlternative(const Node& node, const Speech& speech,
     return speech.alternatives[turn++ % speech.alternatives.size()];
 }
 
-Reply Engine::present(const Node& node, const std::string& text, std::string prefixCaption) {
+Reply Engine::preview(const Node& node) const {
+    return present(node, node.say.empty() ? std::string() : node.say.alternatives.front(), {});
+}
+
+Reply Engine::present(const Node& node, const std::string& text, const Rendered& prefix) const {
     Reply r;
     r.node = node.name;
-    const Rendered rendered = render(text);
-    r.say = rendered.say;
-    r.caption = prefixCaption.empty() ? rendered.caption : prefixCaption + " " + rendered.caption;
+    Rendered rendered = prefix;
+    rendered.append(render(text));
+    r.say = std::move(rendered.say);
+    r.caption = std::move(rendered.caption);
+    r.pieces = std::move(rendered.pieces);
     r.personal = rendered.personal;
     r.bargeIn = node.bargeIn;
     if (node.handoff) {
@@ -218,9 +331,14 @@ Reply Engine::present(const Node& node, const std::string& text, std::string pre
         r.screen = Reply::Screen::Message;
     } else if (node.ask) {
         r.screen = Reply::Screen::Input;
-        r.input = InputRequest{node.ask->kind, node.ask->length, node.ask->secret};
+        r.input = InputRequest{node.ask->kind, node.ask->length, node.ask->secret, node.ask->min,
+                               node.ask->max};
         if (node.ask->kind == InputKind::YesNo) {
             r.choices = yesNoChoices();
+        } else if (answeredByButtons(*node.ask)) {
+            for (long long v = *node.ask->min; v <= *node.ask->max; ++v) {
+                r.choices.push_back({std::to_string(v), std::to_string(v)});
+            }
         }
     } else {
         r.screen = Reply::Screen::Menu;
@@ -231,9 +349,8 @@ Reply Engine::present(const Node& node, const std::string& text, std::string pre
     return r;
 }
 
-Reply Engine::enter(std::string name, double nowS, std::string prefix) {
-    std::string prefixCaption;
-    bool prefixPersonal = false;
+Reply Engine::enter(std::string name, double nowS) {
+    Rendered prefix;
     std::vector<std::string> entered;
     for (int hop = 0;; ++hop) {
         const Node* n = script_.find(name);
@@ -249,19 +366,12 @@ Reply Engine::enter(std::string name, double nowS, std::string prefix) {
         const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end;
         if (message && !n->next.empty() && hop < kMaxHops) {
             // Say it and go on: its words come first in the next node's speech.
-            const Rendered rendered = render(text);
-            prefix += (prefix.empty() ? "" : " ") + rendered.say;
-            prefixCaption += (prefixCaption.empty() ? "" : " ") + rendered.caption;
-            prefixPersonal = prefixPersonal || rendered.personal;
+            prefix.append(render(text));
             name = n->next;
             continue;
         }
-        Reply r = present(*n, text, prefixCaption);
+        Reply r = present(*n, text, prefix);
         r.entered = std::move(entered);
-        if (!prefix.empty()) {
-            r.say = prefix + " " + r.say;
-        }
-        r.personal = r.personal || prefixPersonal;
         // The end of a session (a goodbye, or the hand-off to a person) forgets the customer
         // once the reply is made: what it says back was the last use of the slots.
         if (n->end || n->handoff) {
@@ -312,7 +422,7 @@ Reply Engine::reprompt(const Speech& escalation, int& count, double nowS) {
     const std::string text = escalation.empty()
                                  ? nextAlternative(n, n.say, "say")
                                  : escalation.alternatives[static_cast<size_t>(count - 1)];
-    Reply r = present(n, text, "");
+    Reply r = present(n, text, {});
     last_ = r;
     return r;
 }
@@ -353,6 +463,10 @@ Reply Engine::confirmQuestion(const Node& node) {
     r.screen = Reply::Screen::Menu;
     r.say = wording_.readBackOf(spoken);
     r.caption = wording_.readBackOf(shown);
+    if (spoken != shown) {
+        const size_t at = wording_.readBack.find("{valor}");
+        r.pieces.push_back(differing(at, spoken, at, shown));
+    }
     r.choices = yesNoChoices();
     r.bargeIn = node.bargeIn;
     r.personal = true;
@@ -398,7 +512,7 @@ Reply Engine::moreTimeAnswered(const Node& n, const std::string& value, double n
     if (phase_ == Phase::Confirming) {
         return confirmQuestion(n);
     }
-    Reply r = present(n, nextAlternative(n, n.say, "say"), "");
+    Reply r = present(n, nextAlternative(n, n.say, "say"), {});
     last_ = r;
     return r;
 }
@@ -415,7 +529,7 @@ Reply Engine::confirmationAnswered(const Node& n, const std::string& value, doub
         return enter(n.next, nowS);
     }
     pending_.clear();
-    Reply r = present(n, nextAlternative(n, n.say, "say"), "");
+    Reply r = present(n, nextAlternative(n, n.say, "say"), {});
     last_ = r;
     return r;
 }

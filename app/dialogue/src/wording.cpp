@@ -22,7 +22,7 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 15> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 38> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
     {"goodbye", &Wording::goodbye},
@@ -38,6 +38,29 @@ const std::array<std::pair<std::string_view, Field>, 15> kKeys = {{
     {"button_volume_up", &Wording::volumeUp},
     {"button_lip_reading", &Wording::lipReading},
     {"button_lip_reading_on", &Wording::lipReadingOn},
+    {"key_correct", &Wording::keyCorrect},
+    {"key_cancel", &Wording::keyCancel},
+    {"key_confirm", &Wording::keyConfirm},
+    {"back_to_start", &Wording::backToStart},
+    {"handoff_status", &Wording::handoffStatus},
+    {"expect_digits", &Wording::expectDigits},
+    {"expect_range", &Wording::expectRange},
+    {"expect_number", &Wording::expectNumber},
+    {"expect_cpf", &Wording::expectCpf},
+    {"expect_date", &Wording::expectDate},
+    {"expect_day", &Wording::expectDay},
+    {"expect_code", &Wording::expectCode},
+    {"spoken_on", &Wording::spokenOn},
+    {"spoken_off", &Wording::spokenOff},
+    {"spoken_option", &Wording::spokenOption},
+    {"spoken_numbers", &Wording::spokenNumbers},
+    {"or", &Wording::orWord},
+    {"spoken_entry", &Wording::spokenEntry},
+    {"spoken_welcome", &Wording::spokenWelcome},
+    {"spoken_handoff", &Wording::spokenHandoff},
+    {"spoken_help", &Wording::spokenHelp},
+    {"curtain_on", &Wording::curtainOn},
+    {"curtain_off", &Wording::curtainOff},
 }};
 
 std::string keyList() {
@@ -56,7 +79,20 @@ std::string Wording::readBackOf(const std::string& value) const {
     return out;
 }
 
-Wording parseWording(std::string_view content, const std::string& file) {
+std::string Wording::filledIn(std::string text,
+                              const std::vector<std::pair<std::string, std::string>>& values) {
+    for (const auto& [name, value] : values) {
+        const std::string placeholder = "{" + name + "}";
+        for (size_t at = text.find(placeholder); at != std::string::npos;
+             at = text.find(placeholder, at + value.size())) {
+            text.replace(at, placeholder.size(), value);
+        }
+    }
+    return text;
+}
+
+Wording parseWording(std::string_view content, const std::string& file, const Wording* shipped,
+                     const core::WarningSink& warn) {
     if (const auto bad = core::text::findInvalidUtf8(content)) {
         throw core::InputError(file, 0, "not UTF-8 at byte " + std::to_string(*bad));
     }
@@ -95,9 +131,18 @@ Wording parseWording(std::string_view content, const std::string& file) {
         w.*(known->second) = setting.value;
     }
     for (const auto& [key, field] : kKeys) {
-        if (!seen.count(key)) {
+        if (seen.count(key)) {
+            continue;
+        }
+        if (shipped == nullptr) {
             throw core::InputError(file, 0,
                                    "no '" + std::string(key) + "' line: every text is needed");
+        }
+        // an operator's copy from before this text existed: the shipped one, and a word of it
+        w.*field = shipped->*field;
+        if (warn) {
+            warn(file + ": no '" + std::string(key) + "' line; the shipped text is used (\"" +
+                 w.*field + "\")");
         }
     }
     return w;
@@ -106,6 +151,17 @@ Wording parseWording(std::string_view content, const std::string& file) {
 Wording loadWording(const std::filesystem::path& file) {
     return parseWording(core::text::decodeTextFile(core::readFile(file), file.string()),
                         file.string());
+}
+
+Wording loadWording(const std::filesystem::path& file, const std::filesystem::path& shippedFile,
+                    const core::WarningSink& warn) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(file, shippedFile, ec)) {
+        return loadWording(file);
+    }
+    const Wording shipped = loadWording(shippedFile);
+    return parseWording(core::text::decodeTextFile(core::readFile(file), file.string()),
+                        file.string(), &shipped, warn);
 }
 
 }  // namespace rosto::dialogue

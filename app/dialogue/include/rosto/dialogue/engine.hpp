@@ -39,6 +39,20 @@ struct InputRequest {
     InputKind kind = InputKind::Digits;
     int length = 0;
     bool secret = false;
+    std::optional<long long> min, max;  // digits: the value's range
+};
+
+// What an entry expects, in the customer's words: "6 números", "Um número de 1 a 9".
+std::string expectationOf(const InputRequest& input, const Wording& wording);
+// The places an entry has (6 for a six-digit account, 11 for a CPF, 8 for a date), 0 when it
+// takes any number of them.
+int placesOf(const InputRequest& input);
+
+// A stretch where what is said and what is shown differ (a secret said "com final 2 5" and
+// shown "•••25", a CPF said by its digits): bytes into Reply::say and Reply::caption.
+struct TextPiece {
+    size_t sayOffset = 0, sayLength = 0;
+    size_t captionOffset = 0, captionLength = 0;
 };
 
 struct Reply {
@@ -48,6 +62,8 @@ struct Reply {
     std::vector<std::string> entered;  // every node entered for this reply, in order
     std::string say;                   // to speak; secret slots only as their last digits
     std::string caption;               // to show while it is spoken; secret slots masked •••
+    std::vector<TextPiece> pieces;     // where say and caption differ, in order; elsewhere they
+                                       // are the same text, byte for byte
     std::vector<Choice> choices;
     std::optional<InputRequest> input;
     bool bargeIn = true;        // the customer may interrupt this speech
@@ -55,6 +71,14 @@ struct Reply {
     bool slotsCleared = false;  // privacy: nothing of the customer is kept
     bool personal = false;      // `say` carries something of the customer (a slot, a read-back)
 };
+
+// The caption's bytes for the bytes [offset, offset + length) of `reply.say` (a word being
+// spoken), so the word lit on the screen is the one heard, after a secret value as before it.
+std::pair<size_t, size_t> captionSpanOf(const Reply& reply, size_t offset, size_t length);
+
+// A question with so few answers that they are offered as buttons: a range of at most eight
+// one-digit numbers (bags 0-3); the keypad for more (passengers 1-9).
+bool answeredByButtons(const Ask& ask);
 
 class Engine {
   public:
@@ -75,6 +99,10 @@ class Engine {
     // When the next timeout falls due (nullopt on the welcome screen).
     std::optional<double> nextDeadline() const;
 
+    // What `node` shows when it is entered (its first sentence, the slots as they are now),
+    // without entering it: for a layout printed node by node.
+    Reply preview(const Node& node) const;
+
     // Inspection, for tests and the text runner.
     const SecretSlots& slots() const { return slots_; }
     const std::string& currentNode() const { return node_; }
@@ -86,16 +114,19 @@ class Engine {
   private:
     enum class Phase { Welcome, Waiting, Confirming, MoreTime, Handoff };
 
-    Reply enter(std::string name, double nowS, std::string prefix = {});
-    Reply present(const Node& node, const std::string& text, std::string caption);
+    Reply enter(std::string name, double nowS);
+    struct Rendered {
+        std::string say, caption;
+        bool personal = false;  // a slot's value is in it
+        std::vector<TextPiece> pieces;
+        // `next` after this, a space between them.
+        void append(const Rendered& next);
+    };
+    Reply present(const Node& node, const std::string& text, const Rendered& prefix) const;
     Reply reset(double nowS, const std::string& farewell);
     Reply reprompt(const Speech& escalation, int& count, double nowS);
     Reply accept(const Node& node, const std::string& value, double nowS);
     Reply confirmQuestion(const Node& node);
-    struct Rendered {
-        std::string say, caption;
-        bool personal = false;  // a slot's value is in it
-    };
     Rendered render(const std::string& text) const;
     Reply welcome() const;
     std::string nextAlternative(const Node& node, const Speech& speech, const std::string& which);

@@ -6,8 +6,13 @@
 // that an operator changes them without a rebuild; every one must be there and not empty.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
+
+#include "rosto/core/log.hpp"
 
 namespace rosto::dialogue {
 
@@ -30,15 +35,53 @@ struct Wording {
     std::string volumeUp;
     std::string lipReading;
     std::string lipReadingOn;
+    // the on-screen keypad's and keyboard's command keys
+    std::string keyCorrect;  // one character back
+    std::string keyCancel;   // back out
+    std::string keyConfirm;
+    // the hand-off screen: what is happening, and a way back
+    std::string backToStart;
+    std::string handoffStatus;
+    // what an entry expects, in one line under it: {n} places, {min} to {max}
+    std::string expectDigits;
+    std::string expectRange;
+    std::string expectNumber;
+    std::string expectCpf;
+    std::string expectDate;
+    std::string expectDay;
+    std::string expectCode;
+    // spoken navigation: entering and leaving it, each option with its key ({opcao}, {tecla}),
+    // what an entry expects ({esperado}), the welcome and hand-off screens' keys, the keys
+    // explained, the privacy curtain (its line is also what the dark screen shows)
+    std::string spokenOn;
+    std::string spokenOff;
+    std::string spokenOption;
+    std::string spokenNumbers;  // numbers to choose from: {teclas} "1, 2 ou 3"
+    std::string orWord;         // "ou", before the last of a list
+    std::string spokenEntry;
+    std::string spokenWelcome;
+    std::string spokenHandoff;
+    std::string spokenHelp;
+    std::string curtainOn;
+    std::string curtainOff;
 
     // "Você digitou 1 2 3. Está correto?" for `value`.
     std::string readBackOf(const std::string& value) const;
+    // `text` with each {name} replaced by its value.
+    static std::string filledIn(std::string text,
+                                const std::vector<std::pair<std::string, std::string>>& values);
 };
 
 // "KEY text" lines, ';' comment lines, UTF-8. InputError naming the file and the line for an
 // unknown or repeated key, an empty text or a read-back without {valor}; naming the file for a
 // key that is missing.
-Wording parseWording(std::string_view content, const std::string& file);
+// With `shipped`, a key missing from `content` (an operator's copy older than the product) takes
+// the shipped text, and `warn` is told.
+Wording parseWording(std::string_view content, const std::string& file,
+                     const Wording* shipped = nullptr, const core::WarningSink& warn = {});
 Wording loadWording(const std::filesystem::path& file);
+// The operator's `file`, its missing keys from `shippedFile`.
+Wording loadWording(const std::filesystem::path& file, const std::filesystem::path& shippedFile,
+                    const core::WarningSink& warn);
 
 }  // namespace rosto::dialogue
