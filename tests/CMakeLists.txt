@@ -71,6 +71,7 @@ target_include_directories(photo_builder_tests PRIVATE ${PROJECT_SOURCE_DIR}/app
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp secret_test.cpp
                 scripts_test.cpp wording_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp kiosk_config_test.cpp kiosk_parts_test.cpp
+                customer_test.cpp
                 LINK rosto_espeak rosto_ui rosto_synth rosto_audio_output)
 target_include_directories(kiosk_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/kiosk/src)
 rosto_add_tests(service SOURCES watchdog_test.cpp systemd_test.cpp)
@@ -144,3 +145,13 @@ set_tests_properties(privacy.no_core_dump_of_customer_input PROPERTIES SKIP_RETU
 add_test(NAME kiosk.sigterm_stops_within_a_second
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kiosk_sigterm.sh $<TARGET_FILE:rosto>
                  ${PROJECT_SOURCE_DIR}/config/scripts/banco.yaml)
+
+# The tests that run the program itself keep its drawn presenters in the build tree, never in
+# the user's ~/.cache.
+set_tests_properties(kiosk.sigterm_stops_within_a_second privacy.no_core_dump_of_customer_input
+                     install.runs_from_its_prefix package.deb_installs_and_runs
+                     PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+if(XVFB_RUN_EXE)
+  set_tests_properties(kiosk.xvfb_smoke
+                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+endif()

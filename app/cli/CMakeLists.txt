@@ -11,6 +11,7 @@ add_library(rosto_cli STATIC
   src/build_base_command.cpp
   src/capture_guide_command.cpp
   src/kiosk_command.cpp
+  src/presenter_cache.cpp
   src/landmarks_command.cpp
   src/presenter_command.cpp
   src/progress_bar.cpp

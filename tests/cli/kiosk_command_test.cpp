@@ -9,7 +9,10 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <regex>
+#include <set>
+#include <sstream>
 
 #include "rosto/synth/png_io.hpp"
 #include "support/cli_run.hpp"
@@ -75,8 +78,8 @@ TEST(Kiosk, DemoModePlaysTheScriptByItself) {
     const synth::RgbaImage image = synth::readPngRgba(shot);
     ASSERT_EQ(image.width, 1024);
     ASSERT_EQ(image.height, 768);
-    // the face is in the middle of the screen: skin, not the backdrop
-    const uint8_t* p = image.at(512, 250);
+    // the face at the left of the panel, in the middle of its room: skin, not the backdrop
+    const uint8_t* p = image.at(250, 250);
     EXPECT_GT(p[0], p[2] + 40) << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
 }
 
@@ -197,6 +200,173 @@ INSTANTIATE_TEST_SUITE_P(ShippedScripts, PacedKiosk,
                          [](const ::testing::TestParamInfo<std::string>& script) {
                              return script.param.substr(0, script.param.find('.'));
                          });
+
+}  // namespace
+}  // namespace rosto::cli
+
+namespace rosto::cli {
+namespace {
+
+struct PrintedRect {
+    int x, y, w, h;
+};
+
+struct Element {
+    std::string node, element, label;
+    PrintedRect rect;
+};
+
+std::vector<Element> printedLayout(const std::string& script, const std::string& size,
+                                   std::string* err = nullptr) {
+    const auto r = run({"kiosk", "--script", script, "--windowed", size, "--print-layout"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    if (err != nullptr) {
+        *err = r.err;
+    }
+    std::vector<Element> out;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+        std::vector<std::string> fields;
+        std::istringstream split(line);
+        for (std::string f; std::getline(split, f, '\t');) {
+            fields.push_back(f);
+        }
+        EXPECT_EQ(fields.size(), 7u) << line;
+        if (fields.size() == 7) {
+            out.push_back({fields[0],
+                           fields[1],
+                           fields[2],
+                           {std::stoi(fields[3]), std::stoi(fields[4]), std::stoi(fields[5]),
+                            std::stoi(fields[6])}});
+        }
+    }
+    return out;
+}
+
+// What integrators design the bezel around, and what the customer tests touch: every screen of
+// every node, the face in one place throughout, keys a finger can hit.
+TEST(Kiosk, PrintsTheLayoutOfEveryScreenWithoutOpeningAWindow) {
+    const double keyMm = 12;
+    const double gapMm = 2;
+    const double pxPerMm = 96 / 25.4;  // no screen size given: the 96-dpi reference
+    for (const std::string name : {"banco", "aeroporto", "clinica"}) {
+        const std::string script =
+            std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/" + name + ".yaml";
+        for (const std::string size : {"1080x1920", "1920x1080", "1024x768", "1280x1024"}) {
+            ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);  // no window is opened
+            const auto elements = printedLayout(script, size);
+            ::unsetenv("SDL_VIDEODRIVER");
+            ASSERT_FALSE(elements.empty()) << name << " " << size;
+            std::set<std::string> nodes;
+            const Element* face = nullptr;
+            std::map<std::string, std::vector<PrintedRect>> keys;
+            for (const auto& e : elements) {
+                nodes.insert(e.node);
+                EXPECT_TRUE(
+                    std::set<std::string>({"face", "caption", "entry", "option", "key", "utility"})
+                        .count(e.element))
+                    << e.element;
+                if (e.element == "face") {
+                    if (face == nullptr) {
+                        face = &e;
+                    }
+                    EXPECT_EQ(e.rect.x, face->rect.x) << name << " " << size << " " << e.node;
+                    EXPECT_EQ(e.rect.y, face->rect.y) << name << " " << size << " " << e.node;
+                    EXPECT_EQ(e.rect.w, face->rect.w) << name << " " << size << " " << e.node;
+                    EXPECT_EQ(e.rect.h, face->rect.h) << name << " " << size << " " << e.node;
+                }
+                if (e.element == "key") {
+                    EXPECT_GE(e.rect.w, keyMm * pxPerMm - 0.5) << e.node << " " << e.label;
+                    EXPECT_GE(e.rect.h, keyMm * pxPerMm - 0.5) << e.node << " " << e.label;
+                    keys[e.node].push_back(e.rect);
+                }
+            }
+            for (const auto& [node, rects] : keys) {
+                for (size_t i = 0; i < rects.size(); ++i) {
+                    for (size_t j = i + 1; j < rects.size(); ++j) {
+                        const auto& a = rects[i];
+                        const auto& b = rects[j];
+                        const int apart = std::max(std::max(b.x - (a.x + a.w), a.x - (b.x + b.w)),
+                                                   std::max(b.y - (a.y + a.h), a.y - (b.y + b.h)));
+                        EXPECT_GE(apart, gapMm * pxPerMm - 0.5)
+                            << node << " keys " << i << ", " << j;
+                    }
+                }
+            }
+            EXPECT_TRUE(nodes.count("welcome"));
+            EXPECT_TRUE(nodes.count("mais_tempo"));
+        }
+    }
+    // the keypad where banco asks for the account, with its command keys; the keyboard where
+    // aeroporto asks for the booking code
+    const auto banco = printedLayout(kBanco, "1920x1080");
+    std::set<std::string> atAccount;
+    for (const auto& e : banco) {
+        if (e.node == "conta_saldo") {
+            atAccount.insert(e.element + ":" + e.label);
+        }
+    }
+    for (const char* k : {"key:1", "key:0", "key:Corrigir", "key:Cancelar", "key:Confirmar",
+                          "entry:", "face:", "caption:", "utility:Repetir"}) {
+        EXPECT_TRUE(atAccount.count(k)) << k;
+    }
+    EXPECT_FALSE(atAccount.count("key:Q")) << "a number is typed on the keypad";
+    bool keyboard = false;
+    for (const auto& e : printedLayout(
+             std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/aeroporto.yaml", "1080x1920")) {
+        keyboard = keyboard || (e.node == "localizador" && e.element == "key" && e.label == "Q");
+    }
+    EXPECT_TRUE(keyboard) << "the booking code on the keyboard";
+    const auto r = run({"kiosk", "--script", kBanco, "--print-layout"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("--print-layout needs the screen's size"));
+}
+
+}  // namespace
+}  // namespace rosto::cli
+
+namespace rosto::cli {
+namespace {
+
+// A kiosk restarted by its watchdog shows the attendant at once: the presenter drawn for a
+// portrait screen (1.5× her design) is kept, found at the next start, and drawn again when the
+// kept copy is damaged.
+TEST(Kiosk, ThePresenterDrawnForTheScreenIsKeptForTheNextStart) {
+    test::TempDir dir;
+    test::useAlsaNullDevice(dir);
+    const std::string before = std::getenv("XDG_CACHE_HOME") ? std::getenv("XDG_CACHE_HOME") : "";
+    ::setenv("XDG_CACHE_HOME", (dir.path() / "cache").c_str(), 1);
+    const std::vector<std::string> args = {"kiosk",     "--script",  kBanco, "--windowed",
+                                           "1080x1920", "--run-for", "0.5"};
+    const auto first = runKiosk(args);
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_THAT(first.err, HasSubstr("first frame on the screen"));
+    std::vector<std::filesystem::path> kept;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path() / "cache" / "rosto")) {
+        kept.push_back(e.path());
+    }
+    ASSERT_EQ(kept.size(), 1u) << "one presenter, no partial folder left";
+    EXPECT_THAT(kept[0].filename().string(), ::testing::StartsWith("presenter-"));
+    EXPECT_TRUE(std::filesystem::exists(kept[0] / "manifest.txt"));
+    const auto written = std::filesystem::last_write_time(kept[0] / "manifest.txt");
+
+    const auto second = runKiosk(args);
+    ASSERT_EQ(second.status, 0) << second.err;
+    EXPECT_EQ(std::filesystem::last_write_time(kept[0] / "manifest.txt"), written)
+        << "found, not drawn again";
+    EXPECT_THAT(second.err, ::testing::Not(HasSubstr("presenter cache")));
+
+    std::ofstream(kept[0] / "manifest.txt") << "not a manifest\n";
+    const auto third = runKiosk(args);
+    ASSERT_EQ(third.status, 0) << third.err;
+    EXPECT_THAT(third.err, HasSubstr("cannot be read"));
+    EXPECT_THAT(third.err, HasSubstr("drawing it again"));
+    if (before.empty()) {
+        ::unsetenv("XDG_CACHE_HOME");
+    } else {
+        ::setenv("XDG_CACHE_HOME", before.c_str(), 1);
+    }
+}
 
 }  // namespace
 }  // namespace rosto::cli

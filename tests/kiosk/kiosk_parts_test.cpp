@@ -211,16 +211,12 @@ nodes:
     for (; actions < 40; ++actions) {
         t += 10;
         const DemoAction a = customer.next(reply, engine, t);
-        if (a.kind == DemoAction::Kind::Touch) {
+        if (a.kind == DemoAction::Kind::Arrive) {
             reply = engine.handle({dialogue::Event::Kind::Arrive, ""}, t);
         } else {
-            ASSERT_EQ(a.kind, DemoAction::Kind::Keys) << "at action " << actions;
-            ASSERT_EQ(a.keys.size(), 1u);
-            const auto side = ui::sideKeyIndex(a.keys[0]);  // F1 is the first choice
-            ASSERT_TRUE(side.has_value()) << ui::nameOf(a.keys[0]);
-            const size_t i = static_cast<size_t>(*side);
-            ASSERT_LT(i, reply.choices.size()) << ui::nameOf(a.keys[0]);
-            reply = engine.handle({dialogue::Event::Kind::Key, reply.choices[i].key}, t);
+            ASSERT_EQ(a.kind, DemoAction::Kind::Choose) << "at action " << actions;
+            ASSERT_LT(a.choice, reply.choices.size());
+            reply = engine.handle({dialogue::Event::Kind::Key, reply.choices[a.choice].key}, t);
         }
         path.push_back(reply.node);
         if (engine.onWelcomeScreen()) {

@@ -2,6 +2,7 @@
 // as a PNG, read back and looked at pixel by pixel.
 
 #include "rosto/ui/display.hpp"
+#include "rosto/ui/palette.hpp"
 
 #include <gtest/gtest.h>
 
@@ -93,7 +94,6 @@ TEST(Display, DrawsTheFaceCaptionsAndLabelledButtonsAndSavesWhatItShowed) {
     LayoutRequest request;
     request.screen = screen;
     request.options = 8;
-    request.entryField = true;
     const Layout layout = layOut(request);
 
     const synth::RgbaImage face = gradientFace(600, 800);
@@ -112,19 +112,17 @@ TEST(Display, DrawsTheFaceCaptionsAndLabelledButtonsAndSavesWhatItShowed) {
                             "Extrato",       "Preparo para exames", "Confirmar presença",
                             "Sim, cancelar", "Regras de bagagem"};
     for (size_t i = 0; i < layout.options.size(); ++i) {
-        frame.buttons.push_back({layout.options[i].rect, labels[i], layout.options[i].sideKey});
+        frame.buttons.push_back({layout.options[i], labels[i], std::to_string(i + 1)});
         const auto& b = frame.buttons.back();
         const auto lines = display->labelLines(b, layout.textFontPx);
         EXPECT_LE(lines.size(), 2u) << b.label;
         for (const auto& line : lines) {
             EXPECT_LE(display->textWidth(line, layout.textFontPx) +
-                          display->textWidth(b.sideKey, layout.textFontPx * 3 / 4),
+                          display->textWidth(b.badge, layout.textFontPx) + layout.textFontPx,
                       b.rect.width - layout.textFontPx)
                 << "'" << line << "' of '" << b.label << "' fits its button";
         }
     }
-    frame.entry = "••••";
-    frame.entryRect = layout.entry;
     display->show(frame);
 
     test::TempDir dir;
@@ -163,7 +161,80 @@ TEST(Display, DrawsTheFaceCaptionsAndLabelledButtonsAndSavesWhatItShowed) {
         }
         EXPECT_EQ(outside, 0) << b.label << " spills out of its button";
     }
-    EXPECT_GT(inkIn(shot, layout.entry), 40);
+    // each option's key in a yellow badge at its left
+    for (const auto& b : frame.buttons) {
+        int yellow = 0;
+        for (int y = b.rect.y; y < b.rect.bottom(); ++y) {
+            for (int x = b.rect.x; x < b.rect.x + b.rect.height; ++x) {
+                yellow += near(shot.at(x, y), 0xFF, 0xD2, 0x4A, 10) ? 1 : 0;
+            }
+        }
+        EXPECT_GT(yellow, 200) << b.label << ": its key " << b.badge;
+    }
+}
+
+int pixelsOf(const synth::RgbaImage& shot, const Rect& r, Colour c) {
+    int n = 0;
+    for (int y = r.y; y < r.bottom(); ++y) {
+        for (int x = r.x; x < r.right(); ++x) {
+            n += near(shot.at(x, y), c.r, c.g, c.b, 10) ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+// The keypad as a PIN pad draws it: light keys with their digits, the command keys in their
+// colours, a key under the finger dark, a key not available now greyed; the entry shows what
+// was typed and, fainter, the places to come; the notice says what is expected.
+TEST(Display, DrawsTheKeypadInAPinPadsColours) {
+    auto display = openOffscreen(1024, 768);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    LayoutRequest request;
+    request.screen = display->screen();
+    request.panel = Panel::Keypad;
+    const Layout layout = layOut(request);
+    Frame frame;
+    frame.textFontPx = layout.textFontPx;
+    frame.captionRect = layout.captions;
+    frame.captionFontPx = layout.captionFontPx;
+    for (const KeyButton& k : layout.keys) {
+        ButtonView b{k.rect, std::string(1, k.character), "", ButtonStyle::Key};
+        if (k.role == KeyRole::Correct) {
+            b = {k.rect, "Corrigir", "", ButtonStyle::Correct};
+        } else if (k.role == KeyRole::Cancel) {
+            b = {k.rect, "Cancelar", "", ButtonStyle::Cancel};
+        } else if (k.role == KeyRole::Confirm) {
+            b = {k.rect, "Confirmar", "", ButtonStyle::Confirm, false};
+        }
+        b.pressed = k.character == '5';
+        frame.buttons.push_back(b);
+    }
+    frame.entry = "529.9";
+    frame.entryToCome = "__.___-__";
+    frame.entryRect = layout.entry;
+    frame.notice = "Os 11 números do CPF";
+    frame.noticeRect = layout.notice;
+    display->show(frame);
+    test::TempDir dir;
+    display->saveScreenshot(dir.path() / "keypad.png");
+    const synth::RgbaImage shot = synth::readPngRgba(dir.path() / "keypad.png");
+    for (const auto& b : frame.buttons) {
+        const Rect inside{b.rect.x + 2, b.rect.y + 2, b.rect.width - 4, b.rect.height - 4};
+        const int area = inside.width * inside.height;
+        const Colour paper = !b.enabled                        ? palette::kDisabled
+                             : b.pressed                       ? palette::kPressed
+                             : b.style == ButtonStyle::Correct ? palette::kCorrect
+                             : b.style == ButtonStyle::Cancel  ? palette::kCancel
+                             : b.style == ButtonStyle::Confirm ? palette::kConfirm
+                                                               : palette::kKey;
+        EXPECT_GT(pixelsOf(shot, inside, paper), area / 2) << b.label;
+        EXPECT_GT(inkIn(shot, inside), 20) << b.label << " carries its label";
+    }
+    EXPECT_GT(pixelsOf(shot, layout.entry, palette::kEntryText), 20) << "what was typed";
+    EXPECT_GT(pixelsOf(shot, layout.entry, palette::kEntryToCome), 20) << "the places to come";
+    EXPECT_GT(pixelsOf(shot, layout.notice, palette::kNoticeText), 20) << "what is expected";
 }
 
 // The face goes to the GPU only when its version changes: a frame at rest costs no upload.
@@ -303,19 +374,25 @@ TEST(Display, TranslatesKeysAndTouchesIntoTheProductsEvents) {
     display->poll();  // whatever the window system sent at start
     // every key the product knows, through SDL's translation and back
     std::vector<Key> keys;
-    for (int k = 0; k <= static_cast<int>(Key::LipReading); ++k) {
+    for (int k = 0; k <= static_cast<int>(Key::Help); ++k) {
         keys.push_back(static_cast<Key>(k));
     }
     for (const Key key : keys) {
         display->simulateKey(key);
     }
+    display->simulateLetter('Q');
+    display->simulateLetter('R');
     display->simulateTouch(0.25, 0.5);
     const auto events = display->poll();
-    ASSERT_EQ(events.size(), keys.size() + 1);
+    ASSERT_EQ(events.size(), keys.size() + 3);
     for (size_t i = 0; i < keys.size(); ++i) {
         EXPECT_EQ(events[i].kind, InputEvent::Kind::Key);
         EXPECT_EQ(events[i].key, keys[i]) << nameOf(keys[i]);
     }
+    // letters as letters: a code is typed with them; the kiosk decides what R and L do elsewhere
+    EXPECT_EQ(events[keys.size()].kind, InputEvent::Kind::Letter);
+    EXPECT_EQ(events[keys.size()].character, 'Q');
+    EXPECT_EQ(events[keys.size() + 1].character, 'R');
     EXPECT_EQ(events.back().kind, InputEvent::Kind::Touch);
     EXPECT_EQ(events.back().x, 200);
     EXPECT_EQ(events.back().y, 300);

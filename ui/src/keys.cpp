@@ -7,12 +7,22 @@ namespace rosto::ui {
 
 namespace {
 
-constexpr std::array<std::string_view, 25> kNames = {
-    "0",     "1",         "2",      "3",      "4",        "5",          "6",         "7",  "8",
-    "9",     "F1",        "F2",     "F3",     "F4",       "F5",         "F6",        "F7", "F8",
-    "Enter", "Backspace", "Escape", "Repeat", "VolumeUp", "VolumeDown", "LipReading"};
+constexpr std::array<std::string_view, 27> kNames = {"0",          "1",
+                                                     "2",          "3",
+                                                     "4",          "5",
+                                                     "6",          "7",
+                                                     "8",          "9",
+                                                     "F1",         "F2",
+                                                     "F3",         "F4",
+                                                     "F5",         "F6",
+                                                     "F7",         "F8",
+                                                     "Enter",      "Backspace",
+                                                     "Escape",     "Repeat",
+                                                     "VolumeUp",   "VolumeDown",
+                                                     "LipReading", "SpokenNavigation",
+                                                     "Help"};
 
-static_assert(kNames.size() == static_cast<size_t>(Key::LipReading) + 1);
+static_assert(kNames.size() == static_cast<size_t>(Key::Help) + 1);
 
 }  // namespace
 

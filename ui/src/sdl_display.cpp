@@ -31,6 +31,24 @@ constexpr SDL_Color kButton = sdl(palette::kButton);
 constexpr SDL_Color kButtonText = sdl(palette::kButtonText);
 constexpr SDL_Color kEntry = sdl(palette::kEntry);
 constexpr SDL_Color kEntryText = sdl(palette::kEntryText);
+constexpr SDL_Color kEntryToCome = sdl(palette::kEntryToCome);
+constexpr SDL_Color kNoticeText = sdl(palette::kNoticeText);
+constexpr SDL_Color kKey = sdl(palette::kKey);
+constexpr SDL_Color kKeyText = sdl(palette::kKeyText);
+constexpr SDL_Color kKeyEdge = sdl(palette::kKeyEdge);
+constexpr SDL_Color kCorrect = sdl(palette::kCorrect);
+constexpr SDL_Color kCorrectText = sdl(palette::kCorrectText);
+constexpr SDL_Color kCancel = sdl(palette::kCancel);
+constexpr SDL_Color kCancelText = sdl(palette::kCancelText);
+constexpr SDL_Color kConfirm = sdl(palette::kConfirm);
+constexpr SDL_Color kConfirmText = sdl(palette::kConfirmText);
+constexpr SDL_Color kPressed = sdl(palette::kPressed);
+constexpr SDL_Color kPressedText = sdl(palette::kPressedText);
+constexpr SDL_Color kDisabled = sdl(palette::kDisabled);
+constexpr SDL_Color kDisabledText = sdl(palette::kDisabledText);
+constexpr SDL_Color kTouchMark = sdl(palette::kTouchMark);
+constexpr SDL_Color kCurtain = sdl(palette::kCurtain);
+constexpr SDL_Color kCurtainText = sdl(palette::kCurtainText);
 
 [[noreturn]] void fail(const std::string& what) {
     throw std::runtime_error(what + ": " + SDL_GetError());
@@ -76,6 +94,13 @@ void fill(SDL_Renderer* renderer, const Rect& r, SDL_Color c) {
     SDL_SetRenderDrawColor(renderer, c.r, c.g, c.b, c.a);
     const SDL_Rect rect = sdl(r);
     SDL_RenderFillRect(renderer, &rect);
+}
+
+// An edge one pixel wide just inside `r`.
+void frame(SDL_Renderer* renderer, const Rect& r, SDL_Color c) {
+    SDL_SetRenderDrawColor(renderer, c.r, c.g, c.b, 255);
+    const SDL_Rect rect{r.x, r.y, r.width, r.height};
+    SDL_RenderDrawRect(renderer, &rect);
 }
 
 }  // namespace
@@ -245,6 +270,65 @@ struct Display::Impl {
         return w;
     }
 
+    // The badge before an option's label: its key, in a yellow square.
+    int badgeWidth(const ButtonView& b, int px) const {
+        return std::max(px * 3 / 2, measure(b.badge, px) + px / 2);
+    }
+
+    // A button or a key: its colours by its style and state, its badge, its label (centred on a
+    // key, after the badge on an option).
+    void drawButton(const ButtonView& b, const std::vector<std::string>& lines, int px) const {
+        const auto [paper, ink] = coloursOf(b);
+        fill(renderer, b.rect, paper);
+        if (b.style == ButtonStyle::Key || !b.enabled) {
+            frame(renderer, b.rect, kKeyEdge);
+        }
+        const bool centred = b.style != ButtonStyle::Option;
+        const int lineH = TTF_FontLineSkip(font(px));
+        int x = b.rect.x + px / 2;
+        if (!b.badge.empty()) {
+            const int side = badgeWidth(b, px);
+            const Rect badge{x, b.rect.y + (b.rect.height - px * 3 / 2) / 2, side, px * 3 / 2};
+            fill(renderer, badge, kHighlight);
+            const int w = measure(b.badge, px);
+            drawText(b.badge, px, badge.x + (side - w) / 2,
+                     badge.y + (badge.height - TTF_FontHeight(font(px))) / 2, kHighlightText);
+            x += side + px / 2;
+        }
+        int y = b.rect.y + (b.rect.height - static_cast<int>(lines.size()) * lineH) / 2;
+        const SDL_Rect clip = sdl(b.rect);
+        SDL_RenderSetClipRect(renderer, &clip);
+        for (const auto& line : lines) {
+            const int lx = centred ? b.rect.x + (b.rect.width - measure(line, px)) / 2 : x;
+            drawText(line, px, lx, y, ink);
+            y += lineH;
+        }
+        SDL_RenderSetClipRect(renderer, nullptr);
+    }
+
+    static std::pair<SDL_Color, SDL_Color> coloursOf(const ButtonView& b) {
+        if (!b.enabled) {
+            return {kDisabled, kDisabledText};
+        }
+        if (b.pressed) {
+            return {kPressed, kPressedText};
+        }
+        switch (b.style) {
+            case ButtonStyle::Key:
+                return {kKey, kKeyText};
+            case ButtonStyle::Correct:
+                return {kCorrect, kCorrectText};
+            case ButtonStyle::Cancel:
+                return {kCancel, kCancelText};
+            case ButtonStyle::Confirm:
+                return {kConfirm, kConfirmText};
+            case ButtonStyle::Option:
+            case ButtonStyle::Utility:
+                break;
+        }
+        return {kButton, kButtonText};
+    }
+
     // The caption laid out word by word, wrapped to the band; the highlighted word on a band of
     // its own colour. Lines that do not fit scroll: the focus's line stays in view.
     void drawCaption(const Frame& f) const {
@@ -342,12 +426,7 @@ Screen Display::screen() const {
     Screen s;
     s.width = impl_->width;
     s.height = impl_->height;
-    float ddpi = 0;
-    if (SDL_GetDisplayDPI(SDL_GetWindowDisplayIndex(impl_->window), &ddpi, nullptr, nullptr) == 0 &&
-        ddpi > 30 && ddpi < 1000) {
-        s.pixelsPerMm = ddpi / 25.4;
-    }
-    return s;
+    return s;  // the density a display reports is often wrong; the operator's kiosk.conf says
 }
 
 bool Display::fontHas(const std::string& text) const {
@@ -369,8 +448,8 @@ int Display::textWidth(const std::string& text, int fontPx) const {
 // stands before it.
 std::vector<std::string> Display::labelLines(const ButtonView& b, int fontPx) const {
     int room = b.rect.width - fontPx;
-    if (!b.sideKey.empty()) {
-        room -= impl_->measure(b.sideKey, fontPx * 3 / 4) + fontPx / 2;
+    if (!b.badge.empty()) {
+        room -= impl_->badgeWidth(b, fontPx) + fontPx / 2;
     }
     return impl_->wrap(b.label, fontPx, room);
 }
@@ -378,6 +457,22 @@ std::vector<std::string> Display::labelLines(const ButtonView& b, int fontPx) co
 void Display::show(const Frame& f) {
     SDL_Renderer* r = impl_->renderer;
     SDL_SetRenderTarget(r, impl_->target.get());
+    if (f.curtain) {  // nothing of the session on the glass, one line to say why
+        fill(r, {0, 0, impl_->width, impl_->height}, kCurtain);
+        const int px = f.textFontPx;
+        const int w = impl_->measure(*f.curtain, px);
+        impl_->drawText(*f.curtain, px, (impl_->width - w) / 2, impl_->height / 2 - px,
+                        kCurtainText);
+    } else {
+        drawFrame(f);
+    }
+    SDL_SetRenderTarget(r, nullptr);
+    SDL_RenderCopy(r, impl_->target.get(), nullptr, nullptr);
+    SDL_RenderPresent(r);
+}
+
+void Display::drawFrame(const Frame& f) {
+    SDL_Renderer* r = impl_->renderer;
     fill(r, {0, 0, impl_->width, impl_->height}, kBackdrop);
     if (f.face != nullptr && f.face->width > 0) {
         const SDL_Rect clip = sdl(f.faceRect);  // breathing never draws outside the face's place
@@ -398,34 +493,39 @@ void Display::show(const Frame& f) {
     }
     impl_->drawCaption(f);
     for (const auto& b : f.buttons) {
-        fill(r, b.rect, kButton);
-        const int px = f.textFontPx;
-        const int lineH = TTF_FontLineSkip(impl_->font(px));
-        int x = b.rect.x + px / 2;
-        if (!b.sideKey.empty()) {
-            const int keyY = b.rect.y + (b.rect.height - TTF_FontHeight(impl_->font(px))) / 2;
-            x += impl_->drawText(b.sideKey, px * 3 / 4, x, keyY + px / 8, kHighlight) + px / 2;
-        }
-        const auto lines = labelLines(b, px);
-        int y = b.rect.y + (b.rect.height - static_cast<int>(lines.size()) * lineH) / 2;
-        const SDL_Rect clip = sdl(b.rect);
-        SDL_RenderSetClipRect(r, &clip);
-        for (const auto& line : lines) {
-            impl_->drawText(line, px, x, y, kButtonText);
-            y += lineH;
-        }
-        SDL_RenderSetClipRect(r, nullptr);
+        impl_->drawButton(b, labelLines(b, f.textFontPx), f.textFontPx);
     }
     if (f.entry) {
         fill(r, f.entryRect, kEntry);
-        const int px = f.textFontPx;
+        frame(r, f.entryRect, kKeyEdge);
+        const int px = f.textFontPx * 5 / 4;
         const int textH = TTF_FontHeight(impl_->font(px));
-        impl_->drawText(*f.entry, px, f.entryRect.x + px / 2,
-                        f.entryRect.y + (f.entryRect.height - textH) / 2, kEntryText);
+        const int y = f.entryRect.y + (f.entryRect.height - textH) / 2;
+        const int x = f.entryRect.x + px / 2;
+        const int typedW = impl_->drawText(*f.entry, px, x, y, kEntryText);
+        impl_->drawText(f.entryToCome, px, x + typedW, y, kEntryToCome);
     }
-    SDL_SetRenderTarget(r, nullptr);
-    SDL_RenderCopy(r, impl_->target.get(), nullptr, nullptr);
-    SDL_RenderPresent(r);
+    if (!f.notice.empty()) {
+        const int px = f.textFontPx;
+        const auto lines = impl_->wrap(f.notice, px, f.noticeRect.width);
+        const int lineH = TTF_FontLineSkip(impl_->font(px));
+        int y = f.noticeRect.y + (f.noticeRect.height - static_cast<int>(lines.size()) * lineH) / 2;
+        for (const auto& line : lines) {
+            const int w = impl_->measure(line, px);
+            impl_->drawText(line, px, f.noticeRect.x + (f.noticeRect.width - w) / 2, y,
+                            kNoticeText);
+            y += lineH;
+        }
+    }
+    if (f.touchMark) {
+        const int radius = f.textFontPx;
+        const auto [x, y] = *f.touchMark;
+        for (int ring = 0; ring < 3; ++ring) {  // a ring three pixels thick
+            frame(r,
+                  {x - radius - ring, y - radius - ring, 2 * (radius + ring), 2 * (radius + ring)},
+                  kTouchMark);
+        }
+    }
 }
 
 void Display::saveScreenshot(const std::filesystem::path& file) const {
@@ -480,7 +580,6 @@ std::optional<Key> keyOf(SDL_Keycode k) {
             return Key::Escape;
         case SDLK_ASTERISK:
         case SDLK_KP_MULTIPLY:
-        case SDLK_r:
             return Key::Repeat;
         case SDLK_PLUS:
         case SDLK_EQUALS:  // + without Shift on most layouts
@@ -490,8 +589,14 @@ std::optional<Key> keyOf(SDL_Keycode k) {
         case SDLK_KP_MINUS:
             return Key::VolumeDown;
         case SDLK_HASH:
-        case SDLK_l:
             return Key::LipReading;
+        case SDLK_KP_DIVIDE:
+        case SDLK_SLASH:
+        case SDLK_F9:
+            return Key::SpokenNavigation;
+        case SDLK_KP_PERIOD:
+        case SDLK_F10:
+            return Key::Help;
         default:
             return std::nullopt;
     }
@@ -518,6 +623,10 @@ SDL_Keycode keycodeOf(Key key) {
             return SDLK_KP_PLUS;
         case Key::VolumeDown:
             return SDLK_KP_MINUS;
+        case Key::SpokenNavigation:
+            return SDLK_KP_DIVIDE;
+        case Key::Help:
+            return SDLK_KP_PERIOD;
         default:
             return SDLK_HASH;  // Key::LipReading
     }
@@ -545,6 +654,11 @@ std::vector<InputEvent> Display::poll() {
                 impl_->cursorShown = true;
             }
             impl_->cursorMovedAt = SDL_GetTicks();
+        } else if (e.type == SDL_KEYDOWN && e.key.repeat == 0 && e.key.keysym.sym >= SDLK_a &&
+                   e.key.keysym.sym <= SDLK_z) {
+            InputEvent letter{InputEvent::Kind::Letter, Key::Escape, 0, 0, 0};
+            letter.character = static_cast<char>('A' + (e.key.keysym.sym - SDLK_a));
+            events.push_back(letter);
         } else if (e.type == SDL_KEYDOWN && e.key.repeat == 0) {
             if (const auto key = keyOf(e.key.keysym.sym)) {
                 events.push_back({InputEvent::Kind::Key, *key, 0, 0});
@@ -576,6 +690,21 @@ void Display::simulateKey(Key key) {
     e.key.keysym.sym = keycodeOf(key);
     e.key.state = SDL_PRESSED;
     SDL_PushEvent(&e);
+}
+
+void Display::simulateLetter(char letter) {
+    if (letter < 'A' || letter > 'Z') {
+        return;
+    }
+    SDL_Event e{};
+    e.type = SDL_KEYDOWN;
+    e.key.keysym.sym = SDLK_a + (letter - 'A');
+    e.key.state = SDL_PRESSED;
+    SDL_PushEvent(&e);
+}
+
+void Display::simulateTouchAt(int x, int y) {
+    simulateTouch((x + 0.5) / impl_->width, (y + 0.5) / impl_->height);
 }
 
 void Display::simulateTouch(double x, double y) {

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "data_paths.hpp"
+#include "presenter_cache.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
@@ -37,6 +38,7 @@ struct KioskCommandOptions {
     std::string record;
     std::string tables;
     bool allowCustomerRecording = false;
+    bool printLayout = false;
 };
 
 // Nothing a customer typed may leave the process: no core dump, and whatever is written
@@ -68,6 +70,9 @@ void applyOperatorConfig(KioskCommandOptions& o) {
         o.base = config.presenter;
     }
     o.kiosk.volumeLevel = config.volumeLevel;
+    o.kiosk.screenInches = config.screenInches;
+    o.kiosk.spokenNavigation = config.spokenNavigation;
+    o.kiosk.keyClick = config.keyClick;
 }
 
 // Recordings and screenshots: only where allowed, never over what the user has.
@@ -111,7 +116,7 @@ ui::Display::Options displayOptions(const KioskCommandOptions& o) {
 // Under systemd: ready once the first frame is on the screen, a watchdog ping from the loop,
 // and a clean stop on SIGTERM. One-line records on stderr, for the journal.
 void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::WatchdogPinger>& watchdog,
-                       const Io& io) {
+                       const Io& io, double startedAtS) {
     inputs.log = [&io](const std::string& line) {
         io.err << "rosto: kiosk: " << line << std::endl;
     };
@@ -121,10 +126,13 @@ void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::Watchd
         inputs.log("systemd watchdog: a ping every " +
                    core::text::formatMs(watchdog->periodS() * 1000) + " ms");
     }
-    inputs.heartbeat = [&watchdog, ready = false]() mutable {
+    inputs.heartbeat = [&watchdog, log = inputs.log, startedAtS, ready = false]() mutable {
         if (!ready) {
             service::notifySystemd("READY=1");
             ready = true;
+            log("first frame on the screen " +
+                core::text::formatMs((core::steadySeconds() - startedAtS) * 1000) +
+                " ms after start");
         }
         if (watchdog) {
             watchdog->alive();
@@ -135,10 +143,16 @@ void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::Watchd
 }
 
 void runKioskCommand(KioskCommandOptions& o, const Io& io) {
+    const double startedAtS = core::steadySeconds();
     o.kiosk.runFor = core::Seconds(o.runForS);
     const core::WarningSink warn = core::warningsTo(io.err);
-    keepCustomersInputInside(warn);
-    checkOutputs(o);
+    if (o.printLayout && o.windowed.empty()) {
+        throw core::InputError("kiosk: --print-layout needs the screen's size: --windowed WxH");
+    }
+    if (!o.printLayout) {
+        keepCustomersInputInside(warn);
+        checkOutputs(o);
+    }
     if (o.script.empty() || !o.config.empty()) {
         applyOperatorConfig(o);
     }
@@ -146,19 +160,32 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     if (!script) {
         throw core::InputError(o.script + ": the script has errors; the kiosk does not start");
     }
-    const dialogue::Wording wording = dialogue::loadWording(operatorFile(kWordingRelativePath));
+    const dialogue::Wording wording =
+        dialogue::loadWording(operatorFile(kWordingRelativePath),
+                              requireConfigDir() / kWordingRelativePath, core::warningsTo(io.err));
     const synth::PhoneticTables tables = loadTables(o.tables);
     kiosk::KioskInputs inputs;
     const std::string baseDir =
         o.base.empty() && script->presenter != "default" ? script->presenter : o.base;
     const synth::ImageBase base = loadBase(baseDir, tables);
+    if (o.printLayout) {
+        const auto [width, height] = parseVideoSize(o.windowed);
+        kiosk::printLayout(*script, wording, base,
+                           kiosk::screenOf(width, height, o.kiosk.screenInches), io.out);
+        return;
+    }
     if (baseDir.empty()) {  // the built-in presenter: drawn again at the size shown
-        inputs.drawBaseAt = [&tables, &base](double scale) {
-            const auto postures =
-                presenter::loadPostures(requireConfigDir() / kPosturesRelativePath, tables);
+        inputs.drawBaseAt = [&tables, &base, warn](double scale) {
             const presenter::PresenterSize design;  // the size `base` was drawn at
             const double shown = scale * base.face.width / design.faceWidth();
-            return presenter::makePresenter(tables, postures, presenter::PresenterSize{shown});
+            return cachedPresenter(
+                presenterCacheDir(), requireConfigDir(), shown, tables,
+                [&tables](double s) {
+                    const auto postures =
+                        presenter::loadPostures(requireConfigDir() / kPosturesRelativePath, tables);
+                    return presenter::makePresenter(tables, postures, presenter::PresenterSize{s});
+                },
+                warn);
         };
     }
     inputs.script = &*script;
@@ -180,7 +207,7 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     inputs.display = &display;
     inputs.audio = &player;
     std::optional<service::WatchdogPinger> watchdog;
-    serveUnderSystemd(inputs, watchdog, io);
+    serveUnderSystemd(inputs, watchdog, io, startedAtS);
     kiosk::runKiosk(inputs, o.kiosk, io.out);
     service::notifySystemd("STOPPING=1");
 }
@@ -192,10 +219,10 @@ void addKioskCommand(CLI::App& app, const Io& io) {
     CLI::App* command = app.add_subcommand(
         "kiosk", "the attendant on the screen, running a dialogue script (full screen)");
     command->footer(
-        "Keys: 0-9 choose or type, F1-F8 the side keys, Enter confirms, Backspace clears, "
-        "Escape goes back to the start; * or R repeats, + and - set the volume, # or L "
-        "toggles lip-reading mode. Without a display: SDL_VIDEODRIVER=offscreen or "
-        "xvfb-run.");
+        "Keys: 0-9 choose (the key on the button) or type, A-Z type a code, F1-F8 the side "
+        "keys (the option in their row), Enter confirms, Backspace corrects, Escape cancels "
+        "back to the start; * or R repeats, + and - set the volume, # or L toggles "
+        "lip-reading mode. Without a display: SDL_VIDEODRIVER=offscreen or xvfb-run.");
     command
         ->add_option("--script", o->script,
                      "the dialogue script (default: the one kiosk.conf names)")
@@ -235,6 +262,9 @@ void addKioskCommand(CLI::App& app, const Io& io) {
                       "print frame times, late frames, memory and speech latency at the end");
     command->add_option("--hour", o->kiosk.hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
+    command->add_flag("--print-layout", o->printLayout,
+                      "print where each element of each screen is (node, element, label, x, y, "
+                      "w, h; tab-separated) for the --windowed size, and stop");
     addTablesOption(*command, o->tables);
     command->callback([o, &io] { runKioskCommand(*o, io); });
 }

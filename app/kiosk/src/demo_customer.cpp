@@ -65,40 +65,38 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
     }
     DemoAction a;
     if (!typing_.empty()) {  // one key at a time, as a hand types
-        a.kind = DemoAction::Kind::Keys;
-        a.keys = {typing_.front()};
+        a.kind = DemoAction::Kind::Type;
+        a.character = typing_.front();
         typing_.erase(typing_.begin());
-        nextAt_ = t + (typing_.empty() ? kPauseS : kKeystrokeS);
+        nextAt_ = t + kKeystrokeS;
+        confirming_ = typing_.empty();
+        return a;
+    }
+    if (confirming_) {
+        confirming_ = false;
+        a.kind = DemoAction::Kind::Confirm;
+        nextAt_ = t + kPauseS;
         return a;
     }
     nextAt_ = t + kPauseS;
     if (engine.onWelcomeScreen()) {
         actions_ = 0;
         if (reply.screen == dialogue::Reply::Screen::Welcome) {
-            a.kind = DemoAction::Kind::Touch;  // the next customer walks up
+            a.kind = DemoAction::Kind::Arrive;
         }
         return a;
     }
     ++actions_;
     const dialogue::Node* node = script_.find(engine.currentNode());
     if (reply.screen == dialogue::Reply::Screen::Handoff) {
-        a.kind = DemoAction::Kind::Keys;  // the attendant came and went: from the start
-        a.keys = {ui::Key::Escape};
+        a.kind = DemoAction::Kind::BackToStart;  // the attendant came and went
     } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
-        const std::string value = demoValue(*node->ask);
-        if (value.find_first_not_of("0123456789") != std::string::npos) {
-            a.kind = DemoAction::Kind::Input;
-            a.text = value;
-        } else {
-            for (const char c : value) {
-                typing_.push_back(ui::digitKey(c - '0'));
-            }
-            typing_.push_back(ui::Key::Enter);
-            nextAt_ = t;
-            return next(reply, engine, t);
-        }
+        typing_ = demoValue(*node->ask);
+        nextAt_ = t;
+        return next(reply, engine, t);
     } else if (!reply.choices.empty()) {
-        size_t i = turn_++ % reply.choices.size();
+        a.kind = DemoAction::Kind::Choose;
+        a.choice = turn_++ % reply.choices.size();
         if (actions_ > kActionsPerPass && node != nullptr) {  // seen enough: towards the end
             int best = 1 << 30;
             for (size_t c = 0; c < reply.choices.size(); ++c) {
@@ -110,12 +108,10 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
                 }
                 if (steps < best) {
                     best = steps;
-                    i = c;
+                    a.choice = c;
                 }
             }
         }
-        a.kind = DemoAction::Kind::Keys;
-        a.keys = {ui::sideKey(static_cast<int>(i))};
     }
     return a;
 }

@@ -1,9 +1,10 @@
 #pragma once
 
 // The customer of demo mode (shop windows, fairs, soak tests): it reads the screen the engine
-// shows and answers as a person would, a moment after the attendant has finished speaking:
-// options in turn, fictional input that passes each question's checks, and after a dozen
-// actions the shortest way to the goodbye, so that every pass ends on the welcome screen.
+// shows and answers as a person would, by touch, a moment after the attendant has finished
+// speaking: options in turn, fictional input typed key by key on the on-screen keypad or
+// keyboard and confirmed, and after a dozen actions the shortest way to the goodbye, so that
+// every pass ends on the welcome screen.
 
 #include <map>
 #include <string>
@@ -11,15 +12,22 @@
 
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
-#include "rosto/ui/keys.hpp"
 
 namespace rosto::kiosk {
 
+// What the demo customer touches next.
 struct DemoAction {
-    enum class Kind { Wait, Touch, Keys, Input };
+    enum class Kind {
+        Wait,
+        Arrive,       // a touch on the face: the next customer walks up
+        Choose,       // the option reply.choices[choice]
+        Type,         // the key of `character`
+        Confirm,      // Confirmar
+        BackToStart,  // the hand-off screen's way back
+    };
     Kind kind = Kind::Wait;
-    std::vector<ui::Key> keys;  // Keys: pressed in this frame
-    std::string text;           // Input: letters, typed on the touch keyboard
+    size_t choice = 0;
+    char character = 0;
 };
 
 class DemoCustomer {
@@ -38,7 +46,8 @@ class DemoCustomer {
     const dialogue::Script& script_;
     std::map<std::string, int> stepsToAnEnd_;
     double nextAt_ = 2;
-    std::vector<ui::Key> typing_;  // keys still to press, in turn
+    std::string typing_;  // characters still to type, in turn, then Confirmar
+    bool confirming_ = false;
     size_t turn_ = 0;
     int actions_ = 0;  // in this pass
 };

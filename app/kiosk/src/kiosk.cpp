@@ -42,7 +42,6 @@ std::optional<synth::ImageBase> drawnToFit(const KioskInputs& in, const ui::Scre
     request.screen = screen;
     request.faceWidth = in.base->face.width;
     request.faceHeight = in.base->face.height;
-    request.options = 5;
     const double scale = ui::layOut(request).faceScale;
     if (scale <= 1.05) {
         return std::nullopt;
@@ -59,7 +58,7 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
       o(options),
       display(*in.display),
       player(*in.audio),
-      screen(display.screen()),
+      screen(screenOf(display.screen().width, display.screen().height, options.screenInches)),
       drawn(drawnToFit(inputs, screen)),
       base(drawn ? &*drawn : inputs.base),
       engine(*in.script, *in.wording,
@@ -69,6 +68,7 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
       nextInvitationAt(kFirstInvitation),
       demoCustomer(*in.script) {
     start = core::Seconds(in.clock());
+    spokenNavigation = o.spokenNavigation;
     reply.caption = in.wording->invitation;
     if (o.volumeLevel > 0) {
         startVolume = std::clamp(o.volumeLevel, 1, kVolumeLevels);
@@ -111,7 +111,7 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
 }
 
 void Kiosk::Impl::present() {
-    compose();
+    compose(now());
     display.show(frame);
     if (in.heartbeat) {
         in.heartbeat();
@@ -228,6 +228,9 @@ ui::Display& Kiosk::display() {
 }
 const dialogue::Engine& Kiosk::engine() const {
     return impl_->engine;
+}
+const dialogue::Reply& Kiosk::shownReply() const {
+    return impl_->reply;
 }
 const ui::Frame& Kiosk::lastFrame() const {
     return impl_->frame;

@@ -23,10 +23,20 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             config.presenter = setting.value == "default" ? "" : setting.value;
         } else if (key == "volume") {
             config.volumeLevel = core::text::wholeNumberSetting(setting, 1, kVolumeLevels, name);
+        } else if (key == "screen_inches") {
+            config.screenInches = core::text::decimalSetting(setting, 7, 100, name);
+        } else if (key == "spoken_navigation" || key == "key_click") {
+            if (setting.value != "on" && setting.value != "off") {
+                throw core::InputError(name, setting.line,
+                                       key + ": expected on or off, found '" + setting.value + "'");
+            }
+            (key == "key_click" ? config.keyClick : config.spokenNavigation) =
+                setting.value == "on";
         } else {
-            throw core::InputError(
-                name, setting.line,
-                "unknown key '" + key + "'; expected script, presenter or volume");
+            throw core::InputError(name, setting.line,
+                                   "unknown key '" + key +
+                                       "'; expected script, presenter, volume, screen_inches, "
+                                       "spoken_navigation or key_click");
         }
     }
     if (config.script.empty()) {

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "controls.hpp"
 #include "demo_customer.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
@@ -46,6 +47,11 @@ struct Kiosk::Impl {
     void onEvent(const ui::InputEvent& e, core::Seconds t);
     void onTouch(int x, int y, core::Seconds t);
     void onKey(ui::Key key, core::Seconds t);
+    void onLetter(char letter, core::Seconds t);
+    void act(const Control& c, core::Seconds t);
+    void type(char c, core::Seconds t, bool touched = false);
+    void correct();
+    void confirmTyped(core::Seconds t);
     void customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t);
     void choose(size_t i, core::Seconds t);
     void toggleLipReading(core::Seconds t);
@@ -59,13 +65,23 @@ struct Kiosk::Impl {
     void prefetchAfter(const dialogue::Reply& r, core::Seconds t);
     void attract(core::Seconds t);
     void startReadySpeech();
+    void play(std::shared_ptr<const synth::Utterance> u, core::Seconds decided, bool personal,
+              const std::string& text);
     void noteHeardAll();
     void recordUtteranceHeard();
     void setVolume(int level);
 
+    // spoken navigation (kiosk_spoken.cpp)
+    std::string screenSpoken(const dialogue::Reply& r) const;
+    dialogue::Reply spokenAsShown(dialogue::Reply r) const;
+    void toggleSpokenNavigation(core::Seconds t);
+    void toggleCurtain(core::Seconds t);
+    void sayHelp(core::Seconds t);
+    void echoTyped(char c, bool touched);
+
     // what the screen shows (kiosk_screen.cpp)
     void updateFace(core::Seconds t);
-    void compose();
+    void compose(core::Seconds t);
     void screenshotOfScreen();
     void warnAboutMissingGlyphs();
 
@@ -94,6 +110,8 @@ struct Kiosk::Impl {
     dialogue::Reply reply;         // what the screen shows
     dialogue::SecretString typed;  // what the customer is typing, not yet sent
     bool lipReading = false;
+    bool spokenNavigation = false;  // everything on the screen also said
+    bool curtain = false;           // the screen blanked, the voice going on
     int volume = kDefaultVolumeLevel;
     int startVolume = kDefaultVolumeLevel;  // the operator's, again after each customer
 
@@ -122,7 +140,12 @@ struct Kiosk::Impl {
     unsigned long mouthVersion = 0;
 
     ui::Layout layout;
+    std::vector<Control> controls;  // what the screen shown offers, where
     ui::Frame frame;
+    // the control under the finger shows pressed for a moment; the demo's touches are marked
+    std::pair<int, int> pressedAt{-1, -1};
+    core::Seconds pressedUntil{0};
+    core::Seconds touchMarkUntil{0};
 
     // the attract screen, the demo, the passes
     core::Seconds nextInvitationAt{0};

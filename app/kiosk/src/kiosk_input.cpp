@@ -1,11 +1,13 @@
 // What the customer does: touches, keys, and the demo customer, who acts through the same path.
 
+#include "entry.hpp"
 #include "kiosk_impl.hpp"
 
 namespace rosto::kiosk {
 
 namespace {
-constexpr size_t kMaxTyped = 32;
+constexpr core::Seconds kPressedShows{0.15};
+constexpr core::Seconds kTouchMarkShows{0.6};
 }  // namespace
 
 void Kiosk::Impl::customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t) {
@@ -35,36 +37,94 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
         case ui::InputEvent::Kind::Key:
             onKey(e.key, t);
             break;
+        case ui::InputEvent::Kind::Letter:
+            onLetter(e.character, t);
+            break;
     }
 }
 
-// The attendant's own buttons work at any time; an option only when the speech may be
-// interrupted; elsewhere a touch is a customer arriving or a barge-in.
+// What the screen offers where it was touched; elsewhere a touch is a customer arriving or a
+// barge-in. The control shows pressed at once (the next frame), a key not available now shows
+// it too but does nothing.
 void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
-    for (size_t i = 0; i < layout.options.size() && i < reply.choices.size(); ++i) {
-        if (layout.options[i].rect.contains(x, y)) {
-            choose(i, t);
+    pressedAt = {x, y};
+    pressedUntil = t + kPressedShows;
+    if (o.demo) {
+        touchMarkUntil = t + kTouchMarkShows;
+    }
+    for (const Control& c : controls) {
+        if (c.view.rect.contains(x, y)) {
+            if (c.view.enabled) {
+                act(c, t);
+            }
             return;
         }
     }
-    if (layout.repeat.contains(x, y)) {
-        customer(dialogue::Event::Kind::Repeat, "", t);
-    } else if (layout.volumeDown.contains(x, y)) {
-        setVolume(volume - 1);
-    } else if (layout.volumeUp.contains(x, y)) {
-        setVolume(volume + 1);
-    } else if (layout.lipReadingToggle.contains(x, y)) {
-        toggleLipReading(t);
-    } else if (engine.onWelcomeScreen()) {
+    if (engine.onWelcomeScreen()) {
         customer(dialogue::Event::Kind::Arrive, "", t);
     } else if (speakingNow() && reply.bargeIn) {
         customer(dialogue::Event::Kind::BargeIn, "", t);
     }
 }
 
+// The attendant's own buttons work at any time; the rest only when the speech may be
+// interrupted (choose and type check).
+void Kiosk::Impl::act(const Control& c, core::Seconds t) {
+    switch (c.does) {
+        case Control::Does::Choose:
+            return choose(c.choice, t);
+        case Control::Does::Type:
+            return type(c.character, t, true);
+        case Control::Does::Correct:
+            return correct();
+        case Control::Does::Confirm:
+            return confirmTyped(t);
+        case Control::Does::Cancel:
+        case Control::Does::BackToStart:
+            return customer(dialogue::Event::Kind::Cancel, "", t);
+        case Control::Does::Repeat:
+            return customer(dialogue::Event::Kind::Repeat, "", t);
+        case Control::Does::VolumeDown:
+            return setVolume(volume - 1);
+        case Control::Does::VolumeUp:
+            return setVolume(volume + 1);
+        case Control::Does::LipReading:
+            return toggleLipReading(t);
+    }
+}
+
+void Kiosk::Impl::type(char c, core::Seconds t, bool touched) {
+    const bool mayAct = quiet() || reply.bargeIn;
+    if (!mayAct || !typingAnswer(reply) || !accepts(*reply.input, c, typed.size())) {
+        return;
+    }
+    stopSpeech();  // typing while the question is read: the customer knows it
+    typed.append(&c, 1);
+    echoTyped(c, touched);
+    if (typed.size() >= capacityOf(*reply.input)) {
+        prefetchAfter(reply, t);  // Confirmar is likely next
+    }
+}
+
+void Kiosk::Impl::correct() {
+    if (!typed.empty()) {
+        typed.pop_back();
+    }
+}
+
+// What was typed goes to the engine, which says what is wrong with it if anything is; the
+// entry is empty again either way (a refused answer is typed again from the start).
+void Kiosk::Impl::confirmTyped(core::Seconds t) {
+    if (typingAnswer(reply) && !typed.empty()) {
+        std::string value = dialogue::fromSecret(typed);
+        dialogue::wipe(typed);
+        customer(dialogue::Event::Kind::Input, value, t);
+        dialogue::wipe(value);
+    }
+}
+
 void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     const bool mayAct = quiet() || reply.bargeIn;
-    const bool typing = reply.input && reply.choices.empty();
     switch (key) {  // the attendant's own keys work at any time
         case ui::Key::Repeat:
             return customer(dialogue::Event::Kind::Repeat, "", t);
@@ -73,7 +133,11 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
         case ui::Key::VolumeDown:
             return setVolume(volume - 1);
         case ui::Key::LipReading:
-            return toggleLipReading(t);
+            return spokenNavigation ? toggleCurtain(t) : toggleLipReading(t);
+        case ui::Key::SpokenNavigation:
+            return toggleSpokenNavigation(t);
+        case ui::Key::Help:
+            return sayHelp(t);
         case ui::Key::Escape:
             return customer(dialogue::Event::Kind::Cancel, "", t);
         default:
@@ -84,52 +148,66 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     } else if (!mayAct) {
         return;  // this message may not be interrupted
     } else if (const auto side = ui::sideKeyIndex(key)) {
-        choose(static_cast<size_t>(*side), t);
+        // the option beside the key, by position
+        const int option = layout.sideKeyOption[static_cast<size_t>(*side)];
+        for (const Control& c : controls) {
+            if (option >= 0 && c.view.rect.x == layout.options[static_cast<size_t>(option)].x &&
+                c.view.rect.y == layout.options[static_cast<size_t>(option)].y) {
+                return act(c, t);
+            }
+        }
     } else if (key == ui::Key::Enter) {
-        if (typing && !typed.empty()) {
-            customer(dialogue::Event::Kind::Input, dialogue::fromSecret(typed), t);
-        }
+        confirmTyped(t);
     } else if (key == ui::Key::Backspace) {
-        if (!typed.empty()) {
-            typed.pop_back();
-        }
+        correct();
     } else if (const auto digit = ui::digitOf(key)) {
         const char c = static_cast<char>('0' + *digit);
-        if (!typing) {
-            customer(dialogue::Event::Kind::Key, std::string(1, c), t);
-            return;
-        }
-        stopSpeech();  // typing while the question is read: the customer knows it
-        if (typed.size() < kMaxTyped) {
-            typed.append(&c, 1);
-            const int length = reply.input->length;
-            if (length == 0 || typed.size() >= static_cast<size_t>(length)) {
-                prefetchAfter(reply, t);
-            }
+        if (typingAnswer(reply)) {
+            type(c, t);
+        } else if (reply.screen == dialogue::Reply::Screen::Handoff) {
+            customer(dialogue::Event::Kind::Cancel, "", t);  // any key: back to the start
+        } else {
+            customer(dialogue::Event::Kind::Key, std::string(1, c), t);  // the script's key
         }
     }
 }
 
-// The demo customer acts through the same input path as a real one (SDL's event queue).
+// A letter from a keyboard: typed into a code; elsewhere R repeats and L toggles lip reading.
+void Kiosk::Impl::onLetter(char letter, core::Seconds t) {
+    if (typingAnswer(reply) && reply.input->kind == dialogue::InputKind::Code) {
+        return type(letter, t);
+    }
+    if (letter == 'R') {
+        onKey(ui::Key::Repeat, t);
+    } else if (letter == 'L') {
+        onKey(ui::Key::LipReading, t);
+    }
+}
+
+// The demo customer touches what a real one would, through the same input path (SDL's event
+// queue), at the middle of the control.
 void Kiosk::Impl::demo(core::Seconds t) {
     if (!o.demo || !quiet()) {
         return;
     }
     const DemoAction a = demoCustomer.next(reply, engine, t.count());
-    switch (a.kind) {
-        case DemoAction::Kind::Wait:
-            break;
-        case DemoAction::Kind::Touch:
-            display.simulateTouch(0.5, 0.3);
-            break;
-        case DemoAction::Kind::Keys:
-            for (const ui::Key key : a.keys) {
-                display.simulateKey(key);
-            }
-            break;
-        case DemoAction::Kind::Input:  // letters: the touch keyboard
-            customer(dialogue::Event::Kind::Input, a.text, t);
-            break;
+    const auto touch = [&](const ui::Rect& r) {
+        display.simulateTouchAt(r.x + r.width / 2, r.y + r.height / 2);
+    };
+    for (const Control& c : controls) {
+        const bool wanted =
+            (a.kind == DemoAction::Kind::Choose && c.does == Control::Does::Choose &&
+             c.choice == a.choice) ||
+            (a.kind == DemoAction::Kind::Type && c.does == Control::Does::Type &&
+             c.character == a.character) ||
+            (a.kind == DemoAction::Kind::Confirm && c.does == Control::Does::Confirm) ||
+            (a.kind == DemoAction::Kind::BackToStart && c.does == Control::Does::BackToStart);
+        if (wanted) {
+            return touch(c.view.rect);
+        }
+    }
+    if (a.kind == DemoAction::Kind::Arrive) {
+        touch(layout.face);
     }
 }
 

@@ -2,8 +2,12 @@
 // caption with the word being spoken, the buttons and the entry field.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include <tuple>
+
+#include "entry.hpp"
 #include "kiosk_impl.hpp"
 
 namespace rosto::kiosk {
@@ -30,25 +34,27 @@ void Kiosk::Impl::updateFace(core::Seconds t) {
     frame.faceZoom = IdleLife::breathZoom(t.count());
 }
 
-void Kiosk::Impl::compose() {
-    ui::LayoutRequest request;
-    request.screen = screen;
-    request.faceWidth = base->face.width;
-    request.faceHeight = base->face.height;
-    request.options = static_cast<int>(std::min<size_t>(reply.choices.size(), 8));
-    request.entryField = reply.input && reply.choices.empty();
-    request.lipReading = lipReading;
-    layout = ui::layOut(request);
-    frame.faceSource = layout.faceSource;
+void Kiosk::Impl::compose(core::Seconds t) {
+    // laid out for the presenter as loaded (as --print-layout does); a drawn one shown at its
+    // own resolution
+    layout = ui::layOut(
+        layoutRequestFor(reply, screen, in.base->face.width, in.base->face.height, lipReading));
+    controls = controlsFor(layout, reply, *in.wording, typed, lipReading);
+    const double drawnScale = static_cast<double>(base->face.width) / in.base->face.width;
+    const ui::Rect& s = layout.faceSource;
+    frame.faceSource = {static_cast<int>(std::lround(s.x * drawnScale)),
+                        static_cast<int>(std::lround(s.y * drawnScale)),
+                        static_cast<int>(std::lround(s.width * drawnScale)),
+                        static_cast<int>(std::lround(s.height * drawnScale))};
     frame.faceRect = layout.face;
     frame.caption = reply.caption;
     frame.highlightOffset = frame.highlightLength = 0;
-    const bool captionSpoken = speaking && reply.caption == speaking->text;
+    const bool captionSpoken = speaking && reply.say == speaking->text;
     if (pose && captionSpoken) {
         for (const auto& w : speaking->words) {
             if (core::Millis(w.startMs) <= *pose) {
-                frame.highlightOffset = w.textOffset;
-                frame.highlightLength = w.textLength;
+                std::tie(frame.highlightOffset, frame.highlightLength) =
+                    dialogue::captionSpanOf(reply, w.textOffset, w.textLength);
             }
         }
         frame.captionFocus = frame.highlightOffset;
@@ -60,24 +66,34 @@ void Kiosk::Impl::compose() {
     frame.captionFontPx = layout.captionFontPx;
     frame.textFontPx = layout.textFontPx;
     frame.buttons.clear();
-    for (size_t i = 0; i < layout.options.size(); ++i) {
-        frame.buttons.push_back(
-            {layout.options[i].rect, reply.choices[i].label, layout.options[i].sideKey});
-    }
-    const dialogue::Wording& words = *in.wording;
-    frame.buttons.push_back({layout.repeat, words.repeat, ""});
-    frame.buttons.push_back({layout.volumeDown, words.volumeDown, ""});
-    frame.buttons.push_back({layout.volumeUp, words.volumeUp, ""});
-    frame.buttons.push_back(
-        {layout.lipReadingToggle, lipReading ? words.lipReadingOn : words.lipReading, ""});
-    frame.entry.reset();
-    if (request.entryField) {
-        std::string shown;
-        for (const char c : typed) {
-            shown += reply.input->secret ? std::string("•") : std::string(1, c);
+    for (const Control& c : controls) {
+        frame.buttons.push_back(c.view);
+        if (t < pressedUntil && c.view.rect.contains(pressedAt.first, pressedAt.second)) {
+            frame.buttons.back().pressed = true;
         }
-        frame.entry = shown;
+    }
+    frame.notice = noticeFor(reply, *in.wording);
+    frame.noticeRect = layout.notice;
+    frame.entry.reset();
+    if (typingAnswer(reply)) {
+        const EntryText shown = entryText(*reply.input, typed);
+        frame.entry = shown.typed;
+        frame.entryToCome = shown.toCome;
         frame.entryRect = layout.entry;
+    }
+    frame.touchMark.reset();
+    if (t < touchMarkUntil) {
+        frame.touchMark = pressedAt;
+    }
+    frame.curtain.reset();
+    if (curtain) {  // nothing of the customer's session on the glass
+        frame.curtain = in.wording->curtainOn;
+        frame.face = nullptr;
+        frame.caption.clear();
+        frame.buttons.clear();
+        frame.entry.reset();
+        frame.notice.clear();
+        frame.touchMark.reset();
     }
 }
 

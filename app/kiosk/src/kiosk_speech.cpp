@@ -64,7 +64,7 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, core::Seconds t) {
     std::vector<SpeechWorker::Text> texts;
     const auto ask = [&](const dialogue::Event& e) {
         dialogue::Engine probe = engine;
-        const dialogue::Reply next = probe.handle(e, t.count());
+        const dialogue::Reply next = spokenAsShown(probe.handle(e, t.count()));
         texts.push_back({next.say, next.personal});
     };
     if (engine.onWelcomeScreen()) {
@@ -79,13 +79,15 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, core::Seconds t) {
     if (const auto due = engine.nextDeadline()) {
         dialogue::Engine probe = engine;
         if (const auto later = probe.tick(*due)) {
-            texts.push_back({later->say, later->personal});
+            const dialogue::Reply next = spokenAsShown(*later);
+            texts.push_back({next.say, next.personal});
         }
     }
     worker.prefetch(texts, lipReading);
 }
 
-void Kiosk::Impl::apply(const dialogue::Reply& r, core::Seconds t) {
+void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
+    const dialogue::Reply r = spokenAsShown(engineReply);
     if (r.stopSpeech) {
         stopSpeech();
     }
@@ -105,6 +107,8 @@ void Kiosk::Impl::apply(const dialogue::Reply& r, core::Seconds t) {
             servingCustomer = false;
             ++passes;
             lipReading = false;
+            spokenNavigation = o.spokenNavigation;  // the next customer starts afresh
+            curtain = false;
             setVolume(startVolume);
             log("customer session ended at node " + reply.node + "; passes " +
                 std::to_string(passes));
@@ -140,18 +144,26 @@ void Kiosk::Impl::startReadySpeech() {
     if (!u) {
         return;
     }
+    const Pending p = *pending;
+    pending.reset();
+    play(std::move(u), p.decidedAt, p.personal, p.text);
+}
+
+// `u` starts on the audio clock now; `text` is what it says (empty for a tone).
+void Kiosk::Impl::play(std::shared_ptr<const synth::Utterance> u, core::Seconds decided,
+                       bool personal, const std::string& text) {
+    stopSpeech();
     speaking = std::move(u);
     sync.start(*speaking, synth::buildVisemeTrack(speaking->phones, *in.tables));
     heardAll = false;
-    promptHeardReported = false;
-    decidedAt = pending->decidedAt;
+    promptHeardReported = text.empty();  // a tone starts no timer
+    decidedAt = decided;
     awaitingFirstFrame = true;
     firstFrame = core::Millis(0);
     utteranceNode = screenName();
-    said = pending->text;
-    saidPersonal = pending->personal;
+    said = text;
+    saidPersonal = personal;
     ++utterances;
-    pending.reset();
 }
 
 // The sound has all been heard: counted, and its record written.

@@ -283,4 +283,14 @@ int wholeNumberSetting(const Setting& setting, int low, int high, const std::str
     return static_cast<int>(*v);
 }
 
+double decimalSetting(const Setting& setting, double low, double high, const std::string& source) {
+    const auto v = parseDecimal(setting.value);
+    if (!v || *v < low || *v > high) {
+        throw InputError(source, setting.line,
+                         setting.key + ": expected a number from " + formatMs(low) + " to " +
+                             formatMs(high) + ", found '" + setting.value + "'");
+    }
+    return *v;
+}
+
 }  // namespace rosto::core::text

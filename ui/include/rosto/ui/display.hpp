@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rosto/synth/image.hpp"
@@ -16,10 +17,22 @@
 
 namespace rosto::ui {
 
+enum class ButtonStyle {
+    Option,   // a menu's option, Sim / Não, a number to choose: blue, its key in a yellow badge
+    Utility,  // the attendant's own buttons
+    Key,      // a character on the on-screen keypad or keyboard
+    Correct,  // Corrigir: yellow
+    Cancel,   // Cancelar: red
+    Confirm,  // Confirmar: green
+};
+
 struct ButtonView {
     Rect rect;
-    std::string label;    // a label too wide for one line takes two
-    std::string sideKey;  // shown beside the label on landscape and ATM screens
+    std::string label;  // a label too wide for one line takes two
+    std::string badge;  // the key that chooses it ("1", "9": the script's), before the label
+    ButtonStyle style = ButtonStyle::Option;
+    bool enabled = true;   // false: shown greyed, a touch does nothing
+    bool pressed = false;  // under the finger now
 };
 
 // A picture laid over the face, in face pixels: the mouth being spoken (straight alpha, from
@@ -52,15 +65,22 @@ struct Frame {
     std::vector<ButtonView> buttons;
     int textFontPx = 26;
     std::optional<std::string> entry;  // what was typed, already masked for a secret slot
+    std::string entryToCome;           // the places still to be typed: "___.___-__"
     Rect entryRect;
+    std::string notice;  // one line on the backdrop: what the entry expects, a status
+    Rect noticeRect;
+    std::optional<std::pair<int, int>> touchMark;  // where a finger touched (the demo shows it)
+    // The privacy curtain: the screen dark but for this line, nothing else of the frame shown.
+    std::optional<std::string> curtain;
 };
 
 struct InputEvent {
-    enum class Kind { Key, Touch, Quit };
+    enum class Kind { Key, Letter, Touch, Quit };
     Kind kind = Kind::Key;
     ui::Key key = ui::Key::Escape;  // Kind::Key
     int x = 0;                      // touch or click, in screen pixels
     int y = 0;
+    char character = 0;  // Kind::Letter: 'A'-'Z', from a keyboard
 };
 
 class Display {
@@ -83,7 +103,8 @@ class Display {
     Display(const Display&) = delete;
     Display& operator=(const Display&) = delete;
 
-    // The screen's size and real density, for layOut().
+    // The screen's size in pixels, at the 96-dpi reference: what a display reports of its density
+    // is often wrong, so the real size comes from the operator (kiosk.conf's screen_inches).
     Screen screen() const;
     // Draws `frame` and shows it (waits for the display's refresh where vsync is on).
     void show(const Frame& frame);
@@ -106,12 +127,16 @@ class Display {
     // as the hardware would: for tests and the demo mode, through the same translation as real
     // input.
     void simulateKey(Key key);
+    void simulateLetter(char letter);  // 'A'-'Z'
+    // A touch at screen pixels (x, y), as a finger's.
+    void simulateTouchAt(int x, int y);
     void simulateTouch(double x, double y);
     // What Alt+F4 or the window manager's close button sends.
     void simulateCloseRequest();
 
   private:
     void open(const Options& options);
+    void drawFrame(const Frame& frame);
 
     struct Impl;
     std::unique_ptr<Impl> impl_;

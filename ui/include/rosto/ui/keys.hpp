@@ -31,16 +31,18 @@ enum class Key {
     Enter,
     Backspace,
     Escape,
-    Repeat,      // * or R
-    VolumeUp,    // +
-    VolumeDown,  // -
-    LipReading,  // # or L
+    Repeat,            // * or R
+    VolumeUp,          // +
+    VolumeDown,        // -
+    LipReading,        // # or L; with spoken navigation on, the privacy curtain
+    SpokenNavigation,  // / on a numeric keypad, or F9: everything on the screen also said
+    Help,              // . on a numeric keypad, or F10: the keys explained, aloud
 };
 
 inline constexpr int kSideKeys = 8;
 
 // "0".."9", "F1".."F8", "Enter", "Backspace", "Escape", "Repeat", "VolumeUp", "VolumeDown",
-// "LipReading": for logs, tests and the demo's scripts.
+// "LipReading", "SpokenNavigation", "Help": for logs, tests and the demo's scripts.
 std::string_view nameOf(Key key);
 std::optional<Key> keyNamed(std::string_view name);
 

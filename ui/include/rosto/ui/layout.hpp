@@ -1,13 +1,17 @@
 #pragma once
 
 // Where everything goes on the kiosk's screen, computed, not drawn: the face, the caption band,
-// the option buttons, the entry field and the attendant's own buttons (Repetir, volume,
-// leitura labial), for the screens terminals have — portrait 1080x1920, landscape 1920x1080,
-// 4:3 ATM screens. Sizes follow the display's real size: touch targets at least 9 mm (and 44 px
-// at 96 dpi), text at least 4.8 mm tall, captions larger (ADA 2010 §707, WCAG 2.2). On
-// landscape and 4:3 screens the options stand in two columns at the screen's edges, beside an
-// ATM's side keys: F1-F4 left, F5-F8 right, top to bottom.
+// the panel where the customer answers (option buttons, a numeric keypad, a keyboard), and the
+// attendant's own buttons (Repetir, volume, leitura labial), for the screens terminals have —
+// portrait 1080x1920, landscape 1920x1080, 4:3 and 5:4 ATM screens.
+//
+// The face has one place and size for a screen (and the lip-reading choice): whatever the
+// panel shows, it stays put, as an attendant does. Sizes follow the display's real size:
+// touch targets at least 9 mm (and 44 px at 96 dpi), keys at least 12 mm with 2 mm between
+// them, text at least 4.8 mm tall, captions larger (ADA 2010 §707, WCAG 2.2, ABNT NBR 15250).
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,7 @@ struct Rect {
 
     int right() const { return x + width; }
     int bottom() const { return y + height; }
+    bool empty() const { return width <= 0 || height <= 0; }
     bool contains(int px, int py) const {
         return px >= x && px < right() && py >= y && py < bottom();
     }
@@ -35,38 +40,58 @@ struct Rect {
 struct Screen {
     int width = 1920;
     int height = 1080;
-    double pixelsPerMm = 96 / 25.4;  // the display's real density (SDL's DPI, else 96 dpi)
+    double pixelsPerMm = 96 / 25.4;  // the display's real density (kiosk.conf, SDL's DPI, else
+                                     // the 96-dpi reference)
 };
 
 enum class Orientation { Portrait, Landscape };
+
+// What the panel shows.
+enum class Panel {
+    Options,   // up to 8 buttons: a menu, Sim / Não, a small range of numbers
+    Keypad,    // digits: 1-2-3 on top as on a telephone or PIN pad, Corrigir, Cancelar, Confirmar
+    Keyboard,  // letters and digits in QWERTY rows, upper case, and the same three keys
+};
+
+enum class KeyRole { Character, Correct, Cancel, Confirm };
+
+struct KeyButton {
+    Rect rect;
+    KeyRole role = KeyRole::Character;
+    char character = 0;  // KeyRole::Character: '0'-'9', 'A'-'Z'
+};
 
 struct LayoutRequest {
     Screen screen;
     int faceWidth = 600;  // the presenter's face as drawn (its aspect is kept)
     int faceHeight = 800;
     double maxFaceScale = 1.5;  // a photograph is never enlarged more than this
-    int options = 0;            // 0 to 8 buttons
-    bool entryField = false;    // digits or text being typed
-    bool lipReading = false;    // larger face and captions
-};
-
-struct Button {
-    Rect rect;
-    std::string sideKey;  // "F1".."F8" on landscape and 4:3 screens, "" on portrait
+    Panel panel = Panel::Options;
+    int options = 0;          // Panel::Options: 0 to 8 buttons
+    bool lipReading = false;  // larger face and captions
 };
 
 struct Layout {
     Orientation orientation = Orientation::Landscape;
-    Rect face;             // where the face is shown
+    Rect face;             // where the face is shown: the same whatever the panel shows
     Rect faceSource;       // the part of the face image shown there (face pixels): all of it, or in
                            // lip-reading mode the lower three quarters, so the mouth is larger
     double faceScale = 1;  // screen pixels per face pixel
     Rect captions;
     int captionFontPx = 0;
-    int textFontPx = 0;   // button labels and the entry field
+    int textFontPx = 0;   // button labels, keys and the entry field
     int minTargetPx = 0;  // the smallest touch target this screen allows
-    std::vector<Button> options;
-    Rect entry;  // empty when no field is shown
+    int minKeyPx = 0;     // the smallest key (12 mm), and the least space between keys (2 mm)
+    int minKeyGapPx = 0;
+    double pixelsPerMm = 0;
+    Rect panel;                 // where the customer answers
+    std::vector<Rect> options;  // Panel::Options, top to bottom, left column first
+    // The option each side key chooses, by position: F1-F4 the left column's rows, F5-F8 the
+    // right column's (a single column answers both sides); -1: none.
+    std::array<int, 8> sideKeyOption{-1, -1, -1, -1, -1, -1, -1, -1};
+    Rect notice;  // one line of text at the panel's top: what an entry expects, a status
+    Rect entry;   // Panel::Keypad and Keyboard: what was typed
+    std::vector<KeyButton> keys;
     Rect repeat, volumeDown, volumeUp, lipReadingToggle;
 };
 
@@ -76,5 +101,9 @@ Layout layOut(const LayoutRequest& request);
 // Font pixels for text whose capital letters stand `mm` millimetres tall (a sans-serif capital
 // is about 0.7 of the font size).
 int fontPxForCapHeight(double mm, double pixelsPerMm);
+
+// The keyboard's rows, as airline kiosks show them.
+inline constexpr std::array<const char*, 4> kKeyboardRows{"1234567890", "QWERTYUIOP", "ASDFGHJKL",
+                                                          "ZXCVBNM"};
 
 }  // namespace rosto::ui

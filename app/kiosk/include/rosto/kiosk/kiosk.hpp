@@ -26,6 +26,7 @@ namespace rosto::ui {
 class Display;
 struct Frame;
 struct Layout;
+struct Screen;
 }  // namespace rosto::ui
 
 namespace rosto::kiosk {
@@ -40,7 +41,11 @@ struct KioskOptions {
     bool stats = false;                   // one line of figures at the end
     int hour = -1;                        // the hour for {saudacao}; -1: the terminal's clock
     bool pace = true;                     // wait for the next refresh (false: tests step freely)
-    int volumeLevel = 0;  // 1..kVolumeLevels at start and after each customer; 0: the default
+    int volumeLevel = 0;      // 1..kVolumeLevels at start and after each customer; 0: the default
+    double screenInches = 0;  // the screen's diagonal (kiosk.conf), for keys at their real size;
+                              // 0: the 96-dpi reference
+    bool spokenNavigation = false;  // each session starts with it on (a headphone terminal)
+    bool keyClick = false;          // a click for each on-screen key touched
 };
 
 // What the kiosk needs from outside: the script, the image base and its tables, a way to make
@@ -89,6 +94,7 @@ class Kiosk {
     // Inspection, for tests.
     ui::Display& display();
     const dialogue::Engine& engine() const;
+    const dialogue::Reply& shownReply() const;  // what the screen shows now
     const ui::Frame& lastFrame() const;
     const ui::Layout& layout() const;
     bool speaking() const;                      // an utterance is being heard
@@ -106,6 +112,16 @@ class Kiosk {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// A screen of `width` × `height` pixels and `diagonalInches` (0: the 96-dpi reference).
+ui::Screen screenOf(int width, int height, double diagonalInches);
+
+// One tab-separated line per element of each screen of `script` on `screen`: "node element
+// label x y w h", element one of face, caption, entry, option, key, utility; the welcome
+// screen first, a question's read-back as "NODE:confirmar", the question before a session is
+// given up as "mais_tempo". `base` is the presenter as loaded.
+void printLayout(const dialogue::Script& script, const dialogue::Wording& wording,
+                 const synth::ImageBase& base, const ui::Screen& screen, std::ostream& out);
 
 // Runs a kiosk until it stops; writes the stats line to `out`.
 void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out);

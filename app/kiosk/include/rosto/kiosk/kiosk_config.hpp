@@ -14,9 +14,12 @@ inline constexpr int kVolumeLevels = 8;
 inline constexpr int kDefaultVolumeLevel = 6;
 
 struct KioskConfig {
-    std::filesystem::path script;  // relative names are relative to the file's folder
-    std::string presenter;         // "" or "default": the script's own, else an image base folder
-    int volumeLevel = 0;           // 1..8; 0: the default
+    std::filesystem::path script;   // relative names are relative to the file's folder
+    std::string presenter;          // "" or "default": the script's own, else an image base folder
+    int volumeLevel = 0;            // 1..8; 0: the default
+    double screenInches = 0;        // the screen's diagonal; 0: unknown (the 96-dpi reference)
+    bool spokenNavigation = false;  // each session starts with spoken navigation on
+    bool keyClick = false;          // a click for each on-screen key touched
 };
 
 // InputError naming `file` and the line for an unknown key, a repeated one, a value out of range

@@ -39,6 +39,8 @@ std::vector<Setting> settingLines(std::string_view content, const std::string& s
 // The setting's value as a whole number from `low` to `high`; InputError "KEY: expected a whole
 // number from LOW to HIGH, found 'VALUE'" otherwise.
 int wholeNumberSetting(const Setting& setting, int low, int high, const std::string& source);
+// The same for a decimal ("21.5"): "KEY: expected a number from LOW to HIGH, found 'VALUE'".
+double decimalSetting(const Setting& setting, double low, double high, const std::string& source);
 
 // Returns the byte offset of the first invalid UTF-8 sequence, or nullopt when valid.
 std::optional<size_t> findInvalidUtf8(std::string_view s);

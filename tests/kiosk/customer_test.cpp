@@ -1,0 +1,453 @@
+// Every customer can finish: on each shipped script and each screen shape, a customer who only
+// touches (finger events, where --print-layout says the controls are) and one who only presses
+// keys (a PIN pad's digits and command keys, an ATM's side keys, a keyboard's letters for a
+// code) each visit every node of the script, and at every question type a wrong answer first,
+// correct a slip with Corrigir and confirm.
+
+#include <gtest/gtest.h>
+
+#include <gmock/gmock.h>
+
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "kiosk/kiosk_harness.hpp"
+
+namespace rosto::kiosk {
+namespace {
+
+// Where --print-layout puts each element of each screen, by node, element and label.
+struct PrintedLayout {
+    std::map<std::tuple<std::string, std::string, std::string>, ui::Rect> at;
+
+    explicit PrintedLayout(const std::string& text) {
+        std::istringstream lines(text);
+        for (std::string line; std::getline(lines, line);) {
+            std::istringstream fields(line);
+            std::string node, element, label, x, y, w, h;
+            std::getline(fields, node, '\t');
+            std::getline(fields, element, '\t');
+            std::getline(fields, label, '\t');
+            fields >> x >> y >> w >> h;
+            at[{node, element, label}] = {std::stoi(x), std::stoi(y), std::stoi(w), std::stoi(h)};
+        }
+    }
+    const ui::Rect* find(const std::string& node, const std::string& element,
+                         const std::string& label) const {
+        const auto i = at.find({node, element, label});
+        return i == at.end() ? nullptr : &i->second;
+    }
+};
+
+enum class Hands { Touch, Keys };
+
+struct Shape {
+    const char* name;
+    int width, height;
+};
+const Shape kShapes[] = {{"portrait", 1080, 1920},
+                         {"landscape", 1920, 1080},
+                         {"atm43", 1024, 768},
+                         {"atm54", 1280, 1024}};
+
+// A right answer and a wrong one for each kind of question, typed as a customer would.
+std::string rightAnswer(const dialogue::Ask& ask) {
+    switch (ask.kind) {
+        case dialogue::InputKind::Cpf:
+            return "52998224725";
+        case dialogue::InputKind::Date:
+            return "18122026";
+        case dialogue::InputKind::DayOfMonth:
+            return "15";
+        case dialogue::InputKind::Code:
+            return std::string("XK7P2Q").substr(0, static_cast<size_t>(ask.length));
+        case dialogue::InputKind::YesNo:
+            return "1";
+        case dialogue::InputKind::Digits:
+            break;
+    }
+    if (ask.length > 0) {
+        return std::string("246813579024681357").substr(0, static_cast<size_t>(ask.length));
+    }
+    return std::to_string(ask.min.value_or(1));
+}
+
+std::string wrongAnswer(const dialogue::Ask& ask) {
+    switch (ask.kind) {
+        case dialogue::InputKind::Cpf:
+            return "52998224700";  // its check digits do not match
+        case dialogue::InputKind::Date:
+            return "31022026";  // no 31 February
+        case dialogue::InputKind::DayOfMonth:
+            return "32";
+        case dialogue::InputKind::Code:
+            return rightAnswer(ask).substr(1);  // one character short
+        case dialogue::InputKind::YesNo:
+        case dialogue::InputKind::Digits:
+            break;
+    }
+    if (ask.length > 0) {
+        return rightAnswer(ask).substr(1);
+    }
+    return ask.min && *ask.min > 0 ? std::to_string(*ask.min - 1) : std::to_string(*ask.max + 1);
+}
+
+class Customer {
+  public:
+    Customer(Harness& h, Hands hands, const std::string& layout)
+        : h_(h), hands_(hands), printed_(layout) {
+        for (const auto& n : h.dialogue.nodes) {
+            all_.insert(n.name);
+        }
+    }
+
+    // Acts until every node has been seen and the session is back on the welcome screen.
+    void visitEveryNode() {
+        for (int action = 0; action < 400; ++action) {
+            noteWhatIsShown();
+            if (visited_ == all_ && h_.kiosk->engine().onWelcomeScreen() && action > 0) {
+                return;
+            }
+            ASSERT_NO_FATAL_FAILURE(act());
+        }
+        ADD_FAILURE() << "did not visit every node in 400 actions";
+    }
+
+    std::set<std::string> visited_, all_;
+    std::set<std::string> refused_, corrected_, confirmed_;  // questions, by node
+
+  private:
+    const dialogue::Reply& reply() const { return h_.kiosk->shownReply(); }
+
+    void noteWhatIsShown() {
+        for (const auto& n : reply().entered) {
+            visited_.insert(n);
+        }
+    }
+
+    // The screen's name in the printed layout.
+    std::string screenName() const {
+        if (h_.kiosk->engine().onWelcomeScreen()) {
+            return "welcome";
+        }
+        const dialogue::Node* n = h_.dialogue.find(reply().node);
+        const bool readBack = n != nullptr && n->ask && !reply().input && !reply().choices.empty();
+        return readBack ? reply().node + ":confirmar" : reply().node;
+    }
+
+    // Waits for the attendant to finish (the customer listens), then for the frame to show it.
+    void waitForTheScreen() {
+        h_.stepUntil([&] { return !h_.kiosk->speaking() && !h_.kiosk->preparing(); }, 60, 0.1);
+        h_.step();
+    }
+
+    void touch(const std::string& element, const std::string& label) {
+        const ui::Rect* r = printed_.find(screenName(), element, label);
+        ASSERT_NE(r, nullptr) << screenName() << " has no " << element << " '" << label << "'";
+        // the printed layout is the one shown
+        bool shown = false;
+        for (const auto& b : h_.kiosk->lastFrame().buttons) {
+            shown = shown || (b.rect.x == r->x && b.rect.y == r->y && b.rect.width == r->width);
+        }
+        ASSERT_TRUE(shown || element == "face") << screenName() << ": " << label;
+        h_.kiosk->display().simulateTouchAt(r->x + r->width / 2, r->y + r->height / 2);
+        h_.step();
+    }
+
+    void press(ui::Key key) {
+        h_.kiosk->display().simulateKey(key);
+        h_.step();
+    }
+
+    void typeOne(char c) {
+        if (hands_ == Hands::Touch) {
+            touch("key", std::string(1, c));
+        } else if (c >= 'A' && c <= 'Z') {
+            h_.kiosk->display().simulateLetter(c);
+            h_.step();
+        } else {
+            press(ui::digitKey(c - '0'));
+        }
+    }
+    void correctOne() {
+        hands_ == Hands::Touch ? touch("key", "Corrigir") : press(ui::Key::Backspace);
+    }
+    void confirm() { hands_ == Hands::Touch ? touch("key", "Confirmar") : press(ui::Key::Enter); }
+
+    // The option at `index` of the screen: touched, or by keys its script key (portrait) or the
+    // side key of its row (the screens beside an ATM's side keys).
+    void choose(size_t index) {
+        const dialogue::Choice& c = reply().choices.at(index);
+        if (hands_ == Hands::Touch) {
+            return touch("option", c.label);
+        }
+        const ui::Layout& l = h_.kiosk->layout();
+        if (l.orientation == ui::Orientation::Landscape) {
+            for (int side = 0; side < ui::kSideKeys; ++side) {
+                if (l.sideKeyOption[static_cast<size_t>(side)] == static_cast<int>(index)) {
+                    return press(ui::sideKey(side));
+                }
+            }
+        }
+        ASSERT_EQ(c.key.size(), 1u);
+        press(ui::digitKey(c.key[0] - '0'));
+    }
+
+    // A wrong answer refused, a slip corrected, the right answer confirmed.
+    void answer(const dialogue::Node& n) {
+        const dialogue::Ask& ask = *n.ask;
+        if (!refused_.count(n.name)) {
+            for (const char c : wrongAnswer(ask)) {
+                typeOne(c);
+            }
+            confirm();
+            waitForTheScreen();
+            ASSERT_EQ(reply().node, n.name) << "a wrong answer keeps the question";
+            ASSERT_TRUE(h_.kiosk->lastFrame().entry.has_value());
+            EXPECT_EQ(*h_.kiosk->lastFrame().entry, "") << "the entry is empty again";
+            refused_.insert(n.name);
+        }
+        const std::string right = rightAnswer(ask);
+        typeOne(right[0] == '9' ? '8' : '9');  // a slip…
+        correctOne();                          // …corrected
+        corrected_.insert(n.name);
+        for (const char c : right) {
+            typeOne(c);
+        }
+        confirm();
+    }
+
+    // The option that leads nearest to a node not yet seen (or to an end, once all are).
+    size_t bestChoice(const dialogue::Node& n) const {
+        size_t best = 0;
+        int bestSteps = 1 << 30;
+        for (size_t i = 0; i < reply().choices.size(); ++i) {
+            std::string to;
+            for (const auto& o : n.options) {
+                to = o.key == reply().choices[i].key ? o.next : to;
+            }
+            const int steps = to.empty() ? 1 << 20 : stepsToNew(to);
+            if (steps < bestSteps) {
+                best = i;
+                bestSteps = steps;
+            }
+        }
+        return best;
+    }
+
+    int stepsToNew(const std::string& from) const {
+        std::map<std::string, int> steps{{from, 0}};
+        std::vector<std::string> queue{from};
+        for (size_t i = 0; i < queue.size(); ++i) {
+            const dialogue::Node* n = h_.dialogue.find(queue[i]);
+            if (n == nullptr) {
+                continue;
+            }
+            if (!visited_.count(n->name) || (visited_ == all_ && n->end)) {
+                return steps[n->name];
+            }
+            std::vector<std::string> next;
+            for (const auto& o : n->options) {
+                next.push_back(o.next);
+            }
+            if (!n->next.empty()) {
+                next.push_back(n->next);
+            }
+            for (const auto& to : next) {
+                if (!steps.count(to)) {
+                    steps[to] = steps[n->name] + 1;
+                    queue.push_back(to);
+                }
+            }
+        }
+        return 1 << 20;
+    }
+
+    void act() {
+        waitForTheScreen();
+        noteWhatIsShown();
+        if (h_.kiosk->engine().onWelcomeScreen()) {
+            return hands_ == Hands::Touch ? touch("face", "") : press(ui::Key::Digit5);
+        }
+        const dialogue::Node* n = h_.dialogue.find(reply().node);
+        ASSERT_NE(n, nullptr) << reply().node;
+        if (reply().screen == dialogue::Reply::Screen::Handoff) {
+            return hands_ == Hands::Touch ? touch("option", "Voltar ao início")
+                                          : press(ui::Key::Digit0);
+        }
+        if (n->ask && !reply().input && !reply().choices.empty()) {  // the read-back: Sim
+            confirmed_.insert(n->name);
+            return choose(0);
+        }
+        if (n->ask && reply().choices.empty()) {
+            return answer(*n);
+        }
+        if (n->ask) {  // a small range, on buttons
+            refused_.insert(n->name);
+            corrected_.insert(n->name);
+            return choose(reply().choices.size() - 1);
+        }
+        choose(bestChoice(*n));
+    }
+
+    Harness& h_;
+    Hands hands_;
+    PrintedLayout printed_;
+};
+
+using Case = std::tuple<const char*, Shape, Hands>;
+
+class EveryCustomerFinishes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EveryCustomerFinishes, VisitingEveryNodeAndAnsweringEveryQuestion) {
+    const auto [scriptName, shape, hands] = GetParam();
+    Harness h(scriptName, shape.width, shape.height);
+    std::ostringstream layout;
+    printLayout(h.dialogue, test::shippedWording(), presenter(),
+                screenOf(shape.width, shape.height, 0), layout);
+    Customer customer(h, hands, layout.str());
+    customer.visitEveryNode();
+    EXPECT_EQ(customer.visited_, customer.all_);
+    for (const auto& n : h.dialogue.nodes) {
+        if (n.ask) {
+            EXPECT_TRUE(customer.refused_.count(n.name)) << n.name << ": a wrong answer refused";
+            EXPECT_TRUE(customer.corrected_.count(n.name)) << n.name << ": a slip corrected";
+            if (n.ask->confirm) {
+                EXPECT_TRUE(customer.confirmed_.count(n.name)) << n.name << ": confirmed";
+            }
+        }
+    }
+    EXPECT_GE(h.kiosk->passes(), 1);
+}
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+    std::string script = std::get<0>(info.param);
+    script = script.substr(0, script.find('.'));
+    return script + "_" + std::get<1>(info.param).name +
+           (std::get<2>(info.param) == Hands::Touch ? "_touch" : "_keys");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ShippedScripts, EveryCustomerFinishes,
+    ::testing::Combine(::testing::Values("banco.yaml", "aeroporto.yaml", "clinica.yaml"),
+                       ::testing::ValuesIn(kShapes), ::testing::Values(Hands::Touch, Hands::Keys)),
+    caseName);
+
+// A customer who cannot see the screen: spoken navigation turned on with its key, then every
+// decision from the words heard alone ("Para Saldo, tecle 1.", "6 números. Digite e tecle
+// Confirmar"), by keys alone; the privacy curtain keeps the face and the words off the glass.
+class ListeningCustomer : public ::testing::TestWithParam<const char*> {};
+
+struct Heard {
+    std::vector<std::string> keys;  // "Para X, tecle K." in the order said
+    std::string expected;           // what an entry expects, when one is asked for
+};
+
+Heard whatWasSaid(const std::string& said) {
+    Heard h;
+    static const std::regex option(R"(Para [^,]+, tecle (\d)\.)");
+    for (std::sregex_iterator i(said.begin(), said.end(), option), end; i != end; ++i) {
+        h.keys.push_back((*i)[1]);
+    }
+    static const std::regex numbers(R"(Tecle ((\d)(, \d)*( ou \d)?)\.)");
+    std::smatch list;
+    if (h.keys.empty() && std::regex_search(said, list, numbers)) {
+        const std::string keys = list[1];
+        for (const char c : keys) {
+            if (c >= '0' && c <= '9') {
+                h.keys.push_back(std::string(1, c));
+            }
+        }
+    }
+    static const std::regex entry(R"(([^.]*)\. Digite e tecle Confirmar)");
+    std::smatch m;
+    if (std::regex_search(said, m, entry)) {
+        h.expected = m[1];
+    }
+    return h;
+}
+
+// An answer for what was heard to be expected.
+std::string answerFor(const std::string& expected) {
+    std::smatch m;
+    if (expected.find("CPF") != std::string::npos) {
+        return "52998224725";
+    }
+    if (expected.find("mês e ano") != std::string::npos) {
+        return "18122026";
+    }
+    if (expected.find("dia do mês") != std::string::npos) {
+        return "15";
+    }
+    if (std::regex_search(expected, m, std::regex(R"((\d+) letras ou números)"))) {
+        return std::string("XK7P2QAB").substr(0, std::stoul(m[1]));
+    }
+    if (std::regex_search(expected, m, std::regex(R"((\d+) números)"))) {
+        return std::string("246813579024681357").substr(0, std::stoul(m[1]));
+    }
+    if (std::regex_search(expected, m, std::regex(R"(de (\d+) a)"))) {
+        return m[1];
+    }
+    return "1";
+}
+
+TEST_P(ListeningCustomer, ReachesAnEndByEarAloneBehindThePrivacyCurtain) {
+    Harness h(GetParam(), 1920, 1080);
+    h.step();
+    h.press("SpokenNavigation");
+    int curtainBreaches = 0;
+    const auto listen = [&] {  // until the attendant has finished, the curtain checked each frame
+        for (int i = 0; i < 2000 && (h.kiosk->speaking() || h.kiosk->preparing() || i < 2); ++i) {
+            h.step(0.1);
+            const ui::Frame& f = h.kiosk->lastFrame();
+            if (h.kiosk->passes() == 0 &&
+                (f.face != nullptr || !f.caption.empty() || !f.buttons.empty() || !f.curtain)) {
+                ++curtainBreaches;
+            }
+        }
+    };
+    listen();
+    EXPECT_THAT(h.kiosk->said(), ::testing::HasSubstr("Navegação por voz ligada"));
+    std::map<std::string, int> heardBefore;  // a menu heard again: the next of its options
+    int actions = 0;
+    for (; actions < 150 && h.kiosk->passes() == 0; ++actions) {
+        const std::string said = h.kiosk->said();
+        const Heard heard = whatWasSaid(said);
+        if (said.find("Tecle qualquer número") != std::string::npos) {
+            h.press("5");
+        } else if (!heard.expected.empty()) {
+            for (const char c : answerFor(heard.expected)) {
+                if (c >= 'A' && c <= 'Z') {
+                    h.kiosk->display().simulateLetter(c);
+                } else {
+                    h.press(std::string(1, c));
+                }
+                h.step();
+            }
+            h.press("Enter");
+        } else if (said.find("tecle zero") != std::string::npos) {
+            h.press("0");
+        } else if (!heard.keys.empty()) {
+            const int n = heardBefore[said]++;
+            h.press(heard.keys[static_cast<size_t>(n) % heard.keys.size()]);
+        } else {
+            ADD_FAILURE() << "nothing to do after hearing: " << said;
+            break;
+        }
+        listen();
+    }
+    EXPECT_GE(h.kiosk->passes(), 1) << "no end reached in " << actions << " actions";
+    EXPECT_EQ(curtainBreaches, 0) << "frames that showed the session through the curtain";
+    EXPECT_FALSE(h.kiosk->lastFrame().curtain) << "the next customer sees the screen again";
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScripts, ListeningCustomer,
+                         ::testing::Values("banco.yaml", "aeroporto.yaml", "clinica.yaml"));
+
+}  // namespace
+}  // namespace rosto::kiosk
