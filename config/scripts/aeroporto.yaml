@@ -1,6 +1,7 @@
 # Check-in da companhia aérea Voe Exemplo (dados fictícios). Formato: docs/dialogue-scripts.md.
 service: Voe Exemplo — check-in
 presenter: default
+look: { logo: logos/aeroporto.png, primary: "#4B2A7B", accent: "#FFB000", background: "#ECE9F1" }
 timeouts: { reprompt_s: 15, more_time_s: 40, reset_s: 70 }
 data: data/aeroporto-demo.yaml
 start: inicio

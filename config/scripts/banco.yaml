@@ -1,6 +1,7 @@
 # Caixa eletrônico do Banco Exemplo (dados fictícios). Formato: docs/dialogue-scripts.md.
 service: Banco Exemplo
 presenter: default
+look: { logo: logos/banco.png, primary: "#0B5D3B", accent: "#FFD24A", background: "#E8EEEA" }
 voice: { rate: 1.0 }
 timeouts: { reprompt_s: 12, more_time_s: 30, reset_s: 60 }
 data: data/banco-demo.yaml

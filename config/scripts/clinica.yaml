@@ -1,6 +1,7 @@
 # Recepção da Clínica Exemplo (dados fictícios). Formato: docs/dialogue-scripts.md.
 service: Clínica Exemplo
 presenter: default
+look: { logo: logos/clinica.png, primary: "#00606A", accent: "#FFD166", background: "#E6F0F0" }
 voice: { rate: 0.95 }
 timeouts: { reprompt_s: 15, more_time_s: 40, reset_s: 70 }
 data: data/clinica-demo.yaml

@@ -8,6 +8,7 @@ add_library(rosto_core STATIC
   src/clock.cpp
   src/log.cpp
   src/process.cpp
+  src/colour.cpp
 )
 target_include_directories(rosto_core PUBLIC include)
 target_link_libraries(rosto_core PRIVATE rosto_warnings)

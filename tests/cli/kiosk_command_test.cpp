@@ -91,6 +91,8 @@ TEST(Kiosk, TheOperatorsConfigChoosesTheScriptAndItsMistakesAreNamed) {
     std::filesystem::copy_file(kBanco, dir.path() / "meu.yaml");
     std::filesystem::copy(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/data",
                           dir.path() / "data");
+    std::filesystem::copy(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/logos",
+                          dir.path() / "logos");
     const auto conf = dir.path() / "kiosk.conf";
     std::ofstream(conf) << "; o do caixa 3\nscript meu.yaml\nvolume 2\n";
     const auto r =
@@ -276,8 +278,8 @@ TEST(Kiosk, PrintsTheLayoutOfEveryScreenWithoutOpeningAWindow) {
                     EXPECT_EQ(e.rect.h, face->rect.h) << name << " " << size << " " << e.node;
                 }
                 if (e.element == "key") {
-                    EXPECT_GE(e.rect.w, keyMm * pxPerMm - 0.5) << e.node << " " << e.label;
-                    EXPECT_GE(e.rect.h, keyMm * pxPerMm - 0.5) << e.node << " " << e.label;
+                    EXPECT_GE(e.rect.w, keyMm * pxPerMm) << e.node << " " << e.label;
+                    EXPECT_GE(e.rect.h, keyMm * pxPerMm) << e.node << " " << e.label;
                     keys[e.node].push_back(e.rect);
                 }
             }
@@ -288,8 +290,7 @@ TEST(Kiosk, PrintsTheLayoutOfEveryScreenWithoutOpeningAWindow) {
                         const auto& b = rects[j];
                         const int apart = std::max(std::max(b.x - (a.x + a.w), a.x - (b.x + b.w)),
                                                    std::max(b.y - (a.y + a.h), a.y - (b.y + b.h)));
-                        EXPECT_GE(apart, gapMm * pxPerMm - 0.5)
-                            << node << " keys " << i << ", " << j;
+                        EXPECT_GE(apart, gapMm * pxPerMm) << node << " keys " << i << ", " << j;
                     }
                 }
             }

@@ -37,6 +37,36 @@ TEST(ScriptCheck, TheBaseScriptIsClean) {
     EXPECT_EQ(messagesOf(base()), "");
 }
 
+// A brand's colours are held to the same contrast as the kiosk's own: each text the kiosk
+// writes on them, named at the colour's line and column.
+TEST(ScriptCheck, TheServicesLookIsCheckedForContrastAndItsLogoForItsPlace) {
+    EXPECT_EQ(messagesOf("look: { primary: \"#0B5D3B\", accent: \"#FFD24A\", background: "
+                         "\"#E8EEEA\" }\n" +
+                         base()),
+              "");
+    const std::string pale = messagesOf("look:\n  primary: \"#7FB3FF\"\n" + base());
+    EXPECT_THAT(pale, HasSubstr("roteiro.yaml:2:12: error: look.primary: the buttons' labels and "
+                                "the header's name (#FFFFFF) on #7FB3FF stand out only 2.1:1; at "
+                                "least 4.5:1 is needed"));
+    EXPECT_THAT(messagesOf("look: { accent: \"#404040\" }\n" + base()),
+                HasSubstr("look.accent: the options' keys and the word being spoken"));
+    EXPECT_THAT(messagesOf("look: { background: \"#202020\" }\n" + base()),
+                HasSubstr("look.background: the notices"));
+    EXPECT_THAT(messagesOf("look: { primary: \"#1D5AA8\", background: \"#1D5AA9\" }\n" + base()),
+                HasSubstr("the buttons against the backdrop"));
+    EXPECT_THAT(messagesOf("look: { primary: \"verde\" }\n" + base()),
+                HasSubstr("roteiro.yaml:1:18: error: look.primary: expected a colour as #RRGGBB, "
+                          "found 'verde'"));
+    EXPECT_THAT(messagesOf("look: { logo: logo.svg }\n" + base()),
+                HasSubstr("look.logo: 'logo.svg' is not a PNG (render an SVG to PNG first"));
+    EXPECT_THAT(messagesOf("look: { logo: ../logo.png }\n" + base()),
+                HasSubstr("look.logo: '../logo.png' must be a path inside the script's folder"));
+    EXPECT_THAT(messagesOf("look: { logo: nada.png }\n" + base()),
+                HasSubstr("look.logo: cannot open file 'nada.png'"));
+    EXPECT_THAT(messagesOf("look: { cor: \"#000000\" }\n" + base()),
+                HasSubstr("unknown key 'cor'"));
+}
+
 TEST(ScriptCheck, YamlSyntaxErrorsHaveTheirPosition) {
     EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio: { say: \"Olá\"\n"),
                 HasSubstr("roteiro.yaml:4:1: error: YAML syntax:"));

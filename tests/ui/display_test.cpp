@@ -183,6 +183,50 @@ int pixelsOf(const synth::RgbaImage& shot, const Rect& r, Colour c) {
     return n;
 }
 
+// A service's own look: its name and logo in a header along the top, its colours for the
+// buttons, the keys' badges and the backdrop.
+TEST(Display, DrawsTheServicesHeaderLogoAndColours) {
+    auto display = openOffscreen(1024, 768);
+    if (!display) {
+        GTEST_SKIP() << "SDL has neither the offscreen nor the dummy video driver here";
+    }
+    LayoutRequest request;
+    request.screen = display->screen();
+    request.options = 2;
+    const Layout layout = layOut(request);
+    synth::RgbaImage logo(40, 40);
+    for (int y = 0; y < 40; ++y) {
+        for (int x = 0; x < 40; ++x) {
+            uint8_t* p = logo.at(x, y);
+            p[0] = 0xE0, p[1] = 0x10, p[2] = 0x10, p[3] = 255;
+        }
+    }
+    Frame frame;
+    frame.theme = {{0x0B, 0x5D, 0x3B}, {0xFF, 0xB0, 0x00}, {0xE8, 0xEE, 0xEA}};
+    frame.header = "Banco Exemplo";
+    frame.headerRect = layout.header;
+    frame.logo = &logo;
+    frame.logoVersion = 1;
+    frame.textFontPx = layout.textFontPx;
+    frame.captionRect = layout.captions;
+    frame.captionFontPx = layout.captionFontPx;
+    frame.buttons.push_back({layout.options[0], "Saldo", "1"});
+    display->show(frame);
+    test::TempDir dir;
+    display->saveScreenshot(dir.path() / "look.png");
+    const synth::RgbaImage shot = synth::readPngRgba(dir.path() / "look.png");
+    const Rect& h = layout.header;
+    EXPECT_GT(pixelsOf(shot, h, frame.theme.button), h.width * h.height / 2) << "the header";
+    EXPECT_GT(pixelsOf(shot, h, {0xE0, 0x10, 0x10}), 100) << "the logo in it";
+    EXPECT_GT(pixelsOf(shot, h, {0xFF, 0xFF, 0xFF}), 50) << "the service's name in white";
+    EXPECT_GT(pixelsOf(shot, layout.options[0], frame.theme.button),
+              layout.options[0].width * layout.options[0].height / 2);
+    EXPECT_GT(pixelsOf(shot, layout.options[0], frame.theme.highlight), 200) << "the key's badge";
+    EXPECT_GT(pixelsOf(shot, layout.options[1], frame.theme.backdrop),
+              layout.options[1].width * layout.options[1].height * 9 / 10)
+        << "the backdrop where nothing is";
+}
+
 // The keypad as a PIN pad draws it: light keys with their digits, the command keys in their
 // colours, a key under the finger dark, a key not available now greyed; the entry shows what
 // was typed and, fainter, the places to come; the notice says what is expected.

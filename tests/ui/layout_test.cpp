@@ -34,7 +34,8 @@ const Case kScreens[] = {
 std::vector<std::pair<std::string, Rect>> allRects(const Layout& l) {
     std::vector<std::pair<std::string, Rect>> all = {
         {"face", l.face},          {"captions", l.captions}, {"repeat", l.repeat},
-        {"volume-", l.volumeDown}, {"volume+", l.volumeUp},  {"lip", l.lipReadingToggle}};
+        {"volume-", l.volumeDown}, {"volume+", l.volumeUp},  {"lip", l.lipReadingToggle},
+        {"header", l.header}};
     if (!l.entry.empty()) {
         all.emplace_back("entry", l.entry);
     }
@@ -140,10 +141,10 @@ TEST(Layout, TargetsKeysAndTextAreAsLargeAsTheRulesAsk) {
             const std::string where = nameOf(r);
             EXPECT_GE(l.minTargetPx, 9 * ppm - 0.5);
             EXPECT_GE(l.minTargetPx, 44 * ppm / (96 / 25.4) - 0.5);
-            EXPECT_GE(l.minKeyPx, 12 * ppm - 0.5);
-            EXPECT_GE(l.minKeyGapPx, 2 * ppm - 0.5);
+            EXPECT_GE(l.minKeyPx, 12 * ppm);
+            EXPECT_GE(l.minKeyGapPx, 2 * ppm);
             for (const auto& [name, rect] : allRects(l)) {
-                if (name == "face" || name == "captions" || name == "notice") {
+                if (name == "face" || name == "captions" || name == "notice" || name == "header") {
                     continue;
                 }
                 EXPECT_GE(rect.height, l.minTargetPx) << where << ": " << name;

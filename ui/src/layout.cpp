@@ -38,8 +38,9 @@ Metrics metricsFor(const LayoutRequest& r, Layout& out) {
         std::max(px(9, m.ppm), static_cast<int>(std::lround(44 * m.ppm / kReferencePixelsPerMm)));
     out.textFontPx = fontPxForCapHeight(r.lipReading ? 6.0 : 4.8, m.ppm);
     out.captionFontPx = fontPxForCapHeight(r.lipReading ? 9.6 : 6.4, m.ppm);
-    out.minKeyPx = std::max(px(kMinKeyMm, m.ppm), out.minTargetPx);
-    out.minKeyGapPx = px(2, m.ppm);
+    // the minimums rounded up: a key of 11.9 mm is not a 12 mm key
+    out.minKeyPx = std::max(static_cast<int>(std::ceil(kMinKeyMm * m.ppm)), out.minTargetPx);
+    out.minKeyGapPx = static_cast<int>(std::ceil(2 * m.ppm));
     m.margin = px(4, m.ppm);
     m.gap = px(3, m.ppm);
     m.buttonH = std::max(out.minTargetPx, static_cast<int>(out.textFontPx * 2.2));
@@ -48,8 +49,8 @@ Metrics metricsFor(const LayoutRequest& r, Layout& out) {
     m.keyMin = out.minKeyPx;
     m.keyMax = std::max(m.keyMin, px(kLargestKeyMm, m.ppm));
     m.keyGap = std::max(out.minKeyGapPx, px(kKeyGapMm, m.ppm));
-    m.entryH = static_cast<int>(m.buttonH * 1.2);
-    m.noticeH = static_cast<int>(out.textFontPx * 1.5);
+    m.entryH = std::max(out.minTargetPx, static_cast<int>(out.textFontPx * 1.6));
+    m.noticeH = static_cast<int>(out.textFontPx * 1.3);
     return m;
 }
 
@@ -194,7 +195,8 @@ int fontPxForCapHeight(double mm, double pixelsPerMm) {
     return static_cast<int>(std::ceil(mm / kCapHeightOfFont * pixelsPerMm));
 }
 
-// Landscape, 4:3 and 5:4: the face at the left, the panel at the right (beside the right-hand
+// The service's name (and logo) in a header along the top of every screen. Landscape, 4:3 and
+// 5:4: the face at the left, the panel at the right (beside the right-hand
 // side keys), the caption band across both. Portrait: the face on top, then the caption band,
 // then the panel. The attendant's buttons along the bottom edge on every screen. The panel is
 // sized for the largest thing it shows (the keyboard), so nothing else moves when it changes.
@@ -205,10 +207,11 @@ Layout layOut(const LayoutRequest& r) {
     out.orientation = s.height > s.width ? Orientation::Portrait : Orientation::Landscape;
     const Rect utilities{m.margin, s.height - m.margin - m.buttonH, s.width - 2 * m.margin,
                          m.buttonH};
+    out.header = {0, 0, s.width, out.textFontPx * 2};
+    const int top = out.header.bottom() + m.margin;
     if (out.orientation == Orientation::Landscape) {
         out.captions = {m.margin, utilities.y - m.gap - m.captionsH, s.width - 2 * m.margin,
                         m.captionsH};
-        const int top = m.margin;
         const int upperH = out.captions.y - m.gap - top;
         const int panelW =
             std::min(s.width - 2 * m.margin - m.gap - out.minTargetPx,
@@ -220,26 +223,11 @@ Layout layOut(const LayoutRequest& r) {
         out.panel = {m.margin, utilities.y - m.gap - panelH, s.width - 2 * m.margin, panelH};
         out.captions = {m.margin, out.panel.y - m.gap - m.captionsH, s.width - 2 * m.margin,
                         m.captionsH};
-        placeFace(r,
-                  {m.margin, m.margin, s.width - 2 * m.margin, out.captions.y - m.gap - m.margin},
-                  out);
+        placeFace(r, {m.margin, top, s.width - 2 * m.margin, out.captions.y - m.gap - top}, out);
     }
     fillPanel(r, m, out);
     placeUtilities(utilities, m.gap, out);
     return out;
-}
-
-double contrastRatio(Colour a, Colour b) {
-    const auto luminance = [](Colour c) {
-        const auto linear = [](uint8_t v) {
-            const double s = v / 255.0;
-            return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
-        };
-        return 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);
-    };
-    const double la = luminance(a);
-    const double lb = luminance(b);
-    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
 }  // namespace rosto::ui

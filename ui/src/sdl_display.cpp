@@ -22,12 +22,9 @@ namespace {
 constexpr SDL_Color sdl(Colour c) {
     return {c.r, c.g, c.b, 0xFF};
 }
-constexpr SDL_Color kBackdrop = sdl(palette::kBackdrop);
 constexpr SDL_Color kCaptionBand = sdl(palette::kCaptionBand);
 constexpr SDL_Color kCaptionText = sdl(palette::kCaptionText);
-constexpr SDL_Color kHighlight = sdl(palette::kHighlight);
 constexpr SDL_Color kHighlightText = sdl(palette::kHighlightText);
-constexpr SDL_Color kButton = sdl(palette::kButton);
 constexpr SDL_Color kButtonText = sdl(palette::kButtonText);
 constexpr SDL_Color kEntry = sdl(palette::kEntry);
 constexpr SDL_Color kEntryText = sdl(palette::kEntryText);
@@ -121,7 +118,7 @@ struct Display::Impl {
         int height = 0;
         std::optional<unsigned long> version;
     };
-    Picture face, mouth, eyes;
+    Picture face, mouth, eyes, logo;
     bool cursorShown = false;
     bool lockedDown = false;
     Uint32 cursorMovedAt = 0;
@@ -270,6 +267,28 @@ struct Display::Impl {
         return w;
     }
 
+    // The service's logo and name on the brand's colour along the top.
+    void drawHeader(const Frame& f) {
+        if (f.headerRect.empty()) {
+            return;
+        }
+        fill(renderer, f.headerRect, sdl(f.theme.button));
+        const int pad = f.headerRect.height / 8;
+        int x = f.headerRect.x + 2 * pad;
+        if (f.logo != nullptr && f.logo->width > 0 && f.logo->height > 0) {
+            SDL_Texture* t = upload(logo, *f.logo, f.logoVersion, false, true);
+            const int h = f.headerRect.height - 2 * pad;
+            const int w = std::min(f.headerRect.width / 4, f.logo->width * h / f.logo->height);
+            const SDL_Rect to{x, f.headerRect.y + pad, w, h};
+            SDL_RenderCopy(renderer, t, nullptr, &to);
+            x += w + 2 * pad;
+        }
+        const int px = f.textFontPx;
+        drawText(f.header, px, x,
+                 f.headerRect.y + (f.headerRect.height - TTF_FontHeight(font(px))) / 2,
+                 kButtonText);
+    }
+
     // The badge before an option's label: its key, in a yellow square.
     int badgeWidth(const ButtonView& b, int px) const {
         return std::max(px * 3 / 2, measure(b.badge, px) + px / 2);
@@ -277,8 +296,9 @@ struct Display::Impl {
 
     // A button or a key: its colours by its style and state, its badge, its label (centred on a
     // key, after the badge on an option).
-    void drawButton(const ButtonView& b, const std::vector<std::string>& lines, int px) const {
-        const auto [paper, ink] = coloursOf(b);
+    void drawButton(const ButtonView& b, const std::vector<std::string>& lines, int px,
+                    const Theme& theme) const {
+        const auto [paper, ink] = coloursOf(b, theme);
         fill(renderer, b.rect, paper);
         if (b.style == ButtonStyle::Key || !b.enabled) {
             frame(renderer, b.rect, kKeyEdge);
@@ -289,7 +309,7 @@ struct Display::Impl {
         if (!b.badge.empty()) {
             const int side = badgeWidth(b, px);
             const Rect badge{x, b.rect.y + (b.rect.height - px * 3 / 2) / 2, side, px * 3 / 2};
-            fill(renderer, badge, kHighlight);
+            fill(renderer, badge, sdl(theme.highlight));
             const int w = measure(b.badge, px);
             drawText(b.badge, px, badge.x + (side - w) / 2,
                      badge.y + (badge.height - TTF_FontHeight(font(px))) / 2, kHighlightText);
@@ -306,7 +326,7 @@ struct Display::Impl {
         SDL_RenderSetClipRect(renderer, nullptr);
     }
 
-    static std::pair<SDL_Color, SDL_Color> coloursOf(const ButtonView& b) {
+    static std::pair<SDL_Color, SDL_Color> coloursOf(const ButtonView& b, const Theme& theme) {
         if (!b.enabled) {
             return {kDisabled, kDisabledText};
         }
@@ -326,7 +346,7 @@ struct Display::Impl {
             case ButtonStyle::Utility:
                 break;
         }
-        return {kButton, kButtonText};
+        return {sdl(theme.button), kButtonText};
     }
 
     // The caption laid out word by word, wrapped to the band; the highlighted word on a band of
@@ -356,7 +376,7 @@ struct Display::Impl {
                              w.offset < f.highlightOffset + f.highlightLength &&
                              f.highlightOffset < w.offset + w.text.size();
             if (lit) {
-                fill(renderer, {wx - 4, wy, w.width + 8, lineHeight}, kHighlight);
+                fill(renderer, {wx - 4, wy, w.width + 8, lineHeight}, sdl(f.theme.highlight));
             }
             drawText(w.text, px, wx, wy, lit ? kHighlightText : kCaptionText);
         }
@@ -473,7 +493,8 @@ void Display::show(const Frame& f) {
 
 void Display::drawFrame(const Frame& f) {
     SDL_Renderer* r = impl_->renderer;
-    fill(r, {0, 0, impl_->width, impl_->height}, kBackdrop);
+    fill(r, {0, 0, impl_->width, impl_->height}, sdl(f.theme.backdrop));
+    impl_->drawHeader(f);
     if (f.face != nullptr && f.face->width > 0) {
         const SDL_Rect clip = sdl(f.faceRect);  // breathing never draws outside the face's place
         SDL_RenderSetClipRect(r, &clip);
@@ -493,12 +514,12 @@ void Display::drawFrame(const Frame& f) {
     }
     impl_->drawCaption(f);
     for (const auto& b : f.buttons) {
-        impl_->drawButton(b, labelLines(b, f.textFontPx), f.textFontPx);
+        impl_->drawButton(b, labelLines(b, f.textFontPx), f.textFontPx, f.theme);
     }
     if (f.entry) {
         fill(r, f.entryRect, kEntry);
         frame(r, f.entryRect, kKeyEdge);
-        const int px = f.textFontPx * 5 / 4;
+        const int px = f.textFontPx;
         const int textH = TTF_FontHeight(impl_->font(px));
         const int y = f.entryRect.y + (f.entryRect.height - textH) / 2;
         const int x = f.entryRect.x + px / 2;

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -21,6 +22,7 @@
 #include "rosto/service/systemd.hpp"
 #include "rosto/service/watchdog.hpp"
 #include "rosto/ui/display.hpp"
+#include "rosto/ui/photo.hpp"
 
 namespace rosto::cli {
 
@@ -131,7 +133,7 @@ void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::Watchd
             service::notifySystemd("READY=1");
             ready = true;
             log("first frame on the screen " +
-                core::text::formatMs((core::steadySeconds() - startedAtS) * 1000) +
+                std::to_string(std::lround((core::steadySeconds() - startedAtS) * 1000)) +
                 " ms after start");
         }
         if (watchdog) {
@@ -187,6 +189,16 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
                 },
                 warn);
         };
+    }
+    // a logo that cannot be read is left out: the terminal still serves
+    std::optional<synth::RgbaImage> logo;
+    if (!script->look.logo.empty()) {
+        try {
+            logo = ui::loadPhoto(script->look.logo).image;
+            inputs.logo = &*logo;
+        } catch (const core::InputError& e) {
+            warn(std::string("kiosk: the logo is left out: ") + e.what());
+        }
     }
     inputs.script = &*script;
     inputs.wording = &wording;

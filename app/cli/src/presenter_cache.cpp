@@ -71,6 +71,15 @@ synth::ImageBase cachedPresenter(const std::optional<std::filesystem::path>& cac
         std::filesystem::remove_all(partial, ec);
         synth::saveImageBase(drawn, tables, partial);
         std::filesystem::rename(partial, kept);
+        // what an earlier version or other presenter files drew is never read again
+        const std::string current = kept.filename().string();
+        const std::string family = current.substr(0, current.rfind('-') + 1);
+        for (const auto& e : std::filesystem::directory_iterator(*cacheDir, ec)) {
+            const std::string name = e.path().filename().string();
+            if (name.rfind("presenter-", 0) == 0 && name.rfind(family, 0) != 0) {
+                std::filesystem::remove_all(e.path(), ec);
+            }
+        }
     } catch (const std::exception& e) {
         std::filesystem::remove_all(partial, ec);
         warn("presenter cache: cannot keep the drawn presenter in " + cacheDir->string() + " (" +

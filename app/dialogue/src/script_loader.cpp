@@ -218,6 +218,43 @@ void finish(Script& script, LoadResult& result) {
     }
 }
 
+// look: { logo: FILE, primary: "#RRGGBB", accent: …, background: … }
+void readLook(Reader& r, const YAML::Node& n, const std::filesystem::path& folder, Look& look) {
+    for (const auto& [key, value] :
+         r.entries(n, {"logo", "primary", "accent", "background"}, "look")) {
+        const auto t = r.text(value, "look." + key);
+        if (!t) {
+            continue;
+        }
+        if (key == "logo") {
+            look.logoAt = r.at(value);
+            if (std::filesystem::path(*t).extension() != ".png") {
+                r.error(look.logoAt, "look.logo: " + core::text::echoed(*t) +
+                                         " is not a PNG (render an SVG to PNG first, e.g. "
+                                         "rsvg-convert -h 96 logo.svg -o logo.png)");
+            } else if (const auto file =
+                           insideFolder(r, folder, *t, false, "look.logo", look.logoAt)) {
+                look.logo = file->string();
+            }
+            continue;
+        }
+        const auto colour = core::parseHexColour(*t);
+        if (!colour) {
+            r.error(r.at(value), "look." + key + ": expected a colour as #RRGGBB, found " +
+                                     core::text::echoed(*t));
+            continue;
+        }
+        std::optional<core::Rgb>& field = key == "primary"  ? look.primary
+                                          : key == "accent" ? look.accent
+                                                            : look.background;
+        Position& at = key == "primary"  ? look.primaryAt
+                       : key == "accent" ? look.accentAt
+                                         : look.backgroundAt;
+        field = *colour;
+        at = r.at(value);
+    }
+}
+
 }  // namespace
 
 const Node* Script::find(const std::string& name) const {
@@ -258,9 +295,9 @@ LoadResult parseScript(const std::string& text, const std::string& file,
     if (root.IsMap() && root["timeouts"]) {
         script.timeouts = r.timeouts(root["timeouts"], script.timeouts);
     }
-    for (const auto& [key, value] :
-         r.entries(root, {"service", "presenter", "voice", "timeouts", "data", "start", "nodes"},
-                   "the script")) {
+    for (const auto& [key, value] : r.entries(
+             root, {"service", "presenter", "look", "voice", "timeouts", "data", "start", "nodes"},
+             "the script")) {
         if (key == "service" || key == "presenter" || key == "data" || key == "start") {
             const auto t = r.text(value, key);
             if (!t) {
@@ -278,6 +315,8 @@ LoadResult parseScript(const std::string& text, const std::string& file,
                 script.start = *t;
                 script.startAt = r.at(value);
             }
+        } else if (key == "look") {
+            readLook(r, value, folder, script.look);
         } else if (key == "voice") {
             for (const auto& [vkey, vvalue] : r.entries(value, {"rate"}, "voice")) {
                 if (const auto v = r.number(vvalue, vkey, 0.5, 2.0)) {

@@ -1,6 +1,7 @@
 // The checks a script passes before it runs, all of them, each problem with its position.
 
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <set>
@@ -98,10 +99,42 @@ class Validator {
         checkReachable();
         checkMessageLoops();
         checkPlaceholders();
+        checkLook();
         return std::move(out_);
     }
 
   private:
+    // Every text the kiosk writes on the brand's colours stands out 4.5:1, and the buttons 3:1
+    // from the backdrop (WCAG 2.2 §1.4.3, §1.4.11).
+    void checkLook() {
+        const Look& l = s_.look;
+        const auto check = [&](const std::optional<core::Rgb>& colour, const Position& at,
+                               const char* key, core::Rgb against, double least,
+                               const std::string& what) {
+            if (!colour) {
+                return;
+            }
+            const double ratio = core::contrastRatio(*colour, against);
+            if (ratio < least) {
+                char figures[64];
+                std::snprintf(figures, sizeof figures, "%.1f:1; at least %.1f:1", ratio, least);
+                error(at, std::string("look.") + key + ": " + what + " (" + core::hexOf(against) +
+                              ") on " + core::hexOf(*colour) + " stand out only " + figures +
+                              " is needed (WCAG 2.2)");
+            }
+        };
+        check(l.primary, l.primaryAt, "primary", kTextOnPrimary, core::kTextContrast,
+              "the buttons' labels and the header's name");
+        check(l.accent, l.accentAt, "accent", kTextOnAccent, core::kTextContrast,
+              "the options' keys and the word being spoken");
+        check(l.background, l.backgroundAt, "background", kTextOnBackground, core::kTextContrast,
+              "the notices");
+        if (l.primary && l.background) {
+            check(l.primary, l.primaryAt, "primary", *l.background, core::kEdgeContrast,
+                  "the buttons against the backdrop");
+        }
+    }
+
     void error(const Position& at, const std::string& message) {
         out_.push_back({Diagnostic::Severity::Error, at, message});
     }

@@ -85,6 +85,15 @@ void Kiosk::Impl::compose(core::Seconds t) {
     if (t < touchMarkUntil) {
         frame.touchMark = pressedAt;
     }
+    // the service's own look
+    const dialogue::Look& look = in.script->look;
+    frame.theme = {look.primary.value_or(ui::palette::kButton),
+                   look.accent.value_or(ui::palette::kHighlight),
+                   look.background.value_or(ui::palette::kBackdrop)};
+    frame.header = in.script->service;
+    frame.headerRect = layout.header;
+    frame.logo = in.logo;
+    frame.logoVersion = 1;
     frame.curtain.reset();
     if (curtain) {  // nothing of the customer's session on the glass
         frame.curtain = in.wording->curtainOn;

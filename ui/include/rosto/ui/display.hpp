@@ -14,6 +14,7 @@
 #include "rosto/synth/image.hpp"
 #include "rosto/ui/keys.hpp"
 #include "rosto/ui/layout.hpp"
+#include "rosto/ui/palette.hpp"
 
 namespace rosto::ui {
 
@@ -44,8 +45,20 @@ struct FaceLayer {
     int y = 0;
 };
 
+// The colours a service's brand may change; the kiosk's own palette otherwise.
+struct Theme {
+    Colour button = palette::kButton;        // buttons and the header, white text on them
+    Colour highlight = palette::kHighlight;  // an option's key badge, the word being spoken
+    Colour backdrop = palette::kBackdrop;
+};
+
 // Everything the screen shows at one moment.
 struct Frame {
+    Theme theme;
+    std::string header;                      // the service's name, along the top
+    const synth::RgbaImage* logo = nullptr;  // before it, scaled to the header's height
+    unsigned long logoVersion = 0;           // changes when the logo's pixels change
+    Rect headerRect;
     const synth::RgbaImage* face = nullptr;  // the whole face image at rest
     unsigned long faceVersion = 0;           // changes when the face's pixels change: the
                                              // image goes to the GPU only then

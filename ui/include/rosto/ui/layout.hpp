@@ -84,6 +84,7 @@ struct Layout {
     int minKeyPx = 0;     // the smallest key (12 mm), and the least space between keys (2 mm)
     int minKeyGapPx = 0;
     double pixelsPerMm = 0;
+    Rect header;                // the service's logo and name, along the top
     Rect panel;                 // where the customer answers
     std::vector<Rect> options;  // Panel::Options, top to bottom, left column first
     // The option each side key chooses, by position: F1-F4 the left column's rows, F5-F8 the

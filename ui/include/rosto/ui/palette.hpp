@@ -6,11 +6,11 @@
 #include <array>
 #include <cstdint>
 
+#include "rosto/core/colour.hpp"
+
 namespace rosto::ui {
 
-struct Colour {
-    uint8_t r = 0, g = 0, b = 0;
-};
+using Colour = core::Rgb;
 
 namespace palette {
 inline constexpr Colour kBackdrop{0xE6, 0xE8, 0xE4};
@@ -70,7 +70,6 @@ inline constexpr std::array<TextPair, 2> kEdgePairs{{
 }};
 }  // namespace palette
 
-// WCAG 2.2's contrast ratio of two sRGB colours, 1 to 21.
-double contrastRatio(Colour a, Colour b);
+using core::contrastRatio;
 
 }  // namespace rosto::ui

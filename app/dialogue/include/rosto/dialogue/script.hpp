@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "rosto/core/colour.hpp"
+
 namespace rosto::dialogue {
 
 // Where something was written: 1-based line and column of the script (or its data file).
@@ -81,10 +83,27 @@ struct Node {
     std::optional<Timeouts> timeouts;
 };
 
+// The service's own look on the kiosk's screen: its logo beside its name in the header, and its
+// colours. Every text the kiosk writes on them must stand out 4.5:1 (the validator checks).
+struct Look {
+    std::string logo;  // a PNG in the script's folder (an SVG rendered to PNG first); "" none
+    Position logoAt;
+    std::optional<core::Rgb> primary;     // the buttons and the header, white text on it
+    std::optional<core::Rgb> accent;      // an option's key badge, the word being spoken
+    std::optional<core::Rgb> background;  // the backdrop, the notices on it
+    Position primaryAt, accentAt, backgroundAt;
+};
+
+// The texts the kiosk writes on a brand's colours.
+inline constexpr core::Rgb kTextOnPrimary{0xFF, 0xFF, 0xFF};
+inline constexpr core::Rgb kTextOnAccent{0x1E, 0x24, 0x33};
+inline constexpr core::Rgb kTextOnBackground{0x1E, 0x24, 0x33};
+
 struct Script {
     std::string file;
     std::string service;
     std::string presenter = "default";
+    Look look;
     double voiceRate = 1.0;
     Timeouts timeouts;
     std::string dataFile;

@@ -58,6 +58,7 @@ struct KioskInputs {
     const dialogue::Wording* wording = nullptr;  // the attendant's own words
     const synth::ImageBase* base = nullptr;
     const synth::PhoneticTables* tables = nullptr;
+    const synth::RgbaImage* logo = nullptr;  // the script's look.logo, decoded; nullptr: none
     std::function<std::unique_ptr<synth::SpeechSource>(bool slow)> makeSpeech;
     // For a drawn presenter: `base` drawn `scale` times larger (the kiosk asks when the screen
     // shows the face larger than `base` is); empty for a photographic base.
