@@ -7,7 +7,7 @@ add_library(rosto_dialogue STATIC
   src/validator.cpp
   src/placeholders.cpp
   src/format.cpp
-  src/engine.cpp
+  src/engine.cpp src/reply.cpp
   src/dot.cpp
   src/session.cpp
   src/secret.cpp

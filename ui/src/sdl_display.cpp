@@ -1,4 +1,5 @@
-// The one file that speaks SDL2: window, renderer, textures, text, screenshots, input.
+// The display: window, renderer, textures, text, screenshots, input. With sdl_support.hpp (the
+// handles and colours) and sdl_keys.cpp (the keys), the only code that speaks SDL2.
 
 #include <SDL.h>
 #include <SDL_image.h>
@@ -14,93 +15,12 @@
 #include "rosto/core/utf8.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/palette.hpp"
+#include "sdl_keys.hpp"
+#include "sdl_support.hpp"
 
 namespace rosto::ui {
 
-namespace {
-
-constexpr SDL_Color sdl(Colour c) {
-    return {c.r, c.g, c.b, 0xFF};
-}
-constexpr SDL_Color kCaptionBand = sdl(palette::kCaptionBand);
-constexpr SDL_Color kCaptionText = sdl(palette::kCaptionText);
-constexpr SDL_Color kHighlightText = sdl(palette::kHighlightText);
-constexpr SDL_Color kButtonText = sdl(palette::kButtonText);
-constexpr SDL_Color kEntry = sdl(palette::kEntry);
-constexpr SDL_Color kEntryText = sdl(palette::kEntryText);
-constexpr SDL_Color kEntryToCome = sdl(palette::kEntryToCome);
-constexpr SDL_Color kNoticeText = sdl(palette::kNoticeText);
-constexpr SDL_Color kKey = sdl(palette::kKey);
-constexpr SDL_Color kKeyText = sdl(palette::kKeyText);
-constexpr SDL_Color kKeyEdge = sdl(palette::kKeyEdge);
-constexpr SDL_Color kCorrect = sdl(palette::kCorrect);
-constexpr SDL_Color kCorrectText = sdl(palette::kCorrectText);
-constexpr SDL_Color kCancel = sdl(palette::kCancel);
-constexpr SDL_Color kCancelText = sdl(palette::kCancelText);
-constexpr SDL_Color kConfirm = sdl(palette::kConfirm);
-constexpr SDL_Color kConfirmText = sdl(palette::kConfirmText);
-constexpr SDL_Color kPressed = sdl(palette::kPressed);
-constexpr SDL_Color kPressedText = sdl(palette::kPressedText);
-constexpr SDL_Color kDisabled = sdl(palette::kDisabled);
-constexpr SDL_Color kDisabledText = sdl(palette::kDisabledText);
-constexpr SDL_Color kTouchMark = sdl(palette::kTouchMark);
-constexpr SDL_Color kCurtain = sdl(palette::kCurtain);
-constexpr SDL_Color kCurtainText = sdl(palette::kCurtainText);
-
-[[noreturn]] void fail(const std::string& what) {
-    throw std::runtime_error(what + ": " + SDL_GetError());
-}
-
-SDL_Rect sdl(const Rect& r) {
-    return {r.x, r.y, r.width, r.height};
-}
-
-// SDL's handles, each freed by its own function when its owner goes.
-template <auto Free>
-struct Freed {
-    template <typename T>
-    void operator()(T* p) const {
-        Free(p);
-    }
-};
-using Window = std::unique_ptr<SDL_Window, Freed<SDL_DestroyWindow>>;
-using Renderer = std::unique_ptr<SDL_Renderer, Freed<SDL_DestroyRenderer>>;
-using Texture = std::unique_ptr<SDL_Texture, Freed<SDL_DestroyTexture>>;
-using Surface = std::unique_ptr<SDL_Surface, Freed<SDL_FreeSurface>>;
-using Font = std::unique_ptr<TTF_Font, Freed<TTF_CloseFont>>;
-
-// SDL's video and SDL_ttf, started for a display's life and stopped after everything made with
-// them is gone, so that SDL is left as it was found (a retry after a failure starts clean).
-struct Libraries {
-    bool video = false;
-    bool ttf = false;
-    Libraries() = default;
-    Libraries(const Libraries&) = delete;
-    Libraries& operator=(const Libraries&) = delete;
-    ~Libraries() {
-        if (ttf) {
-            TTF_Quit();
-        }
-        if (video) {
-            SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
-        }
-    }
-};
-
-void fill(SDL_Renderer* renderer, const Rect& r, SDL_Color c) {
-    SDL_SetRenderDrawColor(renderer, c.r, c.g, c.b, c.a);
-    const SDL_Rect rect = sdl(r);
-    SDL_RenderFillRect(renderer, &rect);
-}
-
-// An edge one pixel wide just inside `r`.
-void frame(SDL_Renderer* renderer, const Rect& r, SDL_Color c) {
-    SDL_SetRenderDrawColor(renderer, c.r, c.g, c.b, 255);
-    const SDL_Rect rect{r.x, r.y, r.width, r.height};
-    SDL_RenderDrawRect(renderer, &rect);
-}
-
-}  // namespace
+using namespace sdl_support;
 
 struct Display::Impl {
     // Declared in the order they are made: freed in the reverse one.
@@ -577,81 +497,6 @@ void Display::saveScreenshot(const std::filesystem::path& file) const {
 namespace {
 
 constexpr Uint32 kCursorHidesAfterMs = 3000;
-
-// The product's key for a hardware key, nothing for keys it does not use.
-std::optional<Key> keyOf(SDL_Keycode k) {
-    if (k >= SDLK_0 && k <= SDLK_9) {
-        return digitKey(static_cast<int>(k - SDLK_0));
-    }
-    if (k >= SDLK_KP_1 && k <= SDLK_KP_9) {
-        return digitKey(static_cast<int>(k - SDLK_KP_1) + 1);
-    }
-    if (k >= SDLK_F1 && k <= SDLK_F8) {
-        return sideKey(static_cast<int>(k - SDLK_F1));
-    }
-    switch (k) {
-        case SDLK_KP_0:
-            return Key::Digit0;
-        case SDLK_RETURN:
-        case SDLK_KP_ENTER:
-            return Key::Enter;
-        case SDLK_BACKSPACE:
-            return Key::Backspace;
-        case SDLK_ESCAPE:
-            return Key::Escape;
-        case SDLK_ASTERISK:
-        case SDLK_KP_MULTIPLY:
-            return Key::Repeat;
-        case SDLK_PLUS:
-        case SDLK_EQUALS:  // + without Shift on most layouts
-        case SDLK_KP_PLUS:
-            return Key::VolumeUp;
-        case SDLK_MINUS:
-        case SDLK_KP_MINUS:
-            return Key::VolumeDown;
-        case SDLK_HASH:
-            return Key::LipReading;
-        case SDLK_KP_DIVIDE:
-        case SDLK_SLASH:
-        case SDLK_F9:
-            return Key::SpokenNavigation;
-        case SDLK_KP_PERIOD:
-        case SDLK_F10:
-            return Key::Help;
-        default:
-            return std::nullopt;
-    }
-}
-
-// The hardware key simulated for a product key: the one a terminal's PIN pad sends.
-SDL_Keycode keycodeOf(Key key) {
-    if (const auto d = digitOf(key)) {
-        return SDLK_0 + *d;
-    }
-    if (const auto i = sideKeyIndex(key)) {
-        return SDLK_F1 + *i;
-    }
-    switch (key) {
-        case Key::Enter:
-            return SDLK_RETURN;
-        case Key::Backspace:
-            return SDLK_BACKSPACE;
-        case Key::Escape:
-            return SDLK_ESCAPE;
-        case Key::Repeat:
-            return SDLK_KP_MULTIPLY;
-        case Key::VolumeUp:
-            return SDLK_KP_PLUS;
-        case Key::VolumeDown:
-            return SDLK_KP_MINUS;
-        case Key::SpokenNavigation:
-            return SDLK_KP_DIVIDE;
-        case Key::Help:
-            return SDLK_KP_PERIOD;
-        default:
-            return SDLK_HASH;  // Key::LipReading
-    }
-}
 
 }  // namespace
 
