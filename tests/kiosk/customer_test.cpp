@@ -413,6 +413,10 @@ TEST_P(ListeningCustomer, ReachesAnEndByEarAloneBehindThePrivacyCurtain) {
     };
     listen();
     EXPECT_THAT(h.kiosk->said(), ::testing::HasSubstr("Navegação por voz ligada"));
+    // the dark glass presses nothing: a hand resting on it does not start a session
+    h.touch(h.kiosk->layout().face);
+    h.step();
+    EXPECT_TRUE(h.kiosk->engine().onWelcomeScreen()) << "a touch through the curtain";
     std::map<std::string, int> heardBefore;  // a menu heard again: the next of its options
     int actions = 0;
     for (; actions < 150 && h.kiosk->passes() == 0; ++actions) {

@@ -47,6 +47,9 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
 // barge-in. The control shows pressed at once (the next frame), a key not available now shows
 // it too but does nothing.
 void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
+    if (curtain) {
+        return;  // the dark glass hides the buttons: nothing there may be pressed unseen
+    }
     pressedAt = {x, y};
     pressedUntil = t + kPressedShows;
     if (o.demo) {
