@@ -68,10 +68,11 @@ rosto_add_tests(photo_builder PRESENTER SOURCES landmarks_test.cpp capture_guide
                 base_builder_test.cpp session_test.cpp geometry_test.cpp
                 LINK rosto_ui rosto_synth rosto_espeak rosto_photo_session_support)
 target_include_directories(photo_builder_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/photo_builder/src)
-rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp validator_test.cpp secret_test.cpp
+rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp call_test.cpp validator_test.cpp
+                secret_test.cpp
                 scripts_test.cpp wording_test.cpp LINK rosto_espeak rosto_synth)
 rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp kiosk_config_test.cpp kiosk_parts_test.cpp
-                customer_test.cpp
+                customer_test.cpp kiosk_call_test.cpp
                 LINK rosto_espeak rosto_ui rosto_synth rosto_audio_output)
 target_include_directories(kiosk_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/kiosk/src)
 rosto_add_tests(service SOURCES watchdog_test.cpp systemd_test.cpp)

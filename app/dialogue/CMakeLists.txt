@@ -3,14 +3,14 @@
 # no clock of its own.
 add_library(rosto_dialogue STATIC
   src/script_loader.cpp
-  src/node_reader.cpp
-  src/validator.cpp
+  src/node_reader.cpp src/host_data_reader.cpp
+  src/validator.cpp src/host_checks.cpp
   src/placeholders.cpp
   src/format.cpp
-  src/engine.cpp src/reply.cpp
+  src/engine.cpp src/engine_call.cpp src/reply.cpp src/input.cpp
   src/dot.cpp
   src/session.cpp
-  src/secret.cpp
+  src/secret.cpp src/host.cpp
   src/wording.cpp
 )
 target_include_directories(rosto_dialogue PUBLIC include PRIVATE src)

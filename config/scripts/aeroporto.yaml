@@ -13,9 +13,7 @@ nodes:
       - { key: 1, label: "Fazer check-in", next: localizador }
       - { key: 2, label: "Regras de bagagem", next: bagagem_regras }
       - { key: 9, label: "Falar com um atendente", next: atendente }
-    noinput:
-      - "Escolha uma opção na tela."
-      - "Se preferir, toque em Falar com um atendente."
+    noinput: "Escolha uma opção na tela. Se preferir, toque em Falar com um atendente."
     fail: atendente
 
   mais:
@@ -30,14 +28,30 @@ nodes:
   localizador:
     ask: { slot: localizador, kind: code, length: 6, confirm: true }
     say: "Digite o código da reserva. Ele tem seis letras e números e está no seu e-mail."
-    noinput:
-      - "Estou aguardando o código da reserva."
-      - "O código está na confirmação da compra. Se não o encontrar, um atendente pode ajudar."
+    noinput: >-
+      Estou aguardando o código da reserva. Ele está na confirmação da compra; se não o
+      encontrar, um atendente pode ajudar.
     nomatch:
       - "O código tem seis letras e números, como XK7P2Q. Tente de novo."
       - "Não encontrei esse código. Confira e digite de novo."
     fail: atendente
+    next: reserva
+
+  reserva:
+    say: "Vou localizar a reserva."
+    call: { service: reserva, send: [localizador], receive: [voo, destino, horario, data_voo], idempotent: true }
     next: passageiros
+    on: { nao_encontrada: reserva_nao_encontrada, check_in_feito: check_in_feito }
+
+  reserva_nao_encontrada:
+    say: "Não encontrei a reserva {localizador:digits}. Confira o código no seu e-mail."
+    options:
+      - { key: 1, label: "Digitar de novo", next: localizador }
+      - { key: 9, label: "Falar com um atendente", next: atendente }
+
+  check_in_feito:
+    say: "O check-in da reserva {localizador:digits} já foi feito. O cartão de embarque está no aplicativo e no seu e-mail."
+    next: mais
 
   passageiros:
     ask: { slot: passageiros, kind: digits, min: 1, max: 9 }
@@ -47,12 +61,22 @@ nodes:
 
   voo:
     say: >-
-      Encontrei a reserva {localizador:digits}, no voo {voo}, para {destino}, com saída às
-      {horario:time} do dia {data_voo:date}.
+      A reserva {localizador:digits} é do voo {voo}, para {destino}, com saída às
+      {horario:time} do dia {data_voo:date}, para {passageiros:count passageiro/passageiros}.
+    next: assentos
+
+  assentos:
+    say: "Vou ver os assentos livres."
+    call: { service: assentos, send: [localizador], receive: [poltrona_janela, poltrona_corredor], idempotent: true }
     next: assento
+    on: { lotado: assento_mantido }
+
+  assento_mantido:
+    say: "O voo está cheio; o seu assento fica como está."
+    next: bagagem
 
   assento:
-    say: "Qual assento prefere?"
+    say: "Há poltronas livres na janela e no corredor. Qual assento prefere?"
     options:
       - { key: 1, label: "Janela", next: assento_janela }
       - { key: 2, label: "Corredor", next: assento_corredor }
@@ -71,7 +95,7 @@ nodes:
     say: "Vai despachar bagagem?"
     options:
       - { key: 1, label: "Sim", next: bagagem_malas }
-      - { key: 2, label: "Não", next: cartao_embarque }
+      - { key: 2, label: "Não", next: emissao }
 
   bagagem_malas:
     ask: { slot: malas, kind: digits, min: 1, max: 3 }
@@ -81,12 +105,27 @@ nodes:
 
   bagagem_etiquetas:
     say: "Certo. As etiquetas das malas serão impressas agora. Cole uma em cada mala e leve as malas ao balcão de despacho."
+    next: emissao
+
+  emissao:
+    say: "Check-in feito! Vou emitir o cartão de embarque."
+    call: { service: emitir_cartao, send: [localizador, passageiros], receive: [embarque, portao] }
+    next: impressao
+
+  impressao:
+    say: "O cartão de embarque está sendo impresso. Retire-o na abertura abaixo da tela."
+    wait: { service: cartao_impresso, send: [localizador], timeout_s: 40 }
     next: cartao_embarque
+    on: { sem_papel: impressora_sem_papel }
+
+  impressora_sem_papel:
+    say: >-
+      A impressora está sem papel. O cartão de embarque foi enviado para o seu e-mail. O
+      embarque começa às {embarque:time}, no portão {portao}.
+    next: despedida
 
   cartao_embarque:
-    say: >-
-      Check-in feito! O cartão de embarque está sendo impresso. O embarque começa às
-      {embarque:time}, no portão {portao}.
+    say: "O embarque começa às {embarque:time}, no portão {portao}."
     next: despedida
 
   bagagem_regras:

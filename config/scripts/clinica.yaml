@@ -16,9 +16,7 @@ nodes:
       - { key: 3, label: "Cancelar consulta", next: cpf_cancelar }
       - { key: 4, label: "Preparo para exames", next: exames }
       - { key: 9, label: "Falar com a recepção", next: recepcao }
-    noinput:
-      - "Escolha uma opção na tela."
-      - "Se preferir, toque em Falar com a recepção."
+    noinput: "Escolha uma opção na tela. Se preferir, toque em Falar com a recepção."
     fail: recepcao
 
   mais:
@@ -48,7 +46,19 @@ nodes:
       - "Digite só o número do dia, por exemplo, 15."
       - "O dia vai de um a trinta e um. Se precisar, a recepção pode ajudar."
     fail: recepcao
+    next: horarios_livres
+
+  horarios_livres:
+    say: "Vou ver a agenda de {especialidade} no {dia:date}."
+    call: { service: horarios, send: [especialidade, dia], idempotent: true }
     next: horario
+    on: { sem_horarios: sem_horarios }
+
+  sem_horarios:
+    say: "Não há horários livres de {especialidade} no {dia:date}."
+    options:
+      - { key: 1, label: "Escolher outro dia", next: dia }
+      - { key: 9, label: "Falar com a recepção", next: recepcao }
 
   horario:
     say: "Temos estes horários livres. Qual prefere?"
@@ -66,12 +76,22 @@ nodes:
       - "Esse CPF não é válido. Confira os números e digite de novo."
       - "O CPF tem onze dígitos. Se precisar, a recepção pode ajudar."
     fail: recepcao
+    next: marcar
+
+  marcar:
+    say: "Vou marcar a consulta."
+    call: { service: marcar, send: [especialidade, dia, horario, cpf], receive: [protocolo] }
     next: marcado
+    on: { horario_ocupado: horario_ocupado }
+
+  horario_ocupado:
+    say: "Esse horário acabou de ser ocupado. Escolha outro, por favor."
+    next: horario
 
   marcado:
     say: >-
-      Consulta de {especialidade} marcada para o {dia:date}, às {horario:time}. Chegue quinze
-      minutos antes, com um documento com foto.
+      Consulta de {especialidade} marcada para o {dia:date}, às {horario:time}, protocolo
+      {protocolo:digits}. Chegue quinze minutos antes, com um documento com foto.
     next: mais
 
   cpf_confirmar:
@@ -81,7 +101,20 @@ nodes:
       - "Esse CPF não é válido. Confira os números e digite de novo."
       - "O CPF tem onze dígitos. Se precisar, a recepção pode ajudar."
     fail: recepcao
+    next: consulta_confirmar
+
+  consulta_confirmar:
+    say: "Vou procurar a sua consulta."
+    call: { service: consulta, send: [cpf], receive: [consulta_especialidade, consulta_data, consulta_hora, consulta_medica], idempotent: true }
     next: confirmar
+    on: { nao_encontrada: consulta_nao_encontrada }
+
+  consulta_nao_encontrada:
+    say: "Não encontrei consulta marcada para o CPF {cpf}."
+    options:
+      - { key: 1, label: "Marcar consulta", next: especialidade }
+      - { key: 9, label: "Falar com a recepção", next: recepcao }
+      - { key: 0, label: "Voltar ao início", next: mais }
 
   confirmar:
     say: >-
@@ -89,7 +122,7 @@ nodes:
       {consulta_hora:time}, com a doutora {consulta_medica}. O que deseja fazer?
     options:
       - { key: 1, label: "Confirmar presença", next: confirmado }
-      - { key: 2, label: "Cancelar a consulta", next: cancelado }
+      - { key: 2, label: "Cancelar a consulta", next: desmarcar }
       - { key: 9, label: "Falar com a recepção", next: recepcao }
 
   confirmado:
@@ -103,13 +136,24 @@ nodes:
       - "Esse CPF não é válido. Confira os números e digite de novo."
       - "O CPF tem onze dígitos. Se precisar, a recepção pode ajudar."
     fail: recepcao
+    next: consulta_cancelar
+
+  consulta_cancelar:
+    say: "Vou procurar a sua consulta."
+    call: { service: consulta, send: [cpf], receive: [consulta_especialidade, consulta_data, consulta_hora, consulta_medica], idempotent: true }
     next: cancelar
+    on: { nao_encontrada: consulta_nao_encontrada }
 
   cancelar:
     say: "Deseja mesmo cancelar a consulta de {consulta_especialidade} em {consulta_data:date}?"
     options:
-      - { key: 1, label: "Sim, cancelar", next: cancelado }
+      - { key: 1, label: "Sim, cancelar", next: desmarcar }
       - { key: 2, label: "Não", next: mais }
+
+  desmarcar:
+    say: "Vou cancelar a consulta."
+    call: { service: cancelar, send: [cpf, consulta_data, consulta_hora] }
+    next: cancelado
 
   cancelado:
     say: "Consulta cancelada. Quando quiser, pode marcar outra por aqui mesmo."

@@ -24,7 +24,7 @@ TEST(CheckScript, TheShippedScriptsPass) {
                         kScripts + "clinica.yaml"});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_THAT(r.out, HasSubstr("banco.yaml: 13 nodes, no error"));
+    EXPECT_THAT(r.out, HasSubstr("banco.yaml: 23 nodes, no error"));
 }
 
 TEST(CheckScript, EveryMistakeIsReportedAndTheStatusIs2) {

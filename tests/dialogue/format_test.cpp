@@ -11,9 +11,37 @@ TEST(Format, MoneyIsWrittenAsTheNormaliserReadsIt) {
     EXPECT_EQ(formatValue(Format::Money, "500"), "R$ 500,00");
     EXPECT_EQ(formatValue(Format::Money, "0.07"), "R$ 0,07");
     EXPECT_EQ(formatValue(Format::Money, "1000000"), "R$ 1.000.000,00");
-    for (const char* bad : {"abc", "12,50", "1.2.3", "1.234", "", "1e5"}) {
+    for (const char* bad : {"abc", "1.2.3", "12.34.567", "1,2,3", "", "1e5"}) {
         EXPECT_FALSE(formatValue(Format::Money, bad)) << bad;
     }
+}
+
+// A data file or a host written as a Brazilian author writes: decimal comma, points in threes.
+TEST(Format, MoneyTimeAndDateAsABrazilianWritesThem) {
+    EXPECT_EQ(formatValue(Format::Money, "6,45"), "R$ 6,45");
+    EXPECT_EQ(formatValue(Format::Money, "1.234,56"), "R$ 1.234,56");
+    EXPECT_EQ(formatValue(Format::Money, "1.234"), "R$ 1.234,00");
+    EXPECT_EQ(formatValue(Format::Money, "12,5"), "R$ 12,50");
+    EXPECT_FALSE(formatValue(Format::Money, "1.23,45"));
+    EXPECT_EQ(formatValue(Format::Time, "8h"), "8h");
+    EXPECT_EQ(formatValue(Format::Time, "22h45"), "22h45");
+    EXPECT_EQ(formatValue(Format::Time, "22:45"), "22h45");
+    EXPECT_EQ(formatValue(Format::Time, "8:05"), "8h05");
+    EXPECT_FALSE(formatValue(Format::Time, "25h"));
+    EXPECT_FALSE(formatValue(Format::Time, "8h5"));
+    EXPECT_EQ(formatValue(Format::Date, "20/12/2026"), "20/12/2026");
+    EXPECT_EQ(formatValue(Format::DayMonth, "20/12/2026"), "20/12");
+    EXPECT_EQ(formatValue(Format::DayMonth, "2026-12-01"), "01/12");
+    EXPECT_FALSE(formatValue(Format::Date, "31/02/2026"));
+    EXPECT_STREQ(acceptedForms(Format::Money), "1234.56, 1.234,56, 6,45 or 500");
+}
+
+TEST(Format, ACountAgreesWithItsNumber) {
+    EXPECT_EQ(countOf("1", "passagem/passagens"), "1 passagem");
+    EXPECT_EQ(countOf("2", "passagem/passagens"), "2 passagens");
+    EXPECT_EQ(countOf("0", "mala/malas"), "0 malas");
+    EXPECT_FALSE(countOf("dois", "mala/malas"));
+    EXPECT_FALSE(countOf("2", "malas"));
 }
 
 TEST(Format, DatesTimesDigitsOrdinals) {

@@ -37,8 +37,8 @@ class ShippedScript : public ::testing::TestWithParam<std::string> {
         while (std::getline(lines, line)) {
             const std::string action(core::text::trim(line));
             if (!action.empty() && action[0] != '#') {
-                if (const auto reply = session.act(action)) {
-                    replies.push_back(*reply);
+                if (session.act(action)) {  // a call's reply, then its answer's
+                    replies.insert(replies.end(), session.steps().begin(), session.steps().end());
                 }
             }
         }

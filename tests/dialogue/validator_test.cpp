@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "dialogue/dialogue_support.hpp"
@@ -148,8 +149,8 @@ TEST(ScriptCheck, PlaceholdersMustNameASlotFilledOnEveryPathOrAValue) {
     const std::string m = messagesOf(script, "saldo: \"10.50\"\nlimite: \"100\"\n");
     EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:10: error: {conta}: the slot 'conta' is not filled "
                              "on every path to node 'saldo'"));
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:10: error: {limte}: no slot and no data value is "
-                             "named 'limte'"));
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:10: error: {limte}: no slot, no data value and no "
+                             "call's receive is named 'limte'"));
     EXPECT_THAT(m, Not(HasSubstr("{saldo:money}")));
 }
 
@@ -348,9 +349,61 @@ TEST(ScriptCheck, EveryProblemOfAFileIsReportedAtOnce) {
     const test::ScriptFixture f(script);
     EXPECT_FALSE(f.result.ok());
     const std::string m = f.messages();
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:4:10: error: {nome}: no slot and no data value"));
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:4:10: error: {nome}: no slot, no data value"));
     EXPECT_THAT(m, HasSubstr("roteiro.yaml:5:5: error: unknown key 'optons'"));
     EXPECT_THAT(m, HasSubstr("roteiro.yaml:6:11: error: next: no node named 'fin'"));
+}
+
+// What a new author tripped over: one mistake, one message, and not its consequences.
+TEST(ScriptCheck, OneBrokenWayIsOneErrorNotItsConsequences) {
+    const std::string m = messagesOf(
+        "start: inicio\nnodes:\n  inicio:\n    say: \"Olá\"\n    next: menuu\n"
+        "  menu:\n    say: \"Escolha\"\n    options:\n      - { key: 1, label: \"A\", next: a }\n"
+        "  a:\n    say: \"A\"\n    next: fim\n  fim:\n    say: \"Tchau\"\n    end: true\n");
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:5:11: error: next: no node named 'menuu' — did you "
+                             "mean menu?"));
+    EXPECT_THAT(m, Not(HasSubstr("cannot be reached"))) << m;
+    const std::string misspelled = messagesOf(
+        "start: inicio\nnodes:\n  inicio:\n    say: \"Olá\"\n    nxt: fim\n"
+        "  fim:\n    say: \"Tchau\"\n    end: true\n");
+    EXPECT_THAT(misspelled, HasSubstr("unknown key 'nxt' — did you mean next?"));
+    EXPECT_THAT(misspelled, Not(HasSubstr("has no way out")));
+    EXPECT_THAT(misspelled, HasSubstr("node 'fim' cannot be reached from the start ('inicio') "
+                                      "(perhaps because of the error at 3:3)"));
+}
+
+TEST(ScriptCheck, AWrongKindIsOneMessageWithThePortugueseWordUnderstood) {
+    const std::string m = messagesOf(
+        "start: inicio\nnodes:\n  inicio:\n    ask: { slot: dia, kind: dia }\n"
+        "    say: \"Que dia?\"\n    next: fim\n  fim:\n    say: \"Dia {dia:date}\"\n"
+        "    end: true\n");
+    EXPECT_THAT(m, HasSubstr("kind: expected digits, cpf, date, day, yesno or code, found 'dia' — "
+                             "did you mean day?"));
+    EXPECT_THAT(m, Not(HasSubstr("needs a kind")));
+    EXPECT_THAT(m, Not(HasSubstr("cannot be written as date")));
+    EXPECT_EQ(std::count(m.begin(), m.end(), '\n'), 1) << m;
+}
+
+TEST(ScriptCheck, AFailThatSilenceNeverReachesIsAWarning) {
+    const std::string m = messagesOf(
+        "start: inicio\ntimeouts: { reprompt_s: 12, more_time_s: 30, reset_s: 60 }\nnodes:\n"
+        "  inicio:\n    say: \"Olá\"\n    options:\n      - { key: 1, label: \"A\", next: fim }\n"
+        "    noinput: [\"Escolha.\", \"Escolha, por favor.\"]\n    fail: fim\n"
+        "  fim:\n    say: \"Tchau\"\n    end: true\n");
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:9:11: warning: node 'inicio': fail is not reached by "
+                             "silence alone: 2 noinput prompts every 12 s reach it at 36 s, and "
+                             "\"Precisa de mais tempo?\" comes at 30 s"));
+}
+
+TEST(ScriptCheck, AQuoteLeftOpenIsReportedWhereItWasOpened) {
+    const std::string m = messagesOf(
+        "start: inicio\nnodes:\n  inicio:\n    say: \"Olá, tudo bem?\n    next: fim\n"
+        "  fim:\n    say: \"Tchau\"\n    end: true\n");
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:4:10: error: YAML syntax: the quote opened here is not "
+                             "closed on its line"))
+        << m;
+    EXPECT_THAT(messagesOf("start: inicio\nnodes: { inicio: { say: \"x\", end: true }\n"),
+                HasSubstr("is not closed by its '}'"));
 }
 
 }  // namespace

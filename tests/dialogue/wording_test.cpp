@@ -52,7 +52,10 @@ const std::string kComplete =
     "spoken_handoff Tecle zero.\n"
     "spoken_help Os números escolhem.\n"
     "curtain_on Tela apagada.\n"
-    "curtain_off Tela acesa.\n";
+    "curtain_off Tela acesa.\n"
+    "call_wait Um momento.\n"
+    "call_failed Desculpe.\n"
+    "list_more e mais {n}\n";
 
 std::string errorOf(const std::string& content) {
     try {
@@ -93,7 +96,7 @@ TEST(Wording, AMissingEmptyUnknownOrRepeatedTextNamesTheFileAndLine) {
                 HasSubstr("wording.conf:5: yes: no text"));
     EXPECT_THAT(errorOf(replaced(kComplete, "day dia", "dya dia")),
                 HasSubstr("wording.conf:11: unknown key 'dya'"));
-    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:40: no: given twice"));
+    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:43: no: given twice"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "o valor")),
                 HasSubstr("wording.conf:7: read_back: expected {valor} once"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "{valor} {valor}")),

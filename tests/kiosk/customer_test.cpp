@@ -140,9 +140,16 @@ class Customer {
         return readBack ? reply().node + ":confirmar" : reply().node;
     }
 
-    // Waits for the attendant to finish (the customer listens), then for the frame to show it.
+    // Waits for the attendant to finish (the customer listens) and for the terminal's systems
+    // to answer, then for the frame to show it.
     void waitForTheScreen() {
-        h_.stepUntil([&] { return !h_.kiosk->speaking() && !h_.kiosk->preparing(); }, 60, 0.1);
+        h_.stepUntil(
+            [&] {
+                noteWhatIsShown();  // a call's screen comes and goes while the customer waits
+                return !h_.kiosk->speaking() && !h_.kiosk->preparing() &&
+                       !h_.kiosk->engine().awaitedCall();
+            },
+            90, 0.25);
         h_.step();
     }
 
@@ -257,6 +264,9 @@ class Customer {
             }
             if (!n->next.empty()) {
                 next.push_back(n->next);
+            }
+            for (const auto& [outcome, to] : n->on) {  // the host's answers come in turn
+                next.push_back(to);
             }
             for (const auto& to : next) {
                 if (!steps.count(to)) {
@@ -401,8 +411,12 @@ TEST_P(ListeningCustomer, ReachesAnEndByEarAloneBehindThePrivacyCurtain) {
     h.step();
     h.press("SpokenNavigation");
     int curtainBreaches = 0;
-    const auto listen = [&] {  // until the attendant has finished, the curtain checked each frame
-        for (int i = 0; i < 2000 && (h.kiosk->speaking() || h.kiosk->preparing() || i < 2); ++i) {
+    // until the attendant has finished (and the terminal's systems answered), the curtain
+    // checked each frame
+    const auto listen = [&] {
+        for (int i = 0; i < 2000 && (h.kiosk->speaking() || h.kiosk->preparing() ||
+                                     h.kiosk->engine().awaitedCall() || i < 2);
+             ++i) {
             h.step(0.1);
             const ui::Frame& f = h.kiosk->lastFrame();
             if (h.kiosk->passes() == 0 &&
@@ -417,7 +431,7 @@ TEST_P(ListeningCustomer, ReachesAnEndByEarAloneBehindThePrivacyCurtain) {
     h.touch(h.kiosk->layout().face);
     h.step();
     EXPECT_TRUE(h.kiosk->engine().onWelcomeScreen()) << "a touch through the curtain";
-    std::map<std::string, int> heardBefore;  // a menu heard again: the next of its options
+    std::map<std::string, int> heardBefore;  // a screen heard again: the next of its options
     int actions = 0;
     for (; actions < 150 && h.kiosk->passes() == 0; ++actions) {
         const std::string said = h.kiosk->said();
@@ -437,7 +451,7 @@ TEST_P(ListeningCustomer, ReachesAnEndByEarAloneBehindThePrivacyCurtain) {
         } else if (said.find("tecle zero") != std::string::npos) {
             h.press("0");
         } else if (!heard.keys.empty()) {
-            const int n = heardBefore[said]++;
+            const int n = heardBefore[h.kiosk->engine().currentNode()]++;
             h.press(heard.keys[static_cast<size_t>(n) % heard.keys.size()]);
         } else {
             ADD_FAILURE() << "nothing to do after hearing: " << said;

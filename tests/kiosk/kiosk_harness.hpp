@@ -62,7 +62,8 @@ inline dialogue::Script script(const std::string& name) {
 
 struct Harness {
     explicit Harness(const std::string& scriptName = "banco.yaml", int width = 1920,
-                     int height = 1080, KioskOptions options = {}, bool realAudio = false)
+                     int height = 1080, KioskOptions options = {}, bool realAudio = false,
+                     dialogue::Host* host = nullptr)
         : dialogue(script(scriptName)) {
         ::setenv("SDL_VIDEODRIVER", "dummy", 1);
         ui::Display::Options screen;
@@ -95,6 +96,7 @@ struct Harness {
         in.log = [this](const std::string& line) { log.push_back(line); };
         in.heartbeat = [this] { ++heartbeats; };
         in.stopRequested = [this] { return stopNow; };
+        in.host = host;
         options.hour = 10;
         options.pace = false;
         kiosk = std::make_unique<Kiosk>(in, options);
@@ -121,9 +123,20 @@ struct Harness {
         }
         return done();
     }
+    // Until the attendant is silent and awaits no answer from the terminal's systems (a call's
+    // words, then the answer's).
     bool speakUntilDone() {
-        stepUntil([&] { return kiosk->speaking(); }, 5);
-        return stepUntil([&] { return !kiosk->speaking() && !kiosk->preparing(); }, 30);
+        for (int reply = 0; reply < 8; ++reply) {
+            stepUntil([&] { return kiosk->speaking(); }, 5);
+            if (!stepUntil([&] { return !kiosk->speaking() && !kiosk->preparing(); }, 30)) {
+                return false;
+            }
+            if (!kiosk->engine().awaitedCall()) {
+                return true;
+            }
+            stepUntil([&] { return !kiosk->engine().awaitedCall(); }, 60, 0.05);
+        }
+        return false;
     }
     // A key by the product's name for it ("F2", "7", "Enter").
     void press(std::string_view name) {

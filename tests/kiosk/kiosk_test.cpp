@@ -220,13 +220,20 @@ TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
     ASSERT_TRUE(h.stepUntil(
         [&] { return h.kiosk->lastFrame().caption == "Toque na tela para começar"; }, 20, 0.05));
     EXPECT_EQ(h.kiosk->passes(), 1);
-    // the next customer asks for the balance and says nothing: more time, then the reset
+    // the next customer types the account and says nothing at its read-back (asked again, never
+    // failed): more time, then the reset
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     h.press("F1");
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
+    for (const char* digit : {"6", "5", "4", "3", "2", "1", "Enter"}) {
+        h.press(digit);
+        h.step();
+    }
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_THAT(h.kiosk->lastFrame().caption, HasSubstr("Está correto?"));
     since = h.now;
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->said() == "Precisa de mais tempo?"; }, 40, 0.05))
         << h.kiosk->engine().currentNode() << ": " << h.kiosk->said();

@@ -69,6 +69,12 @@ void print(const dialogue::Reply& r, const dialogue::Wording& wording, std::ostr
     if (r.input && r.input->kind != dialogue::InputKind::YesNo) {
         out << "     (" << describeInput(*r.input) << ")\n";
     }
+    if (r.call) {
+        out << "     (consulta ao sistema: " << r.call->service << ")\n";
+    }
+    if (!r.callProblem.empty()) {
+        out << "     (a consulta falhou: " << r.callProblem << ")\n";
+    }
     if (r.screen == dialogue::Reply::Screen::Handoff) {
         out << "     (atendimento humano chamado)\n";
     }
@@ -202,7 +208,13 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
                 speaker->say(r.say);
             }
         };
-        show(session.begin());
+        const auto showSteps = [&] {
+            for (const auto& r : session.steps()) {
+                show(r);
+            }
+        };
+        session.begin();
+        showSteps();
         std::string line;
         while (std::getline(in, line)) {
             const std::string action(core::text::trim(line));
@@ -219,7 +231,7 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
                 io.out << (reply->stopSpeech ? "     (fala interrompida)\n"
                                              : "     (esta fala não pode ser interrompida)\n");
             } else {
-                show(*reply);
+                showSteps();
             }
         }
     });

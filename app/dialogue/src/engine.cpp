@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "input.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/placeholders.hpp"
@@ -13,79 +14,6 @@ namespace {
 // Message nodes lead on by themselves; a validated script has no circle of them, and this bounds
 // an unvalidated one.
 constexpr int kMaxHops = 32;
-
-std::string onlyDigits(const std::string& s) {
-    std::string d;
-    for (const char c : s) {
-        if (c >= '0' && c <= '9') {
-            d += c;
-        }
-    }
-    return d;
-}
-
-std::optional<bool> yesOrNo(const std::string& value) {
-    const std::string v = core::text::lowerAscii(value);
-    if (v == "1" || v == "sim" || v == "s") {
-        return true;
-    }
-    if (v == "2" || v == "não" || v == "nao" || v == "n") {
-        return false;
-    }
-    return std::nullopt;
-}
-
-// The value as kept in its slot, or nullopt when it does not fit the question.
-std::optional<std::string> parseInput(const Ask& ask, const std::string& raw) {
-    switch (ask.kind) {
-        case InputKind::Digits: {
-            if (!core::text::isDigits(raw) || raw.size() > 18 ||
-                (ask.length > 0 && raw.size() != static_cast<size_t>(ask.length))) {
-                return std::nullopt;
-            }
-            const long long v = std::stoll(raw);
-            if ((ask.min && v < *ask.min) || (ask.max && v > *ask.max)) {
-                return std::nullopt;
-            }
-            return raw;
-        }
-        case InputKind::Cpf:
-            return isValidCpf(raw) ? std::optional(onlyDigits(raw)) : std::nullopt;
-        case InputKind::Date: {
-            const std::string d = onlyDigits(raw);
-            if (d.size() != 8 || raw.size() > 10) {
-                return std::nullopt;
-            }
-            const std::string iso = d.substr(4, 4) + "-" + d.substr(2, 2) + "-" + d.substr(0, 2);
-            return formatValue(Format::Date, iso) ? std::optional(iso) : std::nullopt;
-        }
-        case InputKind::DayOfMonth: {
-            if (!core::text::isDigits(raw) || raw.size() > 2 || std::stoi(raw) < 1 ||
-                std::stoi(raw) > 31) {
-                return std::nullopt;
-            }
-            return std::to_string(std::stoi(raw));
-        }
-        case InputKind::YesNo: {
-            const auto yes = yesOrNo(raw);
-            return yes ? std::optional<std::string>(*yes ? "sim" : "não") : std::nullopt;
-        }
-        case InputKind::Code: {
-            std::string code;
-            for (const char c : raw) {
-                if ((c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z')) {
-                    code += c;
-                } else if (c >= 'a' && c <= 'z') {
-                    code += static_cast<char>(c - 'a' + 'A');
-                } else {
-                    return std::nullopt;
-                }
-            }
-            return static_cast<int>(code.size()) == ask.length ? std::optional(code) : std::nullopt;
-        }
-    }
-    return std::nullopt;
-}
 
 std::string spaced(const std::string& s) {
     std::string out;
@@ -116,6 +44,14 @@ TextPiece differing(size_t sayOffset, const std::string& spoken, size_t captionO
     }
     return {sayOffset + head, spoken.size() - head - tail, captionOffset + head,
             shown.size() - head - tail};
+}
+
+// A value as its placeholder writes it; as it is when it does not fit (a host's odd value).
+std::string written(const Placeholder& p, const std::string& value) {
+    if (p.format == Format::Count) {
+        return countOf(value, p.argument).value_or(value);
+    }
+    return formatValue(p.format, value).value_or(value);
 }
 
 // The last two characters of a secret value, said "com final 4 5", shown "•••45"; nothing of a
@@ -174,18 +110,26 @@ Engine::Rendered Engine::render(const std::string& text) const {
         std::string shown = spoken;
         if (p.name == kGreetingPlaceholder) {
             spoken = shown = greetingAt(localHour_ ? localHour_() : 9);
+        } else if (const auto list = lists_.find(p.name); list != lists_.end()) {
+            if (p.format == Format::Count) {
+                spoken = shown =
+                    countOf(std::to_string(list->second.size()), p.argument).value_or(spoken);
+            } else {
+                std::tie(spoken, shown) = listSaidAndShown(p.name);
+            }
+            out.personal = true;
         } else if (const auto slot = slots_.find(p.name); slot != slots_.end()) {
             std::string value = fromSecret(slot->second);
             if (secretSlots_.count(p.name)) {
                 spoken = secretSpoken(value);
                 shown = secretShown(value);
             } else {
-                spoken = shown = formatValue(p.format, value).value_or(value);
+                spoken = shown = written(p, value);
             }
             wipe(value);
             out.personal = true;
         } else if (const auto data = script_.data.find(p.name); data != script_.data.end()) {
-            spoken = shown = formatValue(p.format, data->second).value_or(data->second);
+            spoken = shown = written(p, data->second);
         }
         if (spoken != shown) {
             out.pieces.push_back(differing(say.size(), spoken, caption.size(), shown));
@@ -256,7 +200,9 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
     r.pieces = std::move(rendered.pieces);
     r.personal = rendered.personal;
     r.bargeIn = node.bargeIn;
-    if (node.handoff) {
+    if (node.call) {
+        r.screen = Reply::Screen::Waiting;
+    } else if (node.handoff) {
         r.screen = Reply::Screen::Handoff;
     } else if (node.end) {
         r.screen = Reply::Screen::Message;
@@ -294,7 +240,7 @@ Reply Engine::enter(std::string name, double nowS) {
         nomatchCount_ = 0;
         restartTimers(nowS);
         const std::string text = nextAlternative(*n, n->say, "say");
-        const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end;
+        const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end && !n->call;
         if (message && !n->next.empty() && hop < kMaxHops) {
             // Say it and go on: its words come first in the next node's speech.
             prefix.append(render(text));
@@ -303,10 +249,16 @@ Reply Engine::enter(std::string name, double nowS) {
         }
         Reply r = present(*n, text, prefix);
         r.entered = std::move(entered);
+        if (n->call) {
+            r.call = requestFor(*n);
+            last_ = r;
+            return r;
+        }
         // The end of a session (a goodbye, or the hand-off to a person) forgets the customer
         // once the reply is made: what it says back was the last use of the slots.
         if (n->end || n->handoff) {
             slots_.clear();
+            lists_.clear();
             pending_.clear();
             r.slotsCleared = true;
         }
@@ -321,6 +273,7 @@ Reply Engine::enter(std::string name, double nowS) {
 Reply Engine::reset(double nowS, const std::string& farewell) {
     (void)nowS;
     slots_.clear();
+    lists_.clear();
     pending_.clear();
     phase_ = Phase::Welcome;
     node_.clear();
@@ -343,6 +296,7 @@ Reply Engine::reprompt(const Speech& escalation, int& count, double nowS) {
     if (!escalation.empty() && count > static_cast<int>(escalation.alternatives.size())) {
         if (n.fail.empty()) {
             slots_.clear();
+            lists_.clear();
             Reply r = enter(script_.start, nowS);
             r.slotsCleared = true;
             last_ = r;
@@ -428,6 +382,8 @@ Reply Engine::atWelcome(const Event& event, double nowS) {
         return r;
     }
     slots_.clear();
+    lists_.clear();
+    ++session_;
     return enter(script_.start, nowS);
 }
 
@@ -488,6 +444,9 @@ Reply Engine::handle(const Event& event, double nowS) {
     if (phase_ == Phase::Welcome) {
         return atWelcome(event, nowS);
     }
+    if (phase_ == Phase::Calling) {
+        return duringCall(event, nowS);
+    }
     const Node& n = current();
     switch (event.kind) {
         case Event::Kind::Repeat: {
@@ -503,6 +462,7 @@ Reply Engine::handle(const Event& event, double nowS) {
         }
         case Event::Kind::Cancel: {
             slots_.clear();
+            lists_.clear();
             pending_.clear();
             Reply r = enter(script_.start, nowS);
             r.slotsCleared = true;
@@ -523,6 +483,7 @@ Reply Engine::handle(const Event& event, double nowS) {
             return last_;
         case Phase::Waiting:
         case Phase::Welcome:
+        case Phase::Calling:
             break;
     }
     return nodeAnswered(n, event.value, nowS);
@@ -531,6 +492,9 @@ Reply Engine::handle(const Event& event, double nowS) {
 std::optional<double> Engine::nextDeadline() const {
     if (phase_ == Phase::Welcome) {
         return std::nullopt;
+    }
+    if (phase_ == Phase::Calling) {
+        return callDeadline();  // the customer waits on the host: no timeout of theirs runs
     }
     const Timeouts& t = script_.timeoutsOf(current());
     const double reset = lastActionS_ + t.resetS;
@@ -544,6 +508,9 @@ std::optional<Reply> Engine::tick(double nowS) {
     const auto due = nextDeadline();
     if (!due || nowS < *due) {
         return std::nullopt;
+    }
+    if (phase_ == Phase::Calling) {
+        return callTick(nowS);
     }
     const Timeouts& t = script_.timeoutsOf(current());
     if (nowS >= lastActionS_ + t.resetS) {

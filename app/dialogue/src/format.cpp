@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <iterator>
 #include <map>
 
 #include "rosto/core/text.hpp"
@@ -34,11 +35,10 @@ bool realDate(int year, int month, int day) {
 }  // namespace
 
 std::optional<Format> formatNamed(std::string_view name) {
-    static const std::map<std::string_view, Format> formats = {{"money", Format::Money},
-                                                               {"date", Format::Date},
-                                                               {"time", Format::Time},
-                                                               {"digits", Format::Digits},
-                                                               {"ordinal", Format::Ordinal}};
+    static const std::map<std::string_view, Format> formats = {
+        {"money", Format::Money}, {"date", Format::Date},     {"day_month", Format::DayMonth},
+        {"time", Format::Time},   {"digits", Format::Digits}, {"ordinal", Format::Ordinal},
+        {"count", Format::Count}, {"list", Format::List}};
     const auto it = formats.find(name);
     return it == formats.end() ? std::nullopt : std::optional(it->second);
 }
@@ -49,43 +49,152 @@ const char* formatName(Format format) {
             return "money";
         case Format::Date:
             return "date";
+        case Format::DayMonth:
+            return "day_month";
         case Format::Time:
             return "time";
         case Format::Digits:
             return "digits";
         case Format::Ordinal:
             return "ordinal";
+        case Format::Count:
+            return "count";
+        case Format::List:
+            return "list";
         case Format::Plain:
             break;
     }
     return "plain";
 }
 
-std::optional<std::string> formatValue(Format format, const std::string& value) {
+namespace {
+
+// "1.234,56" → "1234.56", "6,45" → "6.45", "1.234" → "1234"; "1234.56" and "87.4" stay; nullopt
+// for a grouping that is not in threes.
+std::optional<std::string> plainMoney(const std::string& value) {
+    const size_t comma = value.find(',');
+    const std::string whole = value.substr(0, comma);
+    const bool grouped = std::count(whole.begin(), whole.end(), '.') > 0 &&
+                         (comma != std::string::npos || whole.size() - whole.rfind('.') == 4);
+    std::string out;
+    if (grouped) {
+        size_t run = 0;
+        for (size_t i = whole.size(); i-- > 0;) {
+            if (whole[i] == '.') {
+                if (run != 3) {
+                    return std::nullopt;
+                }
+                run = 0;
+                continue;
+            }
+            ++run;
+        }
+        std::copy_if(whole.begin(), whole.end(), std::back_inserter(out),
+                     [](char c) { return c != '.'; });
+    } else {
+        out = whole;
+    }
+    if (comma != std::string::npos) {
+        out += "." + value.substr(comma + 1);
+    }
+    return out;
+}
+
+// "8h", "22h45", "22:45", "8:05" → "08:05"
+std::optional<std::string> plainTime(const std::string& value) {
+    const size_t mark = value.find_first_of("h:");
+    if (mark == std::string::npos || mark == 0 || mark > 2) {
+        return std::nullopt;
+    }
+    const std::string hours = value.substr(0, mark);
+    const std::string minutes = value.substr(mark + 1);
+    if (!core::text::isDigits(hours) ||
+        !(minutes.empty() ? value[mark] == 'h'
+                          : minutes.size() == 2 && core::text::isDigits(minutes))) {
+        return std::nullopt;
+    }
+    return std::string(hours.size() == 1 ? "0" : "") + hours + ":" +
+           (minutes.empty() ? "00" : minutes);
+}
+
+// 1234.56, 1234.5 or 1234 (a point before the cents) → "R$ 1.234,56"
+std::optional<std::string> moneyOf(std::string_view v) {
+    const bool negative = !v.empty() && v[0] == '-';
+    if (negative) {
+        v.remove_prefix(1);
+    }
+    const auto point = v.find('.');
+    const std::string_view whole = v.substr(0, point);
+    std::string cents = point == std::string_view::npos ? "" : std::string(v.substr(point + 1));
+    if (!core::text::isDigits(whole) || whole.size() > 12 ||
+        (point != std::string_view::npos && (!core::text::isDigits(cents) || cents.size() > 2))) {
+        return std::nullopt;
+    }
+    cents.resize(2, '0');
+    const size_t nonZero = std::min(whole.find_first_not_of('0'), whole.size() - 1);
+    return std::string(negative ? "-" : "") + "R$ " + grouped(whole.substr(nonZero)) + "," + cents;
+}
+
+}  // namespace
+
+const char* acceptedForms(Format format) {
+    switch (format) {
+        case Format::Money:
+            return "1234.56, 1.234,56, 6,45 or 500";
+        case Format::Date:
+            return "2026-12-20, 20/12/2026 or a day of the month, 20";
+        case Format::DayMonth:
+            return "2026-12-20 or 20/12/2026";
+        case Format::Time:
+            return "14:30, 14h30, 8h or 22h45";
+        case Format::Digits:
+            return "digits and capital letters, 123 or XK7P2Q";
+        case Format::Ordinal:
+        case Format::Count:
+            return "a whole number, 3";
+        case Format::List:
+            return "a list a call receives";
+        case Format::Plain:
+            break;
+    }
+    return "any text";
+}
+
+std::optional<std::string> countOf(const std::string& count, const std::string& nouns) {
+    const size_t slash = nouns.find('/');
+    if (!core::text::isDigits(count) || count.size() > 9 || slash == std::string::npos) {
+        return std::nullopt;
+    }
+    const long n = std::stol(count);
+    return std::to_string(n) + " " + (n == 1 ? nouns.substr(0, slash) : nouns.substr(slash + 1));
+}
+
+std::optional<std::string> formatValue(Format format, const std::string& written) {
+    std::string value = written;
+    if (format == Format::Money) {
+        value = plainMoney(written).value_or(written);
+    } else if (format == Format::Time && written.size() != 5) {
+        value = plainTime(written).value_or(written);
+    } else if (format == Format::Time && written.find('h') != std::string::npos) {
+        value = plainTime(written).value_or(written);
+    } else if ((format == Format::Date || format == Format::DayMonth) && written.size() == 10 &&
+               written[2] == '/' && written[5] == '/') {
+        value = written.substr(6, 4) + "-" + written.substr(3, 2) + "-" + written.substr(0, 2);
+    }
     switch (format) {
         case Format::Plain:
             return value;
-        case Format::Money: {
-            // 1234.56, 1234.5 or 1234 (a point before the cents, as data files write numbers)
-            std::string_view v = value;
-            const bool negative = !v.empty() && v[0] == '-';
-            if (negative) {
-                v.remove_prefix(1);
-            }
-            const auto point = v.find('.');
-            const std::string_view whole = v.substr(0, point);
-            std::string cents =
-                point == std::string_view::npos ? "" : std::string(v.substr(point + 1));
-            if (!core::text::isDigits(whole) || whole.size() > 12 ||
-                (point != std::string_view::npos &&
-                 (!core::text::isDigits(cents) || cents.size() > 2))) {
-                return std::nullopt;
-            }
-            cents.resize(2, '0');
-            const size_t nonZero = std::min(whole.find_first_not_of('0'), whole.size() - 1);
-            return std::string(negative ? "-" : "") + "R$ " + grouped(whole.substr(nonZero)) + "," +
-                   cents;
+        case Format::Count:
+            return core::text::isDigits(value) && value.size() <= 9 ? std::optional(value)
+                                                                    : std::nullopt;
+        case Format::List:
+            return std::nullopt;
+        case Format::DayMonth: {
+            const auto date = value.size() == 10 ? formatValue(Format::Date, value) : std::nullopt;
+            return date ? std::optional(date->substr(0, 5)) : std::nullopt;
         }
+        case Format::Money:
+            return moneyOf(value);
         case Format::Date: {
             if (value.size() == 10 && value[4] == '-' && value[7] == '-' &&
                 core::text::isDigits(value.substr(0, 4)) &&

@@ -28,15 +28,24 @@ Ask readAsk(Reader& r, const YAML::Node& n) {
                 haveSlot = true;
             }
         } else if (key == "kind") {
+            haveKind = true;  // a wrong one is reported once, below, not also as missing
             const auto t = r.text(value, "kind");
             const auto kind = t ? inputKindNamed(*t) : std::nullopt;
             if (t && !kind) {
+                // the Portuguese words an author may write for them
+                static const std::map<std::string, std::string> kPortuguese = {
+                    {"dia", "day"},       {"data", "date"},   {"digitos", "digits"},
+                    {"numero", "digits"}, {"codigo", "code"}, {"simnao", "yesno"},
+                    {"sim_nao", "yesno"}};
+                const auto meant = kPortuguese.find(core::text::lowerAscii(*t));
                 r.error(r.at(value),
-                        "kind: expected digits, cpf, date, day, yesno or code, found '" + *t + "'");
+                        "kind: expected digits, cpf, date, day, yesno or code, found '" + *t + "'" +
+                            (meant != kPortuguese.end() ? " — did you mean " + meant->second + "?"
+                                                        : ""));
+                ask.kindKnown = false;
             }
             if (kind) {
                 ask.kind = *kind;
-                haveKind = true;
             }
         } else if (key == "length") {
             if (const auto v = r.number(value, "length", 1, 32)) {
@@ -65,6 +74,60 @@ Ask readAsk(Reader& r, const YAML::Node& n) {
         r.error(ask.at, "ask: a code needs its length (a booking code has 6)");
     }
     return ask;
+}
+
+// A list of slot or value names: [conta, agencia].
+std::vector<std::string> readNames(Reader& r, const YAML::Node& n, const std::string& what) {
+    std::vector<std::string> names;
+    if (!n.IsSequence()) {
+        r.error(r.at(n), what + ": expected a list of names, e.g. [conta]");
+        return names;
+    }
+    for (const auto& item : n) {
+        if (const auto t = r.text(item, what); t && r.name(item, *t, what)) {
+            names.push_back(*t);
+        }
+    }
+    return names;
+}
+
+// call: { service, send, receive, timeout_s, idempotent } (or wait: the same for a device)
+Call readCall(Reader& r, const YAML::Node& n, Call::Kind kind) {
+    Call call;
+    call.kind = kind;
+    call.at = r.at(n);
+    call.timeoutS = kind == Call::Kind::Wait ? 60 : 8;
+    const std::string what = kind == Call::Kind::Wait ? "wait" : "call";
+    for (const auto& [key, value] :
+         r.entries(n, {"service", "send", "receive", "timeout_s", "idempotent"}, what)) {
+        if (key == "service") {
+            if (const auto t = r.text(value, "service"); t && r.name(value, *t, "service")) {
+                call.service = *t;
+            }
+        } else if (key == "send" || key == "receive") {
+            (key == "send" ? call.send : call.receive) = readNames(r, value, key);
+        } else if (key == "timeout_s") {
+            if (const auto v = r.number(value, key, 1, kMaxCallTimeoutS)) {
+                call.timeoutS = *v;
+            }
+        } else if (const auto v = r.boolean(value, key)) {
+            call.idempotent = *v;
+        }
+    }
+    if (call.service.empty()) {
+        r.error(call.at, what + ": needs a service (the name the host knows it by)");
+    }
+    return call;
+}
+
+// on: { outcome: node, … }
+void readOutcomes(Reader& r, const YAML::Node& n, Node& node) {
+    for (const auto& [outcome, value] : r.entries(n, {}, "on", true)) {
+        if (const auto t = r.text(value, outcome); t && r.name(value, outcome, "on: outcome")) {
+            node.on[outcome] = *t;
+            node.onAt[outcome] = r.at(value);
+        }
+    }
 }
 
 Option readOption(Reader& r, const YAML::Node& n) {
@@ -114,10 +177,11 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
     node.name = nameKey.Scalar();
     node.at = r.at(nameKey);  // where its name is written
     const std::string& name = node.name;
+    r.meant.clear();
     for (const auto& [key, value] :
          r.entries(n,
                    {"say", "options", "ask", "noinput", "nomatch", "next", "fail", "handoff", "end",
-                    "barge_in", "timeouts"},
+                    "barge_in", "timeouts", "call", "wait", "on", "wait_say"},
                    "node '" + name + "'")) {
         if (key == "say") {
             node.say = r.speech(value, "say");
@@ -144,8 +208,20 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
             }
         } else if (key == "timeouts") {
             node.timeouts = r.timeouts(value, defaults);
+        } else if (key == "call" || key == "wait") {
+            if (node.call) {
+                r.error(r.at(value), "node '" + name + "': a node makes one call or one wait");
+                continue;
+            }
+            node.call = readCall(r, value, key == "wait" ? Call::Kind::Wait : Call::Kind::Call);
+        } else if (key == "on") {
+            readOutcomes(r, value, node);
+            node.onGiven = r.at(value);
+        } else if (key == "wait_say") {
+            node.waitSay = r.speech(value, "wait_say");
         }
     }
+    node.meantKeys = r.meant;
     return node;
 }
 

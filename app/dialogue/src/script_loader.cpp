@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -95,8 +96,14 @@ void readData(Reader& r, Script& script, const std::filesystem::path& folder,
             data.error(data.at(root), "expected 'name: value' lines (demo values by name)");
         } else {
             for (auto it = root.begin(); it != root.end(); ++it) {
+                if (it->first.IsScalar() && it->first.Scalar() == "services") {
+                    yaml::readServices(data, it->second, script);
+                    continue;
+                }
                 if (!it->first.IsScalar() || !it->second.IsScalar()) {
-                    data.error(data.at(it->first), "expected 'name: value' with a plain value");
+                    data.error(data.at(it->first),
+                               "expected 'name: value' with a plain value (or services: the "
+                               "host's answers by service)");
                     continue;
                 }
                 script.data[it->first.Scalar()] = it->second.Scalar();
@@ -177,6 +184,48 @@ bool readNodes(Reader& r, const YAML::Node& value, Script& script) {
     return true;
 }
 
+// A YAML syntax error in an author's words, where the mistake most likely began: yaml-cpp
+// reports where it noticed ("end of map not found" for a quote left open two lines above).
+Diagnostic syntaxError(const std::string& text, const std::string& file, const YAML::Mark& mark,
+                       const std::string& said) {
+    static const std::map<std::string, std::string> kPlain = {
+        {"end of map not found", "a mapping ends where it cannot"},
+        {"end of map flow not found", "a '{' is not closed by its '}'"},
+        {"end of sequence flow not found", "a '[' is not closed by its ']'"},
+        {"end of sequence not found", "a list ends where it cannot"},
+        {"illegal map value", "a ': ' inside a value (put the text in quotes)"},
+        {"end of quoted scalar not found", "a quote is not closed"},
+    };
+    const auto plain = kPlain.find(said);
+    std::string message = "YAML syntax: " + (plain != kPlain.end() ? plain->second : said);
+    Diagnostic d;
+    d.at = {file, mark.line + 1, mark.column + 1};
+    // the last line up to the error with a double quote left open
+    std::istringstream lines(text);
+    std::string line;
+    for (int n = 0; n <= mark.line && std::getline(lines, line); ++n) {
+        size_t open = std::string::npos;
+        for (size_t i = 0; i < line.size(); ++i) {
+            if (line[i] == '#' && open == std::string::npos && (i == 0 || line[i - 1] == ' ')) {
+                break;  // a comment
+            }
+            if (line[i] == '"' && (i == 0 || line[i - 1] != '\\')) {
+                open = open == std::string::npos ? i : std::string::npos;
+            }
+        }
+        if (open != std::string::npos) {
+            d.at = {file, n + 1, static_cast<int>(open) + 1};
+            message =
+                "YAML syntax: the quote opened here is not closed on its line (yaml-cpp "
+                "noticed at " +
+                std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": " +
+                said + ")";
+        }
+    }
+    d.message = message;
+    return d;
+}
+
 // The script's YAML, refused (with the reason reported) when it is too large, uses aliases or
 // is not YAML.
 std::optional<YAML::Node> loadYaml(const std::string& text, const std::string& file, Reader& r) {
@@ -195,7 +244,8 @@ std::optional<YAML::Node> loadYaml(const std::string& text, const std::string& f
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        r.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+        const Diagnostic d = syntaxError(text, file, e.mark, e.msg);
+        r.error(d.at, d.message);
         return std::nullopt;
     }
 }
@@ -295,9 +345,10 @@ LoadResult parseScript(const std::string& text, const std::string& file,
     if (root.IsMap() && root["timeouts"]) {
         script.timeouts = r.timeouts(root["timeouts"], script.timeouts);
     }
-    for (const auto& [key, value] : r.entries(
-             root, {"service", "presenter", "look", "voice", "timeouts", "data", "start", "nodes"},
-             "the script")) {
+    for (const auto& [key, value] : r.entries(root,
+                                              {"service", "presenter", "look", "voice", "timeouts",
+                                               "data", "lists", "start", "nodes"},
+                                              "the script")) {
         if (key == "service" || key == "presenter" || key == "data" || key == "start") {
             const auto t = r.text(value, key);
             if (!t) {
@@ -317,6 +368,8 @@ LoadResult parseScript(const std::string& text, const std::string& file,
             }
         } else if (key == "look") {
             readLook(r, value, folder, script.look);
+        } else if (key == "lists") {
+            yaml::readLists(r, value, script);
         } else if (key == "voice") {
             for (const auto& [vkey, vvalue] : r.entries(value, {"rate"}, "voice")) {
                 if (const auto v = r.number(vvalue, vkey, 0.5, 2.0)) {

@@ -76,6 +76,9 @@ class Reader {
                 error(at(key), "unknown key '" + name + "'" +
                                    (best.empty() ? "" : " — did you mean " + best + "?") + " (" +
                                    what + " takes " + list + ")");
+                if (!best.empty()) {
+                    meant.insert(best);
+                }
                 continue;
             }
             result.emplace_back(name, it->second);
@@ -185,6 +188,9 @@ class Reader {
 
     const std::string& file() const { return file_; }
 
+    // The keys that unknown keys probably meant, since the caller last emptied it.
+    std::set<std::string> meant;
+
   private:
     static std::string trimmed(double v) {
         std::string s = std::to_string(v);
@@ -200,5 +206,9 @@ class Reader {
 };
 
 Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const Timeouts& defaults);
+// The data file's `services:` (host_data_reader.cpp).
+void readServices(Reader& r, const YAML::Node& n, Script& script);
+// The script's `lists:`.
+void readLists(Reader& r, const YAML::Node& n, Script& script);
 
 }  // namespace rosto::dialogue::yaml

@@ -5,11 +5,27 @@
 namespace rosto::dialogue {
 
 Session::Session(const Script& script, const Wording& wording, std::function<int()> localHour)
-    : engine_(script, wording, std::move(localHour)) {}
+    : engine_(script, wording, std::move(localHour)), answers_(script) {}
+
+// `r`, and while a reply asks the host, the demo data's answer to it.
+const Reply& Session::settle(Reply r) {
+    steps_ = {r};
+    for (int hop = 0; r.call && hop < 64; ++hop) {
+        auto [answer, delay] = answers_.answerFor(r.call->service, r.call->sent);
+        now_ += delay;
+        const auto next = engine_.answered(r.call->id, answer, now_);
+        if (!next) {
+            break;
+        }
+        r = *next;
+        steps_.push_back(r);
+    }
+    last_ = r;
+    return last_;
+}
 
 const Reply& Session::begin() {
-    last_ = engine_.handle({Event::Kind::Arrive, ""}, now_);
-    return last_;
+    return settle(engine_.handle({Event::Kind::Arrive, ""}, now_));
 }
 
 std::optional<Reply> Session::act(const std::string& line) {
@@ -21,10 +37,10 @@ std::optional<Reply> Session::act(const std::string& line) {
         }
         now_ = std::max(now_, *due);
         const auto r = engine_.tick(now_);
-        if (r) {
-            last_ = *r;
+        if (!r) {
+            return r;
         }
-        return r;
+        return settle(*r);
     }
     using Kind = Event::Kind;
     const bool typing = last_.input && last_.input->kind != InputKind::YesNo;
@@ -35,10 +51,11 @@ std::optional<Reply> Session::act(const std::string& line) {
                       : typing && last_.choices.empty() ? Kind::Input
                                                         : Kind::Key;
     const Reply r = engine_.handle({kind, line}, now_);
-    if (kind != Kind::BargeIn) {
-        last_ = r;
+    if (kind == Kind::BargeIn) {
+        steps_ = {r};
+        return r;
     }
-    return r;
+    return settle(r);
 }
 
 }  // namespace rosto::dialogue

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "host_checks.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/placeholders.hpp"
 #include "rosto/dialogue/script.hpp"
@@ -50,12 +51,17 @@ bool fits(Format format, InputKind kind) {
             return kind == InputKind::Digits;
         case Format::Date:
             return kind == InputKind::Date || kind == InputKind::DayOfMonth;
+        case Format::DayMonth:
+            return kind == InputKind::Date;
         case Format::Time:
             return false;
         case Format::Digits:
             return kind == InputKind::Digits || kind == InputKind::Cpf || kind == InputKind::Code;
         case Format::Ordinal:
+        case Format::Count:
             return kind == InputKind::Digits || kind == InputKind::DayOfMonth;
+        case Format::List:
+            return false;
     }
     return false;
 }
@@ -99,6 +105,7 @@ class Validator {
         checkReachable();
         checkMessageLoops();
         checkPlaceholders();
+        host_checks::checkLists(s_, out_);
         checkLook();
         return std::move(out_);
     }
@@ -142,7 +149,8 @@ class Validator {
         out_.push_back({Diagnostic::Severity::Warning, at, message});
     }
 
-    std::string suggestion(const std::string& name) const {
+    // The node a misspelled name most likely meant, "" when none is near.
+    std::string nearestName(const std::string& name) const {
         std::string best;
         size_t bestDistance = std::min<size_t>(3, name.size() / 2 + 1);
         for (const auto& [candidate, _] : byName_) {
@@ -152,12 +160,19 @@ class Validator {
                 best = candidate;
             }
         }
+        return best;
+    }
+    std::string suggestion(const std::string& name) const {
+        const std::string best = nearestName(name);
         return best.empty() ? "" : " — did you mean " + best + "?";
     }
 
     void checkReference(const std::string& target, const Position& at, const std::string& what) {
         if (!target.empty() && !byName_.count(target)) {
             error(at, what + ": no node named " + core::text::echoed(target) + suggestion(target));
+            if (nearestName(target).empty() && !firstGuessless_) {
+                firstGuessless_ = at;  // what it leads to is unknown: a cause to name
+            }
         }
     }
 
@@ -202,7 +217,17 @@ class Validator {
         if (n.handoff && n.end) {
             error(n.at, where + ": is both a hand-off and an end");
         }
-        if (!n.handoff && !n.end && n.next.empty() && n.options.empty()) {
+        checkCall(n, where);
+        const bool wayOutMisspelled =
+            std::any_of(n.meantKeys.begin(), n.meantKeys.end(), [](const std::string& k) {
+                return k == "next" || k == "options" || k == "handoff" || k == "end" ||
+                       k == "call" || k == "wait";
+            });
+        if (wayOutMisspelled && !firstGuessless_) {
+            firstGuessless_ = n.at;
+        }
+        if (!n.handoff && !n.end && n.next.empty() && n.options.empty() &&
+            !(n.call && n.on.count("ok")) && !wayOutMisspelled) {
             error(n.at, where + (n.ask ? ": asks for input but has no next (where it goes with "
                                          "the value)"
                                        : ": has no way out (give next, options, handoff: true "
@@ -210,6 +235,22 @@ class Validator {
         }
         checkReference(n.next, n.nextAt, "next");
         checkReference(n.fail, n.failAt, "fail");
+        checkOptions(n, where);
+        if (n.timeouts) {
+            checkTimeouts(*n.timeouts, n.at, where + ": timeouts");
+        }
+        checkFailAfterSilence(n, where);
+        if (n.ask && n.ask->kind == InputKind::YesNo && n.ask->secret) {
+            warning(n.ask->at, where + ": a yes/no answer is never secret");
+        } else if (n.ask && n.ask->secret && shortestAnswer(*n.ask) < kMinSecretToHint) {
+            warning(n.ask->at, where + ": a secret that can be shorter than " +
+                                   std::to_string(kMinSecretToHint) +
+                                   " characters: nothing of it is said or shown back, not even "
+                                   "its last two (they would give too much of it away)");
+        }
+    }
+
+    void checkOptions(const Node& n, const std::string& where) {
         if (n.options.size() > kMaxOptions) {
             error(n.options[kMaxOptions].at,
                   where + ": " + std::to_string(n.options.size()) + " options, more than the " +
@@ -233,30 +274,60 @@ class Validator {
                                   " do not fit a button in large type");
             }
         }
-        if (n.timeouts) {
-            checkTimeouts(*n.timeouts, n.at, where + ": timeouts");
+    }
+
+    // `fail` after silence comes once every noinput prompt has been said, a reprompt_s apart;
+    // when "Precisa de mais tempo?" (or the reset) comes first, it never does.
+    void checkFailAfterSilence(const Node& n, const std::string& where) {
+        if (n.fail.empty() || n.noinput.empty() || n.end || n.handoff) {
+            return;
         }
-        if (n.ask && n.ask->kind == InputKind::YesNo && n.ask->secret) {
-            warning(n.ask->at, where + ": a yes/no answer is never secret");
-        } else if (n.ask && n.ask->secret && shortestAnswer(*n.ask) < kMinSecretToHint) {
-            warning(n.ask->at, where + ": a secret that can be shorter than " +
-                                   std::to_string(kMinSecretToHint) +
-                                   " characters: nothing of it is said or shown back, not even "
-                                   "its last two (they would give too much of it away)");
+        const Timeouts& t = s_.timeoutsOf(n);
+        const double failAtS = t.repromptS * static_cast<double>(n.noinput.alternatives.size() + 1);
+        if (failAtS >= t.moreTimeS) {
+            char figures[160];
+            std::snprintf(figures, sizeof figures,
+                          "%zu noinput prompt%s every %g s reach it at %g s, and \"Precisa de "
+                          "mais tempo?\" comes at %g s",
+                          n.noinput.alternatives.size(),
+                          n.noinput.alternatives.size() == 1 ? "" : "s", t.repromptS, failAtS,
+                          t.moreTimeS);
+            warning(n.failAt, where + ": fail is not reached by silence alone: " + figures +
+                                  ", and without an answer to it the session resets (give fewer "
+                                  "noinput prompts, a shorter reprompt_s or a longer "
+                                  "more_time_s; wrong answers still reach it)");
         }
     }
 
-    // Every node where a dialogue can go from `name`, with the slots filled on the way.
+    void checkCall(const Node& n, const std::string& where) {
+        for (const auto& [outcome, target] : n.on) {
+            checkReference(target, n.onAt.at(outcome), "on: " + outcome);
+        }
+        host_checks::checkCall(s_, n, where, out_);
+    }
+
     // Every node where a dialogue can go from `n`, with the slots the way there fills.
     std::vector<std::pair<const Node*, Slots>> successors(const Node& n) const {
         std::vector<std::pair<const Node*, Slots>> out;
+        // a misspelled target counts as the node it most likely meant: the one error is
+        // reported where it was made, not again as its consequences
         const auto add = [&](const std::string& target, Slots filled) {
-            const auto it = byName_.find(target);
+            auto it = byName_.find(target);
+            if (it == byName_.end() && !target.empty()) {
+                it = byName_.find(nearestName(target));
+            }
             if (it != byName_.end()) {
                 out.emplace_back(it->second, std::move(filled));
             }
         };
-        add(n.next, n.ask ? Slots{n.ask->slot} : Slots{});
+        Slots received;
+        if (n.call) {
+            received.insert(n.call->receive.begin(), n.call->receive.end());
+        }
+        add(n.next, n.ask ? Slots{n.ask->slot} : received);
+        for (const auto& [outcome, target] : n.on) {
+            add(target, outcome == "ok" ? received : Slots{});
+        }
         for (const auto& o : n.options) {
             Slots set;
             for (const auto& [slot, _] : o.set) {
@@ -284,10 +355,15 @@ class Validator {
                 }
             }
         }
+        const std::string cause = firstGuessless_
+                                      ? " (perhaps because of the error at " +
+                                            std::to_string(firstGuessless_->line) + ":" +
+                                            std::to_string(firstGuessless_->column) + ")"
+                                      : "";
         for (const auto& n : s_.nodes) {
             if (!seen.count(&n)) {
                 error(n.at, "node '" + n.name + "' cannot be reached from the start ('" + s_.start +
-                                "')");
+                                "')" + cause);
             }
         }
     }
@@ -353,6 +429,9 @@ class Validator {
                     all.insert(slot);
                 }
             }
+            if (n.call) {
+                all.insert(n.call->receive.begin(), n.call->receive.end());
+            }
         }
         // A worklist: a node is looked at again only when what arrives at it shrank, and a set
         // only ever shrinks, so a long chain costs its length, not its square.
@@ -413,6 +492,11 @@ class Validator {
                     chosen_[slot].push_back(value);
                 }
             }
+            if (n.call) {
+                for (const auto& name : n.call->receive) {
+                    received_[name].push_back(&*n.call);
+                }
+            }
         }
         const auto filled = filledOnEntry();
         for (const auto& n : s_.nodes) {
@@ -440,19 +524,38 @@ class Validator {
                 }
                 continue;
             }
+            if (p.format == Format::List) {
+                if (!s_.lists.count(p.name)) {
+                    error(at, written + ": the script's lists: has no '" + p.name +
+                                  "' (how one item is said: lists: { " + p.name +
+                                  ": { item: \"…\" } })");
+                } else if (!received_.count(p.name)) {
+                    error(at, written + ": no call receives a list '" + p.name + "'");
+                } else if (!filled.count(p.name)) {
+                    error(at, written + ": the list '" + p.name +
+                                  "' is not received on every path to node '" + n.name + "'");
+                }
+                continue;
+            }
             if (const auto value = s_.data.find(p.name); value != s_.data.end()) {
                 if (!formatValue(p.format, value->second)) {
                     error(at, written + ": the data value '" + value->second +
                                   "' cannot be written as " + formatName(p.format) + " (" + p.name +
-                                  " in " + s_.dataFile + ")");
+                                  " in " + s_.dataFile + "; accepted: " + acceptedForms(p.format) +
+                                  ")");
                 }
                 continue;
             }
             const auto ask = slotAsk.find(p.name);
             const auto choice = chosen_.find(p.name);
-            if (ask == slotAsk.end() && choice == chosen_.end()) {
-                error(at, written + ": no slot and no data value is named '" + p.name + "'");
+            const auto received = received_.find(p.name);
+            if (ask == slotAsk.end() && choice == chosen_.end() && received == received_.end()) {
+                error(at, written + ": no slot, no data value and no call's receive is named '" +
+                              p.name + "'");
                 continue;
+            }
+            if (received != received_.end()) {
+                host_checks::checkReceived(s_, p, written, at, received->second, out_);
             }
             if (!filled.count(p.name)) {
                 error(at, written + ": the slot '" + p.name +
@@ -466,7 +569,8 @@ class Validator {
                     }
                 }
             }
-            if (ask != slotAsk.end() && !fits(p.format, ask->second->kind)) {
+            if (ask != slotAsk.end() && ask->second->kindKnown &&
+                !fits(p.format, ask->second->kind)) {
                 error(at, written + ": the slot '" + p.name + "' holds " +
                               kindName(ask->second->kind) + " input, which cannot be written as " +
                               formatName(p.format));
@@ -476,6 +580,8 @@ class Validator {
 
     const Script& s_;
     std::map<std::string, const Node*> byName_;
+    std::map<std::string, std::vector<const Call*>> received_;  // calls that receive a name
+    std::optional<Position> firstGuessless_;  // a broken way whose target cannot be guessed
     std::map<std::string, std::vector<std::string>> chosen_;  // values options set, by slot
     std::vector<Diagnostic> out_;
 };

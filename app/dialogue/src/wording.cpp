@@ -22,7 +22,7 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 38> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 41> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
     {"goodbye", &Wording::goodbye},
@@ -61,6 +61,9 @@ const std::array<std::pair<std::string_view, Field>, 38> kKeys = {{
     {"spoken_help", &Wording::spokenHelp},
     {"curtain_on", &Wording::curtainOn},
     {"curtain_off", &Wording::curtainOff},
+    {"call_wait", &Wording::callWait},
+    {"call_failed", &Wording::callFailed},
+    {"list_more", &Wording::listMore},
 }};
 
 std::string keyList() {

@@ -17,6 +17,15 @@ void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
         }
         return;
     }
+    if (reply.screen == dialogue::Reply::Screen::Waiting) {  // the host is asked: only a way out
+        if (!layout.options.empty()) {
+            Control c;
+            c.does = Control::Does::Cancel;
+            c.view = {layout.options.front(), wording.keyCancel, "", ui::ButtonStyle::Cancel};
+            out.push_back(c);
+        }
+        return;
+    }
     for (size_t i = 0; i < layout.options.size() && i < reply.choices.size(); ++i) {
         const dialogue::Choice& choice = reply.choices[i];
         Control c;
@@ -94,7 +103,8 @@ ui::LayoutRequest layoutRequestFor(const dialogue::Reply& reply, const ui::Scree
     request.faceWidth = faceWidth;
     request.faceHeight = faceHeight;
     request.panel = panelFor(reply);
-    request.options = reply.screen == dialogue::Reply::Screen::Handoff
+    request.options = reply.screen == dialogue::Reply::Screen::Handoff ||
+                              reply.screen == dialogue::Reply::Screen::Waiting
                           ? 1
                           : static_cast<int>(std::min<size_t>(reply.choices.size(), 8));
     request.lipReading = lipReading;

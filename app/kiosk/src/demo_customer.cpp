@@ -60,8 +60,8 @@ DemoCustomer::DemoCustomer(const dialogue::Script& script)
 
 DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engine& engine,
                               double t) {
-    if (t < nextAt_) {
-        return {};
+    if (t < nextAt_ || reply.screen == dialogue::Reply::Screen::Waiting) {
+        return {};  // not yet; or the terminal's systems are asked: the customer waits
     }
     DemoAction a;
     if (!typing_.empty()) {  // one key at a time, as a hand types

@@ -63,6 +63,9 @@ Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
       base(drawn ? &*drawn : inputs.base),
       engine(*in.script, *in.wording,
              [hour = options.hour] { return hour >= 0 ? hour : dialogue::terminalHour(); }),
+      dataHost(in.host != nullptr ? nullptr
+                                  : std::make_unique<dialogue::DataHost>(*in.script, in.clock)),
+      host(in.host != nullptr ? in.host : dataHost.get()),
       sync(*base, in.tables->restViseme(), player, in.clock),
       worker(in.makeSpeech, in.warn),
       nextInvitationAt(kFirstInvitation),
@@ -93,12 +96,14 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
         engine.promptHeard(decidedAt.count(), t.count());
         promptHeardReported = true;
     }
+    collectAnswer(t);
     if (quiet()) {
         if (const auto r = engine.tick(t.count())) {
             const std::string from = screenName();
             apply(*r, t);
             log("no answer at node " + from +
                 (engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
+            fleet.resets += engine.onWelcomeScreen() ? 1 : 0;
         }
     }
     if (engine.onWelcomeScreen() && reply.screen != dialogue::Reply::Screen::Welcome && quiet() &&
@@ -107,6 +112,52 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
         welcome.caption = in.wording->invitation;
         apply(welcome, t);
         forgetCustomer();  // the goodbye that said values back has been heard
+    }
+}
+
+// A reply that asks the host: the call starts now, while its words are said; the frame loop
+// never waits for it.
+void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
+    if (calling && (r.cancelCall || r.call)) {
+        calling->handle->cancel();
+        log("call " + calling->service + " given up at node " + screenName());
+        FleetFigures::Calls& c =
+            fleet.calls[{calling->service, r.slotsCleared ? "cancelled" : "timeout"}];
+        ++c.count;
+        c.seconds += (t - calling->startedAt).count();
+        calling.reset();
+    }
+    if (!r.call) {
+        return;
+    }
+    calling = Calling{r.call->id, r.call->service, t, host->start(*r.call), {}, {}};
+}
+
+// The host's answer, taken once the attendant has finished speaking (the words said while the
+// host was asked are not cut off).
+void Kiosk::Impl::collectAnswer(core::Seconds t) {
+    if (!calling) {
+        return;
+    }
+    if (!calling->answer) {
+        calling->answer = calling->handle->poll();
+        calling->answeredAt = t;
+    }
+    if (!calling->answer || !quiet()) {
+        return;
+    }
+    const Calling done = std::move(*calling);
+    calling.reset();
+    const std::optional<dialogue::HostAnswer>& answer = done.answer;
+    char ms[32];
+    std::snprintf(ms, sizeof ms, "%.0f ms", (done.answeredAt - done.startedAt).count() * 1000);
+    log("call " + done.service + ": " + answer->outcome + " in " + ms +
+        (answer->problem.empty() ? "" : " (" + answer->problem + ")"));
+    FleetFigures::Calls& figures = fleet.calls[{done.service, answer->outcome}];
+    ++figures.count;
+    figures.seconds += (done.answeredAt - done.startedAt).count();
+    if (const auto r = engine.answered(done.id, *answer, t.count())) {
+        apply(*r, t);
     }
 }
 
@@ -125,8 +176,11 @@ void Kiosk::Impl::measureShown(core::Seconds shown) {
     if (!pose) {
         return;
     }
-    if (const auto lag = sync.shown(); lag && o.stats) {
-        stats.avMs.push_back(std::abs(lag->count()));  // every frame's only when asked
+    if (const auto lag = sync.shown()) {
+        fleet.avWorstMs = std::max(fleet.avWorstMs, std::abs(lag->count()));
+        if (o.stats) {
+            stats.avMs.push_back(std::abs(lag->count()));  // every frame's only when asked
+        }
     }
     if (awaitingFirstFrame) {  // the utterance's first frame is on the screen
         firstFrame = shown - decidedAt;
@@ -162,6 +216,21 @@ void Kiosk::Impl::paceAndTime() {
     previousFrame = end;
 }
 
+// Once a minute (and at the end), for node_exporter: a failure is logged, the kiosk serves on.
+void Kiosk::Impl::writeFleetFigures(core::Seconds t, bool now) {
+    if (o.metricsFile.empty() || (!now && t < nextFiguresAt)) {
+        return;
+    }
+    nextFiguresAt = t + core::Seconds(60);
+    fleet.utterances = utterances;
+    fleet.sessions = passes;
+    fleet.lateFrames = stats.late;
+    fleet.wallClockUtterances = stats.wallClockUtterances;
+    if (!writeAtomically(o.metricsFile, fleet.text())) {
+        log("the fleet figures could not be written to " + o.metricsFile.string());
+    }
+}
+
 bool Kiosk::Impl::keepsRunning() {
     if (o.runFor.count() > 0 && previousFrame >= o.runFor) {
         running = false;
@@ -195,11 +264,13 @@ bool Kiosk::step() {
     k.present();
     k.screenshotOfScreen();
     k.paceAndTime();
+    k.writeFleetFigures(t, false);
     return k.keepsRunning();
 }
 
 void Kiosk::finish(std::ostream& out) {
     Impl& k = *impl_;
+    k.writeFleetFigures(k.now(), true);
     k.stopSpeech();
     // The fade-out is heard before the stream closes (closing aborts what is queued): a SIGTERM
     // ends the speech without a click. Bounded, as a device that stopped never finishes.

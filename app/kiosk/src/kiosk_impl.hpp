@@ -11,6 +11,7 @@
 
 #include "controls.hpp"
 #include "demo_customer.hpp"
+#include "fleet_figures.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
 #include "rosto/dialogue/secret.hpp"
@@ -38,6 +39,9 @@ struct Kiosk::Impl {
 
     // the frame, in its order (kiosk.cpp)
     void advanceDialogue(core::Seconds t);
+    void startCall(const dialogue::Reply& r, core::Seconds t);
+    void collectAnswer(core::Seconds t);
+    void writeFleetFigures(core::Seconds t, bool now);
     void present();
     void measureShown(core::Seconds shown);
     void paceAndTime();
@@ -102,6 +106,18 @@ struct Kiosk::Impl {
     std::optional<synth::ImageBase> drawn;  // the drawn presenter at the size it is shown
     const synth::ImageBase* base = nullptr;
     dialogue::Engine engine;
+    std::unique_ptr<dialogue::Host> dataHost;  // the demo data's answers, when no host is given
+    dialogue::Host* host = nullptr;
+    // the call under way: its engine id, when it started, and the host's handle of it
+    struct Calling {
+        std::uint64_t id = 0;
+        std::string service;
+        core::Seconds startedAt{0};
+        std::unique_ptr<dialogue::PendingCall> handle;
+        std::optional<dialogue::HostAnswer> answer;  // arrived, taken once the attendant is quiet
+        core::Seconds answeredAt{0};
+    };
+    std::optional<Calling> calling;
     playback::SpeechInSync sync;
     SpeechWorker worker;
     IdleLife idle;
@@ -161,6 +177,8 @@ struct Kiosk::Impl {
     int screenshots = 0;
 
     FrameStats stats;
+    FleetFigures fleet;
+    core::Seconds nextFiguresAt{0};
     core::Seconds previousFrame{0};
     bool running = true;
 };

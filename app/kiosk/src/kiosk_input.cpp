@@ -169,6 +169,8 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
             type(c, t);
         } else if (reply.screen == dialogue::Reply::Screen::Handoff) {
             customer(dialogue::Event::Kind::Cancel, "", t);  // any key: back to the start
+        } else if (reply.screen == dialogue::Reply::Screen::Waiting) {
+            return;  // the host is asked; Cancelar (the red key) is the way out
         } else {
             customer(dialogue::Event::Kind::Key, std::string(1, c), t);  // the script's key
         }

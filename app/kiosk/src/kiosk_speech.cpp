@@ -97,6 +97,13 @@ void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
     if (r.slotsCleared) {
         forgetCustomer();
     }
+    startCall(r, t);
+    if (r.screen == dialogue::Reply::Screen::Handoff && reply.screen != r.screen) {
+        ++fleet.handoffs;
+    }
+    if (!r.callProblem.empty()) {
+        log("call at node " + r.node + " went its error way: " + r.callProblem);
+    }
     reply = r;
     replyAt = t;
     if (r.screen == dialogue::Reply::Screen::Welcome && r.caption.empty()) {

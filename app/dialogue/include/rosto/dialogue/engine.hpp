@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rosto/dialogue/host.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/dialogue/wording.hpp"
@@ -56,7 +57,8 @@ struct TextPiece {
 };
 
 struct Reply {
-    enum class Screen { Welcome, Menu, Input, Message, Handoff };
+    // Waiting: a call to the host (or a device) is under way; only Cancelar does anything.
+    enum class Screen { Welcome, Menu, Input, Message, Handoff, Waiting };
     Screen screen = Screen::Welcome;
     std::string node;                  // the node now current ("" on the welcome screen)
     std::vector<std::string> entered;  // every node entered for this reply, in order
@@ -70,7 +72,13 @@ struct Reply {
     bool stopSpeech = false;    // answer to a barge-in that the node allows
     bool slotsCleared = false;  // privacy: nothing of the customer is kept
     bool personal = false;      // `say` carries something of the customer (a slot, a read-back)
+    std::optional<HostRequest> call;  // to start now; its answer goes to Engine::answered
+    bool cancelCall = false;          // the call under way is given up (timeout, Cancelar)
+    std::string callProblem;          // why a call went its error way, for the log
 };
+
+// A call taking longer than this is covered by "Um momento, por favor.".
+inline constexpr double kCallWaitSayS = 0.8;
 
 // The caption's bytes for the bytes [offset, offset + length) of `reply.say` (a word being
 // spoken), so the word lit on the screen is the one heard, after a secret value as before it.
@@ -98,6 +106,11 @@ class Engine {
     void promptHeard(double decidedS, double nowS);
     // When the next timeout falls due (nullopt on the welcome screen).
     std::optional<double> nextDeadline() const;
+    // The host's answer to the call `id` (Reply::call), at `nowS`: the node its outcome leads
+    // to; nothing when that call is no longer awaited (given up, or an older one).
+    std::optional<Reply> answered(std::uint64_t id, const HostAnswer& answer, double nowS);
+    // The call the engine awaits an answer to, if any.
+    std::optional<std::uint64_t> awaitedCall() const;
 
     // What `node` shows when it is entered (its first sentence, the slots as they are now),
     // without entering it: for a layout printed node by node.
@@ -112,7 +125,7 @@ class Engine {
     bool atSecretQuestion() const;
 
   private:
-    enum class Phase { Welcome, Waiting, Confirming, MoreTime, Handoff };
+    enum class Phase { Welcome, Waiting, Confirming, MoreTime, Handoff, Calling };
 
     Reply enter(std::string name, double nowS);
     struct Rendered {
@@ -140,6 +153,13 @@ class Engine {
     std::string secretSpoken(const std::string& value) const;
     std::string secretShown(const std::string& value) const;
     std::vector<Choice> yesNoChoices() const;
+    HostRequest requestFor(const Node& n);
+    Reply callFailed(const Node& n, const std::string& problem, double nowS);
+    Reply duringCall(const Event& event, double nowS);
+    Reply callTick(double nowS);
+    std::optional<double> callDeadline() const;
+    // {name:list}: its first items said, more of them shown.
+    std::pair<std::string, std::string> listSaidAndShown(const std::string& name) const;
 
     const Script& script_;
     const Wording& wording_;
@@ -154,6 +174,11 @@ class Engine {
     std::map<std::string, size_t> turns_;  // alternatives said so far, per node and speech
     double lastActionS_ = 0;
     double lastPromptS_ = 0;
+    std::uint64_t callId_ = 0;   // the call awaited, in Phase::Calling
+    std::uint64_t session_ = 0;  // customers so far
+    double callStartedS_ = 0;
+    bool waitSaid_ = false;
+    std::map<std::string, HostList> lists_;  // lists the host answered, for {name:list}
     Reply last_;
 };
 

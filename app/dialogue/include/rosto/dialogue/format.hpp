@@ -10,15 +10,25 @@
 
 namespace rosto::dialogue {
 
-enum class Format { Plain, Money, Date, Time, Digits, Ordinal };
+// Count: "{n:count passagem/passagens}" → "1 passagem", "2 passagens" (the number of a slot or
+// the items of a list); DayMonth: a date without its year, "12/12" (said "doze de dezembro");
+// List: "{lancamentos:list}", a host's list said by the script's format.
+enum class Format { Plain, Money, Date, DayMonth, Time, Digits, Ordinal, Count, List };
 
 std::optional<Format> formatNamed(std::string_view name);
 const char* formatName(Format format);
 
 // `value` written in `format`, or nullopt when it does not fit (e.g. "abc" as money). Values are
-// stored plainly: money "1234.56", date "2026-12-13" (or a day of month "13"), time "14:30",
-// digits and ordinals as digits.
+// read as a data file or a host writes them, plainly or as a Brazilian author does: money
+// "1234.56", "6,45", "1.234,56"; date "2026-12-13", "13/12/2026" (or a day of month "13"); time
+// "14:30", "8h", "22h45"; digits and ordinals as digits; a count as a whole number.
 std::optional<std::string> formatValue(Format format, const std::string& value);
+// The forms `format` accepts, for a message that refuses a value.
+const char* acceptedForms(Format format);
+
+// "1 passagem", "2 passagens", from a count and "singular/plural" (the pt-BR normaliser says the
+// number in the noun's gender: "uma passagem"); nullopt for a count that is not a whole number.
+std::optional<std::string> countOf(const std::string& count, const std::string& nouns);
 
 // "Bom dia" (5-11 h), "Boa tarde" (12-17 h), "Boa noite" (18-4 h).
 std::string greetingAt(int hour);

@@ -15,6 +15,7 @@ struct Placeholder {
     std::string name;
     Format format = Format::Plain;
     std::string formatText;  // as written, for messages
+    std::string argument;    // after the format's name: count's "passagem/passagens"
 };
 
 struct PlaceholderScan {
@@ -23,6 +24,9 @@ struct PlaceholderScan {
 };
 
 PlaceholderScan scanPlaceholders(const std::string& text);
+
+// `name` with the accents of Portuguese taken off ("preço" → "preco"), for a suggestion.
+std::string unaccented(const std::string& name);
 
 // The built-in value: the greeting of the hour.
 inline constexpr const char* kGreetingPlaceholder = "saudacao";

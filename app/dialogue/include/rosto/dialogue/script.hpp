@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,9 @@ struct Ask {
     int length = 0;                // digits and code: exact length (0: any, within min/max digits)
     std::optional<long long> min;  // digits: value range
     std::optional<long long> max;
-    bool secret = false;   // never shown, logged or read back in full
-    bool confirm = false;  // read the value back and ask Sim / Não
+    bool secret = false;    // never shown, logged or read back in full
+    bool confirm = false;   // read the value back and ask Sim / Não
+    bool kindKnown = true;  // false: its kind was misspelled (reported; nothing else is checked)
     Position at;
 };
 
@@ -65,12 +67,52 @@ struct Timeouts {
     double resetS = 60;  // 30 s to answer "Precisa de mais tempo?" (WCAG 2.2.1 asks 20)
 };
 
+// A question to the terminal's own systems (the bank's host, the airline's, the clinic's), or a
+// wait for one of its devices (the card reader, the printer): the host answers with an outcome
+// and values (docs/host-api.md). `ok` goes to the node's next; other outcomes by `on`; every
+// call has an `error` way (the script's, or the attendant's apology and the hand-off).
+struct Call {
+    enum class Kind { Call, Wait };
+    Kind kind = Kind::Call;
+    std::string service;
+    std::vector<std::string> send;     // slots sent to the host
+    std::vector<std::string> receive;  // values (or lists) an `ok` answer must bring
+    double timeoutS = 8;
+    bool idempotent = false;  // a retry after a lost connection changes nothing
+    Position at;
+};
+
+// What the demo data answers for a service (the offline kiosk and `rosto demo-host`): the first
+// answer whose `when` matches the slots sent, or, when several match, each in turn.
+struct DemoAnswer {
+    std::map<std::string, std::string> when;
+    std::string outcome = "ok";
+    std::map<std::string, std::string> values;
+    std::map<std::string, std::vector<std::map<std::string, std::string>>> lists;
+    double delayS = 0;  // a device's event comes after a while (the notes, the printer)
+    Position at;
+};
+
+// How a list is said: each item by a template over its fields, at most `sayAtMost` of them
+// (the rest only on the screen), joined "…, … e …".
+struct ListFormat {
+    std::string item;
+    Position itemAt;
+    size_t sayAtMost = 3;
+    Position at;
+};
+
 struct Node {
     std::string name;
     Position at;
     Speech say;
     std::vector<Option> options;
     std::optional<Ask> ask;
+    std::optional<Call> call;
+    std::map<std::string, std::string> on;  // a call's outcome -> node
+    std::map<std::string, Position> onAt;
+    Position onGiven;
+    Speech waitSay;  // said while a call takes long; default: the wording's call_wait
     Speech noinput;  // escalating: the first after the first silence, and so on
     Speech nomatch;  // escalating, for input that does not fit
     std::string next;
@@ -81,6 +123,9 @@ struct Node {
     bool end = false;
     bool bargeIn = true;
     std::optional<Timeouts> timeouts;
+    // the keys an unknown key of this node probably meant ("nxt" → next): what they would have
+    // said is not reported as missing
+    std::set<std::string> meantKeys;
 };
 
 // The service's own look on the kiosk's screen: its logo beside its name in the header, and its
@@ -109,6 +154,8 @@ struct Script {
     std::string dataFile;
     std::map<std::string, std::string> data;  // demo values, by name
     std::map<std::string, Position> dataAt;
+    std::map<std::string, std::vector<DemoAnswer>> demoAnswers;  // by service
+    std::map<std::string, ListFormat> lists;                     // by list name
     std::string start;
     Position startAt;
     std::vector<Node> nodes;
@@ -134,6 +181,13 @@ inline constexpr size_t kMaxSentenceCharacters = 600;  // about 40 s of speech
 inline constexpr size_t kMaxNameCharacters = 64;       // node and slot names
 // A secret is hinted at by its last two characters only when at least four stay hidden.
 inline constexpr size_t kMinSecretToHint = 6;
+// A host's answer: values and lists, items per list, and what a list says at most.
+inline constexpr size_t kMaxHostValues = 64;
+inline constexpr size_t kMaxListItems = 50;
+inline constexpr size_t kMaxValueCharacters = 200;
+inline constexpr size_t kMaxSpokenItems = 8;
+inline constexpr size_t kMaxShownItems = 10;  // of a list, in the caption
+inline constexpr double kMaxCallTimeoutS = 300;
 
 struct LoadResult {
     std::optional<Script> script;  // present when there is no error

@@ -3,11 +3,13 @@
 // A dialogue driven by lines of text, as `rosto dialogue` reads them and as tests replay them:
 // an option's key, typed digits or text, "timeout" (nobody answers until the next timeout),
 // "stop" (a touch while the attendant speaks), "repetir", "cancelar". The session keeps its own
-// clock (two seconds per action, timeouts to the second), so a replay is exact.
+// clock (two seconds per action, timeouts to the second), so a replay is exact. A script's calls
+// are answered from its demo data at once (after the answer's delay on the session's clock).
 
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rosto/dialogue/engine.hpp"
 
@@ -23,12 +25,18 @@ class Session {
     std::optional<Reply> act(const std::string& line);
 
     const Reply& last() const { return last_; }
+    // Every reply of the last begin() or act(), in order: a call's reply, then its answer's.
+    const std::vector<Reply>& steps() const { return steps_; }
     const Engine& engine() const { return engine_; }
     double now() const { return now_; }
 
   private:
+    const Reply& settle(Reply r);
+
     Engine engine_;
+    DemoAnswers answers_;
     Reply last_;
+    std::vector<Reply> steps_;
     double now_ = 0;
 };
 

@@ -64,6 +64,11 @@ struct Wording {
     std::string spokenHelp;
     std::string curtainOn;
     std::string curtainOff;
+    // a call to the terminal's systems: said while it takes long, and when it cannot be made
+    // and the script has no way of its own for that
+    std::string callWait;
+    std::string callFailed;
+    std::string listMore;  // after the items of a list said: "e mais {n}, na tela"
 
     // "Você digitou 1 2 3. Está correto?" for `value`.
     std::string readBackOf(const std::string& value) const;

@@ -46,6 +46,8 @@ struct KioskOptions {
                               // 0: the 96-dpi reference
     bool spokenNavigation = false;  // each session starts with it on (a headphone terminal)
     bool keyClick = false;          // a click for each on-screen key touched
+    // the fleet figures (Prometheus text format), rewritten once a minute and at the end
+    std::filesystem::path metricsFile;
 };
 
 // What the kiosk needs from outside: the script, the image base and its tables, a way to make
@@ -74,6 +76,9 @@ struct KioskInputs {
     std::function<void()> heartbeat;
     // Asked once a frame: true ends the session cleanly (a SIGTERM); empty: never.
     std::function<bool()> stopRequested;
+    // The terminal's systems a script's calls and waits ask (kiosk.conf `host`); nullptr: the
+    // script's demo data answers them, as the offline demo does.
+    dialogue::Host* host = nullptr;
 };
 
 double volumeGain(int level);

@@ -1,0 +1,85 @@
+#pragma once
+
+// The terminal's own systems as the dialogue sees them: a call (or a wait for a device) is
+// started, then looked at once a frame until it has its answer; nothing here waits. The kiosk
+// gives the engine's requests to a Host (HTTP in app/host, or the script's demo data) and the
+// answers back to the engine. The contract on the wire is docs/host-api.md.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rosto/dialogue/script.hpp"
+#include "rosto/dialogue/secret.hpp"
+
+namespace rosto::dialogue {
+
+struct HostRequest {
+    std::uint64_t id = 0;       // the engine's own count: an answer to an older call is dropped
+    std::uint64_t session = 0;  // the customer's, counted by the engine from 1
+    Call::Kind kind = Call::Kind::Call;
+    std::string service;
+    SecretSlots sent;         // the slots the script sends, by name
+    bool secret = false;      // one of them is a secret slot: TLS, a Unix socket or loopback only
+    bool idempotent = false;  // a retry is safe
+    double timeoutS = 8;
+};
+
+using HostList = std::vector<SecretSlots>;
+
+struct HostAnswer {
+    std::string outcome = "ok";  // "ok", or what the host names ("nao_encontrado"), or "error"
+    SecretSlots values;
+    std::map<std::string, HostList> lists;
+    std::string problem;  // with "error": what went wrong, for the log (no customer data)
+};
+
+// An answer that is an error: the host could not be asked, or answered what cannot be used.
+HostAnswer hostError(std::string problem);
+
+class PendingCall {
+  public:
+    virtual ~PendingCall() = default;
+    // The answer once it is there (given once), nothing yet otherwise. Never blocks.
+    virtual std::optional<HostAnswer> poll() = 0;
+    // The customer gave up, or the engine's time ran out: drop what the host may still answer.
+    virtual void cancel() = 0;
+};
+
+class Host {
+  public:
+    virtual ~Host() = default;
+    virtual std::unique_ptr<PendingCall> start(const HostRequest& request) = 0;
+};
+
+// The answers of the script's demo data (`services:` in its data file): what a pass of the demo
+// meets, every outcome in turn. `answerFor` picks the answer and counts the turn; it is what
+// `rosto demo-host` answers over HTTP too.
+class DemoAnswers {
+  public:
+    explicit DemoAnswers(const Script& script) : script_(script) {}
+    // The answer and the delay before it (a device's event), or an error answer naming a
+    // service the data does not have.
+    std::pair<HostAnswer, double> answerFor(const std::string& service, const SecretSlots& sent);
+
+  private:
+    const Script& script_;
+    std::map<std::string, size_t> turns_;
+};
+
+// A Host that answers from the demo data, after each answer's delay on `clock` (seconds).
+class DataHost : public Host {
+  public:
+    DataHost(const Script& script, std::function<double()> clock);
+    std::unique_ptr<PendingCall> start(const HostRequest& request) override;
+
+  private:
+    DemoAnswers answers_;
+    std::function<double()> clock_;
+};
+
+}  // namespace rosto::dialogue

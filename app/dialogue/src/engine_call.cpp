@@ -1,0 +1,241 @@
+// The engine at a call to the terminal's systems: the request it makes, what it does while the
+// host is asked, and where the answer leads.
+
+#include <algorithm>
+#include <cstdio>
+
+#include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/format.hpp"
+#include "rosto/dialogue/placeholders.hpp"
+
+namespace rosto::dialogue {
+
+namespace {
+
+bool plainName(const std::string& name) {
+    return !name.empty() && name.size() <= kMaxNameCharacters &&
+           std::all_of(name.begin(), name.end(), [](char c) {
+               return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+           });
+}
+
+// Why an answer cannot be used, "" when it can: a host is another system, and what it sends is
+// checked as any input is.
+std::string problemOf(const Call& call, const HostAnswer& a) {
+    if (!plainName(a.outcome)) {
+        return "the host answered an outcome that is not a name";
+    }
+    if (a.values.size() + a.lists.size() > kMaxHostValues) {
+        return "the host answered more than " + std::to_string(kMaxHostValues) + " values";
+    }
+    for (const auto& [name, value] : a.values) {
+        if (!plainName(name) || value.size() > kMaxValueCharacters) {
+            return "the host answered a value '" + name.substr(0, kMaxNameCharacters) +
+                   "' that is not a name or is longer than " + std::to_string(kMaxValueCharacters) +
+                   " bytes";
+        }
+    }
+    for (const auto& [name, items] : a.lists) {
+        if (!plainName(name) || items.size() > kMaxListItems) {
+            return "the host answered a list '" + name.substr(0, kMaxNameCharacters) +
+                   "' with more than " + std::to_string(kMaxListItems) + " items";
+        }
+    }
+    if (a.outcome == "ok") {
+        for (const auto& name : call.receive) {
+            if (!a.values.count(name) && !a.lists.count(name)) {
+                return "the host's ok answer to '" + call.service + "' lacks '" + name + "'";
+            }
+        }
+    }
+    return {};
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> Engine::awaitedCall() const {
+    if (phase_ != Phase::Calling) {
+        return std::nullopt;
+    }
+    return callId_;
+}
+
+HostRequest Engine::requestFor(const Node& n) {
+    const Call& call = *n.call;
+    HostRequest request;
+    request.id = ++callId_;
+    request.session = session_;
+    request.kind = call.kind;
+    request.service = call.service;
+    request.idempotent = call.idempotent;
+    request.timeoutS = call.timeoutS;
+    for (const auto& slot : call.send) {
+        if (const auto it = slots_.find(slot); it != slots_.end()) {
+            request.sent[slot] = it->second;
+            request.secret = request.secret || secretSlots_.count(slot) > 0;
+        }
+    }
+    callStartedS_ = lastPromptS_;
+    waitSaid_ = false;
+    phase_ = Phase::Calling;
+    return request;
+}
+
+// No way of the script's own for an error: the attendant apologises and calls a person.
+Reply Engine::callFailed(const Node& n, const std::string& problem, double nowS) {
+    (void)nowS;
+    Reply r;
+    r.node = n.name;
+    r.screen = Reply::Screen::Handoff;
+    r.say = r.caption = wording_.callFailed;
+    r.callProblem = problem;
+    slots_.clear();
+    lists_.clear();
+    pending_.clear();
+    r.slotsCleared = true;
+    phase_ = Phase::Handoff;
+    last_ = r;
+    return r;
+}
+
+std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer, double nowS) {
+    if (phase_ != Phase::Calling || id != callId_) {
+        return std::nullopt;
+    }
+    const Node& n = current();
+    std::string problem = answer.outcome == "error" ? answer.problem : problemOf(*n.call, answer);
+    if (problem.empty()) {
+        // only what the script said it receives: a host cannot overwrite what the customer typed
+        for (const auto& name : n.call->receive) {
+            if (const auto v = answer.values.find(name); v != answer.values.end()) {
+                slots_[name] = v->second;
+            }
+            if (const auto l = answer.lists.find(name); l != answer.lists.end()) {
+                lists_[name] = l->second;
+            }
+        }
+    }
+    std::string outcome = problem.empty() ? answer.outcome : "error";
+    if (outcome != "ok" && outcome != "error" && !n.on.count(outcome)) {
+        problem = "the host answered '" + outcome + "', which node '" + n.name + "' has no way for";
+        outcome = "error";
+    }
+    restartTimers(nowS);
+    phase_ = Phase::Waiting;
+    if (const auto way = n.on.find(outcome); way != n.on.end()) {
+        Reply r = enter(way->second, nowS);
+        r.callProblem = problem;
+        return r;
+    }
+    if (outcome == "ok") {
+        return enter(n.next, nowS);
+    }
+    return callFailed(n, problem.empty() ? "the host answered error" : problem, nowS);
+}
+
+std::optional<double> Engine::callDeadline() const {
+    const Node& n = current();
+    const double timeout = callStartedS_ + n.call->timeoutS;
+    if (n.call->kind == Call::Kind::Wait) {
+        // what the customer should do, said again now and then while the device waits
+        return std::min(timeout, lastPromptS_ + script_.timeoutsOf(n).repromptS);
+    }
+    return waitSaid_ ? timeout : std::min(timeout, callStartedS_ + kCallWaitSayS);
+}
+
+Reply Engine::callTick(double nowS) {
+    const Node& n = current();
+    if (nowS >= callStartedS_ + n.call->timeoutS) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%g", n.call->timeoutS);
+        Reply r = *answered(
+            callId_, hostError(std::string("no answer from the host in ") + seconds + " s"), nowS);
+        r.cancelCall = true;
+        return r;
+    }
+    lastPromptS_ = nowS;
+    std::string text;
+    if (n.call->kind == Call::Kind::Wait) {
+        text = nextAlternative(n, n.say, "say");
+    } else {
+        waitSaid_ = true;
+        text = n.waitSay.empty() ? wording_.callWait : nextAlternative(n, n.waitSay, "wait_say");
+    }
+    Reply r = present(n, text, {});
+    last_ = r;
+    return r;
+}
+
+Reply Engine::duringCall(const Event& event, double nowS) {
+    if (event.kind == Event::Kind::Cancel) {
+        slots_.clear();
+        lists_.clear();
+        pending_.clear();
+        Reply r = enter(script_.start, nowS);
+        r.slotsCleared = true;
+        r.cancelCall = true;
+        last_ = r;
+        return r;
+    }
+    Reply r = last_;  // nothing but Cancelar does anything while the host is asked
+    r.say.clear();
+    r.stopSpeech = event.kind == Event::Kind::BargeIn && last_.bargeIn;
+    if (event.kind == Event::Kind::Repeat) {
+        return last_;
+    }
+    return r;
+}
+
+namespace {
+
+// Items joined as said: "a e b", or "a, b, e c" when an item has commas of its own.
+std::string joined(const std::vector<std::string>& items) {
+    const bool commas = std::any_of(items.begin(), items.end(), [](const std::string& i) {
+        return i.find(',') != std::string::npos;
+    });
+    std::string out;
+    for (size_t i = 0; i < items.size(); ++i) {
+        if (i > 0) {
+            out += i + 1 < items.size() ? ", " : commas ? ", e " : " e ";
+        }
+        out += items[i];
+    }
+    return out;
+}
+
+}  // namespace
+
+std::pair<std::string, std::string> Engine::listSaidAndShown(const std::string& name) const {
+    const auto format = script_.lists.find(name);
+    const auto list = lists_.find(name);
+    if (format == script_.lists.end() || list == lists_.end()) {
+        return {};
+    }
+    const PlaceholderScan scan = scanPlaceholders(format->second.item);
+    std::vector<std::string> items;
+    for (const SecretSlots& fields : list->second) {
+        std::string text;
+        size_t from = 0;
+        for (const auto& p : scan.found) {
+            text += format->second.item.substr(from, p.offset - from);
+            from = p.offset + p.length;
+            if (const auto f = fields.find(p.name); f != fields.end()) {
+                const std::string value = fromSecret(f->second);
+                text += formatValue(p.format, value).value_or(value);
+            }
+        }
+        items.push_back(text + format->second.item.substr(from));
+    }
+    const auto firstOf = [&](size_t count) {
+        const size_t n = std::min(count, items.size());
+        std::string text = joined({items.begin(), items.begin() + static_cast<long>(n)});
+        if (n < items.size()) {
+            text += " " +
+                    Wording::filledIn(wording_.listMore, {{"n", std::to_string(items.size() - n)}});
+        }
+        return text;
+    };
+    return {firstOf(format->second.sayAtMost), firstOf(kMaxShownItems)};
+}
+
+}  // namespace rosto::dialogue

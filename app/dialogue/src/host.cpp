@@ -1,0 +1,89 @@
+#include "rosto/dialogue/host.hpp"
+
+#include <algorithm>
+
+namespace rosto::dialogue {
+
+HostAnswer hostError(std::string problem) {
+    HostAnswer a;
+    a.outcome = "error";
+    a.problem = std::move(problem);
+    return a;
+}
+
+std::pair<HostAnswer, double> DemoAnswers::answerFor(const std::string& service,
+                                                     const SecretSlots& sent) {
+    const auto found = script_.demoAnswers.find(service);
+    if (found == script_.demoAnswers.end()) {
+        return {hostError("the demo data has no answers for service '" + service + "'"), 0};
+    }
+    std::vector<const DemoAnswer*> matching;
+    for (const auto& a : found->second) {
+        const bool matches = std::all_of(a.when.begin(), a.when.end(), [&](const auto& w) {
+            const auto it = sent.find(w.first);
+            return it != sent.end() && fromSecret(it->second) == w.second;
+        });
+        if (matches) {
+            matching.push_back(&a);
+        }
+    }
+    if (matching.empty()) {
+        return {hostError("no demo answer of service '" + service + "' matches what was sent"), 0};
+    }
+    // The answers of a `when` that matches come before the ones for any value: the first is
+    // the most specific one written; those for any value are given in turn.
+    const auto specific = std::find_if(matching.begin(), matching.end(),
+                                       [](const DemoAnswer* a) { return !a->when.empty(); });
+    const DemoAnswer& chosen =
+        specific != matching.end() ? **specific : *matching[turns_[service]++ % matching.size()];
+    HostAnswer answer;
+    answer.outcome = chosen.outcome;
+    for (const auto& [name, value] : chosen.values) {
+        answer.values[name] = toSecret(value);
+    }
+    for (const auto& [name, items] : chosen.lists) {
+        HostList& list = answer.lists[name];
+        for (const auto& item : items) {
+            SecretSlots fields;
+            for (const auto& [field, value] : item) {
+                fields[field] = toSecret(value);
+            }
+            list.push_back(std::move(fields));
+        }
+    }
+    return {std::move(answer), chosen.delayS};
+}
+
+namespace {
+
+class DataCall : public PendingCall {
+  public:
+    DataCall(HostAnswer answer, double dueS, std::function<double()> clock)
+        : answer_(std::move(answer)), dueS_(dueS), clock_(std::move(clock)) {}
+    std::optional<HostAnswer> poll() override {
+        if (!answer_ || clock_() < dueS_) {
+            return std::nullopt;
+        }
+        std::optional<HostAnswer> a = std::move(answer_);
+        answer_.reset();
+        return a;
+    }
+    void cancel() override { answer_.reset(); }
+
+  private:
+    std::optional<HostAnswer> answer_;
+    double dueS_;
+    std::function<double()> clock_;
+};
+
+}  // namespace
+
+DataHost::DataHost(const Script& script, std::function<double()> clock)
+    : answers_(script), clock_(std::move(clock)) {}
+
+std::unique_ptr<PendingCall> DataHost::start(const HostRequest& request) {
+    auto [answer, delay] = answers_.answerFor(request.service, request.sent);
+    return std::make_unique<DataCall>(std::move(answer), clock_() + delay, clock_);
+}
+
+}  // namespace rosto::dialogue

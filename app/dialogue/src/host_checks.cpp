@@ -1,0 +1,115 @@
+#include "host_checks.hpp"
+
+#include "rosto/dialogue/format.hpp"
+
+namespace rosto::dialogue::host_checks {
+
+namespace {
+
+void error(std::vector<Diagnostic>& out, const Position& at, const std::string& message) {
+    out.push_back({Diagnostic::Severity::Error, at, message});
+}
+void warning(std::vector<Diagnostic>& out, const Position& at, const std::string& message) {
+    out.push_back({Diagnostic::Severity::Warning, at, message});
+}
+
+std::string refused(const Format f) {
+    return std::string("cannot be written as ") + formatName(f) +
+           " (accepted: " + acceptedForms(f) + ")";
+}
+
+}  // namespace
+
+void checkCall(const Script& s, const Node& n, const std::string& where,
+               std::vector<Diagnostic>& out) {
+    if (!n.call) {
+        if (!n.on.empty()) {
+            error(out, n.onGiven,
+                  where +
+                      ": on: branches by a call's outcome; the node makes no call (give "
+                      "call: or wait:)");
+        }
+        if (!n.waitSay.empty()) {
+            error(out, n.waitSay.at.front(),
+                  where + ": wait_say is said during a call; the node makes no call");
+        }
+        return;
+    }
+    const Call& c = *n.call;
+    if (!n.options.empty() || n.ask || n.handoff || n.end) {
+        error(out, c.at,
+              where +
+                  ": a node that makes a call goes on by its answer; it takes no options, "
+                  "ask, handoff or end (put them in the nodes it leads to)");
+    }
+    if (n.next.empty() && !n.on.count("ok")) {
+        error(out, c.at, where + ": a call needs next (where an ok answer leads)");
+    }
+    if (!s.dataFile.empty() && !s.demoAnswers.count(c.service)) {
+        warning(out, c.at,
+                where + ": the demo data (" + s.dataFile + ") has no answers for '" + c.service +
+                    "': without a host the call goes its error way (give services: " + c.service +
+                    ": in the data file)");
+    }
+    if (const auto answers = s.demoAnswers.find(c.service); answers != s.demoAnswers.end()) {
+        for (const auto& a : answers->second) {
+            if (a.outcome != "ok" && a.outcome != "error" && !n.on.count(a.outcome)) {
+                warning(out, a.at,
+                        "the demo answer '" + a.outcome + "' of " + c.service +
+                            " has no way in node '" + n.name + "' (on: { " + a.outcome +
+                            ": NODE }): it goes the error way");
+            }
+        }
+    }
+}
+
+void checkReceived(const Script& s, const Placeholder& p, const std::string& written,
+                   const Position& at, const std::vector<const Call*>& calls,
+                   std::vector<Diagnostic>& out) {
+    for (const Call* c : calls) {
+        const auto answers = s.demoAnswers.find(c->service);
+        if (answers == s.demoAnswers.end()) {
+            continue;
+        }
+        for (const auto& a : answers->second) {
+            const auto v = a.values.find(p.name);
+            if (v != a.values.end() && !formatValue(p.format, v->second)) {
+                error(out, at,
+                      written + ": the demo answer of " + c->service + " at line " +
+                          std::to_string(a.at.line) + " gives '" + v->second + "', which " +
+                          refused(p.format));
+            }
+        }
+    }
+}
+
+void checkLists(const Script& s, std::vector<Diagnostic>& out) {
+    for (const auto& [name, f] : s.lists) {
+        const PlaceholderScan scan = scanPlaceholders(f.item);
+        if (scan.problem) {
+            error(out, f.itemAt, "list " + name + ": " + *scan.problem);
+            continue;
+        }
+        for (const auto& [service, answers] : s.demoAnswers) {
+            for (const auto& a : answers) {
+                const auto items = a.lists.find(name);
+                for (size_t i = 0; items != a.lists.end() && i < items->second.size(); ++i) {
+                    for (const auto& p : scan.found) {
+                        const auto v = items->second[i].find(p.name);
+                        if (v == items->second[i].end()) {
+                            error(out, a.at,
+                                  "the demo answer of " + service + ": an item of " + name +
+                                      " has no " + p.name + " (the list's item says it)");
+                        } else if (!formatValue(p.format, v->second)) {
+                            error(out, a.at,
+                                  "the demo answer of " + service + ": " + p.name + " '" +
+                                      v->second + "' " + refused(p.format));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+}  // namespace rosto::dialogue::host_checks

@@ -1,0 +1,322 @@
+// Calls to the terminal's systems and waits for its devices, with the demo data's answers and
+// answers made up here: the request, the branches by outcome, the attendant while the host is
+// asked, time running out, the customer giving up, and what a host may not do.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dialogue/dialogue_support.hpp"
+#include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/session.hpp"
+#include "support/wording.hpp"
+
+namespace rosto::dialogue {
+namespace {
+
+using ::testing::HasSubstr;
+using Kind = Event::Kind;
+
+const char* kScript = R"(
+start: inicio
+data: dados.yaml
+lists:
+  lancamentos: { item: "{descricao}, {valor:money}", say_at_most: 2 }
+nodes:
+  inicio:
+    say: "Olá!"
+    options:
+      - { key: 1, label: "Saldo", next: conta }
+      - { key: 2, label: "Extrato", next: extrato }
+      - { key: 3, label: "Cartão", next: cartao }
+  conta:
+    ask: { slot: conta, kind: digits, length: 6, secret: true }
+    say: "Digite a conta."
+    next: consulta
+  consulta:
+    say: "Vou consultar."
+    call: { service: saldo, send: [conta], receive: [saldo], timeout_s: 5, idempotent: true }
+    next: saldo
+    on: { bloqueada: bloqueada, error: fora }
+  saldo:
+    say: "Saldo de {saldo:money} na conta {conta}."
+    end: true
+  bloqueada:
+    say: "A conta está bloqueada."
+    end: true
+  fora:
+    say: "O sistema está fora do ar."
+    end: true
+  extrato:
+    say: "Vou buscar."
+    call: { service: extrato, receive: [lancamentos] }
+    next: lista
+  lista:
+    say: "São {lancamentos:count lançamento/lançamentos}: {lancamentos:list}."
+    end: true
+  cartao:
+    say: "Insira o cartão."
+    wait: { service: cartao_inserido, timeout_s: 30 }
+    next: saldo_cartao
+  saldo_cartao:
+    say: "Cartão lido."
+    end: true
+)";
+
+const char* kData = R"(
+services:
+  saldo:
+    - { outcome: ok, values: { saldo: "1.234,56" } }
+    - { outcome: bloqueada }
+  extrato:
+    - outcome: ok
+      lists:
+        lancamentos:
+          - { descricao: "padaria", valor: "12,90" }
+          - { descricao: "farmácia", valor: "32,15" }
+          - { descricao: "luz", valor: "148,33" }
+  cartao_inserido:
+    - { outcome: ok, delay_s: 3 }
+)";
+
+struct CallTest : ::testing::Test {
+    test::ScriptFixture fixture{kScript, kData};
+    Engine engine{fixture.script(), test::shippedWording(), [] { return 9; }};
+    double now = 10;
+
+    Reply act(Kind kind, const std::string& value = "") {
+        now += 1;
+        return engine.handle({kind, value}, now);
+    }
+    Reply toTheBalanceCall() {
+        act(Kind::Arrive);
+        act(Kind::Key, "1");
+        return act(Kind::Input, "123456");
+    }
+    static HostAnswer ok(std::map<std::string, std::string> values) {
+        HostAnswer a;
+        for (const auto& [k, v] : values) {
+            a.values[k] = toSecret(v);
+        }
+        return a;
+    }
+};
+
+TEST_F(CallTest, TheRequestSendsTheScriptsSlotsAndKnowsASecretIsAmongThem) {
+    const Reply r = toTheBalanceCall();
+    EXPECT_EQ(r.screen, Reply::Screen::Waiting);
+    EXPECT_EQ(r.say, "Vou consultar.");
+    ASSERT_TRUE(r.call);
+    EXPECT_EQ(r.call->service, "saldo");
+    EXPECT_EQ(fromSecret(r.call->sent.at("conta")), "123456");
+    EXPECT_TRUE(r.call->secret);
+    EXPECT_TRUE(r.call->idempotent);
+    EXPECT_EQ(r.call->timeoutS, 5);
+    EXPECT_EQ(engine.awaitedCall(), r.call->id);
+}
+
+TEST_F(CallTest, AnOkAnswersValuesFillTheNextNodesPlaceholders) {
+    const Reply r = toTheBalanceCall();
+    const auto next = engine.answered(r.call->id, ok({{"saldo", "87,40"}}), now + 0.3);
+    ASSERT_TRUE(next);
+    EXPECT_EQ(next->say, "Saldo de R$ 87,40 na conta com final 5 6.");
+    EXPECT_FALSE(engine.awaitedCall());
+    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), now + 1)) << "answered once";
+}
+
+TEST_F(CallTest, AnOutcomeGoesItsWayAndAnUnknownOneTheErrorWay) {
+    Reply r = toTheBalanceCall();
+    HostAnswer blocked;
+    blocked.outcome = "bloqueada";
+    EXPECT_EQ(engine.answered(r.call->id, blocked, now)->node, "bloqueada");
+
+    r = toTheBalanceCall();
+    HostAnswer odd;
+    odd.outcome = "talvez";
+    const auto e = engine.answered(r.call->id, odd, now);
+    EXPECT_EQ(e->node, "fora");
+    EXPECT_THAT(e->callProblem, HasSubstr("'talvez'"));
+}
+
+TEST_F(CallTest, AnOkAnswerWithoutWhatTheScriptReceivesIsAnError) {
+    const Reply r = toTheBalanceCall();
+    const auto e = engine.answered(r.call->id, ok({{"limite", "10"}}), now);
+    EXPECT_EQ(e->node, "fora");
+    EXPECT_THAT(e->callProblem, HasSubstr("lacks 'saldo'"));
+}
+
+TEST_F(CallTest, AHostCannotOverwriteWhatTheCustomerTyped) {
+    const Reply r = toTheBalanceCall();
+    const auto next = engine.answered(r.call->id, ok({{"saldo", "1"}, {"conta", "999999"}}), now);
+    EXPECT_THAT(next->say, HasSubstr("na conta com final 5 6")) << "not 9 9";
+}
+
+TEST_F(CallTest, ALongCallIsCoveredOnceAndTimesOutToTheErrorWay) {
+    const Reply r = toTheBalanceCall();
+    const double started = now;
+    EXPECT_EQ(engine.nextDeadline(), started + kCallWaitSayS);
+    EXPECT_FALSE(engine.tick(started + 0.5));
+    const auto wait = engine.tick(started + kCallWaitSayS);
+    ASSERT_TRUE(wait);
+    EXPECT_EQ(wait->say, test::shippedWording().callWait);
+    EXPECT_EQ(wait->screen, Reply::Screen::Waiting);
+    EXPECT_FALSE(wait->call) << "the same call goes on";
+    EXPECT_EQ(engine.nextDeadline(), started + 5);
+    const auto late = engine.tick(started + 5);
+    ASSERT_TRUE(late);
+    EXPECT_EQ(late->node, "fora");
+    EXPECT_TRUE(late->cancelCall);
+    EXPECT_THAT(late->callProblem, HasSubstr("no answer from the host in 5 s"));
+    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), started + 6)) << "too late";
+}
+
+TEST_F(CallTest, OnlyCancelarLeavesACallAndItForgetsTheCustomer) {
+    const Reply r = toTheBalanceCall();
+    EXPECT_TRUE(act(Kind::Key, "1").say.empty()) << "a key does nothing while the host is asked";
+    EXPECT_EQ(engine.awaitedCall(), r.call->id);
+    const Reply back = act(Kind::Cancel);
+    EXPECT_TRUE(back.cancelCall);
+    EXPECT_TRUE(back.slotsCleared);
+    EXPECT_EQ(back.node, "inicio");
+    EXPECT_TRUE(engine.slots().empty());
+    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), now));
+}
+
+TEST_F(CallTest, WithoutAnErrorWayTheAttendantApologisesAndCallsAPerson) {
+    act(Kind::Arrive);
+    const Reply r = act(Kind::Key, "2");
+    ASSERT_TRUE(r.call);
+    const auto e = engine.answered(r.call->id, hostError("connection refused"), now);
+    EXPECT_EQ(e->screen, Reply::Screen::Handoff);
+    EXPECT_EQ(e->say, test::shippedWording().callFailed);
+    EXPECT_TRUE(e->slotsCleared);
+}
+
+TEST_F(CallTest, AListIsSaidInPartAndShownInFullWithACountThatAgrees) {
+    act(Kind::Arrive);
+    const Reply r = act(Kind::Key, "2");
+    HostAnswer a;
+    for (const auto& [d, v] :
+         {std::pair{"padaria", "12,90"}, {"farmácia", "32,15"}, {"luz", "148,33"}}) {
+        a.lists["lancamentos"].push_back({{"descricao", toSecret(d)}, {"valor", toSecret(v)}});
+    }
+    const auto list = engine.answered(r.call->id, a, now);
+    EXPECT_EQ(list->say,
+              "São 3 lançamentos: padaria, R$ 12,90, e farmácia, R$ 32,15 e mais 1, na tela.");
+    EXPECT_EQ(list->caption,
+              "São 3 lançamentos: padaria, R$ 12,90, farmácia, R$ 32,15, e luz, R$ 148,33.");
+    ASSERT_EQ(list->pieces.size(), 1u) << "where said and shown differ";
+}
+
+TEST_F(CallTest, AWaitRemindsTheCustomerWhatToDoUntilTheDeviceAnswers) {
+    act(Kind::Arrive);
+    const Reply r = act(Kind::Key, "3");
+    ASSERT_TRUE(r.call);
+    EXPECT_EQ(r.call->kind, Call::Kind::Wait);
+    EXPECT_EQ(r.say, "Insira o cartão.");
+    const double started = now;
+    const auto again = engine.tick(started + 12);  // the script's default reprompt_s
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again->say, "Insira o cartão.");
+    EXPECT_EQ(engine.answered(r.call->id, HostAnswer{}, started + 13)->node, "saldo_cartao");
+}
+
+TEST(DataHost, AnswersInTurnByWhenAndAfterTheirDelay) {
+    test::ScriptFixture fixture{kScript, std::string(kData) + R"(
+  extra:
+    - { when: { conta: "000000" }, outcome: nao_encontrada }
+    - { outcome: ok }
+)"};
+    double clock = 0;
+    DataHost host(fixture.script(), [&] { return clock; });
+    HostRequest balance;
+    balance.service = "saldo";
+    EXPECT_EQ(host.start(balance)->poll()->outcome, "ok");
+    EXPECT_EQ(host.start(balance)->poll()->outcome, "bloqueada");
+    EXPECT_EQ(fromSecret(host.start(balance)->poll()->values.at("saldo")), "1.234,56");
+    HostRequest extra;
+    extra.service = "extra";
+    extra.sent["conta"] = toSecret("000000");
+    EXPECT_EQ(host.start(extra)->poll()->outcome, "nao_encontrada");
+    extra.sent["conta"] = toSecret("123456");
+    EXPECT_EQ(host.start(extra)->poll()->outcome, "ok");
+    HostRequest card;
+    card.service = "cartao_inserido";
+    const auto pending = host.start(card);
+    clock = 2.9;
+    EXPECT_FALSE(pending->poll());
+    clock = 3;
+    EXPECT_EQ(pending->poll()->outcome, "ok");
+    EXPECT_FALSE(pending->poll()) << "given once";
+    HostRequest unknown;
+    unknown.service = "nenhum";
+    EXPECT_EQ(host.start(unknown)->poll()->outcome, "error");
+}
+
+TEST(DataHost, ASessionAnswersItsCallsFromTheDemoData) {
+    test::ScriptFixture fixture{kScript, kData};
+    Session session(fixture.script(), test::shippedWording(), [] { return 9; });
+    session.begin();
+    session.act("1");
+    const auto r = session.act("123456");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(session.steps().size(), 2u);
+    EXPECT_EQ(session.steps()[0].node, "consulta");
+    EXPECT_EQ(r->say, "Saldo de R$ 1.234,56 na conta com final 5 6.");
+}
+
+std::string messagesOf(const std::string& yaml, const std::string& data = "") {
+    return test::ScriptFixture(yaml, data).messages();
+}
+
+TEST(ScriptCheck, ACallIsCheckedAsAWayOnAndAgainstItsDemoAnswers) {
+    const std::string head =
+        "start: inicio\ndata: dados.yaml\nnodes:\n  inicio:\n    say: \"Olá\"\n";
+    const std::string tail = "  fim:\n    say: \"Tchau\"\n    end: true\n";
+    const std::string m =
+        messagesOf(head +
+                       "    call: { service: saldo, receive: [saldo] }\n"
+                       "    options:\n      - { key: 1, label: \"X\", next: fim }\n"
+                       "    on: { bloqueada: fimm }\n" +
+                       tail,
+                   "services:\n  saldo:\n    - { outcome: suspensa }\n");
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:6:11: error: node 'inicio': a node that makes a call "
+                             "goes on by its answer; it takes no options"));
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:9:22: error: on: bloqueada: no node named 'fimm' — "
+                             "did you mean fim?"));
+    EXPECT_THAT(m, HasSubstr("dados.yaml:3:7: warning: the demo answer 'suspensa' of saldo has no "
+                             "way in node 'inicio'"));
+    EXPECT_THAT(messagesOf(head + "    next: fim\n    on: { ok: fim }\n" + tail),
+                HasSubstr("roteiro.yaml:7:9: error: node 'inicio': on: branches by a call's "
+                          "outcome; the node makes no call"));
+    EXPECT_THAT(messagesOf(head + "    call: { service: saldo }\n    next: fim\n" + tail, "x: 1\n"),
+                HasSubstr("warning: node 'inicio': the demo data (dados.yaml) has no answers for "
+                          "'saldo'"));
+}
+
+TEST(ScriptCheck, AListPlaceholderNeedsItsFormatAndACallThatReceivesIt) {
+    const std::string script =
+        "start: inicio\nnodes:\n  inicio:\n    say: \"Itens: {itens:list}.\"\n    end: true\n";
+    EXPECT_THAT(messagesOf(script), HasSubstr("{itens:list}: the script's lists: has no 'itens'"));
+    EXPECT_THAT(messagesOf("lists: { itens: { item: \"{nome}\" } }\n" + script),
+                HasSubstr("{itens:list}: no call receives a list 'itens'"));
+    EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio:\n    say: \"{n:count mala}\"\n"
+                           "    end: true\n"),
+                HasSubstr("count needs the noun, singular/plural: {n:count passagem/passagens}"));
+}
+
+TEST(ScriptCheck, AnAccentedNameIsRefusedWithItsUnaccentedSpelling) {
+    EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio:\n    say: \"{preço:money}\"\n"
+                           "    end: true\n"),
+                HasSubstr("a name is unaccented lower-case letters a-z, digits and _ — write "
+                          "{preco:money}"));
+}
+
+TEST(ScriptCheck, ARefusedDataValueSaysTheAcceptedForms) {
+    EXPECT_THAT(messagesOf("start: inicio\ndata: dados.yaml\nnodes:\n  inicio:\n"
+                           "    say: \"{hora:time}\"\n    end: true\n",
+                           "hora: \"meio-dia\"\n"),
+                HasSubstr("accepted: 14:30, 14h30, 8h or 22h45"));
+}
+
+}  // namespace
+}  // namespace rosto::dialogue

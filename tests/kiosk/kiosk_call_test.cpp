@@ -1,0 +1,113 @@
+// The kiosk while a script asks the terminal's systems: the frames go on whatever the host
+// does, "Um momento" covers a slow call, Cancelar leaves it, and the fleet figures count it all
+// without a customer's data.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "kiosk/kiosk_harness.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rosto::kiosk {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// A host that never answers, as one that hangs: it only counts what it was asked.
+class SilentHost : public dialogue::Host {
+  public:
+    struct Never : dialogue::PendingCall {
+        bool* cancelled;
+        explicit Never(bool* c) : cancelled(c) {}
+        std::optional<dialogue::HostAnswer> poll() override { return std::nullopt; }
+        void cancel() override { *cancelled = true; }
+    };
+    std::unique_ptr<dialogue::PendingCall> start(const dialogue::HostRequest& r) override {
+        requests.push_back(r.service);
+        return std::make_unique<Never>(&cancelled);
+    }
+    std::vector<std::string> requests;
+    bool cancelled = false;
+};
+
+// The account typed and confirmed at banco's balance: the call is made.
+void askForTheBalance(Harness& h) {
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.press("F1");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    for (const char* key : {"1", "2", "3", "4", "5", "6", "Enter"}) {
+        h.press(key);
+        h.step();
+    }
+    ASSERT_TRUE(h.speakUntilDone());
+    h.press("1");  // Sim
+    h.step();
+}
+
+TEST(KioskCall, AHostThatHangsNeitherStopsTheFramesNorTheCustomer) {
+    SilentHost host;
+    Harness h("banco.yaml", 1920, 1080, {}, false, &host);
+    askForTheBalance(h);
+    ASSERT_EQ(host.requests, std::vector<std::string>{"saldo"});
+    EXPECT_EQ(h.kiosk->shownReply().screen, dialogue::Reply::Screen::Waiting);
+    const int before = h.heartbeats;
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->said() == "Um momento, por favor."; }, 5, 0.05));
+    EXPECT_GT(h.heartbeats - before, 10) << "frames go on while the host is asked";
+    bool cancelShown = false;
+    for (const auto& b : h.kiosk->lastFrame().buttons) {
+        cancelShown = cancelShown || b.label == "Cancelar";
+    }
+    EXPECT_TRUE(cancelShown);
+    h.press("5");  // a digit does nothing while the host is asked
+    h.step();
+    EXPECT_TRUE(h.kiosk->engine().awaitedCall());
+    // the script's timeout (8 s) ends it the error way: "sistema_fora"
+    ASSERT_TRUE(
+        h.stepUntil([&] { return h.kiosk->engine().currentNode() == "sistema_fora"; }, 10, 0.05));
+    EXPECT_TRUE(host.cancelled) << "the call is given up";
+    EXPECT_THAT(h.log, testing::Contains(HasSubstr("no answer from the host in 8 s")));
+}
+
+TEST(KioskCall, CancelarLeavesACallAndForgetsTheCustomer) {
+    SilentHost host;
+    Harness h("banco.yaml", 1920, 1080, {}, false, &host);
+    askForTheBalance(h);
+    ASSERT_TRUE(h.kiosk->engine().awaitedCall());
+    h.press("Escape");
+    h.step();
+    EXPECT_TRUE(host.cancelled);
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio");
+    EXPECT_TRUE(h.kiosk->engine().slots().empty());
+}
+
+TEST(KioskCall, TheFleetFiguresCountCallsAndSessionsWithoutCustomerData) {
+    test::TempDir dir;
+    KioskOptions o;
+    o.demo = true;
+    o.passes = 2;
+    o.metricsFile = dir.path() / "rosto.prom";
+    Harness h("banco.yaml", 1920, 1080, o);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->passes() >= 2; }, 900, 0.1));
+    std::ostringstream out;
+    h.kiosk->finish(out);
+    std::ifstream in(o.metricsFile);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string figures = text.str();
+    EXPECT_THAT(figures, HasSubstr("# TYPE rosto_host_calls_total counter"));
+    EXPECT_THAT(figures, HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"ok\"} "));
+    EXPECT_THAT(figures, HasSubstr("rosto_sessions_total 2"));
+    EXPECT_THAT(figures, HasSubstr("rosto_utterances_total "));
+    EXPECT_THAT(figures, Not(HasSubstr("246813"))) << "the demo customer's account";
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / ("." + o.metricsFile.filename().string())));
+}
+
+}  // namespace
+}  // namespace rosto::kiosk
