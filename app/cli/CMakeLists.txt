@@ -8,6 +8,7 @@ add_library(rosto_cli STATIC
   src/data_paths.cpp
   src/demo_command.cpp
   src/dialogue_commands.cpp
+  src/demo_host_command.cpp
   src/build_base_command.cpp
   src/capture_guide_command.cpp
   src/kiosk_command.cpp
@@ -33,7 +34,7 @@ target_link_libraries(rosto_cli
   PUBLIC rosto_core
   PRIVATE rosto_warnings CLI11::CLI11 rosto_synth rosto_tts_bridge rosto_espeak rosto_playback
           rosto_audio_output rosto_video_export rosto_presenter rosto_dialogue rosto_kiosk rosto_service rosto_ui
-          rosto_photo_builder)
+          rosto_photo_builder rosto_host rosto_demo_host)
 
 add_executable(rosto src/main.cpp)
 target_link_libraries(rosto PRIVATE rosto_cli rosto_warnings)

@@ -37,6 +37,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addCheckScriptCommand(app, io);
     addDialogueCommand(app, io);
     addKioskCommand(app, io);
+    addDemoHostCommand(app, io);
     addLandmarksCommand(app, io);
     addCaptureGuideCommand(app, io);
     addBuildBaseCommand(app, io);

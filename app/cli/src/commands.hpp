@@ -19,6 +19,7 @@ void addRenderCommand(CLI::App& app, const Io& io);         // render_command.cp
 void addCheckScriptCommand(CLI::App& app, const Io& io);    // dialogue_commands.cpp
 void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands.cpp
 void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
+void addDemoHostCommand(CLI::App& app, const Io& io);       // demo_host_command.cpp
 void addLandmarksCommand(CLI::App& app, const Io& io);      // landmarks_command.cpp
 void addCaptureGuideCommand(CLI::App& app, const Io& io);   // capture_guide_command.cpp
 void addBuildBaseCommand(CLI::App& app, const Io& io);      // build_base_command.cpp

@@ -1,6 +1,7 @@
 // rosto kiosk: the attendant on the screen, running a dialogue script.
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/secret.hpp"
+#include "rosto/host/http_host.hpp"
 #include "rosto/kiosk/kiosk.hpp"
 #include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/presenter/presenter.hpp"
@@ -41,6 +43,7 @@ struct KioskCommandOptions {
     std::string tables;
     bool allowCustomerRecording = false;
     bool printLayout = false;
+    host::HostConfig host;  // url empty: the script's demo data answers its calls
 };
 
 // Nothing a customer typed may leave the process: no core dump, and whatever is written
@@ -75,6 +78,23 @@ void applyOperatorConfig(KioskCommandOptions& o) {
     o.kiosk.screenInches = config.screenInches;
     o.kiosk.spokenNavigation = config.spokenNavigation;
     o.kiosk.keyClick = config.keyClick;
+    if (o.host.url.empty()) {
+        o.host.url = config.host;
+        o.host.caFile = config.hostCa;
+        o.host.certFile = config.hostCert;
+        o.host.keyFile = config.hostKey;
+    }
+    o.host.terminal = config.terminalId;
+    o.kiosk.metricsFile = config.metricsFile;
+}
+
+// The terminal's name in its calls: kiosk.conf's, else the machine's.
+std::string terminalName(const std::string& configured) {
+    if (!configured.empty()) {
+        return configured;
+    }
+    char name[256] = {};
+    return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : "rosto";
 }
 
 // Recordings and screenshots: only where allowed, never over what the user has.
@@ -142,6 +162,17 @@ void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::Watchd
     };
     service::stopOnTerminationSignals();
     inputs.stopRequested = [] { return service::stopRequested(); };
+}
+
+// The terminal's host, when kiosk.conf or --host names one (else the script's demo data).
+std::unique_ptr<dialogue::Host> hostFor(KioskCommandOptions& o, const core::WarningSink& warn) {
+    if (o.host.url.empty()) {
+        return nullptr;
+    }
+    o.host.terminal = terminalName(o.host.terminal);
+    auto host = host::makeHttpHost(o.host, warn);
+    warn("kiosk: calls go to " + o.host.url + " as terminal " + o.host.terminal);
+    return host;
 }
 
 void runKioskCommand(KioskCommandOptions& o, const Io& io) {
@@ -218,6 +249,8 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     player.prepare(inputs.sampleRate);
     inputs.display = &display;
     inputs.audio = &player;
+    const std::unique_ptr<dialogue::Host> host = hostFor(o, warn);
+    inputs.host = host.get();
     std::optional<service::WatchdogPinger> watchdog;
     serveUnderSystemd(inputs, watchdog, io, startedAtS);
     kiosk::runKiosk(inputs, o.kiosk, io.out);
@@ -277,6 +310,12 @@ void addKioskCommand(CLI::App& app, const Io& io) {
     command->add_flag("--print-layout", o->printLayout,
                       "print where each element of each screen is (node, element, label, x, y, "
                       "w, h; tab-separated) for the --windowed size, and stop");
+    command
+        ->add_option("--host", o->host.url,
+                     "the terminal's host for the script's calls: http://127.0.0.1:PORT, "
+                     "unix:/path or https://… (default: kiosk.conf's host, else the script's demo "
+                     "data)")
+        ->type_name("URL");
     addTablesOption(*command, o->tables);
     command->callback([o, &io] { runKioskCommand(*o, io); });
 }

@@ -32,11 +32,30 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             }
             (key == "key_click" ? config.keyClick : config.spokenNavigation) =
                 setting.value == "on";
+        } else if (key == "host") {
+            config.host = setting.value;
+        } else if (key == "host_ca" || key == "host_cert" || key == "host_key" ||
+                   key == "metrics_file") {
+            const std::filesystem::path path(setting.value);
+            (key == "host_ca"     ? config.hostCa
+             : key == "host_cert" ? config.hostCert
+             : key == "host_key"  ? config.hostKey
+                                  : config.metricsFile) =
+                path.is_absolute() ? path : file.parent_path() / path;
+        } else if (key == "terminal_id") {
+            if (setting.value.size() > 64 ||
+                setting.value.find_first_of(" \t\"\\") != std::string::npos) {
+                throw core::InputError(name, setting.line,
+                                       "terminal_id: expected a name of at most 64 characters "
+                                       "without spaces or quotes");
+            }
+            config.terminalId = setting.value;
         } else {
             throw core::InputError(name, setting.line,
                                    "unknown key '" + key +
                                        "'; expected script, presenter, volume, screen_inches, "
-                                       "spoken_navigation or key_click");
+                                       "spoken_navigation, key_click, host, host_ca, host_cert, "
+                                       "host_key, terminal_id or metrics_file");
         }
     }
     if (config.script.empty()) {

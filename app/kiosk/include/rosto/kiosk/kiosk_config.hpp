@@ -20,6 +20,14 @@ struct KioskConfig {
     double screenInches = 0;        // the screen's diagonal; 0: unknown (the 96-dpi reference)
     bool spokenNavigation = false;  // each session starts with spoken navigation on
     bool keyClick = false;          // a click for each on-screen key touched
+    // The terminal's host for a script's calls (docs/host-api.md): an https:// URL with its CA
+    // (and the terminal's certificate and key for mutual TLS), http:// to loopback, or
+    // unix:/path; "" answers them from the script's demo data. Relative files are relative to
+    // the configuration's folder.
+    std::string host;
+    std::filesystem::path hostCa, hostCert, hostKey;
+    std::string terminalId;             // sent with every call; default: the machine's host name
+    std::filesystem::path metricsFile;  // the fleet figures, for node_exporter; "" none
 };
 
 // InputError naming `file` and the line for an unknown key, a repeated one, a value out of range

@@ -1,0 +1,46 @@
+#pragma once
+
+// The terminal's host over HTTP/1.1 and JSON, through libcurl (linked here and nowhere else):
+// an https:// URL with the bank network's CA and the terminal's own certificate and key (mutual
+// TLS), plain http:// to the terminal itself (loopback), or a Unix domain socket
+// (unix:/run/terminal.sock) for software on the same terminal. Each call runs on a thread of its
+// own; the kiosk's frame loop only looks at it.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "rosto/core/log.hpp"
+#include "rosto/dialogue/host.hpp"
+
+namespace rosto::host {
+
+struct HostConfig {
+    std::string url;               // https://host:port/base, http://127.0.0.1:port/base, unix:/path
+    std::filesystem::path caFile;  // https: the CA that signed the host's certificate
+    std::filesystem::path certFile;  // https: the terminal's certificate (mutual TLS)
+    std::filesystem::path keyFile;   // … and its private key
+    std::string terminal;            // the terminal's name, sent with every call
+    double connectTimeoutS = 3;
+};
+
+// Where a call goes: the parts of `url` the client uses.
+struct Endpoint {
+    enum class Kind { Https, Http, UnixSocket };
+    Kind kind = Kind::Https;
+    std::string base;        // the URL calls are made under (for a socket, http://localhost)
+    std::string socketPath;  // UnixSocket only
+    bool loopback = false;   // http to 127.0.0.1, ::1 or localhost
+};
+
+// InputError naming `what` (kiosk.conf's line) for a URL that is not one of the three forms.
+Endpoint endpointOf(const std::string& url, const std::string& what);
+
+// A secret slot may go only where no one between can read it.
+bool mayCarrySecrets(const Endpoint& endpoint);
+
+// InputError for a configuration that cannot work (an https URL without its CA, a client
+// certificate without its key, files that cannot be read).
+std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink log);
+
+}  // namespace rosto::host

@@ -1,0 +1,188 @@
+#include "rosto/host/host_protocol.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+namespace rosto::host {
+
+namespace {
+
+using nlohmann::json;
+
+bool plainName(const std::string& name) {
+    return !name.empty() && name.size() <= dialogue::kMaxNameCharacters &&
+           std::all_of(name.begin(), name.end(), [](char c) {
+               return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+           });
+}
+
+json objectOf(const dialogue::SecretSlots& slots) {
+    json out = json::object();
+    for (const auto& [name, value] : slots) {
+        out[name] = dialogue::fromSecret(value);
+    }
+    return out;
+}
+
+// { name: "text" or number, … } into `out`; a problem when it is not that, or too large.
+std::string readValues(const json& in, const std::string& what, dialogue::SecretSlots& out) {
+    if (!in.is_object()) {
+        return what + " is not an object";
+    }
+    if (in.size() > dialogue::kMaxHostValues) {
+        return what + " has more than " + std::to_string(dialogue::kMaxHostValues) + " entries";
+    }
+    for (const auto& [name, value] : in.items()) {
+        if (!plainName(name)) {
+            return what + " has a name that is not a-z, 0-9 and _";
+        }
+        std::string text;
+        if (value.is_string()) {
+            text = value.get<std::string>();
+        } else if (value.is_number_integer()) {
+            text = std::to_string(value.get<long long>());
+        } else if (value.is_number()) {
+            text = value.dump();
+        } else {
+            return what + "." + name + " is not text or a number";
+        }
+        if (text.size() > dialogue::kMaxValueCharacters) {
+            return what + "." + name + " is longer than " +
+                   std::to_string(dialogue::kMaxValueCharacters) + " bytes";
+        }
+        out[name] = dialogue::toSecret(text);
+    }
+    return {};
+}
+
+}  // namespace
+
+std::string requestJson(const dialogue::HostRequest& request, const Caller& caller) {
+    json body = {{"version", kProtocolVersion},
+                 {"terminal", caller.terminal},
+                 {"session", caller.session},
+                 {"call", request.id},
+                 {"kind", request.kind == dialogue::Call::Kind::Wait ? "wait" : "call"},
+                 {"service", request.service},
+                 {"slots", objectOf(request.sent)},
+                 {"timeout_s", request.timeoutS}};
+    return body.dump();
+}
+
+std::optional<ReceivedRequest> requestFromJson(const std::string& body, std::string& problem) {
+    const json in = json::parse(body, nullptr, false);
+    if (in.is_discarded() || !in.is_object()) {
+        problem = "the body is not a JSON object";
+        return std::nullopt;
+    }
+    ReceivedRequest r;
+    const auto text = [&](const char* key) -> std::optional<std::string> {
+        const auto it = in.find(key);
+        if (it == in.end() || !it->is_string()) {
+            problem = std::string(key) + " is missing or not text";
+            return std::nullopt;
+        }
+        return it->get<std::string>();
+    };
+    const auto service = text("service");
+    const auto kind = service ? text("kind") : std::nullopt;
+    const auto terminal = kind ? text("terminal") : std::nullopt;
+    const auto session = terminal ? text("session") : std::nullopt;
+    if (!session) {
+        return std::nullopt;
+    }
+    if (!plainName(*service) || (*kind != "call" && *kind != "wait")) {
+        problem = "service is not a name or kind is not call or wait";
+        return std::nullopt;
+    }
+    r.request.service = *service;
+    r.request.kind = *kind == "wait" ? dialogue::Call::Kind::Wait : dialogue::Call::Kind::Call;
+    r.caller = {*terminal, *session};
+    if (const auto id = in.find("call"); id != in.end() && id->is_number_unsigned()) {
+        r.request.id = id->get<std::uint64_t>();
+    }
+    if (const auto t = in.find("timeout_s"); t != in.end() && t->is_number()) {
+        r.request.timeoutS = t->get<double>();
+    }
+    if (const auto slots = in.find("slots"); slots != in.end()) {
+        problem = readValues(*slots, "slots", r.request.sent);
+        if (!problem.empty()) {
+            return std::nullopt;
+        }
+    }
+    return r;
+}
+
+std::string answerJson(const dialogue::HostAnswer& answer) {
+    json body = {{"outcome", answer.outcome}};
+    if (!answer.values.empty()) {
+        body["values"] = objectOf(answer.values);
+    }
+    if (!answer.lists.empty()) {
+        json lists = json::object();
+        for (const auto& [name, items] : answer.lists) {
+            json array = json::array();
+            for (const auto& item : items) {
+                array.push_back(objectOf(item));
+            }
+            lists[name] = array;
+        }
+        body["lists"] = lists;
+    }
+    if (!answer.problem.empty()) {
+        body["message"] = answer.problem;
+    }
+    return body.dump();
+}
+
+dialogue::HostAnswer answerFromJson(const std::string& body) {
+    if (body.size() > kMaxResponseBytes) {
+        return dialogue::hostError("the host's answer is larger than 1 MB");
+    }
+    const json in = json::parse(body, nullptr, false);
+    if (in.is_discarded() || !in.is_object()) {
+        return dialogue::hostError("the host's answer is not a JSON object");
+    }
+    dialogue::HostAnswer a;
+    const auto outcome = in.find("outcome");
+    if (outcome == in.end() || !outcome->is_string() || !plainName(outcome->get<std::string>())) {
+        return dialogue::hostError("the host's answer has no outcome (a name, e.g. \"ok\")");
+    }
+    a.outcome = outcome->get<std::string>();
+    if (const auto values = in.find("values"); values != in.end()) {
+        if (const std::string p = readValues(*values, "values", a.values); !p.empty()) {
+            return dialogue::hostError("the host's answer: " + p);
+        }
+    }
+    if (const auto lists = in.find("lists"); lists != in.end()) {
+        if (!lists->is_object() || lists->size() > dialogue::kMaxHostValues) {
+            return dialogue::hostError("the host's answer: lists is not an object of lists");
+        }
+        for (const auto& [name, items] : lists->items()) {
+            if (!plainName(name) || !items.is_array() || items.size() > dialogue::kMaxListItems) {
+                return dialogue::hostError(
+                    "the host's answer: a list that is not a name with "
+                    "at most " +
+                    std::to_string(dialogue::kMaxListItems) + " items");
+            }
+            dialogue::HostList& list = a.lists[name];
+            for (const auto& item : items) {
+                dialogue::SecretSlots fields;
+                if (const std::string p = readValues(item, "lists." + name + "[]", fields);
+                    !p.empty()) {
+                    return dialogue::hostError("the host's answer: " + p);
+                }
+                list.push_back(std::move(fields));
+            }
+        }
+    }
+    if (a.outcome == "error") {
+        const auto message = in.find("message");
+        a.problem = message != in.end() && message->is_string()
+                        ? "the host: " + message->get<std::string>().substr(0, 200)
+                        : "the host answered error";
+    }
+    return a;
+}
+
+}  // namespace rosto::host

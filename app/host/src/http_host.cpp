@@ -1,0 +1,266 @@
+#include "rosto/host/http_host.hpp"
+
+#include <curl/curl.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "rosto/core/error.hpp"
+#include "rosto/host/host_protocol.hpp"
+
+namespace rosto::host {
+
+namespace {
+
+// What a call's thread and the kiosk share: the answer once there, and the kiosk giving up.
+struct CallState {
+    std::mutex mutex;
+    std::optional<dialogue::HostAnswer> answer;
+    std::atomic<bool> cancelled{false};
+};
+
+// The calls still running, so that the host is not destroyed under them.
+struct InFlight {
+    std::mutex mutex;
+    std::condition_variable done;
+    int running = 0;
+};
+
+size_t collect(char* data, size_t size, size_t count, void* user) {
+    auto* body = static_cast<std::string*>(user);
+    const size_t bytes = size * count;
+    if (body->size() + bytes > kMaxResponseBytes) {
+        return 0;  // more than a host may answer: curl stops with CURLE_WRITE_ERROR
+    }
+    body->append(data, bytes);
+    return bytes;
+}
+
+int progress(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
+    return static_cast<CallState*>(user)->cancelled.load() ? 1 : 0;
+}
+
+bool connectionFailed(CURLcode code) {
+    return code == CURLE_COULDNT_CONNECT || code == CURLE_COULDNT_RESOLVE_HOST ||
+           code == CURLE_SEND_ERROR;
+}
+
+struct Settings {
+    Endpoint endpoint;
+    HostConfig config;
+    std::string sessionPrefix;  // this run's, so that sessions of two runs never share a name
+};
+
+dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& request,
+                             CallState& state) {
+    if (request.secret && !mayCarrySecrets(s.endpoint)) {
+        return dialogue::hostError(
+            "a secret slot is sent only over https, a Unix socket or "
+            "loopback; the host is plain http elsewhere");
+    }
+    const std::string body = requestJson(
+        request, {s.config.terminal, s.sessionPrefix + std::to_string(request.session)});
+    const std::string url = s.endpoint.base + "/v1/calls/" + request.service;
+    for (int attempt = 0;; ++attempt) {
+        CURL* curl = curl_easy_init();
+        if (curl == nullptr) {
+            return dialogue::hostError("libcurl could not start a call");
+        }
+        std::string received;
+        curl_slist* headers = curl_slist_append(nullptr, "Content-Type: application/json");
+        headers = curl_slist_append(headers, "Accept: application/json");
+        curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+        curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
+        curl_easy_setopt(curl, CURLOPT_POSTFIELDS, body.c_str());
+        curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(body.size()));
+        curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, collect);
+        curl_easy_setopt(curl, CURLOPT_WRITEDATA, &received);
+        curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
+        curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, progress);
+        curl_easy_setopt(curl, CURLOPT_XFERINFODATA, &state);
+        curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+        curl_easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 0L);
+        curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+        curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE,
+                         static_cast<curl_off_t>(kMaxResponseBytes));
+        curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
+                         static_cast<long>(s.config.connectTimeoutS * 1000));
+        curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(request.timeoutS * 1000));
+        if (s.endpoint.kind == Endpoint::Kind::UnixSocket) {
+            curl_easy_setopt(curl, CURLOPT_UNIX_SOCKET_PATH, s.endpoint.socketPath.c_str());
+        }
+        if (s.endpoint.kind == Endpoint::Kind::Https) {
+            curl_easy_setopt(curl, CURLOPT_CAINFO, s.config.caFile.c_str());
+            curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
+            curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
+            if (!s.config.certFile.empty()) {
+                curl_easy_setopt(curl, CURLOPT_SSLCERT, s.config.certFile.c_str());
+                curl_easy_setopt(curl, CURLOPT_SSLKEY, s.config.keyFile.c_str());
+            }
+        }
+        const CURLcode code = curl_easy_perform(curl);
+        long status = 0;
+        curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
+        curl_slist_free_all(headers);
+        curl_easy_cleanup(curl);
+        if (code != CURLE_OK) {
+            dialogue::wipe(received);
+            // a call that changes something is never sent twice: it may have arrived
+            if (request.idempotent && attempt == 0 && connectionFailed(code) && !state.cancelled) {
+                continue;
+            }
+            return dialogue::hostError(code == CURLE_WRITE_ERROR || code == CURLE_FILESIZE_EXCEEDED
+                                           ? "the host's answer is larger than 1 MB"
+                                           : std::string("the host could not be asked: ") +
+                                                 curl_easy_strerror(code));
+        }
+        if (status != 200) {
+            dialogue::wipe(received);
+            return dialogue::hostError("the host answered HTTP " + std::to_string(status));
+        }
+        dialogue::HostAnswer answer = answerFromJson(received);
+        dialogue::wipe(received);
+        return answer;
+    }
+}
+
+class HttpCall : public dialogue::PendingCall {
+  public:
+    explicit HttpCall(std::shared_ptr<CallState> state) : state_(std::move(state)) {}
+    ~HttpCall() override { state_->cancelled = true; }
+    std::optional<dialogue::HostAnswer> poll() override {
+        std::lock_guard<std::mutex> lock(state_->mutex);
+        std::optional<dialogue::HostAnswer> a = std::move(state_->answer);
+        state_->answer.reset();
+        return a;
+    }
+    void cancel() override { state_->cancelled = true; }
+
+  private:
+    std::shared_ptr<CallState> state_;
+};
+
+class HttpHost : public dialogue::Host {
+  public:
+    explicit HttpHost(Settings settings)
+        : settings_(std::make_shared<Settings>(std::move(settings))),
+          inFlight_(std::make_shared<InFlight>()) {}
+    ~HttpHost() override {
+        // the calls were cancelled by their handles; each ends within a second (curl's
+        // progress callback)
+        std::unique_lock<std::mutex> lock(inFlight_->mutex);
+        inFlight_->done.wait_for(lock, std::chrono::seconds(3),
+                                 [&] { return inFlight_->running == 0; });
+    }
+    std::unique_ptr<dialogue::PendingCall> start(const dialogue::HostRequest& request) override {
+        auto state = std::make_shared<CallState>();
+        {
+            std::lock_guard<std::mutex> lock(inFlight_->mutex);
+            ++inFlight_->running;
+        }
+        std::thread([settings = settings_, inFlight = inFlight_, state, request] {
+            dialogue::HostAnswer answer = perform(*settings, request, *state);
+            {
+                std::lock_guard<std::mutex> lock(state->mutex);
+                if (!state->cancelled) {
+                    state->answer = std::move(answer);
+                }
+            }
+            std::lock_guard<std::mutex> lock(inFlight->mutex);
+            --inFlight->running;
+            inFlight->done.notify_all();
+        }).detach();
+        return std::make_unique<HttpCall>(state);
+    }
+
+  private:
+    std::shared_ptr<const Settings> settings_;
+    std::shared_ptr<InFlight> inFlight_;
+};
+
+void mustRead(const std::filesystem::path& file, const std::string& what) {
+    if (!std::ifstream(file)) {
+        throw core::InputError(what + ": cannot read " + file.string());
+    }
+}
+
+}  // namespace
+
+Endpoint endpointOf(const std::string& url, const std::string& what) {
+    Endpoint e;
+    const auto startsWith = [&](const char* prefix) { return url.rfind(prefix, 0) == 0; };
+    if (startsWith("unix:")) {
+        e.kind = Endpoint::Kind::UnixSocket;
+        e.socketPath = url.substr(5);
+        e.base = "http://localhost";
+        if (e.socketPath.empty() || e.socketPath[0] != '/') {
+            throw core::InputError(what + ": expected unix:/path/to/socket, found '" + url + "'");
+        }
+        return e;
+    }
+    const bool https = startsWith("https://");
+    if (!https && !startsWith("http://")) {
+        throw core::InputError(what +
+                               ": expected an https:// URL, http://127.0.0.1:PORT or "
+                               "unix:/path/to/socket, found '" +
+                               url.substr(0, 80) + "'");
+    }
+    e.kind = https ? Endpoint::Kind::Https : Endpoint::Kind::Http;
+    e.base = url;
+    while (!e.base.empty() && e.base.back() == '/') {
+        e.base.pop_back();
+    }
+    const std::string rest = url.substr(https ? 8 : 7);
+    const std::string authority = rest.substr(0, rest.find('/'));
+    const std::string hostName = authority.rfind('[', 0) == 0
+                                     ? authority.substr(0, authority.find(']') + 1)
+                                     : authority.substr(0, authority.find(':'));
+    if (hostName.empty() || authority.find('@') != std::string::npos) {
+        throw core::InputError(what + ": no host name in '" + url.substr(0, 80) + "'");
+    }
+    e.loopback = hostName == "localhost" || hostName == "[::1]" || hostName.rfind("127.", 0) == 0;
+    return e;
+}
+
+bool mayCarrySecrets(const Endpoint& endpoint) {
+    return endpoint.kind != Endpoint::Kind::Http || endpoint.loopback;
+}
+
+std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink log) {
+    static std::once_flag curlStarted;
+    std::call_once(curlStarted, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+    Settings s;
+    s.endpoint = endpointOf(config.url, "host");
+    s.config = config;
+    if (s.endpoint.kind == Endpoint::Kind::Https) {
+        if (config.caFile.empty()) {
+            throw core::InputError(
+                "host_ca: an https host needs the CA file that signed its "
+                "certificate");
+        }
+        mustRead(config.caFile, "host_ca");
+        if (config.certFile.empty() != config.keyFile.empty()) {
+            throw core::InputError(
+                "host_cert and host_key: a client certificate needs its key, "
+                "and a key its certificate");
+        }
+        if (!config.certFile.empty()) {
+            mustRead(config.certFile, "host_cert");
+            mustRead(config.keyFile, "host_key");
+        }
+    }
+    if (s.endpoint.kind == Endpoint::Kind::Http && !s.endpoint.loopback && log) {
+        log("host: " + config.url +
+            " is plain http to another machine: calls that send a secret slot will be refused");
+    }
+    std::random_device random;
+    s.sessionPrefix = std::to_string(random() % 1000000) + "-";
+    return std::make_unique<HttpHost>(std::move(s));
+}
+
+}  // namespace rosto::host
