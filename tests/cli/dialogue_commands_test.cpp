@@ -35,7 +35,7 @@ TEST(CheckScript, EveryMistakeIsReportedAndTheStatusIs2) {
     const auto r = run({"check-script", file.string()});
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_THAT(r.err, HasSubstr(file.string() + ":4:10: error: {nome}"));
+    EXPECT_THAT(r.err, HasSubstr(file.string() + ":4:15: error: {nome}"));
     EXPECT_THAT(r.err, HasSubstr(file.string() + ":5:5: error: unknown key 'optons'"));
     EXPECT_THAT(r.err, HasSubstr(file.string() + ":6:11: error: next: no node named 'fin'"));
     EXPECT_THAT(r.err, HasSubstr("1 of 1 script with errors"));

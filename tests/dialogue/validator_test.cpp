@@ -147,9 +147,9 @@ TEST(ScriptCheck, PlaceholdersMustNameASlotFilledOnEveryPathOrAValue) {
         "    say: \"Conta {conta}, saldo {saldo:money}, limite {limte}.\"\n"
         "    end: true\n";
     const std::string m = messagesOf(script, "saldo: \"10.50\"\nlimite: \"100\"\n");
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:10: error: {conta}: the slot 'conta' is not filled "
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:17: error: {conta}: the slot 'conta' is not filled "
                              "on every path to node 'saldo'"));
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:10: error: {limte}: no slot, no data value and no "
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:14:54: error: {limte}: no slot, no data value and no "
                              "call's receive is named 'limte'"));
     EXPECT_THAT(m, Not(HasSubstr("{saldo:money}")));
 }
@@ -167,10 +167,10 @@ TEST(ScriptCheck, FormatsMustFitTheValue) {
         "    end: true\n"
         "    say: \"{dia:money}\"\n";
     const std::string m = messagesOf(script, "saldo: \"dez reais\"\nhora: \"25:00\"\n");
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:5:10: error: {saldo:money}: the data value 'dez reais' "
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:5:25: error: {saldo:money}: the data value 'dez reais' "
                              "cannot be written as money"));
     EXPECT_THAT(m, HasSubstr("{hora:time}: the data value '25:00' cannot be written as time"));
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:10:10: error: {dia:money}: the slot 'dia' holds date "
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:10:11: error: {dia:money}: the slot 'dia' holds date "
                              "input, which cannot be written as money"));
     EXPECT_THAT(messagesOf("start: inicio\nnodes:\n  inicio:\n    say: \"{x:moeda}\"\n"
                            "    end: true\n"),
@@ -349,7 +349,7 @@ TEST(ScriptCheck, EveryProblemOfAFileIsReportedAtOnce) {
     const test::ScriptFixture f(script);
     EXPECT_FALSE(f.result.ok());
     const std::string m = f.messages();
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:4:10: error: {nome}: no slot, no data value"));
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:4:15: error: {nome}: no slot, no data value"));
     EXPECT_THAT(m, HasSubstr("roteiro.yaml:5:5: error: unknown key 'optons'"));
     EXPECT_THAT(m, HasSubstr("roteiro.yaml:6:11: error: next: no node named 'fin'"));
 }
@@ -404,6 +404,14 @@ TEST(ScriptCheck, AQuoteLeftOpenIsReportedWhereItWasOpened) {
         << m;
     EXPECT_THAT(messagesOf("start: inicio\nnodes: { inicio: { say: \"x\", end: true }\n"),
                 HasSubstr("is not closed by its '}'"));
+}
+
+// A placeholder's problem is reported where the placeholder is, in a folded text too.
+TEST(ScriptCheck, APlaceholderInAFoldedTextIsReportedWhereItIsWritten) {
+    const std::string m = messagesOf(
+        "start: inicio\nnodes:\n  inicio:\n    say: >-\n      Olá, bem-vindo.\n"
+        "      O saldo é {sald:money}.\n    end: true\n");
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:6:17: error: {sald:money}: no slot")) << m;
 }
 
 }  // namespace

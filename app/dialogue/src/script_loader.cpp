@@ -307,6 +307,24 @@ void readLook(Reader& r, const YAML::Node& n, const std::filesystem::path& folde
 
 }  // namespace
 
+Position Speech::placeOf(size_t i, size_t offset) const {
+    if (i >= lines.size() || lines[i].empty()) {
+        return i < at.size() ? at[i] : Position{};
+    }
+    const auto& starts = lines[i];
+    size_t line = 0;
+    while (line + 1 < starts.size() && starts[line + 1].first <= offset) {
+        ++line;
+    }
+    Position p = starts[line].second;
+    // columns count characters, as an editor shows them, not the bytes of "é"
+    const std::string& text = alternatives[i];
+    for (size_t b = starts[line].first; b < offset && b < text.size(); ++b) {
+        p.column += (static_cast<unsigned char>(text[b]) & 0xC0) != 0x80 ? 1 : 0;
+    }
+    return p;
+}
+
 const Node* Script::find(const std::string& name) const {
     for (const auto& n : nodes) {
         if (n.name == name) {
@@ -330,7 +348,7 @@ std::string Diagnostic::format() const {
 LoadResult parseScript(const std::string& text, const std::string& file,
                        const std::filesystem::path& folder) {
     LoadResult result;
-    Reader r(file, result.diagnostics);
+    Reader r(file, result.diagnostics, &text);
     Script script;
     script.file = file;
     const std::optional<YAML::Node> loaded = loadYaml(text, file, r);

@@ -22,7 +22,8 @@ namespace rosto::dialogue::yaml {
 
 class Reader {
   public:
-    Reader(std::string file, std::vector<Diagnostic>& out) : file_(std::move(file)), out_(out) {}
+    Reader(std::string file, std::vector<Diagnostic>& out, const std::string* source = nullptr)
+        : file_(std::move(file)), out_(out), source_(source) {}
 
     Position at(const YAML::Node& n) const {
         const YAML::Mark m = n.Mark();
@@ -139,6 +140,7 @@ class Reader {
             if (const auto t = text(item, what)) {
                 s.alternatives.push_back(*t);
                 s.at.push_back(at(item));
+                s.lines.push_back(linesOf(item, *t));
             }
         };
         if (n.IsSequence()) {
@@ -201,8 +203,51 @@ class Reader {
         return s;
     }
 
+    // Where the lines of the text at `n` begin in the source: a quoted or plain scalar on its
+    // line, or a block scalar's (`>-`, `|`) lines below its indicator, indentation left out.
+    std::vector<std::pair<size_t, Position>> linesOf(const YAML::Node& n,
+                                                     const std::string& value) const {
+        const Position p = at(n);
+        std::vector<std::pair<size_t, Position>> out;
+        if (source_ == nullptr) {
+            return out;
+        }
+        std::vector<std::string> lines;
+        size_t from = 0;
+        for (size_t nl; (nl = source_->find('\n', from)) != std::string::npos; from = nl + 1) {
+            lines.push_back(source_->substr(from, nl - from));
+        }
+        lines.push_back(source_->substr(from));
+        if (p.line < 1 || static_cast<size_t>(p.line) > lines.size()) {
+            return out;
+        }
+        const std::string& first = lines[static_cast<size_t>(p.line - 1)];
+        const char c = static_cast<size_t>(p.column - 1) < first.size() ? first[p.column - 1] : 0;
+        if (c != '>' && c != '|') {
+            out.push_back({0, {p.file, p.line, p.column + (c == '"' || c == '\'' ? 1 : 0)}});
+            return out;
+        }
+        size_t offset = 0;
+        for (size_t l = static_cast<size_t>(p.line); l < lines.size() && offset <= value.size();
+             ++l) {
+            const size_t indent = lines[l].find_first_not_of(' ');
+            if (indent == std::string::npos) {
+                offset += 1;  // a blank line of the block
+                continue;
+            }
+            if (!out.empty() && indent < static_cast<size_t>(out.front().second.column - 1)) {
+                break;  // the block ended
+            }
+            out.push_back(
+                {offset, {p.file, static_cast<int>(l) + 1, static_cast<int>(indent) + 1}});
+            offset += lines[l].size() - indent + 1;
+        }
+        return out;
+    }
+
     std::string file_;
     std::vector<Diagnostic>& out_;
+    const std::string* source_ = nullptr;
 };
 
 Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const Timeouts& defaults);

@@ -502,22 +502,24 @@ class Validator {
         for (const auto& n : s_.nodes) {
             for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
                 for (size_t i = 0; i < speech->alternatives.size(); ++i) {
-                    checkSentence(n, speech->alternatives[i], speech->at[i], slotAsk,
-                                  filled.at(&n));
+                    checkSentence(n, *speech, i, slotAsk, filled.at(&n));
                 }
             }
         }
     }
 
-    void checkSentence(const Node& n, const std::string& text, const Position& at,
+    // Alternative `i` of `speech`: each placeholder's problem where the placeholder is written.
+    void checkSentence(const Node& n, const Speech& speech, size_t i,
                        const std::map<std::string, const Ask*>& slotAsk, const Slots& filled) {
+        const std::string& text = speech.alternatives[i];
         const PlaceholderScan scan = scanPlaceholders(text);
         if (scan.problem) {
-            error(at, "node '" + n.name + "': " + *scan.problem);
+            error(speech.at[i], "node '" + n.name + "': " + *scan.problem);
             return;
         }
         for (const auto& p : scan.found) {
             const std::string written = text.substr(p.offset, p.length);
+            const Position at = speech.placeOf(i, p.offset);
             if (p.name == kGreetingPlaceholder) {
                 if (p.format != Format::Plain) {
                     error(at, written + ": the greeting takes no format");

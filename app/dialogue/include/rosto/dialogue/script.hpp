@@ -35,7 +35,12 @@ struct Diagnostic {
 struct Speech {
     std::vector<std::string> alternatives;
     std::vector<Position> at;  // of each alternative
+    // where each alternative's lines begin in the file: (offset into the text, its place), so
+    // that a problem inside a folded `>-` text is reported where it is written
+    std::vector<std::vector<std::pair<size_t, Position>>> lines;
     bool empty() const { return alternatives.empty(); }
+    // The place of byte `offset` of alternative `i`.
+    Position placeOf(size_t i, size_t offset) const;
 };
 
 struct Option {
