@@ -9,7 +9,7 @@
 #                           about 20 more minutes of compiling on two cores
 set -euo pipefail
 cd "$(dirname "$0")/.."
-suites=(core synth tts_bridge espeak dialogue ui playback audio_output service)
+suites=(core synth tts_bridge espeak dialogue host demo_host ui playback audio_output service)
 if [[ ${1:-} == all ]]; then
     suites+=(presenter video_export photo_builder kiosk cli)
 fi

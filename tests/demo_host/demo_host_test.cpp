@@ -67,7 +67,7 @@ TEST(DemoHost, AnswersInTurnOverHttpAndRefusesWhatIsNotARequest) {
     }
     EXPECT_EQ(outcomes, (std::vector<std::string>{"ok", "conta_nao_encontrada", "ok", "error"}));
     const std::string bad =
-        "curl -s -o /dev/null -w '%{http_code}' -X POST -d 'nonsense' "
+        "env -u LD_PRELOAD curl -s -o /dev/null -w '%{http_code}' -X POST -d 'nonsense' "
         "http://127.0.0.1:" +
         std::to_string(port) + "/v1/calls/saldo";
     FILE* p = ::popen(bad.c_str(), "r");

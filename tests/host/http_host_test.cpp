@@ -266,7 +266,8 @@ struct Certificates {
         const std::string d = dir.path().string();
         const std::string script =
             "cd '" + d +
-            "' && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.pem -days 2 "
+            "' && unset LD_PRELOAD && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key "
+            "-out ca.pem -days 2 "
             "-subj /CN=rosto-test-ca 2>/dev/null && "
             "printf 'subjectAltName=IP:127.0.0.1\\n' > san.ext && "
             "openssl req -newkey rsa:2048 -nodes -keyout host.key -out host.csr -subj "

@@ -19,8 +19,9 @@ inline std::string schemaProblems(const std::string& schemaName, const std::stri
     std::ofstream(doc) << document;
     const std::string schema =
         std::string(ROSTO_SOURCE_CONFIG_DIR) + "/host/" + schemaName + ".schema.json";
+    // the sanitizers' preload is the test's, not python's
     const std::string command =
-        "python3 -c 'import json, sys, jsonschema\n"
+        "env -u LD_PRELOAD python3 -c 'import json, sys, jsonschema\n"
         "schema = json.load(open(sys.argv[1]))\n"
         "v = jsonschema.Draft202012Validator(schema)\n"
         "errors = [e.message for e in v.iter_errors(json.load(open(sys.argv[2])))]\n"
