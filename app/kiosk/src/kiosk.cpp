@@ -121,8 +121,9 @@ void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
     if (calling && (r.cancelCall || r.call)) {
         calling->handle->cancel();
         log("call " + calling->service + " given up at node " + screenName());
+        // given up by the engine's time (its reply says why), or by the customer's Cancelar
         FleetFigures::Calls& c =
-            fleet.calls[{calling->service, r.slotsCleared ? "cancelled" : "timeout"}];
+            fleet.calls[{calling->service, r.callProblem.empty() ? "cancelled" : "timeout"}];
         ++c.count;
         c.seconds += (t - calling->startedAt).count();
         calling.reset();
