@@ -36,17 +36,7 @@ class SilentHost : public dialogue::Host {
 
 // The account typed and confirmed at banco's balance: the call is made.
 void askForTheBalance(Harness& h) {
-    h.kiosk->display().simulateTouch(0.5, 0.3);
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
-    h.press("F1");
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
-    for (const char* key : {"1", "2", "3", "4", "5", "6", "Enter"}) {
-        h.press(key);
-        h.step();
-    }
-    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_TRUE(h.typeTheAccount("123456"));
     h.press("1");  // Sim
     h.step();
 }

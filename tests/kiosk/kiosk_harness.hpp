@@ -138,6 +138,27 @@ struct Harness {
         }
         return false;
     }
+    // banco: a customer arrives, chooses Saldo (F1) and types `account` with Enter; true once
+    // its read-back has been said.
+    bool typeTheAccount(const char* account) {
+        kiosk->display().simulateTouch(0.5, 0.3);
+        step();
+        if (!speakUntilDone()) {
+            return false;
+        }
+        press("F1");
+        step();
+        if (!speakUntilDone()) {
+            return false;
+        }
+        for (const char* c = account; *c != 0; ++c) {
+            press(std::string(1, *c));
+            step();
+        }
+        press("Enter");
+        step();
+        return speakUntilDone();
+    }
     // A key by the product's name for it ("F2", "7", "Enter").
     void press(std::string_view name) {
         const auto key = ui::keyNamed(name);

@@ -222,17 +222,7 @@ TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
     EXPECT_EQ(h.kiosk->passes(), 1);
     // the next customer types the account and says nothing at its read-back (asked again, never
     // failed): more time, then the reset
-    h.kiosk->display().simulateTouch(0.5, 0.3);
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
-    h.press("F1");
-    h.step();
-    ASSERT_TRUE(h.speakUntilDone());
-    for (const char* digit : {"6", "5", "4", "3", "2", "1", "Enter"}) {
-        h.press(digit);
-        h.step();
-    }
-    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_TRUE(h.typeTheAccount("654321"));
     ASSERT_THAT(h.kiosk->lastFrame().caption, HasSubstr("Está correto?"));
     since = h.now;
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->said() == "Precisa de mais tempo?"; }, 40, 0.05))
