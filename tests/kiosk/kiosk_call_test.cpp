@@ -41,9 +41,28 @@ void askForTheBalance(Harness& h) {
     h.step();
 }
 
+// The options of a kiosk that writes its fleet figures into `dir`.
+KioskOptions writingFleetFigures(const test::TempDir& dir) {
+    KioskOptions o;
+    o.metricsFile = dir.path() / "rosto.prom";
+    return o;
+}
+
+// The fleet figures as the kiosk leaves them when it stops.
+std::string fleetFiguresAtTheEnd(Harness& h, const KioskOptions& o) {
+    std::ostringstream out;
+    h.kiosk->finish(out);
+    std::ifstream in(o.metricsFile);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 TEST(KioskCall, AHostThatHangsNeitherStopsTheFramesNorTheCustomer) {
     SilentHost host;
-    Harness h("banco.yaml", 1920, 1080, {}, false, &host);
+    test::TempDir dir;
+    const KioskOptions o = writingFleetFigures(dir);
+    Harness h("banco.yaml", 1920, 1080, o, false, &host);
     askForTheBalance(h);
     ASSERT_EQ(host.requests, std::vector<std::string>{"saldo"});
     EXPECT_EQ(h.kiosk->shownReply().screen, dialogue::Reply::Screen::Waiting);
@@ -63,11 +82,15 @@ TEST(KioskCall, AHostThatHangsNeitherStopsTheFramesNorTheCustomer) {
         h.stepUntil([&] { return h.kiosk->engine().currentNode() == "sistema_fora"; }, 10, 0.05));
     EXPECT_TRUE(host.cancelled) << "the call is given up";
     EXPECT_THAT(h.log, testing::Contains(HasSubstr("no answer from the host in 8 s")));
+    EXPECT_THAT(fleetFiguresAtTheEnd(h, o),
+                HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"timeout\"} 1\n"));
 }
 
 TEST(KioskCall, CancelarLeavesACallAndForgetsTheCustomer) {
     SilentHost host;
-    Harness h("banco.yaml", 1920, 1080, {}, false, &host);
+    test::TempDir dir;
+    const KioskOptions o = writingFleetFigures(dir);
+    Harness h("banco.yaml", 1920, 1080, o, false, &host);
     askForTheBalance(h);
     ASSERT_TRUE(h.kiosk->engine().awaitedCall());
     h.press("Escape");
@@ -75,22 +98,18 @@ TEST(KioskCall, CancelarLeavesACallAndForgetsTheCustomer) {
     EXPECT_TRUE(host.cancelled);
     EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio");
     EXPECT_TRUE(h.kiosk->engine().slots().empty());
+    EXPECT_THAT(fleetFiguresAtTheEnd(h, o),
+                HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"cancelled\"} 1\n"));
 }
 
 TEST(KioskCall, TheFleetFiguresCountCallsAndSessionsWithoutCustomerData) {
     test::TempDir dir;
-    KioskOptions o;
+    KioskOptions o = writingFleetFigures(dir);
     o.demo = true;
     o.passes = 2;
-    o.metricsFile = dir.path() / "rosto.prom";
     Harness h("banco.yaml", 1920, 1080, o);
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->passes() >= 2; }, 900, 0.1));
-    std::ostringstream out;
-    h.kiosk->finish(out);
-    std::ifstream in(o.metricsFile);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string figures = text.str();
+    const std::string figures = fleetFiguresAtTheEnd(h, o);
     EXPECT_THAT(figures, HasSubstr("# TYPE rosto_host_calls_total counter"));
     EXPECT_THAT(figures, HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"ok\"} "));
     EXPECT_THAT(figures, HasSubstr("rosto_sessions_total 2"));

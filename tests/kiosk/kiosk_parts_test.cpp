@@ -8,9 +8,11 @@
 #include <condition_variable>
 #include <mutex>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "demo_customer.hpp"
+#include "fleet_figures.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
 #include "rosto/dialogue/engine.hpp"
@@ -228,6 +230,37 @@ nodes:
     EXPECT_EQ(std::vector<std::string>(path.end() - 3, path.end()),
               (std::vector<std::string>{"a", "b", "fim"}));
     EXPECT_LE(actions, DemoCustomer::kActionsPerPass + 4);
+}
+
+// Every figure is written whole, in the text format node_exporter reads: a HELP and a TYPE line,
+// then the value (a fixed-size line once cut the longest counter's value off).
+TEST(FleetFigures, EveryFigureIsAWholeLineOfTheTextFormat) {
+    FleetFigures f;
+    f.utterances = 12;
+    f.wallClockUtterances = 3;
+    f.avWorstMs = 16.54;
+    f.calls[{"saldo", "ok"}] = {2, 1.5};
+    f.calls[{"notas_retiradas_do_dispensador_de_cedulas", "timeout"}] = {1, 8.0};
+    const std::string text = f.text();
+    EXPECT_THAT(text, ::testing::HasSubstr("\nrosto_utterances_total 12\n"));
+    EXPECT_THAT(text, ::testing::HasSubstr("\nrosto_audio_device_losses_total 3\n"));
+    EXPECT_THAT(text, ::testing::HasSubstr("\nrosto_av_worst_ms 16.5\n"));
+    EXPECT_THAT(text,
+                ::testing::HasSubstr(
+                    "\nrosto_host_call_seconds_total{service=\"saldo\",outcome=\"ok\"} 1.500\n"));
+    EXPECT_THAT(text, ::testing::HasSubstr("\nrosto_host_calls_total{service=\"notas_retiradas_do_"
+                                           "dispensador_de_cedulas\",outcome=\"timeout\"} 1\n"));
+    std::istringstream lines(text);
+    const std::regex comment("# (HELP [a-z_]+ .+|TYPE [a-z_]+ (counter|gauge))");
+    const std::regex sample("[a-z_]+(\\{service=\"[a-z_]+\",outcome=\"[a-z_]+\"\\})? [0-9.]+");
+    int samples = 0;
+    for (std::string line; std::getline(lines, line);) {
+        const bool isSample = std::regex_match(line, sample);
+        samples += isSample ? 1 : 0;
+        EXPECT_TRUE(isSample || std::regex_match(line, comment)) << line;
+    }
+    EXPECT_EQ(samples, 7 + 4);
+    EXPECT_EQ(text.back(), '\n');
 }
 
 }  // namespace

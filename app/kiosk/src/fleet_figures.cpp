@@ -10,11 +10,31 @@ namespace rosto::kiosk {
 
 namespace {
 
+std::string decimals(double value, int places) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", places, value);
+    return text;
+}
+
+void header(std::string& out, const char* name, const char* help, const char* type) {
+    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
+}
+
 void counter(std::string& out, const char* name, const char* help, long value) {
-    char line[160];
-    std::snprintf(line, sizeof line, "# HELP %s %s\n# TYPE %s counter\n%s %ld\n", name, help, name,
-                  name, value);
-    out += line;
+    header(out, name, help, "counter");
+    out += std::string(name) + " " + std::to_string(value) + "\n";
+}
+
+// One counter per service and outcome; `value` writes a figure of the calls.
+template <typename Value>
+void perCall(std::string& out, const char* name, const char* help,
+             const std::map<std::pair<std::string, std::string>, FleetFigures::Calls>& calls,
+             Value value) {
+    header(out, name, help, "counter");
+    for (const auto& [key, c] : calls) {
+        out += std::string(name) + "{service=\"" + key.first + "\",outcome=\"" + key.second +
+               "\"} " + value(c) + "\n";
+    }
 }
 
 }  // namespace
@@ -29,30 +49,12 @@ std::string FleetFigures::text() const {
             lateFrames);
     counter(out, "rosto_audio_device_losses_total",
             "Sentences heard without the sound device (lost or stalled).", wallClockUtterances);
-    char line[320];
-    std::snprintf(line, sizeof line,
-                  "# HELP rosto_av_worst_ms The worst distance of sound and mouth since start.\n"
-                  "# TYPE rosto_av_worst_ms gauge\nrosto_av_worst_ms %.1f\n",
-                  avWorstMs);
-    out += line;
-    out +=
-        "# HELP rosto_host_calls_total Calls to the terminal's host, by service and outcome.\n"
-        "# TYPE rosto_host_calls_total counter\n";
-    for (const auto& [key, c] : calls) {
-        std::snprintf(line, sizeof line,
-                      "rosto_host_calls_total{service=\"%s\",outcome=\"%s\"} %ld\n",
-                      key.first.c_str(), key.second.c_str(), c.count);
-        out += line;
-    }
-    out +=
-        "# HELP rosto_host_call_seconds_total Time the host took, by service and outcome.\n"
-        "# TYPE rosto_host_call_seconds_total counter\n";
-    for (const auto& [key, c] : calls) {
-        std::snprintf(line, sizeof line,
-                      "rosto_host_call_seconds_total{service=\"%s\",outcome=\"%s\"} %.3f\n",
-                      key.first.c_str(), key.second.c_str(), c.seconds);
-        out += line;
-    }
+    header(out, "rosto_av_worst_ms", "The worst distance of sound and mouth since start.", "gauge");
+    out += "rosto_av_worst_ms " + decimals(avWorstMs, 1) + "\n";
+    perCall(out, "rosto_host_calls_total", "Calls to the terminal's host, by service and outcome.",
+            calls, [](const Calls& c) { return std::to_string(c.count); });
+    perCall(out, "rosto_host_call_seconds_total", "Time the host took, by service and outcome.",
+            calls, [](const Calls& c) { return decimals(c.seconds, 3); });
     return out;
 }
 
