@@ -16,6 +16,7 @@
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
 #include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/host.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "speech_worker.hpp"
 #include "support/wording.hpp"
@@ -230,6 +231,78 @@ nodes:
     EXPECT_EQ(std::vector<std::string>(path.end() - 3, path.end()),
               (std::vector<std::string>{"a", "b", "fim"}));
     EXPECT_LE(actions, DemoCustomer::kActionsPerPass + 4);
+}
+
+// The demo shows what a terminal meets: in each of its passes over a shipped script, one call at
+// least is answered with something other than ok (not found, refused, the host down), and the
+// script's branch for it is walked. The engine, the demo customer and the demo data, as the
+// kiosk wires them, without the screen.
+TEST(DemoCustomer, MeetsAnErrorBranchInEveryPass) {
+    for (const char* name : {"banco.yaml", "aeroporto.yaml", "clinica.yaml"}) {
+        SCOPED_TRACE(name);
+        const dialogue::LoadResult r =
+            dialogue::loadScript(std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/" + name);
+        ASSERT_TRUE(r.script.has_value());
+        dialogue::Engine engine(*r.script, test::shippedWording(), [] { return 10; });
+        dialogue::DemoAnswers answers(*r.script);
+        DemoCustomer customer(*r.script);
+        dialogue::Reply reply;
+        std::string typed;
+        std::vector<std::vector<std::string>> outcomesByPass(1);
+        double t = 0;
+        for (int step = 0; step < 3000 && outcomesByPass.size() <= 4; ++step) {
+            t += 2;
+            const DemoAction a = customer.next(reply, engine, t);
+            const bool wasInASession = !engine.onWelcomeScreen();
+            switch (a.kind) {
+                case DemoAction::Kind::Wait:  // the kiosk's frames give the engine its time
+                    if (engine.onWelcomeScreen()) {
+                        reply = dialogue::Reply{};  // the goodbye heard: the welcome screen
+                    } else if (std::optional<dialogue::Reply> later = engine.tick(t)) {
+                        reply = *later;
+                    }
+                    continue;
+                case DemoAction::Kind::Arrive:
+                    reply = engine.handle({dialogue::Event::Kind::Arrive, ""}, t);
+                    break;
+                case DemoAction::Kind::Choose:
+                    ASSERT_LT(a.choice, reply.choices.size());
+                    reply =
+                        engine.handle({dialogue::Event::Kind::Key, reply.choices[a.choice].key}, t);
+                    break;
+                case DemoAction::Kind::Type:
+                    typed += a.character;
+                    continue;
+                case DemoAction::Kind::Confirm:
+                    reply = engine.handle({dialogue::Event::Kind::Input, typed}, t);
+                    typed.clear();
+                    break;
+                case DemoAction::Kind::BackToStart:
+                    reply = engine.handle({dialogue::Event::Kind::Cancel, ""}, t);
+                    break;
+            }
+            while (reply.call) {
+                const dialogue::HostRequest request = *reply.call;
+                const dialogue::HostAnswer answer =
+                    answers.answerFor(request.service, request.sent).first;
+                outcomesByPass.back().push_back(request.service + ":" + answer.outcome);
+                const std::optional<dialogue::Reply> next = engine.answered(request.id, answer, t);
+                ASSERT_TRUE(next.has_value()) << request.service;
+                reply = *next;
+            }
+            if (wasInASession && engine.onWelcomeScreen()) {
+                outcomesByPass.emplace_back();
+            }
+        }
+        ASSERT_GT(outcomesByPass.size(), 4u) << "four passes did not end in 3000 steps";
+        for (size_t pass = 0; pass < 4; ++pass) {
+            const auto& outcomes = outcomesByPass[pass];
+            EXPECT_TRUE(
+                std::any_of(outcomes.begin(), outcomes.end(),
+                            [](const std::string& o) { return o.substr(o.find(':') + 1) != "ok"; }))
+                << "pass " << pass + 1 << " met only: " << ::testing::PrintToString(outcomes);
+        }
+    }
 }
 
 // Every figure is written whole, in the text format node_exporter reads: a HELP and a TYPE line,

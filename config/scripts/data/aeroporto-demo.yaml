@@ -6,13 +6,13 @@ peso_mao: "10"
 services:
   reserva:
     - { when: { localizador: "AB12CD" }, outcome: check_in_feito }
+    - { outcome: nao_encontrada }
     - outcome: ok
       values: { voo: "VE 1234", destino: "Recife", horario: "14h30", data_voo: "20/12/2026" }
-    - { outcome: nao_encontrada }
+    - { outcome: check_in_feito }
     - outcome: ok
       delay_s: 1.5
       values: { voo: "VE 2040", destino: "Porto Alegre", horario: "8h", data_voo: "21/12/2026" }
-    - { outcome: check_in_feito }
   assentos:
     - { outcome: ok, values: { poltrona_janela: "12A", poltrona_corredor: "12C" } }
     - { outcome: lotado }

@@ -6,8 +6,8 @@ services:
     - { outcome: ok }
     - { outcome: sem_horarios }
   marcar:
-    - { outcome: ok, values: { protocolo: "482913" }, delay_s: 1.2 }
     - { outcome: horario_ocupado }
+    - { outcome: ok, values: { protocolo: "482913" }, delay_s: 1.2 }
   consulta:
     - outcome: ok
       values:
