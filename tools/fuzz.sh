@@ -12,7 +12,7 @@ shift || true
 names=("$@")
 if ((${#names[@]} == 0)); then
     names=(phones textgrid wav png tables normalizer script manifest settings postures kiosk_config
-        wording)
+        wording host_protocol)
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DROSTO_FUZZ=ON -DROSTO_SANITIZE=address,undefined -DROSTO_BUILD_TESTS=OFF >/dev/null
