@@ -1,6 +1,6 @@
 # The presenter builder: from a photo session to an image base. dlib is linked here and nowhere
 # else, and included in src/dlib_landmarks.cpp only (a slow, memory-hungry translation unit).
-add_library(rosto_photo_builder STATIC src/dlib_landmarks.cpp src/face_pose.cpp
+add_library(rosto_photo_builder STATIC src/dlib_landmarks.cpp src/face_pose.cpp src/face_proportions.cpp
                                        src/capture_guide.cpp src/registration.cpp src/session.cpp
                                        src/base_builder.cpp src/build_steps.cpp src/build_report.cpp src/build_output.cpp
                                        src/face_geometry.cpp src/photo_ops.cpp src/html.cpp)
