@@ -318,5 +318,67 @@ TEST(ScriptCheck, ARefusedDataValueSaysTheAcceptedForms) {
                 HasSubstr("accepted: 14:30, 14h30, 8h or 22h45"));
 }
 
+// A host for `rosto dialogue --host`: it answers `outcome` after being asked `polls` times, or
+// never (polls < 0); it keeps what it was asked.
+class ScriptedHost : public Host {
+  public:
+    ScriptedHost(std::string outcome, int polls) : outcome_(std::move(outcome)), polls_(polls) {}
+    struct Pending : PendingCall {
+        ScriptedHost& host;
+        int left;
+        explicit Pending(ScriptedHost& h) : host(h), left(h.polls_) {}
+        std::optional<HostAnswer> poll() override {
+            if (left < 0 || left-- > 0) {
+                return std::nullopt;
+            }
+            HostAnswer a;
+            a.outcome = host.outcome_;
+            return a;
+        }
+        void cancel() override { host.cancelled = true; }
+    };
+    std::unique_ptr<PendingCall> start(const HostRequest& r) override {
+        asked.push_back(r.service + " " + fromSecret(r.sent.at("conta")));
+        return std::make_unique<Pending>(*this);
+    }
+    std::vector<std::string> asked;
+    bool cancelled = false;
+
+  private:
+    std::string outcome_;
+    int polls_;
+};
+
+TEST(SessionWithAHost, TheHostsAnswerIsWaitedForAndGoesItsWay) {
+    test::ScriptFixture fixture{kScript, kData};
+    ScriptedHost host("bloqueada", 3);
+    Session session(
+        fixture.script(), test::shippedWording(), [] { return 9; }, &host);
+    session.begin();
+    session.act("1");
+    const std::optional<Reply> r = session.act("123456");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->node, "bloqueada") << "the demo data's first answer would have been ok";
+    EXPECT_EQ(host.asked, std::vector<std::string>{"saldo 123456"});
+    ASSERT_EQ(session.steps().size(), 2u);
+    EXPECT_EQ(session.steps()[0].node, "consulta");
+}
+
+TEST(SessionWithAHost, AHostThatNeverAnswersIsGivenUpAfterTheCallsTimeout) {
+    test::ScriptFixture fixture{kScript, kData};
+    ScriptedHost host("ok", -1);
+    Session session(
+        fixture.script(), test::shippedWording(), [] { return 9; }, &host);
+    session.begin();
+    session.act("1");
+    const double before = session.now();
+    const std::optional<Reply> r = session.act("123456");  // 5 s of the wall clock
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->node, "fora");
+    EXPECT_THAT(r->callProblem, HasSubstr("no answer from the host in 5 s"));
+    EXPECT_TRUE(host.cancelled);
+    EXPECT_GE(session.now() - before, 5);
+}
+
 }  // namespace
 }  // namespace rosto::dialogue

@@ -17,6 +17,7 @@
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/session.hpp"
+#include "rosto/host/http_host.hpp"
 #include "rosto/service/systemd.hpp"
 
 namespace rosto::cli {
@@ -161,6 +162,7 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
     struct Options {
         std::string script;
         std::string events;
+        std::string host;
         bool speak = false;
         int hour = -1;
     };
@@ -177,6 +179,11 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
         ->required();
     command->add_option("--events", o->events, "read the customer's actions from a file")
         ->type_name("FILE");
+    command
+        ->add_option("--host", o->host,
+                     "ask this host the script's calls (http://127.0.0.1:PORT of `rosto "
+                     "demo-host`, unix:/path; default: the script's demo data)")
+        ->type_name("URL");
     command->add_flag("--speak", o->speak,
                       "also speak each reply (eSpeak NG and the audio output)");
     command->add_option("--hour", o->hour, "the hour of the day, 0-23, for the greeting")
@@ -196,8 +203,16 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
         const dialogue::Wording wording = dialogue::loadWording(
             operatorFile(kWordingRelativePath), requireConfigDir() / kWordingRelativePath,
             core::warningsTo(io.err));
-        dialogue::Session session(*script, wording,
-                                  [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); });
+        std::unique_ptr<dialogue::Host> host;
+        if (!o->host.empty()) {
+            host::HostConfig config;
+            config.url = o->host;
+            config.terminal = "rosto-dialogue";
+            host = host::makeHttpHost(config, core::warningsTo(io.err));
+        }
+        dialogue::Session session(
+            *script, wording, [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); },
+            host.get());
         std::unique_ptr<Speaker> speaker;
         if (o->speak) {
             speaker = std::make_unique<Speaker>(io);

@@ -1,18 +1,48 @@
 #include "rosto/dialogue/session.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
+#include <tuple>
 
 namespace rosto::dialogue {
 
-Session::Session(const Script& script, const Wording& wording, std::function<int()> localHour)
-    : engine_(script, wording, std::move(localHour)), answers_(script) {}
+Session::Session(const Script& script, const Wording& wording, std::function<int()> localHour,
+                 Host* host)
+    : engine_(script, wording, std::move(localHour)), answers_(script), host_(host) {}
 
-// `r`, and while a reply asks the host, the demo data's answer to it.
+HostAnswer Session::waitForTheHost(const HostRequest& request) {
+    using Clock = std::chrono::steady_clock;
+    const auto started = Clock::now();
+    const auto deadline = started + std::chrono::duration<double>(request.timeoutS);
+    const std::unique_ptr<PendingCall> call = host_->start(request);
+    for (;;) {
+        if (std::optional<HostAnswer> answer = call->poll()) {
+            now_ += std::chrono::duration<double>(Clock::now() - started).count();
+            return *answer;
+        }
+        if (Clock::now() >= deadline) {
+            call->cancel();
+            now_ += request.timeoutS;
+            return hostError("no answer from the host in " +
+                             std::to_string(static_cast<int>(request.timeoutS)) + " s");
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+}
+
+// `r`, and while a reply asks the host, its answer: the demo data's, or the host's.
 const Reply& Session::settle(Reply r) {
     steps_ = {r};
     for (int hop = 0; r.call && hop < 64; ++hop) {
-        auto [answer, delay] = answers_.answerFor(r.call->service, r.call->sent);
-        now_ += delay;
+        HostAnswer answer;
+        if (host_ != nullptr) {
+            answer = waitForTheHost(*r.call);
+        } else {
+            double delay = 0;
+            std::tie(answer, delay) = answers_.answerFor(r.call->service, r.call->sent);
+            now_ += delay;
+        }
         const auto next = engine_.answered(r.call->id, answer, now_);
         if (!next) {
             break;

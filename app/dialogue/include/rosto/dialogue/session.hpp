@@ -4,7 +4,8 @@
 // an option's key, typed digits or text, "timeout" (nobody answers until the next timeout),
 // "stop" (a touch while the attendant speaks), "repetir", "cancelar". The session keeps its own
 // clock (two seconds per action, timeouts to the second), so a replay is exact. A script's calls
-// are answered from its demo data at once (after the answer's delay on the session's clock).
+// are answered from its demo data at once (after the answer's delay on the session's clock), or
+// by a Host given to it, waited for (a line-by-line runner has nothing else to do meanwhile).
 
 #include <functional>
 #include <optional>
@@ -12,12 +13,15 @@
 #include <vector>
 
 #include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/host.hpp"
 
 namespace rosto::dialogue {
 
 class Session {
   public:
-    Session(const Script& script, const Wording& wording, std::function<int()> localHour);
+    // `host`, when given, must outlive the session.
+    Session(const Script& script, const Wording& wording, std::function<int()> localHour,
+            Host* host = nullptr);
 
     // The customer arrives: the first reply.
     const Reply& begin();
@@ -32,9 +36,12 @@ class Session {
 
   private:
     const Reply& settle(Reply r);
+    // The host's answer to `request`, waited for up to its timeout; an error answer after it.
+    HostAnswer waitForTheHost(const HostRequest& request);
 
     Engine engine_;
     DemoAnswers answers_;
+    Host* host_;
     Reply last_;
     std::vector<Reply> steps_;
     double now_ = 0;
