@@ -158,15 +158,84 @@ void addCheckScriptCommand(CLI::App& app, const Io& io) {
     });
 }
 
-void addDialogueCommand(CLI::App& app, const Io& io) {
-    struct Options {
-        std::string script;
-        std::string events;
-        std::string host;
-        bool speak = false;
-        int hour = -1;
+namespace {
+
+struct DialogueOptions {
+    std::string script;
+    std::string events;
+    std::string host;
+    bool speak = false;
+    int hour = -1;
+};
+
+// `rosto dialogue`: the script run line by line, the replies printed (and spoken).
+void runDialogue(const DialogueOptions& o, const Io& io) {
+    service::forbidCoreDumps();  // what is typed here is a customer's, as on the kiosk
+    const auto script = loadScriptReporting(o.script, io.err);
+    if (!script) {
+        throw core::InputError(o.script + ": the script has errors; nothing was run");
+    }
+    std::istringstream fromFile;
+    if (!o.events.empty()) {
+        fromFile.str(core::readFile(o.events));
+    }
+    std::istream& in = o.events.empty() ? io.in : fromFile;
+    const int hour = o.hour;
+    const dialogue::Wording wording =
+        dialogue::loadWording(operatorFile(kWordingRelativePath),
+                              requireConfigDir() / kWordingRelativePath, core::warningsTo(io.err));
+    std::unique_ptr<dialogue::Host> host;
+    if (!o.host.empty()) {
+        host::HostConfig config;
+        config.url = o.host;
+        config.terminal = "rosto-dialogue";
+        host = host::makeHttpHost(config, core::warningsTo(io.err));
+    }
+    dialogue::Session session(
+        *script, wording, [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); },
+        host.get());
+    std::unique_ptr<Speaker> speaker;
+    if (o.speak) {
+        speaker = std::make_unique<Speaker>(io);
+    }
+    const auto show = [&](const dialogue::Reply& r) {
+        print(r, wording, io.out);
+        if (speaker) {
+            speaker->say(r.say);
+        }
     };
-    auto o = std::make_shared<Options>();
+    const auto showSteps = [&] {
+        for (const auto& r : session.steps()) {
+            show(r);
+        }
+    };
+    session.begin();
+    showSteps();
+    std::string line;
+    while (std::getline(in, line)) {
+        const std::string action(core::text::trim(line));
+        if (action.empty() || action[0] == '#') {
+            continue;
+        }
+        // a secret's place is masked whatever is typed there, at a fixed width: not even
+        // its length is shown
+        io.out << "> " << (session.engine().atSecretQuestion() ? "****" : action) << '\n';
+        const auto reply = session.act(action);
+        if (!reply) {
+            io.out << "     (nada acontece na tela de boas-vindas)\n";
+        } else if (action == "stop") {
+            io.out << (reply->stopSpeech ? "     (fala interrompida)\n"
+                                         : "     (esta fala não pode ser interrompida)\n");
+        } else {
+            showSteps();
+        }
+    }
+}
+
+}  // namespace
+
+void addDialogueCommand(CLI::App& app, const Io& io) {
+    auto o = std::make_shared<DialogueOptions>();
     CLI::App* command = app.add_subcommand(
         "dialogue", "run a dialogue script in the terminal, with the kiosk's engine");
     command->footer(
@@ -188,68 +257,7 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
                       "also speak each reply (eSpeak NG and the audio output)");
     command->add_option("--hour", o->hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
-    command->callback([o, &io] {
-        service::forbidCoreDumps();  // what is typed here is a customer's, as on the kiosk
-        const auto script = loadScriptReporting(o->script, io.err);
-        if (!script) {
-            throw core::InputError(o->script + ": the script has errors; nothing was run");
-        }
-        std::istringstream fromFile;
-        if (!o->events.empty()) {
-            fromFile.str(core::readFile(o->events));
-        }
-        std::istream& in = o->events.empty() ? io.in : fromFile;
-        const int hour = o->hour;
-        const dialogue::Wording wording = dialogue::loadWording(
-            operatorFile(kWordingRelativePath), requireConfigDir() / kWordingRelativePath,
-            core::warningsTo(io.err));
-        std::unique_ptr<dialogue::Host> host;
-        if (!o->host.empty()) {
-            host::HostConfig config;
-            config.url = o->host;
-            config.terminal = "rosto-dialogue";
-            host = host::makeHttpHost(config, core::warningsTo(io.err));
-        }
-        dialogue::Session session(
-            *script, wording, [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); },
-            host.get());
-        std::unique_ptr<Speaker> speaker;
-        if (o->speak) {
-            speaker = std::make_unique<Speaker>(io);
-        }
-        const auto show = [&](const dialogue::Reply& r) {
-            print(r, wording, io.out);
-            if (speaker) {
-                speaker->say(r.say);
-            }
-        };
-        const auto showSteps = [&] {
-            for (const auto& r : session.steps()) {
-                show(r);
-            }
-        };
-        session.begin();
-        showSteps();
-        std::string line;
-        while (std::getline(in, line)) {
-            const std::string action(core::text::trim(line));
-            if (action.empty() || action[0] == '#') {
-                continue;
-            }
-            // a secret's place is masked whatever is typed there, at a fixed width: not even
-            // its length is shown
-            io.out << "> " << (session.engine().atSecretQuestion() ? "****" : action) << '\n';
-            const auto reply = session.act(action);
-            if (!reply) {
-                io.out << "     (nada acontece na tela de boas-vindas)\n";
-            } else if (action == "stop") {
-                io.out << (reply->stopSpeech ? "     (fala interrompida)\n"
-                                             : "     (esta fala não pode ser interrompida)\n");
-            } else {
-                showSteps();
-            }
-        }
-    });
+    command->callback([o, &io] { runDialogue(*o, io); });
 }
 
 }  // namespace rosto::cli
