@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "rosto/presenter/drawing.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "support/cli_run.hpp"
 #include "support/paced_audio.hpp"
@@ -348,6 +349,10 @@ TEST(Kiosk, ThePresenterDrawnForTheScreenIsKeptForTheNextStart) {
     }
     ASSERT_EQ(kept.size(), 1u) << "one presenter, no partial folder left";
     EXPECT_THAT(kept[0].filename().string(), ::testing::StartsWith("presenter-"));
+    // named by the drawing's code too: another build's drawing of the same version is not taken
+    EXPECT_THAT(kept[0].filename().string(),
+                HasSubstr(std::string("-") + presenter::kDrawingDigest + "-"));
+    EXPECT_THAT(presenter::kDrawingDigest, ::testing::MatchesRegex("[0-9a-f]{16}"));
     EXPECT_TRUE(std::filesystem::exists(kept[0] / "manifest.txt"));
     const auto written = std::filesystem::last_write_time(kept[0] / "manifest.txt");
 

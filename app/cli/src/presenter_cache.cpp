@@ -10,20 +10,22 @@
 #include "data_paths.hpp"
 #include "rosto/cli/version.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/presenter/drawing.hpp"
 
 namespace rosto::cli {
 
 namespace {
 
-// What the drawing depends on besides the code: the postures and the phonetic tables.
+// What the drawing depends on: its code (digested by the build), the postures and the phonetic
+// tables.
 std::string keyOf(const std::filesystem::path& configDir, double scale) {
     std::string content;
     for (const char* file : {kPosturesRelativePath, kTablesRelativePath}) {
         content += core::readFile(configDir / file);
     }
-    char key[96];
-    std::snprintf(key, sizeof key, "presenter-%s-%016zx-%.4f", kVersion,
-                  std::hash<std::string>{}(content), scale);
+    char key[128];
+    std::snprintf(key, sizeof key, "presenter-%s-%s-%016zx-%.4f", kVersion,
+                  presenter::kDrawingDigest, std::hash<std::string>{}(content), scale);
     return key;
 }
 
