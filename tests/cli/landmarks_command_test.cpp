@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "rosto/synth/png_io.hpp"
 #include "support/cli_run.hpp"
@@ -87,6 +89,29 @@ TEST(CaptureGuide, PrintsTheTableAndWritesThePage) {
         ++images;
     }
     EXPECT_EQ(images, 34u);
+}
+
+// make-presenter --proportions: a line per ratio with Ana's value, the canons' and the photos',
+// then dlib's frontal face on every picture of her.
+TEST(MakePresenterProportions, ALineARatioThenOneFrontalFaceOnEveryPicture) {
+    const auto r = run({"make-presenter", "--proportions"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream lines(r.out);
+    std::vector<std::string> ratios;
+    for (std::string line; std::getline(lines, line);) {
+        if (line.find(", adult ") != std::string::npos) {
+            ratios.push_back(line);
+        }
+    }
+    ASSERT_EQ(ratios.size(), 5u) << r.out;
+    EXPECT_THAT(ratios[0], ::testing::MatchesRegex(
+                               "  eye fissure / intercanthal width \\(37-40 / 40-43\\): "
+                               "[0-9]\\.[0-9]{2}, adult 1\\.00 \\([+-][0-9]+ %\\), real photos "
+                               "0\\.66 \\[[0-9]\\.[0-9]{2}\\].*"));
+    EXPECT_THAT(r.out, HasSubstr("one frontal face (yaw and roll <= 5 degrees) on 36 of 36 "
+                                 "pictures (rest, eyes closed, 34 visemes)"));
+    EXPECT_NE(run({"make-presenter", "--proportions", "--out", "x"}).status, 0)
+        << "one of --out, --fidelity, --proportions";
 }
 
 }  // namespace

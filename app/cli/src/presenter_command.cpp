@@ -39,6 +39,9 @@ void printProportions(const synth::ImageBase& base, std::ostream& out) {
     other.get();
     const auto& rest = readings[0];
     const auto& closed = readings[1];
+    if (rest.faces == 0) {
+        out << "dlib finds no face on the rest face: no proportions to give\n";
+    }
     out << "proportions by dlib's 68 landmarks on the rest face [on the eyes-closed face]:\n";
     for (size_t i = 0; i < rest.proportions.size(); ++i) {
         const auto& p = rest.proportions[i];
