@@ -1,6 +1,6 @@
 // Renderer throughput on one core: the mouth region alone (what a GPU-compositing caller asks
 // for), the full composited frame, and a plain memcpy of as many output bytes for scale.
-// Base: the built-in presenter made by the build (600x800 face, 260x260 crop, 38 anchors); the
+// Base: the built-in presenter made by the build (600x800 face, 248x250 crop, 38 anchors); the
 // synthetic 720x960 / 320x280 base when it has not been built. BM_MouthRegionAnchors/N: the same
 // with N anchors (its first N, or midpoints added between them), for the cost of more anchors.
 

@@ -59,7 +59,7 @@ TEST(Fidelity, KeysAreNearlyExactAndHalfWayIsTheHardest) {
     test::TempDir dir;
     writeFidelitySheet(middle, tables, postures(), base, half, dir.path() / "worst.png");
     const synth::RgbaImage sheet = synth::readPngRgba(dir.path() / "worst.png");
-    EXPECT_EQ(sheet.width, 3 * 130 + 40);
+    EXPECT_EQ(sheet.width, 3 * 124 + 40);  // three half-size crops and the labels
 }
 
 }  // namespace

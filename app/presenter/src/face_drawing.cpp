@@ -23,7 +23,8 @@ using namespace paint;
 // the centre, inside the mask's opaque part, so that no posture changes a pixel the mask blends
 // with the base face (Presenter.EveryPostureChangesTheFaceOnlyInsideTheMask).
 synth::Point2 jawDeform(synth::Point2 p, double jawDrop) {
-    const double vertical = smoothstep((p.y - 555) / (kChinY - 555));
+    const double below = kLipLineY + 7;  // the lower lip's root: nothing above it moves
+    const double vertical = smoothstep((p.y - below) / (kChinY - below));
     const double dx = (p.x - kCentreX) / 100;
     const double horizontal = std::max(0.0, 1 - dx * dx);
     return {p.x, p.y + jawDrop * vertical * horizontal};
@@ -96,46 +97,100 @@ void drawBody(cairo_t* cr) {
     cairo_new_path(cr);
 }
 
-void drawNeck(cairo_t* cr, double jawDrop) {
+void neckPath(cairo_t* cr) {
     cairo_new_path(cr);
-    cairo_move_to(cr, 240, 560);
-    cairo_curve_to(cr, 242, 620, 236, 660, 226, 790);
-    cairo_line_to(cr, 374, 790);
-    cairo_curve_to(cr, 364, 660, 358, 620, 360, 560);
+    cairo_move_to(cr, 212, 560);
+    cairo_curve_to(cr, 214, 630, 206, 680, 196, 790);
+    cairo_line_to(cr, 404, 790);
+    cairo_curve_to(cr, 394, 680, 386, 630, 388, 560);
     cairo_close_path(cr);
-    fillLinear(cr, 228, 0, 372, 0,
-               {{0, kSkinDeep, 1}, {0.3, kSkinShade, 1}, {0.6, kSkin, 1}, {1, kSkinDeep, 1}});
+}
+
+void drawNeck(cairo_t* cr, double jawDrop) {
+    // An adult's neck is nearly as wide as the jaw; a narrow one reads as a mannequin's.
+    neckPath(cr);
+    fillLinear(cr, 198, 0, 402, 0,
+               {{0, kSkinDeep, 1}, {0.25, kSkinShade, 1}, {0.6, kSkin, 1}, {1, kSkinDeep, 1}});
+    cairo_save(cr);
+    neckPath(cr);
+    cairo_clip(cr);
+    // the key light is above: the jaw shades the neck's top
+    cairo_rectangle(cr, 190, 600, 220, 140);
+    fillLinear(cr, 0, 610, 0, 735,
+               {{0, {0.30, 0.17, 0.14}, 0.75},
+                {0.45, {0.34, 0.20, 0.17}, 0.45},
+                {1, {0.34, 0.20, 0.17}, 0}});
     cairo_new_path(cr);
+    cairo_restore(cr);
     // the collar's shadow on the neck, and the chin's
-    softSpot(cr, 300, 700, 80, 14, {0.30, 0.20, 0.18}, 0.35);
+    softSpot(cr, 300, 700, 96, 14, {0.30, 0.20, 0.18}, 0.35);
     softSpot(cr, 300, kChinY + jawDrop + 6, 70, 20, {0.36, 0.22, 0.19}, 0.55);
 }
 
 void drawEars(cairo_t* cr) {
+    // From the brow's height to the nose's base, as an ear is.
     for (const double side : {-1.0, 1.0}) {
-        const double x = kCentreX + side * 168;
+        const double x = kCentreX + side * 170;
         cairo_new_path(cr);
         cairo_save(cr);
-        cairo_translate(cr, x, 405);
-        cairo_scale(cr, 20, 44);
+        cairo_translate(cr, x, 420);
+        cairo_scale(cr, 24, 64);
         cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
         cairo_restore(cr);
-        fillRadial(cr, x, 405, 2, 44, {{0, kSkin, 1}, {0.7, kSkinShade, 1}, {1, kSkinDeep, 1}},
-                   -side * 6, -10);
+        fillRadial(cr, x, 420, 2, 64, {{0, kSkin, 1}, {0.7, kSkinShade, 1}, {1, kSkinDeep, 1}},
+                   -side * 8, -14);
         cairo_new_path(cr);
-        softSpot(cr, x + side * 4, 408, 9, 24, kSkinDeep, 0.5);
+        softSpot(cr, x + side * 5, 418, 11, 38, kSkinDeep, 0.5);    // the bowl
+        softSpot(cr, x + side * 12, 404, 5, 36, kSkinLight, 0.25);  // the rim catches the light
     }
 }
 
-void drawHairBack(cairo_t* cr) {
+void hairBackPath(cairo_t* cr) {
     cairo_new_path(cr);
-    cairo_move_to(cr, 118, 420);
-    cairo_curve_to(cr, 95, 250, 170, 78, 300, 76);
-    cairo_curve_to(cr, 430, 78, 505, 250, 482, 420);
-    cairo_curve_to(cr, 470, 470, 130, 470, 118, 420);
+    cairo_move_to(cr, 126, 640);
+    cairo_curve_to(cr, 92, 560, 96, 500, 100, 440);
+    cairo_curve_to(cr, 74, 250, 160, 58, 300, 56);
+    cairo_curve_to(cr, 440, 58, 526, 250, 500, 440);
+    cairo_curve_to(cr, 504, 500, 508, 560, 474, 640);
+    cairo_curve_to(cr, 430, 600, 170, 600, 126, 640);  // behind the face, not under the chin
     cairo_close_path(cr);
-    fillRadial(cr, 270, 200, 20, 300,
+}
+
+void drawHairBack(cairo_t* cr) {
+    hairBackPath(cr);
+    fillRadial(cr, 270, 190, 20, 320,
                {{0, kHairLight, 1}, {0.5, kHair, 1}, {1, {0.07, 0.04, 0.03}, 1}}, -30, -40);
+    // Hair has volume, not a surface: strands run down along the head's round, and at the edge
+    // some stray a little past the outline, which is never one clean curve.
+    constexpr synth::Point2 kOutline[4][4] = {{{300, 56}, {160, 58}, {74, 250}, {100, 440}},
+                                              {{300, 56}, {440, 58}, {526, 250}, {500, 440}},
+                                              {{100, 440}, {96, 500}, {92, 560}, {126, 640}},
+                                              {{500, 440}, {504, 500}, {508, 560}, {474, 640}}};
+    Lcg rng{5};
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (int i = 0; i < 420; ++i) {
+        const auto& c = kOutline[i < 320 ? i % 2 : 2 + i % 2];
+        const double t = 0.04 + 0.9 * rng.next();
+        const synth::Point2 p = cubicAt(c[0], c[1], c[2], c[3], t);
+        const synth::Point2 q = cubicAt(c[0], c[1], c[2], c[3], std::min(1.0, t + 0.05));
+        const double length = std::hypot(q.x - p.x, q.y - p.y);
+        const double tx = (q.x - p.x) / length, ty = (q.y - p.y) / length;  // down the head
+        const double nx = (i % 2 == 0 ? 1 : -1) * ty, ny = (i % 2 == 0 ? -1 : 1) * tx;  // inwards
+        const double depth = rng.next() < 0.12 ? -1 - 1.5 * rng.next() : 2 + 16 * rng.next();
+        const double reach = 30 + 40 * rng.next();
+        const synth::Point2 a{p.x + nx * depth, p.y + ny * depth};
+        const double end = depth < 0 ? depth * 0.5 : depth * (0.3 + 0.5 * rng.next());
+        cairo_move_to(cr, a.x, a.y);
+        cairo_curve_to(cr, a.x + tx * reach * 0.35, a.y + ty * reach * 0.35,
+                       p.x + tx * reach * 0.7 + nx * end, p.y + ty * reach * 0.7 + ny * end,
+                       p.x + tx * reach + nx * end, p.y + ty * reach + ny * end);
+        const double light = depth < 0 ? 0 : rng.next();  // past the edge: dark against the wall
+        cairo_set_source_rgba(cr, 0.08 + 0.22 * light, 0.05 + 0.14 * light, 0.03 + 0.08 * light,
+                              depth < 0 ? 0.22 : 0.25 + 0.3 * rng.next());
+        cairo_set_line_width(cr, depth < 0 ? 0.5 : 0.6 + 0.9 * rng.next());
+        cairo_stroke(cr);
+    }
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     cairo_new_path(cr);
 }
 
@@ -154,7 +209,7 @@ void drawHeadSkin(cairo_t* cr, double jawDrop) {
     for (int k = 0; k < 30; ++k) {
         headPath(cr, jawDrop);
         cairo_set_source_rgba(cr, 0, 0, 0, 0.016);
-        cairo_set_line_width(cr, 6 + 4.0 * k);
+        cairo_set_line_width(cr, 4 + 2.4 * k);
         cairo_stroke(cr);
     }
     cairo_pattern_t* rim = cairo_pop_group(cr);
@@ -167,85 +222,139 @@ void drawHeadSkin(cairo_t* cr, double jawDrop) {
     softSpot(cr, 215, 475, 48, 34, {0.88, 0.52, 0.48}, 0.16);
     softSpot(cr, 385, 475, 48, 34, {0.86, 0.50, 0.46}, 0.14);
     softSpot(cr, 300, 230, 120, 70, kSkinLight, 0.35);  // forehead catches the light
-    softSpot(cr, 225, 440, 50, 30, kSkinLight, 0.25);   // cheekbone highlight
+    // the cheekbones, lit on top
+    softSpot(cr, 222, 438, 54, 24, kSkinLight, 0.30);
+    softSpot(cr, 382, 438, 50, 22, kSkinLight, 0.16);
     cairo_restore(cr);
     cairo_new_path(cr);
 }
 
+// The eye's opening, about as wide as the space between the eyes (an adult's eye fissure is
+// 0.9-1.0 of the intercanthal width).
+constexpr double kEyeHalfWidth = 42;
+constexpr double kEyeSpacing = 158;
+// Where the lids' curves are steered from, in half-widths: far enough out that the opening is
+// open near its corners, as an eye is, not a lens tapering to a point.
+constexpr double kLidControl = 0.6;  // centre to centre
+constexpr double kEyeY = 388;
+
 void eyePath(cairo_t* cr, double cx, double cy) {
+    constexpr double w = kEyeHalfWidth;
     cairo_new_path(cr);
-    cairo_move_to(cr, cx - 31, cy);
-    cairo_curve_to(cr, cx - 15, cy - 19, cx + 15, cy - 19, cx + 31, cy - 1);
-    cairo_curve_to(cr, cx + 15, cy + 12, cx - 15, cy + 12, cx - 31, cy);
+    cairo_move_to(cr, cx - w, cy);
+    cairo_curve_to(cr, cx - kLidControl * w, cy - 24, cx + kLidControl * w, cy - 24, cx + w,
+                   cy - 1);
+    cairo_curve_to(cr, cx + kLidControl * w, cy + 15, cx - kLidControl * w, cy + 15, cx - w, cy);
     cairo_close_path(cr);
 }
 
+// Lashes along the upper lid, from a quarter of the way out, longer and curled outwards towards
+// the outer corner; a few short ones on the lower lid's outer half.
+void drawLashes(cairo_t* cr, double cx, double cy, double side, bool closed) {
+    constexpr double w = kEyeHalfWidth;
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    Lcg rng{side < 0 ? 3u : 4u};
+    for (int k = 0; k < 16; ++k) {
+        const double outer = 0.2 + 0.8 * k / 15.0;  // 0 at the inner corner, 1 at the outer
+        const double u = side * (2 * outer - 1) * 0.94;
+        const double x = cx + u * w;
+        const double y = closed ? cy + 9 * (1 - u * u) : cy - 18 * (1 - u * u) - 0.5;
+        const double length = (3 + 5 * outer) * (0.8 + 0.4 * rng.next());
+        const double dx = side * (0.8 + 3.2 * outer * outer);
+        cairo_move_to(cr, x, y);
+        if (closed) {
+            cairo_curve_to(cr, x + dx * 0.3, y + length * 0.5, x + dx * 0.7, y + length * 0.8,
+                           x + dx, y + length * 0.9);
+        } else {
+            cairo_curve_to(cr, x + dx * 0.2, y - length * 0.5, x + dx * 0.6, y - length * 0.9,
+                           x + dx * 1.2, y - length);
+        }
+    }
+    cairo_set_source_rgba(cr, 0.10, 0.06, 0.05, 0.7);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    if (!closed) {
+        for (int k = 0; k < 6; ++k) {
+            const double u = side * (0.45 + 0.09 * k);
+            const double x = cx + u * w;
+            const double y = cy + 11 * (1 - u * u) + 0.5;
+            cairo_move_to(cr, x, y);
+            cairo_line_to(cr, x + side * 1.2, y + 2.5);
+        }
+        cairo_set_source_rgba(cr, 0.14, 0.08, 0.06, 0.35);
+        cairo_set_line_width(cr, 0.7);
+        cairo_stroke(cr);
+    }
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+}
+
 void drawEye(cairo_t* cr, double cx, double cy, double side, bool closed) {
-    softSpot(cr, cx, cy - 4, 54, 34, {0.52, 0.33, 0.29}, 0.30);              // the socket
-    softSpot(cr, cx + side * 6, cy - 30, 40, 10, kSkinLight, 0.30);          // brow bone
-    softSpot(cr, cx - side * 24, cy + 2, 10, 12, {0.45, 0.28, 0.25}, 0.18);  // towards the nose
+    constexpr double w = kEyeHalfWidth;
+    softSpot(cr, cx, cy - 4, 66, 40, {0.52, 0.33, 0.29}, 0.30);              // the socket
+    softSpot(cr, cx + side * 6, cy - 22, 52, 9, kSkinLight, 0.28);           // brow bone
+    softSpot(cr, cx - side * 32, cy + 2, 11, 13, {0.45, 0.28, 0.25}, 0.18);  // towards the nose
     if (closed) {
         eyePath(cr, cx, cy);
-        fillLinear(cr, 0, cy - 16, 0, cy + 11,
+        fillLinear(cr, 0, cy - 20, 0, cy + 14,
                    {{0, kSkinShade, 1}, {0.7, kSkin, 1}, {1, kSkinShade, 1}});
         cairo_new_path(cr);
-        cairo_move_to(cr, cx - 31, cy);
-        cairo_curve_to(cr, cx - 12, cy + 8, cx + 12, cy + 8, cx + 31, cy - 1);
+        cairo_move_to(cr, cx - w, cy);
+        cairo_curve_to(cr, cx - 0.4 * w, cy + 10, cx + 0.4 * w, cy + 10, cx + w, cy - 1);
         cairo_set_source_rgba(cr, 0.14, 0.08, 0.06, 0.85);
         cairo_set_line_width(cr, 2.2);
         cairo_stroke(cr);
-        for (int k = -3; k <= 3; ++k) {
-            const double x = cx + k * 7;
-            cairo_move_to(cr, x, cy + 6 - std::abs(k) * 0.6);
-            cairo_line_to(cr, x + side * 1.5 + k * 0.6, cy + 10 - std::abs(k) * 0.5);
-        }
-        cairo_set_line_width(cr, 1);
-        cairo_set_source_rgba(cr, 0.14, 0.08, 0.06, 0.6);
-        cairo_stroke(cr);
+        drawLashes(cr, cx, cy, side, true);
         return;
     }
     eyePath(cr, cx, cy);
+    // the white shows to the corners, a little shaded there: a white that fades into skin
+    // before the corners makes the eye look (and measure) narrower than it is drawn
     fillRadial(
-        cr, cx, cy, 2, 34,
-        {{0, {0.97, 0.95, 0.93}, 1}, {0.7, {0.90, 0.86, 0.83}, 1}, {1, {0.74, 0.64, 0.60}, 1}});
+        cr, cx, cy, 2, 1.6 * w,
+        {{0, {0.97, 0.95, 0.93}, 1}, {0.6, {0.92, 0.89, 0.87}, 1}, {1, {0.76, 0.68, 0.66}, 1}});
     cairo_save(cr);
     cairo_clip(cr);
+    softSpot(cr, cx - side * (w - 5), cy + 1, 6, 5, {0.78, 0.45, 0.45}, 0.8);  // the caruncle
     const double ix = cx + 1;
     const double iy = cy + 1;
+    constexpr double kIris = 16.5;
     cairo_new_path(cr);
-    cairo_arc(cr, ix, iy, 13.5, 0, 2 * kPi);
-    fillRadial(cr, ix, iy, 3, 13.5,
+    cairo_arc(cr, ix, iy, kIris, 0, 2 * kPi);
+    fillRadial(cr, ix, iy, 3, kIris,
                {{0, {0.42, 0.28, 0.15}, 1},
                 {0.55, {0.30, 0.18, 0.09}, 1},
                 {0.85, {0.20, 0.11, 0.06}, 1},
                 {1, {0.10, 0.06, 0.04}, 1}});
     cairo_new_path(cr);
-    cairo_arc(cr, ix, iy, 4.8, 0, 2 * kPi);
+    cairo_arc(cr, ix, iy, 5.8, 0, 2 * kPi);
     cairo_set_source_rgb(cr, 0.04, 0.03, 0.03);
     cairo_fill(cr);
     // the upper lid's shadow on the eyeball
-    cairo_rectangle(cr, cx - 32, cy - 17, 64, 30);
-    fillLinear(cr, 0, cy - 14, 0, cy - 2,
+    cairo_rectangle(cr, cx - w - 1, cy - 21, 2 * w + 2, 36);
+    fillLinear(cr, 0, cy - 18, 0, cy - 3,
                {{0, {0.25, 0.15, 0.12}, 0.55}, {1, {0.25, 0.15, 0.12}, 0}});
     cairo_new_path(cr);
-    softSpot(cr, ix - 4, iy - 5, 3.2, 3.2, {1, 1, 1}, 0.95);  // catch light
+    softSpot(cr, ix - 5, iy - 6, 3.6, 3.6, {1, 1, 1}, 0.95);  // catch light
     cairo_restore(cr);
-    // upper lash line, crease, lower lid
+    // upper lash line, the lid's crease, the lower lid's rim
     cairo_new_path(cr);
-    cairo_move_to(cr, cx - 31, cy);
-    cairo_curve_to(cr, cx - 15, cy - 19, cx + 15, cy - 19, cx + 31, cy - 1);
+    cairo_move_to(cr, cx - w, cy);
+    cairo_curve_to(cr, cx - kLidControl * w, cy - 24, cx + kLidControl * w, cy - 24, cx + w,
+                   cy - 1);
     cairo_set_source_rgba(cr, 0.12, 0.07, 0.05, 0.9);
-    cairo_set_line_width(cr, 2.4);
+    cairo_set_line_width(cr, 2.6);
     cairo_stroke(cr);
-    cairo_move_to(cr, cx - 29, cy - 7);
-    cairo_curve_to(cr, cx - 12, cy - 25, cx + 14, cy - 25, cx + 31, cy - 8);
-    cairo_set_source_rgba(cr, kSkinDeep.r, kSkinDeep.g, kSkinDeep.b, 0.18);
+    drawLashes(cr, cx, cy, side, false);
+    cairo_move_to(cr, cx - w + 3, cy - 9);
+    cairo_curve_to(cr, cx - 0.4 * w, cy - 31, cx + 0.45 * w, cy - 31, cx + w, cy - 10);
+    cairo_set_source_rgba(cr, kSkinDeep.r, kSkinDeep.g, kSkinDeep.b, 0.20);
     cairo_set_line_width(cr, 4);
     cairo_stroke(cr);
-    cairo_move_to(cr, cx - 28, cy + 2);
-    cairo_curve_to(cr, cx - 12, cy + 12, cx + 14, cy + 12, cx + 29, cy + 1);
-    cairo_set_source_rgba(cr, 0.45, 0.28, 0.24, 0.35);
-    cairo_set_line_width(cr, 1.2);
+    cairo_move_to(cr, cx - w, cy);
+    cairo_curve_to(cr, cx - kLidControl * w, cy + 15, cx + kLidControl * w, cy + 15, cx + w,
+                   cy - 1);
+    cairo_set_source_rgba(cr, 0.38, 0.22, 0.19, 0.55);
+    cairo_set_line_width(cr, 1.4);
     cairo_stroke(cr);
 }
 
@@ -257,9 +366,9 @@ void drawBrow(cairo_t* cr, double cx, double cy, double side, uint32_t seed) {
     for (int k = 0; k < 8; ++k) {
         const double inner = 1 - k / 8.0;
         cairo_new_path(cr);
-        cairo_move_to(cr, cx + side * -36, cy - 37 - 2 * inner);
-        cairo_curve_to(cr, cx + side * -18, cy - 49, cx + side * 12, cy - 53,
-                       cx + side * (40 - 12 * (1 - inner)), cy - 44 + 2 * (1 - inner));
+        cairo_move_to(cr, cx + side * -46, cy - 21 - 2 * inner);
+        cairo_curve_to(cr, cx + side * -20, cy - 33, cx + side * 14, cy - 37,
+                       cx + side * (54 - 12 * (1 - inner)), cy - 28 + 2 * (1 - inner));
         cairo_set_source_rgba(cr, 0, 0, 0, 0.11);
         cairo_set_line_width(cr, 1.5 + 1.3 * k);
         cairo_stroke(cr);
@@ -273,9 +382,9 @@ void drawBrow(cairo_t* cr, double cx, double cy, double side, uint32_t seed) {
     for (int i = 0; i < 150; ++i) {
         const double t = rng.next();
         const double inner = 1 - t;  // thicker towards the nose
-        const double x = cx + side * (-36 + 76 * t);
+        const double x = cx + side * (-46 + 98 * t);
         const double y =
-            cy - 40 - 11 * std::sin(kPi * (0.15 + 0.75 * t)) + (rng.next() - 0.5) * (5 + 3 * inner);
+            cy - 24 - 11 * std::sin(kPi * (0.15 + 0.75 * t)) + (rng.next() - 0.5) * (5 + 3 * inner);
         const double angle = -side * (0.25 + 0.35 * t) + (rng.next() - 0.5) * 0.3;
         const double length = 5 + 3 * rng.next();
         cairo_move_to(cr, x, y);
@@ -288,20 +397,27 @@ void drawBrow(cairo_t* cr, double cx, double cy, double side, uint32_t seed) {
 }
 
 void drawNose(cairo_t* cr) {
+    // An adult's nose is about as wide at its wings as the space between the eyes.
     for (const double side : {-1.0, 1.0}) {
+        const double lit = side < 0 ? 1 : 0.5;  // the key light is on the image's left
         // the sides of the bridge, in shade on the side away from the light
-        softSpot(cr, kCentreX + side * 17, 430, 9, 44, kSkinDeep, side < 0 ? 0.10 : 0.20);
-        softSpot(cr, kCentreX + side * 21, 481, 14, 12, kSkinDeep, 0.22);  // alae
+        softSpot(cr, kCentreX + side * 20, 420, 10, 46, kSkinDeep, side < 0 ? 0.10 : 0.22);
+        // the wings: round, lit on top, their crease, and the shadow they cast on the cheek
+        softSpot(cr, kCentreX + side * 37, 476, 16, 13, kSkinShade, 0.45);
+        softSpot(cr, kCentreX + side * 35, 470, 10, 6, kSkinLight, 0.30 * lit);
+        softSpot(cr, kCentreX + side * 50, 478, 6, 13, kSkinDeep, 0.45);
+        softSpot(cr, kCentreX + side * 57, 486, 9, 13, kSkinDeep, 0.18 / lit);
         const synth::Point2 nostril = kNostrils[side < 0 ? 0 : 1];
-        softSpot(cr, nostril.x, nostril.y, 7.5, 4, {0.28, 0.14, 0.12}, 0.8);
-        softSpot(cr, kCentreX + side * 8, 520, 3.5, 13, kSkinShade, 0.10);  // philtrum ridges
+        softSpot(cr, nostril.x, nostril.y, 12, 5.5, {0.26, 0.13, 0.11}, 0.9);
+        softSpot(cr, kCentreX + side * 8, 505, 3.5, 11, kSkinShade, 0.10);  // philtrum ridges
         // a hint of the nasolabial fold, no line
-        softSpot(cr, kCentreX + side * 58, 528, 7, 30, kSkinDeep, 0.07);
+        softSpot(cr, kCentreX + side * 62, 512, 7, 30, kSkinDeep, 0.08);
     }
-    softSpot(cr, 300, 466, 22, 16, {1, 0.95, 0.9}, 0.20);     // tip highlight
-    softSpot(cr, 297, 428, 7, 34, {1, 0.95, 0.9}, 0.14);      // bridge highlight
-    softSpot(cr, 300, 503, 30, 8, {0.40, 0.24, 0.20}, 0.22);  // shadow under the nose
-    softSpot(cr, 300, 522, 7, 10, kSkinShade, 0.10);          // the philtrum's groove
+    softSpot(cr, 300, 456, 26, 17, {1, 0.95, 0.9}, 0.22);     // the tip's highlight
+    softSpot(cr, 300, 477, 15, 6, kSkinDeep, 0.22);           // under the tip: the columella
+    softSpot(cr, 297, 416, 7, 36, {1, 0.95, 0.9}, 0.14);      // bridge highlight
+    softSpot(cr, 300, 492, 46, 8, {0.40, 0.24, 0.20}, 0.26);  // shadow under the nose
+    softSpot(cr, 300, 505, 7, 9, kSkinShade, 0.10);           // the philtrum's groove
 }
 
 // The front hair: over the forehead with a side parting, down to the temples.
@@ -367,10 +483,10 @@ void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed) {
     drawHairBack(cr);
     drawEars(cr);
     drawHeadSkin(cr, jawDrop);
-    drawEye(cr, 228, 388, -1, eyesClosed);
-    drawEye(cr, 372, 388, 1, eyesClosed);
-    drawBrow(cr, 228, 388, -1, 11);
-    drawBrow(cr, 372, 388, 1, 23);
+    drawEye(cr, kCentreX - kEyeSpacing / 2, kEyeY, -1, eyesClosed);
+    drawEye(cr, kCentreX + kEyeSpacing / 2, kEyeY, 1, eyesClosed);
+    drawBrow(cr, kCentreX - kEyeSpacing / 2, kEyeY, -1, 11);
+    drawBrow(cr, kCentreX + kEyeSpacing / 2, kEyeY, 1, 23);
     drawNose(cr);
     drawMouth(cr, posture);
     drawHairFront(cr);

@@ -12,14 +12,14 @@ namespace rosto::presenter {
 inline constexpr double kDesignWidth = 600;
 inline constexpr double kDesignHeight = 800;
 inline constexpr double kCentreX = 300;
-inline constexpr double kLipLineY = 548;  // where the lips meet at rest
+inline constexpr double kLipLineY = 529;  // where the lips meet at rest
 inline constexpr double kChinY = 652;     // the chin's lowest point at rest
 // The shirt collar's straight top edge, kCentreX ± kCollarHalfWidth at kCollarTopY: fixed on
 // the body, which the jaw does not move.
 inline constexpr double kCollarTopY = 684;
 inline constexpr double kCollarHalfWidth = 50;
 // The nostrils' centres, presenter's right then left; the nose does not move with the mouth.
-inline constexpr synth::Point2 kNostrils[2] = {{kCentreX - 13, 491}, {kCentreX + 13, 491}};
+inline constexpr synth::Point2 kNostrils[2] = {{kCentreX - 29, 479}, {kCentreX + 29, 479}};
 
 // The whole face for `posture`, eyes open or closed.
 void drawFace(cairo_t* cr, const Posture& posture, bool eyesClosed);

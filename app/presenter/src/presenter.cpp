@@ -153,15 +153,15 @@ synth::ImageBase makePresenter(const synth::PhoneticTables& tables,
     base.cropY = size.cropY();
     base.face = render(postures[tables.restViseme()], false, size);
     const synth::RgbaImage closed = render(postures[tables.restViseme()], true, size);
-    base.eyesX = size.scaled(170);
+    base.eyesX = size.scaled(150);
     base.eyesY = size.scaled(330);
     base.eyesClosed =
-        synth::cropOf(closed, base.eyesX, base.eyesY, size.scaled(260), size.scaled(95));
+        synth::cropOf(closed, base.eyesX, base.eyesY, size.scaled(300), size.scaled(95));
     // The mask covers mouth, jaw and chin: everything a posture changes lies inside CI.
     const double cx = size.cropWidth() / 2.0;
-    base.mask =
-        synth::buildMask(size.cropWidth(), size.cropHeight(), ellipse(cx, 138 * s, 100 * s, 92 * s),
-                         ellipse(cx, 135 * s, 129 * s, 124 * s));
+    base.mask = synth::buildMask(size.cropWidth(), size.cropHeight(),
+                                 ellipse(cx, 128 * s, 104 * s, 102 * s),
+                                 ellipse(cx, 127 * s, 124 * s, 122 * s));
     for (synth::VisemeId v = 0; v < static_cast<synth::VisemeId>(tables.visemes().size()); ++v) {
         const Posture& p = postures[v];
         synth::MouthImage m;

@@ -20,10 +20,10 @@ struct PresenterSize {
 
     int faceWidth() const { return scaled(600); }
     int faceHeight() const { return scaled(800); }
-    int cropX() const { return scaled(170); }
+    int cropX() const { return scaled(176); }
     int cropY() const { return scaled(465); }
-    int cropWidth() const { return scaled(260); }
-    int cropHeight() const { return scaled(260); }
+    int cropWidth() const { return scaled(248); }
+    int cropHeight() const { return scaled(250); }
     int scaled(double designPixels) const;
 
     // The largest size whose face fits `width` x `height`; at least a quarter of the design.
