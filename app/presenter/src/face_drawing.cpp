@@ -232,11 +232,11 @@ void drawHeadSkin(cairo_t* cr, double jawDrop) {
 // The eye's opening, about as wide as the space between the eyes (an adult's eye fissure is
 // 0.9-1.0 of the intercanthal width).
 constexpr double kEyeHalfWidth = 42;
-constexpr double kEyeSpacing = 158;
+constexpr double kEyeSpacing = 158;  // centre to centre
+constexpr double kEyeY = 388;
 // Where the lids' curves are steered from, in half-widths: far enough out that the opening is
 // open near its corners, as an eye is, not a lens tapering to a point.
-constexpr double kLidControl = 0.6;  // centre to centre
-constexpr double kEyeY = 388;
+constexpr double kLidControl = 0.6;
 
 void eyePath(cairo_t* cr, double cx, double cy) {
     constexpr double w = kEyeHalfWidth;
