@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <thread>
-#include <tuple>
 
 namespace rosto::dialogue {
 
@@ -11,7 +10,7 @@ Session::Session(const Script& script, const Wording& wording, std::function<int
                  Host* host)
     : engine_(script, wording, std::move(localHour)), answers_(script), host_(host) {}
 
-HostAnswer Session::waitForTheHost(const HostRequest& request) {
+std::optional<HostAnswer> Session::waitForTheHost(const HostRequest& request) {
     using Clock = std::chrono::steady_clock;
     const auto started = Clock::now();
     const auto deadline = started + std::chrono::duration<double>(request.timeoutS);
@@ -19,31 +18,31 @@ HostAnswer Session::waitForTheHost(const HostRequest& request) {
     for (;;) {
         if (std::optional<HostAnswer> answer = call->poll()) {
             now_ += std::chrono::duration<double>(Clock::now() - started).count();
-            return *answer;
+            return answer;
         }
         if (Clock::now() >= deadline) {
             call->cancel();
             now_ += request.timeoutS;
-            return hostError("no answer from the host in " +
-                             std::to_string(static_cast<int>(request.timeoutS)) + " s");
+            return std::nullopt;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
 }
 
-// `r`, and while a reply asks the host, its answer: the demo data's, or the host's.
+// `r`, and while a reply asks the host, its answer: the demo data's, or the host's (a host that
+// does not answer in time is the engine's own timeout, as on the kiosk).
 const Reply& Session::settle(Reply r) {
     steps_ = {r};
     for (int hop = 0; r.call && hop < 64; ++hop) {
-        HostAnswer answer;
+        std::optional<Reply> next;
         if (host_ != nullptr) {
-            answer = waitForTheHost(*r.call);
+            const std::optional<HostAnswer> answer = waitForTheHost(*r.call);
+            next = answer ? engine_.answered(r.call->id, *answer, now_) : engine_.tick(now_);
         } else {
-            double delay = 0;
-            std::tie(answer, delay) = answers_.answerFor(r.call->service, r.call->sent);
+            auto [answer, delay] = answers_.answerFor(r.call->service, r.call->sent);
             now_ += delay;
+            next = engine_.answered(r.call->id, answer, now_);
         }
-        const auto next = engine_.answered(r.call->id, answer, now_);
         if (!next) {
             break;
         }

@@ -36,8 +36,9 @@ class Session {
 
   private:
     const Reply& settle(Reply r);
-    // The host's answer to `request`, waited for up to its timeout; an error answer after it.
-    HostAnswer waitForTheHost(const HostRequest& request);
+    // The host's answer to `request`, waited for up to its timeout; nothing after it (the
+    // session's clock is then at the call's deadline).
+    std::optional<HostAnswer> waitForTheHost(const HostRequest& request);
 
     Engine engine_;
     DemoAnswers answers_;
