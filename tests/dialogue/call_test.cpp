@@ -8,6 +8,7 @@
 #include "dialogue/dialogue_support.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/session.hpp"
+#include "support/scripted_host.hpp"
 #include "support/wording.hpp"
 
 namespace rosto::dialogue {
@@ -318,40 +319,9 @@ TEST(ScriptCheck, ARefusedDataValueSaysTheAcceptedForms) {
                 HasSubstr("accepted: 14:30, 14h30, 8h or 22h45"));
 }
 
-// A host for `rosto dialogue --host`: it answers `outcome` after being asked `polls` times, or
-// never (polls < 0); it keeps what it was asked.
-class ScriptedHost : public Host {
-  public:
-    ScriptedHost(std::string outcome, int polls) : outcome_(std::move(outcome)), polls_(polls) {}
-    struct Pending : PendingCall {
-        ScriptedHost& host;
-        int left;
-        explicit Pending(ScriptedHost& h) : host(h), left(h.polls_) {}
-        std::optional<HostAnswer> poll() override {
-            if (left < 0 || left-- > 0) {
-                return std::nullopt;
-            }
-            HostAnswer a;
-            a.outcome = host.outcome_;
-            return a;
-        }
-        void cancel() override { host.cancelled = true; }
-    };
-    std::unique_ptr<PendingCall> start(const HostRequest& r) override {
-        asked.push_back(r.service + " " + fromSecret(r.sent.at("conta")));
-        return std::make_unique<Pending>(*this);
-    }
-    std::vector<std::string> asked;
-    bool cancelled = false;
-
-  private:
-    std::string outcome_;
-    int polls_;
-};
-
 TEST(SessionWithAHost, TheHostsAnswerIsWaitedForAndGoesItsWay) {
     test::ScriptFixture fixture{kScript, kData};
-    ScriptedHost host("bloqueada", 3);
+    test::ScriptedHost host("bloqueada", 3);
     Session session(
         fixture.script(), test::shippedWording(), [] { return 9; }, &host);
     session.begin();
@@ -359,14 +329,16 @@ TEST(SessionWithAHost, TheHostsAnswerIsWaitedForAndGoesItsWay) {
     const std::optional<Reply> r = session.act("123456");
     ASSERT_TRUE(r);
     EXPECT_EQ(r->node, "bloqueada") << "the demo data's first answer would have been ok";
-    EXPECT_EQ(host.asked, std::vector<std::string>{"saldo 123456"});
+    ASSERT_EQ(host.requests.size(), 1u);
+    EXPECT_EQ(host.requests[0].service, "saldo");
+    EXPECT_EQ(fromSecret(host.requests[0].sent.at("conta")), "123456");
     ASSERT_EQ(session.steps().size(), 2u);
     EXPECT_EQ(session.steps()[0].node, "consulta");
 }
 
 TEST(SessionWithAHost, AHostThatNeverAnswersIsGivenUpAfterTheCallsTimeout) {
     test::ScriptFixture fixture{kScript, kData};
-    ScriptedHost host("ok", -1);
+    test::ScriptedHost host("ok", test::ScriptedHost::kNever);
     Session session(
         fixture.script(), test::shippedWording(), [] { return 9; }, &host);
     session.begin();

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "kiosk/kiosk_harness.hpp"
+#include "support/scripted_host.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::kiosk {
@@ -16,23 +17,6 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-// A host that never answers, as one that hangs: it only counts what it was asked.
-class SilentHost : public dialogue::Host {
-  public:
-    struct Never : dialogue::PendingCall {
-        bool* cancelled;
-        explicit Never(bool* c) : cancelled(c) {}
-        std::optional<dialogue::HostAnswer> poll() override { return std::nullopt; }
-        void cancel() override { *cancelled = true; }
-    };
-    std::unique_ptr<dialogue::PendingCall> start(const dialogue::HostRequest& r) override {
-        requests.push_back(r.service);
-        return std::make_unique<Never>(&cancelled);
-    }
-    std::vector<std::string> requests;
-    bool cancelled = false;
-};
 
 // The account typed and confirmed at banco's balance: the call is made.
 void askForTheBalance(Harness& h) {
@@ -59,12 +43,13 @@ std::string fleetFiguresAtTheEnd(Harness& h, const KioskOptions& o) {
 }
 
 TEST(KioskCall, AHostThatHangsNeitherStopsTheFramesNorTheCustomer) {
-    SilentHost host;
+    test::ScriptedHost host("ok", test::ScriptedHost::kNever);  // a host that hangs
     test::TempDir dir;
     const KioskOptions o = writingFleetFigures(dir);
     Harness h("banco.yaml", 1920, 1080, o, false, &host);
     askForTheBalance(h);
-    ASSERT_EQ(host.requests, std::vector<std::string>{"saldo"});
+    ASSERT_EQ(host.requests.size(), 1u);
+    EXPECT_EQ(host.requests[0].service, "saldo");
     EXPECT_EQ(h.kiosk->shownReply().screen, dialogue::Reply::Screen::Waiting);
     const int before = h.heartbeats;
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->said() == "Um momento, por favor."; }, 5, 0.05));
@@ -87,7 +72,7 @@ TEST(KioskCall, AHostThatHangsNeitherStopsTheFramesNorTheCustomer) {
 }
 
 TEST(KioskCall, CancelarLeavesACallAndForgetsTheCustomer) {
-    SilentHost host;
+    test::ScriptedHost host("ok", test::ScriptedHost::kNever);  // a host that hangs
     test::TempDir dir;
     const KioskOptions o = writingFleetFigures(dir);
     Harness h("banco.yaml", 1920, 1080, o, false, &host);

@@ -1,0 +1,51 @@
+#pragma once
+
+// A terminal's host made up for a test: it answers `outcome` once it has been polled `polls`
+// times, or never (polls < 0: a host that hangs), and keeps what it was asked and whether a call
+// was given up.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rosto/dialogue/host.hpp"
+
+namespace rosto::test {
+
+class ScriptedHost : public dialogue::Host {
+  public:
+    static constexpr int kNever = -1;
+
+    ScriptedHost(std::string outcome, int polls) : outcome_(std::move(outcome)), polls_(polls) {}
+
+    std::unique_ptr<dialogue::PendingCall> start(const dialogue::HostRequest& r) override {
+        requests.push_back(r);
+        return std::make_unique<Pending>(*this);
+    }
+
+    std::vector<dialogue::HostRequest> requests;
+    bool cancelled = false;
+
+  private:
+    struct Pending : dialogue::PendingCall {
+        ScriptedHost& host;
+        int left;
+        explicit Pending(ScriptedHost& h) : host(h), left(h.polls_) {}
+        std::optional<dialogue::HostAnswer> poll() override {
+            if (left < 0 || left-- > 0) {
+                return std::nullopt;
+            }
+            dialogue::HostAnswer a;
+            a.outcome = host.outcome_;
+            return a;
+        }
+        void cancel() override { host.cancelled = true; }
+    };
+
+    std::string outcome_;
+    int polls_;
+};
+
+}  // namespace rosto::test
