@@ -175,6 +175,20 @@ std::unique_ptr<dialogue::Host> hostFor(KioskCommandOptions& o, const core::Warn
     return host;
 }
 
+// The service's logo; one that cannot be read is left out: the terminal still serves.
+std::optional<synth::RgbaImage> logoOf(const dialogue::Script& script,
+                                       const core::WarningSink& warn) {
+    if (script.look.logo.empty()) {
+        return std::nullopt;
+    }
+    try {
+        return ui::loadPhoto(script.look.logo).image;
+    } catch (const core::InputError& e) {
+        warn(std::string("kiosk: the logo is left out: ") + e.what());
+        return std::nullopt;
+    }
+}
+
 void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     const double startedAtS = core::steadySeconds();
     o.kiosk.runFor = core::Seconds(o.runForS);
@@ -221,16 +235,8 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
                 warn);
         };
     }
-    // a logo that cannot be read is left out: the terminal still serves
-    std::optional<synth::RgbaImage> logo;
-    if (!script->look.logo.empty()) {
-        try {
-            logo = ui::loadPhoto(script->look.logo).image;
-            inputs.logo = &*logo;
-        } catch (const core::InputError& e) {
-            warn(std::string("kiosk: the logo is left out: ") + e.what());
-        }
-    }
+    const std::optional<synth::RgbaImage> logo = logoOf(*script, warn);
+    inputs.logo = logo ? &*logo : nullptr;
     inputs.script = &*script;
     inputs.wording = &wording;
     inputs.base = &base;
