@@ -47,6 +47,47 @@ TEST(FaceProportions, EachRatioIsReadFromThePointsItNames) {
               "real photos 2.38");
 }
 
+// The span runs from the canons' value to the photos' whichever is larger, widened either way.
+TEST(FaceProportions, TheAdultRangeRunsFromTheCanonsToThePhotosWithTheMargin) {
+    Proportion p{"eye", "37-40 / 40-43", 0, 1.0, 0.66};
+    for (const auto& [value, within] :
+         std::vector<std::pair<double, bool>>{{0.66 * 0.9 - 0.001, false},
+                                              {0.66 * 0.9 + 0.001, true},
+                                              {0.8, true},
+                                              {1.1 - 0.001, true},
+                                              {1.1 + 0.001, false}}) {
+        p.value = value;
+        EXPECT_EQ(p.withinAdultRange(0.10), within) << value;
+    }
+    const Proportion reversed{"mouth", "49-55 / 32-36", 2.05, 1.5, 1.88};
+    EXPECT_TRUE(reversed.withinAdultRange(0.10));
+    EXPECT_FALSE(reversed.withinAdultRange(0.05));
+    EXPECT_TRUE(p.usesTheEyes());
+    EXPECT_FALSE(reversed.usesTheEyes());
+}
+
+// Ana is drawn within an adult's proportions: every ratio on her rest face, and those without an
+// eye point on her face with its eyes closed (dlib guesses the corners of a closed lid), inside
+// the span from the canons to the photos, 10 % either side (docs/presenter-proportions.md).
+TEST(PresenterProportions, EveryRatioIsAnAdultsOnTheRestFaceAndWithTheEyesClosed) {
+    const synth::ImageBase base =
+        synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, test::shippedTables());
+    const LandmarkDetector detector;
+    const BaseFaces faces = facesOf(base);
+    const FaceReading rest = readFace(detector, faces.rest);
+    const FaceReading closed = readFace(detector, faces.eyesClosed);
+    ASSERT_EQ(rest.proportions.size(), 5u);
+    ASSERT_EQ(closed.proportions.size(), 5u);
+    for (const Proportion& p : rest.proportions) {
+        EXPECT_TRUE(p.withinAdultRange(0.10)) << "rest face: " << proportionLine(p);
+    }
+    for (const Proportion& p : closed.proportions) {
+        if (!p.usesTheEyes()) {
+            EXPECT_TRUE(p.withinAdultRange(0.10)) << "eyes closed: " << proportionLine(p);
+        }
+    }
+}
+
 // dlib reads the presenter the build drew as one frontal face, at rest, with its eyes closed
 // and at every viseme: what the proportions are measured on, and what a photo session's checks
 // would ask of a person.

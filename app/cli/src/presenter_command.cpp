@@ -42,7 +42,8 @@ void printProportions(const synth::ImageBase& base, std::ostream& out) {
     if (rest.faces == 0) {
         out << "dlib finds no face on the rest face: no proportions to give\n";
     }
-    out << "proportions by dlib's 68 landmarks on the rest face [on the eyes-closed face]:\n";
+    out << "proportions by dlib's 68 landmarks on the rest face [on the eyes-closed face]; the "
+           "adult range: from the canons' value to the photos', 10 % either side:\n";
     for (size_t i = 0; i < rest.proportions.size(); ++i) {
         const auto& p = rest.proportions[i];
         out << "  " << photo_builder::proportionLine(p);
@@ -51,7 +52,7 @@ void printProportions(const synth::ImageBase& base, std::ostream& out) {
             std::snprintf(c, sizeof c, " [%.2f]", closed.proportions[i].value);
             out << c;
         }
-        out << (p.departure() <= 0.10 ? "" : "  OUTSIDE 10 %") << '\n';
+        out << (p.withinAdultRange(0.10) ? "" : "  OUTSIDE the adult range") << '\n';
     }
     size_t frontal = 0;
     double worstYaw = 0, worstRoll = 0;

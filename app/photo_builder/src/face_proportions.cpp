@@ -16,6 +16,15 @@ double Proportion::departure() const {
     return adult > 0 ? std::abs(value / adult - 1) : 0;
 }
 
+bool Proportion::withinAdultRange(double margin) const {
+    return value >= std::min(adult, realPhotos) * (1 - margin) &&
+           value <= std::max(adult, realPhotos) * (1 + margin);
+}
+
+bool Proportion::usesTheEyes() const {
+    return points.find("40-43") != std::string::npos;
+}
+
 std::vector<Proportion> faceProportions(const FaceLandmarks& face) {
     const auto at = [&](int point) { return face.points[static_cast<size_t>(point - 1)]; };
     const auto distance = [&](int a, int b) {

@@ -12,7 +12,7 @@ namespace rosto::presenter {
 inline constexpr double kDesignWidth = 600;
 inline constexpr double kDesignHeight = 800;
 inline constexpr double kCentreX = 300;
-inline constexpr double kLipLineY = 529;  // where the lips meet at rest
+inline constexpr double kLipLineY = 535;  // where the lips meet at rest
 inline constexpr double kChinY = 652;     // the chin's lowest point at rest
 // The shirt collar's straight top edge, kCentreX ± kCollarHalfWidth at kCollarTopY: fixed on
 // the body, which the jaw does not move.

@@ -21,6 +21,11 @@ struct Proportion {
     // nose points are not the anthropometric ones (docs/presenter-proportions.md)
     double realPhotos = 0;
     double departure() const;  // |value / adult - 1|
+    // Inside the span from the canons' value to the photos', widened by the margin each way: an
+    // adult face as calipers read it and as dlib reads a photographed one.
+    bool withinAdultRange(double margin) const;
+    // Ratios with no eye point in them: dlib's eye corners on a closed lid are guesses.
+    bool usesTheEyes() const;
 };
 
 // Eye fissure / intercanthal width, nose / intercanthal width, mouth / nose width, the lower face
