@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "build_fixture.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "rosto/synth/rbf_warp.hpp"
@@ -28,42 +29,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const LandmarkDetector& detector() {
-    static const LandmarkDetector d;
-    return d;
-}
-
-const synth::ImageBase& presenterShapes() {
-    static const synth::ImageBase b =
-        synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, test::shippedTables());
-    return b;
-}
-
-struct Portrait {
-    synth::RgbaImage image;
-    Landmarks points{};
-};
-
-std::optional<Portrait> portrait() {
-    Portrait p;
-    p.image = ui::loadPhoto(test::testFace("luciano.png")).image;
-    const auto faces = detector().detect(p.image);
-    if (faces.empty()) {
-        return std::nullopt;
-    }
-    p.points = faces[0].points;
-    return p;
-}
-
-BuildOptions options() {
-    BuildOptions o;
-    o.name = "Luciano (test)";
-    o.consent = "Test portrait, CC0 1.0 (MAX-Facial-Recognizer assets); for tests only";
-    o.source = "tests/photo_builder";
-    o.expectedShapes = &presenterShapes();
-    return o;
-}
-
 // `points` with each upper eyelid marked on the lower one: eyes shut, as hand points.
 MarkedPoints shutEyes(const Landmarks& points) {
     MarkedPoints marked;
@@ -77,44 +42,6 @@ MarkedPoints shutEyes(const Landmarks& points) {
     }
     return marked;
 }
-
-// Every finding of one severity, one per line, "file: text".
-std::string findings(const BuildReport& r, Severity s) {
-    std::string out;
-    for (const auto& f : r.general) {
-        if (f.severity == s) {
-            out += "(general): " + f.text + "\n";
-        }
-    }
-    for (const auto& p : r.photos) {
-        for (const auto& f : p.findings) {
-            if (f.severity == s) {
-                out += p.file + ": " + f.text + "\n";
-            }
-        }
-    }
-    return out;
-}
-
-// Each test gets the test portrait, the shipped tables and a folder of its own; `photos` is where
-// its session goes.
-class BuildBase : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        face = portrait();
-        ASSERT_TRUE(face) << "dlib found no face on the test portrait";
-    }
-    // The session made from the test portrait (every viseme's mouth shape moved onto it),
-    // written to `photos` and built.
-    BuildResult buildTheTestSession() const {
-        test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
-        return buildBase(readSession(photos, tables), options(), detector(), tables);
-    }
-    std::optional<Portrait> face;
-    const synth::PhoneticTables& tables = test::shippedTables();
-    test::TempDir dir;
-    const std::filesystem::path photos = dir.path() / "fotos";
-};
 
 TEST_F(BuildBase, ASessionFromOneFaceBuildsABaseThatLoadsAndSpeaks) {
     const BuildResult result = buildTheTestSession();
@@ -235,7 +162,10 @@ TEST_F(BuildBase, ABadSessionGetsTheRightReportLines) {
                 HasSubstr("WARNING  02.png (02 <p1>): the mouth does not have the shape of <p1>"));
     EXPECT_THAT(report,
                 HasSubstr("WARNING  26.png (26 <a>): the mouth does not have the shape of <a>"));
-    EXPECT_EQ(result.report.count(Severity::Error), 1);
+    // and as [a] must open more than [p1], the swap is refused
+    EXPECT_THAT(report, HasSubstr("ERROR  26.png (26 <a>): <a> opens the mouth no further than "
+                                  "<p1> (by -0.1"));
+    EXPECT_EQ(result.report.count(Severity::Error), 2);
     const std::string page = reportHtml(result.report, result.base, tables);
     EXPECT_THAT(page, HasSubstr("<div class=\"ERROR\">ERROR: no face found"));
     EXPECT_THAT(page, HasSubstr("10.jpg<br>10 &lt;l1&gt;<br>400x400 (EXIF 6)"));
@@ -468,6 +398,22 @@ TEST_F(BuildBase, TheOutputFolderIsNeverLeftHalfWritten) {
             << "a temporary folder was left behind";
     }
     EXPECT_THAT(error(dir.path() / "arquivo", false), HasSubstr("is not a folder"));
+}
+
+// libdlib-data's model was trained on faces whose terms exclude commercial use: a build with it
+// says so; one with the operator's own model does not.
+TEST_F(BuildBase, TheReportSaysWhatTheLandmarkModelMayBeUsedFor) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
+    const PhotoSession session = readSession(photos, tables);
+    const std::string withDlibs =
+        reportText(buildBase(session, options(), detector(), tables).report);
+    EXPECT_THAT(withDlibs, HasSubstr("note  landmarks by dlib's 68-point model (libdlib-data), "
+                                     "trained on the iBUG 300-W faces, whose terms exclude "
+                                     "commercial use"));
+    BuildOptions own = options();
+    own.landmarkModel = dir.path() / "licensed-68.dat";
+    EXPECT_THAT(reportText(buildBase(session, own, detector(), tables).report),
+                Not(HasSubstr("iBUG 300-W")));
 }
 
 TEST(BuildBaseOptions, RefusesWithoutConsent) {

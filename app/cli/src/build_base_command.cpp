@@ -58,6 +58,8 @@ photo_builder::BuildOptions buildOptions(const BuildBaseOptions& o,
                      std::string(kVersion) + " on " + today();
     options.expectedShapes = &expected;
     options.voice = {o.voice, o.voice.empty() ? -1 : o.pitch};
+    options.landmarkModel =
+        o.model.empty() ? photo_builder::kDefaultModel : std::filesystem::path(o.model);
     return options;
 }
 
@@ -74,8 +76,7 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
     const photo_builder::PhotoSession session = photo_builder::readSession(o.photos, tables);
     const synth::ImageBase expected = loadBase("", tables);
     const photo_builder::BuildOptions options = buildOptions(o, expected);
-    const photo_builder::LandmarkDetector detector(
-        o.model.empty() ? photo_builder::kDefaultModel : std::filesystem::path(o.model));
+    const photo_builder::LandmarkDetector detector(options.landmarkModel);
     const photo_builder::BuildResult result =
         photo_builder::buildBase(session, options, detector, tables);
     const std::string report = photo_builder::reportText(result.report);

@@ -15,6 +15,7 @@
 
 #include "build_steps.hpp"
 #include "face_geometry.hpp"
+#include "movement_check.hpp"
 #include "photo_ops.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/text.hpp"
@@ -65,6 +66,14 @@ void startReport(const PhotoSession& session, const BuildOptions& options,
     report.consent = std::string(core::text::trim(options.consent));
     report.source = options.source;
     report.sessionDir = session.dir.string();
+    if (options.landmarkModel == kDefaultModel) {
+        report.general.push_back(
+            {Severity::Note,
+             "landmarks by dlib's 68-point model (libdlib-data), trained on the iBUG 300-W faces, "
+             "whose terms exclude commercial use: for a presenter a business uses, mark the points "
+             "by hand (--points) or use a model you are licensed for (--model); "
+             "docs/photo-session.md"});
+    }
     for (const auto& why : session.notUsed) {
         report.general.push_back({Severity::Note, "not used: " + why});
     }
@@ -372,6 +381,11 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     const std::vector<Registered> registered =
         registerVisemes(session, options, detector, tables, frame, report);
     EyesShut shut = registerEyesClosed(session, options, detector, frame, report);
+    if (frame.iod > 0) {
+        const Box& r = frame.region;
+        checkMovement({frame.face, synth::cropOf(frame.image, r.x, r.y, r.w, r.h), r, frame.iod},
+                      registered, tables, report);
+    }
     if (options.expectedShapes != nullptr) {
         checkShapes(registered, *options.expectedShapes, tables, report.photos);
     }

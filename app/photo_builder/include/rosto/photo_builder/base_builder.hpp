@@ -22,6 +22,9 @@ struct BuildOptions {
     std::string source;           // provenance, written to the base
     synth::PresenterVoice voice;  // the voice that suits the face (empty: the settings')
     HandPoints handPoints;
+    // The shape predictor the detector was loaded from: the report says what libdlib-data's may
+    // be used for.
+    std::filesystem::path landmarkModel = kDefaultModel;
     // Mouth shapes to expect (the built-in presenter): a viseme photo that looks like another
     // one where these differ clearly is reported as mislabelled or missed. Null: no such check.
     const synth::ImageBase* expectedShapes = nullptr;
