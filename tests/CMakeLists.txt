@@ -65,8 +65,8 @@ rosto_add_tests(video_export PRESENTER SOURCES video_export_test.cpp
 rosto_add_tests(presenter PRESENTER SOURCES presenter_test.cpp fidelity_test.cpp)
 rosto_add_tests(ui SOURCES layout_test.cpp display_test.cpp photo_test.cpp LINK rosto_synth)
 rosto_add_tests(photo_builder PRESENTER SOURCES landmarks_test.cpp capture_guide_test.cpp registration_test.cpp
-                base_builder_test.cpp movement_test.cpp session_test.cpp geometry_test.cpp proportions_test.cpp
-                LINK rosto_ui rosto_synth rosto_espeak rosto_photo_session_support)
+                base_builder_test.cpp movement_test.cpp portrait_test.cpp session_test.cpp geometry_test.cpp proportions_test.cpp
+                LINK rosto_ui rosto_synth rosto_espeak rosto_presenter rosto_photo_session_support)
 target_include_directories(photo_builder_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/photo_builder/src)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp call_test.cpp validator_test.cpp
                 secret_test.cpp

@@ -95,5 +95,32 @@ TEST(BuildBaseCommand, BuildsABaseTheOtherCommandsTake) {
         << "the base that was there is untouched";
 }
 
+// --portrait: one photo gives a base that render takes; a session and a portrait at once, or
+// neither, is refused before anything is read.
+TEST(BuildBaseCommand, OnePortraitBuildsABaseTheOtherCommandsTake) {
+    test::TempDir dir;
+    const std::string out = (dir.path() / "luciano").string();
+    const auto r = run({"build-base", "--portrait", test::testFace("luciano.png").string(), "--out",
+                        out, "--consent", kConsent});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("result:    built; 0 errors, 1 warning"));
+    EXPECT_THAT(r.out, HasSubstr("luciano.png (portrait): the face is small"));
+    EXPECT_THAT(r.out, HasSubstr("luciano.png\t26 <a> (made)"));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "luciano" / "contact-sheet.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "luciano" / "eyes-closed.png"));
+    const auto frames = run(
+        {"render", "--phones", std::string(ROSTO_SOURCE_CONFIG_DIR) + "/samples/ola-bom-dia.phones",
+         "--base", out, "--fps", "25", "--frames", (dir.path() / "frames").string()});
+    EXPECT_EQ(frames.status, 0) << frames.err;
+
+    const auto both = run({"build-base", (dir.path() / "fotos").string(), "--portrait",
+                           test::testFace("luciano.png").string(), "--out",
+                           (dir.path() / "b").string(), "--consent", kConsent});
+    EXPECT_EQ(both.status, 2);
+    EXPECT_THAT(both.err, HasSubstr("give either PHOTOS_DIR (a photo session) or --portrait"));
+    EXPECT_EQ(
+        run({"build-base", "--out", (dir.path() / "c").string(), "--consent", kConsent}).status, 2);
+}
+
 }  // namespace
 }  // namespace rosto::cli

@@ -30,13 +30,13 @@ inline const synth::ImageBase& presenterShapes() {
     return b;
 }
 
-struct Portrait {
+struct TestPortrait {
     synth::RgbaImage image;
     Landmarks points{};
 };
 
-inline std::optional<Portrait> portrait() {
-    Portrait p;
+inline std::optional<TestPortrait> testPortrait() {
+    TestPortrait p;
     p.image = ui::loadPhoto(test::testFace("luciano.png")).image;
     const auto faces = detector().detect(p.image);
     if (faces.empty()) {
@@ -78,7 +78,7 @@ inline std::string findings(const BuildReport& r, Severity s) {
 class BuildBase : public ::testing::Test {
   protected:
     void SetUp() override {
-        face = portrait();
+        face = testPortrait();
         ASSERT_TRUE(face) << "dlib found no face on the test portrait";
     }
     // The session made from the test portrait (every viseme's mouth shape moved onto it),
@@ -87,7 +87,7 @@ class BuildBase : public ::testing::Test {
         test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
         return buildBase(readSession(photos, tables), options(), detector(), tables);
     }
-    std::optional<Portrait> face;
+    std::optional<TestPortrait> face;
     const synth::PhoneticTables& tables = test::shippedTables();
     test::TempDir dir;
     const std::filesystem::path photos = dir.path() / "fotos";

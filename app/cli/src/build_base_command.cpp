@@ -9,6 +9,7 @@
 #include "rosto/core/error.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/photo_builder/base_builder.hpp"
+#include "rosto/photo_builder/portrait.hpp"
 
 namespace rosto::cli {
 
@@ -29,6 +30,7 @@ namespace {
 
 struct BuildBaseOptions {
     std::string photos;
+    std::string portrait;
     std::string out;
     std::string name;
     std::string consent;
@@ -49,13 +51,21 @@ photo_builder::BuildOptions buildOptions(const BuildBaseOptions& o,
     if (!o.points.empty()) {
         options.handPoints = photo_builder::readHandPoints(o.points);
     }
-    const auto folder = std::filesystem::absolute(o.photos).lexically_normal();
-    options.name = !o.name.empty() ? o.name
-                                   : (folder.has_filename() ? folder.filename()
-                                                            : folder.parent_path().filename())
-                                         .string();
-    options.source = "photos in " + folder.string() + ", built by rosto build-base " +
-                     std::string(kVersion) + " on " + today();
+    if (!o.portrait.empty()) {
+        const auto photo = std::filesystem::absolute(o.portrait).lexically_normal();
+        options.name = !o.name.empty() ? o.name : photo.stem().string();
+        options.source = "the portrait " + photo.string() +
+                         ", built by rosto build-base --portrait " + std::string(kVersion) +
+                         " on " + today();
+    } else {
+        const auto folder = std::filesystem::absolute(o.photos).lexically_normal();
+        options.name = !o.name.empty() ? o.name
+                                       : (folder.has_filename() ? folder.filename()
+                                                                : folder.parent_path().filename())
+                                             .string();
+        options.source = "photos in " + folder.string() + ", built by rosto build-base " +
+                         std::string(kVersion) + " on " + today();
+    }
     options.expectedShapes = &expected;
     options.voice = {o.voice, o.voice.empty() ? -1 : o.pitch};
     options.landmarkModel =
@@ -72,13 +82,23 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
             "use, e.g. --consent \"Maria Silva, 2026-12-01, atendente virtual dos terminais "
             "do Banco X\"");
     }
+    if (o.photos.empty() == o.portrait.empty()) {
+        throw core::InputError(
+            "build-base: give either PHOTOS_DIR (a photo session) or --portrait PHOTO (one "
+            "portrait), not both");
+    }
     photo_builder::checkOutputFolder(o.out, o.force);
-    const photo_builder::PhotoSession session = photo_builder::readSession(o.photos, tables);
     const synth::ImageBase expected = loadBase("", tables);
     const photo_builder::BuildOptions options = buildOptions(o, expected);
     const photo_builder::LandmarkDetector detector(options.landmarkModel);
-    const photo_builder::BuildResult result =
-        photo_builder::buildBase(session, options, detector, tables);
+    const photo_builder::BuildResult result = [&] {
+        if (!o.portrait.empty()) {
+            return photo_builder::buildFromPortrait(
+                o.portrait, requireConfigDir() / kPosturesRelativePath, options, detector, tables);
+        }
+        const photo_builder::PhotoSession session = photo_builder::readSession(o.photos, tables);
+        return photo_builder::buildBase(session, options, detector, tables);
+    }();
     const std::string report = photo_builder::reportText(result.report);
     if (result.report.failed()) {
         io.err << report;
@@ -98,15 +118,23 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
 void addBuildBaseCommand(CLI::App& app, const Io& io) {
     auto o = std::make_shared<BuildBaseOptions>();
     CLI::App* command = app.add_subcommand(
-        "build-base", "build an image base from a photo session of a real person");
+        "build-base",
+        "build an image base from a photo session of a real person, or from one portrait");
     command->footer(
         "PHOTOS_DIR holds base.jpg (the neutral face, mouth closed) and one photo per viseme: "
         "01.jpg-34.jpg or the visemes' names (p1.jpg, ʃ2.jpg…), JPEG or PNG, optionally "
         "olhos-fechados.jpg (the eyes shut, for blinking), or a photos.txt "
-        "saying which is which (rosto capture-guide says what to shoot). The folder OUT gets the "
+        "saying which is which (rosto capture-guide says what to shoot). Or --portrait PHOTO: one "
+        "frontal, neutral, closed-mouth portrait, from which every viseme and the blink are made "
+        "(docs/photo-session.md, \"One portrait\"). The folder OUT gets the "
         "base (load it with --base), contact-sheet.png and report.txt / report.html. A build with "
         "errors writes nothing, prints the report and exits with status 2.");
-    command->add_option("PHOTOS_DIR", o->photos, "the session's photos")->required();
+    command->add_option("PHOTOS_DIR", o->photos, "the session's photos");
+    command
+        ->add_option("--portrait", o->portrait,
+                     "instead of a session: one frontal, neutral, closed-mouth portrait of a "
+                     "consenting person; the 34 visemes and the blink are made from it")
+        ->type_name("PHOTO");
     command->add_option("--out", o->out, "the image base folder to create")
         ->type_name("DIR")
         ->required();

@@ -53,27 +53,11 @@ constexpr double kFadeBand = 0.25;
 // The report's opening: who consented, where from, what of the session is not used.
 void startReport(const PhotoSession& session, const BuildOptions& options,
                  const synth::PhoneticTables& tables, BuildReport& report) {
-    if (core::text::trim(options.consent).empty()) {
-        throw core::InputError(
-            "--consent: required. A real person's face is personal data (biometric data is "
-            "sensitive under the LGPD): say who agreed, when and for what use, e.g. --consent "
-            "\"Maria Silva, 2026-12-01, atendente virtual dos terminais do Banco X\"");
-    }
+    openReport(options, report);
     if (session.visemes.size() != tables.visemes().size()) {
         throw std::invalid_argument("buildBase: the session was not read against these tables");
     }
-    report.presenter = options.name;
-    report.consent = std::string(core::text::trim(options.consent));
-    report.source = options.source;
     report.sessionDir = session.dir.string();
-    if (options.landmarkModel == kDefaultModel) {
-        report.general.push_back(
-            {Severity::Note,
-             "landmarks by dlib's 68-point model (libdlib-data), trained on the iBUG 300-W faces, "
-             "whose terms exclude commercial use: for a presenter a business uses, mark the points "
-             "by hand (--points) or use a model you are licensed for (--model); "
-             "docs/photo-session.md"});
-    }
     for (const auto& why : session.notUsed) {
         report.general.push_back({Severity::Note, "not used: " + why});
     }
@@ -88,48 +72,6 @@ void startReport(const PhotoSession& session, const BuildOptions& options,
                 {Severity::Warning, "--points: " + file + " is not a photo of this session"});
         }
     }
-}
-
-// The base face, reduced and cut to the head: the frame every photo is registered into.
-struct Frame {
-    Landmarks face{};
-    synth::RgbaImage image;
-    Box region;  // where the mouth can be, on the base face: what each viseme photo gives
-    double iod = 0;
-};
-
-Frame frameOf(Observed& base) {
-    Frame f;
-    if (!base.points) {
-        return f;
-    }
-    const Landmarks& b = *base.points;
-    f.iod = geometry::interOcular(b);
-    const double iod = f.iod;
-    const double cx = (b[36].x + b[45].x) / 2;
-    const double eyeY = (b[36].y + b[45].y) / 2;
-    const Box head = clampedBox(cx - 2.2 * iod, eyeY - 2.0 * iod, cx + 2.2 * iod, eyeY + 3.8 * iod,
-                                base.image.width, base.image.height);
-    f.image = synth::cropOf(base.image, head.x, head.y, head.w, head.h);
-    for (size_t i = 0; i < b.size(); ++i) {
-        f.face[i] = {b[i].x - head.x, b[i].y - head.y};
-    }
-    double left = f.face[2].x, right = f.face[14].x, chin = f.face[8].y;
-    for (size_t i = 2; i <= 14; ++i) {
-        left = std::min(left, f.face[i].x);
-        right = std::max(right, f.face[i].x);
-        chin = std::max(chin, f.face[i].y);
-    }
-    f.region = clampedBox(left - 0.3 * iod, f.face[30].y, right + 0.3 * iod, chin + 1.0 * iod,
-                          f.image.width, f.image.height);
-    const double eyes = geometry::eyeOpening(f.face);
-    if (eyes < 0.2) {
-        add(base.report, Severity::Warning,
-            format("the eyes look closed or half-closed (eye opening %.2f; open eyes are "
-                   "about 0.25-0.35): the presenter would look asleep",
-                   eyes));
-    }
-    return f;
 }
 
 // The viseme photos, observed and registered; they are independent of each other: several at
@@ -181,10 +123,6 @@ std::vector<Registered> registerVisemes(const PhotoSession& session, const Build
 }
 
 // The eyes shut, for blinking: the region around eyes and brows, from its own photo.
-struct EyesShut {
-    Registered eyes;
-    Box box;
-};
 
 EyesShut registerEyesClosed(const PhotoSession& session, const BuildOptions& options,
                             const LandmarkDetector& detector, const Frame& frame,
@@ -362,6 +300,35 @@ void checkBlur(size_t visemes, BuildReport& report) {
 
 }  // namespace
 
+void assembleBase(Frame& frame, const std::vector<Registered>& registered, EyesShut& shut,
+                  const BuildOptions& options, const synth::PhoneticTables& tables,
+                  BuildResult& result) {
+    BuildReport& report = result.report;
+    synth::ImageBase& built = result.base;
+    built.presenter = options.name;
+    built.source = options.source;
+    built.consent = report.consent;
+    built.voice = options.voice;
+    built.anchorNames = geometry::anchorNames();
+    const Cut cut = cutAround(frame, registered);
+    const std::vector<Point2> nose = noseAnchors(frame, cut, built);
+    built.cropX = cut.crop.x;
+    built.cropY = cut.crop.y;
+    built.mask = synth::buildMask(cut.crop.w, cut.crop.h, cut.inner, cut.outer);
+    addMouths(frame, registered, cut, nose, built, report);
+    if (shut.eyes.ok) {
+        addEyesClosed(frame, shut, built, report.photos.back());
+    }
+    built.face = std::move(frame.image);
+    checkBlur(registered.size(), report);
+    for (const auto& problem : synth::validateImageBase(built, tables)) {
+        report.general.push_back({Severity::Error, "the base built is not valid: " + problem});
+    }
+    if (report.failed()) {
+        result.base = {};
+    }
+}
+
 BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
                       const LandmarkDetector& detector, const synth::PhoneticTables& tables) {
     const auto started = std::chrono::steady_clock::now();
@@ -393,29 +360,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         return finish();
     }
 
-    synth::ImageBase& built = result.base;
-    built.presenter = options.name;
-    built.source = options.source;
-    built.consent = report.consent;
-    built.voice = options.voice;
-    built.anchorNames = geometry::anchorNames();
-    const Cut cut = cutAround(frame, registered);
-    const std::vector<Point2> nose = noseAnchors(frame, cut, built);
-    built.cropX = cut.crop.x;
-    built.cropY = cut.crop.y;
-    built.mask = synth::buildMask(cut.crop.w, cut.crop.h, cut.inner, cut.outer);
-    addMouths(frame, registered, cut, nose, built, report);
-    if (shut.eyes.ok) {
-        addEyesClosed(frame, shut, built, report.photos.back());
-    }
-    built.face = std::move(frame.image);
-    checkBlur(registered.size(), report);
-    for (const auto& problem : synth::validateImageBase(built, tables)) {
-        report.general.push_back({Severity::Error, "the base built is not valid: " + problem});
-    }
-    if (report.failed()) {
-        result.base = {};
-    }
+    assembleBase(frame, registered, shut, options, tables, result);
     return finish();
 }
 

@@ -9,7 +9,9 @@
 #include "face_geometry.hpp"
 #include "photo_ops.hpp"
 #include "rosto/core/error.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/photo_builder/registration.hpp"
+#include "rosto/synth/resample.hpp"
 #include "rosto/ui/photo.hpp"
 
 namespace rosto::photo_builder {
@@ -114,6 +116,60 @@ std::string format(const char* pattern, double a, double b, double c) {
     std::snprintf(text.data(), text.size(), pattern, a, b, c);
     text.resize(static_cast<size_t>(size));
     return text;
+}
+
+void openReport(const BuildOptions& options, BuildReport& report) {
+    if (core::text::trim(options.consent).empty()) {
+        throw core::InputError(
+            "--consent: required. A real person's face is personal data (biometric data is "
+            "sensitive under the LGPD): say who agreed, when and for what use, e.g. --consent "
+            "\"Maria Silva, 2026-12-01, atendente virtual dos terminais do Banco X\"");
+    }
+    report.presenter = options.name;
+    report.consent = std::string(core::text::trim(options.consent));
+    report.source = options.source;
+    if (options.landmarkModel == kDefaultModel) {
+        report.general.push_back(
+            {Severity::Note,
+             "landmarks by dlib's 68-point model (libdlib-data), trained on the iBUG 300-W faces, "
+             "whose terms exclude commercial use: for a presenter a business uses, mark the points "
+             "by hand (--points) or use a model you are licensed for (--model); "
+             "docs/photo-session.md"});
+    }
+}
+
+Frame frameOf(Observed& base) {
+    Frame f;
+    if (!base.points) {
+        return f;
+    }
+    const Landmarks& b = *base.points;
+    f.iod = geometry::interOcular(b);
+    const double iod = f.iod;
+    const double cx = (b[36].x + b[45].x) / 2;
+    const double eyeY = (b[36].y + b[45].y) / 2;
+    const Box head = clampedBox(cx - 2.2 * iod, eyeY - 2.0 * iod, cx + 2.2 * iod, eyeY + 3.8 * iod,
+                                base.image.width, base.image.height);
+    f.image = synth::cropOf(base.image, head.x, head.y, head.w, head.h);
+    for (size_t i = 0; i < b.size(); ++i) {
+        f.face[i] = {b[i].x - head.x, b[i].y - head.y};
+    }
+    double left = f.face[2].x, right = f.face[14].x, chin = f.face[8].y;
+    for (size_t i = 2; i <= 14; ++i) {
+        left = std::min(left, f.face[i].x);
+        right = std::max(right, f.face[i].x);
+        chin = std::max(chin, f.face[i].y);
+    }
+    f.region = clampedBox(left - 0.3 * iod, f.face[30].y, right + 0.3 * iod, chin + 1.0 * iod,
+                          f.image.width, f.image.height);
+    const double eyes = geometry::eyeOpening(f.face);
+    if (eyes < 0.2) {
+        add(base.report, Severity::Warning,
+            format("the eyes look closed or half-closed (eye opening %.2f; open eyes are "
+                   "about 0.25-0.35): the presenter would look asleep",
+                   eyes));
+    }
+    return f;
 }
 
 void add(PhotoReport& r, Severity s, std::string text) {

@@ -53,6 +53,36 @@ struct Registered {
 bool registerPhoto(Observed& o, const Landmarks& baseFace, const Box& region,
                    const char* regionName, Registered& out);
 
+// The report's opening, the same for a session and a portrait: who consented (core::InputError
+// without it), the presenter's name and source, what the landmark model may be used for.
+void openReport(const BuildOptions& options, BuildReport& report);
+
+// The base face, reduced and cut to the head: the frame every photo is registered into.
+struct Frame {
+    Landmarks face{};
+    synth::RgbaImage image;
+    Box region;  // where the mouth can be, on the base face: what each viseme photo gives
+    double iod = 0;
+};
+
+// The frame of an observed base face (empty without its points); a warning on its report when
+// the eyes look closed.
+Frame frameOf(Observed& base);
+
+// The eyes shut, for blinking: the region around eyes and brows in `box` of the frame.
+struct EyesShut {
+    Registered eyes;
+    Box box;
+};
+
+// The image base from the frame, a mouth per viseme (registered photos or synthesised ones, in
+// the tables' order; report.photos[v + 1] is viseme v's) and the eyes shut: one crop and mask
+// for all, the key images with their anchors and light matched, the blink, the blur check, and
+// the base's validation. result.base stays empty when the report has an error.
+void assembleBase(Frame& frame, const std::vector<Registered>& registered, EyesShut& shut,
+                  const BuildOptions& options, const synth::PhoneticTables& tables,
+                  BuildResult& result);
+
 // One gain per channel bringing `image`'s mean over the band to `reference`'s there (both the
 // same size), applied to all of `image`; a warning when the light or the colour was far off.
 template <typename InBand>

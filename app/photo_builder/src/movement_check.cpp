@@ -58,6 +58,41 @@ double mouthWidth(const Landmarks& f, double iod) {
     return std::hypot(f[54].x - f[48].x, f[54].y - f[48].y) / iod;
 }
 
+// [a] must open more than [p1], [u] be narrower than [i1]: an error on the first when not (both
+// photos usable and neither already the same picture as another).
+template <typename Usable>
+void checkArticulations(double iod, const std::vector<Registered>& registered,
+                        const std::vector<std::string>& sameAs, Usable usable,
+                        const synth::PhoneticTables& tables, BuildReport& report) {
+    const auto photo = [&](size_t v) -> PhotoReport& { return report.photos[v + 1]; };
+    const auto pair = [&](const char* first, const char* second) {
+        const auto f = tables.findViseme(first), s = tables.findViseme(second);
+        if (!f || !s || !usable(size_t(*f)) || !usable(size_t(*s)) || !sameAs[size_t(*f)].empty() ||
+            !sameAs[size_t(*s)].empty()) {
+            return std::pair<const Landmarks*, const Landmarks*>{nullptr, nullptr};
+        }
+        return std::pair{&registered[size_t(*f)].points, &registered[size_t(*s)].points};
+    };
+    if (const auto [a, p] = pair("a", "p1"); a != nullptr) {
+        const double open = opening(*a, iod), closed = opening(*p, iod);
+        if (open - closed < kOpenMore) {
+            add(photo(size_t(*tables.findViseme("a"))), Severity::Error,
+                format("<a> opens the mouth no further than <p1> (by %.2f eye distances, lips and "
+                       "chin; at least %.2f): for [a] the jaw drops, for [p] the lips close",
+                       open - closed, kOpenMore));
+        }
+    }
+    if (const auto [u, i] = pair("u", "i1"); u != nullptr) {
+        const double rounded = mouthWidth(*u, iod), spread = mouthWidth(*i, iod);
+        if (rounded > kNarrower * spread) {
+            add(photo(size_t(*tables.findViseme("u"))), Severity::Error,
+                format("<u> is not narrower than <i1> (mouth %.2f against %.2f eye distances "
+                       "wide): for [u] the lips round and protrude, for [i] they spread",
+                       rounded, spread));
+        }
+    }
+}
+
 }  // namespace
 
 void checkMovement(const RestMouth& rest, const std::vector<Registered>& registered,
@@ -129,32 +164,7 @@ void checkMovement(const RestMouth& rest, const std::vector<Registered>& registe
                     " in the mouth: this viseme's photo must be a shot of its own");
         }
     }
-    const auto pair = [&](const char* first, const char* second) {
-        const auto f = tables.findViseme(first), s = tables.findViseme(second);
-        if (!f || !s || !usable(size_t(*f)) || !usable(size_t(*s)) || !sameAs[size_t(*f)].empty() ||
-            !sameAs[size_t(*s)].empty()) {
-            return std::pair<const Landmarks*, const Landmarks*>{nullptr, nullptr};
-        }
-        return std::pair{&registered[size_t(*f)].points, &registered[size_t(*s)].points};
-    };
-    if (const auto [a, p] = pair("a", "p1"); a != nullptr) {
-        const double open = opening(*a, rest.iod), closed = opening(*p, rest.iod);
-        if (open - closed < kOpenMore) {
-            add(photo(size_t(*tables.findViseme("a"))), Severity::Error,
-                format("<a> opens the mouth no further than <p1> (by %.2f eye distances, lips and "
-                       "chin; at least %.2f): for [a] the jaw drops, for [p] the lips close",
-                       open - closed, kOpenMore));
-        }
-    }
-    if (const auto [u, i] = pair("u", "i1"); u != nullptr) {
-        const double rounded = mouthWidth(*u, rest.iod), spread = mouthWidth(*i, rest.iod);
-        if (rounded > kNarrower * spread) {
-            add(photo(size_t(*tables.findViseme("u"))), Severity::Error,
-                format("<u> is not narrower than <i1> (mouth %.2f against %.2f eye distances "
-                       "wide): for [u] the lips round and protrude, for [i] they spread",
-                       rounded, spread));
-        }
-    }
+    checkArticulations(rest.iod, registered, sameAs, usable, tables, report);
 }
 
 }  // namespace rosto::photo_builder

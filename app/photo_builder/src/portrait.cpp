@@ -1,0 +1,276 @@
+// One portrait into an image base (portrait.hpp): the checks, the visemes warped and their mouths
+// filled in, the blink; then the same assembly as a session's.
+
+#include "rosto/photo_builder/portrait.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "build_steps.hpp"
+#include "face_geometry.hpp"
+#include "photo_ops.hpp"
+#include "portrait_geometry.hpp"
+#include "portrait_mouth.hpp"
+#include "rosto/photo_builder/session.hpp"
+#include "rosto/synth/mask.hpp"
+
+namespace rosto::photo_builder {
+
+namespace {
+
+using synth::Point2;
+
+constexpr double kTurnedError = 15;   // degrees of yaw or roll: not a frontal portrait
+constexpr double kTurnedWarning = 8;  // the warp will show it
+constexpr double kSmallFace = 250;    // px between the outer eye corners, at full size
+constexpr double kOpenMouth = 0.035;  // the inner lips apart, of the eyes' distance
+
+double luma(const portrait::Rgb& c) {
+    return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+}
+
+// What a portrait must be: the session's checks on a photo (no face, several, EXIF) and, for one
+// photo that stands for all, frontal within 15°, the mouth closed and no teeth showing, a face
+// large enough, the skin neither black nor blown out, and no glare over the eyes.
+void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoReport& r) {
+    std::erase_if(r.findings, [](const Finding& f) {
+        return f.text.rfind("the face is not frontal", 0) == 0;  // graded below instead
+    });
+    const double turned = std::max(std::abs(r.pose.yawDegrees), std::abs(r.pose.rollDegrees));
+    if (turned > kTurnedError || turned >= kTurnedWarning) {
+        add(r, turned > kTurnedError ? Severity::Error : Severity::Warning,
+            format("the face is not frontal (yaw %.0f°, roll %.0f°; an error beyond 15°, a "
+                   "warning from 8°): one portrait is warped into every viseme, so it must face "
+                   "the camera, the head upright",
+                   r.pose.yawDegrees, r.pose.rollDegrees));
+    }
+    const Landmarks& f = *o.points;
+    const double iod = geometry::interOcular(f);
+    const double open = ((f[65].y + f[66].y + f[67].y) - (f[61].y + f[62].y + f[63].y)) / 3 / iod;
+    if (open > kOpenMouth) {
+        add(r, Severity::Error,
+            format("the mouth is open (the lips %.2f eye distances apart; closed is under "
+                   "%.3f): the portrait must be a neutral face, lips together, relaxed",
+                   open, kOpenMouth));
+    }
+    // teeth: bright, uncoloured pixels between the inner lips
+    const synth::Contour inner = geometry::innerLipContour(f);
+    int inside = 0, white = 0;
+    for (int y = 0; y < o.image.height; ++y) {
+        for (int x = 0; x < o.image.width; ++x) {
+            if (!synth::insideContour(inner, {x + 0.5, y + 0.5})) {
+                continue;
+            }
+            const uint8_t* p = o.image.at(x, y);
+            const portrait::Rgb c = {double(p[0]), double(p[1]), double(p[2])};
+            ++inside;
+            white +=
+                luma(c) > 0.75 * luma(light.sclera) &&
+                *std::max_element(c.begin(), c.end()) - *std::min_element(c.begin(), c.end()) < 45;
+        }
+    }
+    if (inside >= 4 && white * 5 >= inside) {
+        add(r, Severity::Error,
+            format("teeth show between the lips (%.0f%% of the opening is tooth-white): the "
+                   "portrait must have its lips together",
+                   100.0 * white / inside));
+    }
+    const double full = iod * o.factor;
+    if (full < kSmallFace) {
+        add(r, Severity::Warning,
+            format("the face is small (%.0f px between the outer eye corners, %.0f wanted): the "
+                   "kiosk will enlarge it and it will look soft",
+                   full, kSmallFace));
+    }
+    if (const double skin = luma(light.skin); skin < 40 || skin > 235) {
+        add(r, Severity::Error,
+            std::string(skin < 40 ? "the skin is nearly black" : "the skin is blown out") +
+                format(" (brightness %.0f of 255 on the cheeks): light the face evenly and "
+                       "expose for the skin",
+                       skin));
+    } else if (skin < 70 || skin > 215) {
+        add(r, Severity::Warning,
+            std::string(skin < 70 ? "the skin is very dark" : "the skin is very bright") +
+                format(" (brightness %.0f of 255 on the cheeks): the inside of the mouth is "
+                       "lit from it",
+                       skin));
+    }
+    // glare: clipped pixels over the eyes (glasses)
+    int eyes = 0, clipped = 0;
+    for (const size_t first : {size_t(36), size_t(42)}) {
+        double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+        for (size_t i = first; i < first + 6; ++i) {
+            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y), x1 = std::max(x1, f[i].x),
+            y1 = std::max(y1, f[i].y);
+        }
+        const double grow = 0.08 * iod;
+        for (int y = std::max(0, int(y0 - grow)); y <= std::min(o.image.height - 1, int(y1 + grow));
+             ++y) {
+            for (int x = std::max(0, int(x0 - grow));
+                 x <= std::min(o.image.width - 1, int(x1 + grow)); ++x) {
+                const uint8_t* p = o.image.at(x, y);
+                ++eyes;
+                clipped += std::min({p[0], p[1], p[2]}) >= 250;
+            }
+        }
+    }
+    if (eyes > 0 && clipped * 20 > eyes) {
+        add(r, Severity::Warning,
+            format("glare over the eyes (%.0f%% of them clipped white): glasses off, or the light "
+                   "moved so that it does not reflect",
+                   100.0 * clipped / eyes));
+    }
+}
+
+// The pairs a warp is fitted on, from the made picture's points to the portrait's; a point at
+// (nearly) the place of one already given is left out: two centres at one place make the warp
+// singular.
+struct Anchors {
+    std::vector<Point2> from, to;
+    void add(Point2 a, Point2 b) {
+        for (const Point2 q : from) {
+            if (std::hypot(q.x - a.x, q.y - a.y) < 1.5) {
+                return;
+            }
+        }
+        from.push_back(a);
+        to.push_back(b);
+    }
+    // the box's corners and the middles of its sides, where they are
+    void fixBorder(const Box& b) {
+        for (const double t : {0.0, 0.5, 1.0}) {
+            for (const Point2 p :
+                 {Point2{b.x + t * b.w, double(b.y)}, Point2{b.x + t * b.w, double(b.y + b.h)},
+                  Point2{double(b.x), b.y + t * b.h}, Point2{double(b.x + b.w), b.y + t * b.h}}) {
+                add(p, p);
+            }
+        }
+    }
+};
+
+// Viseme v: the frame warped to its posture, the inside of the mouth drawn.
+Registered synthesise(const Frame& frame, const Landmarks& target, const portrait::MouthModel& m,
+                      const portrait::PhotoLight& light, uint32_t seed, PhotoReport& r) {
+    Registered g;
+    const Landmarks& face = frame.face;
+    Anchors anchors;
+    for (size_t i = 0; i < face.size(); ++i) {
+        anchors.add(target[i], face[i]);
+    }
+    // fixed: the region's border, and the neck a little below the chin
+    const Box& b = frame.region;
+    anchors.fixBorder(b);
+    const Point2 neck = {face[8].x, face[8].y + 0.5 * frame.iod};
+    anchors.add(neck, neck);
+    const auto warp = synth::RbfWarp::fit(anchors.from, anchors.to);
+    if (!warp) {
+        add(r, Severity::Error, "the posture could not be warped (degenerate landmarks)");
+        return g;
+    }
+    ops::resample(frame.image, *warp, b.x, b.y, b.w, b.h, g.region);
+    g.region.makeOpaque();
+    if (m.aperture > 0 || m.posture.tuck > 0) {  // else the portrait's own lips, as they are
+        portrait::drawInside(g.region, b, m, geometry::innerLipContour(target), light, seed);
+    }
+    g.points = target;
+    g.ok = true;
+    r.registered = true;
+    return g;
+}
+
+// The blink: each upper lid brought down to just above the lower one, the lid's skin stretched
+// over the eye from the crease, everything around fixed.
+EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
+    EyesShut shut;
+    const Landmarks& f = frame.face;
+    const double iod = frame.iod;
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (size_t i = 17; i <= 47; ++i) {
+        if (i < 27 || i >= 36) {
+            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y);
+            x1 = std::max(x1, f[i].x), y1 = std::max(y1, f[i].y);
+        }
+    }
+    shut.box = clampedBox(x0 - 0.25 * iod, y0 - 0.2 * iod, x1 + 0.25 * iod, y1 + 0.25 * iod,
+                          frame.image.width, frame.image.height);
+    Anchors anchors;
+    // upper lid points over the lower ones: 37-38 over 41-40, 43-44 over 47-46 (0-based)
+    const std::pair<size_t, size_t> lids[] = {{37, 41}, {38, 40}, {43, 47}, {44, 46}};
+    for (const auto& [upper, lower] : lids) {
+        const Point2 closed = {f[upper].x, f[lower].y - 0.12 * (f[lower].y - f[upper].y)};
+        anchors.add(closed, f[upper]);
+        anchors.add(f[lower], f[lower]);
+        // the crease, half-way to the brow above, stays where it is
+        const size_t brow = upper < 42 ? 19 : 24;
+        const Point2 crease = {f[upper].x, (f[upper].y + f[brow].y) / 2};
+        anchors.add(crease, crease);
+    }
+    for (const size_t i : {36, 39, 42, 45, 17, 19, 21, 22, 24, 26, 27, 28}) {
+        anchors.add(f[i], f[i]);
+    }
+    const Box& b = shut.box;
+    anchors.fixBorder(b);
+    const auto warp = synth::RbfWarp::fit(anchors.from, anchors.to);
+    if (!warp) {
+        add(r, Severity::Warning, "the eyes could not be closed (degenerate landmarks): no blink");
+        return shut;
+    }
+    ops::resample(frame.image, *warp, b.x, b.y, b.w, b.h, shut.eyes.region);
+    shut.eyes.ok = true;
+    return shut;
+}
+
+}  // namespace
+
+BuildResult buildFromPortrait(const std::filesystem::path& file,
+                              const std::filesystem::path& posturesFile,
+                              const BuildOptions& options, const LandmarkDetector& detector,
+                              const synth::PhoneticTables& tables) {
+    const auto started = std::chrono::steady_clock::now();
+    BuildResult result;
+    BuildReport& report = result.report;
+    openReport(options, report);
+    report.sessionDir = file.string();
+    const std::vector<presenter::Posture> postures = presenter::loadPostures(posturesFile, tables);
+    const auto finish = [&]() {
+        report.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return std::move(result);
+    };
+    Observed portrait = observe(file, "portrait", 0, options, detector);
+    Frame frame = frameOf(portrait);
+    portrait::PhotoLight light;
+    if (portrait.points) {
+        light = portrait::lightOf(frame.image, frame.face);
+        checkPortrait(portrait, light, portrait.report);
+    }
+    portrait.image = {};
+    report.photos.push_back(std::move(portrait.report));
+    if (report.failed() || frame.iod <= 0) {
+        return finish();
+    }
+    const presenter::Posture& rest = postures[static_cast<size_t>(tables.restViseme())];
+    std::vector<Registered> made(tables.visemes().size());
+    for (size_t v = 0; v < made.size(); ++v) {
+        PhotoReport r;
+        r.file = report.photos[0].file;
+        r.role = visemeLabel(tables, static_cast<synth::VisemeId>(v)) + " (made)";
+        const Landmarks target = portrait::posed(frame.face, postures[v], rest);
+        made[v] = synthesise(frame, target, portrait::mouthModel(frame.face, postures[v], rest),
+                             light, static_cast<uint32_t>(v + 1), r);
+        report.photos.push_back(std::move(r));
+    }
+    PhotoReport eyes;
+    eyes.file = report.photos[0].file;
+    eyes.role = "eyes closed (made)";
+    EyesShut shut = closeEyes(frame, eyes);
+    report.photos.push_back(std::move(eyes));
+    if (report.failed()) {
+        return finish();
+    }
+    assembleBase(frame, made, shut, options, tables, result);
+    return finish();
+}
+
+}  // namespace rosto::photo_builder
