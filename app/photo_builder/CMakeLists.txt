@@ -4,7 +4,7 @@ add_library(rosto_photo_builder STATIC src/dlib_landmarks.cpp src/face_pose.cpp 
                                        src/capture_guide.cpp src/registration.cpp src/session.cpp
                                        src/base_builder.cpp src/build_steps.cpp src/build_report.cpp src/build_output.cpp
                                        src/face_geometry.cpp src/movement_check.cpp src/portrait.cpp src/portrait_geometry.cpp
-                                       src/portrait_mouth.cpp src/photo_ops.cpp src/html.cpp)
+                                       src/portrait_mouth.cpp src/one_photo_truth.cpp src/portrait_review.cpp src/photo_ops.cpp src/html.cpp)
 target_include_directories(rosto_photo_builder PUBLIC include)
 # Debian's dlib-1.pc lists BLAS and LAPACK as file paths, which CMake would put before the
 # objects that need them; the libraries are named here instead.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -112,6 +113,35 @@ TEST(MakePresenterProportions, ALineARatioThenOneFrontalFaceOnEveryPicture) {
                                  "pictures (rest, eyes closed, 34 visemes)"));
     EXPECT_NE(run({"make-presenter", "--proportions", "--out", "x"}).status, 0)
         << "one of --out, --fidelity, --proportions";
+}
+
+// make-presenter --one-photo: the presenter's rest face alone built as a portrait, each made
+// viseme against the drawn one; a line a viseme, the one-photo line, and the sheet of the worst.
+TEST(MakePresenterOnePhoto, ALineAVisemeTheSummaryAndTheSheetOfTheWorst) {
+    test::TempDir dir;
+    const auto sheet = dir.path() / "one-photo.png";
+    const auto r = run({"make-presenter", "--one-photo", sheet.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("\n  a   psnr "));
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m,
+                                  std::regex("one-photo: visemes=33 mean_psnr_db=([0-9.]+) "
+                                             "worst_psnr_db=([0-9.]+) worst=\\S+ "
+                                             "mean_contour_px=([0-9.]+)  \\(the drawing's lip "
+                                             "points\\)\\n")))
+        << r.out;
+    // what the build reaches, with room: a made mouth that went wrong falls far below
+    EXPECT_GT(std::stod(m[1]), 24.0);
+    EXPECT_GT(std::stod(m[2]), 15.0);
+    EXPECT_LT(std::stod(m[3]), 4.0);
+    const synth::RgbaImage png = synth::readPngRgba(sheet);
+    EXPECT_EQ(png.height % 4, 0);
+    EXPECT_GT(png.width, png.height / 4 * 2);
+    EXPECT_THAT(r.out, HasSubstr("(made | drawn | difference x4):"));
+    EXPECT_TRUE(
+        std::regex_search(r.out, std::regex("one-photo: visemes=33 .*  \\(dlib's points\\)")));
+    EXPECT_NE(run({"make-presenter", "--one-photo", sheet.string()}).status, 0)
+        << "an existing sheet is not overwritten";
 }
 
 }  // namespace

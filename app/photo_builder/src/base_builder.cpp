@@ -343,6 +343,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
 
     Observed base = observe(session.base, "base face", 0, options, detector);
     Frame frame = frameOf(base);
+    report.faceX = frame.originX, report.faceY = frame.originY, report.faceFactor = base.factor;
     base.image = {};
     report.photos.push_back(std::move(base.report));
     const std::vector<Registered> registered =

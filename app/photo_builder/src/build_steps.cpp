@@ -151,6 +151,8 @@ Frame frameOf(Observed& base) {
     const Box head = clampedBox(cx - 2.2 * iod, eyeY - 2.0 * iod, cx + 2.2 * iod, eyeY + 3.8 * iod,
                                 base.image.width, base.image.height);
     f.image = synth::cropOf(base.image, head.x, head.y, head.w, head.h);
+    f.originX = head.x;
+    f.originY = head.y;
     for (size_t i = 0; i < b.size(); ++i) {
         f.face[i] = {b[i].x - head.x, b[i].y - head.y};
     }

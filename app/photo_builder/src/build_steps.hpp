@@ -63,6 +63,7 @@ struct Frame {
     synth::RgbaImage image;
     Box region;  // where the mouth can be, on the base face: what each viseme photo gives
     double iod = 0;
+    int originX = 0, originY = 0;  // where the frame lies in the reduced base photo
 };
 
 // The frame of an observed base face (empty without its points); a warning on its report when

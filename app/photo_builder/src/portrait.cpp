@@ -12,6 +12,7 @@
 #include "photo_ops.hpp"
 #include "portrait_geometry.hpp"
 #include "portrait_mouth.hpp"
+#include "portrait_review.hpp"
 #include "rosto/photo_builder/session.hpp"
 #include "rosto/synth/mask.hpp"
 
@@ -25,9 +26,57 @@ constexpr double kTurnedError = 15;   // degrees of yaw or roll: not a frontal p
 constexpr double kTurnedWarning = 8;  // the warp will show it
 constexpr double kSmallFace = 250;    // px between the outer eye corners, at full size
 constexpr double kOpenMouth = 0.035;  // the inner lips apart, of the eyes' distance
+constexpr double kRing = 0.22;        // the fixed ring outside the jaw line, eye distances
 
 double luma(const portrait::Rgb& c) {
     return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+}
+
+// Of the pixels between the inner lips, how many are tooth-white: bright as the eyes' whites,
+// uncoloured.
+std::pair<int, int> toothWhite(const Observed& o, const portrait::PhotoLight& light) {
+    const Landmarks& f = *o.points;
+    const synth::Contour inner = geometry::innerLipContour(f);
+    int inside = 0, white = 0;
+    for (int y = 0; y < o.image.height; ++y) {
+        for (int x = 0; x < o.image.width; ++x) {
+            if (!synth::insideContour(inner, {x + 0.5, y + 0.5})) {
+                continue;
+            }
+            const uint8_t* p = o.image.at(x, y);
+            const portrait::Rgb c = {double(p[0]), double(p[1]), double(p[2])};
+            ++inside;
+            white +=
+                luma(c) > 0.75 * luma(light.sclera) &&
+                *std::max_element(c.begin(), c.end()) - *std::min_element(c.begin(), c.end()) < 45;
+        }
+    }
+    return {inside, white};
+}
+
+// Of the pixels in the eyes' boxes, how many are clipped white: glare on glasses.
+std::pair<int, int> glare(const Observed& o) {
+    const Landmarks& f = *o.points;
+    const double iod = geometry::interOcular(f);
+    int eyes = 0, clipped = 0;
+    for (const size_t first : {size_t(36), size_t(42)}) {
+        double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+        for (size_t i = first; i < first + 6; ++i) {
+            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y), x1 = std::max(x1, f[i].x),
+            y1 = std::max(y1, f[i].y);
+        }
+        const double grow = 0.08 * iod;
+        for (int y = std::max(0, int(y0 - grow)); y <= std::min(o.image.height - 1, int(y1 + grow));
+             ++y) {
+            for (int x = std::max(0, int(x0 - grow));
+                 x <= std::min(o.image.width - 1, int(x1 + grow)); ++x) {
+                const uint8_t* p = o.image.at(x, y);
+                ++eyes;
+                clipped += std::min({p[0], p[1], p[2]}) >= 250;
+            }
+        }
+    }
+    return {eyes, clipped};
 }
 
 // What a portrait must be: the session's checks on a photo (no face, several, EXIF) and, for one
@@ -54,22 +103,7 @@ void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoRe
                    "%.3f): the portrait must be a neutral face, lips together, relaxed",
                    open, kOpenMouth));
     }
-    // teeth: bright, uncoloured pixels between the inner lips
-    const synth::Contour inner = geometry::innerLipContour(f);
-    int inside = 0, white = 0;
-    for (int y = 0; y < o.image.height; ++y) {
-        for (int x = 0; x < o.image.width; ++x) {
-            if (!synth::insideContour(inner, {x + 0.5, y + 0.5})) {
-                continue;
-            }
-            const uint8_t* p = o.image.at(x, y);
-            const portrait::Rgb c = {double(p[0]), double(p[1]), double(p[2])};
-            ++inside;
-            white +=
-                luma(c) > 0.75 * luma(light.sclera) &&
-                *std::max_element(c.begin(), c.end()) - *std::min_element(c.begin(), c.end()) < 45;
-        }
-    }
+    const auto [inside, white] = toothWhite(o, light);
     if (inside >= 4 && white * 5 >= inside) {
         add(r, Severity::Error,
             format("teeth show between the lips (%.0f%% of the opening is tooth-white): the "
@@ -96,25 +130,7 @@ void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoRe
                        "lit from it",
                        skin));
     }
-    // glare: clipped pixels over the eyes (glasses)
-    int eyes = 0, clipped = 0;
-    for (const size_t first : {size_t(36), size_t(42)}) {
-        double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-        for (size_t i = first; i < first + 6; ++i) {
-            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y), x1 = std::max(x1, f[i].x),
-            y1 = std::max(y1, f[i].y);
-        }
-        const double grow = 0.08 * iod;
-        for (int y = std::max(0, int(y0 - grow)); y <= std::min(o.image.height - 1, int(y1 + grow));
-             ++y) {
-            for (int x = std::max(0, int(x0 - grow));
-                 x <= std::min(o.image.width - 1, int(x1 + grow)); ++x) {
-                const uint8_t* p = o.image.at(x, y);
-                ++eyes;
-                clipped += std::min({p[0], p[1], p[2]}) >= 250;
-            }
-        }
-    }
+    const auto [eyes, clipped] = glare(o);
     if (eyes > 0 && clipped * 20 > eyes) {
         add(r, Severity::Warning,
             format("glare over the eyes (%.0f%% of them clipped white): glasses off, or the light "
@@ -163,6 +179,16 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
     anchors.fixBorder(b);
     const Point2 neck = {face[8].x, face[8].y + 0.5 * frame.iod};
     anchors.add(neck, neck);
+    // and a ring a third of an eye distance outside the jaw line: the jaw moves within it, the
+    // neck, collar and cheeks beyond it do not
+    const Point2 mouth = {(face[48].x + face[54].x) / 2, (face[48].y + face[54].y) / 2};
+    for (size_t i = 2; i <= 14; ++i) {
+        const double dx = face[i].x - mouth.x, dy = face[i].y - mouth.y;
+        const double d = std::max(1.0, std::hypot(dx, dy));
+        const Point2 ring = {face[i].x + dx / d * kRing * frame.iod,
+                             face[i].y + dy / d * kRing * frame.iod};
+        anchors.add(ring, ring);
+    }
     const auto warp = synth::RbfWarp::fit(anchors.from, anchors.to);
     if (!warp) {
         add(r, Severity::Error, "the posture could not be warped (degenerate landmarks)");
@@ -240,6 +266,7 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     };
     Observed portrait = observe(file, "portrait", 0, options, detector);
     Frame frame = frameOf(portrait);
+    report.faceX = frame.originX, report.faceY = frame.originY, report.faceFactor = portrait.factor;
     portrait::PhotoLight light;
     if (portrait.points) {
         light = portrait::lightOf(frame.image, frame.face);
@@ -269,7 +296,11 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     if (report.failed()) {
         return finish();
     }
+    const double iod = frame.iod;
     assembleBase(frame, made, shut, options, tables, result);
+    if (!report.failed()) {
+        reportReview(reviewMadeVisemes(result.base, made, iod, detector), tables, report);
+    }
     return finish();
 }
 

@@ -153,6 +153,70 @@ InsideColours insideColours(const PhotoLight& light) {
     return c;
 }
 
+namespace {
+
+// Where a pixel of the opening is: u across the mouth, v down, between the inner lips' lines
+// top and bottom at u; how far the teeth reach.
+struct InsidePoint {
+    double u, v, top, bottom, upperTeeth, lowerTeeth;
+};
+
+// The colour drawn at a point of the opening, shaded: cavity, tongue, lower and upper teeth.
+Rgb colourInside(const MouthModel& m, const InsideColours& colours, const InsidePoint& at) {
+    const presenter::Posture& p = m.posture;
+    const double s = m.scale;
+    const double u = at.u, v = at.v, top = at.top, bottom = at.bottom;
+    const double upperTeeth = at.upperTeeth, lowerTeeth = at.lowerTeeth;
+    const double gap = std::max(0.5, bottom - top);
+    const double tongueRise = 0.25 + 0.6 * p.tip;
+    // each part blended in over about a pixel, so that nothing inside has a hard edge
+    const double soft = std::max(0.7, 0.6 * s);
+    const auto ramp = [&](double d) { return std::clamp(d / soft + 0.5, 0.0, 1.0); };
+    const auto mix = [](Rgb& to, const Rgb& from, double w, double gain) {
+        for (size_t k = 0; k < 3; ++k) {
+            to[k] += (from[k] * gain - to[k]) * w;
+        }
+    };
+    const double half = m.halfWidth;
+    // the cavity, darkest at its middle, back in the mouth
+    const double centre = std::clamp(1 - std::hypot(u, (v - (top + bottom) / 2) / gap), 0.0, 1.0);
+    Rgb c = colours.cavity;
+    for (auto& k : c) {
+        k *= 1 - 0.45 * centre;
+    }
+    const double tongueTop = bottom - gap * tongueRise;
+    const double tu = u / (0.8 * m.openHalf);
+    const double depth = std::clamp((v - tongueTop) / (gap * tongueRise + 0.5), 0.0, 1.0);
+    mix(c, colours.tongue, ramp(v - tongueTop) * std::clamp((1 - tu * tu) * 3, 0.0, 1.0),
+        0.70 + 0.30 * depth);
+    if (p.lower > 0) {
+        const double edge = bottom - lowerTeeth * (1 - 0.6 * u * u);
+        mix(c, colours.teeth, ramp(v - edge) * ramp((0.6 - std::abs(u)) * half), 0.82);
+    }
+    if (p.upper > 0) {
+        // the gaps between the teeth, faintly: incisors about 0.16 of the half width
+        const double across = std::abs(u) / 0.16;
+        const double seam = std::exp(-std::pow((across - std::round(across)) * 6, 2));
+        // the arch: shorter and darker towards the ends as the teeth turn away
+        const double arch = std::max(0.0, 1 - std::pow(u / 0.72, 2));
+        const double edge = top + upperTeeth * std::pow(arch, 0.35);
+        // lit most a third of the way down, darker at the lip and at the edge
+        const double t = std::clamp((v - top) / std::max(0.5, upperTeeth), 0.0, 1.0);
+        const double lit = t < 0.3 ? 0.85 + 0.15 * t / 0.3 : 1 - 0.12 * (t - 0.3) / 0.7;
+        mix(c, colours.teeth, ramp(edge - v) * ramp((0.72 - std::abs(u)) * half),
+            lit * (0.65 + 0.35 * arch) * (1 - 0.10 * seam * (std::abs(u) > 0.02 ? 1 : 0)));
+    }
+    // the upper lip's shadow, and the corners in shade
+    const double shade = (0.78 + 0.22 * std::clamp((v - top) / (0.45 * gap + 1), 0.0, 1.0)) *
+                         (1 - 0.55 * std::pow(std::min(1.0, std::abs(u)), 4));
+    for (auto& k : c) {
+        k *= shade;
+    }
+    return c;
+}
+
+}  // namespace
+
 void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
                 const synth::Contour& opening, const PhotoLight& light, uint32_t seed) {
     const presenter::Posture& p = m.posture;
@@ -161,7 +225,6 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
     // as the built-in presenter draws them: how far the upper teeth come down, and the lower up
     const double upperTeeth = (12 * p.upper + (p.tuck > 0 ? 4 : 0)) * s;
     const double lowerTeeth = 9 * s * p.lower;
-    const double tongueRise = 0.25 + 0.6 * p.tip;
     // where to look: the opening's box, and for [f v] the band of the lower lip under the teeth
     double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
     for (const auto& q : opening) {
@@ -178,7 +241,6 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
             double u = 0, v = 0;
             m.coordinates(at, u, v);
             const double top = m.upperInner(u), bottom = m.lowerInner(u);
-            const double gap = std::max(0.5, bottom - top);
             const bool inTeethBand =
                 std::abs(u) < 0.72 && v >= top &&
                 v < top + upperTeeth * std::pow(std::max(0.0, 1 - std::pow(u / 0.72, 2)), 0.35);
@@ -198,52 +260,11 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
             if (cover <= 0) {
                 continue;
             }
-            // each part blended in over about a pixel, so that nothing inside has a hard edge
-            const double soft = std::max(0.7, 0.6 * s);
-            const auto ramp = [&](double d) { return std::clamp(d / soft + 0.5, 0.0, 1.0); };
-            const auto mix = [](Rgb& to, const Rgb& from, double w, double gain) {
-                for (size_t k = 0; k < 3; ++k) {
-                    to[k] += (from[k] * gain - to[k]) * w;
-                }
-            };
-            const double half = m.halfWidth;
-            // the cavity, darkest at its middle, back in the mouth
-            const double centre =
-                std::clamp(1 - std::hypot(u, (v - (top + bottom) / 2) / gap), 0.0, 1.0);
-            Rgb c = colours.cavity;
-            for (auto& k : c) {
-                k *= 1 - 0.45 * centre;
-            }
-            const double tongueTop = bottom - gap * tongueRise;
-            const double tu = u / (0.8 * m.openHalf);
-            const double depth = std::clamp((v - tongueTop) / (gap * tongueRise + 0.5), 0.0, 1.0);
-            mix(c, colours.tongue, ramp(v - tongueTop) * std::clamp((1 - tu * tu) * 3, 0.0, 1.0),
-                0.70 + 0.30 * depth);
-            if (p.lower > 0) {
-                const double edge = bottom - lowerTeeth * (1 - 0.6 * u * u);
-                mix(c, colours.teeth, ramp(v - edge) * ramp((0.6 - std::abs(u)) * half), 0.82);
-            }
-            if (p.upper > 0) {
-                // the gaps between the teeth, faintly: incisors about 0.16 of the half width
-                const double across = std::abs(u) / 0.16;
-                const double seam = std::exp(-std::pow((across - std::round(across)) * 6, 2));
-                // the arch: shorter and darker towards the ends as the teeth turn away
-                const double arch = std::max(0.0, 1 - std::pow(u / 0.72, 2));
-                const double edge = top + upperTeeth * std::pow(arch, 0.35);
-                // lit most a third of the way down, darker at the lip and at the edge
-                const double t = std::clamp((v - top) / std::max(0.5, upperTeeth), 0.0, 1.0);
-                const double lit = t < 0.3 ? 0.85 + 0.15 * t / 0.3 : 1 - 0.12 * (t - 0.3) / 0.7;
-                mix(c, colours.teeth, ramp(edge - v) * ramp((0.72 - std::abs(u)) * half),
-                    lit * (0.65 + 0.35 * arch) * (1 - 0.10 * seam * (std::abs(u) > 0.02 ? 1 : 0)));
-            }
-            // the upper lip's shadow, and the corners in shade
-            const double shade =
-                (0.78 + 0.22 * std::clamp((v - top) / (0.45 * gap + 1), 0.0, 1.0)) *
-                (1 - 0.55 * std::pow(std::min(1.0, std::abs(u)), 4));
+            const Rgb c = colourInside(m, colours, {u, v, top, bottom, upperTeeth, lowerTeeth});
             uint8_t* out = region.at(x, y);
             const double grain = light.grain * noise.next();
             for (size_t k = 0; k < 3; ++k) {
-                const double drawn = std::clamp(c[k] * shade + grain, 0.0, 255.0);
+                const double drawn = std::clamp(c[k] + grain, 0.0, 255.0);
                 out[k] = static_cast<uint8_t>(std::lround(out[k] + (drawn - out[k]) * cover));
             }
         }

@@ -31,13 +31,6 @@ void drawMouth(cairo_t* cr, const Posture& posture);
 // Fills the mouth's opening for `posture` (between the inner lip contours) with the source.
 void fillOpening(cairo_t* cr, const Posture& posture);
 
-// A point of the inner lip contour (upper or lower lip) at u in -1..1 across the mouth (0 the
-// centre), as the mouth is drawn.
-synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper);
-
-// The same on the outer lip contour, the vermilion's edge against the skin.
-synth::Point2 outerLipPoint(const Posture& posture, double u, bool upper);
-
 // y of the (jaw-deformed) face outline at x, on the lower right segment or its mirror.
 double jawOutlineY(double x, double jawDrop);
 

@@ -62,6 +62,9 @@ struct BuildReport {
     std::vector<PhotoReport> photos;  // the base face first, then visemes in canonical order
     std::vector<Finding> general;
     double seconds = 0;
+    // Where the base face lies in the base photo (upright): its (0, 0) at (faceX, faceY) of the
+    // photo reduced by faceFactor.
+    int faceX = 0, faceY = 0, faceFactor = 1;
     bool failed() const;
     int count(Severity severity) const;
 };

@@ -4,6 +4,7 @@
 // (src/mouth_drawing.cpp, beside its definition) and what places its anchors and mask.
 
 #include "rosto/presenter/postures.hpp"
+#include "rosto/synth/image.hpp"
 
 namespace rosto::presenter {
 
@@ -21,5 +22,11 @@ struct MouthGeometry {
     double jawDrop = 0;
 };
 MouthGeometry mouthGeometry(const Posture& posture);
+
+// A point of the outer lip contour (the vermilion's edge against the skin; upper or lower lip)
+// at u in -1..1 across the mouth, 0 the centre, as the mouth is drawn: design pixels.
+synth::Point2 outerLipPoint(const Posture& posture, double u, bool upper);
+// The same on the inner lip contour, the edge of the opening.
+synth::Point2 innerLipPoint(const Posture& posture, double u, bool upper);
 
 }  // namespace rosto::presenter
