@@ -185,8 +185,8 @@ TEST_F(OnePortrait, TheTeethAreTintedAsThePortraitIs) {
 }
 
 // One bad portrait each: tilted past 15° (an error) and by about 11° (a warning; the test
-// portrait leans 4° the other way), the mouth open, two
-// faces; and a large face without the small-face warning.
+// portrait leans 4° the other way), turned, the mouth open, underexposed, two faces, the mouth
+// open, two faces; and a large face without the small-face warning.
 TEST_F(OnePortrait, EachBadPortraitIsNamed) {
     const synth::RgbaImage photo = ui::loadPhoto(test::testFace("luciano.png")).image;
     const auto rotated = [&](double degrees) {
@@ -216,6 +216,26 @@ TEST_F(OnePortrait, EachBadPortraitIsNamed) {
     open.handPoints["aberta.png"] = marked;
     const std::string opened = reportText(build(write(photo, "aberta.png"), open).report);
     EXPECT_THAT(opened, HasSubstr("ERROR  aberta.png (portrait): the mouth is open"));
+
+    // turned: the nose's points moved towards one side of the jaw, as a head turned 20-odd
+    // degrees has them (hand points: a photo cannot be turned in 2-D)
+    BuildOptions turned = options();
+    MarkedPoints aside = marked;
+    for (size_t i = 0; i < 68; ++i) {
+        aside[i] = face->points[i];
+    }
+    const double shift = 0.22 * (face->points[16].x - face->points[0].x);
+    for (size_t i = 27; i <= 35; ++i) {
+        aside[i] = synth::Point2{face->points[i].x + shift, face->points[i].y};
+    }
+    turned.handPoints["virado.png"] = aside;
+    EXPECT_THAT(reportText(build(write(photo, "virado.png"), turned).report),
+                HasSubstr("ERROR  virado.png (portrait): the face is not frontal (yaw"));
+
+    // the skin nearly black: underexposed by four stops
+    EXPECT_THAT(
+        reportText(build(write(tinted(photo, 0.0625, 0.0625, 0.0625), "escuro.png")).report),
+        HasSubstr("ERROR  escuro.png (portrait): the skin is nearly black"));
 
     synth::RgbaImage two(760, 400);
     for (int y = 0; y < 400; ++y) {

@@ -4,6 +4,7 @@
 #include "rosto/photo_builder/portrait.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -15,6 +16,7 @@
 #include "portrait_review.hpp"
 #include "rosto/photo_builder/session.hpp"
 #include "rosto/synth/mask.hpp"
+#include "rosto/synth/resample.hpp"
 
 namespace rosto::photo_builder {
 
@@ -205,8 +207,11 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
     return g;
 }
 
-// The blink: each upper lid brought down to just above the lower one, the lid's skin stretched
-// over the eye from the crease, everything around fixed.
+// The blink: each upper lid brought down to just above the lower one. Column by column across
+// each eye, the lid's skin between the crease (half-way to the brow, fixed) and the lid's margin
+// is stretched down to the closed line, and the eye between the margins is pressed into the thin
+// band left under it; outside the eyes' corners, where the lids meet, nothing moves. (An RBF on
+// the lid points overshot: two anchors a pixel apart moving 8 px apart rippled the brows.)
 EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
     EyesShut shut;
     const Landmarks& f = frame.face;
@@ -220,29 +225,60 @@ EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
     }
     shut.box = clampedBox(x0 - 0.25 * iod, y0 - 0.2 * iod, x1 + 0.25 * iod, y1 + 0.25 * iod,
                           frame.image.width, frame.image.height);
-    Anchors anchors;
-    // upper lid points over the lower ones: 37-38 over 41-40, 43-44 over 47-46 (0-based)
-    const std::pair<size_t, size_t> lids[] = {{37, 41}, {38, 40}, {43, 47}, {44, 46}};
-    for (const auto& [upper, lower] : lids) {
-        const Point2 closed = {f[upper].x, f[lower].y - 0.12 * (f[lower].y - f[upper].y)};
-        anchors.add(closed, f[upper]);
-        anchors.add(f[lower], f[lower]);
-        // the crease, half-way to the brow above, stays where it is
-        const size_t brow = upper < 42 ? 19 : 24;
-        const Point2 crease = {f[upper].x, (f[upper].y + f[brow].y) / 2};
-        anchors.add(crease, crease);
-    }
-    for (const size_t i : {36, 39, 42, 45, 17, 19, 21, 22, 24, 26, 27, 28}) {
-        anchors.add(f[i], f[i]);
-    }
     const Box& b = shut.box;
-    anchors.fixBorder(b);
-    const auto warp = synth::RbfWarp::fit(anchors.from, anchors.to);
-    if (!warp) {
-        add(r, Severity::Warning, "the eyes could not be closed (degenerate landmarks): no blink");
-        return shut;
+    shut.eyes.region = synth::cropOf(frame.image, b.x, b.y, b.w, b.h);
+    // each eye: its corners, the upper lid's and the lower lid's points between, the brow above
+    struct Eye {
+        size_t outer, upper1, upper2, inner, lower2, lower1, brow;
+    };
+    for (const Eye e : {Eye{36, 37, 38, 39, 40, 41, 19}, Eye{42, 43, 44, 45, 46, 47, 24}}) {
+        const double left = std::min(f[e.outer].x, f[e.inner].x);
+        const double right = std::max(f[e.outer].x, f[e.inner].x);
+        if (!(right - left > 2)) {
+            add(r, Severity::Warning,
+                "the eyes could not be closed (their corners meet): no blink");
+            return shut;
+        }
+        // a lid's line through its corners and two points, piecewise linear along x
+        const auto line = [&](size_t a, size_t p1, size_t p2, size_t c, double x) {
+            std::array<Point2, 4> q = {f[a], f[p1], f[p2], f[c]};
+            std::sort(q.begin(), q.end(), [](Point2 m, Point2 n) { return m.x < n.x; });
+            for (size_t i = 0; i + 1 < q.size(); ++i) {
+                if (x <= q[i + 1].x || i + 2 == q.size()) {
+                    const double t = q[i + 1].x > q[i].x ? (x - q[i].x) / (q[i + 1].x - q[i].x) : 0;
+                    return q[i].y + (q[i + 1].y - q[i].y) * std::clamp(t, 0.0, 1.0);
+                }
+            }
+            return q[0].y;
+        };
+        const double browY = f[e.brow].y;
+        for (int x = std::max(0, int(std::ceil(left)) - b.x);
+             x <= std::min(b.w - 1, int(right) - b.x); ++x) {
+            const double fx = x + b.x;
+            const double upperPoint = line(e.outer, e.upper1, e.upper2, e.inner, fx);
+            const double lowerPoint = line(e.outer, e.lower1, e.lower2, e.inner, fx);
+            if (!(lowerPoint > upperPoint + 0.5)) {
+                continue;
+            }
+            // dlib's lid points lie inside the margins: the lids taken a little further out, so
+            // that no iris is left above the closed line
+            const double open = lowerPoint - upperPoint;
+            const double upper = upperPoint - 0.25 * open, lower = lowerPoint + 0.1 * open;
+            const double crease = (upper + browY) / 2;
+            const double closed = lower - 0.1 * (lower - upper);
+            for (int y = std::max(0, int(std::floor(crease)) - b.y);
+                 y <= std::min(b.h - 1, int(std::ceil(lower)) - b.y); ++y) {
+                const double fy = y + b.y;
+                double from = fy;
+                if (fy >= crease && fy <= closed) {
+                    from = crease + (fy - crease) * (upper - crease) / (closed - crease);
+                } else if (fy > closed && fy <= lower) {
+                    from = upper + (fy - closed) * (lower - upper) / (lower - closed);
+                }
+                synth::sampleBilinear(frame.image, {fx, from}, shut.eyes.region.at(x, y));
+            }
+        }
     }
-    ops::resample(frame.image, *warp, b.x, b.y, b.w, b.h, shut.eyes.region);
     shut.eyes.ok = true;
     return shut;
 }

@@ -104,6 +104,14 @@ void reportReview(const MadeReview& review, const synth::PhoneticTables& tables,
     const auto name = [&](size_t v) {
         return visemeLabel(tables, static_cast<synth::VisemeId>(v));
     };
+    for (size_t v = 0; v < review.visemes.size() && v + 1 < report.photos.size(); ++v) {
+        const VisemeReview& r = review.visemes[v];
+        add(report.photos[v + 1], Severity::Note,
+            r.found ? format("dlib on the made face: the opening %+.3f, the width %+.3f eye "
+                             "distances from what was asked; the mask's edge %.1f",
+                             r.openingError, r.widthError, r.seam)
+                    : format("dlib finds no face on the made face; the mask's edge %.1f", r.seam));
+    }
     if (found > 0) {
         report.general.push_back(
             {Severity::Note, "dlib on the made visemes (" + std::to_string(found) + " of " +
