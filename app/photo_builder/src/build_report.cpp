@@ -68,7 +68,11 @@ std::string reportText(const BuildReport& r) {
         << "presenter: " << r.presenter << "\n"
         << "consent:   " << r.consent << "\n"
         << "source:    " << r.source << "\n"
-        << "photos:    " << r.sessionDir << " (" << r.photos.size() << ")\n"
+        << (r.fromPortrait
+                ? "portrait:  " + r.sessionDir +
+                      " (one photo: the visemes and the blink are made from it)"
+                : "photos:    " + r.sessionDir + " (" + std::to_string(r.photos.size()) + ")")
+        << "\n"
         << "result:    " << summary(r) << "\n\n";
     const auto listFindings = [&](Severity wanted) {
         for (const auto& f : r.general) {

@@ -294,6 +294,7 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     BuildReport& report = result.report;
     openReport(options, report);
     report.sessionDir = file.string();
+    report.fromPortrait = true;
     const std::vector<presenter::Posture> postures = presenter::loadPostures(posturesFile, tables);
     const auto finish = [&]() {
         report.seconds =

@@ -65,6 +65,7 @@ struct BuildReport {
     // Where the base face lies in the base photo (upright): its (0, 0) at (faceX, faceY) of the
     // photo reduced by faceFactor.
     int faceX = 0, faceY = 0, faceFactor = 1;
+    bool fromPortrait = false;  // sessionDir is then the portrait, and the other rows were made
     bool failed() const;
     int count(Severity severity) const;
 };
