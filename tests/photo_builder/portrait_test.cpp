@@ -254,6 +254,31 @@ TEST_F(OnePortrait, EachBadPortraitIsNamed) {
     EXPECT_THAT(big, Not(HasSubstr("ERROR")));
 }
 
+// All 68 points given (--points: by hand, or from a model the operator is licensed for): dlib
+// is not run on the portrait nor on what was made from it. Seen in the report: a picture with
+// two faces gives no "2 faces" (the detector never looked), and the review says why it is absent.
+TEST_F(OnePortrait, AllPointsGivenKeepTheModelAway) {
+    const synth::RgbaImage photo = ui::loadPhoto(test::testFace("luciano.png")).image;
+    synth::RgbaImage two(760, 400);
+    for (int y = 0; y < 400; ++y) {
+        for (int x = 0; x < 760; ++x) {
+            const uint8_t* from = x < 400 ? photo.at(x, y) : photo.at(x - 360, y);
+            std::copy(from, from + 4, two.at(x, y));
+        }
+    }
+    BuildOptions o = options();
+    for (size_t i = 0; i < face->points.size(); ++i) {
+        o.handPoints["dois.png"][i] = face->points[i];
+    }
+    const BuildResult result = build(write(two, "dois.png"), o);
+    const std::string report = reportText(result.report);
+    EXPECT_FALSE(result.report.failed()) << report;
+    EXPECT_THAT(report, Not(HasSubstr("2 faces")));
+    EXPECT_THAT(report, HasSubstr("note  the made visemes are not looked at by dlib"));
+    EXPECT_THAT(report, Not(HasSubstr("dlib on the made")));
+    EXPECT_EQ(result.report.photos[0].faces, 0);
+}
+
 TEST_F(OnePortrait, RefusesWithoutConsent) {
     BuildOptions o = options();
     o.consent = "  ";

@@ -132,8 +132,9 @@ void openReport(const BuildOptions& options, BuildReport& report) {
         report.general.push_back(
             {Severity::Note,
              "landmarks by dlib's 68-point model (libdlib-data), trained on the iBUG 300-W faces, "
-             "whose terms exclude commercial use: for a presenter a business uses, mark the points "
-             "by hand (--points) or use a model you are licensed for (--model); "
+             "whose terms exclude commercial use: for a presenter a business uses, mark all 68 "
+             "points of every photo by hand or with a model you are licensed for (--points: the "
+             "model is then not run on that photo), or load such a model (--model); "
              "docs/photo-session.md"});
     }
 }
@@ -209,14 +210,23 @@ Observed observe(const std::filesystem::path& file, const std::string& role, dou
     }
     r.thumbnail = ops::shrink(
         photo.image, std::max(1, (photo.image.height + kThumbnailHeight - 1) / kThumbnailHeight));
-    const auto faces = detector.detect(photo.image);
-    r.faces = static_cast<int>(faces.size());
-    if (!faces.empty()) {
-        o.points = faces[0].points;
-    }
-    if (faces.size() > 1) {
-        add(r, Severity::Warning,
-            std::to_string(faces.size()) + " faces; the largest is used (one person per photo)");
+    // All 68 marked by hand: the model is not run on this photo at all (its terms may not allow
+    // the use: docs/photo-session.md)
+    const auto hand = options.handPoints.find(r.file);
+    const bool allByHand = hand != options.handPoints.end() &&
+                           std::all_of(hand->second.begin(), hand->second.end(),
+                                       [](const auto& p) { return p.has_value(); });
+    if (!allByHand) {
+        const auto faces = detector.detect(photo.image);
+        r.faces = static_cast<int>(faces.size());
+        if (!faces.empty()) {
+            o.points = faces[0].points;
+        }
+        if (faces.size() > 1) {
+            add(r, Severity::Warning,
+                std::to_string(faces.size()) +
+                    " faces; the largest is used (one person per photo)");
+        }
     }
     takeHandPoints(options, o);
     if (!o.points) {

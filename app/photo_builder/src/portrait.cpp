@@ -335,7 +335,18 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     }
     const double iod = frame.iod;
     assembleBase(frame, made, shut, options, tables, result);
-    if (!report.failed()) {
+    const auto hand = options.handPoints.find(file.filename().string());
+    const bool allByHand = hand != options.handPoints.end() &&
+                           std::all_of(hand->second.begin(), hand->second.end(),
+                                       [](const auto& p) { return p.has_value(); });
+    if (report.failed()) {
+        return finish();
+    }
+    if (allByHand) {  // the model was kept away from this face: not run on what was made either
+        report.general.push_back({Severity::Note,
+                                  "the made visemes are not looked at by dlib: the portrait's 68 "
+                                  "points were all given (--points)"});
+    } else {
         reportReview(reviewMadeVisemes(result.base, made, iod, detector), tables, report);
     }
     return finish();
