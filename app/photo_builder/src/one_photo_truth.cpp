@@ -89,6 +89,43 @@ void paste(synth::RgbaImage& sheet, const synth::RgbaImage& part, int x0, int y0
 
 }  // namespace
 
+// The sheet: the four worst, made | drawn | difference x4, over the drawing's crop.
+void worstSheet(const BaseFaces& made, const BaseFaces& drawn, const synth::ImageBase& truth,
+                int ox, int oy, OnePhotoFigures& f) {
+    std::vector<size_t> order(f.visemes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return f.visemes[a].psnrDb < f.visemes[b].psnrDb; });
+    const int w = truth.mask.width, h = truth.mask.height, gap = 8;
+    f.sheet = synth::RgbaImage(3 * w + 2 * gap, 4 * h + 3 * gap);
+    for (size_t row = 0; row < 4 && row < order.size(); ++row) {
+        const size_t v = order[row];
+        synth::RgbaImage a(w, h), b(w, h), d(w, h);
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const int tx = truth.cropX + x, ty = truth.cropY + y;
+                const int mx = std::clamp(tx - ox, 0, made.visemes[v].width - 1);
+                const int my = std::clamp(ty - oy, 0, made.visemes[v].height - 1);
+                for (int c = 0; c < 3; ++c) {
+                    const int mv = made.visemes[v].at(mx, my)[c],
+                              dv = drawn.visemes[v].at(tx, ty)[c];
+                    a.at(x, y)[c] = static_cast<uint8_t>(mv);
+                    b.at(x, y)[c] = static_cast<uint8_t>(dv);
+                    d.at(x, y)[c] = static_cast<uint8_t>(std::min(255, 4 * std::abs(mv - dv)));
+                }
+            }
+        }
+        const int y0 = static_cast<int>(row) * (h + gap);
+        paste(f.sheet, a, 0, y0);
+        paste(f.sheet, b, w + gap, y0);
+        paste(f.sheet, d, 2 * (w + gap), y0);
+        char label[96];
+        std::snprintf(label, sizeof label, "%s %.1f dB", f.visemes[v].name.c_str(),
+                      f.visemes[v].psnrDb);
+        f.sheetRows.push_back(label);
+    }
+}
+
 // The drawing's own lips at rest as the 20 iBUG mouth points (49-68), where a careful hand
 // would mark them.
 MarkedPoints drawnLips(const presenter::Posture& rest) {
@@ -173,39 +210,7 @@ OnePhotoFigures measureOnePhoto(const std::filesystem::path& posturesFile,
     }
     f.meanPsnrDb = f.made > 0 ? psnr / double(f.made) : 0;
     f.meanContourPx = f.made > 0 ? contour / double(f.made) : 0;
-    // the sheet: the four worst, made | drawn | difference x4, over the drawing's crop
-    std::vector<size_t> order(f.visemes.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](size_t a, size_t b) { return f.visemes[a].psnrDb < f.visemes[b].psnrDb; });
-    const int w = truth.mask.width, h = truth.mask.height, gap = 8;
-    f.sheet = synth::RgbaImage(3 * w + 2 * gap, 4 * h + 3 * gap);
-    for (size_t row = 0; row < 4 && row < order.size(); ++row) {
-        const size_t v = order[row];
-        synth::RgbaImage a(w, h), b(w, h), d(w, h);
-        for (int y = 0; y < h; ++y) {
-            for (int x = 0; x < w; ++x) {
-                const int tx = truth.cropX + x, ty = truth.cropY + y;
-                const int mx = std::clamp(tx - ox, 0, made.visemes[v].width - 1);
-                const int my = std::clamp(ty - oy, 0, made.visemes[v].height - 1);
-                for (int c = 0; c < 3; ++c) {
-                    const int mv = made.visemes[v].at(mx, my)[c],
-                              dv = drawn.visemes[v].at(tx, ty)[c];
-                    a.at(x, y)[c] = static_cast<uint8_t>(mv);
-                    b.at(x, y)[c] = static_cast<uint8_t>(dv);
-                    d.at(x, y)[c] = static_cast<uint8_t>(std::min(255, 4 * std::abs(mv - dv)));
-                }
-            }
-        }
-        const int y0 = static_cast<int>(row) * (h + gap);
-        paste(f.sheet, a, 0, y0);
-        paste(f.sheet, b, w + gap, y0);
-        paste(f.sheet, d, 2 * (w + gap), y0);
-        char label[96];
-        std::snprintf(label, sizeof label, "%s %.1f dB", f.visemes[v].name.c_str(),
-                      f.visemes[v].psnrDb);
-        f.sheetRows.push_back(label);
-    }
+    worstSheet(made, drawn, truth, ox, oy, f);
     return f;
 }
 
