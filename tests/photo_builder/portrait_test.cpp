@@ -113,6 +113,18 @@ synth::RgbaImage tinted(const synth::RgbaImage& image, double r, double g, doubl
     return out;
 }
 
+// The 400x400 portrait twice, side by side, overlapping: a picture with two faces.
+synth::RgbaImage twoFaces(const synth::RgbaImage& photo) {
+    synth::RgbaImage two(760, 400);
+    for (int y = 0; y < 400; ++y) {
+        for (int x = 0; x < 760; ++x) {
+            const uint8_t* from = x < 400 ? photo.at(x, y) : photo.at(x - 360, y);
+            std::copy(from, from + 4, two.at(x, y));
+        }
+    }
+    return two;
+}
+
 // The mean colour of the brightest fifth of a key image's opening: the teeth.
 std::array<double, 3> teethOf(const synth::MouthImage& m) {
     std::vector<std::array<double, 3>> open;
@@ -237,13 +249,7 @@ TEST_F(OnePortrait, EachBadPortraitIsNamed) {
         reportText(build(write(tinted(photo, 0.0625, 0.0625, 0.0625), "escuro.png")).report),
         HasSubstr("ERROR  escuro.png (portrait): the skin is nearly black"));
 
-    synth::RgbaImage two(760, 400);
-    for (int y = 0; y < 400; ++y) {
-        for (int x = 0; x < 760; ++x) {
-            const uint8_t* from = x < 400 ? photo.at(x, y) : photo.at(x - 360, y);
-            std::copy(from, from + 4, two.at(x, y));
-        }
-    }
+    const synth::RgbaImage two = twoFaces(photo);
     EXPECT_THAT(reportText(build(write(two, "dois.png")).report),
                 HasSubstr("WARNING  dois.png (portrait): 2 faces; the largest is used"));
 
@@ -259,13 +265,7 @@ TEST_F(OnePortrait, EachBadPortraitIsNamed) {
 // two faces gives no "2 faces" (the detector never looked), and the review says why it is absent.
 TEST_F(OnePortrait, AllPointsGivenKeepTheModelAway) {
     const synth::RgbaImage photo = ui::loadPhoto(test::testFace("luciano.png")).image;
-    synth::RgbaImage two(760, 400);
-    for (int y = 0; y < 400; ++y) {
-        for (int x = 0; x < 760; ++x) {
-            const uint8_t* from = x < 400 ? photo.at(x, y) : photo.at(x - 360, y);
-            std::copy(from, from + 4, two.at(x, y));
-        }
-    }
+    const synth::RgbaImage two = twoFaces(photo);
     BuildOptions o = options();
     for (size_t i = 0; i < face->points.size(); ++i) {
         o.handPoints["dois.png"][i] = face->points[i];

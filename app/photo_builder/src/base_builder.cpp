@@ -140,15 +140,7 @@ EyesShut registerEyesClosed(const PhotoSession& session, const BuildOptions& opt
                        "presenter would blink with its eyes open",
                        open));
         }
-        double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-        for (size_t i = 17; i <= 47; ++i) {
-            if (i < 27 || i >= 36) {  // brows and eyes
-                x0 = std::min(x0, frame.face[i].x), y0 = std::min(y0, frame.face[i].y);
-                x1 = std::max(x1, frame.face[i].x), y1 = std::max(y1, frame.face[i].y);
-            }
-        }
-        shut.box = clampedBox(x0 - 0.25 * iod, y0 - 0.2 * iod, x1 + 0.25 * iod, y1 + 0.25 * iod,
-                              frame.image.width, frame.image.height);
+        shut.box = eyesRegion(frame);
         shut.eyes.ok = registerPhoto(o, frame.face, shut.box, "eye region", shut.eyes);
     }
     report.photos.push_back(std::move(o.report));

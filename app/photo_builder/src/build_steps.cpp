@@ -175,6 +175,27 @@ Frame frameOf(Observed& base) {
     return f;
 }
 
+bool allPointsGiven(const BuildOptions& options, const std::string& file) {
+    const auto hand = options.handPoints.find(file);
+    return hand != options.handPoints.end() &&
+           std::all_of(hand->second.begin(), hand->second.end(),
+                       [](const auto& p) { return p.has_value(); });
+}
+
+Box eyesRegion(const Frame& frame) {
+    const Landmarks& f = frame.face;
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (size_t i = 17; i <= 47; ++i) {
+        if (i < 27 || i >= 36) {  // brows and eyes
+            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y);
+            x1 = std::max(x1, f[i].x), y1 = std::max(y1, f[i].y);
+        }
+    }
+    const double iod = frame.iod;
+    return clampedBox(x0 - 0.25 * iod, y0 - 0.2 * iod, x1 + 0.25 * iod, y1 + 0.25 * iod,
+                      frame.image.width, frame.image.height);
+}
+
 void add(PhotoReport& r, Severity s, std::string text) {
     r.findings.push_back({s, std::move(text)});
 }
@@ -189,7 +210,7 @@ Box clampedBox(double x0, double y0, double x1, double y1, int width, int height
 }
 
 Observed observe(const std::filesystem::path& file, const std::string& role, double targetIod,
-                 const BuildOptions& options, const LandmarkDetector& detector) {
+                 const BuildOptions& options, const LandmarkDetector& detector, bool warnIfTurned) {
     Observed o;
     PhotoReport& r = o.report;
     r.file = file.filename().string();
@@ -212,11 +233,7 @@ Observed observe(const std::filesystem::path& file, const std::string& role, dou
         photo.image, std::max(1, (photo.image.height + kThumbnailHeight - 1) / kThumbnailHeight));
     // All 68 marked by hand: the model is not run on this photo at all (its terms may not allow
     // the use: docs/photo-session.md)
-    const auto hand = options.handPoints.find(r.file);
-    const bool allByHand = hand != options.handPoints.end() &&
-                           std::all_of(hand->second.begin(), hand->second.end(),
-                                       [](const auto& p) { return p.has_value(); });
-    if (!allByHand) {
+    if (!allPointsGiven(options, r.file)) {
         const auto faces = detector.detect(photo.image);
         r.faces = static_cast<int>(faces.size());
         if (!faces.empty()) {
@@ -235,7 +252,7 @@ Observed observe(const std::filesystem::path& file, const std::string& role, dou
     FaceLandmarks located;
     located.points = *o.points;
     r.pose = estimatePose(located);
-    if (!r.pose.frontal()) {
+    if (warnIfTurned && !r.pose.frontal()) {
         add(r, Severity::Warning,
             format("the face is not frontal (yaw %.0f°, roll %.0f°; at most 10° each): the "
                    "camera straight in front, the head upright",

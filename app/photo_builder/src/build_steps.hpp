@@ -37,9 +37,12 @@ struct Observed {
 };
 
 // Reads a photo, finds its landmarks (or takes the hand-marked ones) and reduces it so that its
-// eyes are `targetIod` apart (or, for the base face, at most options.maxInterOcular).
+// eyes are `targetIod` apart (or, for the base face, at most options.maxInterOcular). A face
+// turned or tilted beyond 10° is a warning, unless `warnIfTurned` is false (a portrait grades its
+// pose itself).
 Observed observe(const std::filesystem::path& file, const std::string& role, double targetIod,
-                 const BuildOptions& options, const LandmarkDetector& detector);
+                 const BuildOptions& options, const LandmarkDetector& detector,
+                 bool warnIfTurned = true);
 
 // A viseme photo once registered: its mouth region in base-face pixels and its landmarks there.
 struct Registered {
@@ -75,6 +78,13 @@ struct EyesShut {
     Registered eyes;
     Box box;
 };
+
+// That region: the brows' and eyes' points, with a quarter of an eye distance each side and below
+// and a fifth above.
+Box eyesRegion(const Frame& frame);
+
+// Whether all 68 points of this photo were given (--points): the model is then not run on it.
+bool allPointsGiven(const BuildOptions& options, const std::string& file);
 
 // The image base from the frame, a mouth per viseme (registered photos or synthesised ones, in
 // the tables' order; report.photos[v + 1] is viseme v's) and the eyes shut: one crop and mask

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 
 #include "portrait_geometry.hpp"
 #include "rosto/core/error.hpp"
@@ -185,6 +186,9 @@ OnePhotoFigures measureOnePhoto(const std::filesystem::path& posturesFile,
     }
     const BaseFaces made = facesOf(built.base);
     const BaseFaces drawn = facesOf(truth);
+    if (built.report.faceFactor != 1) {  // the comparison below maps pixel to pixel
+        throw std::logic_error("one-photo: the rest face was reduced for the build");
+    }
     const int ox = built.report.faceX, oy = built.report.faceY;
     for (size_t v = 0; v < postures.size(); ++v) {
         OnePhotoViseme m;

@@ -85,9 +85,6 @@ std::pair<int, int> glare(const Observed& o) {
 // photo that stands for all, frontal within 15°, the mouth closed and no teeth showing, a face
 // large enough, the skin neither black nor blown out, and no glare over the eyes.
 void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoReport& r) {
-    std::erase_if(r.findings, [](const Finding& f) {
-        return f.text.rfind("the face is not frontal", 0) == 0;  // graded below instead
-    });
     const double turned = std::max(std::abs(r.pose.yawDegrees), std::abs(r.pose.rollDegrees));
     if (turned > kTurnedError || turned >= kTurnedWarning) {
         add(r, turned > kTurnedError ? Severity::Error : Severity::Warning,
@@ -215,16 +212,7 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
 EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
     EyesShut shut;
     const Landmarks& f = frame.face;
-    const double iod = frame.iod;
-    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-    for (size_t i = 17; i <= 47; ++i) {
-        if (i < 27 || i >= 36) {
-            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y);
-            x1 = std::max(x1, f[i].x), y1 = std::max(y1, f[i].y);
-        }
-    }
-    shut.box = clampedBox(x0 - 0.25 * iod, y0 - 0.2 * iod, x1 + 0.25 * iod, y1 + 0.25 * iod,
-                          frame.image.width, frame.image.height);
+    shut.box = eyesRegion(frame);
     const Box& b = shut.box;
     shut.eyes.region = synth::cropOf(frame.image, b.x, b.y, b.w, b.h);
     // each eye: its corners, the upper lid's and the lower lid's points between, the brow above
@@ -301,7 +289,7 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         return std::move(result);
     };
-    Observed portrait = observe(file, "portrait", 0, options, detector);
+    Observed portrait = observe(file, "portrait", 0, options, detector, false);
     Frame frame = frameOf(portrait);
     report.faceX = frame.originX, report.faceY = frame.originY, report.faceFactor = portrait.factor;
     portrait::PhotoLight light;
@@ -335,14 +323,12 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     }
     const double iod = frame.iod;
     assembleBase(frame, made, shut, options, tables, result);
-    const auto hand = options.handPoints.find(file.filename().string());
-    const bool allByHand = hand != options.handPoints.end() &&
-                           std::all_of(hand->second.begin(), hand->second.end(),
-                                       [](const auto& p) { return p.has_value(); });
     if (report.failed()) {
         return finish();
     }
-    if (allByHand) {  // the model was kept away from this face: not run on what was made either
+    if (allPointsGiven(options,
+                       file.filename().string())) {  // the model was kept away from this face: not
+                                                     // run on what was made either
         report.general.push_back({Severity::Note,
                                   "the made visemes are not looked at by dlib: the portrait's 68 "
                                   "points were all given (--points)"});
