@@ -6,6 +6,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include "rosto/core/error.hpp"
 #include "rosto/demo_host/demo_host.hpp"
 #include "support/json_schema.hpp"
+#include "support/scoped_env.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rosto::host {
@@ -279,7 +281,21 @@ struct Certificates {
             "openssl x509 -req -in terminal.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out "
             "terminal.pem -days 2 2>/dev/null && "
             "openssl req -x509 -newkey rsa:2048 -nodes -keyout other.key -out other.pem -days 2 "
-            "-subj /CN=other-ca 2>/dev/null";
+            "-subj /CN=other-ca 2>/dev/null && "
+            // a host certificate another CA signed, and that CA as a system store would hold it
+            "openssl req -newkey rsa:2048 -nodes -keyout evil.key -out evil.csr -subj "
+            "/CN=127.0.0.1 2>/dev/null && "
+            "openssl x509 -req -in evil.csr -CA other.pem -CAkey other.key -CAcreateserial -out "
+            "evil.pem -days 2 -extfile san.ext 2>/dev/null && "
+            // a host certificate the right CA signed, expired since 2020
+            "mkdir db && touch db/index && echo 01 > db/serial && printf '[ca]\\ndefault_ca=d\\n"
+            "[d]\\ndatabase=db/index\\nnew_certs_dir=db\\nserial=db/serial\\ndefault_md=sha256\\n"
+            "policy=p\\n[p]\\ncommonName=supplied\\n' > ca.cnf && "
+            "openssl ca -batch -config ca.cnf -cert ca.pem -keyfile ca.key -in host.csr -out "
+            "expired.pem -startdate 20200101000000Z -enddate 20200102000000Z -extfile san.ext "
+            "2>/dev/null && "
+            "mkdir store && cp other.pem store/ && cp other.pem store/ca-certificates.crt && "
+            "openssl rehash store 2>/dev/null";
         EXPECT_EQ(std::system(script.c_str()), 0) << "openssl could not make the certificates";
     }
 };
@@ -312,6 +328,173 @@ TEST(HttpHost, MutualTlsServesOnlyATerminalWithACertificateTheHostTrusts) {
     EXPECT_EQ(a->outcome, "error");
     EXPECT_THAT(a->problem, HasSubstr("could not be asked")) << "the host's certificate is checked";
     EXPECT_EQ(demo.host.answered(), 1);
+}
+
+TEST(HttpHost, TheHostsNameMustBeOnItsCertificateAndTheRefusalSaysSo) {
+    Certificates certs;
+    demo_host::DemoHostOptions o;
+    o.cert = certs.at("host.pem");  // made for 127.0.0.1
+    o.key = certs.at("host.key");
+    RunningDemoHost demo(o);
+    HostConfig c;
+    c.url = "https://localhost:" + std::to_string(demo.port);
+    c.caFile = certs.at("ca.pem");
+    auto a = await(*makeHttpHost(c, {})->start(request("saldo")));
+    ASSERT_TRUE(a);
+    EXPECT_THAT(a->problem, HasSubstr("the host's certificate does not name localhost"));
+    c.caFile = certs.at("other.pem");
+    c.url = "https://127.0.0.1:" + std::to_string(demo.port);
+    a = await(*makeHttpHost(c, {})->start(request("saldo")));
+    ASSERT_TRUE(a);
+    EXPECT_THAT(a->problem, HasSubstr("is not signed by the CA in host_ca"));
+}
+
+TEST(HttpHost, AnExpiredCertificateIsRefusedAsExpired) {
+    Certificates certs;
+    demo_host::DemoHostOptions o;
+    o.cert = certs.at("expired.pem");
+    o.key = certs.at("host.key");
+    RunningDemoHost demo(o);
+    HostConfig c;
+    c.url = "https://127.0.0.1:" + std::to_string(demo.port);
+    c.caFile = certs.at("ca.pem");
+    const auto a = await(*makeHttpHost(c, {})->start(request("saldo")));
+    ASSERT_TRUE(a);
+    EXPECT_THAT(a->problem, HasSubstr("the host's certificate has expired"));
+    EXPECT_EQ(demo.host.answered(), 0);
+}
+
+// Run by the next test inside a mount namespace of its own, where /etc/ssl/certs (libcurl's
+// built-in CA folder on Debian) holds only the CA that signed evil.pem.
+TEST(HttpHost, DISABLED_InAPrivateStoreOnlyHostCaIsTrusted) {
+    const char* dir = std::getenv("ROSTO_TEST_CERTIFICATES");
+    ASSERT_NE(dir, nullptr) << "run by HttpHost.ACaOfTheSystemStoreCannotStandInForHostCa";
+    const std::filesystem::path at(dir);
+    ASSERT_TRUE(std::filesystem::exists("/etc/ssl/certs/other.pem")) << "not the private store";
+    demo_host::DemoHostOptions o;
+    o.cert = at / "evil.pem";
+    o.key = at / "evil.key";
+    RunningDemoHost demo(o);
+    HostConfig c;
+    c.url = "https://127.0.0.1:" + std::to_string(demo.port);
+    c.caFile = at / "ca.pem";  // the bank's CA, which did not sign the host's certificate
+    auto a = await(*makeHttpHost(c, {})->start(request("saldo", true)));
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->outcome, "error") << "a CA of the system store stood in for host_ca";
+    EXPECT_THAT(a->problem, HasSubstr("is not signed by the CA in host_ca"));
+    HostConfig system = c;
+    system.caFile.clear();
+    system.systemCa = true;  // "host_ca system": the store, said explicitly
+    a = await(*makeHttpHost(system, {})->start(request("saldo", true)));
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->outcome, "ok") << "the store does hold the other CA: " << a->problem;
+    EXPECT_EQ(demo.host.answered(), 1);
+}
+
+TEST(HttpHost, ACaOfTheSystemStoreCannotStandInForHostCa) {
+    if (::geteuid() != 0) {
+        GTEST_SKIP() << "a private mount namespace needs root (CI runs as root)";
+    }
+    Certificates certs;
+    char self[4096] = {};
+    ASSERT_GT(::readlink("/proc/self/exe", self, sizeof self - 1), 0);
+    const std::string command =
+        "ROSTO_TEST_CERTIFICATES='" + certs.dir.path().string() +
+        "' unshare --mount --propagation private -- sh -c 'mount --bind \"$0/store\" "
+        "/etc/ssl/certs && exec \"$1\" --gtest_also_run_disabled_tests "
+        "--gtest_filter=HttpHost.DISABLED_InAPrivateStoreOnlyHostCaIsTrusted' '" +
+        certs.dir.path().string() + "' '" + self + "' > '" + certs.at("run.log").string() +
+        "' 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log(certs.at("run.log"));
+    const std::string output((std::istreambuf_iterator<char>(log)), {});
+    ASSERT_EQ(status, 0) << output;
+    EXPECT_THAT(output, HasSubstr("[  PASSED  ] 1 test")) << output;
+}
+
+// A proxy that nothing should reach: it counts the connections it is offered.
+struct CountingProxy {
+    int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    int port = 0;
+    std::atomic<int> connections{0};
+    std::thread thread;
+    CountingProxy() {
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+        socklen_t size = sizeof address;
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size);
+        port = ntohs(address.sin_port);
+        EXPECT_EQ(::listen(fd, 4), 0);
+        thread = std::thread([this] {
+            while (true) {
+                const int client = ::accept(fd, nullptr, nullptr);
+                if (client < 0) {
+                    return;
+                }
+                ++connections;
+                ::close(client);
+            }
+        });
+    }
+    ~CountingProxy() {
+        ::shutdown(fd, SHUT_RDWR);
+        ::close(fd);
+        thread.join();
+    }
+    std::string url() const { return "http://127.0.0.1:" + std::to_string(port); }
+};
+
+TEST(HttpHost, AProxyInTheEnvironmentNeverSeesACall) {
+    CountingProxy proxy;
+    RunningDemoHost demo;
+    const std::string url = proxy.url();
+    for (const char* variable : {"http_proxy", "HTTPS_PROXY", "ALL_PROXY", "all_proxy"}) {
+        test::ScopedEnv set(variable, url.c_str());
+        test::ScopedEnv noExceptions("no_proxy", nullptr);
+        for (const char* name : {"127.0.0.1", "localhost"}) {
+            HostConfig c;
+            c.url = std::string("http://") + name + ":" + std::to_string(demo.port);
+            const auto a = await(*makeHttpHost(c, {})->start(request("saldo", true)));
+            ASSERT_TRUE(a);
+            EXPECT_EQ(a->outcome, "ok") << variable << " " << name << ": " << a->problem;
+        }
+    }
+    EXPECT_EQ(proxy.connections.load(), 0) << "the account went to the proxy";
+    EXPECT_EQ(demo.host.answered(), 8);
+}
+
+TEST(HttpHost, LoopbackIsAnAddressNotANamesPrefix) {
+    for (const char* url : {"http://127.attacker.example:8098", "http://127.0.0.1.example/x",
+                            "http://localhost.example", "http://0x7f.1", "http://[::2]:80"}) {
+        const Endpoint e = endpointOf(url, "host");
+        EXPECT_FALSE(e.loopback) << url;
+        EXPECT_FALSE(mayCarrySecrets(e)) << url;
+    }
+    for (const char* url : {"http://127.0.0.1:8080", "http://127.9.8.7", "http://[::1]:8080/x",
+                            "http://localhost:1"}) {
+        EXPECT_TRUE(endpointOf(url, "host").loopback) << url;
+    }
+    HostConfig c;
+    c.url = "http://127.attacker.example:8098";
+    const auto a = await(*makeHttpHost(c, {})->start(request("saldo", true)), 2);
+    ASSERT_TRUE(a) << "refused at once, without asking a resolver";
+    EXPECT_THAT(a->problem, HasSubstr("a secret slot is sent only over https"));
+}
+
+TEST(HttpHost, AProxyIsOnlyWhatKioskConfNamesAndOnlyForHttps) {
+    HostConfig c;
+    c.url = "http://127.0.0.1:8080";
+    c.proxy = "http://proxy.exemplo:3128";
+    EXPECT_THROW(makeHttpHost(c, {}), core::InputError);
+    Certificates certs;
+    c.url = "https://127.0.0.1:8443";
+    c.caFile = certs.at("ca.pem");
+    c.proxy = "socks5://proxy.exemplo:1080";
+    EXPECT_THROW(makeHttpHost(c, {}), core::InputError);
+    c.proxy = "http://proxy.exemplo:3128";
+    EXPECT_NO_THROW(makeHttpHost(c, {}));
 }
 
 }  // namespace

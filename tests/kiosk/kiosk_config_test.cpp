@@ -42,6 +42,19 @@ TEST(KioskConfig, AbsoluteScriptsStayAndAPresenterFolderIsKept) {
     EXPECT_EQ(c.volumeLevel, 0);
 }
 
+TEST(KioskConfig, TheSystemStoreAndAProxyOnlyWhenSaidSo) {
+    KioskConfig c = parseKioskConfig("script a.yaml\nhost https://h:8443\nhost_ca ca.pem\n",
+                                     "/etc/rosto/kiosk.conf");
+    EXPECT_FALSE(c.hostSystemCa);
+    EXPECT_EQ(c.hostCa, "/etc/rosto/ca.pem");
+    EXPECT_EQ(c.hostProxy, "");
+    c = parseKioskConfig("script a.yaml\nhost_ca system\nhost_proxy http://p:3128\n",
+                         "/etc/rosto/kiosk.conf");
+    EXPECT_TRUE(c.hostSystemCa);
+    EXPECT_EQ(c.hostCa, "");
+    EXPECT_EQ(c.hostProxy, "http://p:3128");
+}
+
 TEST(KioskConfig, MistakesNameTheFileTheLineAndWhatWasExpected) {
     EXPECT_THAT(errorOf("script a.yaml\nvolume 9\n"),
                 HasSubstr("/etc/rosto/kiosk.conf:2: volume: expected a whole number from 1 to 8, "

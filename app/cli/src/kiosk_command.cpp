@@ -81,6 +81,8 @@ void applyOperatorConfig(KioskCommandOptions& o) {
     if (o.host.url.empty()) {
         o.host.url = config.host;
         o.host.caFile = config.hostCa;
+        o.host.systemCa = config.hostSystemCa;
+        o.host.proxy = config.hostProxy;
         o.host.certFile = config.hostCert;
         o.host.keyFile = config.hostKey;
     }

@@ -1,6 +1,9 @@
 #include "rosto/host/http_host.hpp"
 
+#include <arpa/inet.h>
 #include <curl/curl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 
 #include <atomic>
 #include <chrono>
@@ -45,16 +48,65 @@ int progress(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
     return static_cast<CallState*>(user)->cancelled.load() ? 1 : 0;
 }
 
-bool connectionFailed(CURLcode code) {
-    return code == CURLE_COULDNT_CONNECT || code == CURLE_COULDNT_RESOLVE_HOST ||
-           code == CURLE_SEND_ERROR;
-}
-
 struct Settings {
     Endpoint endpoint;
     HostConfig config;
     std::string sessionPrefix;  // this run's, so that sessions of two runs never share a name
 };
+
+bool loopbackAddress(const sockaddr* address) {
+    if (address->sa_family == AF_INET) {
+        const auto* in = reinterpret_cast<const sockaddr_in*>(address);
+        return (ntohl(in->sin_addr.s_addr) >> 24) == 127;
+    }
+    if (address->sa_family == AF_INET6) {
+        return IN6_IS_ADDR_LOOPBACK(&reinterpret_cast<const sockaddr_in6*>(address)->sin6_addr);
+    }
+    return false;
+}
+
+// Plain http that was taken for loopback must reach a loopback address: whatever a resolver
+// made of the name, nothing leaves the machine.
+curl_socket_t openLoopbackOnly(void*, curlsocktype, curl_sockaddr* address) {
+    if (!loopbackAddress(&address->addr)) {
+        return CURL_SOCKET_BAD;
+    }
+    return ::socket(address->family, address->socktype, address->protocol);
+}
+
+// What the TLS check refused, in words an operator can act on.
+std::string tlsProblem(CURLcode code, long verifyResult, const Settings& s, const char* detail) {
+    const std::string why = detail[0] != '\0' ? std::string(" (") + detail + ")" : "";
+    const std::string trusted =
+        s.config.systemCa ? "a CA of the system store" : "the CA in host_ca";
+    if (code == CURLE_SSL_CACERT_BADFILE) {
+        return s.config.systemCa
+                   ? "the system's CA store cannot be read" + why
+                   : "host_ca: " + s.config.caFile.string() + " is not a PEM certificate" + why;
+    }
+    if (code == CURLE_SSL_CERTPROBLEM) {
+        return "host_cert and host_key: the terminal's certificate or key cannot be used" + why;
+    }
+    // OpenSSL's X509_V_ERR_* codes; libcurl checks the name itself once the chain holds and
+    // leaves 0 or 1 there
+    const bool name = verifyResult <= 1 || verifyResult == 62 || verifyResult == 64;
+    if (name) {
+        return "the host's certificate does not name " + s.endpoint.hostName + why;
+    }
+    switch (verifyResult) {
+        case 9:  // X509_V_ERR_CERT_NOT_YET_VALID
+            return "the host's certificate is not valid yet" + why;
+        case 10:  // X509_V_ERR_CERT_HAS_EXPIRED
+            return "the host's certificate has expired" + why;
+        default:
+            return "the host's certificate is not signed by " + trusted + why;
+    }
+}
+
+bool connectionFailed(CURLcode code) {
+    return code == CURLE_COULDNT_CONNECT || code == CURLE_COULDNT_RESOLVE_HOST ||
+           code == CURLE_SEND_ERROR;
+}
 
 dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& request,
                              CallState& state) {
@@ -72,6 +124,7 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
             return dialogue::hostError("libcurl could not start a call");
         }
         std::string received;
+        char detail[CURL_ERROR_SIZE] = {};
         curl_slist* headers = curl_slist_append(nullptr, "Content-Type: application/json");
         headers = curl_slist_append(headers, "Accept: application/json");
         curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
@@ -86,6 +139,17 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
         curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
         curl_easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 0L);
         curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+        curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, detail);
+        // no proxy unless kiosk.conf names one: http_proxy, ALL_PROXY and the like are not read
+        curl_easy_setopt(curl, CURLOPT_PROXY, s.config.proxy.c_str());
+        if (s.config.proxy.empty()) {
+            curl_easy_setopt(curl, CURLOPT_NOPROXY, "*");
+        } else {
+            curl_easy_setopt(curl, CURLOPT_HTTPPROXYTUNNEL, 1L);
+        }
+        if (s.endpoint.kind == Endpoint::Kind::Http && s.endpoint.loopback) {
+            curl_easy_setopt(curl, CURLOPT_OPENSOCKETFUNCTION, openLoopbackOnly);
+        }
         curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE,
                          static_cast<curl_off_t>(kMaxResponseBytes));
         curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
@@ -95,7 +159,12 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
             curl_easy_setopt(curl, CURLOPT_UNIX_SOCKET_PATH, s.endpoint.socketPath.c_str());
         }
         if (s.endpoint.kind == Endpoint::Kind::Https) {
-            curl_easy_setopt(curl, CURLOPT_CAINFO, s.config.caFile.c_str());
+            if (!s.config.systemCa) {
+                // host_ca alone: libcurl's built-in CA folder (/etc/ssl/certs) would let any
+                // public CA stand in for the bank's
+                curl_easy_setopt(curl, CURLOPT_CAINFO, s.config.caFile.c_str());
+                curl_easy_setopt(curl, CURLOPT_CAPATH, nullptr);
+            }
             curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
             curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
             if (!s.config.certFile.empty()) {
@@ -105,7 +174,9 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
         }
         const CURLcode code = curl_easy_perform(curl);
         long status = 0;
+        long verifyResult = 0;
         curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
+        curl_easy_getinfo(curl, CURLINFO_SSL_VERIFYRESULT, &verifyResult);
         curl_slist_free_all(headers);
         curl_easy_cleanup(curl);
         if (code != CURLE_OK) {
@@ -114,10 +185,23 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
             if (request.idempotent && attempt == 0 && connectionFailed(code) && !state.cancelled) {
                 continue;
             }
-            return dialogue::hostError(code == CURLE_WRITE_ERROR || code == CURLE_FILESIZE_EXCEEDED
-                                           ? "the host's answer is larger than 1 MB"
-                                           : std::string("the host could not be asked: ") +
-                                                 curl_easy_strerror(code));
+            if (code == CURLE_WRITE_ERROR || code == CURLE_FILESIZE_EXCEEDED) {
+                return dialogue::hostError("the host's answer is larger than 1 MB");
+            }
+            if (code == CURLE_PEER_FAILED_VERIFICATION || code == CURLE_SSL_CACERT_BADFILE ||
+                code == CURLE_SSL_CERTPROBLEM) {
+                return dialogue::hostError("the host could not be asked: " +
+                                           tlsProblem(code, verifyResult, s, detail));
+            }
+            if (code == CURLE_COULDNT_CONNECT && s.endpoint.kind == Endpoint::Kind::Http &&
+                s.endpoint.loopback) {
+                return dialogue::hostError("the host could not be asked: nothing answers at " +
+                                           s.endpoint.hostName +
+                                           " on this machine (or it is not a loopback address)");
+            }
+            return dialogue::hostError(std::string("the host could not be asked: ") +
+                                       curl_easy_strerror(code) +
+                                       (detail[0] != '\0' ? std::string(" (") + detail + ")" : ""));
         }
         if (status != 200) {
             dialogue::wipe(received);
@@ -189,6 +273,22 @@ void mustRead(const std::filesystem::path& file, const std::string& what) {
     }
 }
 
+// An address written as such (127.0.0.0/8, [::1]) or the name RFC 6761 reserves for loopback:
+// "127.attacker.example" is a name like any other, and a resolver may send it anywhere.
+bool loopbackName(const std::string& hostName) {
+    if (hostName == "localhost") {
+        return true;
+    }
+    in_addr v4{};
+    if (::inet_pton(AF_INET, hostName.c_str(), &v4) == 1) {
+        return (ntohl(v4.s_addr) >> 24) == 127;
+    }
+    in6_addr v6{};
+    return hostName.size() > 2 && hostName.front() == '[' && hostName.back() == ']' &&
+           ::inet_pton(AF_INET6, hostName.substr(1, hostName.size() - 2).c_str(), &v6) == 1 &&
+           IN6_IS_ADDR_LOOPBACK(&v6);
+}
+
 }  // namespace
 
 Endpoint endpointOf(const std::string& url, const std::string& what) {
@@ -223,7 +323,8 @@ Endpoint endpointOf(const std::string& url, const std::string& what) {
     if (hostName.empty() || authority.find('@') != std::string::npos) {
         throw core::InputError(what + ": no host name in '" + url.substr(0, 80) + "'");
     }
-    e.loopback = hostName == "localhost" || hostName == "[::1]" || hostName.rfind("127.", 0) == 0;
+    e.hostName = hostName;
+    e.loopback = loopbackName(hostName);
     return e;
 }
 
@@ -238,12 +339,14 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
     s.endpoint = endpointOf(config.url, "host");
     s.config = config;
     if (s.endpoint.kind == Endpoint::Kind::Https) {
-        if (config.caFile.empty()) {
+        if (config.caFile.empty() && !config.systemCa) {
             throw core::InputError(
                 "host_ca: an https host needs the CA file that signed its "
-                "certificate");
+                "certificate (or 'host_ca system' to trust the system's CA store)");
         }
-        mustRead(config.caFile, "host_ca");
+        if (!config.systemCa) {
+            mustRead(config.caFile, "host_ca");
+        }
         if (config.certFile.empty() != config.keyFile.empty()) {
             throw core::InputError(
                 "host_cert and host_key: a client certificate needs its key, "
@@ -252,6 +355,19 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
         if (!config.certFile.empty()) {
             mustRead(config.certFile, "host_cert");
             mustRead(config.keyFile, "host_key");
+        }
+    }
+    if (!config.proxy.empty()) {
+        if (s.endpoint.kind != Endpoint::Kind::Https) {
+            throw core::InputError(
+                "host_proxy: a proxy is used only for an https host (a tunnel it cannot read); "
+                "the host is " +
+                config.url.substr(0, 80));
+        }
+        if (config.proxy.rfind("http://", 0) != 0 && config.proxy.rfind("https://", 0) != 0) {
+            throw core::InputError(
+                "host_proxy: expected http://proxy:port or https://proxy:port, found '" +
+                config.proxy.substr(0, 80) + "'");
         }
     }
     if (s.endpoint.kind == Endpoint::Kind::Http && !s.endpoint.loopback && log) {

@@ -34,6 +34,10 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
                 setting.value == "on";
         } else if (key == "host") {
             config.host = setting.value;
+        } else if (key == "host_ca" && setting.value == "system") {
+            config.hostSystemCa = true;
+        } else if (key == "host_proxy") {
+            config.hostProxy = setting.value;
         } else if (key == "host_ca" || key == "host_cert" || key == "host_key" ||
                    key == "metrics_file") {
             const std::filesystem::path path(setting.value);
@@ -55,7 +59,7 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
                                    "unknown key '" + key +
                                        "'; expected script, presenter, volume, screen_inches, "
                                        "spoken_navigation, key_click, host, host_ca, host_cert, "
-                                       "host_key, terminal_id or metrics_file");
+                                       "host_key, host_proxy, terminal_id or metrics_file");
         }
     }
     if (config.script.empty()) {

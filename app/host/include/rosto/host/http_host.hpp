@@ -17,10 +17,14 @@ namespace rosto::host {
 
 struct HostConfig {
     std::string url;               // https://host:port/base, http://127.0.0.1:port/base, unix:/path
-    std::filesystem::path caFile;  // https: the CA that signed the host's certificate
+    std::filesystem::path caFile;  // https: the only CA trusted to sign the host's certificate
+    bool systemCa = false;         // https: the system's CA store instead (kiosk.conf says so)
     std::filesystem::path certFile;  // https: the terminal's certificate (mutual TLS)
     std::filesystem::path keyFile;   // … and its private key
     std::string terminal;            // the terminal's name, sent with every call
+    // https: the proxy kiosk.conf names (a tunnel, CONNECT); none otherwise, whatever the
+    // environment says
+    std::string proxy;
     double connectTimeoutS = 3;
 };
 
@@ -30,7 +34,10 @@ struct Endpoint {
     Kind kind = Kind::Https;
     std::string base;        // the URL calls are made under (for a socket, http://localhost)
     std::string socketPath;  // UnixSocket only
-    bool loopback = false;   // http to 127.0.0.1, ::1 or localhost
+    std::string hostName;    // as written in the URL ([::1] with its brackets)
+    // http to an address of 127.0.0.0/8, [::1] or localhost: decided by the address as written,
+    // never by a name's prefix, and held again at connect time by the address reached
+    bool loopback = false;
 };
 
 // InputError naming `what` (kiosk.conf's line) for a URL that is not one of the three forms.

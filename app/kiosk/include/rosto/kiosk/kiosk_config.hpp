@@ -26,7 +26,9 @@ struct KioskConfig {
     // the configuration's folder.
     std::string host;
     std::filesystem::path hostCa, hostCert, hostKey;
-    std::string terminalId;             // sent with every call; default: the machine's host name
+    bool hostSystemCa = false;  // "host_ca system": the system's CA store, said explicitly
+    std::string hostProxy;   // "host_proxy URL": the only proxy calls go through; none by default
+    std::string terminalId;  // sent with every call; default: the machine's host name
     std::filesystem::path metricsFile;  // the fleet figures, for node_exporter; "" none
 };
 
