@@ -4,7 +4,7 @@
 add_library(rosto_dialogue STATIC
   src/script_loader.cpp
   src/node_reader.cpp src/host_data_reader.cpp
-  src/validator.cpp src/host_checks.cpp
+  src/validator.cpp src/filled_slots.cpp src/host_checks.cpp
   src/placeholders.cpp
   src/format.cpp
   src/engine.cpp src/engine_call.cpp src/reply.cpp src/input.cpp

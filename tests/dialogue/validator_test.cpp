@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <sys/resource.h>
+
 #include "dialogue/dialogue_support.hpp"
+#include "support/largest_scripts.hpp"
 
 namespace rosto::dialogue {
 namespace {
@@ -274,6 +277,34 @@ TEST(ScriptCheck, TheLongestChainOfMessagesAllowedIsChecked) {
     const test::ScriptFixture f(yaml);
     EXPECT_TRUE(f.result.ok()) << f.messages();
     EXPECT_EQ(f.script().nodes.size(), kMaxNodes);
+}
+
+// The process's peak resident memory in MB, as the kernel counts it.
+double peakMb() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024;
+}
+
+// The largest scripts of the shapes that once took gigabytes (a set of every slot copied into
+// every node) are checked within a bound on memory far above what they need (a few MB) and far
+// below what they took (3.6 GB and 680 MB); the time is rosto_bench's BM_CheckLargestScript.
+TEST(ScriptCheck, TheLargestScriptsAreCheckedInBoundedMemory) {
+    for (const std::string& yaml : {test::longAskChainScript(), test::manySlotsScript()}) {
+        ASSERT_LT(yaml.size(), kMaxScriptBytes);
+        const double before = peakMb();
+        const test::ScriptFixture f(yaml);
+        EXPECT_TRUE(f.result.ok()) << f.messages().substr(0, 2000);
+        EXPECT_LT(peakMb() - before, 200) << yaml.size() << " bytes";
+    }
+}
+
+TEST(ScriptCheck, ASlotSaidBeforeEveryPathFillsItIsStillFound) {
+    std::string yaml = test::longAskChainScript(50);
+    // a way from the middle of the chain to its end, round the asks between
+    yaml.replace(yaml.find("    next: a21\n"), 14, "    next: a21\n    fail: a30\n");
+    EXPECT_THAT(messagesOf(yaml), HasSubstr("{v29}: the slot 'v29' is not filled on every path "
+                                            "to node 'a30'"));
 }
 
 TEST(ScriptCheck, SentencesAndAlternativesAreBounded) {

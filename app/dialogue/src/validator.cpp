@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "filled_slots.hpp"
 #include "host_checks.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/placeholders.hpp"
@@ -416,67 +417,31 @@ class Validator {
         }
     }
 
-    // The slots filled on every path into each node: a fixed point over the graph.
-    std::map<const Node*, Slots> filledOnEntry() const {
-        Slots all;
-        std::map<std::string, const Node*> filler;
+    // The slots filled on every path into each node, for the slots the sentences name.
+    FilledSlots filledOnEntry() const {
+        std::set<std::string> named;
         for (const auto& n : s_.nodes) {
-            if (n.ask) {
-                all.insert(n.ask->slot);
-            }
-            for (const auto& o : n.options) {
-                for (const auto& [slot, _] : o.set) {
-                    all.insert(slot);
-                }
-            }
-            if (n.call) {
-                all.insert(n.call->receive.begin(), n.call->receive.end());
-            }
-        }
-        // A worklist: a node is looked at again only when what arrives at it shrank, and a set
-        // only ever shrinks, so a long chain costs its length, not its square.
-        std::map<const Node*, Slots> in;
-        std::map<const Node*, bool> reached;
-        for (const auto& n : s_.nodes) {
-            in[&n] = all;
-        }
-        std::deque<const Node*> work;
-        if (const auto start = byName_.find(s_.start); start != byName_.end()) {
-            in[start->second] = {};
-            reached[start->second] = true;
-            work.push_back(start->second);
-        }
-        std::set<const Node*> queued(work.begin(), work.end());
-        while (!work.empty()) {
-            const Node* n = work.front();
-            work.pop_front();
-            queued.erase(n);
-            for (const auto& [target, filled] : successors(*n)) {
-                if (target->name == s_.start) {
-                    continue;  // the start begins with nothing, whatever leads back to it
-                }
-                Slots arriving = in[n];
-                arriving.insert(filled.begin(), filled.end());
-                Slots& acc = in[target];
-                Slots meet;
-                if (!reached[target]) {
-                    meet = std::move(arriving);
-                    reached[target] = true;
-                } else {
-                    std::set_intersection(acc.begin(), acc.end(), arriving.begin(), arriving.end(),
-                                          std::inserter(meet, meet.begin()));
-                    if (meet == acc) {
-                        continue;
+            for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
+                for (const auto& text : speech->alternatives) {
+                    for (const auto& p : scanPlaceholders(text).found) {
+                        named.insert(p.name);
                     }
                 }
-                acc = std::move(meet);
-                if (queued.insert(target).second) {
-                    work.push_back(target);
-                }
             }
         }
-        // a node nothing leads to keeps "all": it is reported as unreachable instead
-        return in;
+        std::vector<std::vector<FilledSlots::Way>> ways(s_.nodes.size());
+        for (size_t i = 0; i < s_.nodes.size(); ++i) {
+            for (auto& [target, filled] : successors(s_.nodes[i])) {
+                ways[i].push_back({static_cast<size_t>(target - s_.nodes.data()),
+                                   std::vector<std::string>(filled.begin(), filled.end())});
+            }
+        }
+        const auto start = byName_.find(s_.start);
+        return FilledSlots(ways,
+                           start == byName_.end()
+                               ? s_.nodes.size()
+                               : static_cast<size_t>(start->second - s_.nodes.data()),
+                           named);
     }
 
     void checkPlaceholders() {
@@ -502,7 +467,7 @@ class Validator {
         for (const auto& n : s_.nodes) {
             for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
                 for (size_t i = 0; i < speech->alternatives.size(); ++i) {
-                    checkSentence(n, *speech, i, slotAsk, filled.at(&n));
+                    checkSentence(n, *speech, i, slotAsk, filled);
                 }
             }
         }
@@ -510,7 +475,12 @@ class Validator {
 
     // Alternative `i` of `speech`: each placeholder's problem where the placeholder is written.
     void checkSentence(const Node& n, const Speech& speech, size_t i,
-                       const std::map<std::string, const Ask*>& slotAsk, const Slots& filled) {
+                       const std::map<std::string, const Ask*>& slotAsk,
+                       const FilledSlots& filledSlots) {
+        const size_t node = static_cast<size_t>(&n - s_.nodes.data());
+        const auto filled = [&](const std::string& slot) {
+            return filledSlots.onEveryPathTo(node, slot);
+        };
         const std::string& text = speech.alternatives[i];
         const PlaceholderScan scan = scanPlaceholders(text);
         if (scan.problem) {
@@ -533,7 +503,7 @@ class Validator {
                                   ": { item: \"…\" } })");
                 } else if (!received_.count(p.name)) {
                     error(at, written + ": no call receives a list '" + p.name + "'");
-                } else if (!filled.count(p.name)) {
+                } else if (!filled(p.name)) {
                     error(at, written + ": the list '" + p.name +
                                   "' is not received on every path to node '" + n.name + "'");
                 }
@@ -559,7 +529,7 @@ class Validator {
             if (received != received_.end()) {
                 host_checks::checkReceived(s_, p, written, at, received->second, out_);
             }
-            if (!filled.count(p.name)) {
+            if (!filled(p.name)) {
                 error(at, written + ": the slot '" + p.name +
                               "' is not filled on every path to node '" + n.name + "'");
             }
