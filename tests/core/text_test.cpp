@@ -68,5 +68,20 @@ TEST(Printable, KeepsLinesAndTabsAndCutsEachLine) {
     EXPECT_EQ(printable(std::string(1000, 'y') + "\nz"), std::string(400, 'y') + "…\nz");
 }
 
+TEST(OneLine, ARecordIsOneLineWithoutEscapesOrTurnedText) {
+    EXPECT_EQ(oneLine("a\nrosto: kiosk: x\r\t\x1b[31m"),
+              "a\\x0arosto: kiosk: x\\x0d\\x09\\x1b[31m");
+    EXPECT_EQ(oneLine("abc\u202edef\u200b"), "abc\\u202edef\\u200b");
+    EXPECT_EQ(oneLine("Conceição"), "Conceição");
+    EXPECT_EQ(oneLine(std::string(500, 'x'), 10), std::string(10, 'x') + "…");
+}
+
+TEST(CleanedForShow, OnlyWhatACustomerCanSeeIsKept) {
+    EXPECT_EQ(cleanedForShow(std::string("pad\0aria", 8)), "padaria");
+    EXPECT_EQ(cleanedForShow("\x1b[31mR$ 5\u202e\u2066\ufeff"), "[31mR$ 5");
+    EXPECT_EQ(cleanedForShow("S\xffão \xc3"), "São ");
+    EXPECT_EQ(cleanedForShow("João — 5º"), "João — 5º");
+}
+
 }  // namespace
 }  // namespace rosto::core::text

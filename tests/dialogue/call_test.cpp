@@ -15,6 +15,7 @@ namespace rosto::dialogue {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using Kind = Event::Kind;
 
 const char* kScript = R"(
@@ -149,6 +150,37 @@ TEST_F(CallTest, AHostCannotOverwriteWhatTheCustomerTyped) {
     const Reply r = toTheBalanceCall();
     const auto next = engine.answered(r.call->id, ok({{"saldo", "1"}, {"conta", "999999"}}), now);
     EXPECT_THAT(next->say, HasSubstr("na conta com final 5 6")) << "not 9 9";
+}
+
+TEST_F(CallTest, AValueTheScriptCannotWriteIsAContractErrorNamingItsField) {
+    for (const char* money : {"1e+308", "abc", "-R$"}) {
+        const Reply r = toTheBalanceCall();
+        const auto e = engine.answered(r.call->id, ok({{"saldo", money}}), now);
+        EXPECT_EQ(e->node, "fora") << money;
+        EXPECT_THAT(e->callProblem, HasSubstr("values.saldo")) << money;
+        EXPECT_THAT(e->callProblem, HasSubstr("cannot be written as money")) << money;
+        EXPECT_THAT(e->say, Not(HasSubstr(money)));
+    }
+    act(Kind::Cancel);
+    act(Kind::Arrive);
+    act(Kind::Key, "2");
+    HostAnswer list;
+    list.lists["lancamentos"] = {{{"descricao", toSecret("luz")}, {"valor", toSecret("x")}}};
+    const auto e = engine.answered(*engine.awaitedCall(), list, now);
+    EXPECT_THAT(e->callProblem, HasSubstr("lists.lancamentos[0].valor 'x' cannot be written"));
+}
+
+TEST_F(CallTest, AHostsMessageThatHoldsWhatTheCustomerTypedIsNotPassedOn) {
+    for (const char* message : {"the host: conta 123456 bloqueada", "the host: conta 123.456"}) {
+        const Reply r = toTheBalanceCall();
+        const auto e = engine.answered(r.call->id, hostError(message), now);
+        EXPECT_EQ(e->node, "fora");
+        EXPECT_EQ(e->callProblem.find("123"), std::string::npos) << e->callProblem;
+        EXPECT_THAT(e->callProblem, HasSubstr("(the host's message held the customer's data)"));
+    }
+    const Reply r = toTheBalanceCall();
+    const auto e = engine.answered(r.call->id, hostError("the host: sistema em manutenção"), now);
+    EXPECT_EQ(e->callProblem, "the host: sistema em manutenção") << "the host's own words stay";
 }
 
 TEST_F(CallTest, ALongCallIsCoveredOnceAndTimesOutToTheErrorWay) {

@@ -84,5 +84,41 @@ TEST(HostProtocol, WhatAHostMayNotAnswerIsAnErrorSayingWhy) {
                 HasSubstr("saldo indisponível"));
 }
 
+TEST(HostProtocol, TextAHostSendsIsCleanedBeforeAnyoneSeesIt) {
+    const dialogue::HostAnswer a = answerFromJson(
+        R"({"outcome":"ok","values":{"nome":"pad\u0000aria","aviso":"\u001b[31mvermelho",)"
+        R"("virado":"abc\u202edef","oculto":"a\u200bb\ufeffc","acento":"Conceição"}})");
+    ASSERT_EQ(a.outcome, "ok") << a.problem;
+    EXPECT_EQ(dialogue::fromSecret(a.values.at("nome")), "padaria");
+    EXPECT_EQ(dialogue::fromSecret(a.values.at("aviso")), "[31mvermelho");
+    EXPECT_EQ(dialogue::fromSecret(a.values.at("virado")), "abcdef");
+    EXPECT_EQ(dialogue::fromSecret(a.values.at("oculto")), "abc");
+    EXPECT_EQ(dialogue::fromSecret(a.values.at("acento")), "Conceição");
+}
+
+TEST(HostProtocol, ANumberOutOfRangeIsAContractErrorNamingItsField) {
+    for (const char* number : {"18446744073709551615", "12345678901234567890",
+                               "-9223372036854775808", "1e+308", "1000000000000000"}) {
+        const dialogue::HostAnswer a =
+            answerFromJson(std::string(R"({"outcome":"ok","values":{"saldo":)") + number + "}}");
+        EXPECT_EQ(a.outcome, "error") << number;
+        EXPECT_THAT(a.problem, HasSubstr("values.saldo is a number out of range")) << number;
+    }
+    const dialogue::HostAnswer big =
+        answerFromJson(R"({"outcome":"ok","values":{"saldo":999999999999999,"taxa":-2.5}})");
+    ASSERT_EQ(big.outcome, "ok") << big.problem;
+    EXPECT_EQ(dialogue::fromSecret(big.values.at("saldo")), "999999999999999");
+    EXPECT_EQ(dialogue::fromSecret(big.values.at("taxa")), "-2.5");
+}
+
+TEST(HostProtocol, TheHostsMessageIsOneLineWithoutEscapes) {
+    const dialogue::HostAnswer a = answerFromJson(
+        R"({"outcome":"error","message":"bloqueada\n rosto: kiosk: FORGED \u001b[31mRED\u202e"})");
+    EXPECT_EQ(a.problem.find('\n'), std::string::npos) << a.problem;
+    EXPECT_EQ(a.problem.find('\x1b'), std::string::npos) << a.problem;
+    EXPECT_EQ(a.problem.find("\u202e"), std::string::npos) << "written out as \\u202e";
+    EXPECT_THAT(a.problem, HasSubstr("bloqueada\\x0a rosto: kiosk: FORGED \\x1b[31mRED\\u202e"));
+}
+
 }  // namespace
 }  // namespace rosto::host

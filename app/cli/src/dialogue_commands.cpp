@@ -74,7 +74,7 @@ void print(const dialogue::Reply& r, const dialogue::Wording& wording, std::ostr
         out << "     (consulta ao sistema: " << r.call->service << ")\n";
     }
     if (!r.callProblem.empty()) {
-        out << "     (a consulta falhou: " << r.callProblem << ")\n";
+        out << "     (a consulta falhou: " << core::text::oneLine(r.callProblem, 1000) << ")\n";
     }
     if (r.screen == dialogue::Reply::Screen::Handoff) {
         out << "     (atendimento humano chamado)\n";

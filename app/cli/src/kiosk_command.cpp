@@ -142,7 +142,7 @@ ui::Display::Options displayOptions(const KioskCommandOptions& o) {
 void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::WatchdogPinger>& watchdog,
                        const Io& io, double startedAtS) {
     inputs.log = [&io](const std::string& line) {
-        io.err << "rosto: kiosk: " << line << std::endl;
+        io.err << "rosto: kiosk: " << core::text::oneLine(line, 1000) << std::endl;
     };
     if (const auto interval = service::systemdWatchdogIntervalS()) {
         watchdog.emplace(*interval, core::steadySeconds,

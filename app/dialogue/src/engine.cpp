@@ -68,6 +68,21 @@ Engine::Engine(const Script& script, const Wording& wording, std::function<int()
         if (n.ask && n.ask->secret) {
             secretSlots_.insert(n.ask->slot);
         }
+        if (n.ask) {
+            typedSlots_.insert(n.ask->slot);
+        }
+        for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch, &n.waitSay}) {
+            for (const auto& text : speech->alternatives) {
+                for (const auto& p : scanPlaceholders(text).found) {
+                    formatsOf_[p.name].insert(p.format);
+                }
+            }
+        }
+    }
+    for (const auto& [name, list] : script_.lists) {
+        for (const auto& p : scanPlaceholders(list.item).found) {
+            fieldFormatsOf_[name + "." + p.name].insert(p.format);
+        }
     }
 }
 

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 
+#include "rosto/core/text.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/placeholders.hpp"
@@ -19,9 +21,30 @@ bool plainName(const std::string& name) {
            });
 }
 
+// A value that a format must write but cannot: "" when every format fits.
+std::string unwritable(const std::string& what, const std::string& value,
+                       const std::set<Format>& formats) {
+    for (const Format f : formats) {
+        if (f != Format::Plain && f != Format::List && !formatValue(f, value)) {
+            return what + " '" + core::text::oneLine(value, 40) + "' cannot be written as " +
+                   formatName(f) + " (accepted: " + acceptedForms(f) + ")";
+        }
+    }
+    return {};
+}
+
+std::string digitsOf(const std::string& text) {
+    std::string out;
+    std::copy_if(text.begin(), text.end(), std::back_inserter(out),
+                 [](char c) { return c >= '0' && c <= '9'; });
+    return out;
+}
+
+}  // namespace
+
 // Why an answer cannot be used, "" when it can: a host is another system, and what it sends is
-// checked as any input is.
-std::string problemOf(const Call& call, const HostAnswer& a) {
+// checked as any input is, before any of it is shown or said.
+std::string Engine::contractProblem(const Call& call, const HostAnswer& a) const {
     if (!plainName(a.outcome)) {
         return "the host answered an outcome that is not a name";
     }
@@ -41,17 +64,55 @@ std::string problemOf(const Call& call, const HostAnswer& a) {
                    "' with more than " + std::to_string(kMaxListItems) + " items";
         }
     }
-    if (a.outcome == "ok") {
-        for (const auto& name : call.receive) {
-            if (!a.values.count(name) && !a.lists.count(name)) {
-                return "the host's ok answer to '" + call.service + "' lacks '" + name + "'";
+    if (a.outcome != "ok") {
+        return {};
+    }
+    for (const auto& name : call.receive) {
+        if (!a.values.count(name) && !a.lists.count(name)) {
+            return "the host's ok answer to '" + call.service + "' lacks '" + name + "'";
+        }
+        if (const auto v = a.values.find(name); v != a.values.end()) {
+            if (const auto f = formatsOf_.find(name); f != formatsOf_.end()) {
+                if (auto p = unwritable("values." + name, fromSecret(v->second), f->second);
+                    !p.empty()) {
+                    return "the host's answer to '" + call.service + "': " + p;
+                }
+            }
+        }
+        const auto l = a.lists.find(name);
+        for (size_t i = 0; l != a.lists.end() && i < l->second.size(); ++i) {
+            for (const auto& [field, value] : l->second[i]) {
+                const auto f = fieldFormatsOf_.find(name + "." + field);
+                if (f == fieldFormatsOf_.end()) {
+                    continue;
+                }
+                const std::string what = "lists." + name + "[" + std::to_string(i) + "]." + field;
+                if (auto p = unwritable(what, fromSecret(value), f->second); !p.empty()) {
+                    return "the host's answer to '" + call.service + "': " + p;
+                }
             }
         }
     }
     return {};
 }
 
-}  // namespace
+// The host's own words go to the journal; what the customer typed never does, however the host
+// wrote it ("516297", "516.297").
+std::string Engine::withoutCustomerData(const std::string& hostMessage) const {
+    const std::string messageDigits = digitsOf(hostMessage);
+    for (const auto& [name, value] : slots_) {
+        if (!typedSlots_.count(name) || value.size() < 3) {
+            continue;  // a one- or two-character answer ("2", "S") identifies no one
+        }
+        const std::string typed = fromSecret(value);
+        const std::string typedDigits = digitsOf(typed);
+        if (hostMessage.find(typed) != std::string::npos ||
+            (typedDigits.size() >= 4 && messageDigits.find(typedDigits) != std::string::npos)) {
+            return "the host answered error (the host's message held the customer's data)";
+        }
+    }
+    return hostMessage;
+}
 
 std::optional<std::uint64_t> Engine::awaitedCall() const {
     if (phase_ != Phase::Calling) {
@@ -103,7 +164,8 @@ std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer
         return std::nullopt;
     }
     const Node& n = current();
-    std::string problem = answer.outcome == "error" ? answer.problem : problemOf(*n.call, answer);
+    std::string problem = answer.outcome == "error" ? withoutCustomerData(answer.problem)
+                                                    : contractProblem(*n.call, answer);
     if (problem.empty()) {
         // only what the script said it receives: a host cannot overwrite what the customer typed
         for (const auto& name : n.call->receive) {

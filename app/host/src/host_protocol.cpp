@@ -1,13 +1,20 @@
 #include "rosto/host/host_protocol.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
+
+#include "rosto/core/text.hpp"
 
 namespace rosto::host {
 
 namespace {
 
 using nlohmann::json;
+
+// The largest whole number a host may send (a balance in centavos of a quadrillion reais, an
+// account number): every double holds it exactly, and every format writes it.
+constexpr std::uint64_t kMaxWholeNumber = 999'999'999'999'999;
 
 bool plainName(const std::string& name) {
     return !name.empty() && name.size() <= dialogue::kMaxNameCharacters &&
@@ -38,9 +45,21 @@ std::string readValues(const json& in, const std::string& what, dialogue::Secret
         }
         std::string text;
         if (value.is_string()) {
-            text = value.get<std::string>();
+            // what a customer will see and hear: no NUL, escape, bidi override or zero-width
+            // character, whatever the host sent
+            text = core::text::cleanedForShow(value.get<std::string>());
+        } else if (value.is_number_unsigned() ? value.get<std::uint64_t>() > kMaxWholeNumber
+                   : value.is_number_integer()
+                       ? value.get<std::int64_t>() > static_cast<std::int64_t>(kMaxWholeNumber) ||
+                             value.get<std::int64_t>() < -static_cast<std::int64_t>(kMaxWholeNumber)
+                       : value.is_number_float() &&
+                             !(std::abs(value.get<double>()) <= kMaxWholeNumber)) {
+            return what + "." + name + " is a number out of range (at most " +
+                   std::to_string(kMaxWholeNumber) + " either side of zero)";
+        } else if (value.is_number_unsigned()) {
+            text = std::to_string(value.get<std::uint64_t>());
         } else if (value.is_number_integer()) {
-            text = std::to_string(value.get<long long>());
+            text = std::to_string(value.get<std::int64_t>());
         } else if (value.is_number()) {
             text = value.dump();
         } else {
@@ -179,7 +198,7 @@ dialogue::HostAnswer answerFromJson(const std::string& body) {
     if (a.outcome == "error") {
         const auto message = in.find("message");
         a.problem = message != in.end() && message->is_string()
-                        ? "the host: " + message->get<std::string>().substr(0, 200)
+                        ? "the host: " + core::text::oneLine(message->get<std::string>(), 200)
                         : "the host answered error";
     }
     return a;

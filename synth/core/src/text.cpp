@@ -196,8 +196,14 @@ std::string lowerAscii(std::string s) {
 
 namespace {
 
-// Appends s with control characters and invalid bytes as \xNN, at most maxChars characters.
-void appendEscaped(std::string& out, std::string_view s, size_t maxChars, bool keepTabs) {
+bool controlCharacter(int32_t cp) {
+    return cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp < 0xa0);
+}
+
+// Appends s with control characters and invalid bytes as \xNN (and, with `hideFormatting`,
+// invisible formatting as \uNNNN), at most maxChars characters.
+void appendEscaped(std::string& out, std::string_view s, size_t maxChars, bool keepTabs,
+                   bool hideFormatting = false) {
     size_t chars = 0;
     for (size_t i = 0; i < s.size(); ++chars) {
         if (chars == maxChars) {
@@ -206,8 +212,14 @@ void appendEscaped(std::string& out, std::string_view s, size_t maxChars, bool k
         }
         size_t next = i;
         const int32_t cp = utf8::decodeOne(s, next);
-        const bool control = cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp < 0xa0);
-        if (control && !(keepTabs && cp == '\t')) {
+        if (hideFormatting && cp >= 0 && invisibleFormatting(cp)) {
+            char hex[12];
+            std::snprintf(hex, sizeof hex, "\\u%04x", static_cast<unsigned>(cp));
+            out += hex;
+            i = next;
+            continue;
+        }
+        if (controlCharacter(cp) && !(keepTabs && cp == '\t')) {
             // invalid bytes (-1) one at a time, control characters as their bytes
             const size_t end = cp < 0 ? i + 1 : next;
             for (; i < end; ++i) {
@@ -228,6 +240,35 @@ std::string echoed(std::string_view s, size_t maxChars) {
     std::string out = "'";
     appendEscaped(out, s, maxChars, false);
     return out + "'";
+}
+
+std::string oneLine(std::string_view message, size_t maxChars) {
+    std::string out;
+    appendEscaped(out, message, maxChars, false, true);
+    return out;
+}
+
+bool invisibleFormatting(int32_t cp) {
+    return (cp >= 0x202a && cp <= 0x202e) || (cp >= 0x2066 && cp <= 0x2069) || cp == 0x200e ||
+           cp == 0x200f || cp == 0x061c || (cp >= 0x200b && cp <= 0x200d) || cp == 0x2060 ||
+           cp == 0xfeff;
+}
+
+std::string cleanedForShow(std::string_view text) {
+    std::string out;
+    for (size_t i = 0; i < text.size();) {
+        size_t next = i;
+        const int32_t cp = utf8::decodeOne(text, next);
+        if (cp < 0) {
+            ++i;
+            continue;
+        }
+        if (!controlCharacter(cp) && !invisibleFormatting(cp)) {
+            out.append(text.substr(i, next - i));
+        }
+        i = next;
+    }
+    return out;
 }
 
 std::string printable(std::string_view message, size_t maxLineChars) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/host.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/secret.hpp"
@@ -152,6 +153,8 @@ class Engine {
     Reply nodeAnswered(const Node& n, const std::string& value, double nowS);
     std::string secretSpoken(const std::string& value) const;
     std::string secretShown(const std::string& value) const;
+    std::string contractProblem(const Call& call, const HostAnswer& answer) const;
+    std::string withoutCustomerData(const std::string& hostMessage) const;
     std::vector<Choice> yesNoChoices() const;
     HostRequest requestFor(const Node& n);
     Reply callFailed(const Node& n, const std::string& problem, double nowS);
@@ -164,6 +167,10 @@ class Engine {
     const Script& script_;
     const Wording& wording_;
     std::set<std::string> secretSlots_;  // slots some question marks secret
+    std::set<std::string> typedSlots_;   // slots a question asks: the customer's own words
+    // how the sentences write each name (a host's value, a list item's field): a value a host
+    // sends must fit every one of them
+    std::map<std::string, std::set<Format>> formatsOf_, fieldFormatsOf_;
     std::function<int()> localHour_;
     Phase phase_ = Phase::Welcome;
     std::string node_;

@@ -69,6 +69,19 @@ std::string echoed(std::string_view s, size_t maxChars = 60);
 // breaks and tabs kept, each line cut after `maxLineChars` characters.
 std::string printable(std::string_view message, size_t maxLineChars = 400);
 
+// A record for the journal: as echoed() without the quotes, and line breaks, tabs, bidi
+// controls and zero-width characters escaped too, so that one call is one line whatever a
+// message holds (no forged records, no escape sequences, no text turned round).
+std::string oneLine(std::string_view message, size_t maxChars = 400);
+
+// Bidi controls (U+202A-202E, U+2066-2069, U+200E, U+200F, U+061C) and zero-width characters
+// (U+200B-200D, U+2060, U+FEFF): nothing a customer can see, and what can disguise text.
+bool invisibleFormatting(int32_t codePoint);
+
+// Text from another system as it may be shown and spoken: control characters (NUL included),
+// invisible formatting and bytes that are not UTF-8 removed.
+std::string cleanedForShow(std::string_view text);
+
 // Formats milliseconds with at most three decimals and no trailing zeros ("85", "85.5").
 std::string formatMs(double ms);
 
