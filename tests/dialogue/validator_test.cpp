@@ -8,6 +8,11 @@
 #include <filesystem>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <fstream>
 
 #include "dialogue/dialogue_support.hpp"
 #include "support/largest_scripts.hpp"
@@ -359,6 +364,57 @@ TEST(ScriptCheck, TheDataFileAndThePresenterStayInsideTheScriptsFolder) {
         f.result = loadScript(f.dir.path() / "roteiro.yaml");
         EXPECT_THAT(f.messages(), HasSubstr("data: 'dados.yaml' can be changed by other users"));
     }
+}
+
+TEST(ScriptCheck, AFileInAFolderOthersCanWriteOrOfAnotherUserIsRefused) {
+    namespace fs = std::filesystem;
+    {
+        test::ScriptFixture f("data: partilhada/dados.yaml\n" + base());
+        fs::create_directory(f.dir.path() / "partilhada");
+        std::ofstream(f.dir.path() / "partilhada/dados.yaml") << "saldo: \"10\"\n";
+        fs::permissions(f.dir.path() / "partilhada", fs::perms::all);  // 0777
+        f.result = loadScript(f.dir.path() / "roteiro.yaml");
+        EXPECT_THAT(f.messages(), HasSubstr("data: 'partilhada/dados.yaml' is in a folder other "
+                                            "users can write to"));
+    }
+    if (::geteuid() == 0) {  // only root can give a file away
+        test::ScriptFixture f("data: dados.yaml\n" + base(), "saldo: \"10\"\n");
+        ASSERT_EQ(::chown((f.dir.path() / "dados.yaml").c_str(), 12345, 12345), 0);
+        f.result = loadScript(f.dir.path() / "roteiro.yaml");
+        EXPECT_THAT(f.messages(),
+                    HasSubstr("data: 'dados.yaml' belongs to another user (uid 12345)"));
+    }
+}
+
+TEST(ScriptCheck, ALogoIsABoundedPngFileNotAFifoOrAHugeImage) {
+    // a PNG's signature and header, as its first 24 bytes say it: all the checker reads
+    const auto png = [](std::uint32_t width, std::uint32_t height) {
+        std::string h = "\x89PNG\r\n\x1a\n";
+        h += std::string("\0\0\0\x0dIHDR", 8);
+        for (const std::uint32_t v : {width, height}) {
+            for (int shift = 24; shift >= 0; shift -= 8) {
+                h += static_cast<char>((v >> shift) & 0xff);
+            }
+        }
+        return h + std::string("\x08\x06\0\0\0", 5);
+    };
+    const auto check = [&](const std::string& bytes) {
+        test::ScriptFixture f("look: { logo: logo.png }\n" + base());
+        std::ofstream(f.dir.path() / "logo.png", std::ios::binary) << bytes;
+        f.result = loadScript(f.dir.path() / "roteiro.yaml");
+        return f.messages();
+    };
+    EXPECT_EQ(check(png(96, 96)), "");
+    EXPECT_EQ(check(png(1024, 1024)), "");
+    EXPECT_THAT(check(png(8000, 8000)),
+                HasSubstr("roteiro.yaml:1:15: error: look.logo: 'logo.png' is 8000×8000 pixels; a "
+                          "logo is at most 1024×1024"));
+    EXPECT_THAT(check(png(96, 4000)), HasSubstr("is 96×4000 pixels"));
+    EXPECT_THAT(check("GIF89a, not a PNG at all"), HasSubstr("'logo.png' is not a PNG file"));
+    test::ScriptFixture f("look: { logo: logo.png }\n" + base());
+    ASSERT_EQ(::mkfifo((f.dir.path() / "logo.png").c_str(), 0600), 0);
+    f.result = loadScript(f.dir.path() / "roteiro.yaml");  // must not wait for a writer
+    EXPECT_THAT(f.messages(), HasSubstr("look.logo: 'logo.png' is not a file"));
 }
 
 TEST(ScriptCheck, AShortSecretIsAWarning) {

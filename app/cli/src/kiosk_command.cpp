@@ -184,7 +184,15 @@ std::optional<synth::RgbaImage> logoOf(const dialogue::Script& script,
         return std::nullopt;
     }
     try {
-        return ui::loadPhoto(script.look.logo).image;
+        synth::RgbaImage logo = ui::loadPhoto(script.look.logo).image;
+        if (logo.width > dialogue::kMaxLogoPixels || logo.height > dialogue::kMaxLogoPixels) {
+            // changed since the script was checked: never held at full size
+            throw core::InputError(script.look.logo, 0,
+                                   "is " + std::to_string(logo.width) + "×" +
+                                       std::to_string(logo.height) + " pixels, more than " +
+                                       std::to_string(dialogue::kMaxLogoPixels) + " a side");
+        }
+        return logo;
     } catch (const core::InputError& e) {
         warn(std::string("kiosk: the logo is left out: ") + e.what());
         return std::nullopt;

@@ -4,9 +4,15 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -60,8 +66,30 @@ std::optional<std::filesystem::path> insideFolder(Reader& r, const std::filesyst
     if (e) {
         return refuse("cannot open " + quoted);
     }
-    if (directory != fs::is_directory(info)) {
+    if (directory ? !fs::is_directory(info) : !fs::is_regular_file(info)) {
+        // a FIFO or a device is no file: opening one can wait for ever or never end
         return refuse(quoted + (directory ? " is not a folder" : " is not a file"));
+    }
+    struct ::stat owner {};
+    if (::stat(target.c_str(), &owner) == 0 && owner.st_uid != ::geteuid() && owner.st_uid != 0) {
+        return refuse(quoted + " belongs to another user (uid " + std::to_string(owner.st_uid) +
+                      "); it must be this user's or root's");
+    }
+    // the folders it is in, up to the script's: a folder others may write lets them swap the file
+    for (fs::path up = target.parent_path(); up.string().size() >= base.string().size();
+         up = up.parent_path()) {
+        const auto folderPerms = fs::status(up, e).permissions();
+        if (!e &&
+            (folderPerms & (fs::perms::group_write | fs::perms::others_write)) != fs::perms::none) {
+            char mode[8];
+            std::snprintf(mode, sizeof mode, "%04o",
+                          static_cast<unsigned>(folderPerms & fs::perms::mask));
+            return refuse(quoted + " is in a folder other users can write to (" + up.string() +
+                          ", mode " + mode + "); make it writable by its owner only (chmod go-w)");
+        }
+        if (up == base || !up.has_parent_path() || up == up.parent_path()) {
+            break;
+        }
     }
     if ((info.permissions() & (fs::perms::group_write | fs::perms::others_write)) !=
         fs::perms::none) {
@@ -268,6 +296,31 @@ void finish(Script& script, LoadResult& result) {
     }
 }
 
+// Why a logo cannot be drawn ("" when it can), from the PNG's header: its size is bounded
+// before anything is decoded.
+std::string logoProblem(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    unsigned char header[24] = {};
+    in.read(reinterpret_cast<char*>(header), sizeof header);
+    static const unsigned char kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (in.gcount() != sizeof header ||
+        !std::equal(std::begin(kSignature), std::end(kSignature), header) ||
+        std::string(reinterpret_cast<const char*>(header + 12), 4) != "IHDR") {
+        return "is not a PNG file";
+    }
+    const auto big = [&](int at) {
+        return (std::uint32_t{header[at]} << 24) | (std::uint32_t{header[at + 1]} << 16) |
+               (std::uint32_t{header[at + 2]} << 8) | header[at + 3];
+    };
+    const std::uint32_t width = big(16), height = big(20);
+    if (width > kMaxLogoPixels || height > kMaxLogoPixels) {
+        return "is " + std::to_string(width) + "×" + std::to_string(height) +
+               " pixels; a logo is at most " + std::to_string(kMaxLogoPixels) + "×" +
+               std::to_string(kMaxLogoPixels) + " (it is drawn a few hundred pixels high)";
+    }
+    return {};
+}
+
 // look: { logo: FILE, primary: "#RRGGBB", accent: …, background: … }
 void readLook(Reader& r, const YAML::Node& n, const std::filesystem::path& folder, Look& look) {
     for (const auto& [key, value] :
@@ -284,7 +337,11 @@ void readLook(Reader& r, const YAML::Node& n, const std::filesystem::path& folde
                                          "rsvg-convert -h 96 logo.svg -o logo.png)");
             } else if (const auto file =
                            insideFolder(r, folder, *t, false, "look.logo", look.logoAt)) {
-                look.logo = file->string();
+                if (const std::string problem = logoProblem(*file); !problem.empty()) {
+                    r.error(look.logoAt, "look.logo: " + core::text::echoed(*t) + " " + problem);
+                } else {
+                    look.logo = file->string();
+                }
             }
             continue;
         }
