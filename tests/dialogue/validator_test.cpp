@@ -304,6 +304,18 @@ TEST(ScriptCheck, TheLargestScriptsAreCheckedInBoundedMemory) {
     }
 }
 
+TEST(ScriptCheck, AThousandMistakesAreAHundredAndACount) {
+    std::string yaml = "start: inicio\n";
+    for (int i = 0; i < 1000; ++i) {
+        yaml += "k" + std::to_string(i) + ": 1\n";
+    }
+    const test::ScriptFixture f(yaml + base().substr(std::string("start: inicio\n").size()));
+    ASSERT_EQ(f.result.diagnostics.size(), kMaxDiagnostics + 1);
+    EXPECT_THAT(f.result.diagnostics.back().message,
+                HasSubstr("and 900 more problems (the first 100 are shown)"));
+    EXPECT_FALSE(f.result.ok());
+}
+
 TEST(ScriptCheck, ASlotSaidBeforeEveryPathFillsItIsStillFound) {
     std::string yaml = test::longAskChainScript(50);
     // a way from the middle of the chain to its end, round the asks between

@@ -63,6 +63,10 @@ TEST(KioskConfig, MistakesNameTheFileTheLineAndWhatWasExpected) {
     EXPECT_THAT(errorOf("script a.yaml\nscript b.yaml"), HasSubstr(":2: script: given twice"));
     EXPECT_THAT(errorOf("script a.yaml\nvoz f3"), HasSubstr(":2: unknown key 'voz'"));
     EXPECT_THAT(errorOf("script"), HasSubstr(":1: expected 'KEY VALUE'"));
+    const std::string huge = errorOf("script " + std::string(2000000, 'a') + "\n");
+    EXPECT_THAT(huge, HasSubstr(":1: 'script': a line of 2000006 bytes; a key or a value has at "
+                                "most 4096"));
+    EXPECT_LT(huge.size(), 400u);
     EXPECT_THAT(errorOf("; nothing\nvolume 3\n"), HasSubstr("no 'script FILE' line"));
 }
 

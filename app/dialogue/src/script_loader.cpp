@@ -291,6 +291,16 @@ void finish(Script& script, LoadResult& result) {
     const bool errors =
         std::any_of(result.diagnostics.begin(), result.diagnostics.end(),
                     [](const Diagnostic& d) { return d.severity == Diagnostic::Severity::Error; });
+    if (result.diagnostics.size() > kMaxDiagnostics) {
+        // as compilers do: a file of thousands of mistakes is one mistake repeated
+        const size_t more = result.diagnostics.size() - kMaxDiagnostics;
+        result.diagnostics.resize(kMaxDiagnostics);
+        result.diagnostics.push_back(
+            {errors ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning,
+             result.diagnostics.back().at,
+             "and " + std::to_string(more) + " more problems (the first " +
+                 std::to_string(kMaxDiagnostics) + " are shown)"});
+    }
     if (!errors) {
         result.script = std::move(script);
     }

@@ -7,12 +7,24 @@
 
 namespace rosto::kiosk {
 
+namespace {
+// PATH_MAX: no setting is longer than the longest path
+constexpr size_t kMaxSettingBytes = 4096;
+}  // namespace
+
 KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::path& file) {
     const std::string name = file.string();
     KioskConfig config;
     std::set<std::string> seen;
     for (const auto& setting : core::text::settingLines(content, name)) {
         const std::string& key = setting.key;
+        if (key.size() > kMaxSettingBytes || setting.value.size() > kMaxSettingBytes) {
+            throw core::InputError(name, setting.line,
+                                   core::text::echoed(key, 40) + ": a line of " +
+                                       std::to_string(key.size() + setting.value.size()) +
+                                       " bytes; a key or a value has at most " +
+                                       std::to_string(kMaxSettingBytes) + " (a path's limit)");
+        }
         if (!seen.insert(key).second) {
             throw core::InputError(name, setting.line, key + ": given twice");
         }
@@ -56,8 +68,8 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             config.terminalId = setting.value;
         } else {
             throw core::InputError(name, setting.line,
-                                   "unknown key '" + key +
-                                       "'; expected script, presenter, volume, screen_inches, "
+                                   "unknown key " + core::text::echoed(key, 40) +
+                                       "; expected script, presenter, volume, screen_inches, "
                                        "spoken_navigation, key_click, host, host_ca, host_cert, "
                                        "host_key, host_proxy, terminal_id or metrics_file");
         }

@@ -193,6 +193,8 @@ inline constexpr size_t kMaxValueCharacters = 200;
 inline constexpr size_t kMaxSpokenItems = 8;
 inline constexpr size_t kMaxShownItems = 10;  // of a list, in the caption
 inline constexpr double kMaxCallTimeoutS = 300;
+// Problems reported of one file; the rest are counted.
+inline constexpr size_t kMaxDiagnostics = 100;
 // A logo: drawn at most a few hundred pixels high, held in memory as decoded (4 MB at this size).
 inline constexpr int kMaxLogoPixels = 1024;  // wide and high
 
