@@ -149,9 +149,16 @@ add_test(NAME kiosk.sigterm_stops_within_a_second
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kiosk_sigterm.sh $<TARGET_FILE:rosto>
                  ${PROJECT_SOURCE_DIR}/config/scripts/banco.yaml)
 
+# The fleet figures read by Debian's node_exporter, run as another user, from the kiosk's file.
+add_test(NAME kiosk.fleet_figures_reach_node_exporter
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet_figures_collector.sh $<TARGET_FILE:rosto>
+                 ${PROJECT_SOURCE_DIR}/config/scripts/banco.yaml)
+set_tests_properties(kiosk.fleet_figures_reach_node_exporter PROPERTIES SKIP_RETURN_CODE 77)
+
 # The tests that run the program itself keep its drawn presenters in the build tree, never in
 # the user's ~/.cache.
 set_tests_properties(kiosk.sigterm_stops_within_a_second privacy.no_core_dump_of_customer_input
+                     kiosk.fleet_figures_reach_node_exporter
                      install.runs_from_its_prefix package.deb_installs_and_runs
                      PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
 if(XVFB_RUN_EXE)

@@ -89,7 +89,8 @@ if command -v systemd-analyze >/dev/null; then
     # what keeps a customer's input in the process and the console the attendant's
     for setting in LimitCORE=0 UMask=0077 StandardInput=tty TTYReset=yes TTYVHangup=yes \
         TTYVTDisallocate=yes DevicePolicy=closed SystemCallFilter=@system-service \
-        ProtectKernelLogs=yes ProtectClock=yes RestrictNamespaces=yes IPAddressDeny=any; do
+        ProtectKernelLogs=yes ProtectClock=yes RestrictNamespaces=yes IPAddressDeny=any \
+        ReadWritePaths=-/var/lib/prometheus/node-exporter; do
         grep -qx "$setting" "$work/units/rosto-kiosk.service" ||
             fail "the unit does not set $setting"
     done

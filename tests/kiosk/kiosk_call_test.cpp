@@ -103,5 +103,23 @@ TEST(KioskCall, TheFleetFiguresCountCallsAndSessionsWithoutCustomerData) {
     EXPECT_FALSE(std::filesystem::exists(dir.path() / ("." + o.metricsFile.filename().string())));
 }
 
+TEST(KioskCall, AnOutcomeTheScriptHasNoWayForIsCountedAsOtherInAFileAllMayRead) {
+    test::ScriptedHost host("inventado_pelo_host", 2);
+    test::TempDir dir;
+    const KioskOptions o = writingFleetFigures(dir);
+    Harness h("banco.yaml", 1920, 1080, o, false, &host);
+    askForTheBalance(h);
+    ASSERT_TRUE(h.stepUntil([&] { return !h.kiosk->engine().awaitedCall(); }, 10, 0.05));
+    const std::string figures = fleetFiguresAtTheEnd(h, o);
+    EXPECT_THAT(figures,
+                HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"other\"} 1\n"));
+    EXPECT_THAT(figures, Not(HasSubstr("inventado")));
+    const auto mode = std::filesystem::status(o.metricsFile).permissions();
+    EXPECT_EQ(mode & std::filesystem::perms::mask,
+              std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+                  std::filesystem::perms::group_read | std::filesystem::perms::others_read)
+        << "node_exporter reads it as another user";
+}
+
 }  // namespace
 }  // namespace rosto::kiosk

@@ -4,8 +4,10 @@
 #include <curl/curl.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <fstream>
@@ -289,6 +291,44 @@ bool loopbackName(const std::string& hostName) {
            IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
+// What the process's own sandbox (the unit's RestrictAddressFamilies= and IPAddressDeny=) will
+// refuse to every call, found at start instead of at the first customer's.
+std::string sandboxProblem(const Endpoint& e) {
+    if (e.kind == Endpoint::Kind::UnixSocket) {
+        return {};
+    }
+    const bool v6 = e.hostName.front() == '[';
+    const int fd = ::socket(v6 ? AF_INET6 : AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    if (fd < 0) {
+        return errno == EAFNOSUPPORT || errno == EPERM || errno == EACCES
+                   ? "this process may not open IP sockets (the unit's RestrictAddressFamilies=: "
+                     "add AF_INET AF_INET6)"
+                   : "";
+    }
+    std::string problem;
+    if (e.loopback) {
+        // an empty datagram to the discard port on this machine: refused with EPERM when the
+        // cgroup's IP filter (IPAddressDeny=any) drops loopback too
+        sockaddr_in6 six{};
+        sockaddr_in four{};
+        six.sin6_family = AF_INET6;
+        six.sin6_addr = in6addr_loopback;
+        six.sin6_port = htons(9);
+        four.sin_family = AF_INET;
+        four.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        four.sin_port = htons(9);
+        const auto* to =
+            v6 ? reinterpret_cast<const sockaddr*>(&six) : reinterpret_cast<const sockaddr*>(&four);
+        if (::sendto(fd, "", 0, 0, to, v6 ? sizeof six : sizeof four) < 0 && errno == EPERM) {
+            problem =
+                "this process may not reach loopback (the unit's IPAddressDeny=any: add "
+                "IPAddressAllow=localhost)";
+        }
+    }
+    ::close(fd);
+    return problem;
+}
+
 }  // namespace
 
 Endpoint endpointOf(const std::string& url, const std::string& what) {
@@ -373,6 +413,9 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
     if (s.endpoint.kind == Endpoint::Kind::Http && !s.endpoint.loopback && log) {
         log("host: " + config.url +
             " is plain http to another machine: calls that send a secret slot will be refused");
+    }
+    if (const std::string blocked = sandboxProblem(s.endpoint); !blocked.empty() && log) {
+        log("host: " + config.url + " cannot be asked: " + blocked);
     }
     std::random_device random;
     s.sessionPrefix = std::to_string(random() % 1000000) + "-";

@@ -1,9 +1,10 @@
 #include "fleet_figures.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <system_error>
 
 namespace rosto::kiosk {
@@ -61,19 +62,24 @@ std::string FleetFigures::text() const {
 bool writeAtomically(const std::filesystem::path& file, const std::string& text) {
     const std::filesystem::path temporary =
         file.parent_path() / ("." + file.filename().string() + "." + std::to_string(::getpid()));
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            return false;
-        }
+    // 0644 whatever the kiosk's umask (0077): node_exporter reads it as another user, and no
+    // customer's data is in it
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        return false;
     }
+    bool written = ::fchmod(fd, 0644) == 0;
+    for (size_t done = 0; written && done < text.size();) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        written = n > 0;
+        done += written ? static_cast<size_t>(n) : 0;
+    }
+    written = ::close(fd) == 0 && written;
     std::error_code e;
-    std::filesystem::rename(temporary, file, e);
-    if (e) {
+    if (written) {
+        std::filesystem::rename(temporary, file, e);
+    }
+    if (!written || e) {
         std::filesystem::remove(temporary, e);
         return false;
     }

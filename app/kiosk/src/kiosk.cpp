@@ -131,7 +131,14 @@ void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
     if (!r.call) {
         return;
     }
-    calling = Calling{r.call->id, r.call->service, t, host->start(*r.call), {}, {}};
+    std::set<std::string> outcomes{"ok", "error"};
+    if (const dialogue::Node* n = in.script->find(r.node)) {
+        for (const auto& [outcome, _] : n->on) {
+            outcomes.insert(outcome);
+        }
+    }
+    calling =
+        Calling{r.call->id, r.call->service, t, host->start(*r.call), {}, {}, std::move(outcomes)};
 }
 
 // The host's answer, taken once the attendant has finished speaking (the words said while the
@@ -154,7 +161,9 @@ void Kiosk::Impl::collectAnswer(core::Seconds t) {
     std::snprintf(ms, sizeof ms, "%.0f ms", (done.answeredAt - done.startedAt).count() * 1000);
     log("call " + done.service + ": " + answer->outcome + " in " + ms +
         (answer->problem.empty() ? "" : " (" + answer->problem + ")"));
-    FleetFigures::Calls& figures = fleet.calls[{done.service, answer->outcome}];
+    // what a host invents beyond the script's ways is one series, not one more for each word
+    FleetFigures::Calls& figures = fleet.calls[{
+        done.service, done.outcomes.count(answer->outcome) ? answer->outcome : "other"}];
     ++figures.count;
     figures.seconds += (done.answeredAt - done.startedAt).count();
     if (const auto r = engine.answered(done.id, *answer, t.count())) {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 
 #include "controls.hpp"
@@ -116,6 +117,7 @@ struct Kiosk::Impl {
         std::unique_ptr<dialogue::PendingCall> handle;
         std::optional<dialogue::HostAnswer> answer;  // arrived, taken once the attendant is quiet
         core::Seconds answeredAt{0};
+        std::set<std::string> outcomes;  // the ways the node has: the fleet's labels
     };
     std::optional<Calling> calling;
     playback::SpeechInSync sync;
