@@ -45,5 +45,22 @@ TEST(SecretMemory, WipeEmptiesInPlace) {
     EXPECT_EQ(std::memcmp(where, "\0\0\0\0\0\0", 6), 0);
 }
 
+TEST(SecretMemory, AHolderKeepsAShortValueInThePoolNotInsideItself) {
+    const size_t before = secret_memory::inUse();
+    SecretString typed = secretHolder();
+    typed += "1234";  // a PIN: short enough for the string's own 15-character buffer
+    const auto inside = [&] {
+        const auto* object = reinterpret_cast<const char*>(&typed);
+        return typed.data() >= object && typed.data() < object + sizeof typed;
+    };
+    EXPECT_FALSE(inside()) << "the characters are in the string object itself";
+    EXPECT_GT(secret_memory::inUse(), before) << "from the locked pool";
+    wipe(typed);
+    typed += "5678";
+    EXPECT_FALSE(inside()) << "wipe keeps the pool's block";
+    typed.pop_back();
+    EXPECT_FALSE(inside());
+}
+
 }  // namespace
 }  // namespace rosto::dialogue

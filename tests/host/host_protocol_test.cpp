@@ -24,7 +24,8 @@ dialogue::HostRequest balanceRequest() {
 }
 
 TEST(HostProtocol, TheRequestConformsToItsSchemaAndReadsBack) {
-    const std::string body = requestJson(balanceRequest(), {"atm-03", "99-3"});
+    const std::string body =
+        dialogue::fromSecret(requestJson(balanceRequest(), {"atm-03", "99-3"}));
     EXPECT_EQ(test::schemaProblems("request", body), "");
     std::string problem;
     const auto back = requestFromJson(body, problem);
@@ -34,6 +35,20 @@ TEST(HostProtocol, TheRequestConformsToItsSchemaAndReadsBack) {
     EXPECT_EQ(back->caller.session, "99-3");
     EXPECT_EQ(dialogue::fromSecret(back->request.sent.at("conta")), "123456");
     EXPECT_EQ(back->request.id, 7u);
+}
+
+TEST(HostProtocol, ASlotWithQuotesAndControlsIsWrittenAsJson) {
+    dialogue::HostRequest r = balanceRequest();
+    r.sent["nome"] = dialogue::toSecret("a\"b\\c\nd\x01é");
+    const std::string body = dialogue::fromSecret(requestJson(r, {"atm-03", "99-3"}));
+    EXPECT_EQ(test::schemaProblems("request", body), "") << body;
+    std::string problem;
+    const auto back = requestFromJson(body, problem);
+    ASSERT_TRUE(back) << problem << " " << body;
+    // read back as the reference host reads it: the controls cleaned away, the rest exact
+    EXPECT_EQ(dialogue::fromSecret(back->request.sent.at("nome")), "a\"b\\cdé");
+    EXPECT_EQ(dialogue::fromSecret(back->request.sent.at("conta")), "123456");
+    EXPECT_EQ(back->caller.terminal, "atm-03");
 }
 
 TEST(HostProtocol, TheSchemaItselfRefusesWhatItShould) {

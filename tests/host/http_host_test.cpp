@@ -17,6 +17,7 @@
 #include <fstream>
 #include <thread>
 
+#include "curl_memory.hpp"
 #include "dialogue/dialogue_support.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/demo_host/demo_host.hpp"
@@ -98,6 +99,27 @@ TEST(HttpHost, AsksTheReferenceHostOverLoopbackWithASecret) {
     EXPECT_EQ(a->outcome, "ok") << a->problem;
     EXPECT_EQ(dialogue::fromSecret(a->values.at("saldo")), "1234.56");
     EXPECT_EQ(demo.host.answered(), 1);
+}
+
+TEST(HttpHost, WhatLibcurlHeldOfACallIsWipedBeforeItIsFreed) {
+    RunningDemoHost demo;
+    HostConfig c;
+    c.url = "http://127.0.0.1:" + std::to_string(demo.port);
+    const auto host = makeHttpHost(c, {});
+    std::atomic<int> heldBefore{0}, heldAfter{0};
+    curl_memory::watchFreedBlocks([&](std::string_view block, bool wiped) {
+        if (block.find("739184") != std::string_view::npos) {
+            ++(wiped ? heldAfter : heldBefore);
+        }
+    });
+    dialogue::HostRequest r = request("saldo", true);
+    r.sent["conta"] = dialogue::toSecret("739184");
+    const auto a = await(*host->start(r));
+    curl_memory::watchFreedBlocks({});
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->outcome, "ok") << a->problem;
+    EXPECT_GT(heldBefore.load(), 0) << "libcurl's request buffer is given back through the hook";
+    EXPECT_EQ(heldAfter.load(), 0) << "and wiped before it is freed";
 }
 
 TEST(HttpHost, ASecretIsNotSentOverPlainHttpToAnotherMachine) {

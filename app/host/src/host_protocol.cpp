@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "rosto/core/text.hpp"
@@ -76,16 +77,45 @@ std::string readValues(const json& in, const std::string& what, dialogue::Secret
 
 }  // namespace
 
-std::string requestJson(const dialogue::HostRequest& request, const Caller& caller) {
-    json body = {{"version", kProtocolVersion},
-                 {"terminal", caller.terminal},
-                 {"session", caller.session},
-                 {"call", request.id},
-                 {"kind", request.kind == dialogue::Call::Kind::Wait ? "wait" : "call"},
-                 {"service", request.service},
-                 {"slots", objectOf(request.sent)},
-                 {"timeout_s", request.timeoutS}};
-    return body.dump();
+dialogue::SecretString requestJson(const dialogue::HostRequest& request, const Caller& caller) {
+    const json envelope = {{"version", kProtocolVersion},
+                           {"terminal", caller.terminal},
+                           {"session", caller.session},
+                           {"call", request.id},
+                           {"kind", request.kind == dialogue::Call::Kind::Wait ? "wait" : "call"},
+                           {"service", request.service},
+                           {"slots", json::object()},
+                           {"timeout_s", request.timeoutS}};
+    // the slots' values are written here, into secret memory, never into nlohmann's strings
+    // (freed as they are): the rest of the message is no one's secret
+    const std::string outside = envelope.dump();
+    const std::string slotsKey = ",\"slots\":{}";
+    const size_t at = outside.find(slotsKey);
+    dialogue::SecretString body(outside.data(), at + slotsKey.size() - 1);
+    body.reserve(outside.size() + 64 * (request.sent.size() + 1));
+    bool first = true;
+    for (const auto& [name, value] : request.sent) {
+        body += first ? "\"" : ",\"";
+        first = false;
+        body.append(name.data(), name.size());  // a plain name: nothing to escape
+        body += "\":\"";
+        for (const char c : value) {
+            char escaped[8];
+            if (c == '"' || c == '\\') {
+                body += '\\';
+                body += c;
+            } else if (static_cast<unsigned char>(c) < 0x20) {
+                std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+                body += escaped;
+            } else {
+                body += c;
+            }
+        }
+        body += '"';
+    }
+    body.append(outside.data() + at + slotsKey.size() - 1,
+                outside.size() - at - slotsKey.size() + 1);
+    return body;
 }
 
 std::optional<ReceivedRequest> requestFromJson(const std::string& body, std::string& problem) {

@@ -15,6 +15,7 @@
 #include <random>
 #include <thread>
 
+#include "curl_memory.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/host/host_protocol.hpp"
 
@@ -117,7 +118,7 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
             "a secret slot is sent only over https, a Unix socket or "
             "loopback; the host is plain http elsewhere");
     }
-    const std::string body = requestJson(
+    dialogue::SecretString body = requestJson(
         request, {s.config.terminal, s.sessionPrefix + std::to_string(request.session)});
     const std::string url = s.endpoint.base + "/v1/calls/" + request.service;
     for (int attempt = 0;; ++attempt) {
@@ -373,8 +374,7 @@ bool mayCarrySecrets(const Endpoint& endpoint) {
 }
 
 std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink log) {
-    static std::once_flag curlStarted;
-    std::call_once(curlStarted, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+    curl_memory::start();
     Settings s;
     s.endpoint = endpointOf(config.url, "host");
     s.config = config;

@@ -125,8 +125,8 @@ struct Kiosk::Impl {
     IdleLife idle;
     core::Seconds start{0};
 
-    dialogue::Reply reply;         // what the screen shows
-    dialogue::SecretString typed;  // what the customer is typing, not yet sent
+    dialogue::Reply reply;                                    // what the screen shows
+    dialogue::SecretString typed = dialogue::secretHolder();  // being typed, not yet sent
     bool lipReading = false;
     bool spokenNavigation = false;  // everything on the screen also said
     bool curtain = false;           // the screen blanked, the voice going on

@@ -175,7 +175,7 @@ class Engine {
     Phase phase_ = Phase::Welcome;
     std::string node_;
     SecretSlots slots_;
-    SecretString pending_;  // a value read back for confirmation
+    SecretString pending_ = secretHolder();  // a value read back for confirmation
     int noinputCount_ = 0;
     int nomatchCount_ = 0;
     std::map<std::string, size_t> turns_;  // alternatives said so far, per node and speech

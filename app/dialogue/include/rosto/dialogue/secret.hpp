@@ -48,6 +48,16 @@ inline SecretString toSecret(const std::string& s) {
 inline std::string fromSecret(const SecretString& s) {
     return std::string(s.data(), s.size());
 }
+// Characters a holder of one typed value reserves at once, so that the value lives in the
+// locked pool and never in the string's own short buffer (15 characters inside the object,
+// wherever the object is); `wipe` keeps the capacity.
+inline constexpr size_t kSecretCapacity = 63;
+inline SecretString secretHolder() {
+    SecretString s;
+    s.reserve(kSecretCapacity);
+    return s;
+}
+
 // Wipes what `s` holds in place (including the characters kept inside the object) and empties
 // it.
 void wipe(SecretString& s) noexcept;

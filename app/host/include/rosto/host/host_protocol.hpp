@@ -23,7 +23,8 @@ struct Caller {
     std::string session;
 };
 
-std::string requestJson(const dialogue::HostRequest& request, const Caller& caller);
+// In secret memory: the slots' values are in it.
+dialogue::SecretString requestJson(const dialogue::HostRequest& request, const Caller& caller);
 
 // A request as the host reads it; nullopt with `problem` set when the body is not one.
 struct ReceivedRequest {
