@@ -322,6 +322,21 @@ struct Certificates {
     }
 };
 
+// The reference host serving `cert`, and a terminal that trusts `ca` asking it by `name`.
+demo_host::DemoHostOptions servedWith(const std::filesystem::path& cert,
+                                      const std::filesystem::path& key) {
+    demo_host::DemoHostOptions o;
+    o.cert = cert;
+    o.key = key;
+    return o;
+}
+HostConfig trusting(const std::filesystem::path& ca, int port, const char* name = "127.0.0.1") {
+    HostConfig c;
+    c.url = std::string("https://") + name + ":" + std::to_string(port);
+    c.caFile = ca;
+    return c;
+}
+
 TEST(HttpHost, MutualTlsServesOnlyATerminalWithACertificateTheHostTrusts) {
     Certificates certs;
     demo_host::DemoHostOptions o;
@@ -354,33 +369,22 @@ TEST(HttpHost, MutualTlsServesOnlyATerminalWithACertificateTheHostTrusts) {
 
 TEST(HttpHost, TheHostsNameMustBeOnItsCertificateAndTheRefusalSaysSo) {
     Certificates certs;
-    demo_host::DemoHostOptions o;
-    o.cert = certs.at("host.pem");  // made for 127.0.0.1
-    o.key = certs.at("host.key");
-    RunningDemoHost demo(o);
-    HostConfig c;
-    c.url = "https://localhost:" + std::to_string(demo.port);
-    c.caFile = certs.at("ca.pem");
-    auto a = await(*makeHttpHost(c, {})->start(request("saldo")));
+    RunningDemoHost demo(servedWith(certs.at("host.pem"), certs.at("host.key")));  // 127.0.0.1's
+    auto a = await(*makeHttpHost(trusting(certs.at("ca.pem"), demo.port, "localhost"), {})
+                        ->start(request("saldo")));
     ASSERT_TRUE(a);
     EXPECT_THAT(a->problem, HasSubstr("the host's certificate does not name localhost"));
-    c.caFile = certs.at("other.pem");
-    c.url = "https://127.0.0.1:" + std::to_string(demo.port);
-    a = await(*makeHttpHost(c, {})->start(request("saldo")));
+    a = await(
+        *makeHttpHost(trusting(certs.at("other.pem"), demo.port), {})->start(request("saldo")));
     ASSERT_TRUE(a);
     EXPECT_THAT(a->problem, HasSubstr("is not signed by the CA in host_ca"));
 }
 
 TEST(HttpHost, AnExpiredCertificateIsRefusedAsExpired) {
     Certificates certs;
-    demo_host::DemoHostOptions o;
-    o.cert = certs.at("expired.pem");
-    o.key = certs.at("host.key");
-    RunningDemoHost demo(o);
-    HostConfig c;
-    c.url = "https://127.0.0.1:" + std::to_string(demo.port);
-    c.caFile = certs.at("ca.pem");
-    const auto a = await(*makeHttpHost(c, {})->start(request("saldo")));
+    RunningDemoHost demo(servedWith(certs.at("expired.pem"), certs.at("host.key")));
+    const auto a =
+        await(*makeHttpHost(trusting(certs.at("ca.pem"), demo.port), {})->start(request("saldo")));
     ASSERT_TRUE(a);
     EXPECT_THAT(a->problem, HasSubstr("the host's certificate has expired"));
     EXPECT_EQ(demo.host.answered(), 0);
@@ -393,13 +397,9 @@ TEST(HttpHost, DISABLED_InAPrivateStoreOnlyHostCaIsTrusted) {
     ASSERT_NE(dir, nullptr) << "run by HttpHost.ACaOfTheSystemStoreCannotStandInForHostCa";
     const std::filesystem::path at(dir);
     ASSERT_TRUE(std::filesystem::exists("/etc/ssl/certs/other.pem")) << "not the private store";
-    demo_host::DemoHostOptions o;
-    o.cert = at / "evil.pem";
-    o.key = at / "evil.key";
-    RunningDemoHost demo(o);
-    HostConfig c;
-    c.url = "https://127.0.0.1:" + std::to_string(demo.port);
-    c.caFile = at / "ca.pem";  // the bank's CA, which did not sign the host's certificate
+    RunningDemoHost demo(servedWith(at / "evil.pem", at / "evil.key"));
+    // the bank's CA, which did not sign the host's certificate
+    HostConfig c = trusting(at / "ca.pem", demo.port);
     auto a = await(*makeHttpHost(c, {})->start(request("saldo", true)));
     ASSERT_TRUE(a);
     EXPECT_EQ(a->outcome, "error") << "a CA of the system store stood in for host_ca";

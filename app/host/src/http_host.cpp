@@ -111,6 +111,56 @@ bool connectionFailed(CURLcode code) {
            code == CURLE_SEND_ERROR;
 }
 
+// Where a call may go and whom it trusts: the host's own transport, no proxy unless kiosk.conf
+// names one (http_proxy, ALL_PROXY and the like are not read), host_ca alone unless the system
+// store is asked for (libcurl's built-in CA folder, /etc/ssl/certs, would let any public CA stand
+// in for the bank's), loopback held to loopback addresses.
+void reachOnlyTheHost(CURL* curl, const Settings& s) {
+    curl_easy_setopt(curl, CURLOPT_PROXY, s.config.proxy.c_str());
+    if (s.config.proxy.empty()) {
+        curl_easy_setopt(curl, CURLOPT_NOPROXY, "*");
+    } else {
+        curl_easy_setopt(curl, CURLOPT_HTTPPROXYTUNNEL, 1L);
+    }
+    if (s.endpoint.kind == Endpoint::Kind::Http && s.endpoint.loopback) {
+        curl_easy_setopt(curl, CURLOPT_OPENSOCKETFUNCTION, openLoopbackOnly);
+    }
+    if (s.endpoint.kind == Endpoint::Kind::UnixSocket) {
+        curl_easy_setopt(curl, CURLOPT_UNIX_SOCKET_PATH, s.endpoint.socketPath.c_str());
+    }
+    if (s.endpoint.kind != Endpoint::Kind::Https) {
+        return;
+    }
+    if (!s.config.systemCa) {
+        curl_easy_setopt(curl, CURLOPT_CAINFO, s.config.caFile.c_str());
+        curl_easy_setopt(curl, CURLOPT_CAPATH, nullptr);
+    }
+    curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
+    curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
+    if (!s.config.certFile.empty()) {
+        curl_easy_setopt(curl, CURLOPT_SSLCERT, s.config.certFile.c_str());
+        curl_easy_setopt(curl, CURLOPT_SSLKEY, s.config.keyFile.c_str());
+    }
+}
+
+// Why a call that libcurl ended with `code` failed, for the log.
+std::string failureOf(CURLcode code, long verifyResult, const Settings& s, const char* detail) {
+    if (code == CURLE_WRITE_ERROR || code == CURLE_FILESIZE_EXCEEDED) {
+        return "the host's answer is larger than 1 MB";
+    }
+    if (code == CURLE_PEER_FAILED_VERIFICATION || code == CURLE_SSL_CACERT_BADFILE ||
+        code == CURLE_SSL_CERTPROBLEM) {
+        return "the host could not be asked: " + tlsProblem(code, verifyResult, s, detail);
+    }
+    if (code == CURLE_COULDNT_CONNECT && s.endpoint.kind == Endpoint::Kind::Http &&
+        s.endpoint.loopback) {
+        return "the host could not be asked: nothing answers at " + s.endpoint.hostName +
+               " on this machine (or it is not a loopback address)";
+    }
+    return std::string("the host could not be asked: ") + curl_easy_strerror(code) +
+           (detail[0] != '\0' ? std::string(" (") + detail + ")" : "");
+}
+
 dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& request,
                              CallState& state) {
     if (request.secret && !mayCarrySecrets(s.endpoint)) {
@@ -143,38 +193,12 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
         curl_easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 0L);
         curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
         curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, detail);
-        // no proxy unless kiosk.conf names one: http_proxy, ALL_PROXY and the like are not read
-        curl_easy_setopt(curl, CURLOPT_PROXY, s.config.proxy.c_str());
-        if (s.config.proxy.empty()) {
-            curl_easy_setopt(curl, CURLOPT_NOPROXY, "*");
-        } else {
-            curl_easy_setopt(curl, CURLOPT_HTTPPROXYTUNNEL, 1L);
-        }
-        if (s.endpoint.kind == Endpoint::Kind::Http && s.endpoint.loopback) {
-            curl_easy_setopt(curl, CURLOPT_OPENSOCKETFUNCTION, openLoopbackOnly);
-        }
         curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE,
                          static_cast<curl_off_t>(kMaxResponseBytes));
         curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
                          static_cast<long>(s.config.connectTimeoutS * 1000));
         curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(request.timeoutS * 1000));
-        if (s.endpoint.kind == Endpoint::Kind::UnixSocket) {
-            curl_easy_setopt(curl, CURLOPT_UNIX_SOCKET_PATH, s.endpoint.socketPath.c_str());
-        }
-        if (s.endpoint.kind == Endpoint::Kind::Https) {
-            if (!s.config.systemCa) {
-                // host_ca alone: libcurl's built-in CA folder (/etc/ssl/certs) would let any
-                // public CA stand in for the bank's
-                curl_easy_setopt(curl, CURLOPT_CAINFO, s.config.caFile.c_str());
-                curl_easy_setopt(curl, CURLOPT_CAPATH, nullptr);
-            }
-            curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
-            curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
-            if (!s.config.certFile.empty()) {
-                curl_easy_setopt(curl, CURLOPT_SSLCERT, s.config.certFile.c_str());
-                curl_easy_setopt(curl, CURLOPT_SSLKEY, s.config.keyFile.c_str());
-            }
-        }
+        reachOnlyTheHost(curl, s);
         const CURLcode code = curl_easy_perform(curl);
         long status = 0;
         long verifyResult = 0;
@@ -188,23 +212,7 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
             if (request.idempotent && attempt == 0 && connectionFailed(code) && !state.cancelled) {
                 continue;
             }
-            if (code == CURLE_WRITE_ERROR || code == CURLE_FILESIZE_EXCEEDED) {
-                return dialogue::hostError("the host's answer is larger than 1 MB");
-            }
-            if (code == CURLE_PEER_FAILED_VERIFICATION || code == CURLE_SSL_CACERT_BADFILE ||
-                code == CURLE_SSL_CERTPROBLEM) {
-                return dialogue::hostError("the host could not be asked: " +
-                                           tlsProblem(code, verifyResult, s, detail));
-            }
-            if (code == CURLE_COULDNT_CONNECT && s.endpoint.kind == Endpoint::Kind::Http &&
-                s.endpoint.loopback) {
-                return dialogue::hostError("the host could not be asked: nothing answers at " +
-                                           s.endpoint.hostName +
-                                           " on this machine (or it is not a loopback address)");
-            }
-            return dialogue::hostError(std::string("the host could not be asked: ") +
-                                       curl_easy_strerror(code) +
-                                       (detail[0] != '\0' ? std::string(" (") + detail + ")" : ""));
+            return dialogue::hostError(failureOf(code, verifyResult, s, detail));
         }
         if (status != 200) {
             dialogue::wipe(received);
