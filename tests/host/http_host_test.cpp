@@ -420,13 +420,15 @@ TEST(HttpHost, ACaOfTheSystemStoreCannotStandInForHostCa) {
     Certificates certs;
     char self[4096] = {};
     ASSERT_GT(::readlink("/proc/self/exe", self, sizeof self - 1), 0);
+    // unshare, sh and mount run without the preloads of a sanitizer run; the test, with them
     const std::string command =
-        "ROSTO_TEST_CERTIFICATES='" + certs.dir.path().string() +
+        "preload=\"${LD_PRELOAD:-}\"; unset LD_PRELOAD; ROSTO_TEST_CERTIFICATES='" +
+        certs.dir.path().string() +
         "' unshare --mount --propagation private -- sh -c 'mount --bind \"$0/store\" "
-        "/etc/ssl/certs && exec \"$1\" --gtest_also_run_disabled_tests "
+        "/etc/ssl/certs && LD_PRELOAD=\"$2\" exec \"$1\" --gtest_also_run_disabled_tests "
         "--gtest_filter=HttpHost.DISABLED_InAPrivateStoreOnlyHostCaIsTrusted' '" +
-        certs.dir.path().string() + "' '" + self + "' > '" + certs.at("run.log").string() +
-        "' 2>&1";
+        certs.dir.path().string() + "' '" + self + "' \"$preload\" > '" +
+        certs.at("run.log").string() + "' 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream log(certs.at("run.log"));
     const std::string output((std::istreambuf_iterator<char>(log)), {});
