@@ -69,8 +69,9 @@ rosto_add_tests(photo_builder PRESENTER SOURCES landmarks_test.cpp capture_guide
                 LINK rosto_ui rosto_synth rosto_espeak rosto_presenter rosto_photo_session_support)
 target_include_directories(photo_builder_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/photo_builder/src)
 rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp call_test.cpp validator_test.cpp
-                secret_test.cpp
+                secret_test.cpp input_kind_test.cpp
                 scripts_test.cpp wording_test.cpp LINK rosto_espeak rosto_synth)
+target_include_directories(dialogue_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/dialogue/src)
 rosto_add_tests(host SOURCES host_protocol_test.cpp http_host_test.cpp LINK rosto_demo_host)
 target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/host/src)
 rosto_add_tests(demo_host SOURCES demo_host_test.cpp LINK rosto_host)

@@ -56,25 +56,9 @@ const Shape kShapes[] = {{"portrait", 1080, 1920},
                          {"atm54", 1280, 1024}};
 
 // A right answer and a wrong one for each kind of question, typed as a customer would.
+// What the demo customer types: the table's answer, so the two never disagree.
 std::string rightAnswer(const dialogue::Ask& ask) {
-    switch (ask.kind) {
-        case dialogue::InputKind::Cpf:
-            return "52998224725";
-        case dialogue::InputKind::Date:
-            return "18122026";
-        case dialogue::InputKind::DayOfMonth:
-            return "15";
-        case dialogue::InputKind::Code:
-            return std::string("XK7P2Q").substr(0, static_cast<size_t>(ask.length));
-        case dialogue::InputKind::YesNo:
-            return "1";
-        case dialogue::InputKind::Digits:
-            break;
-    }
-    if (ask.length > 0) {
-        return std::string("246813579024681357").substr(0, static_cast<size_t>(ask.length));
-    }
-    return std::to_string(ask.min.value_or(1));
+    return dialogue::demoAnswerOf(ask);
 }
 
 std::string wrongAnswer(const dialogue::Ask& ask) {

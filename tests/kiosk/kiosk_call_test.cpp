@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "kiosk/kiosk_harness.hpp"
+#include "rosto/dialogue/input_kind.hpp"
 #include "support/scripted_host.hpp"
 #include "support/temp_dir.hpp"
 
@@ -99,7 +100,9 @@ TEST(KioskCall, TheFleetFiguresCountCallsAndSessionsWithoutCustomerData) {
     EXPECT_THAT(figures, HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"ok\"} "));
     EXPECT_THAT(figures, HasSubstr("rosto_sessions_total 2"));
     EXPECT_THAT(figures, HasSubstr("rosto_utterances_total "));
-    EXPECT_THAT(figures, Not(HasSubstr("246813"))) << "the demo customer's account";
+    const std::string account = dialogue::demoAnswerOf(*h.dialogue.find("conta_saldo")->ask);
+    ASSERT_EQ(account.size(), 6u);
+    EXPECT_THAT(figures, Not(HasSubstr(account))) << "the demo customer's account";
     EXPECT_FALSE(std::filesystem::exists(dir.path() / ("." + o.metricsFile.filename().string())));
 }
 

@@ -17,6 +17,7 @@
 #include "idle_life.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/host.hpp"
+#include "rosto/dialogue/input_kind.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "speech_worker.hpp"
 #include "support/wording.hpp"
@@ -160,7 +161,7 @@ TEST(DemoCustomer, TypesValuesEveryShippedQuestionAccepts) {
             }
             ++asks;
             const dialogue::Ask& ask = *node.ask;
-            const std::string value = demoValue(ask);
+            const std::string value = dialogue::demoAnswerOf(ask);
             if (ask.length > 0) {
                 EXPECT_EQ(value.size(), static_cast<size_t>(ask.length))
                     << name << " " << node.name;

@@ -16,6 +16,7 @@
 #include "rosto/dialogue/dot.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/format.hpp"
+#include "rosto/dialogue/input_kind.hpp"
 #include "rosto/dialogue/session.hpp"
 #include "rosto/host/http_host.hpp"
 #include "rosto/service/systemd.hpp"
@@ -25,27 +26,11 @@ namespace rosto::cli {
 namespace {
 
 std::string describeInput(const dialogue::InputRequest& in) {
-    std::string what;
-    switch (in.kind) {
-        case dialogue::InputKind::Digits:
-            what = in.length > 0 ? std::to_string(in.length) + " dígitos" : "um número";
-            break;
-        case dialogue::InputKind::Cpf:
-            what = "CPF, 11 dígitos";
-            break;
-        case dialogue::InputKind::Date:
-            what = "data, DDMMAAAA";
-            break;
-        case dialogue::InputKind::DayOfMonth:
-            what = "dia do mês";
-            break;
-        case dialogue::InputKind::YesNo:
-            what = "1 sim, 2 não";
-            break;
-        case dialogue::InputKind::Code:
-            what = std::to_string(in.length) + " letras e números";
-            break;
-    }
+    const int places = dialogue::placesOf(in);
+    const std::string what = in.kind == dialogue::InputKind::Digits && places == 0
+                                 ? "um número"
+                                 : dialogue::Wording::filledIn(dialogue::rowOf(in.kind).described,
+                                                               {{"n", std::to_string(places)}});
     return what + (in.secret ? ", sigiloso" : "");
 }
 

@@ -336,22 +336,21 @@ Reply Engine::confirmQuestion(const Node& node) {
         spoken = wording_.aNumber + " " + secretSpoken(value);
         shown = wording_.aNumber + " " + secretShown(value);
     } else {
-        switch (ask.kind) {
-            case InputKind::Cpf:
-                spoken = value.substr(0, 3) + "." + value.substr(3, 3) + "." + value.substr(6, 3) +
-                         "-" + value.substr(9, 2);
+        using ReadBack = InputKindRow::ReadBack;
+        switch (rowOf(ask.kind).readBack) {
+            case ReadBack::ByMask:  // "123.456.789-09": the value in the entry's places
+                spoken = inMask(rowOf(ask.kind).mask, value);
                 break;
-            case InputKind::Date:
+            case ReadBack::AsDate:
                 spoken = formatValue(Format::Date, value).value_or(value);
                 break;
-            case InputKind::Digits:
-            case InputKind::Code:
+            case ReadBack::OneByOne:
                 spoken = spaced(value);
                 break;
-            case InputKind::DayOfMonth:
+            case ReadBack::AsDay:
                 spoken = wording_.day + " " + value;
                 break;
-            case InputKind::YesNo:
+            case ReadBack::AsIs:
                 spoken = value;
                 break;
         }

@@ -1,19 +1,12 @@
 // The reading of a node: its speech, options, question and timeouts, each value checked with
 // its place in the script.
 
+#include "rosto/dialogue/input_kind.hpp"
 #include "script_reader.hpp"
 
 namespace rosto::dialogue::yaml {
 
 namespace {
-
-std::optional<InputKind> inputKindNamed(const std::string& s) {
-    static const std::map<std::string, InputKind> kinds = {
-        {"digits", InputKind::Digits},  {"cpf", InputKind::Cpf},     {"date", InputKind::Date},
-        {"day", InputKind::DayOfMonth}, {"yesno", InputKind::YesNo}, {"code", InputKind::Code}};
-    const auto it = kinds.find(s);
-    return it == kinds.end() ? std::nullopt : std::optional(it->second);
-}
 
 Ask readAsk(Reader& r, const YAML::Node& n) {
     Ask ask;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/input_kind.hpp"
 
 namespace rosto::dialogue {
 
@@ -27,38 +28,13 @@ std::pair<size_t, size_t> captionSpanOf(const Reply& reply, size_t offset, size_
             std::min(length, reply.caption.size() - static_cast<size_t>(start))};
 }
 
-int placesOf(const InputRequest& input) {
-    switch (input.kind) {
-        case InputKind::Cpf:
-            return 11;
-        case InputKind::Date:
-            return 8;
-        case InputKind::DayOfMonth:
-            return 2;
-        case InputKind::Digits:
-        case InputKind::Code:
-            return input.length;
-        case InputKind::YesNo:
-            break;
-    }
-    return 0;
-}
-
 std::string expectationOf(const InputRequest& input, const Wording& wording) {
     const auto n = std::to_string(placesOf(input));
-    switch (input.kind) {
-        case InputKind::Cpf:
-            return wording.expectCpf;
-        case InputKind::Date:
-            return wording.expectDate;
-        case InputKind::DayOfMonth:
-            return wording.expectDay;
-        case InputKind::Code:
-            return Wording::filledIn(wording.expectCode, {{"n", n}});
-        case InputKind::YesNo:
-            return {};
-        case InputKind::Digits:
-            break;
+    if (const auto line = rowOf(input.kind).expectation) {
+        return Wording::filledIn(wording.*line, {{"n", n}});
+    }
+    if (input.kind != InputKind::Digits) {
+        return {};  // a yes or no is answered by its buttons
     }
     if (input.length > 0) {
         return Wording::filledIn(wording.expectDigits, {{"n", n}});

@@ -9,6 +9,7 @@
 #include "filled_slots.hpp"
 #include "host_checks.hpp"
 #include "rosto/core/text.hpp"
+#include "rosto/dialogue/input_kind.hpp"
 #include "rosto/dialogue/placeholders.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "suggest.hpp"
@@ -23,68 +24,6 @@ size_t characters(const std::string& utf8) {
     return static_cast<size_t>(std::count_if(utf8.begin(), utf8.end(), [](char c) {
         return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
     }));
-}
-
-const char* kindName(InputKind kind) {
-    switch (kind) {
-        case InputKind::Digits:
-            return "digits";
-        case InputKind::Cpf:
-            return "cpf";
-        case InputKind::Date:
-            return "date";
-        case InputKind::DayOfMonth:
-            return "day";
-        case InputKind::YesNo:
-            return "yesno";
-        case InputKind::Code:
-            return "code";
-    }
-    return "?";
-}
-
-// Which kinds of typed value a format can write.
-bool fits(Format format, InputKind kind) {
-    switch (format) {
-        case Format::Plain:
-            return true;
-        case Format::Money:
-            return kind == InputKind::Digits;
-        case Format::Date:
-            return kind == InputKind::Date || kind == InputKind::DayOfMonth;
-        case Format::DayMonth:
-            return kind == InputKind::Date;
-        case Format::Time:
-            return false;
-        case Format::Digits:
-            return kind == InputKind::Digits || kind == InputKind::Cpf || kind == InputKind::Code;
-        case Format::Ordinal:
-        case Format::Count:
-            return kind == InputKind::Digits || kind == InputKind::DayOfMonth;
-        case Format::List:
-            return false;
-    }
-    return false;
-}
-
-// The fewest characters an answer to `ask` can have.
-size_t shortestAnswer(const Ask& ask) {
-    switch (ask.kind) {
-        case InputKind::Cpf:
-            return 11;
-        case InputKind::Date:
-            return 8;
-        case InputKind::DayOfMonth:
-        case InputKind::YesNo:
-            return 1;
-        case InputKind::Digits:
-        case InputKind::Code:
-            if (ask.length > 0) {
-                return static_cast<size_t>(ask.length);
-            }
-            return ask.min ? std::to_string(*ask.min).size() : 1;
-    }
-    return 1;
 }
 
 class Validator {
@@ -243,7 +182,7 @@ class Validator {
         checkFailAfterSilence(n, where);
         if (n.ask && n.ask->kind == InputKind::YesNo && n.ask->secret) {
             warning(n.ask->at, where + ": a yes/no answer is never secret");
-        } else if (n.ask && n.ask->secret && shortestAnswer(*n.ask) < kMinSecretToHint) {
+        } else if (n.ask && n.ask->secret && shortestAnswerOf(*n.ask) < kMinSecretToHint) {
             warning(n.ask->at, where + ": a secret that can be shorter than " +
                                    std::to_string(kMinSecretToHint) +
                                    " characters: nothing of it is said or shown back, not even "
@@ -542,9 +481,9 @@ class Validator {
                 }
             }
             if (ask != slotAsk.end() && ask->second->kindKnown &&
-                !fits(p.format, ask->second->kind)) {
+                !formatFits(p.format, ask->second->kind)) {
                 error(at, written + ": the slot '" + p.name + "' holds " +
-                              kindName(ask->second->kind) + " input, which cannot be written as " +
+                              nameOf(ask->second->kind) + " input, which cannot be written as " +
                               formatName(p.format));
             }
         }

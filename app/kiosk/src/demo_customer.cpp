@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rosto/dialogue/input_kind.hpp"
+
 namespace rosto::kiosk {
 
 namespace {
@@ -30,30 +32,6 @@ std::map<std::string, int> stepsToAnEnd(const dialogue::Script& script) {
 }
 
 }  // namespace
-
-std::string demoValue(const dialogue::Ask& ask) {
-    switch (ask.kind) {
-        case dialogue::InputKind::Digits: {
-            if (ask.length > 0) {
-                return std::string("123456789012345678").substr(0, static_cast<size_t>(ask.length));
-            }
-            const long long low = ask.min.value_or(1);
-            const long long high = ask.max.value_or(low + 100);
-            return std::to_string(low + (high - low) / 3);
-        }
-        case dialogue::InputKind::Cpf:
-            return "52998224725";
-        case dialogue::InputKind::Date:
-            return "18122026";
-        case dialogue::InputKind::DayOfMonth:
-            return "15";
-        case dialogue::InputKind::YesNo:
-            return "1";
-        case dialogue::InputKind::Code:
-            return std::string("XK7P2QAB").substr(0, static_cast<size_t>(ask.length));
-    }
-    return "1";
-}
 
 DemoCustomer::DemoCustomer(const dialogue::Script& script)
     : script_(script), stepsToAnEnd_(stepsToAnEnd(script)) {}
@@ -91,7 +69,7 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
     if (reply.screen == dialogue::Reply::Screen::Handoff) {
         a.kind = DemoAction::Kind::BackToStart;  // the attendant came and went
     } else if (reply.input && node != nullptr && node->ask && reply.choices.empty()) {
-        typing_ = demoValue(*node->ask);
+        typing_ = dialogue::demoAnswerOf(*node->ask);
         nextAt_ = t;
         return next(reply, engine, t);
     } else if (!reply.choices.empty()) {

@@ -52,7 +52,4 @@ class DemoCustomer {
     int actions_ = 0;  // in this pass
 };
 
-// A fictional value for a question that passes the question's own checks.
-std::string demoValue(const dialogue::Ask& ask);
-
 }  // namespace rosto::kiosk

@@ -1,32 +1,12 @@
 #include "entry.hpp"
 
+#include "rosto/dialogue/input_kind.hpp"
+
 namespace rosto::kiosk {
 
 namespace {
 
 constexpr size_t kMostTyped = 18;  // the engine's longest number
-
-// The places of an entry: '_' for a character, anything else is the mask's own.
-std::string maskOf(const dialogue::InputRequest& input) {
-    switch (input.kind) {
-        case dialogue::InputKind::Cpf:
-            return "___.___.___-__";
-        case dialogue::InputKind::Date:
-            return "__/__/____";
-        case dialogue::InputKind::Digits:
-        case dialogue::InputKind::Code: {
-            std::string mask;
-            for (int i = 0; i < input.length; ++i) {
-                mask += i == 0 ? "_" : " _";  // spaced, so the places can be counted
-            }
-            return mask;
-        }
-        case dialogue::InputKind::DayOfMonth:
-        case dialogue::InputKind::YesNo:
-            break;
-    }
-    return {};
-}
 
 }  // namespace
 
@@ -39,7 +19,7 @@ ui::Panel panelFor(const dialogue::Reply& reply) {
     if (!typingAnswer(reply)) {
         return ui::Panel::Options;
     }
-    return reply.input->kind == dialogue::InputKind::Code ? ui::Panel::Keyboard : ui::Panel::Keypad;
+    return dialogue::rowOf(reply.input->kind).letters ? ui::Panel::Keyboard : ui::Panel::Keypad;
 }
 
 size_t capacityOf(const dialogue::InputRequest& input) {
@@ -58,11 +38,11 @@ bool accepts(const dialogue::InputRequest& input, char c, size_t typed) {
     }
     const bool digit = c >= '0' && c <= '9';
     const bool letter = c >= 'A' && c <= 'Z';
-    return digit || (letter && input.kind == dialogue::InputKind::Code);
+    return digit || (letter && dialogue::rowOf(input.kind).letters);
 }
 
 EntryText entryText(const dialogue::InputRequest& input, const dialogue::SecretString& typed) {
-    const std::string mask = maskOf(input);
+    const std::string mask = dialogue::maskOf(input);
     EntryText out;
     size_t next = 0;  // the next character of `typed` to place
     size_t at = 0;    // in the mask

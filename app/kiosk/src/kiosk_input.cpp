@@ -179,7 +179,7 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
 
 // A letter from a keyboard: typed into a code; elsewhere R repeats and L toggles lip reading.
 void Kiosk::Impl::onLetter(char letter, core::Seconds t) {
-    if (typingAnswer(reply) && reply.input->kind == dialogue::InputKind::Code) {
+    if (typingAnswer(reply) && dialogue::rowOf(reply.input->kind).letters) {
         return type(letter, t);
     }
     if (letter == 'R') {

@@ -13,6 +13,7 @@
 
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/host.hpp"
+#include "rosto/dialogue/input_kind.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/dialogue/wording.hpp"
@@ -46,9 +47,6 @@ struct InputRequest {
 
 // What an entry expects, in the customer's words: "6 números", "Um número de 1 a 9".
 std::string expectationOf(const InputRequest& input, const Wording& wording);
-// The places an entry has (6 for a six-digit account, 11 for a CPF, 8 for a date), 0 when it
-// takes any number of them.
-int placesOf(const InputRequest& input);
 
 // A stretch where what is said and what is shown differ (a secret said "com final 2 5" and
 // shown "•••25", a CPF said by its digits): bytes into Reply::say and Reply::caption.
