@@ -44,5 +44,15 @@ TEST(Utf8, DecodeAllSkipsInvalidBytes) {
               (std::vector<int32_t>{'a', 'b'}));
 }
 
+TEST(Utf8, CountsFindsAndNeverSplitsACharacter) {
+    const std::string s = "Olá, João";  // á and ã are two bytes each
+    EXPECT_EQ(countCodePoints(s), 9u);
+    EXPECT_EQ(byteOfCodePoint(s, 3), 4u) << "the comma after á";
+    EXPECT_EQ(byteOfCodePoint(s, 9), s.size());
+    EXPECT_EQ(startOfCodePoint(s, 3), 2u) << "inside á: back to its first byte";
+    EXPECT_EQ(startOfCodePoint(s, 4), 4u);
+    EXPECT_EQ(countCodePoints(""), 0u);
+}
+
 }  // namespace
 }  // namespace rosto::core::utf8

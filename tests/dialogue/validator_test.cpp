@@ -291,6 +291,14 @@ double peakMb() {
     return static_cast<double>(usage.ru_maxrss) / 1024;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer keeps freed memory in quarantine (256 MB by default): the bound still holds
+// the gigabytes out
+constexpr double kMostCheckingMb = 1000;
+#else
+constexpr double kMostCheckingMb = 200;
+#endif
+
 // The largest scripts of the shapes that once took gigabytes (a set of every slot copied into
 // every node) are checked within a bound on memory far above what they need (a few MB) and far
 // below what they took (3.6 GB and 680 MB); the time is rosto_bench's BM_CheckLargestScript.
@@ -300,7 +308,7 @@ TEST(ScriptCheck, TheLargestScriptsAreCheckedInBoundedMemory) {
         const double before = peakMb();
         const test::ScriptFixture f(yaml);
         EXPECT_TRUE(f.result.ok()) << f.messages().substr(0, 2000);
-        EXPECT_LT(peakMb() - before, 200) << yaml.size() << " bytes";
+        EXPECT_LT(peakMb() - before, kMostCheckingMb) << yaml.size() << " bytes";
     }
 }
 

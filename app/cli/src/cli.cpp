@@ -57,18 +57,6 @@ bool isCommand(const CLI::App& app, const std::string& name) {
 
 }  // namespace
 
-std::vector<std::string> commandNames() {
-    std::stringstream unused;  // nothing runs: the definitions are only listed
-    const Io io{unused, unused, unused};
-    CLI::App app{"", "rosto"};
-    defineCommands(app, io);
-    std::vector<std::string> names;
-    for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) {
-        names.push_back(c->get_name());
-    }
-    return names;
-}
-
 int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
            std::ostream& err, bool errIsTerminal) {
     const Io io{in, out, err, errIsTerminal};

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "rosto/core/utf8.hpp"
+
 namespace rosto::dialogue {
 
 namespace {
@@ -30,9 +32,7 @@ std::string shortened(const std::string& s, size_t most) {
     if (cut == std::string::npos || cut < most / 2) {
         cut = most;
     }
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) {
-        --cut;  // never inside a UTF-8 sequence
-    }
+    cut = core::utf8::startOfCodePoint(s, cut);  // never inside a UTF-8 sequence
     return s.substr(0, cut) + " …";
 }
 

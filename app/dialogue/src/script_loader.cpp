@@ -20,6 +20,7 @@
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/text.hpp"
+#include "rosto/core/utf8.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "script_reader.hpp"
 #include "suggest.hpp"
@@ -386,8 +387,11 @@ Position Speech::placeOf(size_t i, size_t offset) const {
     Position p = starts[line].second;
     // columns count characters, as an editor shows them, not the bytes of "é"
     const std::string& text = alternatives[i];
-    for (size_t b = starts[line].first; b < offset && b < text.size(); ++b) {
-        p.column += (static_cast<unsigned char>(text[b]) & 0xC0) != 0x80 ? 1 : 0;
+    const size_t from = starts[line].first;
+    const size_t to = std::min(offset, text.size());
+    if (from < to) {
+        p.column += static_cast<int>(
+            core::utf8::countCodePoints(std::string_view(text).substr(from, to - from)));
     }
     return p;
 }

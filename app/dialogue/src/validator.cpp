@@ -9,6 +9,7 @@
 #include "filled_slots.hpp"
 #include "host_checks.hpp"
 #include "rosto/core/text.hpp"
+#include "rosto/core/utf8.hpp"
 #include "rosto/dialogue/input_kind.hpp"
 #include "rosto/dialogue/placeholders.hpp"
 #include "rosto/dialogue/script.hpp"
@@ -19,12 +20,6 @@ namespace rosto::dialogue {
 namespace {
 
 using Slots = std::set<std::string>;
-
-size_t characters(const std::string& utf8) {
-    return static_cast<size_t>(std::count_if(utf8.begin(), utf8.end(), [](char c) {
-        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-    }));
-}
 
 class Validator {
   public:
@@ -138,7 +133,7 @@ class Validator {
         }
         for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
             for (size_t i = 0; i < speech->alternatives.size(); ++i) {
-                if (const size_t c = characters(speech->alternatives[i]);
+                if (const size_t c = core::utf8::countCodePoints(speech->alternatives[i]);
                     c > kMaxSentenceCharacters) {
                     error(i < speech->at.size() ? speech->at[i] : n.at,
                           where + ": a sentence of " + std::to_string(c) +
@@ -207,10 +202,10 @@ class Validator {
             if (!o.label.empty() && !labels.emplace(o.label, &o).second) {
                 error(o.at, where + ": two options are labelled '" + o.label + "'");
             }
-            if (characters(o.label) > kMaxLabelCharacters) {
+            if (core::utf8::countCodePoints(o.label) > kMaxLabelCharacters) {
                 warning(o.at, where + ": the label '" + o.label + "' has " +
-                                  std::to_string(characters(o.label)) + " characters; more than " +
-                                  std::to_string(kMaxLabelCharacters) +
+                                  std::to_string(core::utf8::countCodePoints(o.label)) +
+                                  " characters; more than " + std::to_string(kMaxLabelCharacters) +
                                   " do not fit a button in large type");
             }
         }

@@ -107,10 +107,4 @@ std::vector<FaceLandmarks> LandmarkDetector::detect(const synth::RgbaImage& phot
     return faces;
 }
 
-double interOcularDistance(const FaceLandmarks& face) {
-    const synth::Point2 a = face.points[36];
-    const synth::Point2 b = face.points[45];
-    return std::hypot(a.x - b.x, a.y - b.y);
-}
-
 }  // namespace rosto::photo_builder

@@ -1,5 +1,7 @@
 #include "rosto/core/utf8.hpp"
 
+#include <algorithm>
+
 namespace rosto::core::utf8 {
 
 int32_t decodeOne(std::string_view s, size_t& i) {
@@ -71,6 +73,34 @@ std::vector<int32_t> decodeAll(std::string_view s) {
         cps.push_back(cp);
     }
     return cps;
+}
+
+namespace {
+bool continuation(char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+}  // namespace
+
+size_t countCodePoints(std::string_view s) {
+    return static_cast<size_t>(
+        std::count_if(s.begin(), s.end(), [](char c) { return !continuation(c); }));
+}
+
+size_t byteOfCodePoint(std::string_view s, size_t n) {
+    size_t seen = 0;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!continuation(s[i]) && seen++ == n) {
+            return i;
+        }
+    }
+    return s.size();
+}
+
+size_t startOfCodePoint(std::string_view s, size_t i) {
+    while (i > 0 && i < s.size() && continuation(s[i])) {
+        --i;
+    }
+    return i;
 }
 
 }  // namespace rosto::core::utf8

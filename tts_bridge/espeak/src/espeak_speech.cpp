@@ -1,5 +1,6 @@
 #include "rosto/espeak/espeak_speech.hpp"
 
+#include <espeak-ng/espeak_ng.h>
 #include <espeak-ng/speak_lib.h>
 
 #include <mutex>
@@ -73,30 +74,21 @@ int initialiseEngine() {
     return sampleRate;
 }
 
-// Byte offset of the 1-based character position `chars` in UTF-8 `s`.
+// eSpeak NG's own words for what went wrong ("voice does not exist", "not enough memory").
+std::string statusText(espeak_ng_STATUS status) {
+    char text[256] = {};
+    espeak_ng_GetStatusCodeMessage(status, text, sizeof text);
+    return text;
+}
+
+// Byte offset of the 1-based character position `chars` in UTF-8 `s` (eSpeak NG counts
+// characters from 1).
 size_t byteOfCharacter(const std::string& s, size_t chars) {
-    size_t seen = 0;
-    for (size_t i = 0; i < s.size(); ++i) {
-        if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) {
-            if (++seen == chars) {
-                return i;
-            }
-        }
-    }
-    return s.size();
+    return chars == 0 ? s.size() : core::utf8::byteOfCodePoint(s, chars - 1);
 }
 
 size_t bytesOfCharacters(const std::string& s, size_t from, size_t chars) {
-    size_t i = from;
-    size_t seen = 0;
-    while (i < s.size() && seen < chars) {
-        ++i;
-        while (i < s.size() && (static_cast<unsigned char>(s[i]) & 0xC0) == 0x80) {
-            ++i;
-        }
-        ++seen;
-    }
-    return i - from;
+    return core::utf8::byteOfCodePoint(std::string_view(s).substr(from), chars);
 }
 
 bool isBlank(char c) {
@@ -191,9 +183,9 @@ synth::Utterance EspeakSpeech::speak(const std::string& text, std::stop_token st
     const int sampleRate = initialiseEngine();
     const std::string name =
         settings_.voice + (settings_.variant.empty() ? "" : "+" + settings_.variant);
-    if (espeak_SetVoiceByName(name.c_str()) != EE_OK) {
-        throw std::runtime_error("eSpeak NG has no voice '" + name +
-                                 "' (is espeak-ng-data installed?)");
+    if (const espeak_ng_STATUS status = espeak_ng_SetVoiceByName(name.c_str()); status != ENS_OK) {
+        throw std::runtime_error("eSpeak NG has no voice '" + name + "': " + statusText(status) +
+                                 " (is espeak-ng-data installed?)");
     }
     espeak_SetParameter(espeakRATE,
                         std::clamp(settings_.rateWpm, espeakRATE_MINIMUM, espeakRATE_MAXIMUM), 0);
@@ -225,14 +217,14 @@ synth::Utterance EspeakSpeech::speak(const std::string& text, std::stop_token st
         job.words = &words;
         job.wordSamples = &wordSamples;
         job.sampleOffset = static_cast<long>(u.samples.size());
-        const espeak_ERROR result = espeak_Synth(sentence.c_str(), sentence.size() + 1, 0,
-                                                 POS_CHARACTER, 0, flags, nullptr, nullptr);
+        const espeak_ng_STATUS result = espeak_ng_Synthesize(
+            sentence.c_str(), sentence.size() + 1, 0, POS_CHARACTER, 0, flags, nullptr, nullptr);
         if (job.cancelled || stop.stop_requested()) {
             throw synth::SpeechCancelled();
         }
-        if (result != EE_OK) {
-            throw std::runtime_error("eSpeak NG failed to synthesise a sentence (error " +
-                                     std::to_string(result) + ")");
+        if (result != ENS_OK) {
+            throw std::runtime_error("eSpeak NG failed to synthesise a sentence: " +
+                                     statusText(result));
         }
         for (size_t w = 0; w < words.size(); ++w) {
             if (words[w].second <= 0) {

@@ -16,7 +16,4 @@ inline constexpr int kExitBadInput = 2;  // bad arguments or malformed input fil
 int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
            std::ostream& err, bool errIsTerminal = false);
 
-// The names of the subcommands, in the order `rosto --help` lists them.
-std::vector<std::string> commandNames();
-
 }  // namespace rosto::cli

@@ -43,10 +43,6 @@ class LandmarkDetector {
     std::unique_ptr<Impl> impl_;
 };
 
-// The distance between the outer eye corners (points 37 and 46): the scale landmark errors are
-// measured in.
-double interOcularDistance(const FaceLandmarks& face);
-
 // How far a face is from frontal, estimated from its landmarks alone (no 3-D model): roll is the
 // tilt of the line between the eye centres (positive: the head leans to its left, clockwise on
 // the photo); yaw compares the nose tip's distances to the two sides of the jaw (positive: the
