@@ -314,21 +314,26 @@ TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
 
 // A session's utterances go out through one stream: ALSA's file PCM would start its file anew
 // if the stream were reopened, so both utterances in the file, in order, prove it stayed open.
-// stop() reaches the device: of a 30 s utterance (ALSA's file PCM takes it in about a third of a
-// second, unpaced) only the part before the stop and its fade are played.
+// stop() reaches the device: what it plays is what came before the stop (where the player says
+// it stopped, on the stream's own count of samples) and the fade, not a sample more. The
+// utterance is long (300 s; ALSA's file PCM, unpaced, takes 30 s in about a third of a second)
+// so that the stop lands inside it however loaded the machine; the bounds are counts, not times.
 TEST(PortAudioPlayer, StopEndsWhatTheDevicePlaysWithAFade) {
     test::TempDir dir;
     const auto played = dir.path() / "played.raw";
     useAlsaFilePcm(dir.path(), played);
     std::vector<std::string> warnings;
-    const synth::Utterance u = tone(30);
+    const synth::Utterance u = tone(300);
+    double stoppedAtSample = 0;
     {
         PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); });
         player.prepare(22050);
         player.play(u);
         player.stop();
         EXPECT_TRUE(waitFor([&] { return player.finished(); }));
-        EXPECT_LT(player.stoppedAt().count(), 20000);
+        stoppedAtSample = player.stoppedAt().count() * 22050 / 1000;
+        ASSERT_LT(stoppedAtSample, static_cast<double>(u.samples.size()))
+            << "stopped before the end";
     }
     const std::vector<int16_t> samples = readRaw(played);
     const auto last =
@@ -338,7 +343,10 @@ TEST(PortAudioPlayer, StopEndsWhatTheDevicePlaysWithAFade) {
         std::find_if(samples.begin(), samples.end(), [](int16_t v) { return v != 0; });
     const size_t heard =
         static_cast<size_t>(samples.rend() - last) - static_cast<size_t>(first - samples.begin());
-    EXPECT_LT(heard, u.samples.size() * 2 / 3) << "the stop did not reach the device";
+    EXPECT_LE(static_cast<double>(heard),
+              stoppedAtSample + static_cast<double>(fadeSamples(22050)) + 1)
+        << "the stop did not reach the device";
+    EXPECT_GE(static_cast<double>(heard) + 1, stoppedAtSample) << "what came before it was played";
     EXPECT_TRUE(warnings.empty());
 }
 

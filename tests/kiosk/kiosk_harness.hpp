@@ -78,7 +78,7 @@ struct Harness {
         } else {
             audio = std::make_unique<TestAudio>([this] { return now; }, stops, gain);
         }
-        KioskInputs in;
+        KioskDependencies in;
         in.display = display.get();
         in.audio = audio.get();
         in.script = &dialogue;

@@ -427,7 +427,7 @@ TEST(Kiosk, WarnsOfCharactersTheScreensFontCannotDraw) {
     screen.height = 480;
     ui::Display display(screen);
     playback::WallClockAudio audio;
-    KioskInputs in;
+    KioskDependencies in;
     in.display = &display;
     in.audio = &audio;
     in.script = &*loaded.script;

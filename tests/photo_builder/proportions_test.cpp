@@ -105,7 +105,7 @@ TEST(PresenterProportions, DlibFindsOneFrontalFaceInEveryPictureOfThePresenter) 
     for (const auto& [name, picture] : pictures) {
         const FaceReading r = readFace(detector, *picture);
         EXPECT_EQ(r.faces, 1u) << name;
-        EXPECT_TRUE(r.pose.frontal(5))
+        EXPECT_TRUE(r.pose.frontal(photo_builder::kFrontalDrawingDegrees))
             << name << ": yaw " << r.pose.yawDegrees << ", roll " << r.pose.rollDegrees;
         EXPECT_EQ(r.proportions.size(), r.faces > 0 ? 5u : 0u) << name;
     }

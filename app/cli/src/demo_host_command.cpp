@@ -6,6 +6,7 @@
 #include "rosto/core/clock.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/log.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/demo_host/demo_host.hpp"
 #include "rosto/service/systemd.hpp"
 
@@ -39,7 +40,10 @@ void runDemoHost(DemoHostCommandOptions& o, const Io& io) {
     if (!script) {
         throw core::InputError(o.script + ": the script has errors; the host does not start");
     }
-    demo_host::DemoHost host(*script, o.host, core::warningsTo(io.err));
+    // each call answered is a routine record, not a warning
+    demo_host::DemoHost host(*script, o.host, [&io](const std::string& record) {
+        io.err << "rosto: " << core::text::oneLine(record, 1000) << std::endl;
+    });
     const int port = host.bind();
     io.out << "demo-host: answering " << script->demoAnswers.size() << " services of " << o.script
            << " on " << (o.host.cert.empty() ? "http" : "https") << "://" << o.host.address << ":"

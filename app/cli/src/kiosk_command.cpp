@@ -139,8 +139,9 @@ ui::Display::Options displayOptions(const KioskCommandOptions& o) {
 
 // Under systemd: ready once the first frame is on the screen, a watchdog ping from the loop,
 // and a clean stop on SIGTERM. One-line records on stderr, for the journal.
-void serveUnderSystemd(kiosk::KioskInputs& inputs, std::optional<service::WatchdogPinger>& watchdog,
-                       const Io& io, double startedAtS) {
+void serveUnderSystemd(kiosk::KioskDependencies& inputs,
+                       std::optional<service::WatchdogPinger>& watchdog, const Io& io,
+                       double startedAtS) {
     inputs.log = [&io](const std::string& line) {
         io.err << "rosto: kiosk: " << core::text::oneLine(line, 1000) << std::endl;
     };
@@ -221,7 +222,7 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
         dialogue::loadWording(operatorFile(kWordingRelativePath),
                               requireConfigDir() / kWordingRelativePath, core::warningsTo(io.err));
     const synth::PhoneticTables tables = loadTables(o.tables);
-    kiosk::KioskInputs inputs;
+    kiosk::KioskDependencies inputs;
     const std::string baseDir =
         o.base.empty() && script->presenter != "default" ? script->presenter : o.base;
     const synth::ImageBase base = loadBase(baseDir, tables);

@@ -61,7 +61,7 @@ void printProportions(const synth::ImageBase& base, std::ostream& out) {
     size_t frontal = 0;
     double worstYaw = 0, worstRoll = 0;
     for (const auto& r : readings) {
-        frontal += r.faces == 1 && r.pose.frontal(5) ? 1 : 0;
+        frontal += r.faces == 1 && r.pose.frontal(photo_builder::kFrontalDrawingDegrees) ? 1 : 0;
         worstYaw = std::max(worstYaw, std::abs(r.pose.yawDegrees));
         worstRoll = std::max(worstRoll, std::abs(r.pose.rollDegrees));
     }

@@ -35,14 +35,14 @@ std::unique_ptr<httplib::Server> serverFor(const DemoHostOptions& o) {
 struct DemoHost::Impl {
     const dialogue::Script& script;
     DemoHostOptions options;
-    core::WarningSink log;
+    core::JournalSink log;
     std::unique_ptr<httplib::Server> server;
     std::mutex mutex;  // the demo answers are taken in turn, whichever thread asks
     dialogue::DemoAnswers answers;
     std::atomic<int> count{0};
     std::atomic<bool> stopping{false};
 
-    Impl(const dialogue::Script& s, const DemoHostOptions& o, core::WarningSink l)
+    Impl(const dialogue::Script& s, const DemoHostOptions& o, core::JournalSink l)
         : script(s), options(o), log(std::move(l)), server(serverFor(o)), answers(s) {}
 
     void answer(const httplib::Request& req, httplib::Response& res) {
@@ -78,7 +78,7 @@ struct DemoHost::Impl {
 };
 
 DemoHost::DemoHost(const dialogue::Script& script, const DemoHostOptions& options,
-                   core::WarningSink log)
+                   core::JournalSink log)
     : impl_(std::make_unique<Impl>(script, options, std::move(log))) {
     Impl& i = *impl_;
     i.server->set_payload_max_length(host::kMaxResponseBytes);

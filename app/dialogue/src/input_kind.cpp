@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/reply.hpp"
 #include "rosto/dialogue/wording.hpp"
 
 namespace rosto::dialogue {

@@ -1,10 +1,12 @@
 // What a reply means on the screen, beside the engine: where its caption differs from its
 // speech, how many places an entry has and what it expects, which questions are buttons.
 
+#include "rosto/dialogue/reply.hpp"
+
 #include <algorithm>
 
-#include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/input_kind.hpp"
+#include "rosto/dialogue/wording.hpp"
 
 namespace rosto::dialogue {
 

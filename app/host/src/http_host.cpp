@@ -381,7 +381,7 @@ bool mayCarrySecrets(const Endpoint& endpoint) {
     return endpoint.kind != Endpoint::Kind::Http || endpoint.loopback;
 }
 
-std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink log) {
+std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink warn) {
     curl_memory::start();
     Settings s;
     s.endpoint = endpointOf(config.url, "host");
@@ -418,12 +418,12 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
                 config.proxy.substr(0, 80) + "'");
         }
     }
-    if (s.endpoint.kind == Endpoint::Kind::Http && !s.endpoint.loopback && log) {
-        log("host: " + config.url +
-            " is plain http to another machine: calls that send a secret slot will be refused");
+    if (s.endpoint.kind == Endpoint::Kind::Http && !s.endpoint.loopback && warn) {
+        warn("host: " + config.url +
+             " is plain http to another machine: calls that send a secret slot will be refused");
     }
-    if (const std::string blocked = sandboxProblem(s.endpoint); !blocked.empty() && log) {
-        log("host: " + config.url + " cannot be asked: " + blocked);
+    if (const std::string blocked = sandboxProblem(s.endpoint); !blocked.empty() && warn) {
+        warn("host: " + config.url + " cannot be asked: " + blocked);
     }
     std::random_device random;
     s.sessionPrefix = std::to_string(random() % 1000000) + "-";

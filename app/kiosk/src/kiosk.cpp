@@ -21,7 +21,7 @@ namespace {
 
 constexpr core::Seconds kGoodbyeStays{3};  // the last message stays after it is spoken
 
-const KioskInputs& checked(const KioskInputs& in) {
+const KioskDependencies& checked(const KioskDependencies& in) {
     if (in.display == nullptr || in.audio == nullptr || in.script == nullptr ||
         in.wording == nullptr || in.base == nullptr || in.tables == nullptr || !in.makeSpeech) {
         throw std::invalid_argument(
@@ -34,7 +34,7 @@ const KioskInputs& checked(const KioskInputs& in) {
 // A drawn presenter is drawn again at the size a menu screen shows it rather than enlarged as a
 // bitmap (the lip-reading mode's closer view enlarges that a little); a photograph is used as it
 // is.
-std::optional<synth::ImageBase> drawnToFit(const KioskInputs& in, const ui::Screen& screen) {
+std::optional<synth::ImageBase> drawnToFit(const KioskDependencies& in, const ui::Screen& screen) {
     if (!in.drawBaseAt) {
         return std::nullopt;
     }
@@ -53,7 +53,7 @@ std::optional<synth::ImageBase> drawnToFit(const KioskInputs& in, const ui::Scre
 
 }  // namespace
 
-Kiosk::Impl::Impl(const KioskInputs& inputs, const KioskOptions& options)
+Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
     : in(checked(inputs)),
       o(options),
       display(*in.display),
@@ -255,7 +255,7 @@ bool Kiosk::Impl::keepsRunning() {
     return running;
 }
 
-Kiosk::Kiosk(const KioskInputs& inputs, const KioskOptions& options)
+Kiosk::Kiosk(const KioskDependencies& inputs, const KioskOptions& options)
     : impl_(std::make_unique<Impl>(inputs, options)) {}
 
 Kiosk::~Kiosk() = default;
@@ -347,7 +347,7 @@ size_t Kiosk::personalSpeechKept() const {
     return impl_->worker.kept(true);
 }
 
-void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out) {
+void runKiosk(const KioskDependencies& inputs, const KioskOptions& options, std::ostream& out) {
     Kiosk kiosk(inputs, options);
     if (inputs.log) {
         const ui::Screen s = kiosk.display().screen();

@@ -32,7 +32,7 @@ inline constexpr core::Seconds kFramePeriod{1.0 / 60};
 inline constexpr core::Seconds kFirstInvitation{45};
 
 struct Kiosk::Impl {
-    Impl(const KioskInputs& inputs, const KioskOptions& options);
+    Impl(const KioskDependencies& inputs, const KioskOptions& options);
 
     core::Seconds now() const { return core::Seconds(in.clock()) - start; }
     bool speakingNow() const { return speaking != nullptr && !heardAll; }
@@ -99,7 +99,7 @@ struct Kiosk::Impl {
     // The screen shown, by its node's name ("welcome" before a customer), for logs and files.
     std::string screenName() const { return reply.node.empty() ? "welcome" : reply.node; }
 
-    KioskInputs in;
+    KioskDependencies in;
     KioskOptions o;
     ui::Display& display;
     playback::AudioClock& player;

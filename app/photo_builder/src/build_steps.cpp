@@ -107,13 +107,13 @@ void takeHandPoints(const BuildOptions& options, Observed& o) {
 }  // namespace
 
 // A fixed buffer cut the longer findings short.
-std::string format(const char* pattern, double a, double b, double c) {
-    const int size = std::snprintf(nullptr, 0, pattern, a, b, c);
+std::string format(const char* pattern, double a, double b, double c, double d) {
+    const int size = std::snprintf(nullptr, 0, pattern, a, b, c, d);
     if (size <= 0) {
         return pattern;
     }
     std::string text(static_cast<size_t>(size) + 1, '\0');
-    std::snprintf(text.data(), text.size(), pattern, a, b, c);
+    std::snprintf(text.data(), text.size(), pattern, a, b, c, d);
     text.resize(static_cast<size_t>(size));
     return text;
 }
@@ -254,9 +254,9 @@ Observed observe(const std::filesystem::path& file, const std::string& role, dou
     r.pose = estimatePose(located);
     if (warnIfTurned && !r.pose.frontal()) {
         add(r, Severity::Warning,
-            format("the face is not frontal (yaw %.0f°, roll %.0f°; at most 10° each): the "
+            format("the face is not frontal (yaw %.0f°, roll %.0f°; at most %.0f° each): the "
                    "camera straight in front, the head upright",
-                   r.pose.yawDegrees, r.pose.rollDegrees));
+                   r.pose.yawDegrees, r.pose.rollDegrees, kFrontalSessionDegrees));
     }
     const double iod = geometry::interOcular(*o.points);
     if (!(iod >= 8)) {

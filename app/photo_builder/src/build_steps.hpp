@@ -19,7 +19,7 @@
 namespace rosto::photo_builder {
 
 // Sized to the text: "%.1f"-style patterns with up to three numbers.
-std::string format(const char* pattern, double a, double b = 0, double c = 0);
+std::string format(const char* pattern, double a, double b = 0, double c = 0, double d = 0);
 void add(PhotoReport& r, Severity s, std::string text);
 
 struct Box {

@@ -24,8 +24,6 @@ namespace {
 
 using synth::Point2;
 
-constexpr double kTurnedError = 15;   // degrees of yaw or roll: not a frontal portrait
-constexpr double kTurnedWarning = 8;  // the warp will show it
 constexpr double kSmallFace = 250;    // px between the outer eye corners, at full size
 constexpr double kOpenMouth = 0.035;  // the inner lips apart, of the eyes' distance
 constexpr double kRing = 0.22;        // the fixed ring outside the jaw line, eye distances
@@ -86,16 +84,20 @@ std::pair<int, int> glare(const Observed& o) {
 // large enough, the skin neither black nor blown out, and no glare over the eyes.
 void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoReport& r) {
     const double turned = std::max(std::abs(r.pose.yawDegrees), std::abs(r.pose.rollDegrees));
-    if (turned > kTurnedError || turned >= kTurnedWarning) {
-        add(r, turned > kTurnedError ? Severity::Error : Severity::Warning,
-            format("the face is not frontal (yaw %.0f°, roll %.0f°; an error beyond 15°, a "
-                   "warning from 8°): one portrait is warped into every viseme, so it must face "
-                   "the camera, the head upright",
-                   r.pose.yawDegrees, r.pose.rollDegrees));
+    if (turned >= kFrontalPortraitWarningDegrees) {
+        add(r, turned > kFrontalPortraitErrorDegrees ? Severity::Error : Severity::Warning,
+            format("the face is not frontal (yaw %.0f°, roll %.0f°; an error beyond %.0f°, a "
+                   "warning from %.0f°): one portrait is warped into every viseme, so it must "
+                   "face the camera, the head upright",
+                   r.pose.yawDegrees, r.pose.rollDegrees, kFrontalPortraitErrorDegrees,
+                   kFrontalPortraitWarningDegrees));
     }
     const Landmarks& f = *o.points;
     const double iod = geometry::interOcular(f);
-    const double open = ((f[65].y + f[66].y + f[67].y) - (f[61].y + f[62].y + f[63].y)) / 3 / iod;
+    double open = 0;  // the mean gap between the inner lips
+    for (int k = 0; k < 3; ++k) {
+        open += (f[dlib68::kInnerLower[k]].y - f[dlib68::kInnerUpper[k]].y) / 3 / iod;
+    }
     if (open > kOpenMouth) {
         add(r, Severity::Error,
             format("the mouth is open (the lips %.2f eye distances apart; closed is under "
@@ -176,11 +178,12 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
     // fixed: the region's border, and the neck a little below the chin
     const Box& b = frame.region;
     anchors.fixBorder(b);
-    const Point2 neck = {face[8].x, face[8].y + 0.5 * frame.iod};
+    const Point2 neck = {face[dlib68::kChin].x, face[dlib68::kChin].y + 0.5 * frame.iod};
     anchors.add(neck, neck);
     // and a ring a third of an eye distance outside the jaw line: the jaw moves within it, the
     // neck, collar and cheeks beyond it do not
-    const Point2 mouth = {(face[48].x + face[54].x) / 2, (face[48].y + face[54].y) / 2};
+    const Point2 mouth = {(face[dlib68::kMouthLeft].x + face[dlib68::kMouthRight].x) / 2,
+                          (face[dlib68::kMouthLeft].y + face[dlib68::kMouthRight].y) / 2};
     for (size_t i = 2; i <= 14; ++i) {
         const double dx = face[i].x - mouth.x, dy = face[i].y - mouth.y;
         const double d = std::max(1.0, std::hypot(dx, dy));

@@ -65,7 +65,7 @@ MouthModel mouthModel(const Landmarks& f, const presenter::Posture& p,
                       const presenter::Posture& rest) {
     MouthModel m;
     m.posture = p;
-    const synth::Point2 left = f[48], right = f[54];
+    const synth::Point2 left = f[dlib68::kMouthLeft], right = f[dlib68::kMouthRight];
     m.centre = {(left.x + right.x) / 2, (left.y + right.y) / 2};
     m.restHalfWidth = std::max(1.0, std::hypot(right.x - left.x, right.y - left.y) / 2);
     m.across = {(right.x - left.x) / (2 * m.restHalfWidth),
@@ -81,7 +81,10 @@ MouthModel mouthModel(const Landmarks& f, const presenter::Posture& p,
     const auto mid = [&](size_t a, size_t b) {
         return synth::Point2{(f[a].x + f[b].x) / 2, (f[a].y + f[b].y) / 2};
     };
-    const synth::Point2 line[5] = {f[60], mid(61, 67), mid(62, 66), mid(63, 65), f[64]};
+    using namespace dlib68;
+    const synth::Point2 line[5] = {f[kInnerLeft], mid(kInnerUpper[0], kInnerLower[0]),
+                                   mid(kInnerUpper[1], kInnerLower[1]),
+                                   mid(kInnerUpper[2], kInnerLower[2]), f[kInnerRight]};
     for (size_t i = 0; i < 5; ++i) {
         const double dx = line[i].x - m.centre.x, dy = line[i].y - m.centre.y;
         m.restLine[i] = dx * m.down.x + dy * m.down.y;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "face_geometry.hpp"
 #include "rosto/synth/mask.hpp"
 
 namespace rosto::photo_builder::portrait {
@@ -62,7 +63,7 @@ struct Noise {
 
 PhotoLight lightOf(const synth::RgbaImage& image, const Landmarks& f) {
     PhotoLight light;
-    const double iod = std::hypot(f[45].x - f[36].x, f[45].y - f[36].y);
+    const double iod = geometry::interOcular(f);
     // the eyes' whites: the brightest quarter of what the lids enclose, where it is not coloured
     std::vector<Rgb> inEyes;
     for (const size_t first : {size_t(36), size_t(42)}) {
@@ -98,8 +99,9 @@ PhotoLight lightOf(const synth::RgbaImage& image, const Landmarks& f) {
     }
     // the cheeks, half-way between the jaw's side and the nose's wing, below the eyes
     const int r = std::max(1, int(0.05 * iod));
-    const Rgb left = patchMean(image, between(f[2], f[31], 0.5), r);
-    const Rgb right = patchMean(image, between(f[14], f[35], 0.5), r);
+    using namespace dlib68;
+    const Rgb left = patchMean(image, between(f[kJawLeftCheek], f[kNostrilLeft], 0.5), r);
+    const Rgb right = patchMean(image, between(f[kJawRightCheek], f[kNostrilRight], 0.5), r);
     for (size_t k = 0; k < 3; ++k) {
         light.skin[k] = (left[k] + right[k]) / 2;
     }
@@ -121,7 +123,7 @@ PhotoLight lightOf(const synth::RgbaImage& image, const Landmarks& f) {
     }
     light.lips = lips;
     // the grain: the skin's luma about its 3x3 mean, on the left cheek
-    const synth::Point2 c = between(f[2], f[31], 0.5);
+    const synth::Point2 c = between(f[dlib68::kJawLeftCheek], f[dlib68::kNostrilLeft], 0.5);
     double sum = 0, squares = 0;
     int n = 0;
     for (int y = int(c.y) - r; y <= int(c.y) + r; ++y) {

@@ -70,10 +70,16 @@ MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Reg
             const auto& p = found[0].points;
             const auto& want = made[v].points;
             r.found = true;
-            r.openingError = ((p[66].y - p[62].y) - (want[66].y - want[62].y)) / iod;
-            r.widthError = (std::hypot(p[54].x - p[48].x, p[54].y - p[48].y) -
-                            std::hypot(want[54].x - want[48].x, want[54].y - want[48].y)) /
-                           iod;
+            using namespace dlib68;
+            const auto opening = [](const Landmarks& m) {
+                return m[kInnerLower[1]].y - m[kInnerUpper[1]].y;
+            };
+            const auto width = [](const Landmarks& m) {
+                return std::hypot(m[kMouthRight].x - m[kMouthLeft].x,
+                                  m[kMouthRight].y - m[kMouthLeft].y);
+            };
+            r.openingError = (opening(p) - opening(want)) / iod;
+            r.widthError = (width(p) - width(want)) / iod;
         }
         review.visemes.push_back(r);
     }

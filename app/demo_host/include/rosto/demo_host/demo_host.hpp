@@ -26,7 +26,7 @@ struct DemoHostOptions {
 class DemoHost {
   public:
     // InputError for a TLS certificate or key that cannot be loaded.
-    DemoHost(const dialogue::Script& script, const DemoHostOptions& options, core::WarningSink log);
+    DemoHost(const dialogue::Script& script, const DemoHostOptions& options, core::JournalSink log);
     ~DemoHost();
     DemoHost(const DemoHost&) = delete;
     DemoHost& operator=(const DemoHost&) = delete;

@@ -14,6 +14,7 @@
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/host.hpp"
 #include "rosto/dialogue/input_kind.hpp"
+#include "rosto/dialogue/reply.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/dialogue/wording.hpp"
@@ -33,59 +34,8 @@ struct Event {
     std::string value;
 };
 
-struct Choice {
-    std::string key;
-    std::string label;
-};
-
-struct InputRequest {
-    InputKind kind = InputKind::Digits;
-    int length = 0;
-    bool secret = false;
-    std::optional<long long> min, max;  // digits: the value's range
-};
-
-// What an entry expects, in the customer's words: "6 números", "Um número de 1 a 9".
-std::string expectationOf(const InputRequest& input, const Wording& wording);
-
-// A stretch where what is said and what is shown differ (a secret said "com final 2 5" and
-// shown "•••25", a CPF said by its digits): bytes into Reply::say and Reply::caption.
-struct TextPiece {
-    size_t sayOffset = 0, sayLength = 0;
-    size_t captionOffset = 0, captionLength = 0;
-};
-
-struct Reply {
-    // Waiting: a call to the host (or a device) is under way; only Cancelar does anything.
-    enum class Screen { Welcome, Menu, Input, Message, Handoff, Waiting };
-    Screen screen = Screen::Welcome;
-    std::string node;                  // the node now current ("" on the welcome screen)
-    std::vector<std::string> entered;  // every node entered for this reply, in order
-    std::string say;                   // to speak; secret slots only as their last digits
-    std::string caption;               // to show while it is spoken; secret slots masked •••
-    std::vector<TextPiece> pieces;     // where say and caption differ, in order; elsewhere they
-                                       // are the same text, byte for byte
-    std::vector<Choice> choices;
-    std::optional<InputRequest> input;
-    bool bargeIn = true;        // the customer may interrupt this speech
-    bool stopSpeech = false;    // answer to a barge-in that the node allows
-    bool slotsCleared = false;  // privacy: nothing of the customer is kept
-    bool personal = false;      // `say` carries something of the customer (a slot, a read-back)
-    std::optional<HostRequest> call;  // to start now; its answer goes to Engine::answered
-    bool cancelCall = false;          // the call under way is given up (timeout, Cancelar)
-    std::string callProblem;          // why a call went its error way, for the log
-};
-
 // A call taking longer than this is covered by "Um momento, por favor.".
 inline constexpr double kCallWaitSayS = 0.8;
-
-// The caption's bytes for the bytes [offset, offset + length) of `reply.say` (a word being
-// spoken), so the word lit on the screen is the one heard, after a secret value as before it.
-std::pair<size_t, size_t> captionSpanOf(const Reply& reply, size_t offset, size_t length);
-
-// A question with so few answers that they are offered as buttons: a range of at most eight
-// one-digit numbers (bags 0-3); the keypad for more (passengers 1-9).
-bool answeredByButtons(const Ask& ask);
 
 class Engine {
   public:

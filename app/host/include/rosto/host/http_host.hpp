@@ -48,6 +48,6 @@ bool mayCarrySecrets(const Endpoint& endpoint);
 
 // InputError for a configuration that cannot work (an https URL without its CA, a client
 // certificate without its key, files that cannot be read).
-std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink log);
+std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink warn);
 
 }  // namespace rosto::host

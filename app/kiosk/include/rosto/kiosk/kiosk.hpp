@@ -53,7 +53,7 @@ struct KioskOptions {
 // What the kiosk needs from outside: the script, the image base and its tables, a way to make
 // speech (eSpeak NG with the presenter's voice, in production; `slow` for lip-reading mode), the
 // screen, the audio output and the clock. The kiosk makes none of these itself.
-struct KioskInputs {
+struct KioskDependencies {
     ui::Display* display = nullptr;         // open for the kiosk's whole life
     playback::AudioClock* audio = nullptr;  // its stream open ahead of the first sentence
     const dialogue::Script* script = nullptr;
@@ -71,7 +71,7 @@ struct KioskInputs {
     // One-line records for the operator's log (the journal): the start, each utterance with its
     // A/V figures, timeouts, customers' sessions ending, the stop. Node names and figures only:
     // never what a customer typed or what was said back to them. Empty: none.
-    core::WarningSink log;
+    core::JournalSink log;
     // Called once for every frame shown (the service's watchdog: a hung loop stops calling it).
     std::function<void()> heartbeat;
     // Asked once a frame: true ends the session cleanly (a SIGTERM); empty: never.
@@ -86,7 +86,7 @@ double volumeGain(int level);
 class Kiosk {
   public:
     // std::invalid_argument without a display, an audio output, a script, a base or tables.
-    Kiosk(const KioskInputs& inputs, const KioskOptions& options);
+    Kiosk(const KioskDependencies& inputs, const KioskOptions& options);
     ~Kiosk();
     Kiosk(const Kiosk&) = delete;
     Kiosk& operator=(const Kiosk&) = delete;
@@ -130,6 +130,6 @@ void printLayout(const dialogue::Script& script, const dialogue::Wording& wordin
                  const synth::ImageBase& base, const ui::Screen& screen, std::ostream& out);
 
 // Runs a kiosk until it stops; writes the stats line to `out`.
-void runKiosk(const KioskInputs& inputs, const KioskOptions& options, std::ostream& out);
+void runKiosk(const KioskDependencies& inputs, const KioskOptions& options, std::ostream& out);
 
 }  // namespace rosto::kiosk

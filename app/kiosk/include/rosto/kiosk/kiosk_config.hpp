@@ -1,7 +1,8 @@
 #pragma once
 
-// The operator's kiosk configuration (/etc/rosto/kiosk.conf on a terminal): which script, which
-// presenter, the volume. "KEY VALUE" lines, ';' comment lines.
+// The operator's kiosk configuration (/etc/rosto/kiosk.conf on a terminal): the script and the
+// presenter, the volume, the screen and spoken navigation, the host (its CA, certificate,
+// proxy), the terminal's name and the fleet figures. "KEY VALUE" lines, ';' comment lines.
 
 #include <filesystem>
 #include <string>

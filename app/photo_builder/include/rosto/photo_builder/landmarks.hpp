@@ -43,6 +43,27 @@ class LandmarkDetector {
     std::unique_ptr<Impl> impl_;
 };
 
+// dlib's 68 points by name (iBUG 300-W's order); left and right as seen on the photo.
+namespace dlib68 {
+inline constexpr int kJawLeftCheek = 2, kChinLeft = 7, kChin = 8, kJawRightCheek = 14;
+inline constexpr int kNoseTip = 30, kNostrilLeft = 31, kNoseBase = 33, kNostrilRight = 35;
+inline constexpr int kEyeOuterLeft = 36, kEyeOuterRight = 45;
+inline constexpr int kMouthLeft = 48, kUpperLipTop = 51, kMouthRight = 54, kLowerLipBottom = 57;
+// the inner lips: the corners, then the upper lip's three points left to right over the lower
+// lip's three right to left (61 over 67, 62 over 66, 63 over 65)
+inline constexpr int kInnerLeft = 60, kInnerUpper[3] = {61, 62, 63}, kInnerRight = 64;
+inline constexpr int kInnerLower[3] = {67, 66, 65};
+}  // namespace dlib68
+
+// How far from frontal a face may be, in degrees of yaw or roll: a session's photo (each is
+// registered to the base, which corrects a small turn); a portrait, warned of from the first
+// and refused beyond the second (one photo is warped into every viseme, and the warp shows a
+// turn); the drawn presenter's own pictures, which are drawn frontal.
+inline constexpr double kFrontalSessionDegrees = 10;
+inline constexpr double kFrontalPortraitWarningDegrees = 8;
+inline constexpr double kFrontalPortraitErrorDegrees = 15;
+inline constexpr double kFrontalDrawingDegrees = 5;
+
 // How far a face is from frontal, estimated from its landmarks alone (no 3-D model): roll is the
 // tilt of the line between the eye centres (positive: the head leans to its left, clockwise on
 // the photo); yaw compares the nose tip's distances to the two sides of the jaw (positive: the
@@ -51,7 +72,7 @@ class LandmarkDetector {
 struct FacePose {
     double yawDegrees = 0;
     double rollDegrees = 0;
-    bool frontal(double limitDegrees = 10) const;
+    bool frontal(double limitDegrees = kFrontalSessionDegrees) const;
 };
 FacePose estimatePose(const FaceLandmarks& face);
 

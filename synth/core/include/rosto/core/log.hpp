@@ -11,6 +11,11 @@ namespace rosto::core {
 
 using WarningSink = std::function<void(const std::string&)>;
 
+// The operator's journal (systemd's, through stderr): routine records, one a call (the start,
+// each utterance's figures, a session ending, the stop), node names and figures only. Not a
+// warning: a journal record says that all is well as often as not.
+using JournalSink = std::function<void(const std::string&)>;
+
 // A sink writing "rosto: warning: MESSAGE" lines to `stream` (which must outlive the sink).
 WarningSink warningsTo(std::ostream& stream);
 
