@@ -110,6 +110,43 @@ TEST(Kiosk, TheOperatorsConfigChoosesTheScriptAndItsMistakesAreNamed) {
                                                    "to 8, found '11'"));
 }
 
+// kiosk.conf is read whatever the command line gives (--script used to skip it, and with it
+// the host, the volume and the metrics), the flags laid over it; --print-config says where each
+// setting came from.
+TEST(Kiosk, TheOperatorsConfigIsAlwaysReadAndTheFlagsLieOverIt) {
+    test::TempDir dir;
+    const auto conf = dir.path() / "kiosk.conf";
+    std::ofstream(conf) << "script " << kBanco << "\nvolume 3\nhost http://127.0.0.1:8089\n"
+                        << "metrics_file figuras.prom\n";
+    const auto r =
+        run({"kiosk", "--config", conf.string(), "--script", "outro.yaml", "--print-config"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("script\toutro.yaml\t--script\n"));
+    EXPECT_THAT(r.out, HasSubstr("volume\t3\t" + conf.string() + ":2\n"));
+    EXPECT_THAT(r.out, HasSubstr("host\thttp://127.0.0.1:8089\t" + conf.string() + ":3\n"));
+    EXPECT_THAT(r.out, HasSubstr("metrics_file\t" + (dir.path() / "figuras.prom").string()));
+    EXPECT_THAT(r.out, HasSubstr("key_click\toff\tdefault\n"));
+    const auto flag =
+        run({"kiosk", "--config", conf.string(), "--host", "unix:/run/t.sock", "--print-config"});
+    EXPECT_THAT(flag.out, HasSubstr("host\tunix:/run/t.sock\t--host\n"));
+    // without --config: the terminal's kiosk.conf (here the data folder's), not nothing
+    const auto shipped = run({"kiosk", "--script", kBanco, "--print-config"});
+    EXPECT_THAT(shipped.out, testing::ContainsRegex("volume\t6\t[^\t]*kiosk.conf:[0-9]+\n"));
+}
+
+TEST(Kiosk, AHostSettingThatCannotWorkIsNamedAsTheOperatorWroteIt) {
+    test::TempDir dir;
+    const auto conf = dir.path() / "kiosk.conf";
+    std::ofstream(conf) << "script " << kBanco << "\nhost https://banco.exemplo:8443\n"
+                        << "host_ca nao-existe.pem\n";
+    const auto r = run({"kiosk", "--config", conf.string(), "--windowed", "640x480"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr(conf.string() + ":3: host_ca: cannot read"));
+    const auto flag =
+        run({"kiosk", "--config", conf.string(), "--host", "ftp://x", "--windowed", "640x480"});
+    EXPECT_THAT(flag.err, HasSubstr("kiosk: --host: expected an https:// URL"));
+}
+
 // --record: the session as an MP4 (picture and sound), never over a file that is there;
 // --screenshots: a PNG of each screen, named by its order and node.
 TEST(Kiosk, RecordsTheSessionAndAScreenshotOfEachScreenAndNeverOverwrites) {

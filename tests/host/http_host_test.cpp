@@ -135,7 +135,7 @@ TEST(HttpHost, ASecretIsNotSentOverPlainHttpToAnotherMachine) {
     EXPECT_THAT(a->problem, HasSubstr("a secret slot is sent only over https"));
 }
 
-TEST(HttpHost, AConfigurationThatCannotWorkIsRefusedWithItsKey) {
+TEST(HttpHost, AConfigurationThatCannotWorkIsRefusedWithItsField) {
     const auto refused = [](HostConfig c) {
         try {
             makeHttpHost(c, {});
@@ -148,9 +148,9 @@ TEST(HttpHost, AConfigurationThatCannotWorkIsRefusedWithItsKey) {
     c.url = "ftp://x";
     EXPECT_THAT(refused(c), HasSubstr("expected an https:// URL"));
     c.url = "https://banco.exemplo";
-    EXPECT_THAT(refused(c), HasSubstr("host_ca: an https host needs the CA file"));
+    EXPECT_THAT(refused(c), HasSubstr("caFile: an https host needs the CA file"));
     c.caFile = "/nonexistent/ca.pem";
-    EXPECT_THAT(refused(c), HasSubstr("host_ca: cannot read"));
+    EXPECT_THAT(refused(c), HasSubstr("caFile: cannot read"));
     c.url = "unix:relative.sock";
     EXPECT_THAT(refused(c), HasSubstr("expected unix:/path/to/socket"));
 }
@@ -377,7 +377,7 @@ TEST(HttpHost, TheHostsNameMustBeOnItsCertificateAndTheRefusalSaysSo) {
     a = await(
         *makeHttpHost(trusting(certs.at("other.pem"), demo.port), {})->start(request("saldo")));
     ASSERT_TRUE(a);
-    EXPECT_THAT(a->problem, HasSubstr("is not signed by the CA in host_ca"));
+    EXPECT_THAT(a->problem, HasSubstr("is not signed by the trusted CA ("));
 }
 
 TEST(HttpHost, AnExpiredCertificateIsRefusedAsExpired) {
@@ -403,7 +403,7 @@ TEST(HttpHost, DISABLED_InAPrivateStoreOnlyHostCaIsTrusted) {
     auto a = await(*makeHttpHost(c, {})->start(request("saldo", true)));
     ASSERT_TRUE(a);
     EXPECT_EQ(a->outcome, "error") << "a CA of the system store stood in for host_ca";
-    EXPECT_THAT(a->problem, HasSubstr("is not signed by the CA in host_ca"));
+    EXPECT_THAT(a->problem, HasSubstr("is not signed by the trusted CA ("));
     HostConfig system = c;
     system.caFile.clear();
     system.systemCa = true;  // "host_ca system": the store, said explicitly

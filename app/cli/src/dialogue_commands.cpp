@@ -174,7 +174,14 @@ void runDialogue(const DialogueOptions& o, const Io& io) {
         host::HostConfig config;
         config.url = o.host;
         config.terminal = "rosto-dialogue";
-        host = host::makeHttpHost(config, core::warningsTo(io.err));
+        try {
+            host = host::makeHttpHost(config, core::warningsTo(io.err));
+        } catch (const core::InputError& e) {
+            // the one field this command sets is the URL: --host
+            const std::string message = e.what();
+            throw core::InputError("dialogue: --host: " +
+                                   (message.rfind("url: ", 0) == 0 ? message.substr(5) : message));
+        }
     }
     dialogue::Session session(
         *script, wording, [hour] { return hour >= 0 ? hour : dialogue::terminalHour(); },

@@ -43,7 +43,10 @@ struct KioskCommandOptions {
     std::string tables;
     bool allowCustomerRecording = false;
     bool printLayout = false;
-    host::HostConfig host;  // url empty: the script's demo data answers its calls
+    bool printConfig = false;
+    std::string hostFlag;                       // --host
+    bool scriptFlag = false, baseFlag = false;  // given on the command line
+    host::HostConfig host;  // effective; url empty: the script's demo data answers its calls
 };
 
 // Nothing a customer typed may leave the process: no core dump, and whatever is written
@@ -62,12 +65,40 @@ void keepCustomersInputInside(const core::WarningSink& warn) {
     ::umask(0077);
 }
 
-// The operator's choices: which script, presenter and volume.
-void applyOperatorConfig(KioskCommandOptions& o) {
+// The operator's kiosk.conf, always: --config's, else the terminal's (/etc/rosto, or the data
+// folder's). The command line is laid over it by effectiveSettings.
+kiosk::KioskConfig operatorConfig(const KioskCommandOptions& o) {
     const std::filesystem::path file =
         o.config.empty() ? operatorFile(kKioskConfigRelativePath) : std::filesystem::path(o.config);
-    const kiosk::KioskConfig config = kiosk::parseKioskConfig(
-        core::text::decodeTextFile(core::readFile(file), file.string()), file);
+    return kiosk::parseKioskConfig(core::text::decodeTextFile(core::readFile(file), file.string()),
+                                   file);
+}
+
+// The terminal's name in its calls: kiosk.conf's, else the machine's.
+std::string terminalName(const std::string& configured) {
+    if (!configured.empty()) {
+        return configured;
+    }
+    char name[256] = {};
+    return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : "rosto";
+}
+
+// The host as kiosk.conf and --host say: --host replaces the URL; what the terminal trusts
+// (the CA, its certificate, the proxy) is kiosk.conf's alone.
+host::HostConfig hostConfigFrom(const kiosk::KioskConfig& config, const std::string& hostFlag) {
+    host::HostConfig h;
+    h.url = hostFlag.empty() ? config.host : hostFlag;
+    h.caFile = config.hostCa;
+    h.systemCa = config.hostSystemCa;
+    h.proxy = config.hostProxy;
+    h.certFile = config.hostCert;
+    h.keyFile = config.hostKey;
+    h.terminal = terminalName(config.terminalId);
+    return h;
+}
+
+// One pass: kiosk.conf, then the command line on top.
+void effectiveSettings(KioskCommandOptions& o, const kiosk::KioskConfig& config) {
     if (o.script.empty()) {
         o.script = config.script.string();
     }
@@ -78,25 +109,48 @@ void applyOperatorConfig(KioskCommandOptions& o) {
     o.kiosk.screenInches = config.screenInches;
     o.kiosk.spokenNavigation = config.spokenNavigation;
     o.kiosk.keyClick = config.keyClick;
-    if (o.host.url.empty()) {
-        o.host.url = config.host;
-        o.host.caFile = config.hostCa;
-        o.host.systemCa = config.hostSystemCa;
-        o.host.proxy = config.hostProxy;
-        o.host.certFile = config.hostCert;
-        o.host.keyFile = config.hostKey;
-    }
-    o.host.terminal = config.terminalId;
     o.kiosk.metricsFile = config.metricsFile;
+    o.host = hostConfigFrom(config, o.hostFlag);
 }
 
-// The terminal's name in its calls: kiosk.conf's, else the machine's.
-std::string terminalName(const std::string& configured) {
-    if (!configured.empty()) {
-        return configured;
+// Where a setting came from: a flag, kiosk.conf's line, or the default.
+std::string originOf(const kiosk::KioskConfig& config, const std::string& key,
+                     const std::string& flag = "") {
+    if (!flag.empty()) {
+        return flag;
     }
-    char name[256] = {};
-    return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : "rosto";
+    const auto line = config.lineOf.find(key);
+    return line == config.lineOf.end() ? "default"
+                                       : config.file.string() + ":" + std::to_string(line->second);
+}
+
+// rosto kiosk --print-config: the settings the kiosk would run with, and where each came from.
+void printConfig(const KioskCommandOptions& o, const kiosk::KioskConfig& config,
+                 std::ostream& out) {
+    const auto row = [&](const std::string& key, const std::string& value,
+                         const std::string& origin) {
+        out << key << '\t' << (value.empty() ? "-" : value) << '\t' << origin << '\n';
+    };
+    const auto path = [](const std::filesystem::path& p) { return p.string(); };
+    row("script", o.script, originOf(config, "script", o.scriptFlag ? "--script" : ""));
+    row("presenter", o.base.empty() ? "default" : o.base,
+        originOf(config, "presenter", o.baseFlag ? "--base" : ""));
+    row("volume",
+        std::to_string(o.kiosk.volumeLevel > 0 ? o.kiosk.volumeLevel : kiosk::kDefaultVolumeLevel),
+        originOf(config, "volume"));
+    row("screen_inches", o.kiosk.screenInches > 0 ? core::text::formatMs(o.kiosk.screenInches) : "",
+        originOf(config, "screen_inches"));
+    row("spoken_navigation", o.kiosk.spokenNavigation ? "on" : "off",
+        originOf(config, "spoken_navigation"));
+    row("key_click", o.kiosk.keyClick ? "on" : "off", originOf(config, "key_click"));
+    row("host", o.host.url, originOf(config, "host", o.hostFlag.empty() ? "" : "--host"));
+    row("host_ca", o.host.systemCa ? "system" : path(o.host.caFile), originOf(config, "host_ca"));
+    row("host_cert", path(o.host.certFile), originOf(config, "host_cert"));
+    row("host_key", path(o.host.keyFile), originOf(config, "host_key"));
+    row("host_proxy", o.host.proxy, originOf(config, "host_proxy"));
+    row("terminal_id", o.host.terminal,
+        config.terminalId.empty() ? "the machine's host name" : originOf(config, "terminal_id"));
+    row("metrics_file", path(o.kiosk.metricsFile), originOf(config, "metrics_file"));
 }
 
 // Recordings and screenshots: only where allowed, never over what the user has.
@@ -167,15 +221,41 @@ void serveUnderSystemd(kiosk::KioskDependencies& inputs,
     inputs.stopRequested = [] { return service::stopRequested(); };
 }
 
-// The terminal's host, when kiosk.conf or --host names one (else the script's demo data).
-std::unique_ptr<dialogue::Host> hostFor(KioskCommandOptions& o, const core::WarningSink& warn) {
+// The terminal's host, when kiosk.conf or --host names one (else the script's demo data). The
+// host library names its fields; the operator knows them as kiosk.conf's keys and the flag.
+std::unique_ptr<dialogue::Host> hostFor(const KioskCommandOptions& o,
+                                        const kiosk::KioskConfig& config,
+                                        const core::WarningSink& warn) {
     if (o.host.url.empty()) {
         return nullptr;
     }
-    o.host.terminal = terminalName(o.host.terminal);
-    auto host = host::makeHttpHost(o.host, warn);
-    warn("kiosk: calls go to " + o.host.url + " as terminal " + o.host.terminal);
-    return host;
+    try {
+        auto host = host::makeHttpHost(o.host, warn);
+        warn("kiosk: calls go to " + o.host.url + " as terminal " + o.host.terminal);
+        return host;
+    } catch (const core::InputError& e) {
+        const std::string message = e.what();
+        const std::pair<const char*, const char*> keys[] = {
+            {"url: ", "host"},
+            {"caFile: ", "host_ca"},
+            {"certFile and keyFile: ", "host_cert and host_key"},
+            {"certFile: ", "host_cert"},
+            {"keyFile: ", "host_key"},
+            {"proxy: ", "host_proxy"}};
+        for (const auto& [field, key] : keys) {
+            if (message.rfind(field, 0) != 0) {
+                continue;
+            }
+            const std::string rest = message.substr(std::string(field).size());
+            if (std::string(field) == "url: " && !o.hostFlag.empty()) {
+                throw core::InputError("kiosk: --host: " + rest);
+            }
+            const auto line = config.lineOf.find(key);
+            throw core::InputError(config.file, line == config.lineOf.end() ? 0 : line->second,
+                                   std::string(key) + ": " + rest);
+        }
+        throw;
+    }
 }
 
 // The service's logo; one that cannot be read is left out: the terminal still serves.
@@ -207,12 +287,17 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     if (o.printLayout && o.windowed.empty()) {
         throw core::InputError("kiosk: --print-layout needs the screen's size: --windowed WxH");
     }
-    if (!o.printLayout) {
+    if (!o.printLayout && !o.printConfig) {
         keepCustomersInputInside(warn);
         checkOutputs(o);
     }
-    if (o.script.empty() || !o.config.empty()) {
-        applyOperatorConfig(o);
+    o.scriptFlag = !o.script.empty();
+    o.baseFlag = !o.base.empty();
+    const kiosk::KioskConfig config = operatorConfig(o);
+    effectiveSettings(o, config);
+    if (o.printConfig) {
+        printConfig(o, config, io.out);
+        return;
     }
     const auto script = loadScriptReporting(o.script, io.err);
     if (!script) {
@@ -266,7 +351,7 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     player.prepare(inputs.sampleRate);
     inputs.display = &display;
     inputs.audio = &player;
-    const std::unique_ptr<dialogue::Host> host = hostFor(o, warn);
+    const std::unique_ptr<dialogue::Host> host = hostFor(o, config, warn);
     inputs.host = host.get();
     std::optional<service::WatchdogPinger> watchdog;
     serveUnderSystemd(inputs, watchdog, io, startedAtS);
@@ -324,11 +409,14 @@ void addKioskCommand(CLI::App& app, const Io& io) {
                       "print frame times, late frames, memory and speech latency at the end");
     command->add_option("--hour", o->kiosk.hour, "the hour of the day, 0-23, for the greeting")
         ->check(CLI::Range(0, 23));
+    command->add_flag("--print-config", o->printConfig,
+                      "print the settings the kiosk would run with (tab-separated: key, value, "
+                      "where it came from: kiosk.conf's line, a flag or the default), and stop");
     command->add_flag("--print-layout", o->printLayout,
                       "print where each element of each screen is (node, element, label, x, y, "
                       "w, h; tab-separated) for the --windowed size, and stop");
     command
-        ->add_option("--host", o->host.url,
+        ->add_option("--host", o->hostFlag,
                      "the terminal's host for the script's calls: http://127.0.0.1:PORT, "
                      "unix:/path or https://… (default: kiosk.conf's host, else the script's demo "
                      "data)")

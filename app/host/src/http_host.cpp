@@ -80,15 +80,16 @@ curl_socket_t openLoopbackOnly(void*, curlsocktype, curl_sockaddr* address) {
 // What the TLS check refused, in words an operator can act on.
 std::string tlsProblem(CURLcode code, long verifyResult, const Settings& s, const char* detail) {
     const std::string why = detail[0] != '\0' ? std::string(" (") + detail + ")" : "";
-    const std::string trusted =
-        s.config.systemCa ? "a CA of the system store" : "the CA in host_ca";
+    const std::string trusted = s.config.systemCa
+                                    ? "a CA of the system store"
+                                    : "the trusted CA (" + s.config.caFile.string() + ")";
     if (code == CURLE_SSL_CACERT_BADFILE) {
         return s.config.systemCa
                    ? "the system's CA store cannot be read" + why
-                   : "host_ca: " + s.config.caFile.string() + " is not a PEM certificate" + why;
+                   : "the CA file " + s.config.caFile.string() + " is not a PEM certificate" + why;
     }
     if (code == CURLE_SSL_CERTPROBLEM) {
-        return "host_cert and host_key: the terminal's certificate or key cannot be used" + why;
+        return "the terminal's certificate or key cannot be used" + why;
     }
     // OpenSSL's X509_V_ERR_* codes; libcurl checks the name itself once the chain holds and
     // leaves 0 or 1 there
@@ -384,37 +385,37 @@ bool mayCarrySecrets(const Endpoint& endpoint) {
 std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink warn) {
     curl_memory::start();
     Settings s;
-    s.endpoint = endpointOf(config.url, "host");
+    s.endpoint = endpointOf(config.url, "url");
     s.config = config;
     if (s.endpoint.kind == Endpoint::Kind::Https) {
         if (config.caFile.empty() && !config.systemCa) {
             throw core::InputError(
-                "host_ca: an https host needs the CA file that signed its "
-                "certificate (or 'host_ca system' to trust the system's CA store)");
+                "caFile: an https host needs the CA file that signed its certificate (or the "
+                "system's CA store, said explicitly)");
         }
         if (!config.systemCa) {
-            mustRead(config.caFile, "host_ca");
+            mustRead(config.caFile, "caFile");
         }
         if (config.certFile.empty() != config.keyFile.empty()) {
             throw core::InputError(
-                "host_cert and host_key: a client certificate needs its key, "
+                "certFile and keyFile: a client certificate needs its key, "
                 "and a key its certificate");
         }
         if (!config.certFile.empty()) {
-            mustRead(config.certFile, "host_cert");
-            mustRead(config.keyFile, "host_key");
+            mustRead(config.certFile, "certFile");
+            mustRead(config.keyFile, "keyFile");
         }
     }
     if (!config.proxy.empty()) {
         if (s.endpoint.kind != Endpoint::Kind::Https) {
             throw core::InputError(
-                "host_proxy: a proxy is used only for an https host (a tunnel it cannot read); "
+                "proxy: a proxy is used only for an https host (a tunnel it cannot read); "
                 "the host is " +
                 config.url.substr(0, 80));
         }
         if (config.proxy.rfind("http://", 0) != 0 && config.proxy.rfind("https://", 0) != 0) {
             throw core::InputError(
-                "host_proxy: expected http://proxy:port or https://proxy:port, found '" +
+                "proxy: expected http://proxy:port or https://proxy:port, found '" +
                 config.proxy.substr(0, 80) + "'");
         }
     }

@@ -15,6 +15,7 @@ constexpr size_t kMaxSettingBytes = 4096;
 KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::path& file) {
     const std::string name = file.string();
     KioskConfig config;
+    config.file = file;
     std::set<std::string> seen;
     for (const auto& setting : core::text::settingLines(content, name)) {
         const std::string& key = setting.key;
@@ -28,6 +29,7 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
         if (!seen.insert(key).second) {
             throw core::InputError(name, setting.line, key + ": given twice");
         }
+        config.lineOf[key] = setting.line;
         if (key == "script") {
             const std::filesystem::path script(setting.value);
             config.script = script.is_absolute() ? script : file.parent_path() / script;

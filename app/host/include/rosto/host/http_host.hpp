@@ -47,7 +47,9 @@ Endpoint endpointOf(const std::string& url, const std::string& what);
 bool mayCarrySecrets(const Endpoint& endpoint);
 
 // InputError for a configuration that cannot work (an https URL without its CA, a client
-// certificate without its key, files that cannot be read).
+// certificate without its key, files that cannot be read), its message beginning with the
+// HostConfig field at fault ("url: …", "caFile: …", "certFile and keyFile: …", "proxy: …") for
+// the caller to name as its user knows it (a kiosk.conf key, a flag).
 std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink warn);
 
 }  // namespace rosto::host

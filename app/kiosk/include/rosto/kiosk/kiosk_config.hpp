@@ -5,6 +5,7 @@
 // proxy), the terminal's name and the fleet figures. "KEY VALUE" lines, ';' comment lines.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 
@@ -31,6 +32,8 @@ struct KioskConfig {
     std::string hostProxy;   // "host_proxy URL": the only proxy calls go through; none by default
     std::string terminalId;  // sent with every call; default: the machine's host name
     std::filesystem::path metricsFile;  // the fleet figures, for node_exporter; "" none
+    std::filesystem::path file;         // where it was read
+    std::map<std::string, int> lineOf;  // the line each key was given on
 };
 
 // InputError naming `file` and the line for an unknown key, a repeated one, a value out of range
