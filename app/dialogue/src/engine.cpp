@@ -272,9 +272,7 @@ Reply Engine::enter(std::string name, double nowS) {
         // The end of a session (a goodbye, or the hand-off to a person) forgets the customer
         // once the reply is made: what it says back was the last use of the slots.
         if (n->end || n->handoff) {
-            slots_.clear();
-            lists_.clear();
-            pending_.clear();
+            forget();
             r.slotsCleared = true;
         }
         phase_ = n->end ? Phase::Welcome : n->handoff ? Phase::Handoff : Phase::Waiting;
@@ -285,11 +283,18 @@ Reply Engine::enter(std::string name, double nowS) {
     }
 }
 
-Reply Engine::reset(double nowS, const std::string& farewell) {
-    (void)nowS;
+// The customer forgotten, every way a session ends: their slots, the lists the host gave for
+// them and the value being confirmed (the pool wipes what it is given back; `pending_` keeps
+// its block, wiped in place).
+void Engine::forget() {
     slots_.clear();
     lists_.clear();
-    pending_.clear();
+    wipe(pending_);
+}
+
+Reply Engine::reset(double nowS, const std::string& farewell) {
+    (void)nowS;
+    forget();
     phase_ = Phase::Welcome;
     node_.clear();
     Reply r;
@@ -310,8 +315,7 @@ Reply Engine::reprompt(const Speech& escalation, int& count, double nowS) {
     }
     if (!escalation.empty() && count > static_cast<int>(escalation.alternatives.size())) {
         if (n.fail.empty()) {
-            slots_.clear();
-            lists_.clear();
+            forget();
             Reply r = enter(script_.start, nowS);
             r.slotsCleared = true;
             last_ = r;
@@ -375,7 +379,7 @@ Reply Engine::confirmQuestion(const Node& node) {
 
 Reply Engine::accept(const Node& node, const std::string& value, double nowS) {
     if (node.ask->confirm) {
-        pending_ = toSecret(value);
+        pending_.assign(value.data(), value.size());  // in its pool block
         phase_ = Phase::Confirming;
         return confirmQuestion(node);
     }
@@ -395,8 +399,7 @@ Reply Engine::atWelcome(const Event& event, double nowS) {
         r.stopSpeech = true;
         return r;
     }
-    slots_.clear();
-    lists_.clear();
+    forget();
     ++session_;
     return enter(script_.start, nowS);
 }
@@ -426,10 +429,10 @@ Reply Engine::confirmationAnswered(const Node& n, const std::string& value, doub
     phase_ = Phase::Waiting;
     if (*yes) {
         slots_[n.ask->slot] = pending_;
-        pending_.clear();
+        wipe(pending_);
         return enter(n.next, nowS);
     }
-    pending_.clear();
+    wipe(pending_);
     Reply r = present(n, nextAlternative(n, n.say, "say"), {});
     last_ = r;
     return r;
@@ -475,9 +478,7 @@ Reply Engine::handle(const Event& event, double nowS) {
             return r;
         }
         case Event::Kind::Cancel: {
-            slots_.clear();
-            lists_.clear();
-            pending_.clear();
+            forget();
             Reply r = enter(script_.start, nowS);
             r.slotsCleared = true;
             last_ = r;

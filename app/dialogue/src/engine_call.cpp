@@ -150,9 +150,7 @@ Reply Engine::callFailed(const Node& n, const std::string& problem, double nowS)
     r.screen = Reply::Screen::Handoff;
     r.say = r.caption = wording_.callFailed;
     r.callProblem = problem;
-    slots_.clear();
-    lists_.clear();
-    pending_.clear();
+    forget();
     r.slotsCleared = true;
     phase_ = Phase::Handoff;
     last_ = r;
@@ -230,9 +228,7 @@ Reply Engine::callTick(double nowS) {
 
 Reply Engine::duringCall(const Event& event, double nowS) {
     if (event.kind == Event::Kind::Cancel) {
-        slots_.clear();
-        lists_.clear();
-        pending_.clear();
+        forget();
         Reply r = enter(script_.start, nowS);
         r.slotsCleared = true;
         r.cancelCall = true;

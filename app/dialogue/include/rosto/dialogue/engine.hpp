@@ -86,6 +86,7 @@ class Engine {
     };
     Reply present(const Node& node, const std::string& text, const Rendered& prefix) const;
     Reply reset(double nowS, const std::string& farewell);
+    void forget();
     Reply reprompt(const Speech& escalation, int& count, double nowS);
     Reply accept(const Node& node, const std::string& value, double nowS);
     Reply confirmQuestion(const Node& node);
