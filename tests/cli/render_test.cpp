@@ -110,7 +110,7 @@ TEST_F(RenderCommand, BadArgumentsExit2) {
                 HasSubstr("--fps N is required"));
     EXPECT_THAT(
         run({"render", "--phones", phones, "--base", base, "--fps", "0", "--frames", frames}).err,
-        HasSubstr("--fps: expected frames per second as a number > 0"));
+        HasSubstr("--fps: expected frames per second as a number from 1 to 240"));
     EXPECT_THAT(
         run({"render", "--phones", phones, "--base", base, "--fps", "abc", "--frames", frames}).err,
         HasSubstr("found 'abc'"));

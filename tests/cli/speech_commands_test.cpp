@@ -194,6 +194,23 @@ TEST(CliSay, AnExportDrawsAProgressBarOnATerminal) {
 
 // On a device that plays in real time (the paced null sink), so that the mouth is drawn at every
 // frame as the kiosk draws it; ALSA's null device would race through the sound.
+// One range of frames per second for every command that makes frames.
+TEST(CliFps, SayRenderAndSoakTakeTheSameRange) {
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"say", "Olá", "--out", "x.mp4"},
+          std::vector<std::string>{"render", "--phones", "x.phones", "--frames", "x"},
+          std::vector<std::string>{"soak", "--utterances", "1"}}) {
+        for (const char* fps : {"0", "241"}) {
+            std::vector<std::string> args = command;
+            args.insert(args.end(), {"--fps", fps});
+            const auto r = run(args);
+            EXPECT_EQ(r.status, 2) << command[0] << " " << fps;
+            EXPECT_THAT(r.err, HasSubstr("frames per second as a number from 1 to 240"))
+                << command[0];
+        }
+    }
+}
+
 TEST(CliSoak, ReportsTheResidentMemoryOverTheWholePath) {
     test::TempDir dir;
     ROSTO_PACED_DEVICE(sink, dir);

@@ -11,6 +11,7 @@
 #include "data_paths.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/core/text.hpp"
 
@@ -30,6 +31,12 @@ CLI::Validator decimalWhere(std::function<bool(double)> accept, const std::strin
 
 CLI::Validator decimalBetween(double low, double high, const std::string& expected) {
     return decimalWhere([low, high](double v) { return v > low && v <= high; }, expected);
+}
+
+CLI::Validator fpsRange() {
+    return decimalWhere([](double v) { return core::validFps(v); },
+                        "frames per second as a number from " + std::to_string(core::kMinFps) +
+                            " to " + std::to_string(core::kMaxFps));
 }
 
 CLI::Validator oneOf(const std::vector<std::string>& values) {

@@ -35,6 +35,8 @@ struct Io {
 CLI::Validator decimalWhere(std::function<bool(double)> accept, const std::string& expected);
 // A decimal in (low, high].
 CLI::Validator decimalBetween(double low, double high, const std::string& expected);
+// --fps of every command that makes frames: core::kMinFps to core::kMaxFps.
+CLI::Validator fpsRange();
 CLI::Validator oneOf(const std::vector<std::string>& values);
 // WIDTHxHEIGHT of a video, 16x16 to 7680x4320; parseVideoSize rounds down to even numbers.
 CLI::Validator videoSize();

@@ -80,9 +80,9 @@ void addRenderCommand(CLI::App& app, const Io& io) {
     o->input.addTo(*command, true);
     command->add_option("--base", o->base, "image base folder (default: the built-in presenter)")
         ->type_name("DIR");
-    command->add_option("--fps", o->fps, "frames per second, a number > 0 and <= 1000")
+    command->add_option("--fps", o->fps, "frames per second, 1 to 240")
         ->type_name("N")
-        ->check(decimalBetween(0, 1000, "frames per second as a number > 0 and <= 1000"));
+        ->check(fpsRange());
     command->add_option("--frames", o->frames, "write the frames into this folder")
         ->type_name("OUTDIR");
     command

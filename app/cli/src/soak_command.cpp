@@ -157,8 +157,8 @@ void addSoakCommand(CLI::App& app, const Io& io) {
                      "utterances before the memory is taken as settled (default 1000)")
         ->check(CLI::Range(0L, 10000000L));
     command->add_option("--seed", o->seed, "the sentences' random seed (default 1)");
-    command->add_option("--fps", o->fps, "frames per second rendered (default 25)")
-        ->check(decimalBetween(0, 120, "frames per second"));
+    command->add_option("--fps", o->fps, "frames per second rendered, 1 to 240 (default 25)")
+        ->check(fpsRange());
     command->add_option("--base", o->base, "image base (default: the built-in presenter)")
         ->type_name("DIR");
     addTablesOption(*command, o->tables);

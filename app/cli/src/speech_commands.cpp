@@ -191,9 +191,9 @@ void addSayCommand(CLI::App& app, const Io& io) {
     command->add_flag("--force", o->force, "replace existing output files");
     command->add_option("--base", o->base, "image base folder (default: the built-in presenter)")
         ->type_name("DIR");
-    command->add_option("--fps", o->fps, "video frames per second: 25 or 30")
-        ->type_name("25|30")
-        ->check(oneOf({"25", "30"}));
+    command->add_option("--fps", o->fps, "video frames per second, 1 to 240 (default 25)")
+        ->type_name("N")
+        ->check(fpsRange());
     command->add_option("--size", o->size, "video size, e.g. 1280x720 (default: the face's)")
         ->type_name("WxH")
         ->check(videoSize());

@@ -15,6 +15,7 @@
 #include "fleet_figures.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/kiosk/kiosk.hpp"
 #include "rosto/playback/speech_in_sync.hpp"
@@ -27,7 +28,7 @@ namespace rosto::kiosk {
 
 // The kiosk's times are durations since its start, so that seconds and milliseconds cannot be
 // taken for each other; the dialogue engine, whose API is in seconds, gets count().
-inline constexpr core::Seconds kFramePeriod{1.0 / 60};
+inline constexpr core::Seconds kFramePeriod{1.0 / core::kKioskRefreshHz};
 // The attract screen's first invitation, after start and after each customer.
 inline constexpr core::Seconds kFirstInvitation{45};
 

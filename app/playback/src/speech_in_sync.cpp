@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rosto/core/frame_rate.hpp"
+
 namespace rosto::playback {
 
 namespace {
-// The lead learnt is kept within two refreshes of a 60 Hz screen.
-constexpr core::Millis kMaxLead{2000.0 / 60};
+// The lead learnt is kept within two refreshes of the kiosk's screen.
+constexpr core::Millis kMaxLead{2 * 1000.0 / core::kKioskRefreshHz};
 }  // namespace
 
 void AvStats::add(double lagMs) {

@@ -14,6 +14,7 @@
 
 #include "libav.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/video_export/video_export.hpp"
 
 namespace rosto::video_export {
@@ -169,10 +170,10 @@ ScreenRecorder::ScreenRecorder(const std::filesystem::path& out, int screenWidth
                                int sampleRate, int fps, int maxSide) {
     av_log_set_level(AV_LOG_ERROR);
     if (screenWidth < 16 || screenHeight < 16 || screenWidth > 7680 || screenHeight > 4320 ||
-        sampleRate < 8000 || sampleRate > 192000 || fps < 1 || fps > 120 || maxSide < 16) {
+        sampleRate < 8000 || sampleRate > 192000 || !core::validFps(fps) || maxSide < 16) {
         throw std::invalid_argument(
-            "screen recorder: expected a screen from 16x16 to 7680x4320, 8-192 kHz audio and "
-            "1-120 fps");
+            "screen recorder: expected a screen from 16x16 to 7680x4320, 8-192 kHz audio and " +
+            std::to_string(core::kMinFps) + "-" + std::to_string(core::kMaxFps) + " fps");
     }
     impl_ = std::make_unique<Impl>(out, screenWidth, screenHeight, sampleRate, fps, maxSide);
 }

@@ -8,6 +8,7 @@
 
 #include "libav.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/video_export/video_export.hpp"
 
@@ -187,11 +188,13 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
                          const ExportOptions& options) {
     av_log_set_level(AV_LOG_ERROR);  // the encoders' statistics are not the user's business
     const auto within = [](int v, int low, int high) { return v >= low && v <= high; };
-    if (!within(options.fps, 1, 240) || !(options.width == 0 || within(options.width, 16, 7680)) ||
+    if (!within(options.fps, core::kMinFps, core::kMaxFps) ||
+        !(options.width == 0 || within(options.width, 16, 7680)) ||
         !(options.height == 0 || within(options.height, 16, 4320)) || utterance.sampleRate <= 0) {
         throw std::invalid_argument(
-            "video export: expected 1-240 fps, a size from 16x16 to "
-            "7680x4320 (or the face's) and audio with a sample rate");
+            "video export: expected " + std::to_string(core::kMinFps) + "-" +
+            std::to_string(core::kMaxFps) +
+            " fps, a size from 16x16 to 7680x4320 (or the face's) and audio with a sample rate");
     }
     const int fps = options.fps;
     const int width = (options.width > 0 ? options.width : base.face.width) & ~1;

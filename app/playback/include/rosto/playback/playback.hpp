@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "rosto/core/clock.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/playback/audio_clock.hpp"
 #include "rosto/playback/frame_sink.hpp"
 #include "rosto/playback/speech_in_sync.hpp"
@@ -14,7 +15,7 @@
 namespace rosto::playback {
 
 struct PlaybackOptions {
-    double refreshHz = 60;
+    double refreshHz = core::kKioskRefreshHz;
     std::optional<core::Millis> bargeInAt;  // stop the speech there (a customer touched it)
     core::Millis restRamp{120};
 };
