@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -138,8 +139,11 @@ void printConfig(const KioskCommandOptions& o, const kiosk::KioskConfig& config,
     row("volume",
         std::to_string(o.kiosk.volumeLevel > 0 ? o.kiosk.volumeLevel : kiosk::kDefaultVolumeLevel),
         originOf(config, "volume"));
-    row("screen_inches", o.kiosk.screenInches > 0 ? core::text::formatMs(o.kiosk.screenInches) : "",
-        originOf(config, "screen_inches"));
+    char inches[32] = "";
+    if (o.kiosk.screenInches > 0) {
+        std::snprintf(inches, sizeof inches, "%g", o.kiosk.screenInches);
+    }
+    row("screen_inches", inches, originOf(config, "screen_inches"));
     row("spoken_navigation", o.kiosk.spokenNavigation ? "on" : "off",
         originOf(config, "spoken_navigation"));
     row("key_click", o.kiosk.keyClick ? "on" : "off", originOf(config, "key_click"));
