@@ -43,9 +43,11 @@ TEST(SayVideo, BadArgumentsAreReportedBeforeAnyFileIsTouched) {
     test::TempDir dir;
     const std::string mp4 = (dir.path() / "x.mp4").string();
     std::ofstream(mp4) << "precious";
-    const auto fps = run({"say", "Olá", "--out", mp4, "--fps", "24"});
+    const auto fps = run({"say", "Olá", "--out", mp4, "--fps", "241"});
     EXPECT_EQ(fps.status, 2);
-    EXPECT_THAT(fps.err, HasSubstr("--fps: expected 25 or 30, found '24'"));
+    EXPECT_THAT(
+        fps.err,
+        HasSubstr("--fps: expected frames per second as a number from 1 to 240, found '241'"));
     const auto size = run({"say", "Olá", "--out", mp4, "--size", "big"});
     EXPECT_EQ(size.status, 2);
     EXPECT_THAT(size.err, HasSubstr("--size: expected WIDTHxHEIGHT"));
