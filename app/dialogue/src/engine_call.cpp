@@ -104,10 +104,16 @@ std::string Engine::withoutCustomerData(const std::string& hostMessage) const {
         if (!typedSlots_.count(name) || value.size() < 3) {
             continue;  // a one- or two-character answer ("2", "S") identifies no one
         }
-        const std::string typed = fromSecret(value);
-        const std::string typedDigits = digitsOf(typed);
-        if (hostMessage.find(typed) != std::string::npos ||
-            (typedDigits.size() >= 4 && messageDigits.find(typedDigits) != std::string::npos)) {
+        // compared where they are, in secret memory (its blocks are wiped when given back): no
+        // copy of them to free unwiped
+        SecretString typedDigits = secretHolder();
+        std::copy_if(value.begin(), value.end(), std::back_inserter(typedDigits),
+                     [](char c) { return c >= '0' && c <= '9'; });
+        const bool found =
+            hostMessage.find(value.data(), 0, value.size()) != std::string::npos ||
+            (typedDigits.size() >= 4 &&
+             messageDigits.find(typedDigits.data(), 0, typedDigits.size()) != std::string::npos);
+        if (found) {
             return "the host answered error (the host's message held the customer's data)";
         }
     }
