@@ -153,6 +153,15 @@ TEST(HttpHost, AConfigurationThatCannotWorkIsRefusedWithItsField) {
     EXPECT_THAT(refused(c), HasSubstr("caFile: cannot read"));
     c.url = "unix:relative.sock";
     EXPECT_THAT(refused(c), HasSubstr("expected unix:/path/to/socket"));
+    try {
+        c.url = "https://banco.exemplo";
+        c.caFile.clear();
+        makeHttpHost(c, {});
+        ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& e) {
+        EXPECT_EQ(e.field(), "caFile") << "the field, for the caller to name as its user knows it";
+        EXPECT_THAT(e.why(), HasSubstr("an https host needs the CA file"));
+    }
 }
 
 TEST(HttpHost, ACallThatOutlivesItsTimeIsAnErrorAndACancelledOneAnswersNothing) {

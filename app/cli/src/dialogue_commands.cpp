@@ -176,11 +176,9 @@ void runDialogue(const DialogueOptions& o, const Io& io) {
         config.terminal = "rosto-dialogue";
         try {
             host = host::makeHttpHost(config, core::warningsTo(io.err));
-        } catch (const core::InputError& e) {
+        } catch (const host::ConfigError& e) {
             // the one field this command sets is the URL: --host
-            const std::string message = e.what();
-            throw core::InputError("dialogue: --host: " +
-                                   (message.rfind("url: ", 0) == 0 ? message.substr(5) : message));
+            throw core::InputError("dialogue: --host: " + e.why());
         }
     }
     dialogue::Session session(

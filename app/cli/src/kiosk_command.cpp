@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -237,28 +238,19 @@ std::unique_ptr<dialogue::Host> hostFor(const KioskCommandOptions& o,
         auto host = host::makeHttpHost(o.host, warn);
         warn("kiosk: calls go to " + o.host.url + " as terminal " + o.host.terminal);
         return host;
-    } catch (const core::InputError& e) {
-        const std::string message = e.what();
-        const std::pair<const char*, const char*> keys[] = {
-            {"url: ", "host"},
-            {"caFile: ", "host_ca"},
-            {"certFile and keyFile: ", "host_cert and host_key"},
-            {"certFile: ", "host_cert"},
-            {"keyFile: ", "host_key"},
-            {"proxy: ", "host_proxy"}};
-        for (const auto& [field, key] : keys) {
-            if (message.rfind(field, 0) != 0) {
-                continue;
-            }
-            const std::string rest = message.substr(std::string(field).size());
-            if (std::string(field) == "url: " && !o.hostFlag.empty()) {
-                throw core::InputError("kiosk: --host: " + rest);
-            }
-            const auto line = config.lineOf.find(key);
-            throw core::InputError(config.file, line == config.lineOf.end() ? 0 : line->second,
-                                   std::string(key) + ": " + rest);
+    } catch (const host::ConfigError& e) {
+        if (e.field() == "url" && !o.hostFlag.empty()) {
+            throw core::InputError("kiosk: --host: " + e.why());
         }
-        throw;
+        static const std::map<std::string, std::string> keyOf = {
+            {"url", "host"},           {"caFile", "host_ca"},
+            {"certFile", "host_cert"}, {"keyFile", "host_key"},
+            {"proxy", "host_proxy"},   {"certFile and keyFile", "host_cert and host_key"}};
+        const auto key = keyOf.find(e.field());
+        const std::string name = key == keyOf.end() ? e.field() : key->second;
+        const auto line = config.lineOf.find(name);
+        throw core::InputError(config.file, line == config.lineOf.end() ? 0 : line->second,
+                               name + ": " + e.why());
     }
 }
 

@@ -281,7 +281,7 @@ class HttpHost : public dialogue::Host {
 
 void mustRead(const std::filesystem::path& file, const std::string& what) {
     if (!std::ifstream(file)) {
-        throw core::InputError(what + ": cannot read " + file.string());
+        throw ConfigError(what, "cannot read " + file.string());
     }
 }
 
@@ -349,16 +349,16 @@ Endpoint endpointOf(const std::string& url, const std::string& what) {
         e.socketPath = url.substr(5);
         e.base = "http://localhost";
         if (e.socketPath.empty() || e.socketPath[0] != '/') {
-            throw core::InputError(what + ": expected unix:/path/to/socket, found '" + url + "'");
+            throw ConfigError(what, "expected unix:/path/to/socket, found '" + url + "'");
         }
         return e;
     }
     const bool https = startsWith("https://");
     if (!https && !startsWith("http://")) {
-        throw core::InputError(what +
-                               ": expected an https:// URL, http://127.0.0.1:PORT or "
-                               "unix:/path/to/socket, found '" +
-                               url.substr(0, 80) + "'");
+        throw ConfigError(what,
+                          "expected an https:// URL, http://127.0.0.1:PORT or "
+                          "unix:/path/to/socket, found '" +
+                              url.substr(0, 80) + "'");
     }
     e.kind = https ? Endpoint::Kind::Https : Endpoint::Kind::Http;
     e.base = url;
@@ -371,7 +371,7 @@ Endpoint endpointOf(const std::string& url, const std::string& what) {
                                      ? authority.substr(0, authority.find(']') + 1)
                                      : authority.substr(0, authority.find(':'));
     if (hostName.empty() || authority.find('@') != std::string::npos) {
-        throw core::InputError(what + ": no host name in '" + url.substr(0, 80) + "'");
+        throw ConfigError(what, "no host name in '" + url.substr(0, 80) + "'");
     }
     e.hostName = hostName;
     e.loopback = loopbackName(hostName);
@@ -389,17 +389,16 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
     s.config = config;
     if (s.endpoint.kind == Endpoint::Kind::Https) {
         if (config.caFile.empty() && !config.systemCa) {
-            throw core::InputError(
-                "caFile: an https host needs the CA file that signed its certificate (or the "
-                "system's CA store, said explicitly)");
+            throw ConfigError("caFile",
+                              "an https host needs the CA file that signed its certificate (or "
+                              "the system's CA store, said explicitly)");
         }
         if (!config.systemCa) {
             mustRead(config.caFile, "caFile");
         }
         if (config.certFile.empty() != config.keyFile.empty()) {
-            throw core::InputError(
-                "certFile and keyFile: a client certificate needs its key, "
-                "and a key its certificate");
+            throw ConfigError("certFile and keyFile",
+                              "a client certificate needs its key, and a key its certificate");
         }
         if (!config.certFile.empty()) {
             mustRead(config.certFile, "certFile");
@@ -408,15 +407,14 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
     }
     if (!config.proxy.empty()) {
         if (s.endpoint.kind != Endpoint::Kind::Https) {
-            throw core::InputError(
-                "proxy: a proxy is used only for an https host (a tunnel it cannot read); "
-                "the host is " +
-                config.url.substr(0, 80));
+            throw ConfigError("proxy",
+                              "a proxy is used only for an https host (a tunnel it cannot read); "
+                              "the host is " +
+                                  config.url.substr(0, 80));
         }
         if (config.proxy.rfind("http://", 0) != 0 && config.proxy.rfind("https://", 0) != 0) {
-            throw core::InputError(
-                "proxy: expected http://proxy:port or https://proxy:port, found '" +
-                config.proxy.substr(0, 80) + "'");
+            throw ConfigError("proxy", "expected http://proxy:port or https://proxy:port, found '" +
+                                           config.proxy.substr(0, 80) + "'");
         }
     }
     if (s.endpoint.kind == Endpoint::Kind::Http && !s.endpoint.loopback && warn) {

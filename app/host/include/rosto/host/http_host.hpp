@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "rosto/core/error.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/dialogue/host.hpp"
 
@@ -28,6 +29,20 @@ struct HostConfig {
     double connectTimeoutS = 3;
 };
 
+// A setting that cannot work: the HostConfig field at fault ("url", "caFile", "certFile and
+// keyFile", "proxy") and why, for the caller to name as its user knows it (a kiosk.conf key and
+// line, a flag). what() is "FIELD: WHY".
+class ConfigError : public core::InputError {
+  public:
+    ConfigError(std::string field, std::string why)
+        : core::InputError(field + ": " + why), field_(std::move(field)), why_(std::move(why)) {}
+    const std::string& field() const { return field_; }
+    const std::string& why() const { return why_; }
+
+  private:
+    std::string field_, why_;
+};
+
 // Where a call goes: the parts of `url` the client uses.
 struct Endpoint {
     enum class Kind { Https, Http, UnixSocket };
@@ -40,16 +55,14 @@ struct Endpoint {
     bool loopback = false;
 };
 
-// InputError naming `what` (kiosk.conf's line) for a URL that is not one of the three forms.
+// ConfigError for field `what` when the URL is not one of the three forms.
 Endpoint endpointOf(const std::string& url, const std::string& what);
 
 // A secret slot may go only where no one between can read it.
 bool mayCarrySecrets(const Endpoint& endpoint);
 
-// InputError for a configuration that cannot work (an https URL without its CA, a client
-// certificate without its key, files that cannot be read), its message beginning with the
-// HostConfig field at fault ("url: …", "caFile: …", "certFile and keyFile: …", "proxy: …") for
-// the caller to name as its user knows it (a kiosk.conf key, a flag).
+// ConfigError for a configuration that cannot work (an https URL without its CA, a client
+// certificate without its key, files that cannot be read).
 std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::WarningSink warn);
 
 }  // namespace rosto::host
