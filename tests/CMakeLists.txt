@@ -37,7 +37,7 @@ function(rosto_add_tests library)
   gtest_discover_tests(${library}_tests)
 endfunction()
 
-rosto_add_tests(core SOURCES text_test.cpp utf8_test.cpp file_io_test.cpp)
+rosto_add_tests(core SOURCES text_test.cpp utf8_test.cpp file_io_test.cpp image_header_test.cpp)
 rosto_add_tests(synth SOURCES
   phone_symbol_test.cpp
   phonetic_tables_test.cpp

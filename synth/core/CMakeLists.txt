@@ -1,5 +1,6 @@
 # The small base every library stands on: errors that name the file, whole-file reading and
-# atomic writing, UTF-8, text helpers, the clock type and the warning sink. Standard C++ only.
+# atomic writing, UTF-8, text helpers, the clock type, the warning sink and the size an image file declares.
+# Standard C++ only.
 add_library(rosto_core STATIC
   src/error.cpp
   src/text.cpp
@@ -9,6 +10,7 @@ add_library(rosto_core STATIC
   src/log.cpp
   src/process.cpp
   src/colour.cpp
+  src/image_header.cpp
 )
 target_include_directories(rosto_core PUBLIC include)
 target_link_libraries(rosto_core PRIVATE rosto_warnings)

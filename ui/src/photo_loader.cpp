@@ -14,6 +14,7 @@
 
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/core/image_header.hpp"
 #include "rosto/ui/photo.hpp"
 
 namespace rosto::ui {
@@ -38,32 +39,6 @@ int exifOrientationOf(const std::string& bytes) {
     }
     const int value = exif_get_short(entry->data, exif_data_get_byte_order(exif.get()));
     return value >= 1 && value <= 8 ? value : 1;
-}
-
-// The size a PNG or JPEG says it has, read from its header before anything is decoded (a
-// hostile file must not make the decoder allocate first); {0, 0} when it cannot be told.
-std::pair<long long, long long> declaredSize(const std::string& b) {
-    const auto byte = [&](size_t i) { return static_cast<long long>(static_cast<uint8_t>(b[i])); };
-    if (b.size() >= 24 && b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {  // IHDR comes first
-        return {byte(16) << 24 | byte(17) << 16 | byte(18) << 8 | byte(19),
-                byte(20) << 24 | byte(21) << 16 | byte(22) << 8 | byte(23)};
-    }
-    if (b.size() < 4 || byte(0) != 0xFF || byte(1) != 0xD8) {
-        return {0, 0};
-    }
-    for (size_t i = 2; i + 9 < b.size();) {  // JPEG: segments until a start-of-frame
-        if (byte(i) != 0xFF) {
-            return {0, 0};
-        }
-        const long long marker = byte(i + 1);
-        const bool frame =
-            marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-        if (frame) {
-            return {byte(i + 7) << 8 | byte(i + 8), byte(i + 5) << 8 | byte(i + 6)};
-        }
-        i += 2 + static_cast<size_t>(byte(i + 2) << 8 | byte(i + 3));
-    }
-    return {0, 0};
 }
 
 // SDL and SDL2_image keep process-wide state (decoders loaded on first use, a cache of pixel
@@ -143,7 +118,7 @@ synth::RgbaImage uprightByExif(const synth::RgbaImage& in, int orientation) {
 
 Photo loadPhoto(const std::filesystem::path& file) {
     const std::string bytes = core::readFile(file, kMaxPhotoBytes);
-    const auto [declaredW, declaredH] = declaredSize(bytes);
+    const auto [declaredW, declaredH] = core::declaredImageSize(bytes);
     if (declaredW <= 0 || declaredH <= 0) {  // other formats are not read: their size is unchecked
         throw core::InputError(file.string(), 0,
                                "not a photo that can be read (JPEG or PNG expected)");

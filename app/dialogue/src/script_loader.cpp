@@ -19,6 +19,7 @@
 
 #include "rosto/core/error.hpp"
 #include "rosto/core/file_io.hpp"
+#include "rosto/core/image_header.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/core/utf8.hpp"
 #include "rosto/dialogue/script.hpp"
@@ -311,19 +312,13 @@ void finish(Script& script, LoadResult& result) {
 // before anything is decoded.
 std::string logoProblem(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    unsigned char header[24] = {};
-    in.read(reinterpret_cast<char*>(header), sizeof header);
-    static const unsigned char kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (in.gcount() != sizeof header ||
-        !std::equal(std::begin(kSignature), std::end(kSignature), header) ||
-        std::string(reinterpret_cast<const char*>(header + 12), 4) != "IHDR") {
+    std::string header(core::kPngHeaderBytes, '\0');
+    in.read(header.data(), static_cast<std::streamsize>(header.size()));
+    header.resize(static_cast<size_t>(in.gcount()));
+    if (!core::isPng(header)) {
         return "is not a PNG file";
     }
-    const auto big = [&](int at) {
-        return (std::uint32_t{header[at]} << 24) | (std::uint32_t{header[at + 1]} << 16) |
-               (std::uint32_t{header[at + 2]} << 8) | header[at + 3];
-    };
-    const std::uint32_t width = big(16), height = big(20);
+    const auto [width, height] = core::declaredImageSize(header);
     if (width > kMaxLogoPixels || height > kMaxLogoPixels) {
         return "is " + std::to_string(width) + "×" + std::to_string(height) +
                " pixels; a logo is at most " + std::to_string(kMaxLogoPixels) + "×" +
