@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iterator>
 
+#include "input.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/format.hpp"
@@ -31,13 +32,6 @@ std::string unwritable(const std::string& what, const std::string& value,
         }
     }
     return {};
-}
-
-std::string digitsOf(const std::string& text) {
-    std::string out;
-    std::copy_if(text.begin(), text.end(), std::back_inserter(out),
-                 [](char c) { return c >= '0' && c <= '9'; });
-    return out;
 }
 
 }  // namespace
@@ -99,7 +93,7 @@ std::string Engine::contractProblem(const Call& call, const HostAnswer& a) const
 // The host's own words go to the journal; what the customer typed never does, however the host
 // wrote it ("516297", "516.297").
 std::string Engine::withoutCustomerData(const std::string& hostMessage) const {
-    const std::string messageDigits = digitsOf(hostMessage);
+    const std::string messageDigits = onlyDigits(hostMessage);
     for (const auto& [name, value] : slots_) {
         if (!typedSlots_.count(name) || value.size() < 3) {
             continue;  // a one- or two-character answer ("2", "S") identifies no one

@@ -57,15 +57,24 @@ struct Settings {
     std::string sessionPrefix;  // this run's, so that sessions of two runs never share a name
 };
 
+bool loopback(const in_addr& a) {
+    return (ntohl(a.s_addr) >> 24) == 127;  // 127.0.0.0/8
+}
+bool loopback(const in6_addr& a) {
+    return IN6_IS_ADDR_LOOPBACK(&a);
+}
+
 bool loopbackAddress(const sockaddr* address) {
     if (address->sa_family == AF_INET) {
-        const auto* in = reinterpret_cast<const sockaddr_in*>(address);
-        return (ntohl(in->sin_addr.s_addr) >> 24) == 127;
+        return loopback(reinterpret_cast<const sockaddr_in*>(address)->sin_addr);
     }
-    if (address->sa_family == AF_INET6) {
-        return IN6_IS_ADDR_LOOPBACK(&reinterpret_cast<const sockaddr_in6*>(address)->sin6_addr);
-    }
-    return false;
+    return address->sa_family == AF_INET6 &&
+           loopback(reinterpret_cast<const sockaddr_in6*>(address)->sin6_addr);
+}
+
+// libcurl's own words on a failure, as " (…)" after ours; nothing when it said nothing.
+std::string detailOf(const char* detail) {
+    return detail[0] != '\0' ? std::string(" (") + detail + ")" : "";
 }
 
 // Plain http that was taken for loopback must reach a loopback address: whatever a resolver
@@ -79,7 +88,7 @@ curl_socket_t openLoopbackOnly(void*, curlsocktype, curl_sockaddr* address) {
 
 // What the TLS check refused, in words an operator can act on.
 std::string tlsProblem(CURLcode code, long verifyResult, const Settings& s, const char* detail) {
-    const std::string why = detail[0] != '\0' ? std::string(" (") + detail + ")" : "";
+    const std::string why = detailOf(detail);
     const std::string trusted = s.config.systemCa
                                     ? "a CA of the system store"
                                     : "the trusted CA (" + s.config.caFile.string() + ")";
@@ -159,7 +168,7 @@ std::string failureOf(CURLcode code, long verifyResult, const Settings& s, const
                " on this machine (or it is not a loopback address)";
     }
     return std::string("the host could not be asked: ") + curl_easy_strerror(code) +
-           (detail[0] != '\0' ? std::string(" (") + detail + ")" : "");
+           detailOf(detail);
 }
 
 dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& request,
@@ -293,12 +302,12 @@ bool loopbackName(const std::string& hostName) {
     }
     in_addr v4{};
     if (::inet_pton(AF_INET, hostName.c_str(), &v4) == 1) {
-        return (ntohl(v4.s_addr) >> 24) == 127;
+        return loopback(v4);
     }
     in6_addr v6{};
     return hostName.size() > 2 && hostName.front() == '[' && hostName.back() == ']' &&
            ::inet_pton(AF_INET6, hostName.substr(1, hostName.size() - 2).c_str(), &v6) == 1 &&
-           IN6_IS_ADDR_LOOPBACK(&v6);
+           loopback(v6);
 }
 
 // What the process's own sandbox (the unit's RestrictAddressFamilies= and IPAddressDeny=) will

@@ -29,7 +29,9 @@ struct FleetFigures {
 };
 
 // `text` written to `file` so that a reader never sees half of it (a temporary file beside it,
-// then renamed); false when it could not be written.
+// then renamed), readable by all (0644: node_exporter is another user); false when it could not
+// be written. Not core::writeFileAtomically: its temporary keeps the target's extension, and
+// node_exporter's textfile collector would read a half-written "rosto.prom.partial.prom".
 bool writeAtomically(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace rosto::kiosk
