@@ -1,6 +1,6 @@
 # The small base every library stands on: errors that name the file, whole-file reading and
-# atomic writing, UTF-8, text helpers, the clock type, the warning sink and the size an image file declares.
-# Standard C++ only.
+# atomic writing, UTF-8, text helpers, the clock type, the warning sink and the size an image
+# file declares. Standard C++ only.
 add_library(rosto_core STATIC
   src/error.cpp
   src/text.cpp
