@@ -277,13 +277,14 @@ TEST(Callback, NoHeardSampleBeforeTheUtteranceIsTaken) {
 }
 
 TEST(StallWatch, StallsOnlyWhenTheHeardTimeStandsStillLongerThanTheLimit) {
-    StallWatch watch(3.0);
-    EXPECT_FALSE(watch.stalled(0, 10.0));
-    EXPECT_FALSE(watch.stalled(0, 12.9));  // the stream's first buffers, held by the server
-    EXPECT_FALSE(watch.stalled(40, 13.5));
-    EXPECT_FALSE(watch.stalled(40, 16.4));
-    EXPECT_TRUE(watch.stalled(40, 16.6));
-    EXPECT_FALSE(watch.stalled(41, 16.7));  // moving again
+    StallWatch watch(core::Seconds(3.0));
+    EXPECT_FALSE(watch.stalled(0, core::Seconds(10.0)));
+    EXPECT_FALSE(
+        watch.stalled(0, core::Seconds(12.9)));  // the stream's first buffers, held by the server
+    EXPECT_FALSE(watch.stalled(40, core::Seconds(13.5)));
+    EXPECT_FALSE(watch.stalled(40, core::Seconds(16.4)));
+    EXPECT_TRUE(watch.stalled(40, core::Seconds(16.6)));
+    EXPECT_FALSE(watch.stalled(41, core::Seconds(16.7)));  // moving again
 }
 
 TEST(PortAudioPlayer, PlaysExactlyTheUtterancesSamplesOnAlsaFilePcm) {
@@ -383,7 +384,7 @@ TEST(PortAudioPlayer, NoDeviceFallsBackToTheWallClockWithAWarning) {
     std::vector<std::string> warnings;
     double fakeNow = 100.0;
     PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); },
-                           [&] { return fakeNow; });
+                           [&] { return core::Seconds(fakeNow); });
     const synth::Utterance u = tone(0.3);
     player.play(u);
     EXPECT_TRUE(player.usingWallClock());
@@ -442,7 +443,7 @@ TEST(PortAudioPlayer, DeviceLostMidUtteranceGoesOnAgainstTheWallClock) {
     std::vector<std::string> warnings;
     double fakeNow = 10.0;
     PortAudioPlayer player([&](const std::string& w) { warnings.push_back(w); },
-                           [&] { return fakeNow; });
+                           [&] { return core::Seconds(fakeNow); });
     const synth::Utterance u = tone(2.0);
     player.play(u);
     ASSERT_FALSE(player.usingWallClock()) << "the device should open";

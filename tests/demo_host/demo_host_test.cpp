@@ -30,7 +30,7 @@ TEST(DemoHost, EveryAnswerOfTheShippedDataConformsToTheSchema) {
         for (const auto& [service, list] : r.script->demoAnswers) {
             for (size_t i = 0; i < list.size(); ++i) {
                 const auto [answer, delay] = answers.answerFor(service, {});
-                EXPECT_LE(delay, 10) << service;
+                EXPECT_LE(delay, core::Seconds(10)) << service;
                 EXPECT_EQ(test::schemaProblems("response", host::answerJson(answer)), "")
                     << name << " " << service;
                 ++checked;

@@ -14,6 +14,8 @@
 namespace rosto::dialogue {
 namespace {
 
+using namespace std::chrono_literals;
+
 using ::testing::HasSubstr;
 using ::testing::Not;
 using Kind = Event::Kind;
@@ -83,10 +85,10 @@ services:
 struct CallTest : ::testing::Test {
     test::ScriptFixture fixture{kScript, kData};
     Engine engine{fixture.script(), test::shippedWording(), [] { return 9; }};
-    double now = 10;
+    core::Seconds now{10};
 
     Reply act(Kind kind, const std::string& value = "") {
-        now += 1;
+        now += 1s;
         return engine.handle({kind, value}, now);
     }
     Reply toTheBalanceCall() {
@@ -112,17 +114,17 @@ TEST_F(CallTest, TheRequestSendsTheScriptsSlotsAndKnowsASecretIsAmongThem) {
     EXPECT_EQ(fromSecret(r.call->sent.at("conta")), "123456");
     EXPECT_TRUE(r.call->secret);
     EXPECT_TRUE(r.call->idempotent);
-    EXPECT_EQ(r.call->timeoutS, 5);
+    EXPECT_EQ(r.call->timeout, 5s);
     EXPECT_EQ(engine.awaitedCall(), r.call->id);
 }
 
 TEST_F(CallTest, AnOkAnswersValuesFillTheNextNodesPlaceholders) {
     const Reply r = toTheBalanceCall();
-    const auto next = engine.answered(r.call->id, ok({{"saldo", "87,40"}}), now + 0.3);
+    const auto next = engine.answered(r.call->id, ok({{"saldo", "87,40"}}), now + 0.3s);
     ASSERT_TRUE(next);
     EXPECT_EQ(next->say, "Saldo de R$ 87,40 na conta com final 5 6.");
     EXPECT_FALSE(engine.awaitedCall());
-    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), now + 1)) << "answered once";
+    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), now + 1s)) << "answered once";
 }
 
 TEST_F(CallTest, AnOutcomeGoesItsWayAndAnUnknownOneTheErrorWay) {
@@ -185,21 +187,21 @@ TEST_F(CallTest, AHostsMessageThatHoldsWhatTheCustomerTypedIsNotPassedOn) {
 
 TEST_F(CallTest, ALongCallIsCoveredOnceAndTimesOutToTheErrorWay) {
     const Reply r = toTheBalanceCall();
-    const double started = now;
-    EXPECT_EQ(engine.nextDeadline(), started + kCallWaitSayS);
-    EXPECT_FALSE(engine.tick(started + 0.5));
-    const auto wait = engine.tick(started + kCallWaitSayS);
+    const core::Seconds started = now;
+    EXPECT_EQ(engine.nextDeadline(), started + kCallWaitSay);
+    EXPECT_FALSE(engine.tick(started + 0.5s));
+    const auto wait = engine.tick(started + kCallWaitSay);
     ASSERT_TRUE(wait);
     EXPECT_EQ(wait->say, test::shippedWording().callWait);
     EXPECT_EQ(wait->screen, Reply::Screen::Waiting);
     EXPECT_FALSE(wait->call) << "the same call goes on";
-    EXPECT_EQ(engine.nextDeadline(), started + 5);
-    const auto late = engine.tick(started + 5);
+    EXPECT_EQ(engine.nextDeadline(), started + 5s);
+    const auto late = engine.tick(started + 5s);
     ASSERT_TRUE(late);
     EXPECT_EQ(late->node, "fora");
     EXPECT_TRUE(late->cancelCall);
     EXPECT_THAT(late->callProblem, HasSubstr("no answer from the host in 5 s"));
-    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), started + 6)) << "too late";
+    EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), started + 6s)) << "too late";
 }
 
 TEST_F(CallTest, OnlyCancelarLeavesACallAndItForgetsTheCustomer) {
@@ -246,11 +248,11 @@ TEST_F(CallTest, AWaitRemindsTheCustomerWhatToDoUntilTheDeviceAnswers) {
     ASSERT_TRUE(r.call);
     EXPECT_EQ(r.call->kind, Call::Kind::Wait);
     EXPECT_EQ(r.say, "Insira o cartão.");
-    const double started = now;
-    const auto again = engine.tick(started + 12);  // the script's default reprompt_s
+    const core::Seconds started = now;
+    const auto again = engine.tick(started + 12s);  // the script's default reprompt_s
     ASSERT_TRUE(again);
     EXPECT_EQ(again->say, "Insira o cartão.");
-    EXPECT_EQ(engine.answered(r.call->id, HostAnswer{}, started + 13)->node, "saldo_cartao");
+    EXPECT_EQ(engine.answered(r.call->id, HostAnswer{}, started + 13s)->node, "saldo_cartao");
 }
 
 TEST(DataHost, AnswersInTurnByWhenAndAfterTheirDelay) {
@@ -259,7 +261,7 @@ TEST(DataHost, AnswersInTurnByWhenAndAfterTheirDelay) {
     - { when: { conta: "000000" }, outcome: nao_encontrada }
     - { outcome: ok }
 )"};
-    double clock = 0;
+    core::Seconds clock{0};
     DataHost host(fixture.script(), [&] { return clock; });
     HostRequest balance;
     balance.service = "saldo";
@@ -275,9 +277,9 @@ TEST(DataHost, AnswersInTurnByWhenAndAfterTheirDelay) {
     HostRequest card;
     card.service = "cartao_inserido";
     const auto pending = host.start(card);
-    clock = 2.9;
+    clock = 2.9s;
     EXPECT_FALSE(pending->poll());
-    clock = 3;
+    clock = 3s;
     EXPECT_EQ(pending->poll()->outcome, "ok");
     EXPECT_FALSE(pending->poll()) << "given once";
     HostRequest unknown;
@@ -295,6 +297,19 @@ TEST(DataHost, ASessionAnswersItsCallsFromTheDemoData) {
     ASSERT_EQ(session.steps().size(), 2u);
     EXPECT_EQ(session.steps()[0].node, "consulta");
     EXPECT_EQ(r->say, "Saldo de R$ 1.234,56 na conta com final 5 6.");
+}
+
+// A wait answered by the demo data after its delay: the session's own clock jumps to it (a
+// replay stays exact and quick), and the answer comes through the same Host as on the kiosk.
+TEST(DataHost, ASessionsClockJumpsToTheDemoAnswersDelay) {
+    test::ScriptFixture fixture{kScript, kData};
+    Session session(fixture.script(), test::shippedWording(), [] { return 9; });
+    session.begin();
+    const core::Seconds before = session.now();
+    const auto r = session.act("3");  // "Insira o cartão": its device answers after 3 s
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->node, "saldo_cartao");
+    EXPECT_DOUBLE_EQ((session.now() - before).count(), 2 + 3) << "the action's 2 s, the delay's 3";
 }
 
 std::string messagesOf(const std::string& yaml, const std::string& data = "") {
@@ -375,13 +390,13 @@ TEST(SessionWithAHost, AHostThatNeverAnswersIsGivenUpAfterTheCallsTimeout) {
         fixture.script(), test::shippedWording(), [] { return 9; }, &host);
     session.begin();
     session.act("1");
-    const double before = session.now();
+    const core::Seconds before = session.now();
     const std::optional<Reply> r = session.act("123456");  // 5 s of the wall clock
     ASSERT_TRUE(r);
     EXPECT_EQ(r->node, "fora");
     EXPECT_THAT(r->callProblem, HasSubstr("no answer from the host in 5 s"));
     EXPECT_TRUE(host.cancelled);
-    EXPECT_GE(session.now() - before, 5);
+    EXPECT_GE(session.now() - before, 5s);
 }
 
 }  // namespace

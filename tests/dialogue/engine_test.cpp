@@ -14,6 +14,8 @@
 namespace rosto::dialogue {
 namespace {
 
+using namespace std::chrono_literals;
+
 using ::testing::HasSubstr;
 using Kind = Event::Kind;
 
@@ -61,10 +63,10 @@ struct EngineTest : ::testing::Test {
     test::ScriptFixture fixture{kBank, "saldo: \"1234.56\"\n"};
     int hour = 9;
     Engine engine{fixture.script(), test::shippedWording(), [this] { return hour; }};
-    double now = 100;
+    core::Seconds now{100};
 
     Reply act(Kind kind, const std::string& value = "") {
-        now += 1;
+        now += 1s;
         return engine.handle({kind, value}, now);
     }
 };
@@ -168,12 +170,12 @@ nodes:
     say: "Anotei {malas} malas."
 )");
     Engine engine(fixture.script(), test::shippedWording(), [] { return 9; });
-    const Reply ask = engine.handle({Kind::Arrive, ""}, 1);
+    const Reply ask = engine.handle({Kind::Arrive, ""}, 1s);
     ASSERT_EQ(ask.choices.size(), 4u);
     EXPECT_EQ(ask.choices[0].key, "0");
     EXPECT_EQ(ask.choices[3].label, "3");
     EXPECT_TRUE(ask.input) << "still a question: its answer fills the slot";
-    EXPECT_EQ(engine.handle({Kind::Key, "2"}, 2).say, "Anotei 2 malas.");
+    EXPECT_EQ(engine.handle({Kind::Key, "2"}, 2s).say, "Anotei 2 malas.");
 }
 
 TEST(Engine, WhatAnEntryExpectsIsSaidInTheCustomersWords) {
@@ -225,18 +227,18 @@ TEST_F(EngineTest, DigitsOfTheWrongLengthAreNoMatch) {
 
 TEST_F(EngineTest, SilenceRepromptsEscalatingThenAsksForMoreTimeThenResets) {
     act(Kind::Arrive);
-    const double start = now;
-    EXPECT_EQ(engine.nextDeadline(), start + 10);
-    EXPECT_FALSE(engine.tick(start + 9.9));
-    EXPECT_EQ(engine.tick(start + 10)->say, "Escolha uma opção.");
-    EXPECT_EQ(engine.tick(start + 20)->say, "Toque em Atendente, se preferir.");
-    const Reply more = *engine.tick(start + 30);
+    const core::Seconds start = now;
+    EXPECT_EQ(engine.nextDeadline(), start + 10s);
+    EXPECT_FALSE(engine.tick(start + 9.9s));
+    EXPECT_EQ(engine.tick(start + 10s)->say, "Escolha uma opção.");
+    EXPECT_EQ(engine.tick(start + 20s)->say, "Toque em Atendente, se preferir.");
+    const Reply more = *engine.tick(start + 30s);
     EXPECT_EQ(more.say, "Precisa de mais tempo?");
     ASSERT_EQ(more.choices.size(), 2u);
     EXPECT_EQ(more.choices[0].label, "Sim");
-    EXPECT_EQ(engine.nextDeadline(), start + 60) << "30 s to answer, no re-prompt meanwhile";
-    EXPECT_FALSE(engine.tick(start + 45));
-    const Reply reset = *engine.tick(start + 60);
+    EXPECT_EQ(engine.nextDeadline(), start + 60s) << "30 s to answer, no re-prompt meanwhile";
+    EXPECT_FALSE(engine.tick(start + 45s));
+    const Reply reset = *engine.tick(start + 60s);
     EXPECT_EQ(reset.screen, Reply::Screen::Welcome);
     EXPECT_TRUE(reset.slotsCleared);
     EXPECT_TRUE(engine.onWelcomeScreen());
@@ -248,47 +250,47 @@ TEST_F(EngineTest, SilenceRepromptsEscalatingThenAsksForMoreTimeThenResets) {
 // last action.
 TEST_F(EngineTest, TimersStartWhenThePromptHasBeenSpoken) {
     act(Kind::Arrive);
-    const double start = now;
-    engine.promptHeard(start, start + 8);  // an 8-second greeting
-    EXPECT_EQ(engine.nextDeadline(), start + 18);
-    EXPECT_FALSE(engine.tick(start + 17.9));
-    ASSERT_TRUE(engine.tick(start + 18));
-    engine.promptHeard(start + 18, start + 20);
-    EXPECT_EQ(engine.nextDeadline(), start + 30) << "the next re-prompt 10 s after this one";
-    ASSERT_TRUE(engine.tick(start + 30));
-    engine.promptHeard(start + 30, start + 32);
-    EXPECT_EQ(engine.nextDeadline(), start + 38) << "more time: 30 s after the greeting ended";
-    engine.promptHeard(start, start + 100);  // a stale report changes nothing
-    EXPECT_EQ(engine.nextDeadline(), start + 38);
+    const core::Seconds start = now;
+    engine.promptHeard(start, start + 8s);  // an 8-second greeting
+    EXPECT_EQ(engine.nextDeadline(), start + 18s);
+    EXPECT_FALSE(engine.tick(start + 17.9s));
+    ASSERT_TRUE(engine.tick(start + 18s));
+    engine.promptHeard(start + 18s, start + 20s);
+    EXPECT_EQ(engine.nextDeadline(), start + 30s) << "the next re-prompt 10 s after this one";
+    ASSERT_TRUE(engine.tick(start + 30s));
+    engine.promptHeard(start + 30s, start + 32s);
+    EXPECT_EQ(engine.nextDeadline(), start + 38s) << "more time: 30 s after the greeting ended";
+    engine.promptHeard(start, start + 100s);  // a stale report changes nothing
+    EXPECT_EQ(engine.nextDeadline(), start + 38s);
 }
 
 TEST_F(EngineTest, ANodesOwnTimeoutsOverrideTheScripts) {
     act(Kind::Arrive);
     act(Kind::Key, "2");
-    EXPECT_EQ(engine.nextDeadline(), now + 5);
-    EXPECT_EQ(engine.tick(now + 5)->say, "Digite a data.")
+    EXPECT_EQ(engine.nextDeadline(), now + 5s);
+    EXPECT_EQ(engine.tick(now + 5s)->say, "Digite a data.")
         << "no noinput prompt: the question again";
-    EXPECT_EQ(engine.tick(now + 20)->say, "Precisa de mais tempo?");
-    EXPECT_TRUE(engine.tick(now + 45)->slotsCleared);
+    EXPECT_EQ(engine.tick(now + 20s)->say, "Precisa de mais tempo?");
+    EXPECT_TRUE(engine.tick(now + 45s)->slotsCleared);
 }
 
 TEST_F(EngineTest, MoreTimeYesGoesBackToTheQuestionWithFreshTimers) {
     act(Kind::Arrive);
     act(Kind::Key, "1");
-    engine.tick(now + 30);
-    now += 35;
+    engine.tick(now + 30s);
+    now += 35s;
     const Reply back = engine.handle({Kind::Key, "1"}, now);
     EXPECT_EQ(back.node, "conta");
     EXPECT_EQ(back.say, "Digite a conta.");
-    EXPECT_EQ(engine.nextDeadline(), now + 10);
+    EXPECT_EQ(engine.nextDeadline(), now + 10s);
 }
 
 TEST_F(EngineTest, MoreTimeNoSaysGoodbyeAndClearsEverything) {
     act(Kind::Arrive);
     act(Kind::Key, "1");
     act(Kind::Input, "123456");
-    engine.tick(now + 30);
-    const Reply bye = engine.handle({Kind::Key, "2"}, now + 31);
+    engine.tick(now + 30s);
+    const Reply bye = engine.handle({Kind::Key, "2"}, now + 31s);
     EXPECT_EQ(bye.say, "Obrigada pela visita. Até logo!");
     EXPECT_TRUE(engine.onWelcomeScreen());
     EXPECT_TRUE(engine.slots().empty());
@@ -304,7 +306,7 @@ TEST_F(EngineTest, ResetClearsEverySlot) {
     act(Kind::Arrive);
     act(Kind::Key, "1");
     act(Kind::Input, "123456");
-    engine.tick(now + 60);
+    engine.tick(now + 60s);
     EXPECT_TRUE(engine.slots().empty());
     EXPECT_EQ(act(Kind::Arrive).node, "inicio");
 }
@@ -330,8 +332,8 @@ TEST_F(EngineTest, HandoffWaitsForAPersonThenResets) {
     act(Kind::Arrive);
     act(Kind::Key, "9");
     EXPECT_EQ(act(Kind::Key, "1").node, "atendente");  // someone is there: timers restart
-    EXPECT_EQ(engine.nextDeadline(), now + 60);
-    EXPECT_TRUE(engine.tick(now + 60)->slotsCleared);
+    EXPECT_EQ(engine.nextDeadline(), now + 60s);
+    EXPECT_TRUE(engine.tick(now + 60s)->slotsCleared);
 }
 
 TEST_F(EngineTest, RepeatSaysTheLastReplyAgain) {
@@ -383,8 +385,8 @@ nodes:
   atendente: { handoff: true, say: "A conta {conta} será atendida por um colega." }
 )");
     Engine engine(fixture.script(), test::shippedWording(), [] { return 9; });
-    engine.handle({Kind::Arrive, ""}, 1);
-    const Reply handoff = engine.handle({Kind::Input, "907531"}, 2);
+    engine.handle({Kind::Arrive, ""}, 1s);
+    const Reply handoff = engine.handle({Kind::Input, "907531"}, 2s);
     EXPECT_EQ(handoff.screen, Reply::Screen::Handoff);
     EXPECT_THAT(handoff.say, HasSubstr("907531")) << "said once, as the node asks";
     EXPECT_TRUE(handoff.slotsCleared);
@@ -403,11 +405,11 @@ nodes:
   fim: { end: true, say: "Senha {pin} anotada." }
 )");
     Engine engine(fixture.script(), test::shippedWording(), [] { return 9; });
-    engine.handle({Kind::Arrive, ""}, 1);
-    const Reply confirm = engine.handle({Kind::Input, "4821"}, 2);
+    engine.handle({Kind::Arrive, ""}, 1s);
+    const Reply confirm = engine.handle({Kind::Input, "4821"}, 2s);
     EXPECT_EQ(confirm.say, "Você digitou um número sigiloso. Está correto?");
     EXPECT_EQ(confirm.caption, "Você digitou um número •••. Está correto?");
-    const Reply end = engine.handle({Kind::Key, "1"}, 3);
+    const Reply end = engine.handle({Kind::Key, "1"}, 3s);
     EXPECT_EQ(end.say, "Senha sigiloso anotada.");
     EXPECT_EQ(end.caption.find("21"), std::string::npos);
 }
@@ -424,7 +426,7 @@ TEST_F(EngineTest, RandomEventsNeverLeaveTheScript) {
     }
     for (int i = 0; i < 20000; ++i) {
         const auto kind = static_cast<Kind>(random() % 6);
-        const Reply r = random() % 5 == 0 ? engine.tick(now += 7).value_or(Reply{})
+        const Reply r = random() % 5 == 0 ? engine.tick(now += 7s).value_or(Reply{})
                                           : act(kind, values[random() % values.size()]);
         if (engine.onWelcomeScreen()) {
             ASSERT_TRUE(engine.slots().empty());
@@ -454,7 +456,7 @@ TEST(Engine, ACircleOfMessagesInAnUnvalidatedScriptEndsAfterABoundedNumberOfHops
     }
     ASSERT_FALSE(validate(script).empty()) << "the validator should refuse this script";
     Engine engine(script, test::shippedWording(), [] { return 9; });
-    const Reply r = engine.handle({Kind::Arrive, ""}, 1);
+    const Reply r = engine.handle({Kind::Arrive, ""}, 1s);
     // the engine's bound: 32 messages said on the way, then the node reached is presented
     EXPECT_EQ(r.entered.size(), 33u);
     EXPECT_THAT(r.say, HasSubstr("Mensagem um. Mensagem dois."));

@@ -19,7 +19,7 @@ dialogue::HostRequest balanceRequest() {
     r.session = 3;
     r.service = "saldo";
     r.sent["conta"] = dialogue::toSecret("123456");
-    r.timeoutS = 8;
+    r.timeout = core::Seconds(8);
     return r;
 }
 

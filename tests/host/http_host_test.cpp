@@ -69,7 +69,7 @@ dialogue::HostRequest request(const std::string& service, bool secret = false) {
     r.service = service;
     r.sent["conta"] = dialogue::toSecret("123456");
     r.secret = secret;
-    r.timeoutS = 3;
+    r.timeout = core::Seconds(3);
     return r;
 }
 
@@ -170,7 +170,7 @@ TEST(HttpHost, ACallThatOutlivesItsTimeIsAnErrorAndACancelledOneAnswersNothing) 
     c.url = "http://127.0.0.1:" + std::to_string(demo.port);
     const auto host = makeHttpHost(c, {});
     dialogue::HostRequest slow = request("lento");
-    slow.timeoutS = 0.5;
+    slow.timeout = core::Seconds(0.5);
     const auto late = await(*host->start(slow), 5);
     ASSERT_TRUE(late);
     EXPECT_THAT(late->problem, HasSubstr("could not be asked"));

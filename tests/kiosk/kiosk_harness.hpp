@@ -76,7 +76,7 @@ struct Harness {
             player->prepare(22050);
             audio = std::move(player);
         } else {
-            audio = std::make_unique<TestAudio>([this] { return now; }, stops, gain);
+            audio = std::make_unique<TestAudio>([this] { return core::Seconds(now); }, stops, gain);
         }
         KioskDependencies in;
         in.display = display.get();
@@ -91,7 +91,7 @@ struct Harness {
             v.rateWpm = slow ? 115 : 165;
             return std::make_unique<espeak::EspeakSpeech>(test::speech(v));
         };
-        in.clock = [this] { return now; };
+        in.clock = [this] { return core::Seconds(now); };
         in.warn = [this](const std::string& w) { warnings.push_back(w); };
         in.log = [this](const std::string& line) { log.push_back(line); };
         in.heartbeat = [this] { ++heartbeats; };

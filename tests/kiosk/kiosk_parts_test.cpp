@@ -210,10 +210,10 @@ nodes:
     DemoCustomer customer(script);
     dialogue::Reply reply;
     std::vector<std::string> path;
-    double t = 0;
+    core::Seconds t{0};
     int actions = 0;
     for (; actions < 40; ++actions) {
-        t += 10;
+        t += core::Seconds(10);
         const DemoAction a = customer.next(reply, engine, t);
         if (a.kind == DemoAction::Kind::Arrive) {
             reply = engine.handle({dialogue::Event::Kind::Arrive, ""}, t);
@@ -250,9 +250,9 @@ TEST(DemoCustomer, MeetsAnErrorBranchInEveryPass) {
         dialogue::Reply reply;
         std::string typed;
         std::vector<std::vector<std::string>> outcomesByPass(1);
-        double t = 0;
+        core::Seconds t{0};
         for (int step = 0; step < 3000 && outcomesByPass.size() <= 4; ++step) {
-            t += 2;
+            t += core::Seconds(2);
             const DemoAction a = customer.next(reply, engine, t);
             const bool wasInASession = !engine.onWelcomeScreen();
             switch (a.kind) {

@@ -147,7 +147,7 @@ TEST(Kiosk, ABargeInClosesTheMouthAsSayPlayDoes) {
 
     const synth::Utterance& u = *h.kiosk->utterance();
     double fakeNow = 0;
-    playback::WallClockAudio audio([&] { return fakeNow; });
+    playback::WallClockAudio audio([&] { return core::Seconds(fakeNow); });
     playback::PlaybackOptions options;
     options.bargeInAt = core::Millis(bargeInMs - 0.5);
     std::vector<synth::RgbaImage> sayFrames;
@@ -166,7 +166,8 @@ TEST(Kiosk, ABargeInClosesTheMouthAsSayPlayDoes) {
     sink.from = bargeInMs + 1;  // the frames drawn from the barge-in on
     playback::playWithFace(u, synth::buildVisemeTrack(u.phones, tables()), presenter(),
                            tables().restViseme(), audio, options, &sink,
-                           {[&] { return fakeNow; }, [&](double until) { fakeNow = until; }});
+                           {[&] { return core::Seconds(fakeNow); },
+                            [&](core::Seconds until) { fakeNow = until.count(); }});
     ASSERT_FALSE(sayFrames.empty());
     EXPECT_NEAR(static_cast<double>(kioskFrames.size()), static_cast<double>(sayFrames.size()), 1);
     const auto difference = [](const synth::RgbaImage& a, const synth::RgbaImage& b) {

@@ -29,7 +29,7 @@ struct SinkTo : FrameSink {
 
 TEST(WallClockAudio, RunsOnItsClockStopsWithAFadeAndResumesWhereTold) {
     double now = 5.0;
-    WallClockAudio audio([&] { return now; });
+    WallClockAudio audio([&] { return core::Seconds(now); });
     const synth::Utterance u = tone(1.0);
     audio.play(u);
     EXPECT_DOUBLE_EQ(audio.heard().count(), 0);
@@ -61,7 +61,7 @@ class SyncLoop : public ::testing::Test {
         std::string(ROSTO_SOURCE_CONFIG_DIR) + "/phonetics/pt-br.visemes");
     const synth::ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
     double fakeNow = 50.0;
-    WallClockAudio player{[this] { return fakeNow; }};
+    WallClockAudio player{[this] { return core::Seconds(fakeNow); }};
 };
 
 TEST_F(SyncLoop, FramesAreRenderedForTheMomentTheyAreShown) {
@@ -71,10 +71,10 @@ TEST_F(SyncLoop, FramesAreRenderedForTheMomentTheyAreShown) {
     // Rendering takes 4 ms of the 16.7 ms between refreshes: a frame computed "now" would be late.
     int shown = 0;
     SinkTo sink([&](const synth::RgbaImage&) { ++shown; });
-    const auto stats =
-        playWithFace(u, track, base, tables.restViseme(), player, {}, &sink,
-                     {[&] { return fakeNow; },
-                      [&](double until) { fakeNow = std::max(fakeNow + 0.004, until); }});
+    const auto stats = playWithFace(
+        u, track, base, tables.restViseme(), player, {}, &sink,
+        {[&] { return core::Seconds(fakeNow); },
+         [&](core::Seconds until) { fakeNow = std::max(fakeNow + 0.004, until.count()); }});
     EXPECT_GT(shown, 55);
     EXPECT_GT(stats.frames, 55);
     EXPECT_NEAR(stats.meanLagMs, 0, 0.5);
@@ -95,9 +95,9 @@ TEST_F(SyncLoop, BargeInSilencesAndTheMouthMorphsToRest) {
         frames.push_back(f);
         at.push_back((fakeNow - start) * 1000);
     });
-    playWithFace(
-        u, track, base, tables.restViseme(), player, options, &sink,
-        {[&] { return fakeNow; }, [&](double until) { fakeNow = std::max(fakeNow, until); }});
+    playWithFace(u, track, base, tables.restViseme(), player, options, &sink,
+                 {[&] { return core::Seconds(fakeNow); },
+                  [&](core::Seconds until) { fakeNow = std::max(fakeNow, until.count()); }});
     // audio stopped at the barge-in, and the whole show ended long before the 2 s utterance
     EXPECT_NEAR(player.stoppedAt().count(), 600, 20);
     EXPECT_LT(at.back(),
@@ -160,20 +160,50 @@ TEST_F(SyncLoop, AFrameTooLateForItsRefreshIsDroppedNotShownStale) {
             shownAt.push_back(fakeNow);
         }
     });
-    const auto stats =
-        playWithFace(u, track, base, tables.restViseme(), player, {}, &sink,
-                     {[&] { return fakeNow; },
-                      [&](double until) {
-                          // every fifth frame takes 2.5 refreshes to draw and misses its own
-                          slow = ++frames % 5 == 0;
-                          fakeNow = std::max(fakeNow + (slow ? 2.5 * period : 0.004), until);
-                      }});
+    const auto stats = playWithFace(u, track, base, tables.restViseme(), player, {}, &sink,
+                                    {[&] { return core::Seconds(fakeNow); },
+                                     [&](core::Seconds until) {
+                                         // every fifth frame takes 2.5 refreshes to draw and misses
+                                         // its own
+                                         slow = ++frames % 5 == 0;
+                                         fakeNow = std::max(fakeNow + (slow ? 2.5 * period : 0.004),
+                                                            until.count());
+                                     }});
     ASSERT_GT(shownAt.size(), 20u);
     for (size_t i = 1; i < shownAt.size(); ++i) {
         const double refreshes = (shownAt[i] - shownAt[0]) / period;
         EXPECT_NEAR(refreshes, std::round(refreshes), 1e-6) << "frame " << i << " off its refresh";
     }
     EXPECT_GT(stats.frames, 20);
+}
+
+// The lead the sync learns covers the time from drawing to the screen, never more than two of
+// the screen's own frames: a 30 Hz display allows twice the lead of a 60 Hz one.
+TEST_F(SyncLoop, TheLeadLearntIsBoundedByTwoFramesOfTheScreenItIsGiven) {
+    const synth::Utterance u = tone(3.0);
+    const synth::VisemeTrack track = trackOf({{"a", 0, 3000, 0}});
+    for (const double hz : {60.0, 30.0}) {
+        const core::Seconds period = core::framePeriodAt(hz);
+        SpeechInSync sync(
+            base, tables.restViseme(), player, [this] { return core::Seconds(fakeNow); },
+            core::Millis(120), period);
+        sync.start(u, track);
+        synth::RgbaImage mouth;
+        fakeNow += 0.01;  // the audio clock runs: the frames are measured
+        for (int i = 0; i < 20; ++i) {  // 10 ms more lead each frame: bounded by the 7th
+            ASSERT_TRUE(sync.draw(core::Millis(0), mouth));
+            fakeNow += 0.1;  // each frame reaches the screen 100 ms after it was drawn
+            sync.shown();
+        }
+        EXPECT_NEAR(sync.estimatedLead().count(), core::Millis(2 * period).count(), 1e-9) << hz;
+    }
+}
+
+TEST(RefreshRate, AReportedRateIsUsedWhereTheLoopCanKeepItAnd60HzOtherwise) {
+    EXPECT_EQ(core::usableRefreshHz(75), 75);
+    EXPECT_EQ(core::usableRefreshHz(0), core::kKioskRefreshHz) << "a driver that does not say";
+    EXPECT_EQ(core::usableRefreshHz(1000), core::kKioskRefreshHz);
+    EXPECT_NEAR(core::framePeriodAt(50).count(), 0.02, 1e-12);
 }
 
 }  // namespace

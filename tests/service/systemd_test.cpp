@@ -57,15 +57,15 @@ TEST(Systemd, TheWatchdogIntervalIsTheOneSystemdSetForThisProcess) {
     const test::ScopedEnv usec("WATCHDOG_USEC", "4000000");
     {
         const test::ScopedEnv pid("WATCHDOG_PID", std::to_string(::getpid()).c_str());
-        ASSERT_TRUE(systemdWatchdogIntervalS().has_value());
-        EXPECT_DOUBLE_EQ(*systemdWatchdogIntervalS(), 4.0);
+        ASSERT_TRUE(systemdWatchdogInterval().has_value());
+        EXPECT_DOUBLE_EQ(systemdWatchdogInterval()->count(), 4.0);
     }
     {
         const test::ScopedEnv other("WATCHDOG_PID", std::to_string(::getpid() + 1).c_str());
-        EXPECT_FALSE(systemdWatchdogIntervalS().has_value()) << "meant for another process";
+        EXPECT_FALSE(systemdWatchdogInterval().has_value()) << "meant for another process";
     }
     const test::ScopedEnv off("WATCHDOG_USEC", nullptr);
-    EXPECT_FALSE(systemdWatchdogIntervalS().has_value());
+    EXPECT_FALSE(systemdWatchdogInterval().has_value());
 }
 
 TEST(Systemd, ASigtermAsksForAStopAndASecondOneIsTheDefault) {

@@ -13,8 +13,8 @@ TEST(WatchdogPinger, PingsEveryHalfIntervalWhileTheLoopRunsAndStopsWhenItHangs) 
     double now = 100;
     std::vector<double> pings;
     WatchdogPinger watchdog(
-        2.0, [&] { return now; }, [&] { pings.push_back(now); });
-    EXPECT_DOUBLE_EQ(watchdog.periodS(), 1.0);
+        core::Seconds(2.0), [&] { return core::Seconds(now); }, [&] { pings.push_back(now); });
+    EXPECT_DOUBLE_EQ(watchdog.period().count(), 1.0);
     const auto run = [&](double seconds) {
         for (const double end = now + seconds; now < end - 1e-9; now += 0.04) {
             watchdog.alive();

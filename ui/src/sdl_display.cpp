@@ -369,6 +369,14 @@ Screen Display::screen() const {
     return s;  // the density a display reports is often wrong; the operator's kiosk.conf says
 }
 
+double Display::refreshHz() const {
+    SDL_DisplayMode mode;
+    if (SDL_GetWindowDisplayMode(impl_->window, &mode) != 0) {
+        return 0;
+    }
+    return mode.refresh_rate;
+}
+
 bool Display::fontHas(const std::string& text) const {
     TTF_Font* f = impl_->font(24);
     for (size_t i = 0; i < text.size();) {

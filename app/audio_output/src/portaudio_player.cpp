@@ -94,14 +94,14 @@ std::optional<double> heardSampleOf(const BufferTiming& t, uint32_t generation, 
                       std::min(t.delivered, static_cast<double>(count)));
 }
 
-bool StallWatch::stalled(double heardMs, double now) {
+bool StallWatch::stalled(double heardMs, core::Seconds now) {
     if (!watching_ || heardMs > lastHeardMs_) {
         watching_ = true;
         lastHeardMs_ = heardMs;
         since_ = now;
         return false;
     }
-    return now - since_ > limitS_;
+    return now - since_ > limit_;
 }
 
 void fillBuffer(PlaybackState& s, int16_t* out, unsigned long frames, double dacTime) {
@@ -255,7 +255,7 @@ void PortAudioPlayer::play(const synth::Utterance& u) {
     // Handed over first: a stream opened here starts with the utterance, not with silence.
     state_.submit(u.samples, generation_);
     openStream(u.sampleRate);
-    stall_ = StallWatch(kStallS + latencyMs_ / 1000);
+    stall_ = StallWatch(kStall + core::Millis(latencyMs_));
 }
 
 void PortAudioPlayer::setVolume(double gain) {

@@ -50,9 +50,9 @@ void runDemoHost(DemoHostCommandOptions& o, const Io& io) {
            << port << std::endl;
     service::stopOnTerminationSignals();
     std::thread server([&host] { host.serve(); });
-    const double started = core::steadySeconds();
+    const core::Seconds started = core::steadySeconds();
     while (!service::stopRequested() &&
-           (o.runForS <= 0 || core::steadySeconds() - started < o.runForS)) {
+           (o.runForS <= 0 || core::steadySeconds() - started < core::Seconds(o.runForS))) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     host.stop();

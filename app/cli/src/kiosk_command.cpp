@@ -200,22 +200,23 @@ ui::Display::Options displayOptions(const KioskCommandOptions& o) {
 // and a clean stop on SIGTERM. One-line records on stderr, for the journal.
 void serveUnderSystemd(kiosk::KioskDependencies& inputs,
                        std::optional<service::WatchdogPinger>& watchdog, const Io& io,
-                       double startedAtS) {
+                       core::Seconds startedAt) {
     inputs.log = [&io](const std::string& line) {
         io.err << "rosto: kiosk: " << core::text::oneLine(line, 1000) << std::endl;
     };
-    if (const auto interval = service::systemdWatchdogIntervalS()) {
+    if (const auto interval = service::systemdWatchdogInterval()) {
         watchdog.emplace(*interval, core::steadySeconds,
                          [] { service::notifySystemd("WATCHDOG=1"); });
         inputs.log("systemd watchdog: a ping every " +
-                   core::text::formatMs(watchdog->periodS() * 1000) + " ms");
+                   core::text::formatMs(core::Millis(watchdog->period()).count()) + " ms");
     }
-    inputs.heartbeat = [&watchdog, log = inputs.log, startedAtS, ready = false]() mutable {
+    inputs.heartbeat = [&watchdog, log = inputs.log, startedAt, ready = false]() mutable {
         if (!ready) {
             service::notifySystemd("READY=1");
             ready = true;
             log("first frame on the screen " +
-                std::to_string(std::lround((core::steadySeconds() - startedAtS) * 1000)) +
+                std::to_string(
+                    std::lround(core::Millis(core::steadySeconds() - startedAt).count())) +
                 " ms after start");
         }
         if (watchdog) {
@@ -277,7 +278,7 @@ std::optional<synth::RgbaImage> logoOf(const dialogue::Script& script,
 }
 
 void runKioskCommand(KioskCommandOptions& o, const Io& io) {
-    const double startedAtS = core::steadySeconds();
+    const core::Seconds startedAt = core::steadySeconds();
     o.kiosk.runFor = core::Seconds(o.runForS);
     const core::WarningSink warn = core::warningsTo(io.err);
     if (o.printLayout && o.windowed.empty()) {
@@ -350,7 +351,7 @@ void runKioskCommand(KioskCommandOptions& o, const Io& io) {
     const std::unique_ptr<dialogue::Host> host = hostFor(o, config, warn);
     inputs.host = host.get();
     std::optional<service::WatchdogPinger> watchdog;
-    serveUnderSystemd(inputs, watchdog, io, startedAtS);
+    serveUnderSystemd(inputs, watchdog, io, startedAt);
     kiosk::runKiosk(inputs, o.kiosk, io.out);
     service::notifySystemd("STOPPING=1");
 }

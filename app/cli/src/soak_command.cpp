@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "rosto/audio_output/portaudio_player.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/core/process.hpp"
 #include "rosto/core/text.hpp"
@@ -106,7 +107,8 @@ long speakAsTheKioskDoes(playback::SpeechInSync& sync, const synth::Utterance& u
                          synth::RgbaImage& mouth) {
     using std::chrono::steady_clock;
     const core::Millis half(u.audioMs() / 2);
-    const auto period = std::chrono::duration_cast<steady_clock::duration>(core::Seconds(1 / fps));
+    const auto period =
+        std::chrono::duration_cast<steady_clock::duration>(core::framePeriodAt(fps));
     // a device whose clock never advances must not hold the soak for ever
     const auto deadline = steady_clock::now() + std::chrono::duration_cast<steady_clock::duration>(
                                                     core::Millis(track.endMs) + core::Seconds(5));
@@ -167,7 +169,8 @@ void addSoakCommand(CLI::App& app, const Io& io) {
         const synth::ImageBase base = loadBase(o->base, tables);
         auto speech = makeSpeech(io, base.voice);
         audio_output::PortAudioPlayer player(core::warningsTo(io.err));
-        playback::SpeechInSync sync(base, tables.restViseme(), player);
+        playback::SpeechInSync sync(base, tables.restViseme(), player, core::steadySeconds,
+                                    core::Millis(120), core::framePeriodAt(o->fps));
         synth::RgbaImage mouth;
         SentenceMaker sentences(o->seed);
         const long warmUp = std::min(o->warmUp, o->utterances);

@@ -57,14 +57,13 @@ struct DemoHost::Impl {
                 "application/json");
             return;
         }
-        std::pair<dialogue::HostAnswer, double> chosen;
+        std::pair<dialogue::HostAnswer, core::Seconds> chosen;
         {
             std::lock_guard<std::mutex> lock(mutex);
             chosen = answers.answerFor(service, received->request.sent);
         }
         // a device's event comes after its delay, within the call's own time (a long poll)
-        const auto until = std::chrono::steady_clock::now() +
-                           std::chrono::duration<double>(chosen.second * options.delayScale);
+        const auto until = std::chrono::steady_clock::now() + chosen.second * options.delayScale;
         while (std::chrono::steady_clock::now() < until && !stopping) {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         }

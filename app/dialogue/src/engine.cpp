@@ -95,19 +95,19 @@ const Node& Engine::current() const {
     return n != nullptr ? *n : script_.nodes.front();
 }
 
-void Engine::restartTimers(double nowS) {
-    lastActionS_ = nowS;
-    lastPromptS_ = nowS;
+void Engine::restartTimers(core::Seconds now) {
+    lastAction_ = now;
+    lastPrompt_ = now;
 }
 
 // Only the timers that this very reply started (set at its decision's time, the value the
 // caller gave to handle() or tick()) move; a later action or prompt has timers of its own.
-void Engine::promptHeard(double decidedS, double nowS) {
-    if (lastPromptS_ == decidedS) {
-        lastPromptS_ = std::max(lastPromptS_, nowS);
+void Engine::promptHeard(core::Seconds decided, core::Seconds now) {
+    if (lastPrompt_ == decided) {
+        lastPrompt_ = std::max(lastPrompt_, now);
     }
-    if (lastActionS_ == decidedS) {
-        lastActionS_ = std::max(lastActionS_, nowS);
+    if (lastAction_ == decided) {
+        lastAction_ = std::max(lastAction_, now);
     }
 }
 
@@ -241,19 +241,19 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
     return r;
 }
 
-Reply Engine::enter(std::string name, double nowS) {
+Reply Engine::enter(std::string name, core::Seconds now) {
     Rendered prefix;
     std::vector<std::string> entered;
     for (int hop = 0;; ++hop) {
         const Node* n = script_.find(name);
         if (n == nullptr) {
-            return reset(nowS, "");  // a validated script never gets here
+            return reset(now, "");  // a validated script never gets here
         }
         node_ = n->name;
         entered.push_back(n->name);
         noinputCount_ = 0;
         nomatchCount_ = 0;
-        restartTimers(nowS);
+        restartTimers(now);
         const std::string text = nextAlternative(*n, n->say, "say");
         const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end && !n->call;
         if (message && !n->next.empty() && hop < kMaxHops) {
@@ -292,8 +292,8 @@ void Engine::forget() {
     wipe(pending_);
 }
 
-Reply Engine::reset(double nowS, const std::string& farewell) {
-    (void)nowS;
+Reply Engine::reset(core::Seconds now, const std::string& farewell) {
+    (void)now;
     forget();
     phase_ = Phase::Welcome;
     node_.clear();
@@ -306,22 +306,22 @@ Reply Engine::reset(double nowS, const std::string& farewell) {
     return r;
 }
 
-Reply Engine::reprompt(const Speech& escalation, int& count, double nowS) {
+Reply Engine::reprompt(const Speech& escalation, int& count, core::Seconds now) {
     const Node& n = current();
     ++count;
-    lastPromptS_ = nowS;
+    lastPrompt_ = now;
     if (phase_ == Phase::Confirming) {
         return confirmQuestion(n);
     }
     if (!escalation.empty() && count > static_cast<int>(escalation.alternatives.size())) {
         if (n.fail.empty()) {
             forget();
-            Reply r = enter(script_.start, nowS);
+            Reply r = enter(script_.start, now);
             r.slotsCleared = true;
             last_ = r;
             return r;
         }
-        return enter(n.fail, nowS);
+        return enter(n.fail, now);
     }
     const std::string text = escalation.empty()
                                  ? nextAlternative(n, n.say, "say")
@@ -377,19 +377,19 @@ Reply Engine::confirmQuestion(const Node& node) {
     return r;
 }
 
-Reply Engine::accept(const Node& node, const std::string& value, double nowS) {
+Reply Engine::accept(const Node& node, const std::string& value, core::Seconds now) {
     if (node.ask->confirm) {
         pending_.assign(value.data(), value.size());  // in its pool block
         phase_ = Phase::Confirming;
         return confirmQuestion(node);
     }
     slots_[node.ask->slot] = toSecret(value);
-    return enter(node.next, nowS);
+    return enter(node.next, now);
 }
 
 // A customer at the welcome screen: Repetir says the invitation again, a touch on the goodbye
 // brings the welcome screen at once, anything else starts a session.
-Reply Engine::atWelcome(const Event& event, double nowS) {
+Reply Engine::atWelcome(const Event& event, core::Seconds now) {
     if (event.kind == Event::Kind::Repeat) {
         return last_;
     }
@@ -401,16 +401,16 @@ Reply Engine::atWelcome(const Event& event, double nowS) {
     }
     forget();
     ++session_;
-    return enter(script_.start, nowS);
+    return enter(script_.start, now);
 }
 
-Reply Engine::moreTimeAnswered(const Node& n, const std::string& value, double nowS) {
+Reply Engine::moreTimeAnswered(const Node& n, const std::string& value, core::Seconds now) {
     const auto yes = yesOrNo(value);
     if (!yes) {
         return last_;
     }
     if (!*yes) {
-        return reset(nowS, wording_.goodbye);
+        return reset(now, wording_.goodbye);
     }
     phase_ = pending_.empty() ? Phase::Waiting : Phase::Confirming;
     if (phase_ == Phase::Confirming) {
@@ -421,7 +421,7 @@ Reply Engine::moreTimeAnswered(const Node& n, const std::string& value, double n
     return r;
 }
 
-Reply Engine::confirmationAnswered(const Node& n, const std::string& value, double nowS) {
+Reply Engine::confirmationAnswered(const Node& n, const std::string& value, core::Seconds now) {
     const auto yes = yesOrNo(value);
     if (!yes) {
         return confirmQuestion(n);
@@ -430,7 +430,7 @@ Reply Engine::confirmationAnswered(const Node& n, const std::string& value, doub
     if (*yes) {
         slots_[n.ask->slot] = pending_;
         wipe(pending_);
-        return enter(n.next, nowS);
+        return enter(n.next, now);
     }
     wipe(pending_);
     Reply r = present(n, nextAlternative(n, n.say, "say"), {});
@@ -439,35 +439,35 @@ Reply Engine::confirmationAnswered(const Node& n, const std::string& value, doub
 }
 
 // The node's own answer: its question's input, or one of its options by key or label.
-Reply Engine::nodeAnswered(const Node& n, const std::string& value, double nowS) {
+Reply Engine::nodeAnswered(const Node& n, const std::string& value, core::Seconds now) {
     if (n.ask) {
         if (const auto parsed = parseInput(*n.ask, value)) {
-            return accept(n, *parsed, nowS);
+            return accept(n, *parsed, now);
         }
-        return reprompt(n.nomatch, nomatchCount_, nowS);
+        return reprompt(n.nomatch, nomatchCount_, now);
     }
     for (const auto& o : n.options) {
         if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
             for (const auto& [slot, chosen] : o.set) {
                 slots_[slot] = toSecret(chosen);
             }
-            return enter(o.next, nowS);
+            return enter(o.next, now);
         }
     }
-    return reprompt(n.nomatch, nomatchCount_, nowS);
+    return reprompt(n.nomatch, nomatchCount_, now);
 }
 
-Reply Engine::handle(const Event& event, double nowS) {
+Reply Engine::handle(const Event& event, core::Seconds now) {
     if (phase_ == Phase::Welcome) {
-        return atWelcome(event, nowS);
+        return atWelcome(event, now);
     }
     if (phase_ == Phase::Calling) {
-        return duringCall(event, nowS);
+        return duringCall(event, now);
     }
     const Node& n = current();
     switch (event.kind) {
         case Event::Kind::Repeat: {
-            restartTimers(nowS);
+            restartTimers(now);
             return last_;
         }
         case Event::Kind::BargeIn:
@@ -479,7 +479,7 @@ Reply Engine::handle(const Event& event, double nowS) {
         }
         case Event::Kind::Cancel: {
             forget();
-            Reply r = enter(script_.start, nowS);
+            Reply r = enter(script_.start, now);
             r.slotsCleared = true;
             last_ = r;
             return r;
@@ -488,12 +488,12 @@ Reply Engine::handle(const Event& event, double nowS) {
         case Event::Kind::Input:
             break;
     }
-    restartTimers(nowS);
+    restartTimers(now);
     switch (phase_) {
         case Phase::MoreTime:
-            return moreTimeAnswered(n, event.value, nowS);
+            return moreTimeAnswered(n, event.value, now);
         case Phase::Confirming:
-            return confirmationAnswered(n, event.value, nowS);
+            return confirmationAnswered(n, event.value, now);
         case Phase::Handoff:
             return last_;
         case Phase::Waiting:
@@ -501,10 +501,10 @@ Reply Engine::handle(const Event& event, double nowS) {
         case Phase::Calling:
             break;
     }
-    return nodeAnswered(n, event.value, nowS);
+    return nodeAnswered(n, event.value, now);
 }
 
-std::optional<double> Engine::nextDeadline() const {
+std::optional<core::Seconds> Engine::nextDeadline() const {
     if (phase_ == Phase::Welcome) {
         return std::nullopt;
     }
@@ -512,28 +512,28 @@ std::optional<double> Engine::nextDeadline() const {
         return callDeadline();  // the customer waits on the host: no timeout of theirs runs
     }
     const Timeouts& t = script_.timeoutsOf(current());
-    const double reset = lastActionS_ + t.resetS;
+    const core::Seconds reset = lastAction_ + t.reset;
     if (phase_ == Phase::MoreTime || phase_ == Phase::Handoff) {
         return reset;
     }
-    return std::min({reset, lastActionS_ + t.moreTimeS, lastPromptS_ + t.repromptS});
+    return std::min({reset, lastAction_ + t.moreTime, lastPrompt_ + t.reprompt});
 }
 
-std::optional<Reply> Engine::tick(double nowS) {
+std::optional<Reply> Engine::tick(core::Seconds now) {
     const auto due = nextDeadline();
-    if (!due || nowS < *due) {
+    if (!due || now < *due) {
         return std::nullopt;
     }
     if (phase_ == Phase::Calling) {
-        return callTick(nowS);
+        return callTick(now);
     }
     const Timeouts& t = script_.timeoutsOf(current());
-    if (nowS >= lastActionS_ + t.resetS) {
-        return reset(nowS, "");
+    if (now >= lastAction_ + t.reset) {
+        return reset(now, "");
     }
-    if (nowS >= lastActionS_ + t.moreTimeS) {
+    if (now >= lastAction_ + t.moreTime) {
         phase_ = Phase::MoreTime;  // a pending confirmation is asked again after a Sim
-        lastPromptS_ = nowS;
+        lastPrompt_ = now;
         Reply r;
         r.node = node_;
         r.screen = Reply::Screen::Menu;
@@ -542,7 +542,7 @@ std::optional<Reply> Engine::tick(double nowS) {
         last_ = r;
         return r;
     }
-    return reprompt(current().noinput, noinputCount_, nowS);
+    return reprompt(current().noinput, noinputCount_, now);
 }
 
 }  // namespace rosto::dialogue

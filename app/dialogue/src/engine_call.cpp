@@ -129,22 +129,22 @@ HostRequest Engine::requestFor(const Node& n) {
     request.kind = call.kind;
     request.service = call.service;
     request.idempotent = call.idempotent;
-    request.timeoutS = call.timeoutS;
+    request.timeout = call.timeout;
     for (const auto& slot : call.send) {
         if (const auto it = slots_.find(slot); it != slots_.end()) {
             request.sent[slot] = it->second;
             request.secret = request.secret || secretSlots_.count(slot) > 0;
         }
     }
-    callStartedS_ = lastPromptS_;
+    callStarted_ = lastPrompt_;
     waitSaid_ = false;
     phase_ = Phase::Calling;
     return request;
 }
 
 // No way of the script's own for an error: the attendant apologises and calls a person.
-Reply Engine::callFailed(const Node& n, const std::string& problem, double nowS) {
-    (void)nowS;
+Reply Engine::callFailed(const Node& n, const std::string& problem, core::Seconds now) {
+    (void)now;
     Reply r;
     r.node = n.name;
     r.screen = Reply::Screen::Handoff;
@@ -157,7 +157,8 @@ Reply Engine::callFailed(const Node& n, const std::string& problem, double nowS)
     return r;
 }
 
-std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer, double nowS) {
+std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer,
+                                      core::Seconds now) {
     if (phase_ != Phase::Calling || id != callId_) {
         return std::nullopt;
     }
@@ -180,40 +181,40 @@ std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer
         problem = "the host answered '" + outcome + "', which node '" + n.name + "' has no way for";
         outcome = "error";
     }
-    restartTimers(nowS);
+    restartTimers(now);
     phase_ = Phase::Waiting;
     if (const auto way = n.on.find(outcome); way != n.on.end()) {
-        Reply r = enter(way->second, nowS);
+        Reply r = enter(way->second, now);
         r.callProblem = problem;
         return r;
     }
     if (outcome == "ok") {
-        return enter(n.next, nowS);
+        return enter(n.next, now);
     }
-    return callFailed(n, problem.empty() ? "the host answered error" : problem, nowS);
+    return callFailed(n, problem.empty() ? "the host answered error" : problem, now);
 }
 
-std::optional<double> Engine::callDeadline() const {
+std::optional<core::Seconds> Engine::callDeadline() const {
     const Node& n = current();
-    const double timeout = callStartedS_ + n.call->timeoutS;
+    const core::Seconds timeout = callStarted_ + n.call->timeout;
     if (n.call->kind == Call::Kind::Wait) {
         // what the customer should do, said again now and then while the device waits
-        return std::min(timeout, lastPromptS_ + script_.timeoutsOf(n).repromptS);
+        return std::min(timeout, lastPrompt_ + script_.timeoutsOf(n).reprompt);
     }
-    return waitSaid_ ? timeout : std::min(timeout, callStartedS_ + kCallWaitSayS);
+    return waitSaid_ ? timeout : std::min(timeout, callStarted_ + kCallWaitSay);
 }
 
-Reply Engine::callTick(double nowS) {
+Reply Engine::callTick(core::Seconds now) {
     const Node& n = current();
-    if (nowS >= callStartedS_ + n.call->timeoutS) {
+    if (now >= callStarted_ + n.call->timeout) {
         char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%g", n.call->timeoutS);
+        std::snprintf(seconds, sizeof seconds, "%g", n.call->timeout.count());
         Reply r = *answered(
-            callId_, hostError(std::string("no answer from the host in ") + seconds + " s"), nowS);
+            callId_, hostError(std::string("no answer from the host in ") + seconds + " s"), now);
         r.cancelCall = true;
         return r;
     }
-    lastPromptS_ = nowS;
+    lastPrompt_ = now;
     std::string text;
     if (n.call->kind == Call::Kind::Wait) {
         text = nextAlternative(n, n.say, "say");
@@ -226,10 +227,10 @@ Reply Engine::callTick(double nowS) {
     return r;
 }
 
-Reply Engine::duringCall(const Event& event, double nowS) {
+Reply Engine::duringCall(const Event& event, core::Seconds now) {
     if (event.kind == Event::Kind::Cancel) {
         forget();
-        Reply r = enter(script_.start, nowS);
+        Reply r = enter(script_.start, now);
         r.slotsCleared = true;
         r.cancelCall = true;
         last_ = r;

@@ -11,11 +11,12 @@ HostAnswer hostError(std::string problem) {
     return a;
 }
 
-std::pair<HostAnswer, double> DemoAnswers::answerFor(const std::string& service,
-                                                     const SecretSlots& sent) {
+std::pair<HostAnswer, core::Seconds> DemoAnswers::answerFor(const std::string& service,
+                                                            const SecretSlots& sent) {
     const auto found = script_.demoAnswers.find(service);
     if (found == script_.demoAnswers.end()) {
-        return {hostError("the demo data has no answers for service '" + service + "'"), 0};
+        return {hostError("the demo data has no answers for service '" + service + "'"),
+                core::Seconds(0)};
     }
     std::vector<const DemoAnswer*> matching;
     for (const auto& a : found->second) {
@@ -28,7 +29,8 @@ std::pair<HostAnswer, double> DemoAnswers::answerFor(const std::string& service,
         }
     }
     if (matching.empty()) {
-        return {hostError("no demo answer of service '" + service + "' matches what was sent"), 0};
+        return {hostError("no demo answer of service '" + service + "' matches what was sent"),
+                core::Seconds(0)};
     }
     // The answers of a `when` that matches come before the ones for any value: the first is
     // the most specific one written; those for any value are given in turn.
@@ -51,17 +53,17 @@ std::pair<HostAnswer, double> DemoAnswers::answerFor(const std::string& service,
             list.push_back(std::move(fields));
         }
     }
-    return {std::move(answer), chosen.delayS};
+    return {std::move(answer), chosen.delay};
 }
 
 namespace {
 
 class DataCall : public PendingCall {
   public:
-    DataCall(HostAnswer answer, double dueS, std::function<double()> clock)
-        : answer_(std::move(answer)), dueS_(dueS), clock_(std::move(clock)) {}
+    DataCall(HostAnswer answer, core::Seconds due, core::Clock clock)
+        : answer_(std::move(answer)), due_(due), clock_(std::move(clock)) {}
     std::optional<HostAnswer> poll() override {
-        if (!answer_ || clock_() < dueS_) {
+        if (!answer_ || clock_() < due_) {
             return std::nullopt;
         }
         std::optional<HostAnswer> a = std::move(answer_);
@@ -69,16 +71,19 @@ class DataCall : public PendingCall {
         return a;
     }
     void cancel() override { answer_.reset(); }
+    std::optional<core::Seconds> due() const override {
+        return answer_ ? std::optional(due_) : std::nullopt;
+    }
 
   private:
     std::optional<HostAnswer> answer_;
-    double dueS_;
-    std::function<double()> clock_;
+    core::Seconds due_;
+    core::Clock clock_;
 };
 
 }  // namespace
 
-DataHost::DataHost(const Script& script, std::function<double()> clock)
+DataHost::DataHost(const Script& script, core::Clock clock)
     : answers_(script), clock_(std::move(clock)) {}
 
 std::unique_ptr<PendingCall> DataHost::start(const HostRequest& request) {

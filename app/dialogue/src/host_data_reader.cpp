@@ -44,7 +44,7 @@ DemoAnswer readAnswer(Reader& r, const YAML::Node& n) {
             }
         } else if (key == "delay_s") {
             if (const auto v = r.number(value, key, 0, 120)) {
-                a.delayS = *v;
+                a.delay = core::Seconds(*v);
             }
         } else {
             for (const auto& [list, items] : r.entries(value, {}, "lists", true)) {

@@ -89,7 +89,7 @@ Call readCall(Reader& r, const YAML::Node& n, Call::Kind kind) {
     Call call;
     call.kind = kind;
     call.at = r.at(n);
-    call.timeoutS = kind == Call::Kind::Wait ? 60 : 8;
+    call.timeout = core::Seconds(kind == Call::Kind::Wait ? 60 : 8);
     const std::string what = kind == Call::Kind::Wait ? "wait" : "call";
     for (const auto& [key, value] :
          r.entries(n, {"service", "send", "receive", "timeout_s", "idempotent"}, what)) {
@@ -101,7 +101,7 @@ Call readCall(Reader& r, const YAML::Node& n, Call::Kind kind) {
             (key == "send" ? call.send : call.receive) = readNames(r, value, key);
         } else if (key == "timeout_s") {
             if (const auto v = r.number(value, key, 1, kMaxCallTimeoutS)) {
-                call.timeoutS = *v;
+                call.timeout = core::Seconds(*v);
             }
         } else if (const auto v = r.boolean(value, key)) {
             call.idempotent = *v;

@@ -180,9 +180,9 @@ class Reader {
         for (const auto& [key, value] :
              entries(n, {"reprompt_s", "more_time_s", "reset_s"}, "timeouts")) {
             if (const auto v = number(value, key, 3, 3600)) {
-                (key == "reprompt_s"    ? t.repromptS
-                 : key == "more_time_s" ? t.moreTimeS
-                                        : t.resetS) = *v;
+                (key == "reprompt_s"    ? t.reprompt
+                 : key == "more_time_s" ? t.moreTime
+                                        : t.reset) = core::Seconds(*v);
             }
         }
         return t;

@@ -8,24 +8,34 @@ namespace rosto::dialogue {
 
 Session::Session(const Script& script, const Wording& wording, std::function<int()> localHour,
                  Host* host)
-    : engine_(script, wording, std::move(localHour)), answers_(script), host_(host) {}
+    : engine_(script, wording, std::move(localHour)),
+      demoData_(host != nullptr ? nullptr
+                                : std::make_unique<DataHost>(script, [this] { return now_; })),
+      host_(host != nullptr ? host : demoData_.get()) {}
 
 std::optional<HostAnswer> Session::waitForTheHost(const HostRequest& request) {
     using Clock = std::chrono::steady_clock;
     const auto started = Clock::now();
-    const auto deadline = started + std::chrono::duration<double>(request.timeoutS);
+    const core::Seconds deadline = now_ + request.timeout;
+    const core::Seconds before = now_;
     const std::unique_ptr<PendingCall> call = host_->start(request);
     for (;;) {
         if (std::optional<HostAnswer> answer = call->poll()) {
-            now_ += std::chrono::duration<double>(Clock::now() - started).count();
             return answer;
         }
-        if (Clock::now() >= deadline) {
+        const std::optional<core::Seconds> due = call->due();
+        const core::Seconds next = due ? *due : core::Seconds(before + (Clock::now() - started));
+        if (next >= deadline) {
             call->cancel();
-            now_ += request.timeoutS;
+            now_ = deadline;
             return std::nullopt;
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (due) {
+            now_ = std::max(now_, *due);  // the demo data's delay, on the session's own clock
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            now_ = core::Seconds(before + (Clock::now() - started));
+        }
     }
 }
 
@@ -34,15 +44,9 @@ std::optional<HostAnswer> Session::waitForTheHost(const HostRequest& request) {
 const Reply& Session::settle(Reply r) {
     steps_ = {r};
     for (int hop = 0; r.call && hop < 64; ++hop) {
-        std::optional<Reply> next;
-        if (host_ != nullptr) {
-            const std::optional<HostAnswer> answer = waitForTheHost(*r.call);
-            next = answer ? engine_.answered(r.call->id, *answer, now_) : engine_.tick(now_);
-        } else {
-            auto [answer, delay] = answers_.answerFor(r.call->service, r.call->sent);
-            now_ += delay;
-            next = engine_.answered(r.call->id, answer, now_);
-        }
+        const std::optional<HostAnswer> answer = waitForTheHost(*r.call);
+        const std::optional<Reply> next =
+            answer ? engine_.answered(r.call->id, *answer, now_) : engine_.tick(now_);
         if (!next) {
             break;
         }
@@ -58,7 +62,7 @@ const Reply& Session::begin() {
 }
 
 std::optional<Reply> Session::act(const std::string& line) {
-    now_ += 2;
+    now_ += core::Seconds(2);
     if (line == "timeout") {
         const auto due = engine_.nextDeadline();
         if (!due) {

@@ -112,9 +112,9 @@ class Validator {
     }
 
     void checkTimeouts(const Timeouts& t, const Position& at, const std::string& what) {
-        if (!(t.repromptS < t.moreTimeS && t.moreTimeS < t.resetS)) {
+        if (!(t.reprompt < t.moreTime && t.moreTime < t.reset)) {
             error(at, what + ": expected reprompt_s < more_time_s < reset_s");
-        } else if (t.resetS - t.moreTimeS < 20) {
+        } else if (t.reset - t.moreTime < core::Seconds(20)) {
             error(at, what +
                           ": reset_s must come at least 20 s after more_time_s, so that the "
                           "customer can answer \"Precisa de mais tempo?\" (WCAG 2.2.1)");
@@ -218,15 +218,16 @@ class Validator {
             return;
         }
         const Timeouts& t = s_.timeoutsOf(n);
-        const double failAtS = t.repromptS * static_cast<double>(n.noinput.alternatives.size() + 1);
-        if (failAtS >= t.moreTimeS) {
+        const core::Seconds failAt =
+            t.reprompt * static_cast<double>(n.noinput.alternatives.size() + 1);
+        if (failAt >= t.moreTime) {
             char figures[160];
             std::snprintf(figures, sizeof figures,
                           "%zu noinput prompt%s every %g s reach it at %g s, and \"Precisa de "
                           "mais tempo?\" comes at %g s",
                           n.noinput.alternatives.size(),
-                          n.noinput.alternatives.size() == 1 ? "" : "s", t.repromptS, failAtS,
-                          t.moreTimeS);
+                          n.noinput.alternatives.size() == 1 ? "" : "s", t.reprompt.count(),
+                          failAt.count(), t.moreTime.count());
             warning(n.failAt, where + ": fail is not reached by silence alone: " + figures +
                                   ", and without an answer to it the session resets (give fewer "
                                   "noinput prompts, a shorter reprompt_s or a longer "

@@ -85,7 +85,7 @@ dialogue::SecretString requestJson(const dialogue::HostRequest& request, const C
                            {"kind", request.kind == dialogue::Call::Kind::Wait ? "wait" : "call"},
                            {"service", request.service},
                            {"slots", json::object()},
-                           {"timeout_s", request.timeoutS}};
+                           {"timeout_s", request.timeout.count()}};
     // the slots' values are written here, into secret memory, never into nlohmann's strings
     // (freed as they are): the rest of the message is no one's secret
     const std::string outside = envelope.dump();
@@ -151,7 +151,7 @@ std::optional<ReceivedRequest> requestFromJson(const std::string& body, std::str
         r.request.id = id->get<std::uint64_t>();
     }
     if (const auto t = in.find("timeout_s"); t != in.end() && t->is_number()) {
-        r.request.timeoutS = t->get<double>();
+        r.request.timeout = core::Seconds(t->get<double>());
     }
     if (const auto slots = in.find("slots"); slots != in.end()) {
         problem = readValues(*slots, "slots", r.request.sent);

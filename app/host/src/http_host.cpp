@@ -207,7 +207,8 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
                          static_cast<curl_off_t>(kMaxResponseBytes));
         curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
                          static_cast<long>(s.config.connectTimeoutS * 1000));
-        curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(request.timeoutS * 1000));
+        curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS,
+                         static_cast<long>(core::Millis(request.timeout).count()));
         reachOnlyTheHost(curl, s);
         const CURLcode code = curl_easy_perform(curl);
         long status = 0;

@@ -37,7 +37,7 @@ DemoCustomer::DemoCustomer(const dialogue::Script& script)
     : script_(script), stepsToAnEnd_(stepsToAnEnd(script)) {}
 
 DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engine& engine,
-                              double t) {
+                              core::Seconds t) {
     if (t < nextAt_ || reply.screen == dialogue::Reply::Screen::Waiting) {
         return {};  // not yet; or the terminal's systems are asked: the customer waits
     }
@@ -46,17 +46,17 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
         a.kind = DemoAction::Kind::Type;
         a.character = typing_.front();
         typing_.erase(typing_.begin());
-        nextAt_ = t + kKeystrokeS;
+        nextAt_ = t + kKeystroke;
         confirming_ = typing_.empty();
         return a;
     }
     if (confirming_) {
         confirming_ = false;
         a.kind = DemoAction::Kind::Confirm;
-        nextAt_ = t + kPauseS;
+        nextAt_ = t + kPause;
         return a;
     }
-    nextAt_ = t + kPauseS;
+    nextAt_ = t + kPause;
     if (engine.onWelcomeScreen()) {
         actions_ = 0;
         if (reply.screen == dialogue::Reply::Screen::Welcome) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rosto/core/clock.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/script.hpp"
 
@@ -32,20 +33,20 @@ struct DemoAction {
 
 class DemoCustomer {
   public:
-    static constexpr double kPauseS = 1.5;       // reading the screen before acting
-    static constexpr double kKeystrokeS = 0.25;  // a person types about four keys a second
+    static constexpr core::Seconds kPause{1.5};       // reading the screen before acting
+    static constexpr core::Seconds kKeystroke{0.25};  // a person types about four keys a second
     static constexpr int kActionsPerPass = 14;
 
     explicit DemoCustomer(const dialogue::Script& script);
 
     // What to do at `t` on the screen `reply` shows, the attendant silent; Wait when it is not
     // yet time.
-    DemoAction next(const dialogue::Reply& reply, const dialogue::Engine& engine, double t);
+    DemoAction next(const dialogue::Reply& reply, const dialogue::Engine& engine, core::Seconds t);
 
   private:
     const dialogue::Script& script_;
     std::map<std::string, int> stepsToAnEnd_;
-    double nextAt_ = 2;
+    core::Seconds nextAt_{2};
     std::string typing_;  // characters still to type, in turn, then Confirmar
     bool confirming_ = false;
     size_t turn_ = 0;

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "kiosk_impl.hpp"
+#include "rosto/core/text.hpp"
 #include "rosto/dialogue/format.hpp"
 
 namespace rosto::kiosk {
@@ -59,6 +60,7 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
       display(*in.display),
       player(*in.audio),
       screen(screenOf(display.screen().width, display.screen().height, options.screenInches)),
+      framePeriod(core::framePeriodAt(core::usableRefreshHz(display.refreshHz()))),
       drawn(drawnToFit(inputs, screen)),
       base(drawn ? &*drawn : inputs.base),
       engine(*in.script, *in.wording,
@@ -66,11 +68,11 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
       dataHost(in.host != nullptr ? nullptr
                                   : std::make_unique<dialogue::DataHost>(*in.script, in.clock)),
       host(in.host != nullptr ? in.host : dataHost.get()),
-      sync(*base, in.tables->restViseme(), player, in.clock),
+      sync(*base, in.tables->restViseme(), player, in.clock, core::Millis(120), framePeriod),
       worker(in.makeSpeech, in.warn),
       nextInvitationAt(kFirstInvitation),
       demoCustomer(*in.script) {
-    start = core::Seconds(in.clock());
+    start = in.clock();
     spokenNavigation = o.spokenNavigation;
     reply.caption = in.wording->invitation;
     if (o.volumeLevel > 0) {
@@ -93,12 +95,12 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
 // speaking; a timeout falls due; after the goodbye, the welcome screen again.
 void Kiosk::Impl::advanceDialogue(core::Seconds t) {
     if (speaking && heardAll && !promptHeardReported) {
-        engine.promptHeard(decidedAt.count(), t.count());
+        engine.promptHeard(decidedAt, t);
         promptHeardReported = true;
     }
     collectAnswer(t);
     if (quiet()) {
-        if (const auto r = engine.tick(t.count())) {
+        if (const auto r = engine.tick(t)) {
             const std::string from = screenName();
             apply(*r, t);
             log("no answer at node " + from +
@@ -166,7 +168,7 @@ void Kiosk::Impl::collectAnswer(core::Seconds t) {
         done.service, done.outcomes.count(answer->outcome) ? answer->outcome : "other"}];
     ++figures.count;
     figures.seconds += (done.answeredAt - done.startedAt).count();
-    if (const auto r = engine.answered(done.id, *answer, t.count())) {
+    if (const auto r = engine.answered(done.id, *answer, t)) {
         apply(*r, t);
     }
 }
@@ -210,8 +212,8 @@ void Kiosk::Impl::measureShown(core::Seconds shown) {
 void Kiosk::Impl::paceAndTime() {
     if (o.pace) {
         const core::Seconds done = now();
-        if (done - previousFrame < kFramePeriod) {
-            std::this_thread::sleep_for(kFramePeriod - (done - previousFrame));
+        if (done - previousFrame < framePeriod) {
+            std::this_thread::sleep_for(framePeriod - (done - previousFrame));
         }
     }
     const core::Seconds end = now();
@@ -219,7 +221,7 @@ void Kiosk::Impl::paceAndTime() {
         if (o.stats) {
             stats.frameMs.push_back(core::Millis(end - previousFrame).count());
         }
-        if (end - previousFrame > 1.5 * kFramePeriod) {
+        if (end - previousFrame > 1.5 * framePeriod) {
             ++stats.late;
         }
     }
@@ -343,6 +345,9 @@ int Kiosk::volumeLevel() const {
 int Kiosk::passes() const {
     return impl_->passes;
 }
+core::Seconds Kiosk::framePeriod() const {
+    return impl_->framePeriod;
+}
 size_t Kiosk::personalSpeechKept() const {
     return impl_->worker.kept(true);
 }
@@ -352,7 +357,8 @@ void runKiosk(const KioskDependencies& inputs, const KioskOptions& options, std:
     if (inputs.log) {
         const ui::Screen s = kiosk.display().screen();
         inputs.log("started: script " + inputs.script->file + ", screen " +
-                   std::to_string(s.width) + "x" + std::to_string(s.height) +
+                   std::to_string(s.width) + "x" + std::to_string(s.height) + " at " +
+                   core::text::formatMs(1 / kiosk.framePeriod().count()) + " Hz" +
                    (options.demo ? ", demo mode" : ""));
     }
     while (kiosk.step()) {

@@ -27,15 +27,14 @@
 namespace rosto::kiosk {
 
 // The kiosk's times are durations since its start, so that seconds and milliseconds cannot be
-// taken for each other; the dialogue engine, whose API is in seconds, gets count().
-inline constexpr core::Seconds kFramePeriod{1.0 / core::kKioskRefreshHz};
+// taken for each other.
 // The attract screen's first invitation, after start and after each customer.
 inline constexpr core::Seconds kFirstInvitation{45};
 
 struct Kiosk::Impl {
     Impl(const KioskDependencies& inputs, const KioskOptions& options);
 
-    core::Seconds now() const { return core::Seconds(in.clock()) - start; }
+    core::Seconds now() const { return in.clock() - start; }
     bool speakingNow() const { return speaking != nullptr && !heardAll; }
     bool quiet() const { return !speakingNow() && !pending; }
 
@@ -105,6 +104,8 @@ struct Kiosk::Impl {
     ui::Display& display;
     playback::AudioClock& player;
     ui::Screen screen;
+    // a frame each refresh of the display, as it reports its rate when the kiosk starts
+    core::Seconds framePeriod;
     std::optional<synth::ImageBase> drawn;  // the drawn presenter at the size it is shown
     const synth::ImageBase* base = nullptr;
     dialogue::Engine engine;

@@ -11,7 +11,7 @@ constexpr core::Seconds kTouchMarkShows{0.6};
 }  // namespace
 
 void Kiosk::Impl::customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t) {
-    apply(engine.handle({kind, value}, t.count()), t);
+    apply(engine.handle({kind, value}, t), t);
 }
 
 void Kiosk::Impl::choose(size_t i, core::Seconds t) {
@@ -195,7 +195,7 @@ void Kiosk::Impl::demo(core::Seconds t) {
     if (!o.demo || !quiet()) {
         return;
     }
-    const DemoAction a = demoCustomer.next(reply, engine, t.count());
+    const DemoAction a = demoCustomer.next(reply, engine, t);
     const auto touch = [&](const ui::Rect& r) {
         display.simulateTouchAt(r.x + r.width / 2, r.y + r.height / 2);
     };

@@ -64,7 +64,7 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, core::Seconds t) {
     std::vector<SpeechWorker::Text> texts;
     const auto ask = [&](const dialogue::Event& e) {
         dialogue::Engine probe = engine;
-        const dialogue::Reply next = spokenAsShown(probe.handle(e, t.count()));
+        const dialogue::Reply next = spokenAsShown(probe.handle(e, t));
         texts.push_back({next.say, next.personal});
     };
     if (engine.onWelcomeScreen()) {

@@ -23,7 +23,7 @@ double WallClockAudio::endMs() const {
 }
 
 double WallClockAudio::heardMs() const {
-    return std::min(endMs(), fromMs_ + (clock_() - startedAt_) * 1000);
+    return std::min(endMs(), fromMs_ + core::Millis(clock_() - startedAt_).count());
 }
 
 bool WallClockAudio::finished() {

@@ -10,20 +10,20 @@ AvStats playWithFace(const synth::Utterance& utterance, const synth::VisemeTrack
                      const synth::ImageBase& base, synth::VisemeId rest, AudioClock& player,
                      const PlaybackOptions& options, FrameSink* sink, const Pacing& pacing) {
     const core::Clock now = pacing.now ? pacing.now : core::Clock(core::steadySeconds);
-    const auto sleepUntil = pacing.sleepUntil ? pacing.sleepUntil : [&now](double t) {
-        const double wait = t - now();
-        if (wait > 0) {
-            std::this_thread::sleep_for(core::Seconds(wait));
+    const auto sleepUntil = pacing.sleepUntil ? pacing.sleepUntil : [&now](core::Seconds t) {
+        const core::Seconds wait = t - now();
+        if (wait > core::Seconds(0)) {
+            std::this_thread::sleep_for(wait);
         }
     };
-    SpeechInSync sync(base, rest, player, now, options.restRamp);
+    const core::Seconds period = core::framePeriodAt(options.refreshHz);
+    SpeechInSync sync(base, rest, player, now, options.restRamp, period);
     synth::RgbaImage mouth;
-    const double period = 1.0 / options.refreshHz;
     sync.start(utterance, track);
-    double refresh = std::ceil(now() / period) * period;
+    core::Seconds refresh = std::ceil(now() / period) * period;
     // A hard stop in case the clock never advances (it must not hang the kiosk).
-    const double deadline =
-        now() + core::Seconds(core::Millis(track.endMs) + options.restRamp).count() + 5;
+    const core::Seconds deadline =
+        now() + core::Millis(track.endMs) + options.restRamp + core::Seconds(5);
     while (now() < deadline) {
         if (options.bargeInAt && !sync.interrupted() && sync.mediaTime() >= *options.bargeInAt) {
             sync.interrupt();
@@ -33,7 +33,7 @@ AvStats playWithFace(const synth::Utterance& utterance, const synth::VisemeTrack
         while (refresh < now()) {
             refresh += period;  // a late frame is dropped, never shown stale
         }
-        if (!sync.draw(core::Seconds(refresh - now()), mouth)) {
+        if (!sync.draw(refresh - now(), mouth)) {
             break;
         }
         sleepUntil(refresh);

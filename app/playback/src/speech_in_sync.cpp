@@ -3,14 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rosto/core/frame_rate.hpp"
-
 namespace rosto::playback {
-
-namespace {
-// The lead learnt is kept within two refreshes of the kiosk's screen.
-constexpr core::Millis kMaxLead{2 * 1000.0 / core::kKioskRefreshHz};
-}  // namespace
 
 void AvStats::add(double lagMs) {
     if (frames == 0) {
@@ -27,19 +20,20 @@ void AvStats::add(double lagMs) {
 }
 
 SpeechInSync::SpeechInSync(const synth::ImageBase& base, synth::VisemeId rest, AudioClock& audio,
-                           core::Clock clock, core::Millis restRamp)
+                           core::Clock clock, core::Millis restRamp, core::Seconds framePeriod)
     : base_(base),
       rest_(rest),
       audio_(audio),
       clock_(clock ? std::move(clock) : core::Clock(core::steadySeconds)),
       restRamp_(restRamp),
+      maxLead_(2 * framePeriod),
       renderer_(base) {}
 
 void SpeechInSync::start(const synth::Utterance& utterance, synth::VisemeTrack track) {
     track_ = std::move(track);
     shown_ = track_;
     interrupted_ = false;
-    finishedAt_ = -1;
+    finishedAt_.reset();
     heardAtFinish_ = previous_ = core::Millis(0);
     audioEnd_ = core::Millis(utterance.audioMs());
     drawnFor_.reset();
@@ -60,8 +54,8 @@ void SpeechInSync::interrupt() {
 // The device is asked as little as it can be: on PulseAudio each question is a round trip to
 // the sound server, and the audio thread waits for it.
 core::Millis SpeechInSync::mediaTime() {
-    if (finishedAt_ >= 0) {
-        return heardAtFinish_ + core::Seconds(clock_() - finishedAt_);
+    if (finishedAt_) {
+        return heardAtFinish_ + (clock_() - *finishedAt_);
     }
     const core::Millis heard = audio_.heard();
     // before the end, and not stopped, the sound cannot have finished
@@ -82,7 +76,7 @@ std::optional<core::Millis> SpeechInSync::draw(core::Millis lead, synth::RgbaIma
     // Extrapolate to the screen only while the audio clock runs: a device that stalls
     // (PulseAudio does at stream start, for a second or two) must not be overtaken by the face.
     // While it stands still nothing is heard, so there is no sync to measure either.
-    drawnWhileRunning_ = t > previous_ || finishedAt_ >= 0;
+    drawnWhileRunning_ = t > previous_ || finishedAt_;
     previous_ = t;
     drawnFor_ = drawnWhileRunning_ ? t + lead : t;
     renderer_.renderMouth(synth::poseAt(shown_, base_, drawnFor_->count()), mouth);
@@ -91,7 +85,7 @@ std::optional<core::Millis> SpeechInSync::draw(core::Millis lead, synth::RgbaIma
 
 std::optional<core::Millis> SpeechInSync::shown() {
     // lag means something only while sound plays
-    if (!drawnFor_ || !drawnWhileRunning_ || finishedAt_ >= 0 || interrupted_) {
+    if (!drawnFor_ || !drawnWhileRunning_ || finishedAt_ || interrupted_) {
         return std::nullopt;
     }
     const core::Millis heard = audio_.heard();
@@ -100,7 +94,7 @@ std::optional<core::Millis> SpeechInSync::shown() {
     }
     const core::Millis lag = *drawnFor_ - heard;
     stats_.add(lag.count());
-    lead_ = std::clamp(lead_ - 0.1 * lag, core::Millis(0), kMaxLead);
+    lead_ = std::clamp(lead_ - 0.1 * lag, core::Millis(0), maxLead_);
     return lag;
 }
 

@@ -22,12 +22,12 @@ extern "C" void onTerminationSignal(int signal) {
 
 }  // namespace
 
-std::optional<double> systemdWatchdogIntervalS() {
+std::optional<core::Seconds> systemdWatchdogInterval() {
     uint64_t usec = 0;
     if (sd_watchdog_enabled(0, &usec) <= 0 || usec == 0) {
         return std::nullopt;
     }
-    return static_cast<double>(usec) / 1e6;
+    return std::chrono::microseconds(usec);
 }
 
 bool notifySystemd(const std::string& state) {

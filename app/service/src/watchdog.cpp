@@ -4,15 +4,16 @@
 
 namespace rosto::service {
 
-WatchdogPinger::WatchdogPinger(double intervalS, core::Clock clock, std::function<void()> ping)
-    : periodS_(intervalS / 2), clock_(std::move(clock)), ping_(std::move(ping)) {}
+WatchdogPinger::WatchdogPinger(core::Seconds interval, core::Clock clock,
+                               std::function<void()> ping)
+    : period_(interval / 2), clock_(std::move(clock)), ping_(std::move(ping)) {}
 
 void WatchdogPinger::alive() {
-    const double now = clock_();
-    if (lastPingS_ >= 0 && now - lastPingS_ < periodS_) {
+    const core::Seconds now = clock_();
+    if (lastPing_ && now - *lastPing_ < period_) {
         return;
     }
-    lastPingS_ = now;
+    lastPing_ = now;
     ++pings_;
     ping_();
 }

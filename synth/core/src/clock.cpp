@@ -4,9 +4,8 @@
 
 namespace rosto::core {
 
-double steadySeconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
+Seconds steadySeconds() {
+    return std::chrono::steady_clock::now().time_since_epoch();
 }
 
 }  // namespace rosto::core

@@ -119,6 +119,8 @@ class Display {
     // The screen's size in pixels, at the 96-dpi reference: what a display reports of its density
     // is often wrong, so the real size comes from the operator (kiosk.conf's screen_inches).
     Screen screen() const;
+    // The refresh rate the window's display reports, in Hz; 0 where it does not say.
+    double refreshHz() const;
     // Draws `frame` and shows it (waits for the display's refresh where vsync is on).
     void show(const Frame& frame);
     // The last frame shown, as a PNG (drawn into a texture of our own, so it works with every

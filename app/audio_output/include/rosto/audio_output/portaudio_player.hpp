@@ -48,24 +48,24 @@ struct BufferTiming {
 std::optional<double> heardSampleOf(const BufferTiming& timing, uint32_t generation, size_t count,
                                     double streamTime, int sampleRate);
 
-// Notices a clock that stopped: stalled() once the heard time has not moved for `limitS` seconds
-// of `now`.
+// Notices a clock that stopped: stalled() once the heard time has not moved for `limit` of
+// `now`.
 class StallWatch {
   public:
-    explicit StallWatch(double limitS = 0) : limitS_(limitS) {}
-    bool stalled(double heardMs, double now);
+    explicit StallWatch(core::Seconds limit = {}) : limit_(limit) {}
+    bool stalled(double heardMs, core::Seconds now);
 
   private:
-    double limitS_;
+    core::Seconds limit_;
     bool watching_ = false;
     double lastHeardMs_ = 0;
-    double since_ = 0;
+    core::Seconds since_{0};
 };
 
 // How long the heard time may stand still mid-utterance, beyond the output latency, before the
 // player goes on against the wall clock. PulseAudio holds the first buffers of a stream for up to
 // two seconds.
-inline constexpr double kStallS = 3;
+inline constexpr core::Seconds kStall{3};
 
 // What the callback shares with the player. Exposed so tests can drive the callback directly.
 struct PlaybackState {

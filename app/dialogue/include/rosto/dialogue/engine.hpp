@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rosto/core/clock.hpp"
 #include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/host.hpp"
 #include "rosto/dialogue/input_kind.hpp"
@@ -35,7 +36,7 @@ struct Event {
 };
 
 // A call taking longer than this is covered by "Um momento, por favor.".
-inline constexpr double kCallWaitSayS = 0.8;
+inline constexpr core::Seconds kCallWaitSay{0.8};
 
 class Engine {
   public:
@@ -44,20 +45,20 @@ class Engine {
     // `script` and `wording` must outlive the engine and its copies.
     Engine(const Script& script, const Wording& wording, std::function<int()> localHour);
 
-    // What the customer did at `nowS` (seconds on the caller's clock).
-    Reply handle(const Event& event, double nowS);
-    // Time passing: the reply when a timeout falls due by `nowS` (re-prompt, "Precisa de mais
+    // What the customer did at `now` (seconds on the caller's clock).
+    Reply handle(const Event& event, core::Seconds now);
+    // Time passing: the reply when a timeout falls due by `now` (re-prompt, "Precisa de mais
     // tempo?", reset), nothing otherwise.
-    std::optional<Reply> tick(double nowS);
-    // The reply decided at `decidedS` has been spoken to its end at `nowS`: the timers it started
+    std::optional<Reply> tick(core::Seconds now);
+    // The reply decided at `decided` has been spoken to its end at `now`: the timers it started
     // start again now, so the customer's time to answer does not run while the question is still
     // being asked (a long prompt would otherwise be re-prompted as soon as it ends).
-    void promptHeard(double decidedS, double nowS);
+    void promptHeard(core::Seconds decided, core::Seconds now);
     // When the next timeout falls due (nullopt on the welcome screen).
-    std::optional<double> nextDeadline() const;
-    // The host's answer to the call `id` (Reply::call), at `nowS`: the node its outcome leads
+    std::optional<core::Seconds> nextDeadline() const;
+    // The host's answer to the call `id` (Reply::call), at `now`: the node its outcome leads
     // to; nothing when that call is no longer awaited (given up, or an older one).
-    std::optional<Reply> answered(std::uint64_t id, const HostAnswer& answer, double nowS);
+    std::optional<Reply> answered(std::uint64_t id, const HostAnswer& answer, core::Seconds now);
     // The call the engine awaits an answer to, if any.
     std::optional<std::uint64_t> awaitedCall() const;
 
@@ -76,7 +77,7 @@ class Engine {
   private:
     enum class Phase { Welcome, Waiting, Confirming, MoreTime, Handoff, Calling };
 
-    Reply enter(std::string name, double nowS);
+    Reply enter(std::string name, core::Seconds now);
     struct Rendered {
         std::string say, caption;
         bool personal = false;  // a slot's value is in it
@@ -85,31 +86,31 @@ class Engine {
         void append(const Rendered& next);
     };
     Reply present(const Node& node, const std::string& text, const Rendered& prefix) const;
-    Reply reset(double nowS, const std::string& farewell);
+    Reply reset(core::Seconds now, const std::string& farewell);
     void forget();
-    Reply reprompt(const Speech& escalation, int& count, double nowS);
-    Reply accept(const Node& node, const std::string& value, double nowS);
+    Reply reprompt(const Speech& escalation, int& count, core::Seconds now);
+    Reply accept(const Node& node, const std::string& value, core::Seconds now);
     Reply confirmQuestion(const Node& node);
     Rendered render(const std::string& text) const;
     Reply welcome() const;
     std::string nextAlternative(const Node& node, const Speech& speech, const std::string& which);
     const Node& current() const;
-    void restartTimers(double nowS);
+    void restartTimers(core::Seconds now);
 
-    Reply atWelcome(const Event& event, double nowS);
-    Reply moreTimeAnswered(const Node& n, const std::string& value, double nowS);
-    Reply confirmationAnswered(const Node& n, const std::string& value, double nowS);
-    Reply nodeAnswered(const Node& n, const std::string& value, double nowS);
+    Reply atWelcome(const Event& event, core::Seconds now);
+    Reply moreTimeAnswered(const Node& n, const std::string& value, core::Seconds now);
+    Reply confirmationAnswered(const Node& n, const std::string& value, core::Seconds now);
+    Reply nodeAnswered(const Node& n, const std::string& value, core::Seconds now);
     std::string secretSpoken(const std::string& value) const;
     std::string secretShown(const std::string& value) const;
     std::string contractProblem(const Call& call, const HostAnswer& answer) const;
     std::string withoutCustomerData(const std::string& hostMessage) const;
     std::vector<Choice> yesNoChoices() const;
     HostRequest requestFor(const Node& n);
-    Reply callFailed(const Node& n, const std::string& problem, double nowS);
-    Reply duringCall(const Event& event, double nowS);
-    Reply callTick(double nowS);
-    std::optional<double> callDeadline() const;
+    Reply callFailed(const Node& n, const std::string& problem, core::Seconds now);
+    Reply duringCall(const Event& event, core::Seconds now);
+    Reply callTick(core::Seconds now);
+    std::optional<core::Seconds> callDeadline() const;
     // {name:list}: its first items said, more of them shown.
     std::pair<std::string, std::string> listSaidAndShown(const std::string& name) const;
 
@@ -128,11 +129,11 @@ class Engine {
     int noinputCount_ = 0;
     int nomatchCount_ = 0;
     std::map<std::string, size_t> turns_;  // alternatives said so far, per node and speech
-    double lastActionS_ = 0;
-    double lastPromptS_ = 0;
+    core::Seconds lastAction_{};
+    core::Seconds lastPrompt_{};
     std::uint64_t callId_ = 0;   // the call awaited, in Phase::Calling
     std::uint64_t session_ = 0;  // customers so far
-    double callStartedS_ = 0;
+    core::Seconds callStarted_{};
     bool waitSaid_ = false;
     std::map<std::string, HostList> lists_;  // lists the host answered, for {name:list}
     Reply last_;

@@ -26,7 +26,7 @@ struct HostRequest {
     SecretSlots sent;         // the slots the script sends, by name
     bool secret = false;      // one of them is a secret slot: TLS, a Unix socket or loopback only
     bool idempotent = false;  // a retry is safe
-    double timeoutS = 8;
+    core::Seconds timeout{8};
 };
 
 using HostList = std::vector<SecretSlots>;
@@ -48,6 +48,10 @@ class PendingCall {
     virtual std::optional<HostAnswer> poll() = 0;
     // The customer gave up, or the engine's time ran out: drop what the host may still answer.
     virtual void cancel() = 0;
+    // When the answer will be there, on the clock the host was given, if the host knows (the
+    // demo data does; a host across a network does not): a runner on a clock of its own jumps
+    // to it instead of waiting.
+    virtual std::optional<core::Seconds> due() const { return std::nullopt; }
 };
 
 class Host {
@@ -64,22 +68,24 @@ class DemoAnswers {
     explicit DemoAnswers(const Script& script) : script_(script) {}
     // The answer and the delay before it (a device's event), or an error answer naming a
     // service the data does not have.
-    std::pair<HostAnswer, double> answerFor(const std::string& service, const SecretSlots& sent);
+    std::pair<HostAnswer, core::Seconds> answerFor(const std::string& service,
+                                                   const SecretSlots& sent);
 
   private:
     const Script& script_;
     std::map<std::string, size_t> turns_;
 };
 
-// A Host that answers from the demo data, after each answer's delay on `clock` (seconds).
+// A Host that answers from the demo data, after each answer's delay on `clock`: the one way
+// demo data reach the engine, on the kiosk's clock and on a text session's own.
 class DataHost : public Host {
   public:
-    DataHost(const Script& script, std::function<double()> clock);
+    DataHost(const Script& script, core::Clock clock);
     std::unique_ptr<PendingCall> start(const HostRequest& request) override;
 
   private:
     DemoAnswers answers_;
-    std::function<double()> clock_;
+    core::Clock clock_;
 };
 
 }  // namespace rosto::dialogue

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rosto/core/clock.hpp"
 #include "rosto/core/colour.hpp"
 
 namespace rosto::dialogue {
@@ -67,9 +68,9 @@ struct Ask {
 };
 
 struct Timeouts {
-    double repromptS = 12;
-    double moreTimeS = 30;
-    double resetS = 60;  // 30 s to answer "Precisa de mais tempo?" (WCAG 2.2.1 asks 20)
+    core::Seconds reprompt{12};
+    core::Seconds moreTime{30};
+    core::Seconds reset{60};  // 30 s to answer "Precisa de mais tempo?" (WCAG 2.2.1 asks 20)
 };
 
 // A question to the terminal's own systems (the bank's host, the airline's, the clinic's), or a
@@ -82,7 +83,7 @@ struct Call {
     std::string service;
     std::vector<std::string> send;     // slots sent to the host
     std::vector<std::string> receive;  // values (or lists) an `ok` answer must bring
-    double timeoutS = 8;
+    core::Seconds timeout{8};
     bool idempotent = false;  // a retry after a lost connection changes nothing
     Position at;
 };
@@ -94,7 +95,7 @@ struct DemoAnswer {
     std::string outcome = "ok";
     std::map<std::string, std::string> values;
     std::map<std::string, std::vector<std::map<std::string, std::string>>> lists;
-    double delayS = 0;  // a device's event comes after a while (the notes, the printer)
+    core::Seconds delay{0};  // a device's event comes after a while (the notes, the printer)
     Position at;
 };
 

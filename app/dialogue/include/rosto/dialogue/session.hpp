@@ -4,10 +4,12 @@
 // an option's key, typed digits or text, "timeout" (nobody answers until the next timeout),
 // "stop" (a touch while the attendant speaks), "repetir", "cancelar". The session keeps its own
 // clock (two seconds per action, timeouts to the second), so a replay is exact. A script's calls
-// are answered from its demo data at once (after the answer's delay on the session's clock), or
-// by a Host given to it, waited for (a line-by-line runner has nothing else to do meanwhile).
+// are answered by a Host given to it, waited for (a line-by-line runner has nothing else to do
+// meanwhile), or by the script's demo data on the session's own clock, which jumps to each
+// answer's delay instead of waiting for it.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +34,7 @@ class Session {
     // Every reply of the last begin() or act(), in order: a call's reply, then its answer's.
     const std::vector<Reply>& steps() const { return steps_; }
     const Engine& engine() const { return engine_; }
-    double now() const { return now_; }
+    core::Seconds now() const { return now_; }
 
   private:
     const Reply& settle(Reply r);
@@ -41,11 +43,11 @@ class Session {
     std::optional<HostAnswer> waitForTheHost(const HostRequest& request);
 
     Engine engine_;
-    DemoAnswers answers_;
+    std::unique_ptr<Host> demoData_;  // when no host is given
     Host* host_;
     Reply last_;
     std::vector<Reply> steps_;
-    double now_ = 0;
+    core::Seconds now_{0};
 };
 
 }  // namespace rosto::dialogue

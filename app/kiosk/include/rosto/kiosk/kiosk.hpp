@@ -111,6 +111,8 @@ class Kiosk {
     bool lipReading() const;
     int volumeLevel() const;
     int passes() const;  // customers served (returns to the welcome screen)
+    // A frame each refresh: the display's own rate where it reports one the loop can keep.
+    core::Seconds framePeriod() const;
     // Ready utterances kept that carry something of a customer (a slot, a read-back).
     size_t personalSpeechKept() const;
 

@@ -52,8 +52,8 @@ class WallClockAudio : public AudioClock {
     double endMs() const;
 
     core::Clock clock_;
-    double startedAt_ = 0;  // clock_() when playing (re)started
-    double fromMs_ = 0;     // utterance time at startedAt_
+    core::Seconds startedAt_{0};  // clock_() when playing (re)started
+    double fromMs_ = 0;           // utterance time at startedAt_
     double durationMs_ = 0;
     bool stopped_ = false;
     double stopMs_ = 0;

@@ -24,7 +24,7 @@ struct PlaybackOptions {
 // now's clock). Both injectable, so a test runs a whole utterance on a fake clock.
 struct Pacing {
     core::Clock now = core::steadySeconds;
-    std::function<void(double)> sleepUntil;  // empty: sleep on the real clock
+    std::function<void(core::Seconds)> sleepUntil;  // empty: sleep on the real clock
 };
 
 // Plays `utterance` on `audio` and shows `track` until both are done. `sink` (if any) receives

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "rosto/core/clock.hpp"
+#include "rosto/core/frame_rate.hpp"
 #include "rosto/playback/audio_clock.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/renderer.hpp"
@@ -32,10 +33,11 @@ struct AvStats {
 class SpeechInSync {
   public:
     // `audio` and `base` must outlive this; `clock` is the wall clock that carries the face on
-    // once the sound has ended (its tail, or a barge-in's ramp to rest).
+    // once the sound has ended (its tail, or a barge-in's ramp to rest); `framePeriod` is the
+    // screen's, which bounds the lead learnt to two frames.
     SpeechInSync(const synth::ImageBase& base, synth::VisemeId rest, AudioClock& audio,
-                 core::Clock clock = core::steadySeconds,
-                 core::Millis restRamp = core::Millis(120));
+                 core::Clock clock = core::steadySeconds, core::Millis restRamp = core::Millis(120),
+                 core::Seconds framePeriod = core::framePeriodAt(core::kKioskRefreshHz));
 
     // Starts playing `utterance` (which must outlive its playback) with its viseme track; the
     // statistics start afresh.
@@ -55,7 +57,7 @@ class SpeechInSync {
 
     // The sound has been heard to its end (or to the end of a stop's fade), as of the last
     // draw() or mediaTime().
-    bool heardAll() const { return finishedAt_ >= 0; }
+    bool heardAll() const { return finishedAt_.has_value(); }
     // How long drawing a frame and putting it on screen takes, learnt from the lags measured:
     // the lead to draw with where the refresh is not known in advance.
     core::Millis estimatedLead() const { return lead_; }
@@ -67,11 +69,12 @@ class SpeechInSync {
     AudioClock& audio_;
     core::Clock clock_;
     core::Millis restRamp_;
+    core::Millis maxLead_;
     synth::Renderer renderer_;
     synth::VisemeTrack track_;
     synth::VisemeTrack shown_;  // the track, or what a barge-in left of it
     bool interrupted_ = false;
-    double finishedAt_ = -1;  // clock_() when the sound ended, -1 while it plays
+    std::optional<core::Seconds> finishedAt_;  // clock_() when the sound ended
     core::Millis heardAtFinish_{0};
     core::Millis audioEnd_{0};
     core::Millis previous_{0};

@@ -5,11 +5,13 @@
 #include <optional>
 #include <string>
 
+#include "rosto/core/clock.hpp"
+
 namespace rosto::service {
 
-// The watchdog interval systemd asks this process for (WatchdogSec=, as WATCHDOG_USEC), in
-// seconds; none when there is no watchdog or it is meant for another process.
-std::optional<double> systemdWatchdogIntervalS();
+// The watchdog interval systemd asks this process for (WatchdogSec=, as WATCHDOG_USEC);
+// none when there is no watchdog or it is meant for another process.
+std::optional<core::Seconds> systemdWatchdogInterval();
 
 // Sends `state` ("READY=1", "STOPPING=1", "WATCHDOG=1", "STATUS=...") to systemd's notification
 // socket; false when there is none (not a Type=notify service).

@@ -12,21 +12,21 @@ namespace rosto::service {
 
 class WatchdogPinger {
   public:
-    // Pings through `ping` at most every `intervalS` / 2 (systemd's advice), on `clock`.
-    WatchdogPinger(double intervalS, core::Clock clock, std::function<void()> ping);
+    // Pings through `ping` at most every `interval` / 2 (systemd's advice), on `clock`.
+    WatchdogPinger(core::Seconds interval, core::Clock clock, std::function<void()> ping);
 
     // The loop made progress (a frame was shown): pings when half the interval has passed
     // since the last ping. Cheap enough to call every frame.
     void alive();
 
     int pings() const { return pings_; }
-    double periodS() const { return periodS_; }
+    core::Seconds period() const { return period_; }
 
   private:
-    double periodS_;
+    core::Seconds period_;
     core::Clock clock_;
     std::function<void()> ping_;
-    double lastPingS_ = -1;
+    std::optional<core::Seconds> lastPing_;
     int pings_ = 0;
 };
 

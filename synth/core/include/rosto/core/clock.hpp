@@ -8,14 +8,15 @@
 
 namespace rosto::core {
 
-using Clock = std::function<double()>;
-
 // Durations where a slip between milliseconds and seconds would be silent: the compiler
 // converts between them and refuses a bare number.
 using Seconds = std::chrono::duration<double>;
 using Millis = std::chrono::duration<double, std::milli>;
 
+// A clock's reading: seconds since some fixed instant of that clock's own.
+using Clock = std::function<Seconds()>;
+
 // std::chrono::steady_clock in seconds: the default Clock.
-double steadySeconds();
+Seconds steadySeconds();
 
 }  // namespace rosto::core
