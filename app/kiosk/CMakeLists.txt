@@ -6,7 +6,8 @@ add_library(rosto_kiosk STATIC src/kiosk.cpp src/kiosk_input.cpp src/kiosk_speec
                              src/demo_customer.cpp src/frame_stats.cpp src/session_recording.cpp
                              src/kiosk_config.cpp src/entry.cpp
                              src/controls.cpp src/print_layout.cpp
-                             src/kiosk_spoken.cpp src/fleet_figures.cpp)
+                             src/kiosk_spoken.cpp src/fleet_figures.cpp
+                             src/playing_speech.cpp)
 target_include_directories(rosto_kiosk PUBLIC include PRIVATE src)
 find_package(Threads REQUIRED)
 target_link_libraries(rosto_kiosk PUBLIC rosto_dialogue rosto_synth rosto_playback

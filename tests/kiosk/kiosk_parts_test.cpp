@@ -11,15 +11,20 @@
 #include <sstream>
 #include <thread>
 
+#include "customer_session.hpp"
 #include "demo_customer.hpp"
 #include "fleet_figures.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
+#include "playing_speech.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/host.hpp"
 #include "rosto/dialogue/input_kind.hpp"
 #include "rosto/dialogue/script.hpp"
+#include "rosto/playback/audio_clock.hpp"
 #include "speech_worker.hpp"
+#include "support/synthetic_base.hpp"
+#include "support/tables.hpp"
 #include "support/wording.hpp"
 
 namespace rosto::kiosk {
@@ -335,6 +340,67 @@ TEST(FleetFigures, EveryFigureIsAWholeLineOfTheTextFormat) {
     }
     EXPECT_EQ(samples, 7 + 4);
     EXPECT_EQ(text.back(), '\n');
+}
+
+// Every way a session ends goes through end(): the customer's choices give way to the
+// operator's, what they typed is wiped, and a second end() (the goodbye, then the welcome
+// screen) counts nothing more.
+TEST(CustomerSession, EndPutsTheOperatorsSettingsBackOnce) {
+    CustomerSession customer(true, 4);
+    EXPECT_FALSE(customer.end()) << "no session under way";
+    customer.begin();
+    customer.lipReading = true;
+    customer.spokenNavigation = false;
+    customer.curtain = true;
+    customer.volume = 8;
+    customer.typed.append("4821");
+    EXPECT_TRUE(customer.end());
+    EXPECT_FALSE(customer.lipReading);
+    EXPECT_TRUE(customer.spokenNavigation) << "a headphone terminal's start";
+    EXPECT_FALSE(customer.curtain);
+    EXPECT_EQ(customer.volume, 4);
+    EXPECT_TRUE(customer.typed.empty());
+    EXPECT_FALSE(customer.end());
+}
+
+// The utterance's facts are asked of the sync that plays it: heard all when the sync has heard
+// it, the prompt's decision given once after that (never for a tone), the first frame once,
+// and a personal sentence wiped and dropped when the customer goes.
+TEST(PlayingSpeech, AsksTheSyncAndGivesEachMomentOnce) {
+    const synth::PhoneticTables& tables = test::shippedTables();
+    const synth::ImageBase base = test::makeSyntheticBase(tables, {120, 120, 20, 30, 80, 70});
+    double now = 10;
+    playback::WallClockAudio audio([&] { return core::Seconds(now); });
+    playback::SpeechInSync sync(base, tables.restViseme(), audio,
+                                [&] { return core::Seconds(now); });
+    PlayingSpeech speech(sync);
+    auto u = std::make_shared<synth::Utterance>();
+    u->sampleRate = 22050;
+    u->samples.assign(22050 / 2, 1000);  // half a second
+    synth::VisemeTrack track;
+    track.endMs = 500;
+    speech.start(u, track, core::Seconds(9), "Saldo de R$ 87,40.", true, "saldo");
+    EXPECT_TRUE(speech.speakingNow());
+    EXPECT_FALSE(speech.takePromptHeard()) << "still being said";
+    const auto first = speech.takeFirstFrame(core::Seconds(10.05));
+    ASSERT_TRUE(first);
+    EXPECT_NEAR(first->count(), 1050, 1e-6);
+    EXPECT_FALSE(speech.takeFirstFrame(core::Seconds(10.1)));
+    now += 0.6;
+    sync.mediaTime();  // the frame loop asks the sync each frame
+    EXPECT_TRUE(speech.heardAll());
+    EXPECT_TRUE(speech.takeHeardAll());
+    EXPECT_FALSE(speech.takeHeardAll());
+    EXPECT_EQ(speech.takePromptHeard(), core::Seconds(9));
+    EXPECT_FALSE(speech.takePromptHeard());
+    speech.forgetPersonal();
+    EXPECT_EQ(speech.said(), "");
+    EXPECT_EQ(speech.utterance(), nullptr) << "its sound, once heard, goes with the customer";
+    speech.start(u, track, core::Seconds(11), "", false, "saldo");  // a key's tone
+    now += 0.6;
+    sync.mediaTime();
+    EXPECT_FALSE(speech.takePromptHeard()) << "a tone starts no timer";
+    EXPECT_EQ(speech.count(), 2);
 }
 
 }  // namespace

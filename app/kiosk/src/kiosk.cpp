@@ -70,15 +70,14 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
       host(in.host != nullptr ? in.host : dataHost.get()),
       sync(*base, in.tables->restViseme(), player, in.clock, core::Millis(120), framePeriod),
       worker(in.makeSpeech, in.warn),
+      customer(options.spokenNavigation, options.volumeLevel > 0
+                                             ? std::clamp(options.volumeLevel, 1, kVolumeLevels)
+                                             : kDefaultVolumeLevel),
       nextInvitationAt(kFirstInvitation),
       demoCustomer(*in.script) {
     start = in.clock();
-    spokenNavigation = o.spokenNavigation;
     reply.caption = in.wording->invitation;
-    if (o.volumeLevel > 0) {
-        startVolume = std::clamp(o.volumeLevel, 1, kVolumeLevels);
-    }
-    setVolume(startVolume);
+    setVolume(customer.volume);
     if (!o.record.empty()) {
         recording = std::make_unique<SessionRecording>(o.record, screen.width, screen.height,
                                                        in.sampleRate);
@@ -94,9 +93,8 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
 // The dialogue's own time: the customer's time to answer runs once the attendant has finished
 // speaking; a timeout falls due; after the goodbye, the welcome screen again.
 void Kiosk::Impl::advanceDialogue(core::Seconds t) {
-    if (speaking && heardAll && !promptHeardReported) {
-        engine.promptHeard(decidedAt, t);
-        promptHeardReported = true;
+    if (const auto decided = speech.takePromptHeard()) {
+        engine.promptHeard(*decided, t);
     }
     collectAnswer(t);
     if (quiet()) {
@@ -194,15 +192,12 @@ void Kiosk::Impl::measureShown(core::Seconds shown) {
             stats.avMs.push_back(std::abs(lag->count()));  // every frame's only when asked
         }
     }
-    if (awaitingFirstFrame) {  // the utterance's first frame is on the screen
-        firstFrame = shown - decidedAt;
-        if (o.stats) {
-            stats.firstFrameMs.push_back(firstFrame.count());
-        }
-        awaitingFirstFrame = false;
+    if (const auto first = speech.takeFirstFrame(shown); first && o.stats) {
+        stats.firstFrameMs.push_back(first->count());
     }
     if (recording) {
-        recording->advance(shown.count(), heardAll ? nullptr : speaking.get(), utterances,
+        recording->advance(shown.count(), speech.heardAll() ? nullptr : speech.utterance(),
+                           speech.count(),
                            pose ? std::optional<double>(pose->count()) : std::nullopt,
                            [this](std::vector<uint8_t>& rgba) { display.capture(rgba); });
     }
@@ -234,7 +229,7 @@ void Kiosk::Impl::writeFleetFigures(core::Seconds t, bool now) {
         return;
     }
     nextFiguresAt = t + core::Seconds(60);
-    fleet.utterances = utterances;
+    fleet.utterances = speech.count();
     fleet.sessions = passes;
     fleet.lateFrames = stats.late;
     fleet.wallClockUtterances = stats.wallClockUtterances;
@@ -286,7 +281,7 @@ void Kiosk::finish(std::ostream& out) {
     k.stopSpeech();
     // The fade-out is heard before the stream closes (closing aborts what is queued): a SIGTERM
     // ends the speech without a click. Bounded, as a device that stopped never finishes.
-    for (int i = 0; i < 100 && k.speaking && !k.sync.heardAll(); ++i) {
+    for (int i = 0; i < 100 && k.speech.speakingNow(); ++i) {
         k.sync.mediaTime();  // asks the device whether the fade has been heard
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -302,7 +297,7 @@ void Kiosk::finish(std::ostream& out) {
         out << line;
     }
     if (k.o.stats) {
-        out << k.stats.line(k.utterances, k.passes);
+        out << k.stats.line(k.speech.count(), k.passes);
     }
 }
 
@@ -328,19 +323,19 @@ bool Kiosk::preparing() const {
     return impl_->pending.has_value();
 }
 const synth::Utterance* Kiosk::utterance() const {
-    return impl_->speaking.get();
+    return impl_->speech.utterance();
 }
 const std::string& Kiosk::said() const {
-    return impl_->said;
+    return impl_->speech.said();
 }
 int Kiosk::utterances() const {
-    return impl_->utterances;
+    return impl_->speech.count();
 }
 bool Kiosk::lipReading() const {
-    return impl_->lipReading;
+    return impl_->customer.lipReading;
 }
 int Kiosk::volumeLevel() const {
-    return impl_->volume;
+    return impl_->customer.volume;
 }
 int Kiosk::passes() const {
     return impl_->passes;

@@ -11,10 +11,12 @@
 #include <string>
 
 #include "controls.hpp"
+#include "customer_session.hpp"
 #include "demo_customer.hpp"
 #include "fleet_figures.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
+#include "playing_speech.hpp"
 #include "rosto/core/frame_rate.hpp"
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/kiosk/kiosk.hpp"
@@ -35,7 +37,7 @@ struct Kiosk::Impl {
     Impl(const KioskDependencies& inputs, const KioskOptions& options);
 
     core::Seconds now() const { return in.clock() - start; }
-    bool speakingNow() const { return speaking != nullptr && !heardAll; }
+    bool speakingNow() const { return speech.speakingNow(); }
     bool quiet() const { return !speakingNow() && !pending; }
 
     // the frame, in its order (kiosk.cpp)
@@ -57,7 +59,7 @@ struct Kiosk::Impl {
     void type(char c, core::Seconds t, bool touched = false);
     void correct();
     void confirmTyped(core::Seconds t);
-    void customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t);
+    void customerDid(dialogue::Event::Kind kind, const std::string& value, core::Seconds t);
     void choose(size_t i, core::Seconds t);
     void toggleLipReading(core::Seconds t);
     void demo(core::Seconds t);
@@ -67,6 +69,7 @@ struct Kiosk::Impl {
     void say(const std::string& text, core::Seconds t, bool personal = false);
     void stopSpeech();
     void forgetCustomer();
+    void endSession(core::Seconds t);
     void prefetchAfter(const dialogue::Reply& r, core::Seconds t);
     void attract(core::Seconds t);
     void startReadySpeech();
@@ -123,17 +126,13 @@ struct Kiosk::Impl {
     };
     std::optional<Calling> calling;
     playback::SpeechInSync sync;
+    PlayingSpeech speech{sync};
     SpeechWorker worker;
     IdleLife idle;
     core::Seconds start{0};
 
-    dialogue::Reply reply;                                    // what the screen shows
-    dialogue::SecretString typed = dialogue::secretHolder();  // being typed, not yet sent
-    bool lipReading = false;
-    bool spokenNavigation = false;  // everything on the screen also said
-    bool curtain = false;           // the screen blanked, the voice going on
-    int volume = kDefaultVolumeLevel;
-    int startVolume = kDefaultVolumeLevel;  // the operator's, again after each customer
+    dialogue::Reply reply;  // what the screen shows
+    CustomerSession customer;
 
     // speech: waiting for the worker, then playing
     struct Pending {
@@ -143,17 +142,7 @@ struct Kiosk::Impl {
         bool personal = false;
     };
     std::optional<Pending> pending;
-    std::shared_ptr<const synth::Utterance> speaking;
-    bool heardAll = true;
-    bool promptHeardReported = true;
-    core::Seconds decidedAt{0};
-    bool awaitingFirstFrame = false;
-    core::Millis firstFrame{0};        // from the decision to the first frame of its speech
-    std::string utteranceNode;         // the node whose words are being said
     std::optional<core::Millis> pose;  // the utterance time the mouth shows in this frame
-    std::string said;
-    bool saidPersonal = false;
-    int utterances = 0;
 
     // the face
     synth::RgbaImage mouth;
@@ -172,8 +161,7 @@ struct Kiosk::Impl {
     std::mt19937 random{7};
     DemoCustomer demoCustomer;
     core::Seconds replyAt{0};
-    bool servingCustomer = false;
-    int passes = 0;
+    int passes = 0;  // customers served
 
     // recording and screenshots
     std::unique_ptr<SessionRecording> recording;

@@ -10,19 +10,20 @@ constexpr core::Seconds kPressedShows{0.15};
 constexpr core::Seconds kTouchMarkShows{0.6};
 }  // namespace
 
-void Kiosk::Impl::customer(dialogue::Event::Kind kind, const std::string& value, core::Seconds t) {
+void Kiosk::Impl::customerDid(dialogue::Event::Kind kind, const std::string& value,
+                              core::Seconds t) {
     apply(engine.handle({kind, value}, t), t);
 }
 
 void Kiosk::Impl::choose(size_t i, core::Seconds t) {
     const bool mayAct = quiet() || reply.bargeIn;
     if (i < reply.choices.size() && mayAct) {
-        customer(dialogue::Event::Kind::Key, reply.choices[i].key, t);
+        customerDid(dialogue::Event::Kind::Key, reply.choices[i].key, t);
     }
 }
 
 void Kiosk::Impl::toggleLipReading(core::Seconds t) {
-    lipReading = !lipReading;
+    customer.lipReading = !customer.lipReading;
     prefetchAfter(reply, t);  // the next sentences in the new pace
 }
 
@@ -47,7 +48,7 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
 // barge-in. The control shows pressed at once (the next frame), a key not available now shows
 // it too but does nothing.
 void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
-    if (curtain) {
+    if (customer.curtain) {
         return;  // the dark glass hides the buttons: nothing there may be pressed unseen
     }
     pressedAt = {x, y};
@@ -64,9 +65,9 @@ void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
         }
     }
     if (engine.onWelcomeScreen()) {
-        customer(dialogue::Event::Kind::Arrive, "", t);
+        customerDid(dialogue::Event::Kind::Arrive, "", t);
     } else if (speakingNow() && reply.bargeIn) {
-        customer(dialogue::Event::Kind::BargeIn, "", t);
+        customerDid(dialogue::Event::Kind::BargeIn, "", t);
     }
 }
 
@@ -84,13 +85,13 @@ void Kiosk::Impl::act(const Control& c, core::Seconds t) {
             return confirmTyped(t);
         case Control::Does::Cancel:
         case Control::Does::BackToStart:
-            return customer(dialogue::Event::Kind::Cancel, "", t);
+            return customerDid(dialogue::Event::Kind::Cancel, "", t);
         case Control::Does::Repeat:
-            return customer(dialogue::Event::Kind::Repeat, "", t);
+            return customerDid(dialogue::Event::Kind::Repeat, "", t);
         case Control::Does::VolumeDown:
-            return setVolume(volume - 1);
+            return setVolume(customer.volume - 1);
         case Control::Does::VolumeUp:
-            return setVolume(volume + 1);
+            return setVolume(customer.volume + 1);
         case Control::Does::LipReading:
             return toggleLipReading(t);
     }
@@ -98,30 +99,30 @@ void Kiosk::Impl::act(const Control& c, core::Seconds t) {
 
 void Kiosk::Impl::type(char c, core::Seconds t, bool touched) {
     const bool mayAct = quiet() || reply.bargeIn;
-    if (!mayAct || !typingAnswer(reply) || !accepts(*reply.input, c, typed.size())) {
+    if (!mayAct || !typingAnswer(reply) || !accepts(*reply.input, c, customer.typed.size())) {
         return;
     }
     stopSpeech();  // typing while the question is read: the customer knows it
-    typed.append(&c, 1);
+    customer.typed.append(&c, 1);
     echoTyped(c, touched);
-    if (typed.size() >= capacityOf(*reply.input)) {
+    if (customer.typed.size() >= capacityOf(*reply.input)) {
         prefetchAfter(reply, t);  // Confirmar is likely next
     }
 }
 
 void Kiosk::Impl::correct() {
-    if (!typed.empty()) {
-        typed.pop_back();
+    if (!customer.typed.empty()) {
+        customer.typed.pop_back();
     }
 }
 
 // What was typed goes to the engine, which says what is wrong with it if anything is; the
 // entry is empty again either way (a refused answer is typed again from the start).
 void Kiosk::Impl::confirmTyped(core::Seconds t) {
-    if (typingAnswer(reply) && !typed.empty()) {
-        std::string value = dialogue::fromSecret(typed);
-        dialogue::wipe(typed);
-        customer(dialogue::Event::Kind::Input, value, t);
+    if (typingAnswer(reply) && !customer.typed.empty()) {
+        std::string value = dialogue::fromSecret(customer.typed);
+        dialogue::wipe(customer.typed);
+        customerDid(dialogue::Event::Kind::Input, value, t);
         dialogue::wipe(value);
     }
 }
@@ -130,24 +131,24 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     const bool mayAct = quiet() || reply.bargeIn;
     switch (key) {  // the attendant's own keys work at any time
         case ui::Key::Repeat:
-            return customer(dialogue::Event::Kind::Repeat, "", t);
+            return customerDid(dialogue::Event::Kind::Repeat, "", t);
         case ui::Key::VolumeUp:
-            return setVolume(volume + 1);
+            return setVolume(customer.volume + 1);
         case ui::Key::VolumeDown:
-            return setVolume(volume - 1);
+            return setVolume(customer.volume - 1);
         case ui::Key::LipReading:
-            return spokenNavigation ? toggleCurtain(t) : toggleLipReading(t);
+            return customer.spokenNavigation ? toggleCurtain(t) : toggleLipReading(t);
         case ui::Key::SpokenNavigation:
             return toggleSpokenNavigation(t);
         case ui::Key::Help:
             return sayHelp(t);
         case ui::Key::Escape:
-            return customer(dialogue::Event::Kind::Cancel, "", t);
+            return customerDid(dialogue::Event::Kind::Cancel, "", t);
         default:
             break;
     }
     if (engine.onWelcomeScreen()) {
-        customer(dialogue::Event::Kind::Arrive, "", t);
+        customerDid(dialogue::Event::Kind::Arrive, "", t);
     } else if (!mayAct) {
         return;  // this message may not be interrupted
     } else if (const auto side = ui::sideKeyIndex(key)) {
@@ -168,11 +169,11 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
         if (typingAnswer(reply)) {
             type(c, t);
         } else if (reply.screen == dialogue::Reply::Screen::Handoff) {
-            customer(dialogue::Event::Kind::Cancel, "", t);  // any key: back to the start
+            customerDid(dialogue::Event::Kind::Cancel, "", t);  // any key: back to the start
         } else if (reply.screen == dialogue::Reply::Screen::Waiting) {
             return;  // the host is asked; Cancelar (the red key) is the way out
         } else {
-            customer(dialogue::Event::Kind::Key, std::string(1, c), t);  // the script's key
+            customerDid(dialogue::Event::Kind::Key, std::string(1, c), t);  // the script's key
         }
     }
 }

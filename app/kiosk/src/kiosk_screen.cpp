@@ -16,7 +16,7 @@ namespace rosto::kiosk {
 // otherwise; blinks and breath always.
 void Kiosk::Impl::updateFace(core::Seconds t) {
     pose.reset();
-    if (speaking) {
+    if (speech.utterance() != nullptr) {
         // the frame shows what will be heard when it reaches the screen, one drawing later
         if ((pose = sync.draw(sync.estimatedLead(), mouth))) {
             ++mouthVersion;
@@ -37,9 +37,9 @@ void Kiosk::Impl::updateFace(core::Seconds t) {
 void Kiosk::Impl::compose(core::Seconds t) {
     // laid out for the presenter as loaded (as --print-layout does); a drawn one shown at its
     // own resolution
-    layout = ui::layOut(
-        layoutRequestFor(reply, screen, in.base->face.width, in.base->face.height, lipReading));
-    controls = controlsFor(layout, reply, *in.wording, typed, lipReading);
+    layout = ui::layOut(layoutRequestFor(reply, screen, in.base->face.width, in.base->face.height,
+                                         customer.lipReading));
+    controls = controlsFor(layout, reply, *in.wording, customer.typed, customer.lipReading);
     const double drawnScale = static_cast<double>(base->face.width) / in.base->face.width;
     const ui::Rect& s = layout.faceSource;
     frame.faceSource = {static_cast<int>(std::lround(s.x * drawnScale)),
@@ -49,7 +49,8 @@ void Kiosk::Impl::compose(core::Seconds t) {
     frame.faceRect = layout.face;
     frame.caption = reply.caption;
     frame.highlightOffset = frame.highlightLength = 0;
-    const bool captionSpoken = speaking && reply.say == speaking->text;
+    const synth::Utterance* speaking = speech.utterance();
+    const bool captionSpoken = speaking != nullptr && reply.say == speaking->text;
     if (pose && captionSpoken) {
         for (const auto& w : speaking->words) {
             if (core::Millis(w.startMs) <= *pose) {
@@ -60,7 +61,7 @@ void Kiosk::Impl::compose(core::Seconds t) {
         frame.captionFocus = frame.highlightOffset;
     } else {
         // said to its end: its last lines stay in view, to be read again
-        frame.captionFocus = captionSpoken && heardAll ? reply.caption.size() : 0;
+        frame.captionFocus = captionSpoken && speech.heardAll() ? reply.caption.size() : 0;
     }
     frame.captionRect = layout.captions;
     frame.captionFontPx = layout.captionFontPx;
@@ -76,7 +77,7 @@ void Kiosk::Impl::compose(core::Seconds t) {
     frame.noticeRect = layout.notice;
     frame.entry.reset();
     if (typingAnswer(reply)) {
-        const EntryText shown = entryText(*reply.input, typed);
+        const EntryText shown = entryText(*reply.input, customer.typed);
         frame.entry = shown.typed;
         frame.entryToCome = shown.toCome;
         frame.entryRect = layout.entry;
@@ -95,7 +96,7 @@ void Kiosk::Impl::compose(core::Seconds t) {
     frame.logo = in.logo;
     frame.logoVersion = 1;
     frame.curtain.reset();
-    if (curtain) {  // nothing of the customer's session on the glass
+    if (customer.curtain) {  // nothing of the customer's session on the glass
         frame.curtain = in.wording->curtainOn;
         frame.face = nullptr;
         frame.caption.clear();
@@ -108,7 +109,8 @@ void Kiosk::Impl::compose(core::Seconds t) {
 
 // One picture of each screen of the session, taken mid-sentence (the mouth open, a word lit).
 void Kiosk::Impl::screenshotOfScreen() {
-    if (o.screenshotDir.empty() || !pose || !speaking) {
+    const synth::Utterance* speaking = speech.utterance();
+    if (o.screenshotDir.empty() || !pose || speaking == nullptr) {
         return;
     }
     const std::string name = screenName();

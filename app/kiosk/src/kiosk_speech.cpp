@@ -21,8 +21,8 @@ double volumeGain(int level) {
 }
 
 void Kiosk::Impl::setVolume(int level) {
-    volume = std::clamp(level, 1, kVolumeLevels);
-    player.setVolume(volumeGain(volume));
+    customer.volume = std::clamp(level, 1, kVolumeLevels);
+    player.setVolume(volumeGain(customer.volume));
 }
 
 // A barge-in, a new reply or typing: the sound stops and the mouth closes to rest from where it
@@ -36,26 +36,33 @@ void Kiosk::Impl::stopSpeech() {
 
 void Kiosk::Impl::say(const std::string& text, core::Seconds t, bool personal) {
     stopSpeech();
-    pending = Pending{text, lipReading, t, personal};
-    worker.request(text, lipReading, personal);
+    pending = Pending{text, customer.lipReading, t, personal};
+    worker.request(text, customer.lipReading, personal);
 }
 
 // The end of a customer's session: nothing of them stays in the kiosk for the next one to see,
 // hear or find in memory (what they typed, the speech that said their values back, the words
 // on the screen are the welcome screen's).
 void Kiosk::Impl::forgetCustomer() {
-    dialogue::wipe(typed);
+    dialogue::wipe(customer.typed);
     worker.forgetPersonal();
-    if (saidPersonal) {
-        dialogue::wipe(said);
-        saidPersonal = false;
-        if (speaking && heardAll) {
-            speaking.reset();
-        }
-    }
+    speech.forgetPersonal();
     if (pending && pending->personal) {
         pending.reset();
     }
+}
+
+// Every way a session ends (a goodbye, the time to answer run out, Cancelar, back from a
+// hand-off): the customer forgotten, the operator's settings again for the next one.
+void Kiosk::Impl::endSession(core::Seconds t) {
+    if (!customer.end()) {
+        return;
+    }
+    ++passes;
+    setVolume(customer.volume);
+    forgetCustomer();
+    log("customer session ended at node " + reply.node + "; passes " + std::to_string(passes));
+    nextInvitationAt = t + kFirstInvitation;
 }
 
 // The replies the customer's next action can bring, made while this one plays: a copy of the
@@ -73,8 +80,9 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, core::Seconds t) {
     for (const auto& c : r.choices) {
         ask({dialogue::Event::Kind::Key, c.key});
     }
-    if (reply.input && reply.choices.empty() && !typed.empty()) {
-        ask({dialogue::Event::Kind::Input, dialogue::fromSecret(typed)});  // should Enter come now
+    if (reply.input && reply.choices.empty() && !customer.typed.empty()) {
+        ask({dialogue::Event::Kind::Input,
+             dialogue::fromSecret(customer.typed)});  // should Enter come now
     }
     if (const auto due = engine.nextDeadline()) {
         dialogue::Engine probe = engine;
@@ -83,7 +91,7 @@ void Kiosk::Impl::prefetchAfter(const dialogue::Reply& r, core::Seconds t) {
             texts.push_back({next.say, next.personal});
         }
     }
-    worker.prefetch(texts, lipReading);
+    worker.prefetch(texts, customer.lipReading);
 }
 
 void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
@@ -92,7 +100,7 @@ void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
         stopSpeech();
     }
     if (r.node != reply.node || r.screen != reply.screen) {
-        dialogue::wipe(typed);
+        dialogue::wipe(customer.typed);
     }
     if (r.slotsCleared) {
         forgetCustomer();
@@ -110,19 +118,9 @@ void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
         reply.caption = in.wording->invitation;
     }
     if (engine.onWelcomeScreen()) {
-        if (servingCustomer) {  // the session is over: its settings go with it
-            servingCustomer = false;
-            ++passes;
-            lipReading = false;
-            spokenNavigation = o.spokenNavigation;  // the next customer starts afresh
-            curtain = false;
-            setVolume(startVolume);
-            log("customer session ended at node " + reply.node + "; passes " +
-                std::to_string(passes));
-            nextInvitationAt = t + kFirstInvitation;
-        }
-    } else if (!servingCustomer) {
-        servingCustomer = true;
+        endSession(t);
+    } else {
+        customer.begin();
     }
     if (!r.say.empty()) {
         say(r.say, t, r.personal);
@@ -160,25 +158,15 @@ void Kiosk::Impl::startReadySpeech() {
 void Kiosk::Impl::play(std::shared_ptr<const synth::Utterance> u, core::Seconds decided,
                        bool personal, const std::string& text) {
     stopSpeech();
-    speaking = std::move(u);
-    sync.start(*speaking, synth::buildVisemeTrack(speaking->phones, *in.tables));
-    heardAll = false;
-    promptHeardReported = text.empty();  // a tone starts no timer
-    decidedAt = decided;
-    awaitingFirstFrame = true;
-    firstFrame = core::Millis(0);
-    utteranceNode = screenName();
-    said = text;
-    saidPersonal = personal;
-    ++utterances;
+    synth::VisemeTrack track = synth::buildVisemeTrack(u->phones, *in.tables);
+    speech.start(std::move(u), std::move(track), decided, text, personal, screenName());
 }
 
 // The sound has all been heard: counted, and its record written.
 void Kiosk::Impl::noteHeardAll() {
-    if (!speaking || heardAll || !sync.heardAll()) {
+    if (!speech.takeHeardAll()) {
         return;
     }
-    heardAll = true;
     if (player.usingWallClock()) {
         ++stats.wallClockUtterances;
     }
@@ -188,7 +176,7 @@ void Kiosk::Impl::noteHeardAll() {
 // "utterance 12 at node pedir_senha: 2310 ms of audio, first frame 35 ms after the decision,
 // A/V mean 6.1 ms, worst 14.0 ms over 57 frames"
 void Kiosk::Impl::recordUtteranceHeard() {
-    if (!in.log || !speaking) {
+    if (!in.log || speech.utterance() == nullptr) {
         return;
     }
     const playback::AvStats& av = sync.stats();
@@ -196,8 +184,8 @@ void Kiosk::Impl::recordUtteranceHeard() {
     std::snprintf(line, sizeof line,
                   "utterance %d at node %s: %.0f ms of audio, first frame %.0f ms after the "
                   "decision, A/V mean %.1f ms, worst %.1f ms over %d frames%s",
-                  utterances, utteranceNode.c_str(), speaking->audioMs(), firstFrame.count(),
-                  av.meanAbsLagMs, std::abs(av.worstLagMs), av.frames,
+                  speech.count(), speech.screen().c_str(), speech.utterance()->audioMs(),
+                  speech.firstFrame().count(), av.meanAbsLagMs, std::abs(av.worstLagMs), av.frames,
                   player.usingWallClock() ? " (wall clock: no audio device)" : "");
     log(line);
 }

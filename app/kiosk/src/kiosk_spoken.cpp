@@ -77,7 +77,7 @@ std::string Kiosk::Impl::screenSpoken(const dialogue::Reply& r) const {
 }
 
 dialogue::Reply Kiosk::Impl::spokenAsShown(dialogue::Reply r) const {
-    if (!spokenNavigation) {
+    if (!customer.spokenNavigation) {
         return r;
     }
     const std::string extra = screenSpoken(r);
@@ -89,11 +89,12 @@ dialogue::Reply Kiosk::Impl::spokenAsShown(dialogue::Reply r) const {
 }
 
 void Kiosk::Impl::toggleSpokenNavigation(core::Seconds t) {
-    spokenNavigation = !spokenNavigation;
-    curtain = spokenNavigation;  // private by default, as with headphones plugged in
-    log(std::string("spoken navigation ") + (spokenNavigation ? "on" : "off"));
+    customer.spokenNavigation = !customer.spokenNavigation;
+    customer.curtain =
+        customer.spokenNavigation;  // private by default, as with headphones plugged in
+    log(std::string("spoken navigation ") + (customer.spokenNavigation ? "on" : "off"));
     const dialogue::Wording& w = *in.wording;
-    if (!spokenNavigation) {
+    if (!customer.spokenNavigation) {
         return say(w.spokenOff, t);
     }
     const dialogue::Reply shown = spokenAsShown(reply);
@@ -102,8 +103,8 @@ void Kiosk::Impl::toggleSpokenNavigation(core::Seconds t) {
 }
 
 void Kiosk::Impl::toggleCurtain(core::Seconds t) {
-    curtain = !curtain;
-    say(curtain ? in.wording->curtainOn : in.wording->curtainOff, t);
+    customer.curtain = !customer.curtain;
+    say(customer.curtain ? in.wording->curtainOn : in.wording->curtainOff, t);
 }
 
 void Kiosk::Impl::sayHelp(core::Seconds t) {
@@ -113,10 +114,10 @@ void Kiosk::Impl::sayHelp(core::Seconds t) {
 // A key typed, heard: its character, or a tone for a secret; a click on a touched key where the
 // operator wants one.
 void Kiosk::Impl::echoTyped(char c, bool touched) {
-    if (spokenNavigation && !reply.input->secret) {
+    if (customer.spokenNavigation && !reply.input->secret) {
         return say(std::string(1, c), now());
     }
-    if (spokenNavigation) {
+    if (customer.spokenNavigation) {
         static thread_local std::shared_ptr<const synth::Utterance> secretTone;
         if (!secretTone || secretTone->sampleRate != in.sampleRate) {
             secretTone = tone(in.sampleRate, kToneMs, kToneHz);
