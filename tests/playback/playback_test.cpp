@@ -189,7 +189,7 @@ TEST_F(SyncLoop, TheLeadLearntIsBoundedByTwoFramesOfTheScreenItIsGiven) {
             core::Millis(120), period);
         sync.start(u, track);
         synth::RgbaImage mouth;
-        fakeNow += 0.01;  // the audio clock runs: the frames are measured
+        fakeNow += 0.01;                // the audio clock runs: the frames are measured
         for (int i = 0; i < 20; ++i) {  // 10 ms more lead each frame: bounded by the 7th
             ASSERT_TRUE(sync.draw(core::Millis(0), mouth));
             fakeNow += 0.1;  // each frame reaches the screen 100 ms after it was drawn
