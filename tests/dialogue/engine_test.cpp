@@ -245,6 +245,65 @@ TEST_F(EngineTest, SilenceRepromptsEscalatingThenAsksForMoreTimeThenResets) {
     EXPECT_FALSE(engine.nextDeadline());
 }
 
+// A customer who types is not silent: each key starts their time to answer again, and with
+// part of the answer typed a pause brings one "Continue digitando…" (the question kept on the
+// screen), then "Precisa de mais tempo?", then the start: never a re-prompt as if nothing had
+// come, never the hand-off.
+TEST_F(EngineTest, TypingIsActivityAndAPartAnswerIsNeverTakenForSilence) {
+    act(Kind::Arrive);
+    act(Kind::Key, "1");
+    ASSERT_EQ(engine.currentNode(), "conta");
+    const core::Seconds asked = now;
+    engine.activity(asked + 8s, true);  // "4 8 2" typed, a key every few seconds
+    EXPECT_FALSE(engine.tick(asked + 10s)) << "the re-prompt time runs from the last key";
+    EXPECT_EQ(engine.nextDeadline(), asked + 18s);
+    const Reply pause = *engine.tick(asked + 18s);
+    EXPECT_EQ(pause.say, test::shippedWording().keepTyping);
+    EXPECT_EQ(pause.node, "conta");
+    ASSERT_TRUE(pause.input) << "the entry stays, with what was typed";
+    EXPECT_EQ(engine.nextDeadline(), asked + 38s) << "said once in a pause";
+    const Reply more = *engine.tick(asked + 38s);
+    EXPECT_EQ(more.say, "Precisa de mais tempo?");
+    const Reply reset = *engine.tick(asked + 68s);
+    EXPECT_TRUE(engine.onWelcomeScreen());
+    EXPECT_TRUE(reset.slotsCleared);
+    EXPECT_NE(reset.screen, Reply::Screen::Handoff);
+}
+
+// Silence after the last noinput prompt asks for more time; the node's fail (here the hand-off
+// to staff) follows wrong answers only: a slow reader, or nobody there, calls no one.
+TEST(EngineSilence, TheLastRepromptLeadsToMoreTimeAndWrongAnswersToTheFail) {
+    test::ScriptFixture fixture{R"(
+start: inicio
+timeouts: { reprompt_s: 5, more_time_s: 30, reset_s: 60 }
+nodes:
+  inicio:
+    say: "Como posso ajudar?"
+    options:
+      - { key: 1, label: "Saldo", next: fim }
+    noinput: ["Escolha uma opção.", "Toque em Saldo."]
+    nomatch: ["Essa opção não existe.", "Tecle 1."]
+    fail: atendente
+  fim:
+    say: "Até logo!"
+    end: true
+  atendente:
+    say: "Vou chamar um atendente."
+    handoff: true
+)"};
+    Engine engine{fixture.script(), test::shippedWording(), [] { return 9; }};
+    engine.handle({Kind::Arrive, ""}, 0s);
+    EXPECT_EQ(engine.tick(5s)->say, "Escolha uma opção.");
+    EXPECT_EQ(engine.tick(10s)->say, "Toque em Saldo.");
+    const Reply third = *engine.tick(15s);
+    EXPECT_EQ(third.say, "Precisa de mais tempo?") << "not the fail";
+    EXPECT_NE(third.screen, Reply::Screen::Handoff);
+    EXPECT_EQ(engine.handle({Kind::Key, "1"}, 16s).node, "inicio") << "Sim: the question again";
+    engine.handle({Kind::Key, "7"}, 17s);
+    engine.handle({Kind::Key, "8"}, 18s);
+    EXPECT_EQ(engine.handle({Kind::Key, "9"}, 19s).node, "atendente") << "wrong answers still do";
+}
+
 // The time to answer runs from the end of the question's speech; a re-prompt's own speech
 // delays the next re-prompt but not the "more time" question, which counts from the customer's
 // last action.

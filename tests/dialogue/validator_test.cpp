@@ -491,17 +491,6 @@ TEST(ScriptCheck, AWrongKindIsOneMessageWithThePortugueseWordUnderstood) {
     EXPECT_EQ(std::count(m.begin(), m.end(), '\n'), 1) << m;
 }
 
-TEST(ScriptCheck, AFailThatSilenceNeverReachesIsAWarning) {
-    const std::string m = messagesOf(
-        "start: inicio\ntimeouts: { reprompt_s: 12, more_time_s: 30, reset_s: 60 }\nnodes:\n"
-        "  inicio:\n    say: \"Olá\"\n    options:\n      - { key: 1, label: \"A\", next: fim }\n"
-        "    noinput: [\"Escolha.\", \"Escolha, por favor.\"]\n    fail: fim\n"
-        "  fim:\n    say: \"Tchau\"\n    end: true\n");
-    EXPECT_THAT(m, HasSubstr("roteiro.yaml:9:11: warning: node 'inicio': fail is not reached by "
-                             "silence alone: 2 noinput prompts every 12 s reach it at 36 s, and "
-                             "\"Precisa de mais tempo?\" comes at 30 s"));
-}
-
 TEST(ScriptCheck, AQuoteLeftOpenIsReportedWhereItWasOpened) {
     const std::string m = messagesOf(
         "start: inicio\nnodes:\n  inicio:\n    say: \"Olá, tudo bem?\n    next: fim\n"

@@ -80,7 +80,8 @@ TEST(Kiosk, TheEndOfASessionForgetsTheCustomer) {
     typeTheAccount();
     h.press("1");  // confirmed: the balance of the account "com final 3 1"
     h.step();
-    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
+    // nobody answers on "mais": a re-prompt, "Precisa de mais tempo?", then the start
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 90, 0.05));
     ASSERT_TRUE(h.stepUntil(
         [&] { return h.kiosk->lastFrame().caption == "Toque na tela para começar"; }, 30, 0.05));
     EXPECT_EQ(h.kiosk->personalSpeechKept(), 0u);
@@ -209,14 +210,18 @@ TEST(Kiosk, SilenceRepromptsAsksForMoreTimeThenResetsWithEverySlotCleared) {
     h.press("1");  // confirmed
     h.step();
     ASSERT_EQ(h.kiosk->engine().slots().count("conta"), 1u) << h.kiosk->lastFrame().caption;
-    // on "mais": silence, a re-prompt, then the node's fail: the goodbye, every slot cleared
+    // on "mais": silence, a re-prompt, then "Precisa de mais tempo?" (never the node's fail,
+    // which wrong answers reach), then the start, every slot cleared
     ASSERT_TRUE(h.speakUntilDone());
     ASSERT_EQ(h.kiosk->engine().currentNode(), "mais");
     double since = h.now;
     ASSERT_TRUE(h.stepUntil(
         [&] { return h.kiosk->said() == "Escolha uma opção, ou toque em Encerrar."; }, 20, 0.05));
     EXPECT_GE(h.now - since, 12);
-    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 30, 0.05));
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->said() == "Precisa de mais tempo?"; }, 20, 0.05))
+        << h.kiosk->said();
+    EXPECT_NE(h.kiosk->engine().currentNode(), "despedida");
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
     EXPECT_TRUE(h.kiosk->engine().slots().empty());
     ASSERT_TRUE(h.stepUntil(
         [&] { return h.kiosk->lastFrame().caption == "Toque na tela para começar"; }, 20, 0.05));
@@ -489,8 +494,8 @@ TEST(Kiosk, TheLogRecordsTheSessionButNeverWhatTheCustomerTyped) {
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
     said.push_back(h.kiosk->said());
-    // nobody answers on "mais": a re-prompt, then back to the start
-    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 60, 0.05));
+    // nobody answers on "mais": a re-prompt, "Precisa de mais tempo?", then back to the start
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().onWelcomeScreen(); }, 90, 0.05));
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->passes() == 1; }, 20, 0.05));
 
     std::string all;

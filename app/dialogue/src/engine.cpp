@@ -98,6 +98,15 @@ const Node& Engine::current() const {
 void Engine::restartTimers(core::Seconds now) {
     lastAction_ = now;
     lastPrompt_ = now;
+    keepTypingSaid_ = false;
+}
+
+void Engine::activity(core::Seconds now, bool typing) {
+    if (phase_ == Phase::Welcome || phase_ == Phase::Calling) {
+        return;  // no time of the customer's runs there
+    }
+    restartTimers(now);
+    typing_ = typing;
 }
 
 // Only the timers that this very reply started (set at its decision's time, the value the
@@ -253,6 +262,7 @@ Reply Engine::enter(std::string name, core::Seconds now) {
         entered.push_back(n->name);
         noinputCount_ = 0;
         nomatchCount_ = 0;
+        typing_ = false;
         restartTimers(now);
         const std::string text = nextAlternative(*n, n->say, "say");
         const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end && !n->call;
@@ -306,14 +316,19 @@ Reply Engine::reset(core::Seconds now, const std::string& farewell) {
     return r;
 }
 
-Reply Engine::reprompt(const Speech& escalation, int& count, core::Seconds now) {
+Reply Engine::reprompt(const Speech& escalation, int& count, core::Seconds now, bool silence) {
     const Node& n = current();
     ++count;
     lastPrompt_ = now;
     if (phase_ == Phase::Confirming) {
         return confirmQuestion(n);
     }
-    if (!escalation.empty() && count > static_cast<int>(escalation.alternatives.size())) {
+    const bool exhausted =
+        !escalation.empty() && count > static_cast<int>(escalation.alternatives.size());
+    if (exhausted && silence) {
+        return askMoreTime(now);  // a slow reader, or nobody there: never staff called for it
+    }
+    if (exhausted) {
         if (n.fail.empty()) {
             forget();
             Reply r = enter(script_.start, now);
@@ -444,7 +459,7 @@ Reply Engine::nodeAnswered(const Node& n, const std::string& value, core::Second
         if (const auto parsed = parseInput(*n.ask, value)) {
             return accept(n, *parsed, now);
         }
-        return reprompt(n.nomatch, nomatchCount_, now);
+        return reprompt(n.nomatch, nomatchCount_, now, false);
     }
     for (const auto& o : n.options) {
         if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
@@ -454,7 +469,7 @@ Reply Engine::nodeAnswered(const Node& n, const std::string& value, core::Second
             return enter(o.next, now);
         }
     }
-    return reprompt(n.nomatch, nomatchCount_, now);
+    return reprompt(n.nomatch, nomatchCount_, now, false);
 }
 
 Reply Engine::handle(const Event& event, core::Seconds now) {
@@ -489,6 +504,7 @@ Reply Engine::handle(const Event& event, core::Seconds now) {
             break;
     }
     restartTimers(now);
+    typing_ = false;
     switch (phase_) {
         case Phase::MoreTime:
             return moreTimeAnswered(n, event.value, now);
@@ -516,7 +532,11 @@ std::optional<core::Seconds> Engine::nextDeadline() const {
     if (phase_ == Phase::MoreTime || phase_ == Phase::Handoff) {
         return reset;
     }
-    return std::min({reset, lastAction_ + t.moreTime, lastPrompt_ + t.reprompt});
+    const core::Seconds moreTime = lastAction_ + t.moreTime;
+    if (typing_ && keepTypingSaid_) {
+        return std::min(reset, moreTime);  // once in a pause is enough
+    }
+    return std::min({reset, moreTime, lastPrompt_ + t.reprompt});
 }
 
 std::optional<Reply> Engine::tick(core::Seconds now) {
@@ -532,17 +552,34 @@ std::optional<Reply> Engine::tick(core::Seconds now) {
         return reset(now, "");
     }
     if (now >= lastAction_ + t.moreTime) {
-        phase_ = Phase::MoreTime;  // a pending confirmation is asked again after a Sim
+        return askMoreTime(now);
+    }
+    if (typing_) {  // part of the answer is there: a word to go on, once, the question kept
+        keepTypingSaid_ = true;
         lastPrompt_ = now;
-        Reply r;
-        r.node = node_;
-        r.screen = Reply::Screen::Menu;
-        r.say = r.caption = wording_.moreTime;
-        r.choices = yesNoChoices();
-        last_ = r;
+        Reply r = last_;
+        r.say = wording_.keepTyping;
+        r.personal = false;
+        r.slotsCleared = false;
+        r.entered.clear();
+        r.callProblem.clear();
+        r.call.reset();
+        r.cancelCall = false;
         return r;
     }
-    return reprompt(current().noinput, noinputCount_, now);
+    return reprompt(current().noinput, noinputCount_, now, true);
+}
+
+Reply Engine::askMoreTime(core::Seconds now) {
+    phase_ = Phase::MoreTime;  // a pending confirmation is asked again after a Sim
+    lastPrompt_ = now;
+    Reply r;
+    r.node = node_;
+    r.screen = Reply::Screen::Menu;
+    r.say = r.caption = wording_.moreTime;
+    r.choices = yesNoChoices();
+    last_ = r;
+    return r;
 }
 
 }  // namespace rosto::dialogue

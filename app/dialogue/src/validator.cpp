@@ -174,7 +174,6 @@ class Validator {
         if (n.timeouts) {
             checkTimeouts(*n.timeouts, n.at, where + ": timeouts");
         }
-        checkFailAfterSilence(n, where);
         if (n.ask && n.ask->kind == InputKind::YesNo && n.ask->secret) {
             warning(n.ask->at, where + ": a yes/no answer is never secret");
         } else if (n.ask && n.ask->secret && shortestAnswerOf(*n.ask) < kMinSecretToHint) {
@@ -208,30 +207,6 @@ class Validator {
                                   " characters; more than " + std::to_string(kMaxLabelCharacters) +
                                   " do not fit a button in large type");
             }
-        }
-    }
-
-    // `fail` after silence comes once every noinput prompt has been said, a reprompt_s apart;
-    // when "Precisa de mais tempo?" (or the reset) comes first, it never does.
-    void checkFailAfterSilence(const Node& n, const std::string& where) {
-        if (n.fail.empty() || n.noinput.empty() || n.end || n.handoff) {
-            return;
-        }
-        const Timeouts& t = s_.timeoutsOf(n);
-        const core::Seconds failAt =
-            t.reprompt * static_cast<double>(n.noinput.alternatives.size() + 1);
-        if (failAt >= t.moreTime) {
-            char figures[160];
-            std::snprintf(figures, sizeof figures,
-                          "%zu noinput prompt%s every %g s reach it at %g s, and \"Precisa de "
-                          "mais tempo?\" comes at %g s",
-                          n.noinput.alternatives.size(),
-                          n.noinput.alternatives.size() == 1 ? "" : "s", t.reprompt.count(),
-                          failAt.count(), t.moreTime.count());
-            warning(n.failAt, where + ": fail is not reached by silence alone: " + figures +
-                                  ", and without an answer to it the session resets (give fewer "
-                                  "noinput prompts, a shorter reprompt_s or a longer "
-                                  "more_time_s; wrong answers still reach it)");
         }
     }
 

@@ -22,9 +22,10 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 41> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 42> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
+    {"keep_typing", &Wording::keepTyping},
     {"goodbye", &Wording::goodbye},
     {"yes", &Wording::yes},
     {"no", &Wording::no},

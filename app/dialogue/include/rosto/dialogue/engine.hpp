@@ -54,6 +54,11 @@ class Engine {
     // start again now, so the customer's time to answer does not run while the question is still
     // being asked (a long prompt would otherwise be re-prompted as soon as it ends).
     void promptHeard(core::Seconds decided, core::Seconds now);
+    // The customer does something that is not yet an answer (a key typed into the entry, a
+    // correction, the keys' help): their time to answer starts again. `typing`: part of an
+    // answer is typed, which silence never re-prompts as unanswered (once "Continue
+    // digitando…", then the question before the session is given up) nor hands off.
+    void activity(core::Seconds now, bool typing);
     // When the next timeout falls due (nullopt on the welcome screen).
     std::optional<core::Seconds> nextDeadline() const;
     // The host's answer to the call `id` (Reply::call), at `now`: the node its outcome leads
@@ -88,7 +93,10 @@ class Engine {
     Reply present(const Node& node, const std::string& text, const Rendered& prefix) const;
     Reply reset(core::Seconds now, const std::string& farewell);
     void forget();
-    Reply reprompt(const Speech& escalation, int& count, core::Seconds now);
+    // `silence`: the customer said nothing; after the last escalation they are asked whether
+    // they need more time (the node's `fail` follows wrong answers only).
+    Reply reprompt(const Speech& escalation, int& count, core::Seconds now, bool silence);
+    Reply askMoreTime(core::Seconds now);
     Reply accept(const Node& node, const std::string& value, core::Seconds now);
     Reply confirmQuestion(const Node& node);
     Rendered render(const std::string& text) const;
@@ -128,6 +136,8 @@ class Engine {
     SecretString pending_ = secretHolder();  // a value read back for confirmation
     int noinputCount_ = 0;
     int nomatchCount_ = 0;
+    bool typing_ = false;                  // part of an answer is typed (activity())
+    bool keepTypingSaid_ = false;          // "Continue digitando…" said in this pause
     std::map<std::string, size_t> turns_;  // alternatives said so far, per node and speech
     core::Seconds lastAction_{};
     core::Seconds lastPrompt_{};

@@ -20,8 +20,11 @@ struct Wording {
     // the welcome screen: its caption, what Repetir says there, the attract screen's invitation
     std::string invitation;
     std::string moreTime;  // the question before a session is given up
-    std::string goodbye;   // a session given up, or ended by the customer's silence
-    std::string yes;       // the labels of a yes/no question's two options
+    // said once when a customer who has typed part of an answer stops for a while: never a
+    // re-prompt as if nothing had come
+    std::string keepTyping;
+    std::string goodbye;  // a session given up, or ended by the customer's silence
+    std::string yes;      // the labels of a yes/no question's two options
     std::string no;
     // "Você digitou {valor}. Está correto?": what was typed, said back; {valor} once
     std::string readBack;
