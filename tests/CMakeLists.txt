@@ -75,7 +75,7 @@ target_include_directories(dialogue_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/dial
 rosto_add_tests(host SOURCES host_protocol_test.cpp http_host_test.cpp LINK rosto_demo_host)
 target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/host/src)
 rosto_add_tests(demo_host SOURCES demo_host_test.cpp LINK rosto_host)
-rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp kiosk_config_test.cpp kiosk_parts_test.cpp
+rosto_add_tests(kiosk PRESENTER SOURCES kiosk_test.cpp kiosk_customer_test.cpp kiosk_config_test.cpp kiosk_parts_test.cpp
                 customer_test.cpp kiosk_call_test.cpp
                 LINK rosto_espeak rosto_ui rosto_synth rosto_audio_output)
 target_include_directories(kiosk_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/kiosk/src)

@@ -19,8 +19,15 @@ class CustomerSession {
           startSpokenNavigation_(spokenNavigationAtStart),
           startVolume_(volumeAtStart) {}
 
-    // A customer is served from the first reply that leaves the welcome screen.
-    void begin() { underWay_ = true; }
+    // A customer is served from the first reply that leaves the welcome screen. A headphone
+    // terminal's sessions start with the curtain down: the voice guides, and nothing of the
+    // session is on the glass for a passer-by (the welcome screen stays lit, to be found).
+    void begin() {
+        if (!underWay_) {
+            underWay_ = true;
+            curtain = startSpokenNavigation_;
+        }
+    }
     bool underWay() const { return underWay_; }
     // The session is over (a goodbye, the time to answer run out, Cancelar, a hand-off given
     // up): what was typed is wiped, the settings are the operator's again. False when no

@@ -57,7 +57,7 @@ struct Kiosk::Impl {
     void onLetter(char letter, core::Seconds t);
     void act(const Control& c, core::Seconds t);
     void type(char c, core::Seconds t, bool touched = false);
-    void correct();
+    void correct(core::Seconds t);
     void confirmTyped(core::Seconds t);
     void customerDid(dialogue::Event::Kind kind, const std::string& value, core::Seconds t);
     void choose(size_t i, core::Seconds t);
@@ -153,6 +153,11 @@ struct Kiosk::Impl {
     ui::Frame frame;
     // the control under the finger shows pressed for a moment; the demo's touches are marked
     std::pair<int, int> pressedAt{-1, -1};
+    struct Touch {
+        int x = 0, y = 0;
+        core::Seconds at{0};
+    };
+    std::optional<Touch> previousTouch;  // the last touch on the glass, for the debounce
     core::Seconds pressedUntil{0};
     core::Seconds touchMarkUntil{0};
 

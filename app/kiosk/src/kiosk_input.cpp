@@ -8,6 +8,11 @@ namespace rosto::kiosk {
 namespace {
 constexpr core::Seconds kPressedShows{0.15};
 constexpr core::Seconds kTouchMarkShows{0.6};
+// A key on the hand-off screen counts only after this: it is what a customer typing on as the
+// screen changed would still press.
+constexpr core::Seconds kHandoffSettles{3};
+// A control is armed this long after the screen that brought it (a hand's double tap lasts less).
+constexpr core::Seconds kNewControlArms{0.4};
 }  // namespace
 
 void Kiosk::Impl::customerDid(dialogue::Event::Kind kind, const std::string& value,
@@ -49,8 +54,19 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
 // it too but does nothing.
 void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
     if (customer.curtain) {
-        return;  // the dark glass hides the buttons: nothing there may be pressed unseen
+        // the dark glass hides the buttons: nothing there may be pressed unseen, and the
+        // customer hears why nothing happens
+        if (quiet()) {
+            say(in.wording->curtainOn, t);
+        }
+        return;
     }
+    // A button that has just come where the finger was is not pressed by the same hand's second
+    // tap (a double tap on Sim must not be a Cancelar on the next screen), as PIN pads do.
+    const bool justAppearedHere =
+        previousTouch && previousTouch->at <= replyAt && t < replyAt + kNewControlArms;
+    const std::optional<Touch> before = previousTouch;
+    previousTouch = Touch{x, y, t};
     pressedAt = {x, y};
     pressedUntil = t + kPressedShows;
     if (o.demo) {
@@ -58,6 +74,9 @@ void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
     }
     for (const Control& c : controls) {
         if (c.view.rect.contains(x, y)) {
+            if (justAppearedHere && c.view.rect.contains(before->x, before->y)) {
+                return;
+            }
             if (c.view.enabled) {
                 act(c, t);
             }
@@ -80,7 +99,7 @@ void Kiosk::Impl::act(const Control& c, core::Seconds t) {
         case Control::Does::Type:
             return type(c.character, t, true);
         case Control::Does::Correct:
-            return correct();
+            return correct(t);
         case Control::Does::Confirm:
             return confirmTyped(t);
         case Control::Does::Cancel:
@@ -104,16 +123,18 @@ void Kiosk::Impl::type(char c, core::Seconds t, bool touched) {
     }
     stopSpeech();  // typing while the question is read: the customer knows it
     customer.typed.append(&c, 1);
+    engine.activity(t, true);
     echoTyped(c, touched);
     if (customer.typed.size() >= capacityOf(*reply.input)) {
         prefetchAfter(reply, t);  // Confirmar is likely next
     }
 }
 
-void Kiosk::Impl::correct() {
+void Kiosk::Impl::correct(core::Seconds t) {
     if (!customer.typed.empty()) {
         customer.typed.pop_back();
     }
+    engine.activity(t, !customer.typed.empty());
 }
 
 // What was typed goes to the engine, which says what is wrong with it if anything is; the
@@ -163,13 +184,17 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     } else if (key == ui::Key::Enter) {
         confirmTyped(t);
     } else if (key == ui::Key::Backspace) {
-        correct();
+        correct(t);
     } else if (const auto digit = ui::digitOf(key)) {
         const char c = static_cast<char>('0' + *digit);
         if (typingAnswer(reply)) {
             type(c, t);
         } else if (reply.screen == dialogue::Reply::Screen::Handoff) {
-            customerDid(dialogue::Event::Kind::Cancel, "", t);  // any key: back to the start
+            // zero, as the screen says, and not at once: the digits of an answer typed on as
+            // the hand-off came must not take the customer away from the person coming
+            if (c == '0' && t >= replyAt + kHandoffSettles) {
+                customerDid(dialogue::Event::Kind::Cancel, "", t);
+            }
         } else if (reply.screen == dialogue::Reply::Screen::Waiting) {
             return;  // the host is asked; Cancelar (the red key) is the way out
         } else {

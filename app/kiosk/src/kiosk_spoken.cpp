@@ -108,6 +108,7 @@ void Kiosk::Impl::toggleCurtain(core::Seconds t) {
 }
 
 void Kiosk::Impl::sayHelp(core::Seconds t) {
+    engine.activity(t, !customer.typed.empty());  // asking how is not silence
     say(in.wording->spokenHelp, t);
 }
 

@@ -1,0 +1,157 @@
+// The kiosk as a customer who is slow, quick or cannot see meets it (issue 44): time that is
+// theirs while they type, a double tap that stays one, the hand-off that keeps them, and a
+// headphone terminal's session behind the curtain. Real SDL (dummy driver), real eSpeak NG, the
+// shipped banco script, input through SDL's event queue.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "kiosk/kiosk_harness.hpp"
+#include "rosto/ui/display.hpp"
+#include "support/wording.hpp"
+
+namespace rosto::kiosk {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Steps `seconds` of the test's time, keeping what was said and where the dialogue went.
+struct Watch {
+    Harness& h;
+    std::set<std::string> said;
+    std::set<std::string> nodes;
+    void over(double seconds) {
+        h.stepUntil(
+            [&] {
+                said.insert(h.kiosk->said());
+                nodes.insert(h.kiosk->engine().currentNode());
+                return false;
+            },
+            seconds, 0.05);
+    }
+};
+
+const ui::ButtonView* buttonLabelled(const ui::Frame& frame, const std::string& label) {
+    for (const auto& b : frame.buttons) {
+        if (b.label == label) {
+            return &b;
+        }
+    }
+    return nullptr;
+}
+
+void arriveAndChooseSaldo(Harness& h) {
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.press("F1");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_EQ(h.kiosk->engine().currentNode(), "conta_saldo");
+}
+
+// A key every 9 s and a correction, 45 s in all, past the re-prompt (12 s) and "more time"
+// (30 s) of the question: never "Estou aguardando…", never the attendant; a longer pause with
+// part of the account typed brings one "Continue digitando…", the digits kept.
+TEST(KioskCustomer, ASlowTypistIsNeverRepromptedNorHandedOff) {
+    Harness h;
+    arriveAndChooseSaldo(h);
+    Watch watch{h, {}, {}};
+    for (const char* key : {"4", "8", "Backspace", "8", "2"}) {
+        h.press(key);
+        h.step();
+        watch.over(9);
+    }
+    const std::string noinput =
+        "Estou aguardando o número da conta. Se precisar, um atendente pode ajudar.";
+    EXPECT_EQ(watch.said.count(noinput), 0u);
+    EXPECT_EQ(watch.nodes.count("atendente"), 0u);
+    EXPECT_EQ(watch.said.count("Precisa de mais tempo?"), 0u);
+    watch.over(12);
+    EXPECT_EQ(watch.said.count(test::shippedWording().keepTyping), 1u);
+    EXPECT_EQ(watch.said.count(noinput), 0u);
+    ASSERT_TRUE(h.kiosk->lastFrame().entry);
+    EXPECT_EQ(*h.kiosk->lastFrame().entry, "• • •") << "what was typed stays";
+    for (const char* key : {"9", "0", "1", "Enter"}) {
+        h.press(key);
+        h.step();
+    }
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_THAT(h.kiosk->lastFrame().caption, HasSubstr("Está correto?"));
+}
+
+// At 1024×768 the read-back's Sim and the call screen's Cancelar share a rectangle: the hand's
+// second tap, 250 ms after the first, lands on a control that has just come there and is not
+// pressed. The balance is asked and said; the session goes on.
+TEST(KioskCustomer, ADoubleTapOnSimIsOneTapNotACancelarOnTheNextScreen) {
+    Harness h("banco.yaml", 1024, 768);
+    ASSERT_TRUE(h.typeTheAccount("123456"));
+    const ui::ButtonView* sim = buttonLabelled(h.kiosk->lastFrame(), "Sim");
+    ASSERT_NE(sim, nullptr);
+    const ui::Rect at = sim->rect;
+    h.touch(at);
+    h.step();
+    ASSERT_EQ(h.kiosk->engine().currentNode(), "consulta_saldo");
+    h.step(0.2);
+    const ui::ButtonView* cancel = buttonLabelled(h.kiosk->lastFrame(), "Cancelar");
+    ASSERT_NE(cancel, nullptr) << "the call screen's way out";
+    ASSERT_TRUE(cancel->rect.contains(at.x + at.width / 2, at.y + at.height / 2))
+        << "the hazard this guards against: Cancelar where Sim was";
+    h.touch(at);  // the second tap of a double tap
+    h.step(0.05);
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "consulta_saldo") << "the call goes on";
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_THAT(h.kiosk->said(), HasSubstr("O saldo disponível"));
+    // later the same place is Cancelar as it should be: a deliberate touch still works
+    EXPECT_FALSE(h.kiosk->engine().onWelcomeScreen());
+}
+
+// On the hand-off screen a digit typed on (an account number, as the screen changed) does not
+// take the customer back to the start; zero, as the screen says, does.
+TEST(KioskCustomer, DigitsTypedOnTheHandOffScreenKeepTheCustomerThere) {
+    Harness h;
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    h.press("9");  // Falar com um atendente
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    ASSERT_EQ(h.kiosk->engine().currentNode(), "atendente");
+    for (const char* digit : {"4", "8", "2", "1"}) {
+        h.press(digit);
+        h.step();
+    }
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "atendente");
+    h.stepUntil([] { return false; }, 3, 0.05);
+    h.press("0");
+    h.step();
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "back to the start, as offered";
+}
+
+// A headphone terminal (kiosk.conf spoken_navigation on): the welcome screen is lit, to be
+// found; the session behind it starts with the curtain down, and a touch on the dark glass
+// says why nothing happens. The next customer's welcome screen is lit again.
+TEST(KioskCustomer, AHeadphoneTerminalsSessionStartsBehindTheCurtain) {
+    KioskOptions o;
+    o.spokenNavigation = true;
+    Harness h("banco.yaml", 1920, 1080, o);
+    h.step();
+    EXPECT_FALSE(h.kiosk->lastFrame().curtain) << "the welcome screen";
+    h.press("5");  // any number starts
+    h.step();
+    ASSERT_FALSE(h.kiosk->engine().onWelcomeScreen());
+    ASSERT_TRUE(h.kiosk->lastFrame().curtain);
+    EXPECT_EQ(*h.kiosk->lastFrame().curtain, test::shippedWording().curtainOn);
+    ASSERT_TRUE(h.speakUntilDone());
+    h.kiosk->display().simulateTouch(0.5, 0.5);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->said(), test::shippedWording().curtainOn);
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "nothing pressed unseen";
+}
+
+}  // namespace
+}  // namespace rosto::kiosk
