@@ -363,6 +363,22 @@ TEST(CustomerSession, EndPutsTheOperatorsSettingsBackOnce) {
     EXPECT_FALSE(customer.end());
 }
 
+// The curtain comes down as a headphone terminal's session begins, and one the customer lowered
+// on the welcome screen (spoken navigation turned on there) stays down when it begins.
+TEST(CustomerSession, TheCurtainIsDownBehindAHeadphoneSessionAndStaysDownWhenLowered) {
+    CustomerSession headphones(true, 6);
+    EXPECT_FALSE(headphones.curtain) << "the welcome screen is lit";
+    headphones.begin();
+    EXPECT_TRUE(headphones.curtain);
+    headphones.end();
+    EXPECT_FALSE(headphones.curtain);
+    CustomerSession plain(false, 6);
+    plain.spokenNavigation = true;
+    plain.curtain = true;  // the / key on the welcome screen
+    plain.begin();
+    EXPECT_TRUE(plain.curtain);
+}
+
 // The utterance's facts are asked of the sync that plays it: heard all when the sync has heard
 // it, the prompt's decision given once after that (never for a tone), the first frame once,
 // and a personal sentence wiped and dropped when the customer goes.

@@ -25,7 +25,7 @@ class CustomerSession {
     void begin() {
         if (!underWay_) {
             underWay_ = true;
-            curtain = startSpokenNavigation_;
+            curtain = curtain || startSpokenNavigation_;  // one the customer lowered stays
         }
     }
     bool underWay() const { return underWay_; }
