@@ -304,6 +304,28 @@ nodes:
     EXPECT_EQ(engine.handle({Kind::Key, "9"}, 19s).node, "atendente") << "wrong answers still do";
 }
 
+// A customer told "Aguarde aqui" waits for the person called: reassured every more_time_s,
+// the hand-off screen kept for handoff_s (default 300 s), not the minute of an unanswered
+// question.
+TEST_F(EngineTest, TheHandOffWaitsForThePersonCalledAndSaysSo) {
+    act(Kind::Arrive);
+    const Reply handoff = act(Kind::Key, "9");
+    ASSERT_EQ(handoff.screen, Reply::Screen::Handoff);
+    const core::Seconds at = now;
+    EXPECT_EQ(engine.nextDeadline(), at + 30s);
+    const Reply still = *engine.tick(at + 30s);
+    EXPECT_EQ(still.say, test::shippedWording().handoffWaiting);
+    EXPECT_EQ(still.screen, Reply::Screen::Handoff);
+    EXPECT_FALSE(still.slotsCleared);
+    EXPECT_EQ(engine.tick(at + 60s)->say, test::shippedWording().handoffWaiting);
+    EXPECT_FALSE(engine.onWelcomeScreen()) << "a minute on, still waiting";
+    for (core::Seconds t = at + 90s; t < at + 300s; t += 30s) {
+        ASSERT_EQ(engine.tick(t)->screen, Reply::Screen::Handoff);
+    }
+    EXPECT_TRUE(engine.tick(at + 300s)->slotsCleared);
+    EXPECT_TRUE(engine.onWelcomeScreen());
+}
+
 // The time to answer runs from the end of the question's speech; a re-prompt's own speech
 // delays the next re-prompt but not the "more time" question, which counts from the customer's
 // last action.
@@ -391,8 +413,11 @@ TEST_F(EngineTest, HandoffWaitsForAPersonThenResets) {
     act(Kind::Arrive);
     act(Kind::Key, "9");
     EXPECT_EQ(act(Kind::Key, "1").node, "atendente");  // someone is there: timers restart
-    EXPECT_EQ(engine.nextDeadline(), now + 60s);
-    EXPECT_TRUE(engine.tick(now + 60s)->slotsCleared);
+    EXPECT_EQ(engine.nextDeadline(), now + 30s) << "reassured while the person comes";
+    for (core::Seconds t = now + 30s; t < now + 300s; t += 30s) {
+        ASSERT_FALSE(engine.tick(t)->slotsCleared);
+    }
+    EXPECT_TRUE(engine.tick(now + 300s)->slotsCleared) << "handoff_s after the last key";
 }
 
 TEST_F(EngineTest, RepeatSaysTheLastReplyAgain) {

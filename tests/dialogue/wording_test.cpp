@@ -56,7 +56,8 @@ const std::string kComplete =
     "call_wait Um momento.\n"
     "call_failed Desculpe.\n"
     "list_more e mais {n}\n"
-    "keep_typing Continue digitando quando quiser. Depois, tecle Confirmar.\n";
+    "keep_typing Continue digitando quando quiser. Depois, tecle Confirmar.\n"
+    "handoff_waiting Ainda estou chamando um atendente.\n";
 
 std::string errorOf(const std::string& content) {
     try {
@@ -97,7 +98,7 @@ TEST(Wording, AMissingEmptyUnknownOrRepeatedTextNamesTheFileAndLine) {
                 HasSubstr("wording.conf:5: yes: no text"));
     EXPECT_THAT(errorOf(replaced(kComplete, "day dia", "dya dia")),
                 HasSubstr("wording.conf:11: unknown key 'dya'"));
-    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:44: no: given twice"));
+    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:45: no: given twice"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "o valor")),
                 HasSubstr("wording.conf:7: read_back: expected {valor} once"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "{valor} {valor}")),

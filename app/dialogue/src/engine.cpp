@@ -247,6 +247,7 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
             r.choices.push_back({o.key, o.label});
         }
     }
+    r.wayBack = !r.choices.empty() && r.choices.size() < 8 && node.name != script_.start;
     return r;
 }
 
@@ -529,7 +530,10 @@ std::optional<core::Seconds> Engine::nextDeadline() const {
     }
     const Timeouts& t = script_.timeoutsOf(current());
     const core::Seconds reset = lastAction_ + t.reset;
-    if (phase_ == Phase::MoreTime || phase_ == Phase::Handoff) {
+    if (phase_ == Phase::Handoff) {  // the person called is on their way: reassured meanwhile
+        return std::min(lastAction_ + t.handoff, lastPrompt_ + t.moreTime);
+    }
+    if (phase_ == Phase::MoreTime) {
         return reset;
     }
     const core::Seconds moreTime = lastAction_ + t.moreTime;
@@ -548,6 +552,17 @@ std::optional<Reply> Engine::tick(core::Seconds now) {
         return callTick(now);
     }
     const Timeouts& t = script_.timeoutsOf(current());
+    if (phase_ == Phase::Handoff) {
+        if (now >= lastAction_ + t.handoff) {
+            return reset(now, "");
+        }
+        lastPrompt_ = now;
+        Reply r = last_;
+        r.say = wording_.handoffWaiting;
+        r.slotsCleared = false;
+        r.entered.clear();
+        return r;
+    }
     if (now >= lastAction_ + t.reset) {
         return reset(now, "");
     }

@@ -178,11 +178,12 @@ class Reader {
 
     Timeouts timeouts(const YAML::Node& n, Timeouts t) {
         for (const auto& [key, value] :
-             entries(n, {"reprompt_s", "more_time_s", "reset_s"}, "timeouts")) {
+             entries(n, {"reprompt_s", "more_time_s", "reset_s", "handoff_s"}, "timeouts")) {
             if (const auto v = number(value, key, 3, 3600)) {
                 (key == "reprompt_s"    ? t.reprompt
                  : key == "more_time_s" ? t.moreTime
-                                        : t.reset) = core::Seconds(*v);
+                 : key == "reset_s"     ? t.reset
+                                        : t.handoff) = core::Seconds(*v);
             }
         }
         return t;

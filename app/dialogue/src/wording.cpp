@@ -22,7 +22,7 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 42> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 43> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
     {"keep_typing", &Wording::keepTyping},
@@ -44,6 +44,7 @@ const std::array<std::pair<std::string_view, Field>, 42> kKeys = {{
     {"key_confirm", &Wording::keyConfirm},
     {"back_to_start", &Wording::backToStart},
     {"handoff_status", &Wording::handoffStatus},
+    {"handoff_waiting", &Wording::handoffWaiting},
     {"expect_digits", &Wording::expectDigits},
     {"expect_range", &Wording::expectRange},
     {"expect_number", &Wording::expectNumber},

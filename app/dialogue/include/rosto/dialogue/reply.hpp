@@ -51,7 +51,10 @@ struct Reply {
                                        // are the same text, byte for byte
     std::vector<Choice> choices;
     std::optional<InputRequest> input;
-    bool bargeIn = true;        // the customer may interrupt this speech
+    bool bargeIn = true;  // the customer may interrupt this speech
+    // a screen of buttons past the start offers Cancelar beside them: a way back by touch, as
+    // the keypad's red key is
+    bool wayBack = false;
     bool stopSpeech = false;    // answer to a barge-in that the node allows
     bool slotsCleared = false;  // privacy: nothing of the customer is kept
     bool personal = false;      // `say` carries something of the customer (a slot, a read-back)

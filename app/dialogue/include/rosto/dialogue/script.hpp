@@ -71,6 +71,9 @@ struct Timeouts {
     core::Seconds reprompt{12};
     core::Seconds moreTime{30};
     core::Seconds reset{60};  // 30 s to answer "Precisa de mais tempo?" (WCAG 2.2.1 asks 20)
+    // how long a hand-off screen waits for the person called (the customer told "Aguarde
+    // aqui" must not find the welcome screen a minute later), reassured every more_time_s
+    core::Seconds handoff{300};
 };
 
 // A question to the terminal's own systems (the bank's host, the airline's, the clinic's), or a

@@ -45,6 +45,7 @@ struct Wording {
     // the hand-off screen: what is happening, and a way back
     std::string backToStart;
     std::string handoffStatus;
+    std::string handoffWaiting;  // said now and then while the person called comes
     // what an entry expects, in one line under it: {n} places, {min} to {max}
     std::string expectDigits;
     std::string expectRange;
