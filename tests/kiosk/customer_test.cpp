@@ -155,6 +155,15 @@ class Customer {
         h_.step();
     }
 
+    const ui::ButtonView* button(const std::string& label) const {
+        for (const auto& b : h_.kiosk->lastFrame().buttons) {
+            if (b.label == label) {
+                return &b;
+            }
+        }
+        return nullptr;
+    }
+
     void typeOne(char c) {
         if (hands_ == Hands::Touch) {
             touch("key", std::string(1, c));
@@ -193,12 +202,27 @@ class Customer {
     void answer(const dialogue::Node& n) {
         const dialogue::Ask& ask = *n.ask;
         if (!refused_.count(n.name)) {
-            for (const char c : wrongAnswer(ask)) {
+            const std::string wrong = wrongAnswer(ask);
+            for (const char c : wrong) {
                 typeOne(c);
             }
-            confirm();
-            waitForTheScreen();
-            ASSERT_EQ(reply().node, n.name) << "a wrong answer keeps the question";
+            // a number short of its places or out of its range cannot be whole: Confirmar stays
+            // grey and the customer corrects it; what is whole but wrong (a CPF's check digits,
+            // 31 February, day 32) is sent and refused
+            const bool cannotBeWhole =
+                ask.kind == dialogue::InputKind::Code || ask.kind == dialogue::InputKind::Digits;
+            if (hands_ == Hands::Touch && cannotBeWhole) {
+                const ui::ButtonView* confirmar = button("Confirmar");
+                ASSERT_NE(confirmar, nullptr);
+                EXPECT_FALSE(confirmar->enabled) << n.name << ": '" << wrong << "' sent by touch";
+                for (size_t i = 0; i < wrong.size(); ++i) {
+                    correctOne();
+                }
+            } else {
+                confirm();
+                waitForTheScreen();
+                ASSERT_EQ(reply().node, n.name) << "a wrong answer keeps the question";
+            }
             ASSERT_TRUE(h_.kiosk->lastFrame().entry.has_value());
             EXPECT_EQ(*h_.kiosk->lastFrame().entry, "") << "the entry is empty again";
             refused_.insert(n.name);

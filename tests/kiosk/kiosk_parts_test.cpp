@@ -13,6 +13,7 @@
 
 #include "customer_session.hpp"
 #include "demo_customer.hpp"
+#include "entry.hpp"
 #include "fleet_figures.hpp"
 #include "frame_stats.hpp"
 #include "idle_life.hpp"
@@ -417,6 +418,40 @@ TEST(PlayingSpeech, AsksTheSyncAndGivesEachMomentOnce) {
     sync.mediaTime();
     EXPECT_FALSE(speech.takePromptHeard()) << "a tone starts no timer";
     EXPECT_EQ(speech.count(), 2);
+}
+
+dialogue::SecretString typedAs(const char* text) {
+    dialogue::SecretString s = dialogue::secretHolder();
+    s.append(text);
+    return s;
+}
+
+// Keys that cannot lead to a valid answer are greyed, and Confirmar turns green only once the
+// answer is whole: the customer is never invited to send what will be refused.
+TEST(Entry, OnlyKeysThatCanStillGiveAValidAnswerAndConfirmarWhenItIsWhole) {
+    dialogue::InputRequest bags;  // "Quantas malas? 1 a 9"
+    bags.min = 1;
+    bags.max = 9;
+    EXPECT_FALSE(accepts(bags, '0', typedAs(""))) << "no answer from 1 to 9 starts with 0";
+    EXPECT_TRUE(accepts(bags, '5', typedAs("")));
+    EXPECT_FALSE(accepts(bags, '1', typedAs("5"))) << "one place";
+    EXPECT_FALSE(complete(bags, typedAs("")));
+    EXPECT_TRUE(complete(bags, typedAs("5")));
+    dialogue::InputRequest amount;  // R$ 10 to 250
+    amount.min = 10;
+    amount.max = 250;
+    EXPECT_TRUE(accepts(amount, '3', typedAs(""))) << "30 to 39 are in";
+    EXPECT_TRUE(accepts(amount, '0', typedAs("25")));
+    EXPECT_FALSE(accepts(amount, '1', typedAs("25"))) << "251 is over";
+    EXPECT_FALSE(accepts(amount, '0', typedAs("26")));
+    EXPECT_FALSE(complete(amount, typedAs("3"))) << "3 is under 10";
+    EXPECT_TRUE(complete(amount, typedAs("30")));
+    dialogue::InputRequest account;  // six digits
+    account.length = 6;
+    EXPECT_TRUE(accepts(account, '0', typedAs("")));
+    EXPECT_FALSE(complete(account, typedAs("12345")));
+    EXPECT_TRUE(complete(account, typedAs("123456")));
+    EXPECT_FALSE(accepts(account, '7', typedAs("123456")));
 }
 
 }  // namespace

@@ -31,9 +31,15 @@ void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
         Control c;
         c.does = Control::Does::Choose;
         c.choice = i;
-        // the key the script names ("tecle 9"), unless the label is the key itself
-        const std::string badge = choice.label == choice.key ? std::string() : choice.key;
-        c.view = {layout.options[i], choice.label, badge, ui::ButtonStyle::Option};
+        // the key the script names ("tecle 9"), on every button: a bare "2" is not yet a key
+        c.view = {layout.options[i], choice.label, choice.key, ui::ButtonStyle::Option};
+        out.push_back(c);
+    }
+    if (reply.wayBack && reply.choices.size() < layout.options.size()) {
+        Control c;
+        c.does = Control::Does::Cancel;
+        c.view = {layout.options[reply.choices.size()], wording.keyCancel, "",
+                  ui::ButtonStyle::Cancel};
         out.push_back(c);
     }
 }
@@ -51,7 +57,7 @@ void addKeys(const ui::Layout& layout, const dialogue::Reply& reply,
                 c.character = k.character;
                 c.view.label = std::string(1, k.character);
                 c.view.style = ui::ButtonStyle::Key;
-                c.view.enabled = accepts(input, k.character, typed.size());
+                c.view.enabled = accepts(input, k.character, typed);
                 break;
             case ui::KeyRole::Correct:
                 c.does = Control::Does::Correct;
@@ -68,7 +74,7 @@ void addKeys(const ui::Layout& layout, const dialogue::Reply& reply,
                 c.does = Control::Does::Confirm;
                 c.view.label = wording.keyConfirm;
                 c.view.style = ui::ButtonStyle::Confirm;
-                c.view.enabled = !typed.empty();
+                c.view.enabled = complete(input, typed);
                 break;
         }
         out.push_back(c);
@@ -103,10 +109,11 @@ ui::LayoutRequest layoutRequestFor(const dialogue::Reply& reply, const ui::Scree
     request.faceWidth = faceWidth;
     request.faceHeight = faceHeight;
     request.panel = panelFor(reply);
-    request.options = reply.screen == dialogue::Reply::Screen::Handoff ||
-                              reply.screen == dialogue::Reply::Screen::Waiting
-                          ? 1
-                          : static_cast<int>(std::min<size_t>(reply.choices.size(), 8));
+    request.options =
+        reply.screen == dialogue::Reply::Screen::Handoff ||
+                reply.screen == dialogue::Reply::Screen::Waiting
+            ? 1
+            : static_cast<int>(std::min<size_t>(reply.choices.size() + (reply.wayBack ? 1 : 0), 8));
     request.lipReading = lipReading;
     return request;
 }

@@ -1,5 +1,8 @@
 #include "entry.hpp"
 
+#include <limits>
+#include <string_view>
+
 #include "rosto/dialogue/input_kind.hpp"
 
 namespace rosto::kiosk {
@@ -7,6 +10,35 @@ namespace rosto::kiosk {
 namespace {
 
 constexpr size_t kMostTyped = 18;  // the engine's longest number
+
+bool hasRange(const dialogue::InputRequest& input) {
+    return input.kind == dialogue::InputKind::Digits && (input.min || input.max);
+}
+
+// Whether a number that starts with the digits `prefix` (and has at most `capacity` digits)
+// can lie within the input's range.
+bool rangeReachable(const dialogue::InputRequest& input, std::string_view prefix, size_t capacity) {
+    long long value = 0;
+    for (const char c : prefix) {
+        value = value * 10 + (c - '0');
+    }
+    const long long lowest = input.min.value_or(0);
+    const long long highest = input.max.value_or(std::numeric_limits<long long>::max());
+    long long span = 1;  // 10^k: the numbers `prefix` followed by k more digits
+    for (size_t k = 0; prefix.size() + k <= capacity; ++k) {
+        const long long lo = value;
+        const long long hi = value + span - 1;
+        if (hi >= lowest && lo <= highest) {
+            return true;
+        }
+        if (value > highest / 10 || span > std::numeric_limits<long long>::max() / 10) {
+            break;
+        }
+        value *= 10;
+        span *= 10;
+    }
+    return false;
+}
 
 }  // namespace
 
@@ -32,13 +64,37 @@ size_t capacityOf(const dialogue::InputRequest& input) {
     return kMostTyped;
 }
 
-bool accepts(const dialogue::InputRequest& input, char c, size_t typed) {
-    if (typed >= capacityOf(input)) {
+bool accepts(const dialogue::InputRequest& input, char c, const dialogue::SecretString& typed) {
+    const size_t capacity = capacityOf(input);
+    if (typed.size() >= capacity) {
         return false;
     }
     const bool digit = c >= '0' && c <= '9';
     const bool letter = c >= 'A' && c <= 'Z';
+    if (digit && hasRange(input)) {
+        std::string prefix(typed.begin(), typed.end());
+        prefix += c;
+        const bool reachable = rangeReachable(input, prefix, capacity);
+        dialogue::wipe(prefix);
+        return reachable;
+    }
     return digit || (letter && dialogue::rowOf(input.kind).letters);
+}
+
+bool complete(const dialogue::InputRequest& input, const dialogue::SecretString& typed) {
+    if (const int places = dialogue::placesOf(input); places > 0) {
+        return typed.size() == static_cast<size_t>(places);
+    }
+    if (typed.empty()) {
+        return false;
+    }
+    if (hasRange(input)) {
+        std::string digits(typed.begin(), typed.end());
+        const bool within = rangeReachable(input, digits, digits.size());
+        dialogue::wipe(digits);
+        return within;
+    }
+    return true;
 }
 
 EntryText entryText(const dialogue::InputRequest& input, const dialogue::SecretString& typed) {

@@ -19,8 +19,13 @@ ui::Panel panelFor(const dialogue::Reply& reply);
 
 // The most characters the answer takes.
 size_t capacityOf(const dialogue::InputRequest& input);
-// Whether `c` may be typed now, after `typed` characters.
-bool accepts(const dialogue::InputRequest& input, char c, size_t typed);
+// Whether `c` may be typed after `typed`: within the places, a letter only where letters are
+// typed, and for a number with a range one that can still become a number in it (no 0 for an
+// answer from 1 to 9).
+bool accepts(const dialogue::InputRequest& input, char c, const dialogue::SecretString& typed);
+// Whether `typed` is a whole answer, so that Confirmar can be pressed: every place filled, a
+// number within its range, or something typed where neither is fixed.
+bool complete(const dialogue::InputRequest& input, const dialogue::SecretString& typed);
 
 struct EntryText {
     std::string typed;   // what was typed, in its mask ("529.982.2"), dots for a secret

@@ -81,6 +81,7 @@ struct Kiosk::Impl {
 
     // spoken navigation (kiosk_spoken.cpp)
     std::string screenSpoken(const dialogue::Reply& r) const;
+    static std::string sentenceAfter(const std::string& text, const std::string& next);
     dialogue::Reply spokenAsShown(dialogue::Reply r) const;
     void toggleSpokenNavigation(core::Seconds t);
     void toggleCurtain(core::Seconds t);

@@ -118,7 +118,7 @@ void Kiosk::Impl::act(const Control& c, core::Seconds t) {
 
 void Kiosk::Impl::type(char c, core::Seconds t, bool touched) {
     const bool mayAct = quiet() || reply.bargeIn;
-    if (!mayAct || !typingAnswer(reply) || !accepts(*reply.input, c, customer.typed.size())) {
+    if (!mayAct || !typingAnswer(reply) || !accepts(*reply.input, c, customer.typed)) {
         return;
     }
     stopSpeech();  // typing while the question is read: the customer knows it

@@ -39,6 +39,17 @@ std::shared_ptr<const synth::Utterance> tone(int sampleRate, double ms, double h
 
 }  // namespace
 
+// `next` after the sentence `text`, with the stop `text` may lack ("Toque na tela para começar"
+// is a caption of its own, without one).
+std::string Kiosk::Impl::sentenceAfter(const std::string& text, const std::string& next) {
+    if (text.empty() || next.empty()) {
+        return text + next;
+    }
+    const char last = text.back();
+    const bool stopped = last == '.' || last == '?' || last == '!' || last == ':';
+    return text + (stopped ? " " : ". ") + next;
+}
+
 // What spoken navigation adds to a reply's words: the options with their keys, what an entry
 // expects, the way out of a hand-off. Said and shown alike (the caption, when the screen is on).
 std::string Kiosk::Impl::screenSpoken(const dialogue::Reply& r) const {
@@ -81,10 +92,8 @@ dialogue::Reply Kiosk::Impl::spokenAsShown(dialogue::Reply r) const {
         return r;
     }
     const std::string extra = screenSpoken(r);
-    if (!extra.empty()) {
-        r.say += (r.say.empty() ? "" : " ") + extra;
-        r.caption += (r.caption.empty() ? "" : " ") + extra;
-    }
+    r.say = sentenceAfter(r.say, extra);
+    r.caption = sentenceAfter(r.caption, extra);
     return r;
 }
 
