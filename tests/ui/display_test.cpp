@@ -470,5 +470,28 @@ TEST(Rect, ContainsAPointInsideItsEdges) {
     EXPECT_FALSE(r.contains(9, 30));
 }
 
+// Money is never broken across lines: at every width where the text wraps, "R$" goes down
+// with its amount ("R$" then "1.234,56" on the next line read as two things, aloud too).
+TEST(Display, ACurrencySignStaysWithItsAmountWhereverTheTextWraps) {
+    ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+    Display::Options o;
+    o.width = 800;
+    o.height = 600;
+    Display display(o);
+    ButtonView b;
+    b.label = "O saldo disponível é de R$ 1.234,56 hoje";
+    int wrapped = 0;
+    for (int width = 120; width <= 700; width += 4) {
+        b.rect = {0, 0, width, 80};
+        const auto lines = display.labelLines(b, 24);
+        wrapped += lines.size() > 1 ? 1 : 0;
+        for (const auto& line : lines) {
+            EXPECT_FALSE(line.size() >= 3 && line.compare(line.size() - 3, 3, " R$") == 0)
+                << "'" << line << "' at " << width << " px";
+        }
+    }
+    EXPECT_GT(wrapped, 50) << "the widths tried wrap the text";
+}
+
 }  // namespace
 }  // namespace rosto::ui

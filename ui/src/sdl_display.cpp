@@ -160,6 +160,12 @@ struct Display::Impl {
             if (x > 0 && x + w > most) {
                 x = 0;
                 ++line;
+                // a currency sign goes down with its amount: "R$" never ends a line
+                if (!words.empty() && words.back().text == "R$" && words.back().x > 0) {
+                    words.back().line = line;
+                    words.back().x = 0;
+                    x = words.back().width + space;
+                }
             }
             words.push_back({i, word, x, line, w});
             x += w + space;
