@@ -100,9 +100,12 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
     if (quiet()) {
         if (const auto r = engine.tick(t)) {
             const std::string from = screenName();
+            const bool awaitingStaff = reply.screen == dialogue::Reply::Screen::Handoff;
             apply(*r, t);
-            log("no answer at node " + from +
-                (engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
+            if (engine.onWelcomeScreen() || !awaitingStaff) {  // not each "Ainda estou chamando"
+                log("no answer at node " + from +
+                    (engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
+            }
             fleet.resets += engine.onWelcomeScreen() ? 1 : 0;
         }
     }
