@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "rosto/core/error.hpp"
 #include "support/wording.hpp"
 
@@ -57,7 +59,8 @@ const std::string kComplete =
     "call_failed Desculpe.\n"
     "list_more e mais {n}\n"
     "keep_typing Continue digitando quando quiser. Depois, tecle Confirmar.\n"
-    "handoff_waiting Ainda estou chamando um atendente.\n";
+    "handoff_waiting Ainda estou chamando um atendente.\n"
+    "spoken_offer Para navegação por voz, tecle barra.\n";
 
 std::string errorOf(const std::string& content) {
     try {
@@ -98,7 +101,9 @@ TEST(Wording, AMissingEmptyUnknownOrRepeatedTextNamesTheFileAndLine) {
                 HasSubstr("wording.conf:5: yes: no text"));
     EXPECT_THAT(errorOf(replaced(kComplete, "day dia", "dya dia")),
                 HasSubstr("wording.conf:11: unknown key 'dya'"));
-    EXPECT_THAT(errorOf(kComplete + "no Nao\n"), HasSubstr("wording.conf:45: no: given twice"));
+    const auto lastLine = std::count(kComplete.begin(), kComplete.end(), '\n');
+    EXPECT_THAT(errorOf(kComplete + "no Nao\n"),
+                HasSubstr("wording.conf:" + std::to_string(lastLine + 1) + ": no: given twice"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "o valor")),
                 HasSubstr("wording.conf:7: read_back: expected {valor} once"));
     EXPECT_THAT(errorOf(replaced(kComplete, "{valor}", "{valor} {valor}")),

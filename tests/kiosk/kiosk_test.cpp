@@ -319,7 +319,9 @@ TEST(Kiosk, TheWelcomeScreenInvitesNowAndThen) {
         400, 0.1);
     ASSERT_GE(spokenAt.size(), 2u) << "in almost seven minutes";
     EXPECT_LE(spokenAt.size(), 4u);
-    EXPECT_EQ(h.kiosk->said(), "Toque na tela para começar");
+    EXPECT_EQ(h.kiosk->said(), "Toque na tela para começar. " + test::shippedWording().spokenOffer)
+        << "and how the voice can guide a customer who cannot see";
+    EXPECT_EQ(h.kiosk->lastFrame().caption, "Toque na tela para começar") << "shown: one line";
     for (size_t i = 1; i < spokenAt.size(); ++i) {
         EXPECT_GE(spokenAt[i] - spokenAt[i - 1], 90) << "never every few seconds";
     }

@@ -22,7 +22,7 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 43> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 44> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
     {"keep_typing", &Wording::keepTyping},
@@ -59,6 +59,7 @@ const std::array<std::pair<std::string_view, Field>, 43> kKeys = {{
     {"or", &Wording::orWord},
     {"spoken_entry", &Wording::spokenEntry},
     {"spoken_welcome", &Wording::spokenWelcome},
+    {"spoken_offer", &Wording::spokenOffer},
     {"spoken_handoff", &Wording::spokenHandoff},
     {"spoken_help", &Wording::spokenHelp},
     {"curtain_on", &Wording::curtainOn},

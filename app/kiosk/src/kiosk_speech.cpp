@@ -132,7 +132,10 @@ void Kiosk::Impl::attract(core::Seconds t) {
     if (!engine.onWelcomeScreen() || !quiet() || t < nextInvitationAt) {
         return;
     }
-    say(in.wording->invitation, t);
+    // said, not shown: the customer who needs it cannot read the screen
+    say(customer.spokenNavigation ? in.wording->invitation
+                                  : sentenceAfter(in.wording->invitation, in.wording->spokenOffer),
+        t);
     nextInvitationAt =
         t + kInvitationEvery * std::uniform_real_distribution<double>(0.8, 1.2)(random);
 }

@@ -64,6 +64,7 @@ struct Wording {
     std::string orWord;         // "ou", before the last of a list
     std::string spokenEntry;
     std::string spokenWelcome;
+    std::string spokenOffer;  // after the spoken invitation: how to turn spoken navigation on
     std::string spokenHandoff;
     std::string spokenHelp;
     std::string curtainOn;
