@@ -97,6 +97,7 @@ class Engine {
     // they need more time (the node's `fail` follows wrong answers only).
     Reply reprompt(const Speech& escalation, int& count, core::Seconds now, bool silence);
     Reply askMoreTime(core::Seconds now);
+    Reply sameScreenSaying(const std::string& words) const;
     Reply accept(const Node& node, const std::string& value, core::Seconds now);
     Reply confirmQuestion(const Node& node);
     Rendered render(const std::string& text) const;
