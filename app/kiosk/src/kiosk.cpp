@@ -102,7 +102,10 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
             const std::string from = screenName();
             const bool awaitingStaff = reply.screen == dialogue::Reply::Screen::Handoff;
             apply(*r, t);
-            if (engine.onWelcomeScreen() || !awaitingStaff) {  // not each "Ainda estou chamando"
+            // not each "Ainda estou chamando", and a pause in typing is not an unanswered question
+            if (r->say == in.wording->keepTyping) {
+                log("a pause in typing at node " + from);
+            } else if (engine.onWelcomeScreen() || !awaitingStaff) {
                 log("no answer at node " + from +
                     (engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
             }
