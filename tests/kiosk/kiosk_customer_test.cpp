@@ -75,6 +75,12 @@ TEST(KioskCustomer, ASlowTypistIsNeverRepromptedNorHandedOff) {
     EXPECT_EQ(watch.said.count(noinput), 0u);
     ASSERT_TRUE(h.kiosk->lastFrame().entry);
     EXPECT_EQ(*h.kiosk->lastFrame().entry, "• • •") << "what was typed stays";
+    std::string journal;
+    for (const auto& line : h.log) {
+        journal += line + "\n";
+    }
+    EXPECT_THAT(journal, HasSubstr("a pause in typing at node conta_saldo"));
+    EXPECT_THAT(journal, ::testing::Not(HasSubstr("no answer at node conta_saldo")));
     for (const char* key : {"9", "0", "1", "Enter"}) {
         h.press(key);
         h.step();
