@@ -1,6 +1,7 @@
 #include "entry.hpp"
 
 #include <limits>
+#include <optional>
 #include <string_view>
 
 #include "rosto/dialogue/input_kind.hpp"
@@ -15,17 +16,24 @@ bool hasRange(const dialogue::InputRequest& input) {
     return input.kind == dialogue::InputKind::Digits && (input.min || input.max);
 }
 
-// Whether a number that starts with the digits `prefix` (and has at most `capacity` digits)
-// can lie within the input's range.
-bool rangeReachable(const dialogue::InputRequest& input, std::string_view prefix, size_t capacity) {
+// Whether a number that starts with the digits `prefix`, then `next` if given (and has at most
+// `capacity` digits), can lie within the input's range. Read in place: what was typed is not
+// copied out of its secret memory.
+bool rangeReachable(const dialogue::InputRequest& input, std::string_view prefix,
+                    std::optional<char> next, size_t capacity) {
     long long value = 0;
     for (const char c : prefix) {
         value = value * 10 + (c - '0');
     }
+    size_t digits = prefix.size();
+    if (next) {
+        value = value * 10 + (*next - '0');
+        ++digits;
+    }
     const long long lowest = input.min.value_or(0);
     const long long highest = input.max.value_or(std::numeric_limits<long long>::max());
     long long span = 1;  // 10^k: the numbers `prefix` followed by k more digits
-    for (size_t k = 0; prefix.size() + k <= capacity; ++k) {
+    for (size_t k = 0; digits + k <= capacity; ++k) {
         const long long lo = value;
         const long long hi = value + span - 1;
         if (hi >= lowest && lo <= highest) {
@@ -72,11 +80,7 @@ bool accepts(const dialogue::InputRequest& input, char c, const dialogue::Secret
     const bool digit = c >= '0' && c <= '9';
     const bool letter = c >= 'A' && c <= 'Z';
     if (digit && hasRange(input)) {
-        std::string prefix(typed.begin(), typed.end());
-        prefix += c;
-        const bool reachable = rangeReachable(input, prefix, capacity);
-        dialogue::wipe(prefix);
-        return reachable;
+        return rangeReachable(input, std::string_view(typed.data(), typed.size()), c, capacity);
     }
     return digit || (letter && dialogue::rowOf(input.kind).letters);
 }
@@ -89,10 +93,8 @@ bool complete(const dialogue::InputRequest& input, const dialogue::SecretString&
         return false;
     }
     if (hasRange(input)) {
-        std::string digits(typed.begin(), typed.end());
-        const bool within = rangeReachable(input, digits, digits.size());
-        dialogue::wipe(digits);
-        return within;
+        return rangeReachable(input, std::string_view(typed.data(), typed.size()), std::nullopt,
+                              typed.size());
     }
     return true;
 }
