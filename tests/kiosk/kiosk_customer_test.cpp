@@ -155,7 +155,8 @@ TEST(KioskCustomer, AHeadphoneTerminalsSessionStartsBehindTheCurtain) {
     h.kiosk->display().simulateTouch(0.5, 0.5);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
-    EXPECT_EQ(h.kiosk->said(), test::shippedWording().curtainOn);
+    EXPECT_THAT(h.kiosk->said(), HasSubstr(test::shippedWording().curtainOn));
+    EXPECT_THAT(h.kiosk->said(), HasSubstr("tecle 1")) << "and what the keys do here";
     EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "nothing pressed unseen";
 }
 

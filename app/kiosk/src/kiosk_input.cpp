@@ -55,9 +55,9 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
 void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
     if (customer.curtain) {
         // the dark glass hides the buttons: nothing there may be pressed unseen, and the
-        // customer hears why nothing happens
+        // customer hears why nothing happens and what the keys do here
         if (quiet()) {
-            say(in.wording->curtainOn, t);
+            say(sentenceAfter(in.wording->curtainOn, screenSpoken(reply)), t);
         }
         return;
     }
