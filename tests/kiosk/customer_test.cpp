@@ -155,15 +155,6 @@ class Customer {
         h_.step();
     }
 
-    const ui::ButtonView* button(const std::string& label) const {
-        for (const auto& b : h_.kiosk->lastFrame().buttons) {
-            if (b.label == label) {
-                return &b;
-            }
-        }
-        return nullptr;
-    }
-
     void typeOne(char c) {
         if (hands_ == Hands::Touch) {
             touch("key", std::string(1, c));
@@ -212,7 +203,8 @@ class Customer {
             const bool cannotBeWhole =
                 ask.kind == dialogue::InputKind::Code || ask.kind == dialogue::InputKind::Digits;
             if (hands_ == Hands::Touch && cannotBeWhole) {
-                const ui::ButtonView* confirmar = button("Confirmar");
+                const ui::ButtonView* confirmar =
+                    buttonLabelled(h_.kiosk->lastFrame(), "Confirmar");
                 ASSERT_NE(confirmar, nullptr);
                 EXPECT_FALSE(confirmar->enabled) << n.name << ": '" << wrong << "' sent by touch";
                 for (size_t i = 0; i < wrong.size(); ++i) {

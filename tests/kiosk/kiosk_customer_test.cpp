@@ -34,15 +34,6 @@ struct Watch {
     }
 };
 
-const ui::ButtonView* buttonLabelled(const ui::Frame& frame, const std::string& label) {
-    for (const auto& b : frame.buttons) {
-        if (b.label == label) {
-            return &b;
-        }
-    }
-    return nullptr;
-}
-
 void arriveAndChooseSaldo(Harness& h) {
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();

@@ -60,6 +60,16 @@ inline dialogue::Script script(const std::string& name) {
     return std::move(*r.script);
 }
 
+// The button of `frame` whose label is `label`; nullptr where there is none.
+inline const ui::ButtonView* buttonLabelled(const ui::Frame& frame, const std::string& label) {
+    for (const auto& b : frame.buttons) {
+        if (b.label == label) {
+            return &b;
+        }
+    }
+    return nullptr;
+}
+
 struct Harness {
     explicit Harness(const std::string& scriptName = "banco.yaml", int width = 1920,
                      int height = 1080, KioskOptions options = {}, bool realAudio = false,
