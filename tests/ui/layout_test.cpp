@@ -163,6 +163,39 @@ TEST(Layout, TargetsKeysAndTextAreAsLargeAsTheRulesAsk) {
                         << where << ": keys " << i << " and " << j;
                 }
             }
+            // every button at least 12 mm, and 5 mm from any target of another action: the
+            // options from each other and from the attendant's buttons, those from each other
+            // (a pad's keys are one control, 2 mm apart as above)
+            std::vector<std::pair<std::string, Rect>> targets;
+            for (const auto& [name, rect] : allRects(l)) {
+                const bool target = name.rfind("option", 0) == 0 || name == "repeat" ||
+                                    name == "volume-" || name == "volume+" || name == "lip";
+                if (target) {
+                    targets.emplace_back(name, rect);
+                }
+            }
+            if (!l.keys.empty()) {
+                Rect pad = l.keys.front().rect;
+                for (const auto& k : l.keys) {
+                    const int x = std::min(pad.x, k.rect.x), y = std::min(pad.y, k.rect.y);
+                    pad = {x, y, std::max(pad.right(), k.rect.right()) - x,
+                           std::max(pad.bottom(), k.rect.bottom()) - y};
+                }
+                targets.emplace_back("keypad", pad);
+            }
+            for (size_t i = 0; i < targets.size(); ++i) {
+                const Rect& a = targets[i].second;
+                if (targets[i].first != "keypad") {
+                    EXPECT_GE(a.height, std::ceil(12 * ppm)) << where << ": " << targets[i].first;
+                }
+                for (size_t j = i + 1; j < targets.size(); ++j) {
+                    const Rect& b = targets[j].second;
+                    const int apartX = std::max(b.x - a.right(), a.x - b.right());
+                    const int apartY = std::max(b.y - a.bottom(), a.y - b.bottom());
+                    EXPECT_GE(std::max(apartX, apartY), 5 * ppm - 0.5)
+                        << where << ": " << targets[i].first << " and " << targets[j].first;
+                }
+            }
             // a sans-serif capital is 0.7 of the font size: 4.8 mm at least, captions larger
             EXPECT_GE(l.textFontPx * 0.7 / ppm, 4.8 - 1e-9);
             EXPECT_GT(l.captionFontPx, l.textFontPx);

@@ -12,8 +12,9 @@ constexpr double kReferencePixelsPerMm = 96 / 25.4;  // 96 dpi, where 44 px is t
 constexpr double kCapHeightOfFont = 0.7;             // capital height / font size, sans serif
 constexpr double kMinKeyMm = 12;                     // ABNT NBR 15250's keys, and a finger's
 constexpr double kKeyGapMm = 2.5;                    // at least 2 mm between keys
-constexpr double kLargestKeyMm = 18;                 // a keyboard's; larger only wastes room
-constexpr double kLargestPadKeyMm = 24;              // the keypad's ten keys, for any finger
+constexpr double kTargetGapMm = 5;       // between targets of different actions (options, buttons)
+constexpr double kLargestKeyMm = 18;     // a keyboard's; larger only wastes room
+constexpr double kLargestPadKeyMm = 24;  // the keypad's ten keys, for any finger
 
 int px(double mm, double pixelsPerMm) {
     return static_cast<int>(std::lround(mm * pixelsPerMm));
@@ -24,6 +25,7 @@ struct Metrics {
     double ppm = kReferencePixelsPerMm;
     int margin = 0, gap = 0, buttonH = 0, captionsH = 0;
     int keyMin = 0, keyMax = 0, keyGap = 0, entryH = 0, noticeH = 0;
+    int targetGap = 0;  // between options, between the attendant's buttons, and above them
 
     // The room a keyboard takes: the entry, its notice and five rows of keys.
     int keyboardHeight() const { return entryH + noticeH + 2 * gap + 5 * keyMax + 4 * keyGap; }
@@ -41,9 +43,12 @@ Metrics metricsFor(const LayoutRequest& r, Layout& out) {
     // the minimums rounded up: a key of 11.9 mm is not a 12 mm key
     out.minKeyPx = std::max(static_cast<int>(std::ceil(kMinKeyMm * m.ppm)), out.minTargetPx);
     out.minKeyGapPx = static_cast<int>(std::ceil(2 * m.ppm));
+    out.minTargetGapPx = static_cast<int>(std::ceil(kTargetGapMm * m.ppm));
     m.margin = px(4, m.ppm);
     m.gap = px(3, m.ppm);
-    m.buttonH = std::max(out.minTargetPx, static_cast<int>(out.textFontPx * 2.2));
+    m.targetGap = out.minTargetGapPx;
+    // every button a finger presses as large as a key (ABNT NBR 15250), not only the keypad's
+    m.buttonH = std::max(out.minKeyPx, static_cast<int>(out.textFontPx * 2.2));
     const int captionLines = r.lipReading ? 2 : 3;
     m.captionsH = static_cast<int>(captionLines * out.captionFontPx * 1.3) + 2 * m.gap;
     m.keyMin = out.minKeyPx;
@@ -86,15 +91,15 @@ void placeOptions(const LayoutRequest& r, const Metrics& m, Layout& out) {
     const int options = std::clamp(r.options, 0, 8);
     const int columns = options <= 4 ? 1 : 2;
     const int top = out.notice.bottom() + m.gap;
-    const int slotH = (p.bottom() - top - 3 * m.gap) / 4;
-    const int optionH = std::clamp(static_cast<int>(m.buttonH * 1.4), out.minTargetPx,
-                                   std::max(out.minTargetPx, slotH));
-    const int columnW = (p.width - (columns - 1) * m.gap) / columns;
+    const int slotH = (p.bottom() - top - 3 * m.targetGap) / 4;
+    const int optionH =
+        std::clamp(static_cast<int>(m.buttonH * 1.4), out.minKeyPx, std::max(out.minKeyPx, slotH));
+    const int columnW = (p.width - (columns - 1) * m.targetGap) / columns;
     for (int i = 0; i < options; ++i) {
         const int column = i / 4;
         const int row = i % 4;
-        out.options.push_back(
-            {p.x + column * (columnW + m.gap), top + row * (optionH + m.gap), columnW, optionH});
+        out.options.push_back({p.x + column * (columnW + m.targetGap),
+                               top + row * (optionH + m.targetGap), columnW, optionH});
         out.sideKeyOption[static_cast<size_t>(column * 4 + row)] = i;
         if (columns == 1) {
             out.sideKeyOption[static_cast<size_t>(4 + row)] = i;
@@ -220,13 +225,13 @@ Layout layOut(const LayoutRequest& r) {
         placeFace(r, {m.margin, top, out.panel.x - m.gap - m.margin, upperH}, out);
     } else {
         const int panelH = std::min(m.keyboardHeight(), s.height / 3);
-        out.panel = {m.margin, utilities.y - m.gap - panelH, s.width - 2 * m.margin, panelH};
+        out.panel = {m.margin, utilities.y - m.targetGap - panelH, s.width - 2 * m.margin, panelH};
         out.captions = {m.margin, out.panel.y - m.gap - m.captionsH, s.width - 2 * m.margin,
                         m.captionsH};
         placeFace(r, {m.margin, top, s.width - 2 * m.margin, out.captions.y - m.gap - top}, out);
     }
     fillPanel(r, m, out);
-    placeUtilities(utilities, m.gap, out);
+    placeUtilities(utilities, m.targetGap, out);
     return out;
 }
 

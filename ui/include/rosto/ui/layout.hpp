@@ -61,13 +61,15 @@ struct KeyButton {
     char character = 0;  // KeyRole::Character: '0'-'9', 'A'-'Z'
 };
 
+inline constexpr int kMaxOptions = 8;  // one per side key
+
 struct LayoutRequest {
     Screen screen;
     int faceWidth = 600;  // the presenter's face as drawn (its aspect is kept)
     int faceHeight = 800;
     double maxFaceScale = 1.5;  // a photograph is never enlarged more than this
     Panel panel = Panel::Options;
-    int options = 0;          // Panel::Options: 0 to 8 buttons
+    int options = 0;          // Panel::Options: 0 to kMaxOptions buttons
     bool lipReading = false;  // larger face and captions
 };
 
@@ -83,6 +85,7 @@ struct Layout {
     int minTargetPx = 0;  // the smallest touch target this screen allows
     int minKeyPx = 0;     // the smallest key (12 mm), and the least space between keys (2 mm)
     int minKeyGapPx = 0;
+    int minTargetGapPx = 0;  // the least space between targets of different actions (5 mm)
     double pixelsPerMm = 0;
     Rect header;                // the service's logo and name, along the top
     Rect panel;                 // where the customer answers
