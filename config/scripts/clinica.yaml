@@ -51,7 +51,7 @@ nodes:
   horarios_livres:
     say: "Vou ver a agenda de {especialidade} no {dia:date}."
     call: { service: horarios, send: [especialidade, dia], idempotent: true }
-    next: horario
+    next: marcar_cpf
     on: { sem_horarios: sem_horarios }
 
   sem_horarios:
@@ -60,23 +60,24 @@ nodes:
       - { key: 1, label: "Escolher outro dia", next: dia }
       - { key: 9, label: "Falar com a recepção", next: recepcao }
 
-  horario:
-    say: "Temos estes horários livres. Qual prefere?"
-    options:
-      - { key: 1, label: "8h30", next: marcar_cpf, set: { horario: "08:30" } }
-      - { key: 2, label: "10h", next: marcar_cpf, set: { horario: "10:00" } }
-      - { key: 3, label: "14h", next: marcar_cpf, set: { horario: "14:00" } }
-      - { key: 4, label: "16h30", next: marcar_cpf, set: { horario: "16:30" } }
-
+  # the CPF before the time: a time taken meanwhile is chosen again without typing it twice
   marcar_cpf:
     ask: { slot: cpf, kind: cpf, secret: true }
-    say: "Para marcar, digite o CPF do paciente, só os números."
+    say: "Há horários livres. Para marcar, digite o CPF do paciente, só os números."
     noinput: "Estou aguardando o CPF."
     nomatch:
       - "Esse CPF não é válido. Confira os números e digite de novo."
       - "O CPF tem onze dígitos. Se precisar, a recepção pode ajudar."
     fail: recepcao
-    next: marcar
+    next: horario
+
+  horario:
+    say: "Temos estes horários livres. Qual prefere?"
+    options:
+      - { key: 1, label: "8h30", next: marcar, set: { horario: "08:30" } }
+      - { key: 2, label: "10h", next: marcar, set: { horario: "10:00" } }
+      - { key: 3, label: "14h", next: marcar, set: { horario: "14:00" } }
+      - { key: 4, label: "16h30", next: marcar, set: { horario: "16:30" } }
 
   marcar:
     say: "Vou marcar a consulta."
@@ -91,7 +92,8 @@ nodes:
   marcado:
     say: >-
       Consulta de {especialidade} marcada para o {dia:date}, às {horario:time}, protocolo
-      {protocolo:digits}. Chegue quinze minutos antes, com um documento com foto.
+      {protocolo:digits}. Repito o protocolo: {protocolo:digits}. Chegue quinze minutos antes,
+      com um documento com foto.
     next: mais
 
   cpf_confirmar:
