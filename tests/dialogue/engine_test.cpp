@@ -304,6 +304,67 @@ nodes:
     EXPECT_EQ(engine.handle({Kind::Key, "9"}, 19s).node, "atendente") << "wrong answers still do";
 }
 
+const char* kBackAndForth = R"(
+start: inicio
+data: dados.yaml
+nodes:
+  inicio:
+    say: "Olá!"
+    options:
+      - { key: 1, label: "Pagar", next: tipo }
+  tipo:
+    say: "Que conta?"
+    options:
+      - { key: 1, label: "Luz", next: valor, set: { tipo: luz } }
+      - { key: 2, label: "Água", next: valor, set: { tipo: agua } }
+  valor:
+    say: "De quanto?"
+    options:
+      - { key: 1, label: "Tudo", next: pagar }
+  pagar:
+    say: "Pagando."
+    call: { service: pagar, send: [tipo] }
+    next: pago
+  pago:
+    say: "Pago. Mais alguma coisa?"
+    options:
+      - { key: 1, label: "Não", next: fim }
+  fim:
+    end: true
+    say: "Até logo!"
+)";
+
+// Voltar asks the question before again, step by step to the first; never behind what the
+// host has done (a payment made is not undone by going back to its questions).
+TEST(EngineBack, GoesToTheQuestionBeforeButNeverBehindACall) {
+    test::ScriptFixture fixture{kBackAndForth, "services:\n  pagar:\n    - { outcome: ok }\n"};
+    Engine engine{fixture.script(), test::shippedWording(), [] { return 9; }};
+    core::Seconds now{10};
+    const auto act = [&](Kind kind, const std::string& value = "") {
+        now += 1s;
+        return engine.handle({kind, value}, now);
+    };
+    EXPECT_FALSE(act(Kind::Arrive).previous) << "nothing before the first question";
+    const Reply tipo = act(Kind::Key, "1");
+    EXPECT_TRUE(tipo.previous);
+    EXPECT_TRUE(tipo.wayBack);
+    const Reply valor = act(Kind::Key, "2");
+    ASSERT_EQ(valor.node, "valor");
+    EXPECT_TRUE(valor.previous);
+    EXPECT_EQ(act(Kind::Back).node, "tipo");
+    EXPECT_EQ(act(Kind::Back).node, "inicio");
+    EXPECT_EQ(act(Kind::Back).node, "inicio") << "the first question stays";
+    act(Kind::Key, "1");
+    act(Kind::Key, "1");
+    const Reply call = act(Kind::Key, "1");
+    ASSERT_TRUE(call.call);
+    const auto pago = engine.answered(call.call->id, HostAnswer{}, now);
+    ASSERT_TRUE(pago);
+    ASSERT_EQ(pago->node, "pago");
+    EXPECT_FALSE(pago->previous) << "Voltar greyed after the host acted";
+    EXPECT_EQ(act(Kind::Back).node, "pago");
+}
+
 // A customer told "Aguarde aqui" waits for the person called: reassured every more_time_s,
 // the hand-off screen kept for handoff_s (default 300 s), not the minute of an unanswered
 // question.

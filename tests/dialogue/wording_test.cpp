@@ -60,7 +60,10 @@ const std::string kComplete =
     "list_more e mais {n}\n"
     "keep_typing Continue digitando quando quiser. Depois, tecle Confirmar.\n"
     "handoff_waiting Ainda estou chamando um atendente.\n"
-    "spoken_offer Para navegação por voz, tecle barra.\n";
+    "spoken_offer Para navegação por voz, tecle zero.\n"
+    "spoken_lit Tela acesa.\n"
+    "spoken_choose Escolha uma opção pelo teclado.\n"
+    "back Voltar\n";
 
 std::string errorOf(const std::string& content) {
     try {

@@ -297,6 +297,23 @@ class Customer {
         if (n->ask && reply().choices.empty()) {
             return answer(*n);
         }
+        if (reply().wayBack) {  // a way back on every menu past the start, by touch and by key
+            EXPECT_NE(printed_.find(screenName(), "key", "Cancelar"), nullptr) << n->name;
+            if (reply().choices.size() + 2 <= ui::kMaxOptions) {
+                EXPECT_NE(printed_.find(screenName(), "option", "Voltar"), nullptr) << n->name;
+            }
+        }
+        if (reply().previous && !wentBack_.count(n->name)) {
+            wentBack_.insert(n->name);
+            hands_ == Hands::Touch ? touch("option", "Voltar") : press(ui::Key::Backspace);
+            waitForTheScreen();
+            const dialogue::Node* before = h_.dialogue.find(reply().node);
+            ASSERT_NE(before, nullptr);
+            EXPECT_NE(before->name, n->name) << "Voltar leaves " << n->name;
+            EXPECT_TRUE(before->ask || !before->options.empty())
+                << n->name << ": back to a question, not to " << before->name;
+            return;
+        }
         if (n->ask) {  // a small range, on buttons
             refused_.insert(n->name);
             corrected_.insert(n->name);
@@ -305,6 +322,10 @@ class Customer {
         choose(bestChoice(*n));
     }
 
+  public:
+    std::set<std::string> wentBack_;  // menus left by Voltar
+
+  private:
     Harness& h_;
     Hands hands_;
     PrintedLayout printed_;
@@ -323,6 +344,7 @@ TEST_P(EveryCustomerFinishes, VisitingEveryNodeAndAnsweringEveryQuestion) {
     Customer customer(h, hands, layout.str());
     customer.visitEveryNode();
     EXPECT_EQ(customer.visited_, customer.all_);
+    EXPECT_FALSE(customer.wentBack_.empty()) << "Voltar tried on some menu";
     for (const auto& n : h.dialogue.nodes) {
         if (n.ask) {
             EXPECT_TRUE(customer.refused_.count(n.name)) << n.name << ": a wrong answer refused";

@@ -151,5 +151,71 @@ TEST(KioskCustomer, AHeadphoneTerminalsSessionStartsBehindTheCurtain) {
     EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "nothing pressed unseen";
 }
 
+// A blind customer finds the voice: the welcome screen's invitation offers it on a key every PIN
+// pad has, and 0 starts the session in it, behind the curtain; the numeric keypad's / then
+// lights the screen and, pressed again, turns the voice off, each step said.
+TEST(KioskCustomer, ZeroOnTheWelcomeScreenStartsASessionGuidedByVoice) {
+    Harness h("banco.yaml", 1920, 1080);
+    const dialogue::Wording& w = test::shippedWording();
+    Watch watch{h, {}, {}};
+    watch.over(50);  // the first invitation, said to whoever is near
+    EXPECT_EQ(watch.said.count(w.invitation + ". " + w.spokenOffer), 1u);
+    EXPECT_THAT(w.spokenOffer, HasSubstr("tecle zero"));
+    h.press("0");
+    h.step();
+    ASSERT_EQ(h.kiosk->engine().currentNode(), "inicio");
+    ASSERT_TRUE(h.kiosk->lastFrame().curtain) << "private from the first word";
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_THAT(h.kiosk->said(), HasSubstr(w.spokenOn));
+    EXPECT_THAT(h.kiosk->said(), HasSubstr("Para Saldo, tecle 1."));
+    h.press("SpokenNavigation");
+    h.step();
+    EXPECT_FALSE(h.kiosk->lastFrame().curtain);
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->said(), w.spokenLit);
+    h.press("SpokenNavigation");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->said(), w.spokenOff);
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "no option chosen on the way";
+}
+
+// In spoken navigation nothing said asks for a touch or points at the screen: a menu left
+// unanswered is asked again by its options and keys, and the help names keys a numeric keypad
+// has. Help is activity: the time to answer starts again after it.
+TEST(KioskCustomer, TheVoiceNeverAsksABlindCustomerToTouchTheScreen) {
+    KioskOptions o;
+    o.spokenNavigation = true;
+    Harness h("banco.yaml", 1024, 768, o);
+    const dialogue::Wording& w = test::shippedWording();
+    h.press("5");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    Watch watch{h, {}, {}};
+    watch.over(26);  // banco's start menu asks again at 12 s, and would ask for more time at 30
+    bool askedAgain = false;
+    for (const std::string& s : watch.said) {
+        EXPECT_THAT(s, ::testing::Not(HasSubstr("toque")));
+        EXPECT_THAT(s, ::testing::Not(HasSubstr("Toque")));
+        EXPECT_THAT(s, ::testing::Not(HasSubstr("na tela")));
+        askedAgain = askedAgain || (s.rfind(w.spokenChoose, 0) == 0 &&
+                                    s.find("Para Saldo, tecle 1.") != std::string::npos);
+    }
+    EXPECT_TRUE(askedAgain) << "the menu's options said again";
+    h.press("Help");
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->said(), w.spokenHelp);
+    for (const char* key : {"Barra", "Asterisco", "Corrigir", "Cancelar", "Confirmar"}) {
+        EXPECT_THAT(w.spokenHelp, HasSubstr(key));
+    }
+    EXPECT_THAT(w.spokenHelp, ::testing::Not(HasSubstr("Sustenido"))) << "no # on a keypad";
+    Watch after{h, {}, {}};
+    after.over(8);
+    for (const std::string& s : after.said) {
+        EXPECT_THAT(s, ::testing::Not(HasSubstr(w.moreTime))) << "the help is no silence";
+    }
+}
+
 }  // namespace
 }  // namespace rosto::kiosk

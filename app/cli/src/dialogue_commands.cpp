@@ -231,7 +231,8 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
     command->footer(
         "Each line is what the customer does: an option's key, typed digits or text, "
         "'timeout' (nobody answers), 'stop' (a touch while the attendant speaks), 'repetir', "
-        "'cancelar' (the red key). A line starting with # is a comment. The time of day for "
+        "'cancelar' (the red key), 'voltar' (the question before). A line starting with # is a "
+        "comment. The time of day for "
         "{saudacao} is the terminal's unless --hour is given.");
     command->add_option("--script", o->script, "the dialogue script")
         ->type_name("FILE")

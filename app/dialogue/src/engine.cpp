@@ -223,6 +223,7 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
         }
     }
     r.wayBack = !r.choices.empty() && r.choices.size() < 8 && node.name != script_.start;
+    r.previous = r.wayBack && asked_.size() >= 2 && asked_.back() == node.name;
     return r;
 }
 
@@ -247,6 +248,12 @@ Reply Engine::enter(std::string name, core::Seconds now) {
             prefix.append(render(text));
             name = n->next;
             continue;
+        }
+        if (n->call) {
+            asked_.clear();
+        } else if ((n->ask || !n->options.empty()) &&
+                   (asked_.empty() || asked_.back() != n->name)) {
+            asked_.push_back(n->name);
         }
         Reply r = present(*n, text, prefix);
         r.entered = std::move(entered);
@@ -273,6 +280,7 @@ Reply Engine::enter(std::string name, core::Seconds now) {
 // them and the value being confirmed (the pool wipes what it is given back; `pending_` keeps
 // its block, wiped in place).
 void Engine::forget() {
+    asked_.clear();
     slots_.clear();
     lists_.clear();
     wipe(pending_);
@@ -297,7 +305,9 @@ Reply Engine::reprompt(const Speech& escalation, int& count, core::Seconds now, 
     ++count;
     lastPrompt_ = now;
     if (phase_ == Phase::Confirming) {
-        return confirmQuestion(n);
+        Reply r = confirmQuestion(n);
+        r.said = Reply::Said::Again;
+        return r;
     }
     const bool exhausted =
         !escalation.empty() && count > static_cast<int>(escalation.alternatives.size());
@@ -318,6 +328,7 @@ Reply Engine::reprompt(const Speech& escalation, int& count, core::Seconds now, 
                                  ? nextAlternative(n, n.say, "say")
                                  : escalation.alternatives[static_cast<size_t>(count - 1)];
     Reply r = present(n, text, {});
+    r.said = Reply::Said::Again;
     last_ = r;
     return r;
 }
@@ -475,6 +486,16 @@ Reply Engine::handle(const Event& event, core::Seconds now) {
             last_ = r;
             return r;
         }
+        case Event::Kind::Back:
+            if (phase_ != Phase::Waiting || !last_.previous) {
+                return last_;  // nothing to go back to here: the screen stays
+            }
+            asked_.pop_back();
+            {
+                const std::string before = asked_.back();
+                asked_.pop_back();  // entered again just below
+                return enter(before, now);
+            }
         case Event::Kind::Key:
         case Event::Kind::Input:
             break;

@@ -80,7 +80,9 @@ std::optional<Reply> Engine::tick(core::Seconds now) {
     if (typing_) {  // part of the answer is there: a word to go on, once, the question kept
         keepTypingSaid_ = true;
         lastPrompt_ = now;
-        return sameScreenSaying(wording_.keepTyping);
+        Reply r = sameScreenSaying(wording_.keepTyping);
+        r.said = Reply::Said::KeepTyping;
+        return r;
     }
     return reprompt(current().noinput, noinputCount_, now, true);
 }
@@ -97,6 +99,7 @@ Reply Engine::sameScreenSaying(const std::string& words) const {
     r.call.reset();
     r.cancelCall = false;
     r.stopSpeech = false;
+    r.said = Reply::Said::Answer;
     return r;
 }
 

@@ -80,6 +80,7 @@ std::optional<Reply> Session::act(const std::string& line) {
     const Kind kind = line == "stop"                    ? Kind::BargeIn
                       : line == "repetir"               ? Kind::Repeat
                       : line == "cancelar"              ? Kind::Cancel
+                      : line == "voltar"                ? Kind::Back
                       : engine_.onWelcomeScreen()       ? Kind::Arrive
                       : typing && last_.choices.empty() ? Kind::Input
                                                         : Kind::Key;

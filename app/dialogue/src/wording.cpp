@@ -22,7 +22,7 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 44> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 47> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
     {"keep_typing", &Wording::keepTyping},
@@ -67,6 +67,9 @@ const std::array<std::pair<std::string_view, Field>, 44> kKeys = {{
     {"call_wait", &Wording::callWait},
     {"call_failed", &Wording::callFailed},
     {"list_more", &Wording::listMore},
+    {"spoken_lit", &Wording::spokenLit},
+    {"spoken_choose", &Wording::spokenChoose},
+    {"back", &Wording::back},
 }};
 
 std::string keyList() {

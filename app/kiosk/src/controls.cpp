@@ -6,6 +6,11 @@ namespace rosto::kiosk {
 
 namespace {
 
+// Voltar beside a menu's options wherever Cancelar is, room left for both.
+bool showsBack(const dialogue::Reply& reply) {
+    return reply.wayBack && reply.choices.size() + 2 <= static_cast<size_t>(ui::kMaxOptions);
+}
+
 void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
                 const dialogue::Wording& wording, std::vector<Control>& out) {
     if (reply.screen == dialogue::Reply::Screen::Handoff) {
@@ -35,11 +40,19 @@ void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
         c.view = {layout.options[i], choice.label, choice.key, ui::ButtonStyle::Option};
         out.push_back(c);
     }
-    if (reply.wayBack && reply.choices.size() < layout.options.size()) {
+    // after the options, as on a PIN pad: yellow back one step, red back to the start
+    size_t at = reply.choices.size();
+    if (showsBack(reply) && at < layout.options.size()) {
+        Control c;
+        c.does = Control::Does::Back;
+        c.view = {layout.options[at++], wording.back, "", ui::ButtonStyle::Correct};
+        c.view.enabled = reply.previous;
+        out.push_back(c);
+    }
+    if (reply.wayBack && at < layout.options.size()) {
         Control c;
         c.does = Control::Does::Cancel;
-        c.view = {layout.options[reply.choices.size()], wording.keyCancel, "",
-                  ui::ButtonStyle::Cancel};
+        c.view = {layout.options[at], wording.keyCancel, "", ui::ButtonStyle::Cancel};
         out.push_back(c);
     }
 }
@@ -87,6 +100,7 @@ const char* Control::element() const {
     switch (does) {
         case Does::Choose:
         case Does::BackToStart:
+        case Does::Back:
             return "option";
         case Does::Type:
         case Does::Correct:
@@ -113,7 +127,9 @@ ui::LayoutRequest layoutRequestFor(const dialogue::Reply& reply, const ui::Scree
         reply.screen == dialogue::Reply::Screen::Handoff ||
                 reply.screen == dialogue::Reply::Screen::Waiting
             ? 1
-            : static_cast<int>(std::min<size_t>(reply.choices.size() + (reply.wayBack ? 1 : 0), 8));
+            : static_cast<int>(std::min<size_t>(
+                  reply.choices.size() + (reply.wayBack ? 1 : 0) + (showsBack(reply) ? 1 : 0),
+                  ui::kMaxOptions));
     request.lipReading = lipReading;
     return request;
 }

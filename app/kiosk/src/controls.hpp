@@ -24,6 +24,7 @@ struct Control {
         Cancel,       // back out: the start, every slot cleared
         Confirm,      // what was typed is the answer
         BackToStart,  // the hand-off screen's way back
+        Back,         // Voltar: the question before this one
         Repeat,
         VolumeDown,
         VolumeUp,

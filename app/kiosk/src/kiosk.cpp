@@ -103,7 +103,7 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
             const bool awaitingStaff = reply.screen == dialogue::Reply::Screen::Handoff;
             apply(*r, t);
             // not each "Ainda estou chamando", and a pause in typing is not an unanswered question
-            if (r->say == in.wording->keepTyping) {
+            if (r->said == dialogue::Reply::Said::KeepTyping) {
                 log("a pause in typing at node " + from);
             } else if (engine.onWelcomeScreen() || !awaitingStaff) {
                 log("no answer at node " + from +

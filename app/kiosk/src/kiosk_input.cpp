@@ -105,6 +105,8 @@ void Kiosk::Impl::act(const Control& c, core::Seconds t) {
         case Control::Does::Cancel:
         case Control::Does::BackToStart:
             return customerDid(dialogue::Event::Kind::Cancel, "", t);
+        case Control::Does::Back:
+            return customerDid(dialogue::Event::Kind::Back, "", t);
         case Control::Does::Repeat:
             return customerDid(dialogue::Event::Kind::Repeat, "", t);
         case Control::Does::VolumeDown:
@@ -170,6 +172,9 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     }
     if (engine.onWelcomeScreen()) {
         customerDid(dialogue::Event::Kind::Arrive, "", t);
+        if (key == ui::Key::Digit0 && !customer.spokenNavigation) {
+            toggleSpokenNavigation(t);  // as the invitation offers: a key every PIN pad has
+        }
     } else if (!mayAct) {
         return;  // this message may not be interrupted
     } else if (const auto side = ui::sideKeyIndex(key)) {
@@ -184,7 +189,12 @@ void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
     } else if (key == ui::Key::Enter) {
         confirmTyped(t);
     } else if (key == ui::Key::Backspace) {
-        correct(t);
+        // the yellow key: one character back in an entry, one question back on a menu
+        if (typingAnswer(reply)) {
+            correct(t);
+        } else {
+            customerDid(dialogue::Event::Kind::Back, "", t);
+        }
     } else if (const auto digit = ui::digitOf(key)) {
         const char c = static_cast<char>('0' + *digit);
         if (typingAnswer(reply)) {

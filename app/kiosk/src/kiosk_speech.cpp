@@ -133,7 +133,7 @@ void Kiosk::Impl::attract(core::Seconds t) {
         return;
     }
     // said, not shown: the customer who needs it cannot read the screen
-    say(customer.spokenNavigation ? in.wording->invitation
+    say(customer.spokenNavigation ? in.wording->spokenWelcome
                                   : sentenceAfter(in.wording->invitation, in.wording->spokenOffer),
         t);
     nextInvitationAt =

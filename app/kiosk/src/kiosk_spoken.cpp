@@ -92,17 +92,35 @@ dialogue::Reply Kiosk::Impl::spokenAsShown(dialogue::Reply r) const {
         return r;
     }
     const std::string extra = screenSpoken(r);
+    if (r.screen == dialogue::Reply::Screen::Welcome) {
+        r.say = extra;  // keys, not "Toque na tela"; the caption stays the sighted's one line
+        r.pieces.clear();
+        return r;
+    }
+    if (r.screen == dialogue::Reply::Screen::Menu && r.said == dialogue::Reply::Said::Again) {
+        // the script's words for a menu not answered may point at the screen ("toque em…"):
+        // its options again instead, which is what a customer who cannot see needs
+        r.say = r.caption = sentenceAfter(in.wording->spokenChoose, extra);
+        r.pieces.clear();
+        r.personal = false;
+        return r;
+    }
     r.say = sentenceAfter(r.say, extra);
     r.caption = sentenceAfter(r.caption, extra);
     return r;
 }
 
+// One key a numeric keypad has, in turn: the voice on behind the curtain (private by default,
+// as with headphones plugged in), the screen lit, the voice off.
 void Kiosk::Impl::toggleSpokenNavigation(core::Seconds t) {
-    customer.spokenNavigation = !customer.spokenNavigation;
-    customer.curtain =
-        customer.spokenNavigation;  // private by default, as with headphones plugged in
-    log(std::string("spoken navigation ") + (customer.spokenNavigation ? "on" : "off"));
     const dialogue::Wording& w = *in.wording;
+    if (customer.spokenNavigation && customer.curtain) {
+        customer.curtain = false;
+        return say(w.spokenLit, t);
+    }
+    customer.spokenNavigation = !customer.spokenNavigation;
+    customer.curtain = customer.spokenNavigation;
+    log(std::string("spoken navigation ") + (customer.spokenNavigation ? "on" : "off"));
     if (!customer.spokenNavigation) {
         return say(w.spokenOff, t);
     }

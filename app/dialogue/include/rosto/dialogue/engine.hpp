@@ -30,6 +30,7 @@ struct Event {
         BargeIn,  // a touch or key while the attendant speaks
         Repeat,   // "Repetir"
         Cancel,   // the red key: back to the start, every slot cleared
+        Back,     // Voltar: the question before this one, asked again
     };
     Kind kind = Kind::Arrive;
     std::string value;
@@ -147,6 +148,9 @@ class Engine {
     core::Seconds callStarted_{};
     bool waitSaid_ = false;
     std::map<std::string, HostList> lists_;  // lists the host answered, for {name:list}
+    // the questions asked since the session began or the host last acted for it, in order:
+    // Voltar's way back, which never goes behind a call (what the host did is done)
+    std::vector<std::string> asked_;
     Reply last_;
 };
 

@@ -52,9 +52,16 @@ struct Reply {
     std::vector<Choice> choices;
     std::optional<InputRequest> input;
     bool bargeIn = true;  // the customer may interrupt this speech
+    // Why these words: an answer to what the customer did, the question asked again (no answer,
+    // or a wrong one), a word to go on with an entry left half typed.
+    enum class Said { Answer, Again, KeepTyping };
+    Said said = Said::Answer;
     // a screen of buttons past the start offers Cancelar beside them: a way back by touch, as
     // the keypad's red key is
     bool wayBack = false;
+    // a question before this one to go back to: Voltar, shown (greyed when false) on such a
+    // screen with room for it, so that each screen keeps one layout whatever the way to it
+    bool previous = false;
     bool stopSpeech = false;    // answer to a barge-in that the node allows
     bool slotsCleared = false;  // privacy: nothing of the customer is kept
     bool personal = false;      // `say` carries something of the customer (a slot, a read-back)

@@ -69,11 +69,14 @@ struct Wording {
     std::string spokenHelp;
     std::string curtainOn;
     std::string curtainOff;
+    std::string spokenLit;     // the screen lit in spoken navigation: the next / turns it off
+    std::string spokenChoose;  // a menu not answered, in spoken navigation: before its options
     // a call to the terminal's systems: said while it takes long, and when it cannot be made
     // and the script has no way of its own for that
     std::string callWait;
     std::string callFailed;
     std::string listMore;  // after the items of a list said: "e mais {n}, na tela"
+    std::string back;      // a menu's button to the question before it
 
     // "Você digitou 1 2 3. Está correto?" for `value`.
     std::string readBackOf(const std::string& value) const;
