@@ -146,10 +146,48 @@ class Customer {
             shown = shown || (b.rect.x == r->x && b.rect.y == r->y && b.rect.width == r->width);
         }
         ASSERT_TRUE(shown || element == "face") << screenName() << ": " << label;
+        const std::string before = shownNow();
         h_.kiosk->display().simulateTouchAt(r->x + r->width / 2, r->y + r->height / 2);
         h_.step();
+        if (shownNow() != before) {
+            secondTapOnTheNewScreen(*r);
+        }
     }
 
+    // What the screen is: its node, kind and words.
+    std::string shownNow() const {
+        return reply().node + "|" + std::to_string(static_cast<int>(reply().screen)) + "|" +
+               reply().caption;
+    }
+
+    // A double tap: the hand's second tap, 250 ms after the first, on the screen the first one
+    // brought presses nothing and cuts nothing short, whatever is now under the finger.
+    void secondTapOnTheNewScreen(const ui::Rect& r) {
+        const std::string brought = shownNow();
+        const bool speaking = h_.kiosk->speaking() || h_.kiosk->preparing();
+        h_.stepUntil([] { return false; }, 0.25 - 1.0 / 60);
+        if (shownNow() != brought) {
+            return;  // a call's answer came meanwhile: no longer the screen the tap brought
+        }
+        std::string under = "nothing";
+        for (const auto& b : h_.kiosk->lastFrame().buttons) {
+            under = b.rect.contains(r.x + r.width / 2, r.y + r.height / 2) ? b.label : under;
+        }
+        h_.kiosk->display().simulateTouchAt(r.x + r.width / 2, r.y + r.height / 2);
+        h_.step();
+        EXPECT_EQ(shownNow(), brought) << "a double tap pressed " << under;
+        if (speaking) {
+            EXPECT_TRUE(h_.kiosk->speaking() || h_.kiosk->preparing())
+                << "a double tap cut short: " << brought;
+        }
+        ++doubleTaps_;
+        doubleTapsOnAControl_ += under != "nothing" ? 1 : 0;
+    }
+
+  public:
+    int doubleTaps_ = 0, doubleTapsOnAControl_ = 0;
+
+  private:
     void press(ui::Key key) {
         h_.kiosk->display().simulateKey(key);
         h_.step();
@@ -345,6 +383,9 @@ TEST_P(EveryCustomerFinishes, VisitingEveryNodeAndAnsweringEveryQuestion) {
     customer.visitEveryNode();
     EXPECT_EQ(customer.visited_, customer.all_);
     EXPECT_FALSE(customer.wentBack_.empty()) << "Voltar tried on some menu";
+    if (hands == Hands::Touch) {
+        EXPECT_GT(customer.doubleTapsOnAControl_, 0) << customer.doubleTaps_ << " double taps";
+    }
     for (const auto& n : h.dialogue.nodes) {
         if (n.ask) {
             EXPECT_TRUE(customer.refused_.count(n.name)) << n.name << ": a wrong answer refused";

@@ -154,11 +154,7 @@ struct Kiosk::Impl {
     ui::Frame frame;
     // the control under the finger shows pressed for a moment; the demo's touches are marked
     std::pair<int, int> pressedAt{-1, -1};
-    struct Touch {
-        int x = 0, y = 0;
-        core::Seconds at{0};
-    };
-    std::optional<Touch> previousTouch;  // the last touch on the glass, for the debounce
+    std::optional<core::Seconds> previousTouchAt;  // the last touch on the glass: the debounce
     core::Seconds pressedUntil{0};
     core::Seconds touchMarkUntil{0};
 

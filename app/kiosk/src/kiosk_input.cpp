@@ -61,12 +61,16 @@ void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
         }
         return;
     }
-    // A button that has just come where the finger was is not pressed by the same hand's second
-    // tap (a double tap on Sim must not be a Cancelar on the next screen), as PIN pads do.
-    const bool justAppearedHere =
-        previousTouch && previousTouch->at <= replyAt && t < replyAt + kNewControlArms;
-    const std::optional<Touch> before = previousTouch;
-    previousTouch = Touch{x, y, t};
+    // The same hand's second tap on the screen its first one brought presses nothing there (a
+    // double tap on Sim must not be a Cancelar on the next screen) and does not cut the new
+    // question short, as PIN pads debounce.
+    const bool secondTap = previousTouchAt && *previousTouchAt <= replyAt &&
+                           replyAt - *previousTouchAt < kNewControlArms &&
+                           t < replyAt + kNewControlArms;
+    previousTouchAt = t;
+    if (secondTap) {
+        return;
+    }
     pressedAt = {x, y};
     pressedUntil = t + kPressedShows;
     if (o.demo) {
@@ -74,9 +78,6 @@ void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
     }
     for (const Control& c : controls) {
         if (c.view.rect.contains(x, y)) {
-            if (justAppearedHere && c.view.rect.contains(before->x, before->y)) {
-                return;
-            }
             if (c.view.enabled) {
                 act(c, t);
             }
