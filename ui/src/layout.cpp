@@ -87,7 +87,9 @@ void placeUtilities(const Rect& row, int gap, Layout& out) {
 // many options there are.
 void placeOptions(const LayoutRequest& r, const Metrics& m, Layout& out) {
     const Rect& p = out.panel;
-    out.notice = {p.x, p.y, p.width, m.noticeH};
+    // two lines: the hand-off's status wraps on a 4:3 screen's half, and must not run into the
+    // button under it
+    out.notice = {p.x, p.y, p.width, 2 * m.noticeH};
     const int options = std::clamp(r.options, 0, 8);
     const int columns = options <= 4 ? 1 : 2;
     const int top = out.notice.bottom() + m.gap;
