@@ -78,6 +78,7 @@ nodes:
       - { key: 2, label: "10h", next: marcar, set: { horario: "10:00" } }
       - { key: 3, label: "14h", next: marcar, set: { horario: "14:00" } }
       - { key: 4, label: "16h30", next: marcar, set: { horario: "16:30" } }
+      - { key: 9, label: "Falar com a recepção", next: recepcao }
 
   marcar:
     say: "Vou marcar a consulta."
@@ -87,6 +88,7 @@ nodes:
 
   horario_ocupado:
     say: "Esse horário acabou de ser ocupado. Escolha outro, por favor."
+    taken: [horario]
     next: horario
 
   marcado:

@@ -242,6 +242,22 @@ TEST_F(CallTest, AListIsSaidInPartAndShownInFullWithACountThatAgrees) {
     ASSERT_EQ(list->pieces.size(), 1u) << "where said and shown differ";
 }
 
+// A customer who cannot see the screen (spoken navigation) hears the whole list, never "na
+// tela".
+TEST_F(CallTest, AListIsSaidWholeToACustomerWhoCannotSeeIt) {
+    engine.sayWholeLists(true);
+    act(Kind::Arrive);
+    const Reply r = act(Kind::Key, "2");
+    HostAnswer a;
+    for (const auto& [d, v] :
+         {std::pair{"padaria", "12,90"}, {"farmácia", "32,15"}, {"luz", "148,33"}}) {
+        a.lists["lancamentos"].push_back({{"descricao", toSecret(d)}, {"valor", toSecret(v)}});
+    }
+    const auto list = engine.answered(r.call->id, a, now);
+    EXPECT_EQ(list->say,
+              "São 3 lançamentos: padaria, R$ 12,90, farmácia, R$ 32,15, e luz, R$ 148,33.");
+}
+
 TEST_F(CallTest, AWaitRemindsTheCustomerWhatToDoUntilTheDeviceAnswers) {
     act(Kind::Arrive);
     const Reply r = act(Kind::Key, "3");

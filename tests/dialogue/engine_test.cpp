@@ -365,6 +365,49 @@ TEST(EngineBack, GoesToTheQuestionBeforeButNeverBehindACall) {
     EXPECT_EQ(act(Kind::Back).node, "pago");
 }
 
+const char* kTakenTimes = R"(
+start: inicio
+nodes:
+  inicio:
+    say: "Que horas?"
+    options:
+      - { key: 1, label: "8h", next: ocupado, set: { hora: "08:00" } }
+      - { key: 2, label: "9h", next: fim, set: { hora: "09:00" } }
+  ocupado:
+    say: "Esse horário acabou de ser ocupado."
+    taken: [hora]
+    next: inicio
+  fim:
+    end: true
+    say: "Até logo!"
+)";
+
+// A time taken meanwhile is shown greyed and cannot be chosen again by its key; the next
+// customer has every time again.
+TEST(EngineTaken, AnOptionTakenThisSessionIsGreyedAndRefused) {
+    test::ScriptFixture fixture{kTakenTimes};
+    Engine engine{fixture.script(), test::shippedWording(), [] { return 9; }};
+    core::Seconds now{10};
+    const auto act = [&](Kind kind, const std::string& value = "") {
+        now += 1s;
+        return engine.handle({kind, value}, now);
+    };
+    ASSERT_TRUE(act(Kind::Arrive).choices.at(0).available);
+    const Reply again = act(Kind::Key, "1");
+    ASSERT_EQ(again.node, "inicio");
+    EXPECT_THAT(again.say, HasSubstr("acabou de ser ocupado"));
+    EXPECT_FALSE(again.choices.at(0).available) << "8h taken";
+    EXPECT_TRUE(again.choices.at(1).available);
+    const Reply refused = act(Kind::Key, "1");
+    EXPECT_EQ(refused.node, "inicio");
+    EXPECT_EQ(refused.said, Reply::Said::Again) << "a greyed option's key is no answer";
+    EXPECT_THAT(refused.say, ::testing::Not(HasSubstr("acabou de ser ocupado")));
+    act(Kind::Cancel);
+    act(Kind::Key, "2");  // the goodbye
+    ASSERT_TRUE(engine.onWelcomeScreen());
+    EXPECT_TRUE(act(Kind::Arrive).choices.at(0).available) << "the next customer's 8h";
+}
+
 // A customer told "Aguarde aqui" waits for the person called: reassured every more_time_s,
 // the hand-off screen kept for handoff_s (default 300 s), not the minute of an unanswered
 // question.

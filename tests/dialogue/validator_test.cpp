@@ -88,6 +88,24 @@ TEST(ScriptCheck, UnknownKeysSuggestTheNearestOne) {
                 HasSubstr("roteiro.yaml:1:1: error: unknown key 'strat' — did you mean start?"));
 }
 
+// taken: greys the options that set a slot, so it must name one some option sets.
+TEST(ScriptCheck, TakenNamesASlotAnOptionSets) {
+    const std::string script = base(
+        "    options:\n"
+        "      - { key: 1, label: \"8h\", next: ocupado, set: { hora: \"08:00\" } }\n"
+        "      - { key: 2, label: \"Sair\", next: fim }\n",
+        "  ocupado:\n"
+        "    say: \"Ocupado.\"\n"
+        "    taken: [horario]\n"
+        "    next: inicio\n");
+    EXPECT_THAT(messagesOf(script),
+                HasSubstr("roteiro.yaml:13:12: error: node 'ocupado': taken: no option sets the "
+                          "slot 'horario'"));
+    std::string fixed = script;
+    fixed.replace(fixed.find("[horario]"), 9, "[hora]");
+    EXPECT_EQ(messagesOf(fixed), "");
+}
+
 TEST(ScriptCheck, NextToAnUnknownNode) {
     EXPECT_THAT(
         messagesOf(base("    options:\n      - { key: 1, label: \"Saldo\", next: fin }\n")),

@@ -272,6 +272,9 @@ class Customer {
         size_t best = 0;
         int bestSteps = 1 << 30;
         for (size_t i = 0; i < reply().choices.size(); ++i) {
+            if (!reply().choices[i].available) {
+                continue;  // greyed: a touch on it does nothing
+            }
             std::string to;
             for (const auto& o : n.options) {
                 to = o.key == reply().choices[i].key ? o.next : to;
@@ -335,6 +338,14 @@ class Customer {
         if (n->ask && reply().choices.empty()) {
             return answer(*n);
         }
+        for (const auto& c : reply().choices) {  // a time taken meanwhile: greyed where it was
+            if (!c.available) {
+                const ui::ButtonView* b = buttonLabelled(h_.kiosk->lastFrame(), c.label);
+                ASSERT_NE(b, nullptr) << c.label;
+                EXPECT_FALSE(b->enabled) << n->name << ": " << c.label;
+                ++greyedSeen_;
+            }
+        }
         if (reply().wayBack) {  // a way back on every menu past the start, by touch and by key
             EXPECT_NE(printed_.find(screenName(), "key", "Cancelar"), nullptr) << n->name;
             if (reply().choices.size() + 2 <= ui::kMaxOptions) {
@@ -362,6 +373,7 @@ class Customer {
 
   public:
     std::set<std::string> wentBack_;  // menus left by Voltar
+    int greyedSeen_ = 0;              // options shown taken
 
   private:
     Harness& h_;
@@ -383,6 +395,9 @@ TEST_P(EveryCustomerFinishes, VisitingEveryNodeAndAnsweringEveryQuestion) {
     customer.visitEveryNode();
     EXPECT_EQ(customer.visited_, customer.all_);
     EXPECT_FALSE(customer.wentBack_.empty()) << "Voltar tried on some menu";
+    if (std::string(scriptName) == "clinica.yaml") {
+        EXPECT_GT(customer.greyedSeen_, 0) << "the time taken meanwhile, greyed";
+    }
     if (hands == Hands::Touch) {
         EXPECT_GT(customer.doubleTapsOnAControl_, 0) << customer.doubleTaps_ << " double taps";
     }

@@ -106,17 +106,29 @@ TEST(KioskCustomer, ADoubleTapOnSimIsOneTapNotACancelarOnTheNextScreen) {
     EXPECT_FALSE(h.kiosk->engine().onWelcomeScreen());
 }
 
-// On the hand-off screen a digit typed on (an account number, as the screen changed) does not
-// take the customer back to the start; zero, as the screen says, does.
+// On the hand-off screen a second touch on "Falar com um atendente" a second later, or a digit
+// typed on (an account number, as the screen changed) does not take the customer back to the
+// start; zero, as the screen says, does once the screen has settled.
 TEST(KioskCustomer, DigitsTypedOnTheHandOffScreenKeepTheCustomerThere) {
     Harness h;
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
     ASSERT_TRUE(h.speakUntilDone());
-    h.press("9");  // Falar com um atendente
+    const ui::ButtonView* call = buttonLabelled(h.kiosk->lastFrame(), "Falar com um atendente");
+    ASSERT_NE(call, nullptr);
+    const ui::Rect callAt = call->rect;
+    h.touch(callAt);
     h.step();
-    ASSERT_TRUE(h.speakUntilDone());
     ASSERT_EQ(h.kiosk->engine().currentNode(), "atendente");
+    h.stepUntil([] { return false; }, 1);
+    const ui::ButtonView* back = buttonLabelled(h.kiosk->lastFrame(), "Voltar ao início");
+    ASSERT_NE(back, nullptr);
+    ASSERT_TRUE(back->rect.contains(callAt.x + callAt.width / 2, callAt.y + callAt.height / 2))
+        << "the hazard: the way back where the call for a person was";
+    h.touch(callAt);  // a second, slower touch on the same place
+    h.step();
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "atendente") << "still waiting for the person";
+    ASSERT_TRUE(h.speakUntilDone());
     for (const char* digit : {"4", "8", "2", "1"}) {
         h.press(digit);
         h.step();

@@ -48,7 +48,7 @@ void print(const dialogue::Reply& r, const dialogue::Wording& wording, std::ostr
     if (!r.choices.empty()) {
         out << "   ";
         for (const auto& c : r.choices) {
-            out << "  " << c.key << " " << c.label;
+            out << "  " << c.key << " " << c.label << (c.available ? "" : " (indisponível)");
         }
         out << '\n';
     }

@@ -185,6 +185,15 @@ std::string Engine::nextAlternative(const Node& node, const Speech& speech,
     return speech.alternatives[turn++ % speech.alternatives.size()];
 }
 
+bool Engine::isTaken(const Option& o) const {
+    for (const auto& [slot, value] : o.set) {
+        if (const auto t = taken_.find(slot); t != taken_.end() && t->second.count(value)) {
+            return true;
+        }
+    }
+    return false;
+}
+
 Reply Engine::preview(const Node& node) const {
     return present(node, node.say.empty() ? std::string() : node.say.alternatives.front(), {});
 }
@@ -219,7 +228,7 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
     } else {
         r.screen = Reply::Screen::Menu;
         for (const auto& o : node.options) {
-            r.choices.push_back({o.key, o.label});
+            r.choices.push_back({o.key, o.label, !isTaken(o)});
         }
     }
     r.wayBack = !r.choices.empty() && r.choices.size() < 8 && node.name != script_.start;
@@ -237,6 +246,11 @@ Reply Engine::enter(std::string name, core::Seconds now) {
         }
         node_ = n->name;
         entered.push_back(n->name);
+        for (const auto& slot : n->taken) {
+            if (const auto v = slots_.find(slot); v != slots_.end()) {
+                taken_[slot].insert(fromSecret(v->second));
+            }
+        }
         noinputCount_ = 0;
         nomatchCount_ = 0;
         typing_ = false;
@@ -281,6 +295,7 @@ Reply Engine::enter(std::string name, core::Seconds now) {
 // its block, wiped in place).
 void Engine::forget() {
     asked_.clear();
+    taken_.clear();
     slots_.clear();
     lists_.clear();
     wipe(pending_);
@@ -449,6 +464,9 @@ Reply Engine::nodeAnswered(const Node& n, const std::string& value, core::Second
         return reprompt(n.nomatch, nomatchCount_, now, false);
     }
     for (const auto& o : n.options) {
+        if (isTaken(o)) {
+            continue;  // greyed: as if it were not there
+        }
         if (o.key == value || core::text::lowerAscii(o.label) == core::text::lowerAscii(value)) {
             for (const auto& [slot, chosen] : o.set) {
                 slots_[slot] = toSecret(chosen);

@@ -294,7 +294,8 @@ std::pair<std::string, std::string> Engine::listSaidAndShown(const std::string& 
         }
         return text;
     };
-    return {firstOf(format->second.sayAtMost), firstOf(kMaxShownItems)};
+    return {firstOf(wholeLists_ ? kMaxShownItems : format->second.sayAtMost),
+            firstOf(kMaxShownItems)};
 }
 
 }  // namespace rosto::dialogue

@@ -111,6 +111,7 @@ Reply Engine::askMoreTime(core::Seconds now) {
     r.screen = Reply::Screen::Menu;
     r.say = r.caption = wording_.moreTime;
     r.choices = yesNoChoices();
+    r.said = Reply::Said::MoreTime;
     last_ = r;
     return r;
 }

@@ -174,7 +174,7 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
     for (const auto& [key, value] :
          r.entries(n,
                    {"say", "options", "ask", "noinput", "nomatch", "next", "fail", "handoff", "end",
-                    "barge_in", "timeouts", "call", "wait", "on", "wait_say"},
+                    "barge_in", "timeouts", "call", "wait", "on", "wait_say", "taken"},
                    "node '" + name + "'")) {
         if (key == "say") {
             node.say = r.speech(value, "say");
@@ -212,6 +212,9 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
             node.onGiven = r.at(value);
         } else if (key == "wait_say") {
             node.waitSay = r.speech(value, "wait_say");
+        } else if (key == "taken") {
+            node.taken = readNames(r, value, key);
+            node.takenAt = r.at(value);
         }
     }
     node.meantKeys = r.meant;

@@ -373,6 +373,14 @@ class Validator {
                 }
             }
         }
+        for (const auto& n : s_.nodes) {
+            for (const auto& slot : n.taken) {
+                if (!chosen_.count(slot)) {
+                    error(n.takenAt, "node '" + n.name + "': taken: no option sets the slot '" +
+                                         slot + "' (taken greys the options that set it)");
+                }
+            }
+        }
         const auto filled = filledOnEntry();
         for (const auto& n : s_.nodes) {
             for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {

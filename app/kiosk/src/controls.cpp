@@ -38,6 +38,7 @@ void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
         c.choice = i;
         // the key the script names ("tecle 9"), on every button: a bare "2" is not yet a key
         c.view = {layout.options[i], choice.label, choice.key, ui::ButtonStyle::Option};
+        c.view.enabled = choice.available;  // taken meanwhile: where it was, greyed
         out.push_back(c);
     }
     // after the options, as on a PIN pad: yellow back one step, red back to the start

@@ -75,9 +75,15 @@ DemoAction DemoCustomer::next(const dialogue::Reply& reply, const dialogue::Engi
     } else if (!reply.choices.empty()) {
         a.kind = DemoAction::Kind::Choose;
         a.choice = turn_++ % reply.choices.size();
+        for (size_t tries = 0; !reply.choices[a.choice].available && tries < 8; ++tries) {
+            a.choice = turn_++ % reply.choices.size();  // a greyed one cannot be chosen
+        }
         if (actions_ > kActionsPerPass && node != nullptr) {  // seen enough: towards the end
             int best = 1 << 30;
             for (size_t c = 0; c < reply.choices.size(); ++c) {
+                if (!reply.choices[c].available) {
+                    continue;
+                }
                 int steps = reply.choices[c].key == "1" ? (1 << 21) : (1 << 22);  // a Sim
                 for (const auto& option : node->options) {
                     if (option.key == reply.choices[c].key) {

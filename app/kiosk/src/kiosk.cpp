@@ -107,7 +107,9 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
                 log("a pause in typing at node " + from);
             } else if (engine.onWelcomeScreen() || !awaitingStaff) {
                 log("no answer at node " + from +
-                    (engine.onWelcomeScreen() ? ": back to the start" : ": asked again"));
+                    (engine.onWelcomeScreen()                     ? ": back to the start"
+                     : r->said == dialogue::Reply::Said::MoreTime ? ": more time offered"
+                                                                  : ": asked again"));
             }
             fleet.resets += engine.onWelcomeScreen() ? 1 : 0;
         }
@@ -269,6 +271,7 @@ bool Kiosk::step() {
     for (const auto& e : k.display.poll()) {
         k.onEvent(e, t);
     }
+    k.engine.sayWholeLists(k.customer.spokenNavigation);
     k.advanceDialogue(t);
     k.attract(t);
     k.demo(t);

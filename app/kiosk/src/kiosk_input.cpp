@@ -53,6 +53,7 @@ void Kiosk::Impl::onEvent(const ui::InputEvent& e, core::Seconds t) {
 // barge-in. The control shows pressed at once (the next frame), a key not available now shows
 // it too but does nothing.
 void Kiosk::Impl::onTouch(int x, int y, core::Seconds t) {
+    engine.activity(t, !customer.typed.empty());  // any touch: the customer is there
     if (customer.curtain) {
         // the dark glass hides the buttons: nothing there may be pressed unseen, and the
         // customer hears why nothing happens and what the keys do here
@@ -104,8 +105,14 @@ void Kiosk::Impl::act(const Control& c, core::Seconds t) {
         case Control::Does::Confirm:
             return confirmTyped(t);
         case Control::Does::Cancel:
-        case Control::Does::BackToStart:
             return customerDid(dialogue::Event::Kind::Cancel, "", t);
+        case Control::Does::BackToStart:
+            // as its key 0: a second touch on "Falar com um atendente", a second after the
+            // first, must not send the customer away from the person called
+            if (t >= replyAt + kHandoffSettles) {
+                customerDid(dialogue::Event::Kind::Cancel, "", t);
+            }
+            return;
         case Control::Does::Back:
             return customerDid(dialogue::Event::Kind::Back, "", t);
         case Control::Does::Repeat:
@@ -152,6 +159,7 @@ void Kiosk::Impl::confirmTyped(core::Seconds t) {
 }
 
 void Kiosk::Impl::onKey(ui::Key key, core::Seconds t) {
+    engine.activity(t, !customer.typed.empty());  // any key: the customer is there
     const bool mayAct = quiet() || reply.bargeIn;
     switch (key) {  // the attendant's own keys work at any time
         case ui::Key::Repeat:

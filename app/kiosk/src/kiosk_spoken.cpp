@@ -80,8 +80,10 @@ std::string Kiosk::Impl::screenSpoken(const dialogue::Reply& r) const {
         add(dialogue::Wording::filledIn(w.spokenNumbers, {{"teclas", keys}}));
     } else {
         for (const auto& c : r.choices) {
-            add(dialogue::Wording::filledIn(w.spokenOption,
-                                            {{"opcao", c.label}, {"tecla", c.key}}));
+            if (c.available) {  // a greyed option is not offered
+                add(dialogue::Wording::filledIn(w.spokenOption,
+                                                {{"opcao", c.label}, {"tecla", c.key}}));
+            }
         }
     }
     return out;

@@ -60,6 +60,9 @@ class Engine {
     // answer is typed, which silence never re-prompts as unanswered (once "Continue
     // digitando…", then the question before the session is given up) nor hands off.
     void activity(core::Seconds now, bool typing);
+    // A customer who cannot see the screen hears every item of a list it shows, not only the
+    // script's say_at_most and "e mais 3, na tela".
+    void sayWholeLists(bool whole) { wholeLists_ = whole; }
     // When the next timeout falls due (nullopt on the welcome screen).
     std::optional<core::Seconds> nextDeadline() const;
     // The host's answer to the call `id` (Reply::call), at `now`: the node its outcome leads
@@ -119,6 +122,7 @@ class Engine {
     HostRequest requestFor(const Node& n);
     Reply callFailed(const Node& n, const std::string& problem, core::Seconds now);
     Reply duringCall(const Event& event, core::Seconds now);
+    bool isTaken(const Option& o) const;  // it would set a slot to a value taken this session
     Reply callTick(core::Seconds now);
     std::optional<core::Seconds> callDeadline() const;
     // {name:list}: its first items said, more of them shown.
@@ -151,6 +155,10 @@ class Engine {
     // the questions asked since the session began or the host last acted for it, in order:
     // Voltar's way back, which never goes behind a call (what the host did is done)
     std::vector<std::string> asked_;
+    // slot values no longer to be had this session (a node's `taken`): the options setting them
+    // greyed
+    std::map<std::string, std::set<std::string>> taken_;
+    bool wholeLists_ = false;
     Reply last_;
 };
 

@@ -20,6 +20,7 @@ struct Wording;
 struct Choice {
     std::string key;
     std::string label;
+    bool available = true;  // false: taken this session (a node's `taken`), shown greyed
 };
 
 struct InputRequest {
@@ -53,8 +54,8 @@ struct Reply {
     std::optional<InputRequest> input;
     bool bargeIn = true;  // the customer may interrupt this speech
     // Why these words: an answer to what the customer did, the question asked again (no answer,
-    // or a wrong one), a word to go on with an entry left half typed.
-    enum class Said { Answer, Again, KeepTyping };
+    // or a wrong one), a word to go on with an entry left half typed, "Precisa de mais tempo?".
+    enum class Said { Answer, Again, KeepTyping, MoreTime };
     Said said = Said::Answer;
     // a screen of buttons past the start offers Cancelar beside them: a way back by touch, as
     // the keypad's red key is

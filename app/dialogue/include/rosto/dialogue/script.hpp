@@ -131,6 +131,10 @@ struct Node {
     bool handoff = false;
     bool end = false;
     bool bargeIn = true;
+    // slots whose value, as it is when this node is entered, is no longer to be had this session
+    // (a time taken meanwhile): an option that would set it again is shown greyed, not said
+    std::vector<std::string> taken;
+    Position takenAt;
     std::optional<Timeouts> timeouts;
     // the keys an unknown key of this node probably meant ("nxt" → next): what they would have
     // said is not reported as missing
