@@ -50,6 +50,12 @@ TEST(CheckScript, WritesTheGraph) {
     EXPECT_THAT(graph, HasSubstr("digraph dialogue {"));
     EXPECT_THAT(graph, HasSubstr("\"inicio\" -> \"conta_saldo\" [label=\"1 Saldo\"]"));
     EXPECT_THAT(graph, HasSubstr("style=dashed"));
+    // every way of a call's answers, and where a call without an error way of its own goes
+    EXPECT_THAT(graph, HasSubstr("\"consulta_saldo\" -> \"conta_nao_encontrada\" "
+                                 "[label=\"conta_nao_encontrada\""));
+    EXPECT_THAT(graph, HasSubstr("\"consulta_saldo\" -> \"sistema_fora\" [label=\"error\""));
+    EXPECT_THAT(graph, HasSubstr("\"consulta_extrato\" -> call_failed"));
+    EXPECT_THAT(graph, HasSubstr("label=\"respostas erradas\""));
 }
 
 TEST(Dialogue, ReplaysATranscriptAndNeverEchoesASecret) {

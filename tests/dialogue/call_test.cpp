@@ -357,6 +357,36 @@ TEST(ScriptCheck, ACallIsCheckedAsAWayOnAndAgainstItsDemoAnswers) {
                           "'saldo'"));
 }
 
+// Issue 45, point 9: on: { ok: } beside next: — one of them was silently ignored.
+TEST(ScriptCheck, AnOkWayBesideNextIsAnError) {
+    const std::string script =
+        "start: inicio\ndata: dados.yaml\nnodes:\n  inicio:\n    say: \"Olá\"\n"
+        "    call: { service: saldo }\n"
+        "    next: fim\n"
+        "    on: { ok: outro }\n"
+        "  outro:\n    say: \"Outro\"\n    end: true\n"
+        "  fim:\n    say: \"Tchau\"\n    end: true\n";
+    EXPECT_THAT(messagesOf(script, "services:\n  saldo:\n    - { outcome: ok }\n"),
+                HasSubstr("roteiro.yaml:8:15: error: node 'inicio': on: ok and next both say "
+                          "where an ok answer goes (next at line 7); keep one"));
+}
+
+// Issue 45, point 8: a demo answer slower than the call's timeout cannot be what the customer
+// meets; the checker says so.
+TEST(ScriptCheck, ADemoAnswerPastTheCallsTimeoutIsAWarning) {
+    const std::string script =
+        "start: inicio\ndata: dados.yaml\nnodes:\n  inicio:\n    say: \"Olá\"\n"
+        "    wait: { service: leitor, timeout_s: 40 }\n"
+        "    next: fim\n"
+        "  fim:\n    say: \"Tchau\"\n    end: true\n";
+    EXPECT_THAT(messagesOf(script, "services:\n  leitor:\n    - { outcome: ok, delay_s: 50 }\n"),
+                HasSubstr("dados.yaml:3:7: warning: the demo answer 'ok' of leitor comes after 50 "
+                          "s, past the timeout_s of node 'inicio' (40 s): the call is given up "
+                          "before it"));
+    EXPECT_THAT(messagesOf(script, "services:\n  leitor:\n    - { outcome: ok, delay_s: 30 }\n"),
+                ::testing::Not(HasSubstr("past the timeout_s")));
+}
+
 TEST(ScriptCheck, AListPlaceholderNeedsItsFormatAndACallThatReceivesIt) {
     const std::string script =
         "start: inicio\nnodes:\n  inicio:\n    say: \"Itens: {itens:list}.\"\n    end: true\n";

@@ -46,6 +46,7 @@ std::string toDot(const Script& script) {
         << "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n"
         << "  welcome [label=\"tela de boas-vindas\", shape=oval];\n"
         << "  welcome -> " << quoted(script.start) << " [label=\"toque\"];\n";
+    bool failsToAPerson = false;
     for (const auto& n : script.nodes) {
         std::string label = n.name;
         if (!n.say.empty()) {
@@ -66,14 +67,30 @@ std::string toDot(const Script& script) {
         if (!n.next.empty()) {
             dot << "  " << quoted(n.name) << " -> " << quoted(n.next) << ";\n";
         }
+        // each answer of the host (or device) its way; without an error way of its own, a call
+        // that fails hands the customer to a person
+        for (const auto& [outcome, target] : n.on) {
+            dot << "  " << quoted(n.name) << " -> " << quoted(target)
+                << " [label=" << quoted(outcome) << ", color=\"#1f5fa8\"];\n";
+        }
+        if (n.call && !n.on.count("error")) {
+            failsToAPerson = true;
+            dot << "  " << quoted(n.name)
+                << " -> call_failed [style=dashed, color=gray60, label=\"erro\"];\n";
+        }
+        // wrong answers, when the escalating prompts are used up (silence never goes there)
         if (n.ask || !n.options.empty()) {
             const std::string fallback = n.fail.empty() ? script.start : n.fail;
             dot << "  " << quoted(n.name) << " -> " << quoted(fallback)
-                << " [style=dashed, color=gray40, label=\"sem resposta\"];\n";
+                << " [style=dashed, color=gray40, label=\"respostas erradas\"];\n";
         }
         if (n.end) {
             dot << "  " << quoted(n.name) << " -> welcome [style=dotted];\n";
         }
+    }
+    if (failsToAPerson) {
+        dot << "  call_failed [label=\"falha na consulta:\\natendente\", shape=oval, "
+               "style=dashed, color=gray60];\n";
     }
     dot << "}\n";
     return dot.str();

@@ -1,5 +1,7 @@
 #include "host_checks.hpp"
 
+#include <cstdio>
+
 #include "rosto/dialogue/format.hpp"
 
 namespace rosto::dialogue::host_checks {
@@ -16,6 +18,13 @@ void warning(std::vector<Diagnostic>& out, const Position& at, const std::string
 std::string refused(const Format f) {
     return std::string("cannot be written as ") + formatName(f) +
            " (accepted: " + acceptedForms(f) + ")";
+}
+
+// "50 s", "0.8 s"
+std::string secondsOf(core::Seconds s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g s", s.count());
+    return text;
 }
 
 }  // namespace
@@ -53,6 +62,12 @@ void checkCall(const Script& s, const Node& n, const std::string& where,
     }
     if (const auto answers = s.demoAnswers.find(c.service); answers != s.demoAnswers.end()) {
         for (const auto& a : answers->second) {
+            if (a.delay > c.timeout) {
+                warning(out, a.at,
+                        "the demo answer '" + a.outcome + "' of " + c.service + " comes after " +
+                            secondsOf(a.delay) + ", past the timeout_s of node '" + n.name + "' (" +
+                            secondsOf(c.timeout) + "): the call is given up before it");
+            }
             if (a.outcome != "ok" && a.outcome != "error" && !n.on.count(a.outcome)) {
                 warning(out, a.at,
                         "the demo answer '" + a.outcome + "' of " + c.service +

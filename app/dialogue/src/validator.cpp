@@ -214,6 +214,12 @@ class Validator {
         for (const auto& [outcome, target] : n.on) {
             checkReference(target, n.onAt.at(outcome), "on: " + outcome);
         }
+        if (n.on.count("ok") && !n.next.empty()) {
+            error(n.onAt.at("ok"), where +
+                                       ": on: ok and next both say where an ok answer goes (next "
+                                       "at line " +
+                                       std::to_string(n.nextAt.line) + "); keep one");
+        }
         host_checks::checkCall(s_, n, where, out_);
     }
 
