@@ -193,9 +193,28 @@ dialogue::HostAnswer answerFromJson(const std::string& body) {
         return dialogue::hostError("the host's answer is not a JSON object");
     }
     dialogue::HostAnswer a;
+    for (const auto& [field, _] : in.items()) {  // the schema's additionalProperties: false
+        if (field != "outcome" && field != "values" && field != "lists" && field != "message") {
+            return dialogue::hostError(
+                "the host's answer has a field the contract does not know (outcome, values, "
+                "lists and message only)");
+        }
+    }
     const auto outcome = in.find("outcome");
-    if (outcome == in.end() || !outcome->is_string() || !plainName(outcome->get<std::string>())) {
+    if (outcome == in.end() || !outcome->is_string()) {
         return dialogue::hostError("the host's answer has no outcome (a name, e.g. \"ok\")");
+    }
+    if (!plainName(outcome->get<std::string>())) {
+        std::string lower = outcome->get<std::string>();
+        for (char& c : lower) {
+            c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+        }
+        return dialogue::hostError(
+            plainName(lower) ? "the host's answer has its outcome in capitals: outcomes are "
+                               "lower case (\"" +
+                                   lower + "\")"
+                             : "the host's answer has an outcome that is not a name (lower-case "
+                               "a-z, digits and _, e.g. \"ok\")");
     }
     a.outcome = outcome->get<std::string>();
     if (const auto values = in.find("values"); values != in.end()) {
