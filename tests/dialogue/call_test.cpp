@@ -96,6 +96,17 @@ struct CallTest : ::testing::Test {
         act(Kind::Key, "1");
         return act(Kind::Input, "123456");
     }
+    // The statement asked for and answered with three entries.
+    std::optional<Reply> threeEntriesOfTheStatement() {
+        act(Kind::Arrive);
+        const Reply r = act(Kind::Key, "2");
+        HostAnswer a;
+        for (const auto& [d, v] :
+             {std::pair{"padaria", "12,90"}, {"farmácia", "32,15"}, {"luz", "148,33"}}) {
+            a.lists["lancamentos"].push_back({{"descricao", toSecret(d)}, {"valor", toSecret(v)}});
+        }
+        return engine.answered(r.call->id, a, now);
+    }
     static HostAnswer ok(std::map<std::string, std::string> values) {
         HostAnswer a;
         for (const auto& [k, v] : values) {
@@ -227,14 +238,8 @@ TEST_F(CallTest, WithoutAnErrorWayTheAttendantApologisesAndCallsAPerson) {
 }
 
 TEST_F(CallTest, AListIsSaidInPartAndShownInFullWithACountThatAgrees) {
-    act(Kind::Arrive);
-    const Reply r = act(Kind::Key, "2");
-    HostAnswer a;
-    for (const auto& [d, v] :
-         {std::pair{"padaria", "12,90"}, {"farmácia", "32,15"}, {"luz", "148,33"}}) {
-        a.lists["lancamentos"].push_back({{"descricao", toSecret(d)}, {"valor", toSecret(v)}});
-    }
-    const auto list = engine.answered(r.call->id, a, now);
+    const auto list = threeEntriesOfTheStatement();
+    ASSERT_TRUE(list);
     EXPECT_EQ(list->say,
               "São 3 lançamentos: padaria, R$ 12,90, e farmácia, R$ 32,15 e mais 1, na tela.");
     EXPECT_EQ(list->caption,
@@ -246,14 +251,8 @@ TEST_F(CallTest, AListIsSaidInPartAndShownInFullWithACountThatAgrees) {
 // tela".
 TEST_F(CallTest, AListIsSaidWholeToACustomerWhoCannotSeeIt) {
     engine.sayWholeLists(true);
-    act(Kind::Arrive);
-    const Reply r = act(Kind::Key, "2");
-    HostAnswer a;
-    for (const auto& [d, v] :
-         {std::pair{"padaria", "12,90"}, {"farmácia", "32,15"}, {"luz", "148,33"}}) {
-        a.lists["lancamentos"].push_back({{"descricao", toSecret(d)}, {"valor", toSecret(v)}});
-    }
-    const auto list = engine.answered(r.call->id, a, now);
+    const auto list = threeEntriesOfTheStatement();
+    ASSERT_TRUE(list);
     EXPECT_EQ(list->say,
               "São 3 lançamentos: padaria, R$ 12,90, farmácia, R$ 32,15, e luz, R$ 148,33.");
 }
