@@ -229,5 +229,23 @@ TEST(KioskCustomer, TheVoiceNeverAsksABlindCustomerToTouchTheScreen) {
     }
 }
 
+// In spoken navigation a read-back left unanswered is asked again with its value, not replaced
+// by a menu's "Escolha uma opção"; a goodbye is said before the welcome's keys.
+TEST(KioskCustomer, ByVoiceAReadBackAskedAgainKeepsItsValue) {
+    KioskOptions o;
+    o.spokenNavigation = true;
+    Harness h("banco.yaml", 1024, 768, o);
+    ASSERT_TRUE(h.typeTheAccount("123456"));
+    Watch watch{h, {}, {}};
+    watch.over(16);
+    bool again = false;
+    for (const std::string& s : watch.said) {
+        again = again || (s.find("com final 5 6") != std::string::npos &&
+                          s.find("Para Sim, tecle 1.") != std::string::npos);
+        EXPECT_THAT(s, ::testing::Not(HasSubstr(test::shippedWording().spokenChoose)));
+    }
+    EXPECT_TRUE(again) << "the value, then its keys";
+}
+
 }  // namespace
 }  // namespace rosto::kiosk

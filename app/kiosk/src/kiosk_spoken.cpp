@@ -95,13 +95,17 @@ dialogue::Reply Kiosk::Impl::spokenAsShown(dialogue::Reply r) const {
     }
     const std::string extra = screenSpoken(r);
     if (r.screen == dialogue::Reply::Screen::Welcome) {
-        r.say = extra;  // keys, not "Toque na tela"; the caption stays the sighted's one line
+        // keys, not "Toque na tela" (a goodbye is said first); the caption stays the sighted's
+        // one line
+        r.say = r.say == in.wording->invitation ? extra : sentenceAfter(r.say, extra);
         r.pieces.clear();
         return r;
     }
-    if (r.screen == dialogue::Reply::Screen::Menu && r.said == dialogue::Reply::Said::Again) {
+    if (r.screen == dialogue::Reply::Screen::Menu && r.said == dialogue::Reply::Said::Again &&
+        !r.personal) {
         // the script's words for a menu not answered may point at the screen ("toque em…"):
-        // its options again instead, which is what a customer who cannot see needs
+        // its options again instead, which is what a customer who cannot see needs (a read-back
+        // asked again keeps its value)
         r.say = r.caption = sentenceAfter(in.wording->spokenChoose, extra);
         r.pieces.clear();
         r.personal = false;
