@@ -353,7 +353,9 @@ TEST(EngineBack, GoesToTheQuestionBeforeButNeverBehindACall) {
     EXPECT_TRUE(valor.previous);
     EXPECT_EQ(act(Kind::Back).node, "tipo");
     EXPECT_EQ(act(Kind::Back).node, "inicio");
-    EXPECT_EQ(act(Kind::Back).node, "inicio") << "the first question stays";
+    const Reply stays = act(Kind::Back);
+    EXPECT_EQ(stays.node, "inicio") << "the first question stays";
+    EXPECT_EQ(stays.say, "") << "and is not said again";
     act(Kind::Key, "1");
     act(Kind::Key, "1");
     const Reply call = act(Kind::Key, "1");

@@ -506,7 +506,7 @@ Reply Engine::handle(const Event& event, core::Seconds now) {
         }
         case Event::Kind::Back:
             if (phase_ != Phase::Waiting || !last_.previous) {
-                return last_;  // nothing to go back to here: the screen stays
+                return sameScreenSaying("");  // nothing to go back to: the screen stays, quiet
             }
             asked_.pop_back();
             {
