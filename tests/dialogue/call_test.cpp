@@ -386,6 +386,21 @@ TEST(ScriptCheck, ADemoAnswerPastTheCallsTimeoutIsAWarning) {
                 ::testing::Not(HasSubstr("past the timeout_s")));
 }
 
+// Issue 45, point 12: a bad demo value is one problem, told once, at the first sentence that
+// writes it.
+TEST(ScriptCheck, ABadDemoValueIsToldOnceWhereverItIsWritten) {
+    const std::string script =
+        "start: inicio\ndata: dados.yaml\nnodes:\n  inicio:\n    say: \"Olá\"\n"
+        "    call: { service: saldo, receive: [saldo] }\n"
+        "    next: fim\n"
+        "  fim:\n    say: \"Saldo {saldo:money}. De novo: {saldo:money}.\"\n    end: true\n";
+    const std::string m =
+        messagesOf(script, "services:\n  saldo:\n    - { outcome: ok, values: { saldo: abc } }\n");
+    EXPECT_THAT(m, HasSubstr("roteiro.yaml:9:17: error: {saldo:money}: the demo answer of saldo at "
+                             "line 3 gives 'abc'"));
+    EXPECT_EQ(m.find("gives 'abc'"), m.rfind("gives 'abc'")) << m;
+}
+
 TEST(ScriptCheck, AListPlaceholderNeedsItsFormatAndACallThatReceivesIt) {
     const std::string script =
         "start: inicio\nnodes:\n  inicio:\n    say: \"Itens: {itens:list}.\"\n    end: true\n";

@@ -80,7 +80,7 @@ void checkCall(const Script& s, const Node& n, const std::string& where,
 
 void checkReceived(const Script& s, const Placeholder& p, const std::string& written,
                    const Position& at, const std::vector<const Call*>& calls,
-                   std::vector<Diagnostic>& out) {
+                   std::set<std::string>& told, std::vector<Diagnostic>& out) {
     for (const Call* c : calls) {
         const auto answers = s.demoAnswers.find(c->service);
         if (answers == s.demoAnswers.end()) {
@@ -89,10 +89,14 @@ void checkReceived(const Script& s, const Placeholder& p, const std::string& wri
         for (const auto& a : answers->second) {
             const auto v = a.values.find(p.name);
             if (v != a.values.end() && !formatValue(p.format, v->second)) {
-                error(out, at,
-                      written + ": the demo answer of " + c->service + " at line " +
-                          std::to_string(a.at.line) + " gives '" + v->second + "', which " +
-                          refused(p.format));
+                const std::string message = written + ": the demo answer of " + c->service +
+                                            " at line " + std::to_string(a.at.line) + " gives '" +
+                                            v->second + "', which " + refused(p.format);
+                // one bad value is one problem, told where it is first written, not at every
+                // sentence that writes it the same way
+                if (told.insert(message).second) {
+                    error(out, at, message);
+                }
             }
         }
     }

@@ -451,7 +451,7 @@ class Validator {
                 continue;
             }
             if (received != received_.end()) {
-                host_checks::checkReceived(s_, p, written, at, received->second, out_);
+                host_checks::checkReceived(s_, p, written, at, received->second, toldValues_, out_);
             }
             if (!filled(p.name)) {
                 error(at, written + ": the slot '" + p.name +
@@ -479,6 +479,7 @@ class Validator {
     std::map<std::string, std::vector<const Call*>> received_;  // calls that receive a name
     std::optional<Position> firstGuessless_;  // a broken way whose target cannot be guessed
     std::map<std::string, std::vector<std::string>> chosen_;  // values options set, by slot
+    std::set<std::string> toldValues_;                        // bad demo values already reported
     std::vector<Diagnostic> out_;
 };
 
