@@ -348,7 +348,7 @@ class Customer {
         }
         if (reply().wayBack) {  // a way back on every menu past the start, by touch and by key
             EXPECT_NE(printed_.find(screenName(), "key", "Cancelar"), nullptr) << n->name;
-            if (reply().choices.size() + 2 <= ui::kMaxOptions) {
+            if (reply().choices.size() + 2 <= dialogue::kMaxOptions) {
                 EXPECT_NE(printed_.find(screenName(), "option", "Voltar"), nullptr) << n->name;
             }
         }

@@ -25,7 +25,6 @@ struct Metrics {
     double ppm = kReferencePixelsPerMm;
     int margin = 0, gap = 0, buttonH = 0, captionsH = 0;
     int keyMin = 0, keyMax = 0, keyGap = 0, entryH = 0, noticeH = 0;
-    int targetGap = 0;  // between options, between the attendant's buttons, and above them
 
     // The room a keyboard takes: the entry, its notice and five rows of keys.
     int keyboardHeight() const { return entryH + noticeH + 2 * gap + 5 * keyMax + 4 * keyGap; }
@@ -46,7 +45,6 @@ Metrics metricsFor(const LayoutRequest& r, Layout& out) {
     out.minTargetGapPx = static_cast<int>(std::ceil(kTargetGapMm * m.ppm));
     m.margin = px(4, m.ppm);
     m.gap = px(3, m.ppm);
-    m.targetGap = out.minTargetGapPx;
     // every button a finger presses as large as a key (ABNT NBR 15250), not only the keypad's
     m.buttonH = std::max(out.minKeyPx, static_cast<int>(out.textFontPx * 2.2));
     const int captionLines = r.lipReading ? 2 : 3;
@@ -93,15 +91,15 @@ void placeOptions(const LayoutRequest& r, const Metrics& m, Layout& out) {
     const int options = std::clamp(r.options, 0, 8);
     const int columns = options <= 4 ? 1 : 2;
     const int top = out.notice.bottom() + m.gap;
-    const int slotH = (p.bottom() - top - 3 * m.targetGap) / 4;
+    const int slotH = (p.bottom() - top - 3 * out.minTargetGapPx) / 4;
     const int optionH =
         std::clamp(static_cast<int>(m.buttonH * 1.4), out.minKeyPx, std::max(out.minKeyPx, slotH));
-    const int columnW = (p.width - (columns - 1) * m.targetGap) / columns;
+    const int columnW = (p.width - (columns - 1) * out.minTargetGapPx) / columns;
     for (int i = 0; i < options; ++i) {
         const int column = i / 4;
         const int row = i % 4;
-        out.options.push_back({p.x + column * (columnW + m.targetGap),
-                               top + row * (optionH + m.targetGap), columnW, optionH});
+        out.options.push_back({p.x + column * (columnW + out.minTargetGapPx),
+                               top + row * (optionH + out.minTargetGapPx), columnW, optionH});
         out.sideKeyOption[static_cast<size_t>(column * 4 + row)] = i;
         if (columns == 1) {
             out.sideKeyOption[static_cast<size_t>(4 + row)] = i;
@@ -227,13 +225,14 @@ Layout layOut(const LayoutRequest& r) {
         placeFace(r, {m.margin, top, out.panel.x - m.gap - m.margin, upperH}, out);
     } else {
         const int panelH = std::min(m.keyboardHeight(), s.height / 3);
-        out.panel = {m.margin, utilities.y - m.targetGap - panelH, s.width - 2 * m.margin, panelH};
+        out.panel = {m.margin, utilities.y - out.minTargetGapPx - panelH, s.width - 2 * m.margin,
+                     panelH};
         out.captions = {m.margin, out.panel.y - m.gap - m.captionsH, s.width - 2 * m.margin,
                         m.captionsH};
         placeFace(r, {m.margin, top, s.width - 2 * m.margin, out.captions.y - m.gap - top}, out);
     }
     fillPanel(r, m, out);
-    placeUtilities(utilities, m.targetGap, out);
+    placeUtilities(utilities, out.minTargetGapPx, out);
     return out;
 }
 

@@ -231,7 +231,7 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
             r.choices.push_back({o.key, o.label, !isTaken(o)});
         }
     }
-    r.wayBack = !r.choices.empty() && r.choices.size() < 8 && node.name != script_.start;
+    r.wayBack = !r.choices.empty() && r.choices.size() < kMaxOptions && node.name != script_.start;
     r.previous = r.wayBack && asked_.size() >= 2 && asked_.back() == node.name;
     return r;
 }

@@ -8,7 +8,7 @@ namespace {
 
 // Voltar beside a menu's options wherever Cancelar is, room left for both.
 bool showsBack(const dialogue::Reply& reply) {
-    return reply.wayBack && reply.choices.size() + 2 <= static_cast<size_t>(ui::kMaxOptions);
+    return reply.wayBack && reply.choices.size() + 2 <= dialogue::kMaxOptions;
 }
 
 void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
@@ -130,7 +130,7 @@ ui::LayoutRequest layoutRequestFor(const dialogue::Reply& reply, const ui::Scree
             ? 1
             : static_cast<int>(std::min<size_t>(
                   reply.choices.size() + (reply.wayBack ? 1 : 0) + (showsBack(reply) ? 1 : 0),
-                  ui::kMaxOptions));
+                  dialogue::kMaxOptions));
     request.lipReading = lipReading;
     return request;
 }

@@ -108,7 +108,6 @@ dialogue::Reply Kiosk::Impl::spokenAsShown(dialogue::Reply r) const {
         // asked again keeps its value)
         r.say = r.caption = sentenceAfter(in.wording->spokenChoose, extra);
         r.pieces.clear();
-        r.personal = false;
         return r;
     }
     r.say = sentenceAfter(r.say, extra);
@@ -141,7 +140,6 @@ void Kiosk::Impl::toggleCurtain(core::Seconds t) {
 }
 
 void Kiosk::Impl::sayHelp(core::Seconds t) {
-    engine.activity(t, !customer.typed.empty());  // asking how is not silence
     say(in.wording->spokenHelp, t);
 }
 

@@ -61,15 +61,13 @@ struct KeyButton {
     char character = 0;  // KeyRole::Character: '0'-'9', 'A'-'Z'
 };
 
-inline constexpr int kMaxOptions = 8;  // one per side key
-
 struct LayoutRequest {
     Screen screen;
     int faceWidth = 600;  // the presenter's face as drawn (its aspect is kept)
     int faceHeight = 800;
     double maxFaceScale = 1.5;  // a photograph is never enlarged more than this
     Panel panel = Panel::Options;
-    int options = 0;          // Panel::Options: 0 to kMaxOptions buttons
+    int options = 0;          // Panel::Options: 0 to 8 buttons
     bool lipReading = false;  // larger face and captions
 };
 
