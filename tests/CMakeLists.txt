@@ -68,7 +68,7 @@ rosto_add_tests(photo_builder PRESENTER SOURCES landmarks_test.cpp capture_guide
                 base_builder_test.cpp movement_test.cpp portrait_test.cpp session_test.cpp geometry_test.cpp proportions_test.cpp
                 LINK rosto_ui rosto_synth rosto_espeak rosto_presenter rosto_photo_session_support)
 target_include_directories(photo_builder_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/photo_builder/src)
-rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp call_test.cpp validator_test.cpp
+rosto_add_tests(dialogue SOURCES format_test.cpp engine_test.cpp call_test.cpp payment_test.cpp validator_test.cpp
                 secret_test.cpp input_kind_test.cpp
                 scripts_test.cpp wording_test.cpp LINK rosto_espeak rosto_synth)
 target_include_directories(dialogue_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/dialogue/src)

@@ -104,7 +104,8 @@ nodes:
 
   saque_autorizacao:
     say: "Vou autorizar o saque de {valor:money}."
-    call: { service: saque, send: [valor] }
+    # the account is debited: Cancelar is greyed until the host answers
+    call: { service: saque, send: [valor], cancel: false }
     wait_say: "Um momento, a autorização está a caminho."
     next: saque_retirada
     on: { saldo_insuficiente: saque_negado }
@@ -117,7 +118,7 @@ nodes:
 
   saque_retirada:
     say: "As notas vão sair na abertura abaixo da tela. Retire o dinheiro."
-    wait: { service: notas_retiradas, timeout_s: 45 }
+    wait: { service: notas_retiradas, timeout_s: 45, cancel: false }
     next: saque_fim
     on: { notas_recolhidas: saque_recolhido }
 

@@ -211,7 +211,7 @@ TEST_F(CallTest, ALongCallIsCoveredOnceAndTimesOutToTheErrorWay) {
     ASSERT_TRUE(late);
     EXPECT_EQ(late->node, "fora");
     EXPECT_TRUE(late->cancelCall);
-    EXPECT_THAT(late->callProblem, HasSubstr("no answer from the host in 5 s"));
+    EXPECT_THAT(late->callProblem, HasSubstr("the host gave no answer to saldo in 5 s"));
     EXPECT_FALSE(engine.answered(r.call->id, ok({{"saldo", "1"}}), started + 6s)) << "too late";
 }
 
@@ -299,7 +299,7 @@ TEST(DataHost, AnswersInTurnByWhenAndAfterTheirDelay) {
     EXPECT_FALSE(pending->poll()) << "given once";
     HostRequest unknown;
     unknown.service = "nenhum";
-    EXPECT_EQ(host.start(unknown)->poll()->outcome, "error");
+    EXPECT_EQ(host.start(unknown)->poll()->outcome, "unreachable");
 }
 
 TEST(DataHost, ASessionAnswersItsCallsFromTheDemoData) {
@@ -384,6 +384,11 @@ TEST(ScriptCheck, ADemoAnswerPastTheCallsTimeoutIsAWarning) {
                           "before it"));
     EXPECT_THAT(messagesOf(script, "services:\n  leitor:\n    - { outcome: ok, delay_s: 30 }\n"),
                 ::testing::Not(HasSubstr("past the timeout_s")));
+    // with a timeout way, a late answer is how the demo tries it
+    std::string timed = script;
+    timed.replace(timed.find("    next: fim\n"), 14, "    next: fim\n    on: { timeout: fim }\n");
+    EXPECT_THAT(messagesOf(timed, "services:\n  leitor:\n    - { outcome: ok, delay_s: 50 }\n"),
+                ::testing::Not(HasSubstr("past the timeout_s")));
 }
 
 // Issue 45, point 12: a bad demo value is one problem, told once, at the first sentence that
@@ -454,7 +459,7 @@ TEST(SessionWithAHost, AHostThatNeverAnswersIsGivenUpAfterTheCallsTimeout) {
     const std::optional<Reply> r = session.act("123456");  // 5 s of the wall clock
     ASSERT_TRUE(r);
     EXPECT_EQ(r->node, "fora");
-    EXPECT_THAT(r->callProblem, HasSubstr("no answer from the host in 5 s"));
+    EXPECT_THAT(r->callProblem, HasSubstr("the host gave no answer to saldo in 5 s"));
     EXPECT_TRUE(host.cancelled);
     EXPECT_GE(session.now() - before, 5s);
 }

@@ -12,7 +12,8 @@ namespace rosto::dialogue {
 namespace {
 
 const InputKind kEveryKind[] = {InputKind::Digits,     InputKind::Cpf,   InputKind::Date,
-                                InputKind::DayOfMonth, InputKind::YesNo, InputKind::Code};
+                                InputKind::DayOfMonth, InputKind::YesNo, InputKind::Code,
+                                InputKind::Money};
 
 Ask askOf(InputKind kind, int length = 0) {
     Ask a;
@@ -26,7 +27,7 @@ TEST(InputKindTable, EachKindHasItsOwnRowAndItsNameReadsBack) {
         EXPECT_EQ(rowOf(kind).kind, kind) << nameOf(kind);
         EXPECT_EQ(inputKindNamed(nameOf(kind)), kind);
     }
-    EXPECT_FALSE(inputKindNamed("money"));
+    EXPECT_FALSE(inputKindNamed("dinheiro")) << "a Portuguese name is a hint, not a kind";
 }
 
 TEST(InputKindTable, TheDemoAnswerOfEveryKindIsOneTheEngineAccepts) {

@@ -1,4 +1,4 @@
-// The three shipped scripts: clean, fully visited by their transcripts, and every sentence they
+// The shipped scripts: clean, fully visited by their transcripts, and every sentence they
 // can say speakable by the real speech path.
 
 #include <gmock/gmock.h>
@@ -118,7 +118,8 @@ TEST_P(ShippedScript, EverySentenceIsSpeakable) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Config, ShippedScript, ::testing::Values("banco", "aeroporto", "clinica"));
+INSTANTIATE_TEST_SUITE_P(Config, ShippedScript,
+                         ::testing::Values("banco", "aeroporto", "clinica", "recarga"));
 
 }  // namespace
 }  // namespace rosto::dialogue

@@ -502,8 +502,9 @@ TEST(ScriptCheck, AWrongKindIsOneMessageWithThePortugueseWordUnderstood) {
         "start: inicio\nnodes:\n  inicio:\n    ask: { slot: dia, kind: dia }\n"
         "    say: \"Que dia?\"\n    next: fim\n  fim:\n    say: \"Dia {dia:date}\"\n"
         "    end: true\n");
-    EXPECT_THAT(m, HasSubstr("kind: expected digits, cpf, date, day, yesno or code, found 'dia' — "
-                             "did you mean day?"));
+    EXPECT_THAT(
+        m, HasSubstr("kind: expected digits, cpf, date, day, yesno, code or money, found 'dia' — "
+                     "did you mean day?"));
     EXPECT_THAT(m, Not(HasSubstr("needs a kind")));
     EXPECT_THAT(m, Not(HasSubstr("cannot be written as date")));
     EXPECT_EQ(std::count(m.begin(), m.end(), '\n'), 1) << m;

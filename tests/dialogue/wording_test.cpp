@@ -63,7 +63,11 @@ const std::string kComplete =
     "spoken_offer Para navegação por voz, tecle zero.\n"
     "spoken_lit Tela acesa.\n"
     "spoken_choose Escolha uma opção pelo teclado.\n"
-    "back Voltar\n";
+    "back Voltar\n"
+    "call_no_cancel Esta etapa não pode ser cancelada.\n"
+    "list_empty nenhum\n"
+    "expect_money Um valor de {min} a {max}\n"
+    "expect_money_any Um valor em reais\n";
 
 std::string errorOf(const std::string& content) {
     try {

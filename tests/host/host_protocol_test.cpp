@@ -86,7 +86,7 @@ TEST(HostProtocol, WhatAHostMayNotAnswerIsAnErrorSayingWhy) {
     };
     for (const auto& [body, why] : bad) {
         const dialogue::HostAnswer a = answerFromJson(body);
-        EXPECT_EQ(a.outcome, "error") << body;
+        EXPECT_EQ(a.outcome, "invalid") << body;
         EXPECT_THAT(a.problem, HasSubstr(why)) << body;
         EXPECT_NE(test::schemaProblems("response", body), "") << "the schema agrees: " << body;
     }
@@ -118,7 +118,7 @@ TEST(HostProtocol, ANumberOutOfRangeIsAContractErrorNamingItsField) {
                                "-9223372036854775808", "1e+308", "1000000000000000"}) {
         const dialogue::HostAnswer a =
             answerFromJson(std::string(R"({"outcome":"ok","values":{"saldo":)") + number + "}}");
-        EXPECT_EQ(a.outcome, "error") << number;
+        EXPECT_EQ(a.outcome, "invalid") << number;
         EXPECT_THAT(a.problem, HasSubstr("values.saldo is a number out of range")) << number;
     }
     const dialogue::HostAnswer big =

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include "curl_memory.hpp"
@@ -76,11 +77,23 @@ dialogue::HostRequest request(const std::string& service, bool secret = false) {
 // The reference host on a free loopback port, served on a thread of its own.
 struct RunningDemoHost {
     test::ScriptFixture fixture{kScript, kData};
+    std::mutex mutex;
+    std::string log;  // what the host's journal says
     demo_host::DemoHost host;
     int port;
     std::thread thread;
     explicit RunningDemoHost(demo_host::DemoHostOptions o = {})
-        : host(fixture.script(), o, {}), port(host.bind()), thread([this] { host.serve(); }) {}
+        : host(fixture.script(), o,
+               [this](const std::string& line) {
+                   std::lock_guard<std::mutex> lock(mutex);
+                   log += line + "\n";
+               }),
+          port(host.bind()),
+          thread([this] { host.serve(); }) {}
+    std::string logged() {
+        std::lock_guard<std::mutex> lock(mutex);
+        return log;
+    }
     ~RunningDemoHost() {
         host.stop();
         thread.join();
@@ -173,10 +186,38 @@ TEST(HttpHost, ACallThatOutlivesItsTimeIsAnErrorAndACancelledOneAnswersNothing) 
     slow.timeout = core::Seconds(0.5);
     const auto late = await(*host->start(slow), 5);
     ASSERT_TRUE(late);
-    EXPECT_THAT(late->problem, HasSubstr("could not be asked"));
+    EXPECT_EQ(late->outcome, "timeout");
+    EXPECT_THAT(late->problem, HasSubstr("the host gave no answer in 0.5 s"));
     const auto cancelled = host->start(request("lento"));
     cancelled->cancel();
     EXPECT_FALSE(await(*cancelled, 1.5)) << "nothing after cancel";
+}
+
+// A call given up is told to the host by its id, which the call itself carried in its body and
+// its Idempotency-Key: the host that had not answered yet does not act; one that had, says so.
+TEST(HttpHost, ACallGivenUpIsToldToTheHostByItsId) {
+    RunningDemoHost demo;
+    HostConfig c;
+    c.url = "http://127.0.0.1:" + std::to_string(demo.port);
+    c.terminal = "atm-03";
+    const auto host = makeHttpHost(c, {});
+    dialogue::HostRequest slow = request("lento");
+    slow.id = 4;
+    const auto call = host->start(slow);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the host has it
+    call->cancel();
+    const auto told = await(*host->cancel(slow, dialogue::CancelReason::Customer));
+    ASSERT_TRUE(told);
+    EXPECT_EQ(told->outcome, "cancelled") << told->problem;
+    const std::string log = demo.logged();
+    EXPECT_THAT(log, HasSubstr("cancel of lento call "));
+    EXPECT_THAT(log, HasSubstr("-1-4 for terminal atm-03 (customer) → cancelled")) << log;
+
+    const auto done = await(*host->start(request("saldo")));
+    ASSERT_TRUE(done);
+    const auto tooLate = await(*host->cancel(request("saldo"), dialogue::CancelReason::Timeout));
+    ASSERT_TRUE(tooLate);
+    EXPECT_EQ(tooLate->outcome, "too_late") << "answered already: what it did stands";
 }
 
 TEST(HttpHost, ARefusedConnectionIsAnError) {
@@ -184,7 +225,7 @@ TEST(HttpHost, ARefusedConnectionIsAnError) {
     c.url = "http://127.0.0.1:1";  // nothing listens on port 1
     const auto a = await(*makeHttpHost(c, {})->start(request("saldo")));
     ASSERT_TRUE(a);
-    EXPECT_EQ(a->outcome, "error");
+    EXPECT_EQ(a->outcome, "unreachable") << "nothing was done: the script may say so";
     EXPECT_THAT(a->problem, HasSubstr("could not be asked"));
 }
 
@@ -265,28 +306,35 @@ TEST(HttpHost, AsksOverAUnixSocketAndSendsWhatTheSchemaSays) {
     const std::string body = server.lastRequest.substr(server.lastRequest.find("\r\n\r\n") + 4);
     EXPECT_EQ(test::schemaProblems("request", body), "");
     EXPECT_THAT(body, HasSubstr(R"("terminal":"atm-03")"));
+    // one id for the call, its retry and its cancel, in the body and as the header
+    const size_t id = body.find(R"("id":")");
+    ASSERT_NE(id, std::string::npos);
+    const std::string callId = body.substr(id + 6, body.find('"', id + 6) - id - 6);
+    EXPECT_THAT(callId, ::testing::MatchesRegex("[0-9a-f]{12}-1-1"));
+    EXPECT_THAT(server.lastRequest, HasSubstr("Idempotency-Key: " + callId + "\r\n"));
     EXPECT_EQ(server.lastRequest.substr(0, server.lastRequest.find("\r\n")).find("123456"),
               std::string::npos)
         << "a slot's value is never in the URL";
 }
 
 TEST(HttpHost, WhatAServerMayNotAnswerIsAnError) {
-    const std::pair<std::string, std::string> cases[] = {
-        {UnixServer::ok(R"({"outcome":"ok"})", "503 Service Unavailable"), "HTTP 503"},
+    // the host's own refusal is its error; an answer that cannot be read breaks the contract
+    const std::tuple<std::string, std::string, std::string> cases[] = {
+        {UnixServer::ok(R"({"outcome":"ok"})", "503 Service Unavailable"), "HTTP 503", "error"},
         {"HTTP/1.1 302 Found\r\nLocation: http://elsewhere/\r\nContent-Length: 0\r\n\r\n",
-         "HTTP 302"},
-        {UnixServer::ok("<html>oops</html>"), "not a JSON object"},
+         "HTTP 302", "error"},
+        {UnixServer::ok("<html>oops</html>"), "not a JSON object", "invalid"},
         {UnixServer::ok("{\"outcome\":\"ok\",\"values\":{\"x\":\"" + std::string(1200000, 'a') +
                         "\"}}"),
-         "larger than 1 MB"},
+         "larger than 1 MB", "invalid"},
     };
-    for (const auto& [response, why] : cases) {
+    for (const auto& [response, why, outcome] : cases) {
         UnixServer server(response);
         HostConfig c;
         c.url = "unix:" + server.path;
         const auto a = await(*makeHttpHost(c, {})->start(request("saldo")));
         ASSERT_TRUE(a);
-        EXPECT_EQ(a->outcome, "error");
+        EXPECT_EQ(a->outcome, outcome) << why;
         EXPECT_THAT(a->problem, HasSubstr(why));
     }
 }
@@ -366,12 +414,12 @@ TEST(HttpHost, MutualTlsServesOnlyATerminalWithACertificateTheHostTrusts) {
     noCertificate.certFile.clear();
     noCertificate.keyFile.clear();
     a = await(*makeHttpHost(noCertificate, {})->start(request("saldo")));
-    EXPECT_EQ(a->outcome, "error") << "a terminal without its certificate is not served";
+    EXPECT_EQ(a->outcome, "unreachable") << "a terminal without its certificate is not served";
 
     HostConfig wrongCa = c;
     wrongCa.caFile = certs.at("other.pem");
     a = await(*makeHttpHost(wrongCa, {})->start(request("saldo")));
-    EXPECT_EQ(a->outcome, "error");
+    EXPECT_EQ(a->outcome, "unreachable");
     EXPECT_THAT(a->problem, HasSubstr("could not be asked")) << "the host's certificate is checked";
     EXPECT_EQ(demo.host.answered(), 1);
 }
@@ -411,7 +459,7 @@ TEST(HttpHost, DISABLED_InAPrivateStoreOnlyHostCaIsTrusted) {
     HostConfig c = trusting(at / "ca.pem", demo.port);
     auto a = await(*makeHttpHost(c, {})->start(request("saldo", true)));
     ASSERT_TRUE(a);
-    EXPECT_EQ(a->outcome, "error") << "a CA of the system store stood in for host_ca";
+    EXPECT_EQ(a->outcome, "unreachable") << "a CA of the system store stood in for host_ca";
     EXPECT_THAT(a->problem, HasSubstr("is not signed by the trusted CA ("));
     HostConfig system = c;
     system.caFile.clear();

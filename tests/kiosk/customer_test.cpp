@@ -73,6 +73,7 @@ std::string wrongAnswer(const dialogue::Ask& ask) {
             return rightAnswer(ask).substr(1);  // one character short
         case dialogue::InputKind::YesNo:
         case dialogue::InputKind::Digits:
+        case dialogue::InputKind::Money:
             break;
     }
     if (ask.length > 0) {

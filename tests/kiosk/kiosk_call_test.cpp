@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "rosto/dialogue/input_kind.hpp"
 #include "support/scripted_host.hpp"
 #include "support/temp_dir.hpp"
+#include "support/wording.hpp"
 
 namespace rosto::kiosk {
 namespace {
@@ -67,7 +69,7 @@ TEST(KioskCall, AHostThatHangsNeitherStopsTheFramesNorTheCustomer) {
     ASSERT_TRUE(
         h.stepUntil([&] { return h.kiosk->engine().currentNode() == "sistema_fora"; }, 10, 0.05));
     EXPECT_TRUE(host.cancelled) << "the call is given up";
-    EXPECT_THAT(h.log, testing::Contains(HasSubstr("no answer from the host in 8 s")));
+    EXPECT_THAT(h.log, testing::Contains(HasSubstr("the host gave no answer to saldo in 8 s")));
     EXPECT_THAT(fleetFiguresAtTheEnd(h, o),
                 HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"timeout\"} 1\n"));
 }
@@ -86,6 +88,74 @@ TEST(KioskCall, CancelarLeavesACallAndForgetsTheCustomer) {
     EXPECT_TRUE(h.kiosk->engine().slots().empty());
     EXPECT_THAT(fleetFiguresAtTheEnd(h, o),
                 HasSubstr("rosto_host_calls_total{service=\"saldo\",outcome=\"cancelled\"} 1\n"));
+}
+
+// recarga, a customer arrived and past the welcome: a menu's option is pressed by its key.
+void choose(Harness& h, const char* key, const std::string& reaching) {
+    h.press(key);
+    h.step();
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().currentNode() == reaching; }, 15, 0.05))
+        << "at " << h.kiosk->engine().currentNode() << ", not " << reaching;
+}
+
+bool logged(const Harness& h, const std::string& text) {
+    return std::any_of(h.log.begin(), h.log.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
+}
+
+// Issue 45, point 1: the customer's cancel during a call is the host's to hear, and a step
+// that moves money cannot be cancelled at all.
+TEST(KioskCall, ACustomersCancelIsToldToTheHostAndTheCreditCannotBeCancelled) {
+    test::ScriptedHost host("ok", test::ScriptedHost::kNever);  // the card reader waits
+    Harness h("recarga.yaml", 1920, 1080, {}, false, &host);
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    choose(h, "1", "aproxime");
+    h.press("Escape");
+    h.step();
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "mais") << "by the script's on: cancelled";
+    ASSERT_EQ(host.cancels.size(), 1u);
+    EXPECT_EQ(host.cancels[0].first.service, "leitor_cartao");
+    EXPECT_EQ(host.cancels[0].second, dialogue::CancelReason::Customer);
+    EXPECT_EQ(host.cancels[0].first.id, host.requests[0].id) << "the cancel names the call";
+    h.step();
+    EXPECT_TRUE(logged(h,
+                       "call leitor_cartao given up at node aproxime (the customer's "
+                       "Cancelar): the host is told"));
+    EXPECT_TRUE(logged(h, "the host answered the cancel of leitor_cartao: cancelled"));
+}
+
+TEST(KioskCall, DuringTheCreditCancelarIsGreyedAndItsKeySaysWhy) {
+    Harness h("recarga.yaml");  // the demo data: the card, the PIN pad, the credit in turn
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    choose(h, "1", "aproxime");
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().currentNode() == "valor"; }, 30, 0.05));
+    ASSERT_TRUE(h.speakUntilDone());
+    choose(h, "2", "confirma");
+    ASSERT_TRUE(h.speakUntilDone());
+    choose(h, "1", "pagamento");
+    ASSERT_TRUE(
+        h.stepUntil([&] { return h.kiosk->engine().currentNode() == "creditando"; }, 30, 0.05));
+    const ui::ButtonView* cancel = buttonLabelled(h.kiosk->lastFrame(), "Cancelar");
+    h.step();
+    cancel = buttonLabelled(h.kiosk->lastFrame(), "Cancelar");
+    ASSERT_NE(cancel, nullptr) << "where it always is";
+    EXPECT_FALSE(cancel->enabled) << "greyed: money is moving";
+    const std::string why = test::shippedWording().callNoCancel;
+    EXPECT_THAT(h.kiosk->shownReply().caption, HasSubstr(why));
+    h.touch(cancel->rect);
+    h.press("Escape");
+    h.step();
+    EXPECT_EQ(h.kiosk->engine().currentNode(), "creditando");
+    EXPECT_TRUE(h.kiosk->engine().awaitedCall()) << "the credit goes on";
+    EXPECT_TRUE(h.stepUntil([&] { return h.kiosk->said() == why; }, 5, 0.05))
+        << "the red key says why it does nothing";
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->engine().currentNode() == "mais"; }, 30, 0.05));
+    EXPECT_THAT(h.kiosk->shownReply().caption, HasSubstr("Recarga de R$ 20,00 gravada"));
+    EXPECT_FALSE(logged(h, "given up"));
 }
 
 TEST(KioskCall, TheFleetFiguresCountCallsAndSessionsWithoutCustomerData) {

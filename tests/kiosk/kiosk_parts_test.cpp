@@ -454,5 +454,26 @@ TEST(Entry, OnlyKeysThatCanStillGiveAValidAnswerAndConfirmarWhenItIsWhole) {
     EXPECT_FALSE(accepts(account, '7', typedAs("123456")));
 }
 
+// Issue 45, point 5: money typed as on a card machine, the cents from the right, the keys that
+// would pass the maximum refused.
+TEST(Entry, MoneyIsTypedInCentavosFromTheRightWithinItsBounds) {
+    dialogue::InputRequest topUp;  // R$ 4,40 to R$ 200,00
+    topUp.kind = dialogue::InputKind::Money;
+    topUp.min = 440;
+    topUp.max = 20000;
+    EXPECT_EQ(entryText(topUp, typedAs("")).typed, "R$\u00a00,00");
+    EXPECT_EQ(entryText(topUp, typedAs("3")).typed, "R$\u00a00,03");
+    EXPECT_EQ(entryText(topUp, typedAs("3000")).typed, "R$\u00a030,00");
+    EXPECT_TRUE(accepts(topUp, '0', typedAs("2000"))) << "R$ 200,00, the maximum";
+    EXPECT_FALSE(accepts(topUp, '1', typedAs("2000"))) << "R$ 200,01 is over the maximum";
+    EXPECT_FALSE(accepts(topUp, '0', typedAs("3000"))) << "R$ 300,00 is over it too";
+    EXPECT_FALSE(accepts(topUp, '0', typedAs("20000"))) << "five places at most";
+    EXPECT_FALSE(complete(topUp, typedAs("400"))) << "R$ 4,00 is under R$ 4,40";
+    EXPECT_TRUE(complete(topUp, typedAs("440")));
+    dialogue::InputRequest large;
+    large.kind = dialogue::InputKind::Money;
+    EXPECT_EQ(entryText(large, typedAs("123456789")).typed, "R$\u00a01.234.567,89");
+}
+
 }  // namespace
 }  // namespace rosto::kiosk

@@ -25,10 +25,31 @@ class ScriptedHost : public dialogue::Host {
         return std::make_unique<Pending>(*this);
     }
 
+    // told of a call given up: answers `cancelled` at its first poll
+    std::unique_ptr<dialogue::PendingCall> cancel(const dialogue::HostRequest& r,
+                                                  dialogue::CancelReason reason) override {
+        cancels.push_back({r, reason});
+        return std::make_unique<Told>();
+    }
+
     std::vector<dialogue::HostRequest> requests;
+    std::vector<std::pair<dialogue::HostRequest, dialogue::CancelReason>> cancels;
     bool cancelled = false;
 
   private:
+    struct Told : dialogue::PendingCall {
+        bool given = false;
+        std::optional<dialogue::HostAnswer> poll() override {
+            if (given) {
+                return std::nullopt;
+            }
+            given = true;
+            dialogue::HostAnswer a;
+            a.outcome = dialogue::kOutcomeCancelled;
+            return a;
+        }
+        void cancel() override {}
+    };
     struct Pending : dialogue::PendingCall {
         ScriptedHost& host;
         int left;

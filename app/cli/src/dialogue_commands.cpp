@@ -210,9 +210,12 @@ void runDialogue(const DialogueOptions& o, const Io& io) {
         // a secret's place is masked whatever is typed there, at a fixed width: not even
         // its length is shown
         io.out << "> " << (session.engine().atSecretQuestion() ? "****" : action) << '\n';
+        const bool atHandoff = session.last().screen == dialogue::Reply::Screen::Handoff &&
+                               !session.engine().onWelcomeScreen();
         const auto reply = session.act(action);
         if (!reply) {
-            io.out << "     (nada acontece na tela de boas-vindas)\n";
+            io.out << (atHandoff ? "     (a tela do atendente continua: 0 volta ao início)\n"
+                                 : "     (nada acontece na tela de boas-vindas)\n");
         } else if (action == "stop") {
             io.out << (reply->stopSpeech ? "     (fala interrompida)\n"
                                          : "     (esta fala não pode ser interrompida)\n");
@@ -232,7 +235,10 @@ void addDialogueCommand(CLI::App& app, const Io& io) {
         "Each line is what the customer does: an option's key, typed digits or text, "
         "'timeout' (nobody answers), 'stop' (a touch while the attendant speaks), 'repetir', "
         "'cancelar' (the red key), 'voltar' (the question before). A line starting with # is a "
-        "comment. The time of day for "
+        "comment. On the hand-off screen, as on the kiosk, 0 is Voltar ao início and other "
+        "digits change nothing; on the welcome screen (after a goodbye too) any line is the next "
+        "customer's touch. A call is answered from the demo data after its delay_s on the "
+        "session's own clock: one past timeout_s takes the timeout way. The time of day for "
         "{saudacao} is the terminal's unless --hour is given.");
     command->add_option("--script", o->script, "the dialogue script")
         ->type_name("FILE")

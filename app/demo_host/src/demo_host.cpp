@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -32,6 +34,15 @@ std::unique_ptr<httplib::Server> serverFor(const DemoHostOptions& o) {
 
 }  // namespace
 
+// What the host remembers of a call, by terminal and id: a retry is answered as the call was,
+// and a cancel after the answer is too late (the host had acted).
+struct CallRecord {
+    bool answered = false;
+    bool cancelled = false;
+    dialogue::HostAnswer answer;
+};
+constexpr size_t kRememberedCalls = 10000;
+
 struct DemoHost::Impl {
     const dialogue::Script& script;
     DemoHostOptions options;
@@ -39,40 +50,121 @@ struct DemoHost::Impl {
     std::unique_ptr<httplib::Server> server;
     std::mutex mutex;  // the demo answers are taken in turn, whichever thread asks
     dialogue::DemoAnswers answers;
+    std::map<std::string, CallRecord> calls;  // by "terminal id"
+    std::deque<std::string> callOrder;        // the oldest forgotten first
     std::atomic<int> count{0};
     std::atomic<bool> stopping{false};
 
     Impl(const dialogue::Script& s, const DemoHostOptions& o, core::JournalSink l)
         : script(s), options(o), log(std::move(l)), server(serverFor(o)), answers(s) {}
 
+    void refuse(httplib::Response& res, int status, const std::string& problem) {
+        res.status = status;
+        res.set_content(host::answerJson(dialogue::hostError(problem)), "application/json");
+        if (log) {
+            log("demo-host: refused (" + std::to_string(status) + "): " + problem);
+        }
+    }
+
+    // The request's body, when it is JSON as the contract says.
+    bool isJson(const httplib::Request& req, httplib::Response& res) {
+        const std::string type = req.get_header_value("Content-Type");
+        if (type.rfind("application/json", 0) != 0) {
+            refuse(res, 415, "Content-Type is '" + type.substr(0, 60) + "', not application/json");
+            return false;
+        }
+        return true;
+    }
+
+    CallRecord& recordOf(const std::string& key) {
+        if (!calls.count(key)) {
+            if (callOrder.size() >= kRememberedCalls) {
+                calls.erase(callOrder.front());
+                callOrder.pop_front();
+            }
+            callOrder.push_back(key);
+        }
+        return calls[key];
+    }
+
     void answer(const httplib::Request& req, httplib::Response& res) {
         const std::string service = req.matches[1];
         std::string problem;
-        const auto received = host::requestFromJson(req.body, problem);
-        if (!received || received->request.service != service) {
-            res.status = 400;
-            res.set_content(
-                host::answerJson(dialogue::hostError(
-                    received ? "the service in the path and in the body differ" : problem)),
-                "application/json");
+        if (!isJson(req, res)) {
             return;
         }
+        const auto received = host::requestFromJson(req.body, problem);
+        if (!received || received->request.service != service) {
+            return refuse(res, 400,
+                          received ? "the service in the path and in the body differ" : problem);
+        }
+        const std::string key = received->caller.terminal + " " + received->id;
         std::pair<dialogue::HostAnswer, core::Seconds> chosen;
+        bool again = false;
         {
             std::lock_guard<std::mutex> lock(mutex);
-            chosen = answers.answerFor(service, received->request.sent);
+            const auto known = calls.find(key);
+            again = known != calls.end() && known->second.answered;
+            chosen = again ? std::pair(known->second.answer, core::Seconds(0))
+                           : answers.answerFor(service, received->request.sent);
         }
         // a device's event comes after its delay, within the call's own time (a long poll)
         const auto until = std::chrono::steady_clock::now() + chosen.second * options.delayScale;
-        while (std::chrono::steady_clock::now() < until && !stopping) {
+        bool cancelled = false;
+        while (std::chrono::steady_clock::now() < until && !stopping && !cancelled) {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            std::lock_guard<std::mutex> lock(mutex);
+            const auto known = calls.find(key);
+            cancelled = known != calls.end() && known->second.cancelled;
+        }
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            CallRecord& record = recordOf(key);
+            cancelled = record.cancelled;
+            if (!cancelled) {
+                record.answered = true;
+                record.answer = chosen.first;
+            }
         }
         ++count;
         if (log) {
-            log("demo-host: " + service + " for terminal " + received->caller.terminal + " → " +
-                chosen.first.outcome);
+            log("demo-host: " + service + " call " + received->id + " for terminal " +
+                received->caller.terminal + " → " +
+                (cancelled
+                     ? std::string("not done: cancelled by the terminal")
+                     : chosen.first.outcome + (again ? " (a retry: answered as before)" : "")));
+        }
+        if (cancelled) {
+            return refuse(res, 409, "call " + received->id + " was cancelled");
         }
         res.set_content(host::answerJson(chosen.first), "application/json");
+    }
+
+    // A cancel: the call not yet answered is not done (its long poll ends); one answered
+    // already is too late, and what it did stands.
+    void cancel(const httplib::Request& req, httplib::Response& res) {
+        const std::string service = req.matches[1];
+        std::string problem;
+        if (!isJson(req, res)) {
+            return;
+        }
+        const auto received = host::cancelFromJson(req.body, problem);
+        if (!received || received->service != service) {
+            return refuse(res, 400,
+                          received ? "the service in the path and in the body differ" : problem);
+        }
+        dialogue::HostAnswer a;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            CallRecord& record = recordOf(received->caller.terminal + " " + received->id);
+            a.outcome = record.answered ? "too_late" : "cancelled";
+            record.cancelled = !record.answered;
+        }
+        if (log) {
+            log("demo-host: cancel of " + service + " call " + received->id + " for terminal " +
+                received->caller.terminal + " (" + received->reason + ") → " + a.outcome);
+        }
+        res.set_content(host::answerJson(a), "application/json");
     }
 };
 
@@ -85,6 +177,9 @@ DemoHost::DemoHost(const dialogue::Script& script, const DemoHostOptions& option
     i.server->Post(
         R"(/v1/calls/([a-z0-9_]{1,64}))",
         [&i](const httplib::Request& req, httplib::Response& res) { i.answer(req, res); });
+    i.server->Post(
+        R"(/v1/calls/([a-z0-9_]{1,64})/cancel)",
+        [&i](const httplib::Request& req, httplib::Response& res) { i.cancel(req, res); });
     i.server->Get("/v1/health", [](const httplib::Request&, httplib::Response& res) {
         res.set_content("{\"status\":\"ok\"}", "application/json");
     });

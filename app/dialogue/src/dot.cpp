@@ -73,6 +73,16 @@ std::string toDot(const Script& script) {
             dot << "  " << quoted(n.name) << " -> " << quoted(target)
                 << " [label=" << quoted(outcome) << ", color=\"#1f5fa8\"];\n";
         }
+        if (n.branch) {  // a branch on a value: each case, then any other value
+            for (const auto& [value, target] : n.branch->cases) {
+                dot << "  " << quoted(n.name) << " -> " << quoted(target)
+                    << " [label=" << quoted(n.branch->slot + " = " + value)
+                    << ", color=\"#7a3fa0\"];\n";
+            }
+            dot << "  " << quoted(n.name) << " -> " << quoted(n.branch->otherwise)
+                << " [label=" << quoted(n.branch->slot + ": outro")
+                << ", color=\"#7a3fa0\", style=dashed];\n";
+        }
         if (n.call && !n.on.count("error")) {
             failsToAPerson = true;
             dot << "  " << quoted(n.name)

@@ -70,6 +70,12 @@ Engine::Engine(const Script& script, const Wording& wording, std::function<int()
         }
         if (n.ask) {
             typedSlots_.insert(n.ask->slot);
+            if (n.ask->kind == InputKind::Money) {
+                moneySlots_.insert(n.ask->slot);
+            }
+        }
+        if (n.call) {  // a card number the host reads back is masked as a typed PIN is
+            secretSlots_.insert(n.call->secret.begin(), n.call->secret.end());
         }
         for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch, &n.waitSay}) {
             for (const auto& text : speech->alternatives) {
@@ -203,6 +209,9 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
     r.node = node.name;
     Rendered rendered = prefix;
     rendered.append(render(text));
+    if (node.call && !node.call->cancellable) {  // why Cancelar is greyed, said and shown
+        rendered.append(render(wording_.callNoCancel));
+    }
     r.say = std::move(rendered.say);
     r.caption = std::move(rendered.caption);
     r.pieces = std::move(rendered.pieces);
@@ -210,6 +219,7 @@ Reply Engine::present(const Node& node, const std::string& text, const Rendered&
     r.bargeIn = node.bargeIn;
     if (node.call) {
         r.screen = Reply::Screen::Waiting;
+        r.cancellable = node.call->cancellable;
     } else if (node.handoff) {
         r.screen = Reply::Screen::Handoff;
     } else if (node.end) {
@@ -256,6 +266,15 @@ Reply Engine::enter(std::string name, core::Seconds now) {
         typing_ = false;
         restartTimers(now);
         const std::string text = nextAlternative(*n, n->say, "say");
+        if (n->branch && hop < kMaxHops) {  // say it and go on by the value
+            prefix.append(render(text));
+            const auto slot = slots_.find(n->branch->slot);
+            std::string value = slot != slots_.end() ? fromSecret(slot->second) : std::string();
+            const auto chosen = n->branch->cases.find(value);
+            wipe(value);
+            name = chosen != n->branch->cases.end() ? chosen->second : n->branch->otherwise;
+            continue;
+        }
         const bool message = n->options.empty() && !n->ask && !n->handoff && !n->end && !n->call;
         if (message && !n->next.empty() && hop < kMaxHops) {
             // Say it and go on: its words come first in the next node's speech.
@@ -373,6 +392,9 @@ Reply Engine::confirmQuestion(const Node& node) {
                 break;
             case ReadBack::AsIs:
                 spoken = value;
+                break;
+            case ReadBack::AsMoney:  // "R$ 30,00", said "trinta reais"
+                spoken = formatValue(Format::Money, value).value_or(value);
                 break;
         }
         shown = spoken;

@@ -38,7 +38,8 @@ std::string unwritable(const std::string& what, const std::string& value,
 
 // Why an answer cannot be used, "" when it can: a host is another system, and what it sends is
 // checked as any input is, before any of it is shown or said.
-std::string Engine::contractProblem(const Call& call, const HostAnswer& a) const {
+std::string Engine::contractProblem(const Node& node, const HostAnswer& a) const {
+    const Call& call = *node.call;
     if (!plainName(a.outcome)) {
         return "the host answered an outcome that is not a name";
     }
@@ -58,31 +59,56 @@ std::string Engine::contractProblem(const Call& call, const HostAnswer& a) const
                    "' with more than " + std::to_string(kMaxListItems) + " items";
         }
     }
-    if (a.outcome != "ok") {
-        return {};
-    }
-    for (const auto& name : call.receive) {
-        if (!a.values.count(name) && !a.lists.count(name)) {
-            return "the host's ok answer to '" + call.service + "' lacks '" + name + "'";
+    const auto brought = node.onReceive.find(a.outcome);
+    const std::vector<std::string>& receive = a.outcome == kOutcomeOk ? call.receive
+                                              : brought != node.onReceive.end()
+                                                  ? brought->second
+                                                  : std::vector<std::string>{};
+    const std::string answerTo = "the host's " + a.outcome + " answer to '" + call.service + "'";
+    for (const auto& name : receive) {
+        const auto v = a.values.find(name);
+        const auto l = a.lists.find(name);
+        if (v == a.values.end() && l == a.lists.end()) {
+            return answerTo + " lacks '" + name + "'";
         }
-        if (const auto v = a.values.find(name); v != a.values.end()) {
-            if (const auto f = formatsOf_.find(name); f != formatsOf_.end()) {
-                if (auto p = unwritable("values." + name, fromSecret(v->second), f->second);
-                    !p.empty()) {
-                    return "the host's answer to '" + call.service + "': " + p;
-                }
+        const auto f = formatsOf_.find(name);
+        const bool saidAsList = f != formatsOf_.end() && f->second.count(Format::List) > 0;
+        const bool saidAsValue =
+            f != formatsOf_.end() && std::any_of(f->second.begin(), f->second.end(), [](Format x) {
+                return x != Format::List && x != Format::Count;
+            });
+        if (v != a.values.end() && saidAsList) {
+            return answerTo + ": '" + name + "' is a value where the script says a list";
+        }
+        if (l != a.lists.end() && saidAsValue) {
+            return answerTo + ": '" + name + "' is a list where the script says a value";
+        }
+        if (v != a.values.end() && f != formatsOf_.end()) {
+            if (auto p = unwritable("values." + name, fromSecret(v->second), f->second);
+                !p.empty()) {
+                return answerTo + ": " + p;
             }
         }
-        const auto l = a.lists.find(name);
+        const auto format = script_.lists.find(name);
+        const std::vector<Placeholder> fields = format != script_.lists.end()
+                                                    ? scanPlaceholders(format->second.item).found
+                                                    : std::vector<Placeholder>{};
         for (size_t i = 0; l != a.lists.end() && i < l->second.size(); ++i) {
+            const std::string item = "lists." + name + "[" + std::to_string(i) + "]";
+            for (const auto& p : fields) {
+                if (!l->second[i].count(p.name)) {
+                    return answerTo + ": " + item + " has no '" + p.name +
+                           "' (the list's item says it)";
+                }
+            }
             for (const auto& [field, value] : l->second[i]) {
-                const auto f = fieldFormatsOf_.find(name + "." + field);
-                if (f == fieldFormatsOf_.end()) {
+                const auto ff = fieldFormatsOf_.find(name + "." + field);
+                if (ff == fieldFormatsOf_.end()) {
                     continue;
                 }
-                const std::string what = "lists." + name + "[" + std::to_string(i) + "]." + field;
-                if (auto p = unwritable(what, fromSecret(value), f->second); !p.empty()) {
-                    return "the host's answer to '" + call.service + "': " + p;
+                if (auto p = unwritable(item + "." + field, fromSecret(value), ff->second);
+                    !p.empty()) {
+                    return answerTo + ": " + p;
                 }
             }
         }
@@ -95,7 +121,7 @@ std::string Engine::contractProblem(const Call& call, const HostAnswer& a) const
 std::string Engine::withoutCustomerData(const std::string& hostMessage) const {
     const std::string messageDigits = onlyDigits(hostMessage);
     for (const auto& [name, value] : slots_) {
-        if (!typedSlots_.count(name) || value.size() < 3) {
+        if ((!typedSlots_.count(name) && !secretSlots_.count(name)) || value.size() < 3) {
             continue;  // a one- or two-character answer ("2", "S") identifies no one
         }
         // compared where they are, in secret memory (its blocks are wiped when given back): no
@@ -133,6 +159,13 @@ HostRequest Engine::requestFor(const Node& n) {
     for (const auto& slot : call.send) {
         if (const auto it = slots_.find(slot); it != slots_.end()) {
             request.sent[slot] = it->second;
+            if (moneySlots_.count(slot)) {  // typed or set by a button ("20,00"): "20.00"
+                std::string value = fromSecret(it->second);
+                if (const auto c = centavosOf(value)) {
+                    request.sent[slot] = toSecret(decimalOf(*c));
+                }
+                wipe(value);
+            }
             request.secret = request.secret || secretSlots_.count(slot) > 0;
         }
     }
@@ -157,17 +190,60 @@ Reply Engine::callFailed(const Node& n, const std::string& problem, core::Second
     return r;
 }
 
+namespace {
+
+// "ok, falha_credito and error": the ways a node has, for a log line about one it has not.
+std::string waysOf(const Node& n) {
+    std::vector<std::string> ways{kOutcomeOk};
+    for (const auto& [outcome, _] : n.on) {
+        if (outcome != kOutcomeOk) {
+            ways.push_back(outcome);
+        }
+    }
+    std::string out;
+    for (size_t i = 0; i < ways.size(); ++i) {
+        out += (i == 0 ? "" : i + 1 < ways.size() ? ", " : " and ") + ways[i];
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string Engine::answerProblem(const Node& n, const HostAnswer& answer) const {
+    if (isFailure(answer.outcome)) {
+        return answer.outcome == kOutcomeError
+                   ? (answer.problem.empty() ? "the host answered error" : answer.problem)
+                   : answer.outcome + ": " + answer.problem;
+    }
+    if (std::string problem = contractProblem(n, answer); !problem.empty()) {
+        return problem;
+    }
+    if (answer.outcome != kOutcomeOk && !n.on.count(answer.outcome)) {
+        return "the host answered '" + answer.outcome + "', which node '" + n.name +
+               "' has no way for (its ways: " + waysOf(n) + ")";
+    }
+    return {};
+}
+
 std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer,
                                       core::Seconds now) {
     if (phase_ != Phase::Calling || id != callId_) {
         return std::nullopt;
     }
     const Node& n = current();
-    std::string problem = answer.outcome == "error" ? withoutCustomerData(answer.problem)
-                                                    : contractProblem(*n.call, answer);
-    if (problem.empty()) {
-        // only what the script said it receives: a host cannot overwrite what the customer typed
-        for (const auto& name : n.call->receive) {
+    std::string outcome = answer.outcome;
+    std::string problem;
+    if (isFailure(outcome)) {
+        problem = withoutCustomerData(answer.problem);
+    } else if (problem = answerProblem(n, answer); !problem.empty()) {
+        outcome = kOutcomeInvalid;
+    } else {
+        // only what the script said this outcome brings: a host cannot overwrite what the
+        // customer typed
+        const auto brought = n.onReceive.find(outcome);
+        for (const auto& name : outcome == kOutcomeOk          ? n.call->receive
+                                : brought != n.onReceive.end() ? brought->second
+                                                               : std::vector<std::string>{}) {
             if (const auto v = answer.values.find(name); v != answer.values.end()) {
                 slots_[name] = v->second;
             }
@@ -176,11 +252,6 @@ std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer
             }
         }
     }
-    std::string outcome = problem.empty() ? answer.outcome : "error";
-    if (outcome != "ok" && outcome != "error" && !n.on.count(outcome)) {
-        problem = "the host answered '" + outcome + "', which node '" + n.name + "' has no way for";
-        outcome = "error";
-    }
     restartTimers(now);
     phase_ = Phase::Waiting;
     if (const auto way = n.on.find(outcome); way != n.on.end()) {
@@ -188,10 +259,25 @@ std::optional<Reply> Engine::answered(std::uint64_t id, const HostAnswer& answer
         r.callProblem = problem;
         return r;
     }
-    if (outcome == "ok") {
+    if (outcome == kOutcomeOk) {
         return enter(n.next, now);
     }
-    return callFailed(n, problem.empty() ? "the host answered error" : problem, now);
+    // After a call that changes something, no answer in time or one that breaks the contract
+    // leaves it unknown whether the money moved: a person looks, unless the script has a way
+    // of its own for it. Its error way (a refund's words, often) would be a guess.
+    const bool stateUnknown = n.call->kind == Call::Kind::Call && !n.call->idempotent &&
+                              (outcome == kOutcomeTimeout || outcome == kOutcomeInvalid);
+    if (const auto way = n.on.find(kOutcomeError); way != n.on.end() && !stateUnknown) {
+        Reply r = enter(way->second, now);
+        r.callProblem = problem.empty() ? "the host answered error" : problem;
+        return r;
+    }
+    return callFailed(
+        n,
+        (problem.empty() ? std::string("the host answered error") : problem) +
+            (stateUnknown ? "; '" + n.call->service + "' may have acted: an attendant is called"
+                          : ""),
+        now);
 }
 
 std::optional<core::Seconds> Engine::callDeadline() const {
@@ -209,8 +295,10 @@ Reply Engine::callTick(core::Seconds now) {
     if (now >= callStarted_ + n.call->timeout) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%g", n.call->timeout.count());
-        Reply r = *answered(
-            callId_, hostError(std::string("no answer from the host in ") + seconds + " s"), now);
+        const std::string who = n.call->kind == Call::Kind::Wait
+                                    ? "the device (" + n.call->service + ") gave no answer in "
+                                    : "the host gave no answer to " + n.call->service + " in ";
+        Reply r = *answered(callId_, hostError(who + seconds + " s", kOutcomeTimeout), now);
         r.cancelCall = true;
         return r;
     }
@@ -227,14 +315,29 @@ Reply Engine::callTick(core::Seconds now) {
     return r;
 }
 
+// Cancelar while the host is asked: where the script says (`on: cancelled`), else the start;
+// never during a step that commits money (`cancel: false`), which the host finishes.
+Reply Engine::cancelDuringCall(const Node& n, core::Seconds now) {
+    if (!n.call->cancellable) {
+        return sameScreenSaying(wording_.callNoCancel);
+    }
+    phase_ = Phase::Waiting;
+    Reply r;
+    if (const auto way = n.on.find(kOutcomeCancelled); way != n.on.end()) {
+        r = enter(way->second, now);
+    } else {
+        forget();
+        r = enter(script_.start, now);
+        r.slotsCleared = true;
+    }
+    r.cancelCall = true;
+    last_ = r;
+    return r;
+}
+
 Reply Engine::duringCall(const Event& event, core::Seconds now) {
     if (event.kind == Event::Kind::Cancel) {
-        forget();
-        Reply r = enter(script_.start, now);
-        r.slotsCleared = true;
-        r.cancelCall = true;
-        last_ = r;
-        return r;
+        return cancelDuringCall(current(), now);
     }
     Reply r = last_;  // nothing but Cancelar does anything while the host is asked
     r.say.clear();
@@ -247,15 +350,18 @@ Reply Engine::duringCall(const Event& event, core::Seconds now) {
 
 namespace {
 
-// Items joined as said: "a e b", or "a, b, e c" when an item has commas of its own.
-std::string joined(const std::vector<std::string>& items) {
+// Items joined as said: "a e b", or "a, b, e c" when an item has commas of its own; with a
+// list's own separator "a; b; e c".
+std::string joined(const std::vector<std::string>& items, const std::string& separator) {
     const bool commas = std::any_of(items.begin(), items.end(), [](const std::string& i) {
         return i.find(',') != std::string::npos;
     });
+    const std::string between = separator.empty() ? ", " : separator;
+    const std::string last = !separator.empty() ? separator + "e " : commas ? ", e " : " e ";
     std::string out;
     for (size_t i = 0; i < items.size(); ++i) {
         if (i > 0) {
-            out += i + 1 < items.size() ? ", " : commas ? ", e " : " e ";
+            out += i + 1 < items.size() ? between : last;
         }
         out += items[i];
     }
@@ -269,6 +375,11 @@ std::pair<std::string, std::string> Engine::listSaidAndShown(const std::string& 
     const auto list = lists_.find(name);
     if (format == script_.lists.end() || list == lists_.end()) {
         return {};
+    }
+    if (list->second.empty()) {  // never "foram: ."
+        const std::string none =
+            format->second.ifEmpty.empty() ? wording_.listEmpty : format->second.ifEmpty;
+        return {none, none};
     }
     const PlaceholderScan scan = scanPlaceholders(format->second.item);
     std::vector<std::string> items;
@@ -287,7 +398,8 @@ std::pair<std::string, std::string> Engine::listSaidAndShown(const std::string& 
     }
     const auto firstOf = [&](size_t count) {
         const size_t n = std::min(count, items.size());
-        std::string text = joined({items.begin(), items.begin() + static_cast<long>(n)});
+        std::string text =
+            joined({items.begin(), items.begin() + static_cast<long>(n)}, format->second.join);
         if (n < items.size()) {
             text += " " +
                     Wording::filledIn(wording_.listMore, {{"n", std::to_string(items.size() - n)}});

@@ -137,6 +137,30 @@ std::optional<std::string> moneyOf(std::string_view v) {
 
 }  // namespace
 
+std::optional<long long> centavosOf(const std::string& money) {
+    const auto plain = plainMoney(money);
+    if (!plain || plain->empty() || plain->size() > 16) {
+        return std::nullopt;
+    }
+    const size_t dot = plain->find('.');
+    const std::string whole = plain->substr(0, dot);
+    const std::string cents = dot == std::string::npos ? "" : plain->substr(dot + 1);
+    const auto digitsOnly = [](const std::string& t) {
+        return std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (whole.empty() || whole.size() > 11 || cents.size() > 2 || !digitsOnly(whole) ||
+        !digitsOnly(cents) || (dot != std::string::npos && cents.empty())) {
+        return std::nullopt;
+    }
+    return std::stoll(whole) * 100 +
+           (cents.empty() ? 0 : std::stoll(cents) * (cents.size() == 1 ? 10 : 1));
+}
+
+std::string decimalOf(long long centavos) {
+    const std::string cents = std::to_string(centavos % 100);
+    return std::to_string(centavos / 100) + "." + (cents.size() == 1 ? "0" : "") + cents;
+}
+
 const char* acceptedForms(Format format) {
     switch (format) {
         case Format::Money:

@@ -4,18 +4,27 @@
 
 namespace rosto::dialogue {
 
-HostAnswer hostError(std::string problem) {
+HostAnswer hostError(std::string problem, const char* outcome) {
     HostAnswer a;
-    a.outcome = "error";
+    a.outcome = outcome;
     a.problem = std::move(problem);
     return a;
+}
+
+bool isFailure(const std::string& outcome) {
+    return outcome == kOutcomeError || outcome == kOutcomeTimeout ||
+           outcome == kOutcomeUnreachable || outcome == kOutcomeInvalid;
+}
+
+const char* reasonName(CancelReason reason) {
+    return reason == CancelReason::Customer ? "customer" : "timeout";
 }
 
 std::pair<HostAnswer, core::Seconds> DemoAnswers::answerFor(const std::string& service,
                                                             const SecretSlots& sent) {
     const auto found = script_.demoAnswers.find(service);
     if (found == script_.demoAnswers.end()) {
-        return {hostError("the demo data has no answers for service '" + service + "'"),
+        return {hostUnreachable("the demo data has no answers for service '" + service + "'"),
                 core::Seconds(0)};
     }
     std::vector<const DemoAnswer*> matching;
@@ -29,8 +38,9 @@ std::pair<HostAnswer, core::Seconds> DemoAnswers::answerFor(const std::string& s
         }
     }
     if (matching.empty()) {
-        return {hostError("no demo answer of service '" + service + "' matches what was sent"),
-                core::Seconds(0)};
+        return {
+            hostUnreachable("no demo answer of service '" + service + "' matches what was sent"),
+            core::Seconds(0)};
     }
     // The answers of a `when` that matches come before the ones for any value: the first is
     // the most specific one written; those for any value are given in turn.
@@ -89,6 +99,12 @@ DataHost::DataHost(const Script& script, core::Clock clock)
 std::unique_ptr<PendingCall> DataHost::start(const HostRequest& request) {
     auto [answer, delay] = answers_.answerFor(request.service, request.sent);
     return std::make_unique<DataCall>(std::move(answer), clock_() + delay, clock_);
+}
+
+std::unique_ptr<PendingCall> DataHost::cancel(const HostRequest&, CancelReason) {
+    HostAnswer answer;
+    answer.outcome = kOutcomeCancelled;
+    return std::make_unique<DataCall>(std::move(answer), clock_(), clock_);
 }
 
 }  // namespace rosto::dialogue

@@ -1,8 +1,10 @@
 #include "host_checks.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "rosto/dialogue/format.hpp"
+#include "rosto/dialogue/host.hpp"
 
 namespace rosto::dialogue::host_checks {
 
@@ -25,6 +27,52 @@ std::string secondsOf(core::Seconds s) {
     char text[32];
     std::snprintf(text, sizeof text, "%g s", s.count());
     return text;
+}
+
+// The ways a call's node names: the kiosk's own outcomes where they can happen, what each
+// brings, and its secrets among what it receives.
+void checkWays(const Node& n, const std::string& where, std::vector<Diagnostic>& out) {
+    const Call& c = *n.call;
+    if (const auto way = n.onAt.find(kOutcomeCancelled); way != n.onAt.end() && !c.cancellable) {
+        error(out, way->second,
+              where +
+                  ": on: cancelled is never taken: the call says cancel: false (Cancelar "
+                  "is greyed while it runs)");
+    }
+    for (const auto& [outcome, names] : n.onReceive) {
+        const auto at = n.onAt.count(outcome) ? n.onAt.at(outcome) : n.onGiven;
+        if (outcome == kOutcomeOk) {
+            error(out, at,
+                  where + ": what an ok answer brings is the call's receive: (write it there)");
+        } else if (isFailure(outcome) || outcome == kOutcomeCancelled) {
+            error(out, at,
+                  where + ": on: " + outcome +
+                      " brings nothing: the host named no outcome (only its own outcomes "
+                      "have receive:)");
+        }
+        (void)names;
+    }
+    for (const auto& name : c.secret) {
+        const bool received =
+            std::find(c.receive.begin(), c.receive.end(), name) != c.receive.end() ||
+            std::any_of(n.onReceive.begin(), n.onReceive.end(), [&](const auto& o) {
+                return std::find(o.second.begin(), o.second.end(), name) != o.second.end();
+            });
+        if (!received) {
+            error(out, c.at,
+                  where + ": secret: '" + name +
+                      "' is not received (secret masks what the call's receive: brings)");
+        }
+    }
+    const bool changes = c.kind == Call::Kind::Call && !c.idempotent;
+    if (changes && n.on.count(kOutcomeError) && !n.on.count(kOutcomeInvalid)) {
+        warning(out, n.onAt.at(kOutcomeError),
+                where + ": '" + c.service +
+                    "' changes something (it is not idempotent): an answer that breaks the "
+                    "contract, or none in time, leaves unknown what it did, and goes to an "
+                    "attendant, not the error way; give on: { invalid: NODE, timeout: NODE } "
+                    "for a way that says so");
+    }
 }
 
 }  // namespace
@@ -54,6 +102,7 @@ void checkCall(const Script& s, const Node& n, const std::string& where,
     if (n.next.empty() && !n.on.count("ok")) {
         error(out, c.at, where + ": a call needs next (where an ok answer leads)");
     }
+    checkWays(n, where, out);
     if (!s.dataFile.empty() && !s.demoAnswers.count(c.service)) {
         warning(out, c.at,
                 where + ": the demo data (" + s.dataFile + ") has no answers for '" + c.service +
@@ -62,7 +111,8 @@ void checkCall(const Script& s, const Node& n, const std::string& where,
     }
     if (const auto answers = s.demoAnswers.find(c.service); answers != s.demoAnswers.end()) {
         for (const auto& a : answers->second) {
-            if (a.delay > c.timeout) {
+            // with a timeout way of its own, a late demo answer is how that way is tried
+            if (a.delay > c.timeout && !n.on.count(kOutcomeTimeout)) {
                 warning(out, a.at,
                         "the demo answer '" + a.outcome + "' of " + c.service + " comes after " +
                             secondsOf(a.delay) + ", past the timeout_s of node '" + n.name + "' (" +

@@ -94,11 +94,21 @@ void readLists(Reader& r, const YAML::Node& n, Script& script) {
         }
         ListFormat f;
         f.at = r.at(value);
-        for (const auto& [key, v] : r.entries(value, {"item", "say_at_most"}, "list " + name)) {
+        for (const auto& [key, v] :
+             r.entries(value, {"item", "say_at_most", "join", "if_empty"}, "list " + name)) {
             if (key == "item") {
                 if (const auto t = r.text(v, "item")) {
                     f.item = *t;
                     f.itemAt = r.at(v);
+                }
+            } else if (key == "join" || key == "if_empty") {
+                if (const auto t = r.text(v, key)) {
+                    (key == "join" ? f.join : f.ifEmpty) = *t;
+                    if (key == "join" && (t->empty() || t->size() > 8)) {
+                        r.error(r.at(v), "list " + name +
+                                             ": join: expected a separator of 1 to 8 "
+                                             "characters, e.g. \"; \"");
+                    }
                 }
             } else if (const auto count = r.number(v, key, 1, kMaxSpokenItems)) {
                 f.sayAtMost = static_cast<size_t>(*count);

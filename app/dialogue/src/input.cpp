@@ -42,6 +42,16 @@ std::optional<std::string> parseInput(const Ask& ask, const std::string& raw) {
             }
             return raw;
         }
+        case InputKind::Money: {  // centavos, typed from the right: "3000" is R$ 30,00
+            if (!core::text::isDigits(raw) || raw.size() > 11) {
+                return std::nullopt;
+            }
+            const long long v = std::stoll(raw);
+            if (v == 0 || (ask.min && v < *ask.min) || (ask.max && v > *ask.max)) {
+                return std::nullopt;
+            }
+            return decimalOf(v);
+        }
         case InputKind::Cpf:
             return isValidCpf(raw) ? std::optional(onlyDigits(raw)) : std::nullopt;
         case InputKind::Date: {

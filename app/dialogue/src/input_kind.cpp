@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "input.hpp"
 #include "rosto/dialogue/reply.hpp"
 #include "rosto/dialogue/wording.hpp"
 
@@ -16,7 +17,7 @@ constexpr unsigned bit(Format f) {
 using R = InputKindRow::ReadBack;
 
 // In the order of the enum.
-const std::array<InputKindRow, 6> kRows = {{
+const std::array<InputKindRow, 7> kRows = {{
     {InputKind::Digits, "digits", 0, true, "", false, 1, R::OneByOne,
      bit(Format::Plain) | bit(Format::Money) | bit(Format::Digits) | bit(Format::Ordinal) |
          bit(Format::Count),
@@ -35,6 +36,9 @@ const std::array<InputKindRow, 6> kRows = {{
     {InputKind::Code, "code", 0, true, "", true, 1, R::OneByOne,
      bit(Format::Plain) | bit(Format::Digits), &Wording::expectCode, "{n} letras e números",
      "XK7P2QAB"},
+    {InputKind::Money, "money", 0, false, "", false, 1, R::AsMoney,
+     bit(Format::Plain) | bit(Format::Money), nullptr, "valor em reais, centavos pela direita",
+     "3000"},
 }};
 
 }  // namespace
@@ -91,7 +95,7 @@ size_t shortestAnswerOf(const Ask& ask) {
     if (row.lengthFromAsk && ask.length > 0) {
         return static_cast<size_t>(ask.length);
     }
-    if (ask.kind == InputKind::Digits && ask.min) {
+    if ((ask.kind == InputKind::Digits || ask.kind == InputKind::Money) && ask.min) {
         return std::to_string(*ask.min).size();
     }
     return static_cast<size_t>(row.shortestAnswer);
@@ -102,6 +106,11 @@ std::string demoAnswerOf(const Ask& ask) {
     if (row.lengthFromAsk && ask.length > 0) {
         return std::string(row.demoAnswer).substr(0, static_cast<size_t>(ask.length));
     }
+    if (ask.kind == InputKind::Money) {  // whole reais within the range: "3000", R$ 30,00
+        const long long low = ask.min.value_or(100);
+        const long long high = ask.max.value_or(low + 10000);
+        return std::to_string((low + (high - low) / 3) / 100 * 100 + 100);
+    }
     if (ask.kind == InputKind::Digits) {
         // a number within the range, not at its edge
         const long long low = ask.min.value_or(1);
@@ -109,6 +118,11 @@ std::string demoAnswerOf(const Ask& ask) {
         return std::to_string(low + (high - low) / 3);
     }
     return row.demoAnswer;
+}
+
+std::string demoValueOf(const Ask& ask) {
+    const std::string typed = demoAnswerOf(ask);
+    return parseInput(ask, typed).value_or(typed);
 }
 
 }  // namespace rosto::dialogue

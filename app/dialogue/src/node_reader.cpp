@@ -1,6 +1,7 @@
 // The reading of a node: its speech, options, question and timeouts, each value checked with
 // its place in the script.
 
+#include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/input_kind.hpp"
 #include "script_reader.hpp"
 
@@ -13,6 +14,8 @@ Ask readAsk(Reader& r, const YAML::Node& n) {
     ask.at = r.at(n);
     bool haveSlot = false;
     bool haveKind = false;
+    // kept until the kind is known (YAML::Node's = assigns content, so optional's emplace)
+    std::optional<YAML::Node> minNode, maxNode;
     for (const auto& [key, value] :
          r.entries(n, {"slot", "kind", "length", "min", "max", "secret", "confirm"}, "ask")) {
         if (key == "slot") {
@@ -27,12 +30,13 @@ Ask readAsk(Reader& r, const YAML::Node& n) {
             if (t && !kind) {
                 // the Portuguese words an author may write for them
                 static const std::map<std::string, std::string> kPortuguese = {
-                    {"dia", "day"},       {"data", "date"},   {"digitos", "digits"},
-                    {"numero", "digits"}, {"codigo", "code"}, {"simnao", "yesno"},
-                    {"sim_nao", "yesno"}};
+                    {"dia", "day"},       {"data", "date"},      {"digitos", "digits"},
+                    {"numero", "digits"}, {"codigo", "code"},    {"simnao", "yesno"},
+                    {"sim_nao", "yesno"}, {"dinheiro", "money"}, {"valor", "money"}};
                 const auto meant = kPortuguese.find(core::text::lowerAscii(*t));
                 r.error(r.at(value),
-                        "kind: expected digits, cpf, date, day, yesno or code, found '" + *t + "'" +
+                        "kind: expected digits, cpf, date, day, yesno, code or money, found '" +
+                            *t + "'" +
                             (meant != kPortuguese.end() ? " — did you mean " + meant->second + "?"
                                                         : ""));
                 ask.kindKnown = false;
@@ -45,20 +49,44 @@ Ask readAsk(Reader& r, const YAML::Node& n) {
                 ask.length = static_cast<int>(*v);
             }
         } else if (key == "min" || key == "max") {
-            if (const auto v = r.number(value, key, 0, 1e15)) {
-                (key == "min" ? ask.min : ask.max) = static_cast<long long>(*v);
-            }
+            (key == "min" ? minNode : maxNode).emplace(value);
         } else if (key == "secret" || key == "confirm") {
             if (const auto v = r.boolean(value, key)) {
                 (key == "secret" ? ask.secret : ask.confirm) = *v;
             }
         }
     }
+    for (const auto& [key, given] : {std::pair{"min", &minNode}, std::pair{"max", &maxNode}}) {
+        if (!*given) {
+            continue;
+        }
+        const YAML::Node& value = **given;
+        std::optional<long long>& bound = std::string(key) == "min" ? ask.min : ask.max;
+        if (ask.kind == InputKind::Money) {  // in reais, with cents: min: "4,40"
+            const auto t = r.text(value, key);
+            const auto centavos = t ? centavosOf(*t) : std::nullopt;
+            if (t && !centavos) {
+                r.error(r.at(value),
+                        std::string(key) +
+                            ": expected an amount in reais, e.g. \"4,40\" or \"200\", found '" +
+                            *t + "'");
+            }
+            bound = centavos;
+        } else if (const auto v = r.number(value, key, 0, 1e15)) {
+            if (*v != static_cast<double>(static_cast<long long>(*v))) {
+                r.error(
+                    r.at(value),
+                    std::string(key) +
+                        ": expected a whole number (an amount in reais with cents is kind: money)");
+            }
+            bound = static_cast<long long>(*v);
+        }
+    }
     if (!haveSlot) {
         r.error(ask.at, "ask: needs a slot (the name the value is kept under)");
     }
     if (!haveKind) {
-        r.error(ask.at, "ask: needs a kind (digits, cpf, date, day, yesno or code)");
+        r.error(ask.at, "ask: needs a kind (digits, cpf, date, day, yesno, code or money)");
     }
     if (ask.min && ask.max && *ask.min > *ask.max) {
         r.error(ask.at, "ask: min is larger than max");
@@ -84,7 +112,8 @@ std::vector<std::string> readNames(Reader& r, const YAML::Node& n, const std::st
     return names;
 }
 
-// call: { service, send, receive, timeout_s, idempotent } (or wait: the same for a device)
+// call: { service, send, receive, secret, timeout_s, idempotent, cancel } (or wait: the same
+// for a device)
 Call readCall(Reader& r, const YAML::Node& n, Call::Kind kind) {
     Call call;
     call.kind = kind;
@@ -92,19 +121,25 @@ Call readCall(Reader& r, const YAML::Node& n, Call::Kind kind) {
     call.timeout = core::Seconds(kind == Call::Kind::Wait ? 60 : 8);
     const std::string what = kind == Call::Kind::Wait ? "wait" : "call";
     for (const auto& [key, value] :
-         r.entries(n, {"service", "send", "receive", "timeout_s", "idempotent"}, what)) {
+         r.entries(n, {"service", "send", "receive", "secret", "timeout_s", "idempotent", "cancel"},
+                   what)) {
         if (key == "service") {
             if (const auto t = r.text(value, "service"); t && r.name(value, *t, "service")) {
                 call.service = *t;
             }
-        } else if (key == "send" || key == "receive") {
-            (key == "send" ? call.send : call.receive) = readNames(r, value, key);
+        } else if (key == "send" || key == "receive" || key == "secret") {
+            (key == "send"      ? call.send
+             : key == "receive" ? call.receive
+                                : call.secret) = readNames(r, value, key);
         } else if (key == "timeout_s") {
             if (const auto v = r.number(value, key, 1, kMaxCallTimeoutS)) {
                 call.timeout = core::Seconds(*v);
             }
         } else if (const auto v = r.boolean(value, key)) {
-            call.idempotent = *v;
+            (key == "cancel" ? call.cancellable : call.idempotent) = *v;
+            if (key == "cancel") {
+                call.cancelAt = r.at(value);
+            }
         }
     }
     if (call.service.empty()) {
@@ -113,14 +148,69 @@ Call readCall(Reader& r, const YAML::Node& n, Call::Kind kind) {
     return call;
 }
 
-// on: { outcome: node, … }
+// on: { outcome: node, … }, or for an outcome that brings values, outcome: { next, receive }
 void readOutcomes(Reader& r, const YAML::Node& n, Node& node) {
     for (const auto& [outcome, value] : r.entries(n, {}, "on", true)) {
-        if (const auto t = r.text(value, outcome); t && r.name(value, outcome, "on: outcome")) {
-            node.on[outcome] = *t;
-            node.onAt[outcome] = r.at(value);
+        if (!r.name(value, outcome, "on: outcome")) {
+            continue;
+        }
+        if (!value.IsMap()) {
+            if (const auto t = r.text(value, outcome)) {
+                node.on[outcome] = *t;
+                node.onAt[outcome] = r.at(value);
+            }
+            continue;
+        }
+        bool haveNext = false;
+        for (const auto& [key, v] : r.entries(value, {"next", "receive"}, "on: " + outcome)) {
+            if (key == "receive") {
+                node.onReceive[outcome] = readNames(r, v, "receive");
+            } else if (const auto t = r.text(v, "next")) {
+                node.on[outcome] = *t;
+                node.onAt[outcome] = r.at(v);
+                haveNext = true;
+            }
+        }
+        if (!haveNext) {
+            r.error(r.at(value), "on: " + outcome + ": needs next (the node it leads to)");
         }
     }
+}
+
+// switch: { on: SLOT, cases: { value: NODE, … }, default: NODE }
+Switch readSwitch(Reader& r, const YAML::Node& n) {
+    Switch sw;
+    sw.at = r.at(n);
+    for (const auto& [key, value] : r.entries(n, {"on", "cases", "default"}, "switch")) {
+        if (key == "on") {
+            if (const auto t = r.text(value, "on"); t && r.name(value, *t, "switch: on")) {
+                sw.slot = *t;
+                sw.slotAt = r.at(value);
+            }
+        } else if (key == "cases") {
+            for (const auto& [v, target] : r.entries(value, {}, "cases", true)) {
+                if (const auto t = r.text(target, v)) {
+                    sw.cases[v] = *t;
+                    sw.caseAt[v] = r.at(target);
+                }
+            }
+        } else if (const auto t = r.text(value, "default")) {
+            sw.otherwise = *t;
+            sw.otherwiseAt = r.at(value);
+        }
+    }
+    if (sw.slot.empty()) {
+        r.error(sw.at, "switch: needs on (the slot whose value it branches on)");
+    }
+    if (sw.cases.empty()) {
+        r.error(sw.at, "switch: needs cases ({ value: NODE, … })");
+    }
+    if (sw.otherwise.empty()) {
+        r.error(sw.at,
+                "switch: needs default (where any other value goes: a host or a customer may "
+                "bring one no case names)");
+    }
+    return sw;
 }
 
 Option readOption(Reader& r, const YAML::Node& n) {
@@ -174,7 +264,7 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
     for (const auto& [key, value] :
          r.entries(n,
                    {"say", "options", "ask", "noinput", "nomatch", "next", "fail", "handoff", "end",
-                    "barge_in", "timeouts", "call", "wait", "on", "wait_say", "taken"},
+                    "barge_in", "timeouts", "call", "wait", "on", "wait_say", "taken", "switch"},
                    "node '" + name + "'")) {
         if (key == "say") {
             node.say = r.speech(value, "say");
@@ -215,6 +305,8 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
         } else if (key == "taken") {
             node.taken = readNames(r, value, key);
             node.takenAt = r.at(value);
+        } else if (key == "switch") {
+            node.branch = readSwitch(r, value);
         }
     }
     node.meantKeys = r.meant;

@@ -3,6 +3,8 @@
 
 #include "rosto/dialogue/reply.hpp"
 
+#include "rosto/dialogue/format.hpp"
+
 #include <algorithm>
 
 #include "rosto/dialogue/input_kind.hpp"
@@ -34,6 +36,15 @@ std::string expectationOf(const InputRequest& input, const Wording& wording) {
     const auto n = std::to_string(placesOf(input));
     if (const auto line = rowOf(input.kind).expectation) {
         return Wording::filledIn(wording.*line, {{"n", n}});
+    }
+    if (input.kind == InputKind::Money) {  // "Um valor de R$ 4,40 a R$ 200,00"
+        const auto reais = [](long long c) {
+            return formatValue(Format::Money, decimalOf(c)).value_or("");
+        };
+        return input.min && input.max
+                   ? Wording::filledIn(wording.expectMoney,
+                                       {{"min", reais(*input.min)}, {"max", reais(*input.max)}})
+                   : wording.expectMoneyAny;
     }
     if (input.kind != InputKind::Digits) {
         return {};  // a yes or no is answered by its buttons

@@ -76,6 +76,13 @@ std::optional<Reply> Session::act(const std::string& line) {
         return settle(*r);
     }
     using Kind = Event::Kind;
+    if (last_.screen == Reply::Screen::Handoff && !engine_.onWelcomeScreen() &&
+        line != "cancelar" && line != "repetir" && line != "stop") {
+        if (line != "0") {
+            return std::nullopt;  // the person called is on the way: the screen stays
+        }
+        return settle(engine_.handle({Kind::Cancel, ""}, now_));  // Voltar ao início, key 0
+    }
     const bool typing = last_.input && last_.input->kind != InputKind::YesNo;
     const Kind kind = line == "stop"                    ? Kind::BargeIn
                       : line == "repetir"               ? Kind::Repeat

@@ -161,7 +161,8 @@ class Validator {
         if (wayOutMisspelled && !firstGuessless_) {
             firstGuessless_ = n.at;
         }
-        if (!n.handoff && !n.end && n.next.empty() && n.options.empty() &&
+        checkSwitch(n, where);
+        if (!n.handoff && !n.end && n.next.empty() && n.options.empty() && !n.branch &&
             !(n.call && n.on.count("ok")) && !wayOutMisspelled) {
             error(n.at, where + (n.ask ? ": asks for input but has no next (where it goes with "
                                          "the value)"
@@ -182,6 +183,21 @@ class Validator {
                                    " characters: nothing of it is said or shown back, not even "
                                    "its last two (they would give too much of it away)");
         }
+    }
+
+    void checkSwitch(const Node& n, const std::string& where) {
+        if (!n.branch) {
+            return;
+        }
+        if (!n.options.empty() || n.ask || n.call || n.handoff || n.end || !n.next.empty()) {
+            error(n.branch->at, where +
+                                    ": a switch goes on by a value; the node takes no options, "
+                                    "ask, call, next, handoff or end");
+        }
+        for (const auto& [value, target] : n.branch->cases) {
+            checkReference(target, n.branch->caseAt.at(value), "switch: " + value);
+        }
+        checkReference(n.branch->otherwise, n.branch->otherwiseAt, "switch: default");
     }
 
     void checkOptions(const Node& n, const std::string& where) {
@@ -243,7 +259,11 @@ class Validator {
         }
         add(n.next, n.ask ? Slots{n.ask->slot} : received);
         for (const auto& [outcome, target] : n.on) {
-            add(target, outcome == "ok" ? received : Slots{});
+            const auto brought = n.onReceive.find(outcome);
+            add(target, outcome == kOutcomeOk ? received
+                        : brought != n.onReceive.end()
+                            ? Slots(brought->second.begin(), brought->second.end())
+                            : Slots{});
         }
         for (const auto& o : n.options) {
             Slots set;
@@ -251,6 +271,12 @@ class Validator {
                 set.insert(slot);
             }
             add(o.next, set);
+        }
+        if (n.branch) {
+            for (const auto& [value, target] : n.branch->cases) {
+                add(target, {});
+            }
+            add(n.branch->otherwise, {});
         }
         add(n.fail.empty() ? s_.start : n.fail, {});
         return out;
@@ -337,6 +363,9 @@ class Validator {
     FilledSlots filledOnEntry() const {
         std::set<std::string> named;
         for (const auto& n : s_.nodes) {
+            if (n.branch) {
+                named.insert(n.branch->slot);
+            }
             for (const Speech* speech : {&n.say, &n.noinput, &n.nomatch}) {
                 for (const auto& text : speech->alternatives) {
                     for (const auto& p : scanPlaceholders(text).found) {
@@ -377,6 +406,25 @@ class Validator {
                 for (const auto& name : n.call->receive) {
                     received_[name].push_back(&*n.call);
                 }
+                for (const auto& [outcome, names] : n.onReceive) {
+                    for (const auto& name : names) {
+                        received_[name].push_back(&*n.call);
+                    }
+                }
+            }
+        }
+        for (const auto& n : s_.nodes) {
+            for (const auto& o : n.options) {
+                for (const auto& [slot, value] : o.set) {
+                    const auto ask = slotAsk.find(slot);
+                    if (ask != slotAsk.end() && ask->second->kind == InputKind::Money &&
+                        !centavosOf(value)) {
+                        error(o.at, "node '" + n.name + "': the option sets '" + slot + "' to '" +
+                                        value +
+                                        "', which a money question asks: an amount in "
+                                        "reais, e.g. \"20,00\"");
+                    }
+                }
             }
         }
         for (const auto& n : s_.nodes) {
@@ -393,6 +441,50 @@ class Validator {
                 for (size_t i = 0; i < speech->alternatives.size(); ++i) {
                     checkSentence(n, *speech, i, slotAsk, filled);
                 }
+            }
+            if (n.branch) {
+                checkSwitchValues(n, slotAsk, filled);
+            }
+        }
+    }
+
+    // The slot a switch branches on is there on every way in, and each case can be met: a value
+    // an option sets, a yes/no's "sim"/"não", or one a call receives.
+    void checkSwitchValues(const Node& n, const std::map<std::string, const Ask*>& slotAsk,
+                           const FilledSlots& filledSlots) {
+        const Switch& sw = *n.branch;
+        const size_t node = static_cast<size_t>(&n - s_.nodes.data());
+        const auto ask = slotAsk.find(sw.slot);
+        const auto choice = chosen_.find(sw.slot);
+        const bool received = received_.count(sw.slot) > 0;
+        if (ask == slotAsk.end() && choice == chosen_.end() && !received &&
+            !s_.data.count(sw.slot)) {
+            error(sw.slotAt, "switch: no slot, no data value and no call's receive is named '" +
+                                 sw.slot + "'");
+            return;
+        }
+        if (!filledSlots.onEveryPathTo(node, sw.slot)) {
+            error(sw.slotAt, "switch: the slot '" + sw.slot +
+                                 "' is not filled on every path to node '" + n.name + "'");
+        }
+        if (received || ask != slotAsk.end()) {
+            if (ask != slotAsk.end() && ask->second->kind == InputKind::YesNo) {
+                for (const auto& [value, _] : sw.cases) {
+                    if (value != "sim" && value != "não") {
+                        warning(sw.caseAt.at(value), "switch: case '" + value +
+                                                         "' is never met: a yes/no slot holds "
+                                                         "\"sim\" or \"não\"");
+                    }
+                }
+            }
+            return;  // typed or a host's: any value may come (the default takes the rest)
+        }
+        for (const auto& [value, _] : sw.cases) {
+            if (choice != chosen_.end() && std::find(choice->second.begin(), choice->second.end(),
+                                                     value) == choice->second.end()) {
+                warning(sw.caseAt.at(value), "switch: case '" + value +
+                                                 "' is never met: no option sets '" + sw.slot +
+                                                 "' to it");
             }
         }
     }

@@ -22,7 +22,7 @@ struct Setting {
 };
 
 using Field = std::string Wording::*;
-const std::array<std::pair<std::string_view, Field>, 47> kKeys = {{
+const std::array<std::pair<std::string_view, Field>, 51> kKeys = {{
     {"invitation", &Wording::invitation},
     {"more_time", &Wording::moreTime},
     {"keep_typing", &Wording::keepTyping},
@@ -70,6 +70,10 @@ const std::array<std::pair<std::string_view, Field>, 47> kKeys = {{
     {"spoken_lit", &Wording::spokenLit},
     {"spoken_choose", &Wording::spokenChoose},
     {"back", &Wording::back},
+    {"call_no_cancel", &Wording::callNoCancel},
+    {"list_empty", &Wording::listEmpty},
+    {"expect_money", &Wording::expectMoney},
+    {"expect_money_any", &Wording::expectMoneyAny},
 }};
 
 std::string keyList() {

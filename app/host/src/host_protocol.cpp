@@ -77,11 +77,28 @@ std::string readValues(const json& in, const std::string& what, dialogue::Secret
 
 }  // namespace
 
+std::string callIdOf(const dialogue::HostRequest& request, const Caller& caller) {
+    return caller.session + "-" + std::to_string(request.id);
+}
+
+std::string cancelJson(const dialogue::HostRequest& request, const Caller& caller,
+                       dialogue::CancelReason reason) {
+    return json{{"version", kProtocolVersion},
+                {"terminal", caller.terminal},
+                {"session", caller.session},
+                {"call", request.id},
+                {"id", callIdOf(request, caller)},
+                {"service", request.service},
+                {"reason", dialogue::reasonName(reason)}}
+        .dump();
+}
+
 dialogue::SecretString requestJson(const dialogue::HostRequest& request, const Caller& caller) {
     const json envelope = {{"version", kProtocolVersion},
                            {"terminal", caller.terminal},
                            {"session", caller.session},
                            {"call", request.id},
+                           {"id", callIdOf(request, caller)},
                            {"kind", request.kind == dialogue::Call::Kind::Wait ? "wait" : "call"},
                            {"service", request.service},
                            {"slots", json::object()},
@@ -118,48 +135,135 @@ dialogue::SecretString requestJson(const dialogue::HostRequest& request, const C
     return body;
 }
 
+namespace {
+
+// The envelope both requests share, checked field by field as the schemas say: nullopt with
+// `problem` naming the first field at fault.
+struct Envelope {
+    Caller caller;
+    std::uint64_t call = 0;
+    std::string id;
+    std::string service;
+};
+
+std::optional<Envelope> envelopeOf(const json& in, const std::vector<std::string>& fields,
+                                   std::string& problem) {
+    for (const auto& [field, _] : in.items()) {
+        if (std::find(fields.begin(), fields.end(), field) == fields.end()) {
+            problem = "'" + core::text::oneLine(field, 64) + "' is not a field of the request";
+            return std::nullopt;
+        }
+    }
+    for (const auto& field : fields) {
+        if (!in.contains(field)) {
+            problem = field + " is missing";
+            return std::nullopt;
+        }
+    }
+    const auto text = [&](const char* key, size_t most) -> std::optional<std::string> {
+        const json& v = in.at(key);
+        if (!v.is_string() || v.get<std::string>().empty() || v.get<std::string>().size() > most) {
+            problem = std::string(key) + " is not text of 1 to " + std::to_string(most) + " bytes";
+            return std::nullopt;
+        }
+        return v.get<std::string>();
+    };
+    if (!in.at("version").is_number_integer() || in.at("version").get<long long>() != 1) {
+        problem = "version is not 1";
+        return std::nullopt;
+    }
+    Envelope e;
+    const auto terminal = text("terminal", 255);
+    const auto session = terminal ? text("session", 64) : std::nullopt;
+    const auto id = session ? text("id", 100) : std::nullopt;
+    const auto service = id ? text("service", 64) : std::nullopt;
+    if (!service) {
+        return std::nullopt;
+    }
+    if (!plainName(*service)) {
+        problem = "service is not a name (a-z, 0-9 and _)";
+        return std::nullopt;
+    }
+    if (!in.at("call").is_number_unsigned() || in.at("call").get<std::uint64_t>() == 0) {
+        problem = "call is not a whole number from 1";
+        return std::nullopt;
+    }
+    e.caller = {*terminal, *session};
+    e.call = in.at("call").get<std::uint64_t>();
+    e.id = *id;
+    e.service = *service;
+    return e;
+}
+
+}  // namespace
+
 std::optional<ReceivedRequest> requestFromJson(const std::string& body, std::string& problem) {
     const json in = json::parse(body, nullptr, false);
     if (in.is_discarded() || !in.is_object()) {
         problem = "the body is not a JSON object";
         return std::nullopt;
     }
+    const auto e = envelopeOf(
+        in,
+        {"version", "terminal", "session", "call", "id", "kind", "service", "slots", "timeout_s"},
+        problem);
+    if (!e) {
+        return std::nullopt;
+    }
     ReceivedRequest r;
-    const auto text = [&](const char* key) -> std::optional<std::string> {
-        const auto it = in.find(key);
-        if (it == in.end() || !it->is_string()) {
-            problem = std::string(key) + " is missing or not text";
-            return std::nullopt;
-        }
-        return it->get<std::string>();
-    };
-    const auto service = text("service");
-    const auto kind = service ? text("kind") : std::nullopt;
-    const auto terminal = kind ? text("terminal") : std::nullopt;
-    const auto session = terminal ? text("session") : std::nullopt;
-    if (!session) {
+    const json& kind = in.at("kind");
+    if (!kind.is_string() || (kind != "call" && kind != "wait")) {
+        problem = "kind is not call or wait";
         return std::nullopt;
     }
-    if (!plainName(*service) || (*kind != "call" && *kind != "wait")) {
-        problem = "service is not a name or kind is not call or wait";
+    const json& timeout = in.at("timeout_s");
+    if (!timeout.is_number() || !(timeout.get<double>() > 0) ||
+        timeout.get<double>() > dialogue::kMaxCallTimeoutS) {
+        problem = "timeout_s is not a number of seconds above 0 and at most 300";
         return std::nullopt;
     }
-    r.request.service = *service;
-    r.request.kind = *kind == "wait" ? dialogue::Call::Kind::Wait : dialogue::Call::Kind::Call;
-    r.caller = {*terminal, *session};
-    if (const auto id = in.find("call"); id != in.end() && id->is_number_unsigned()) {
-        r.request.id = id->get<std::uint64_t>();
+    const json& slots = in.at("slots");
+    if (!slots.is_object()) {
+        problem = "slots is not an object";
+        return std::nullopt;
     }
-    if (const auto t = in.find("timeout_s"); t != in.end() && t->is_number()) {
-        r.request.timeout = core::Seconds(t->get<double>());
-    }
-    if (const auto slots = in.find("slots"); slots != in.end()) {
-        problem = readValues(*slots, "slots", r.request.sent);
-        if (!problem.empty()) {
+    for (const auto& [name, value] : slots.items()) {
+        if (!value.is_string()) {
+            problem =
+                "slots." + core::text::oneLine(name, 64) + " is not text (slots are sent as typed)";
             return std::nullopt;
         }
     }
+    problem = readValues(slots, "slots", r.request.sent);
+    if (!problem.empty()) {
+        return std::nullopt;
+    }
+    r.request.service = e->service;
+    r.request.kind = kind == "wait" ? dialogue::Call::Kind::Wait : dialogue::Call::Kind::Call;
+    r.request.id = e->call;
+    r.request.timeout = core::Seconds(timeout.get<double>());
+    r.caller = e->caller;
+    r.id = e->id;
     return r;
+}
+
+std::optional<ReceivedCancel> cancelFromJson(const std::string& body, std::string& problem) {
+    const json in = json::parse(body, nullptr, false);
+    if (in.is_discarded() || !in.is_object()) {
+        problem = "the body is not a JSON object";
+        return std::nullopt;
+    }
+    const auto e = envelopeOf(
+        in, {"version", "terminal", "session", "call", "id", "service", "reason"}, problem);
+    if (!e) {
+        return std::nullopt;
+    }
+    const json& reason = in.at("reason");
+    if (!reason.is_string() || (reason != "customer" && reason != "timeout")) {
+        problem = "reason is not customer or timeout";
+        return std::nullopt;
+    }
+    return ReceivedCancel{e->call, e->id, e->service, e->caller, reason.get<std::string>()};
 }
 
 std::string answerJson(const dialogue::HostAnswer& answer) {
@@ -186,30 +290,30 @@ std::string answerJson(const dialogue::HostAnswer& answer) {
 
 dialogue::HostAnswer answerFromJson(const std::string& body) {
     if (body.size() > kMaxResponseBytes) {
-        return dialogue::hostError("the host's answer is larger than 1 MB");
+        return dialogue::hostInvalid("the host's answer is larger than 1 MB");
     }
     const json in = json::parse(body, nullptr, false);
     if (in.is_discarded() || !in.is_object()) {
-        return dialogue::hostError("the host's answer is not a JSON object");
+        return dialogue::hostInvalid("the host's answer is not a JSON object");
     }
     dialogue::HostAnswer a;
     for (const auto& [field, _] : in.items()) {  // the schema's additionalProperties: false
         if (field != "outcome" && field != "values" && field != "lists" && field != "message") {
-            return dialogue::hostError(
+            return dialogue::hostInvalid(
                 "the host's answer has a field the contract does not know (outcome, values, "
                 "lists and message only)");
         }
     }
     const auto outcome = in.find("outcome");
     if (outcome == in.end() || !outcome->is_string()) {
-        return dialogue::hostError("the host's answer has no outcome (a name, e.g. \"ok\")");
+        return dialogue::hostInvalid("the host's answer has no outcome (a name, e.g. \"ok\")");
     }
     if (!plainName(outcome->get<std::string>())) {
         std::string lower = outcome->get<std::string>();
         for (char& c : lower) {
             c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
         }
-        return dialogue::hostError(
+        return dialogue::hostInvalid(
             plainName(lower) ? "the host's answer has its outcome in capitals: outcomes are "
                                "lower case (\"" +
                                    lower + "\")"
@@ -219,16 +323,16 @@ dialogue::HostAnswer answerFromJson(const std::string& body) {
     a.outcome = outcome->get<std::string>();
     if (const auto values = in.find("values"); values != in.end()) {
         if (const std::string p = readValues(*values, "values", a.values); !p.empty()) {
-            return dialogue::hostError("the host's answer: " + p);
+            return dialogue::hostInvalid("the host's answer: " + p);
         }
     }
     if (const auto lists = in.find("lists"); lists != in.end()) {
         if (!lists->is_object() || lists->size() > dialogue::kMaxHostValues) {
-            return dialogue::hostError("the host's answer: lists is not an object of lists");
+            return dialogue::hostInvalid("the host's answer: lists is not an object of lists");
         }
         for (const auto& [name, items] : lists->items()) {
             if (!plainName(name) || !items.is_array() || items.size() > dialogue::kMaxListItems) {
-                return dialogue::hostError(
+                return dialogue::hostInvalid(
                     "the host's answer: a list that is not a name with "
                     "at most " +
                     std::to_string(dialogue::kMaxListItems) + " items");
@@ -238,7 +342,7 @@ dialogue::HostAnswer answerFromJson(const std::string& body) {
                 dialogue::SecretSlots fields;
                 if (const std::string p = readValues(item, "lists." + name + "[]", fields);
                     !p.empty()) {
-                    return dialogue::hostError("the host's answer: " + p);
+                    return dialogue::hostInvalid("the host's answer: " + p);
                 }
                 list.push_back(std::move(fields));
             }

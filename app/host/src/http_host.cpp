@@ -153,43 +153,51 @@ void reachOnlyTheHost(CURL* curl, const Settings& s) {
     }
 }
 
-// Why a call that libcurl ended with `code` failed, for the log.
-std::string failureOf(CURLcode code, long verifyResult, const Settings& s, const char* detail) {
+// Why a call that libcurl ended with `code` failed, for the log, as the kind of failure the
+// script may branch on: no answer in time, no connection (nothing was done), or an answer that
+// cannot be read.
+dialogue::HostAnswer failureOf(CURLcode code, long verifyResult, const Settings& s,
+                               const char* detail, core::Seconds timeout) {
     if (code == CURLE_WRITE_ERROR || code == CURLE_FILESIZE_EXCEEDED) {
-        return "the host's answer is larger than 1 MB";
+        return dialogue::hostInvalid("the host's answer is larger than 1 MB");
+    }
+    if (code == CURLE_OPERATION_TIMEDOUT) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%g", timeout.count());
+        return dialogue::hostError(std::string("the host gave no answer in ") + seconds + " s",
+                                   dialogue::kOutcomeTimeout);
     }
     if (code == CURLE_PEER_FAILED_VERIFICATION || code == CURLE_SSL_CACERT_BADFILE ||
         code == CURLE_SSL_CERTPROBLEM) {
-        return "the host could not be asked: " + tlsProblem(code, verifyResult, s, detail);
+        return dialogue::hostUnreachable("the host could not be asked: " +
+                                         tlsProblem(code, verifyResult, s, detail));
     }
     if (code == CURLE_COULDNT_CONNECT && s.endpoint.kind == Endpoint::Kind::Http &&
         s.endpoint.loopback) {
-        return "the host could not be asked: nothing answers at " + s.endpoint.hostName +
-               " on this machine (or it is not a loopback address)";
+        return dialogue::hostUnreachable("the host could not be asked: nothing answers at " +
+                                         s.endpoint.hostName +
+                                         " on this machine (or it is not a loopback address)");
     }
-    return std::string("the host could not be asked: ") + curl_easy_strerror(code) +
-           detailOf(detail);
+    return dialogue::hostUnreachable(std::string("the host could not be asked: ") +
+                                     curl_easy_strerror(code) + detailOf(detail));
 }
 
-dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& request,
-                             CallState& state) {
-    if (request.secret && !mayCarrySecrets(s.endpoint)) {
-        return dialogue::hostError(
-            "a secret slot is sent only over https, a Unix socket or "
-            "loopback; the host is plain http elsewhere");
-    }
-    dialogue::SecretString body = requestJson(
-        request, {s.config.terminal, s.sessionPrefix + std::to_string(request.session)});
-    const std::string url = s.endpoint.base + "/v1/calls/" + request.service;
+// One POST of `body` to `url`, tried once more when `retry` and the connection could not be
+// made (a query, or a cancel: nothing changes twice).
+dialogue::HostAnswer post(const Settings& s, const std::string& url,
+                          const dialogue::SecretString& body, const std::string& callId,
+                          core::Seconds timeout, bool retry, CallState& state) {
+    const std::string idHeader = "Idempotency-Key: " + callId;
     for (int attempt = 0;; ++attempt) {
         CURL* curl = curl_easy_init();
         if (curl == nullptr) {
-            return dialogue::hostError("libcurl could not start a call");
+            return dialogue::hostUnreachable("libcurl could not start a call");
         }
         std::string received;
         char detail[CURL_ERROR_SIZE] = {};
         curl_slist* headers = curl_slist_append(nullptr, "Content-Type: application/json");
         headers = curl_slist_append(headers, "Accept: application/json");
+        headers = curl_slist_append(headers, idHeader.c_str());
         curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
         curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
         curl_easy_setopt(curl, CURLOPT_POSTFIELDS, body.c_str());
@@ -208,7 +216,7 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
         curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
                          static_cast<long>(s.config.connectTimeoutS * 1000));
         curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS,
-                         static_cast<long>(core::Millis(request.timeout).count()));
+                         static_cast<long>(core::Millis(timeout).count()));
         reachOnlyTheHost(curl, s);
         const CURLcode code = curl_easy_perform(curl);
         long status = 0;
@@ -220,10 +228,10 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
         if (code != CURLE_OK) {
             dialogue::wipe(received);
             // a call that changes something is never sent twice: it may have arrived
-            if (request.idempotent && attempt == 0 && connectionFailed(code) && !state.cancelled) {
+            if (retry && attempt == 0 && connectionFailed(code) && !state.cancelled) {
                 continue;
             }
-            return dialogue::hostError(failureOf(code, verifyResult, s, detail));
+            return failureOf(code, verifyResult, s, detail, timeout);
         }
         if (status != 200) {
             dialogue::wipe(received);
@@ -233,6 +241,30 @@ dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& req
         dialogue::wipe(received);
         return answer;
     }
+}
+
+dialogue::HostAnswer perform(const Settings& s, const dialogue::HostRequest& request,
+                             CallState& state) {
+    if (request.secret && !mayCarrySecrets(s.endpoint)) {
+        return dialogue::hostUnreachable(
+            "a secret slot is sent only over https, a Unix socket or "
+            "loopback; the host is plain http elsewhere");
+    }
+    const Caller caller{s.config.terminal, s.sessionPrefix + std::to_string(request.session)};
+    return post(s, s.endpoint.base + "/v1/calls/" + request.service, requestJson(request, caller),
+                callIdOf(request, caller), request.timeout, request.idempotent, state);
+}
+
+// How long a cancel may take: the host only marks the call.
+constexpr core::Seconds kCancelTimeout{10};
+
+dialogue::HostAnswer performCancel(const Settings& s, const dialogue::HostRequest& request,
+                                   dialogue::CancelReason reason, CallState& state) {
+    const Caller caller{s.config.terminal, s.sessionPrefix + std::to_string(request.session)};
+    const std::string body = cancelJson(request, caller, reason);
+    return post(s, s.endpoint.base + "/v1/calls/" + request.service + "/cancel",
+                dialogue::SecretString(body.data(), body.size()), callIdOf(request, caller),
+                kCancelTimeout, true, state);
 }
 
 class HttpCall : public dialogue::PendingCall {
@@ -264,13 +296,27 @@ class HttpHost : public dialogue::Host {
                                  [&] { return inFlight_->running == 0; });
     }
     std::unique_ptr<dialogue::PendingCall> start(const dialogue::HostRequest& request) override {
+        return run(
+            [request](const Settings& s, CallState& state) { return perform(s, request, state); });
+    }
+    std::unique_ptr<dialogue::PendingCall> cancel(const dialogue::HostRequest& request,
+                                                  dialogue::CancelReason reason) override {
+        return run([request, reason](const Settings& s, CallState& state) {
+            return performCancel(s, request, reason, state);
+        });
+    }
+
+  private:
+    // `work` on a thread of its own; its answer is the handle's.
+    template <typename Work>
+    std::unique_ptr<dialogue::PendingCall> run(Work work) {
         auto state = std::make_shared<CallState>();
         {
             std::lock_guard<std::mutex> lock(inFlight_->mutex);
             ++inFlight_->running;
         }
-        std::thread([settings = settings_, inFlight = inFlight_, state, request] {
-            dialogue::HostAnswer answer = perform(*settings, request, *state);
+        std::thread([settings = settings_, inFlight = inFlight_, state, work] {
+            dialogue::HostAnswer answer = work(*settings, *state);
             {
                 std::lock_guard<std::mutex> lock(state->mutex);
                 if (!state->cancelled) {
@@ -284,7 +330,6 @@ class HttpHost : public dialogue::Host {
         return std::make_unique<HttpCall>(state);
     }
 
-  private:
     std::shared_ptr<const Settings> settings_;
     std::shared_ptr<InFlight> inFlight_;
 };
@@ -397,6 +442,11 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
     Settings s;
     s.endpoint = endpointOf(config.url, "url");
     s.config = config;
+    if (s.config.terminal.empty()) {  // every call names its terminal (the schema says so)
+        char name[256] = {};
+        s.config.terminal =
+            ::gethostname(name, sizeof name - 1) == 0 && name[0] != '\0' ? name : "rosto";
+    }
     if (s.endpoint.kind == Endpoint::Kind::Https) {
         if (config.caFile.empty() && !config.systemCa) {
             throw ConfigError("caFile",
@@ -434,8 +484,12 @@ std::unique_ptr<dialogue::Host> makeHttpHost(const HostConfig& config, core::War
     if (const std::string blocked = sandboxProblem(s.endpoint); !blocked.empty() && warn) {
         warn("host: " + config.url + " cannot be asked: " + blocked);
     }
+    // 48 random bits: a call's id ("<prefix><session>-<call>") is not met again by this
+    // terminal's next runs, however many, within any host's memory of ids
     std::random_device random;
-    s.sessionPrefix = std::to_string(random() % 1000000) + "-";
+    char prefix[16];
+    std::snprintf(prefix, sizeof prefix, "%06x%06x-", random() & 0xFFFFFFu, random() & 0xFFFFFFu);
+    s.sessionPrefix = prefix;
     return std::make_unique<HttpHost>(std::move(s));
 }
 

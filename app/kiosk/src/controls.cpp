@@ -27,6 +27,7 @@ void addOptions(const ui::Layout& layout, const dialogue::Reply& reply,
             Control c;
             c.does = Control::Does::Cancel;
             c.view = {layout.options.front(), wording.keyCancel, "", ui::ButtonStyle::Cancel};
+            c.view.enabled = reply.cancellable;  // money moving: the caption says why
             out.push_back(c);
         }
         return;

@@ -1,5 +1,6 @@
 #include "entry.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -13,7 +14,36 @@ namespace {
 constexpr size_t kMostTyped = 18;  // the engine's longest number
 
 bool hasRange(const dialogue::InputRequest& input) {
-    return input.kind == dialogue::InputKind::Digits && (input.min || input.max);
+    return (input.kind == dialogue::InputKind::Digits ||
+            input.kind == dialogue::InputKind::Money) &&
+           (input.min || input.max);
+}
+
+constexpr size_t kMostMoneyTyped = 9;  // R$ 9.999.999,99
+
+// The centavos typed, as a POS terminal shows them: "" → "R$ 0,00", "3" → "R$ 0,03", "3000" →
+// "R$ 30,00".
+std::string moneyShown(const dialogue::SecretString& typed, bool secret) {
+    std::string digits(typed.data(), typed.size());
+    while (digits.size() < 3) {
+        digits.insert(digits.begin(), '0');
+    }
+    std::string whole = digits.substr(0, digits.size() - 2);
+    whole.erase(0, std::min(whole.find_first_not_of('0'), whole.size() - 1));
+    std::string grouped;
+    for (size_t i = 0; i < whole.size(); ++i) {
+        if (i > 0 && (whole.size() - i) % 3 == 0) {
+            grouped += '.';
+        }
+        grouped += whole[i];
+    }
+    // U+00A0: "R$" and its number never part at a line's end
+    std::string out =
+        secret ? "R$\u00a0•••" : "R$\u00a0" + grouped + "," + digits.substr(digits.size() - 2);
+    dialogue::wipe(digits);
+    dialogue::wipe(whole);
+    dialogue::wipe(grouped);
+    return out;
 }
 
 // Whether a number that starts with the digits `prefix`, then `next` if given (and has at most
@@ -69,6 +99,9 @@ size_t capacityOf(const dialogue::InputRequest& input) {
     if (input.kind == dialogue::InputKind::Digits && input.max && *input.max >= 0) {
         return std::to_string(*input.max).size();
     }
+    if (input.kind == dialogue::InputKind::Money) {
+        return input.max ? std::to_string(*input.max).size() : kMostMoneyTyped;
+    }
     return kMostTyped;
 }
 
@@ -105,6 +138,10 @@ EntryText entryText(const dialogue::InputRequest& input, const dialogue::SecretS
     size_t next = 0;  // the next character of `typed` to place
     size_t at = 0;    // in the mask
     const auto shown = [&](char c) { return input.secret ? std::string("•") : std::string(1, c); };
+    if (input.kind == dialogue::InputKind::Money) {
+        out.typed = moneyShown(typed, input.secret);
+        return out;
+    }
     if (mask.empty()) {
         for (const char c : typed) {
             out.typed += shown(c);

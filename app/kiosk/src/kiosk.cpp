@@ -21,6 +21,9 @@ namespace rosto::kiosk {
 namespace {
 
 constexpr core::Seconds kGoodbyeStays{3};  // the last message stays after it is spoken
+// a cancel's answer is logged when it comes; past this (the host's own timeout for it, with
+// room), its silence is
+constexpr core::Seconds kCancelAnswerWait{15};
 
 const KioskDependencies& checked(const KioskDependencies& in) {
     if (in.display == nullptr || in.audio == nullptr || in.script == nullptr ||
@@ -97,6 +100,7 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
         engine.promptHeard(*decided, t);
     }
     collectAnswer(t);
+    collectCancels(t);
     if (quiet()) {
         if (const auto r = engine.tick(t)) {
             const std::string from = screenName();
@@ -128,10 +132,18 @@ void Kiosk::Impl::advanceDialogue(core::Seconds t) {
 void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
     if (calling && (r.cancelCall || r.call)) {
         calling->handle->cancel();
-        log("call " + calling->service + " given up at node " + screenName());
         // given up by the engine's time (its reply says why), or by the customer's Cancelar
+        const bool byCustomer = r.callProblem.empty();
+        log("call " + calling->service + " given up at node " + screenName() +
+            (byCustomer ? " (the customer's Cancelar)" : " (" + r.callProblem + ")") +
+            ": the host is told");
+        cancelling.push_back(
+            {calling->service,
+             host->cancel(calling->request, byCustomer ? dialogue::CancelReason::Customer
+                                                       : dialogue::CancelReason::Timeout),
+             t});
         FleetFigures::Calls& c =
-            fleet.calls[{calling->service, r.callProblem.empty() ? "cancelled" : "timeout"}];
+            fleet.calls[{calling->service, byCustomer ? "cancelled" : "timeout"}];
         ++c.count;
         c.seconds += (t - calling->startedAt).count();
         calling.reset();
@@ -145,8 +157,24 @@ void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
             outcomes.insert(outcome);
         }
     }
-    calling =
-        Calling{r.call->id, r.call->service, t, host->start(*r.call), {}, {}, std::move(outcomes)};
+    calling = Calling{*r.call, r.call->id, r.call->service,    t, host->start(*r.call),
+                      {},      {},         std::move(outcomes)};
+}
+
+// What the host answers to a cancel, for the journal: `cancelled`, or `too_late` when it had
+// acted already (then a person must look at what was done).
+void Kiosk::Impl::collectCancels(core::Seconds t) {
+    for (auto it = cancelling.begin(); it != cancelling.end();) {
+        std::optional<dialogue::HostAnswer> a = it->handle->poll();
+        if (!a && t < it->since + kCancelAnswerWait) {
+            ++it;
+            continue;
+        }
+        log(a ? "the host answered the cancel of " + it->service + ": " + a->outcome +
+                    (a->problem.empty() ? "" : " (" + a->problem + ")")
+              : "the host did not answer the cancel of " + it->service + " in time");
+        it = cancelling.erase(it);
+    }
 }
 
 // The host's answer, taken once the attendant has finished speaking (the words said while the

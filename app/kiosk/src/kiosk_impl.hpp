@@ -44,6 +44,7 @@ struct Kiosk::Impl {
     void advanceDialogue(core::Seconds t);
     void startCall(const dialogue::Reply& r, core::Seconds t);
     void collectAnswer(core::Seconds t);
+    void collectCancels(core::Seconds t);
     void writeFleetFigures(core::Seconds t, bool now);
     void present();
     void measureShown(core::Seconds shown);
@@ -117,6 +118,7 @@ struct Kiosk::Impl {
     dialogue::Host* host = nullptr;
     // the call under way: its engine id, when it started, and the host's handle of it
     struct Calling {
+        dialogue::HostRequest request;  // as sent: its cancel names the same call
         std::uint64_t id = 0;
         std::string service;
         core::Seconds startedAt{0};
@@ -126,6 +128,13 @@ struct Kiosk::Impl {
         std::set<std::string> outcomes;  // the ways the node has: the fleet's labels
     };
     std::optional<Calling> calling;
+    // the host told of calls given up; its answers are logged as they come
+    struct Cancelling {
+        std::string service;
+        std::unique_ptr<dialogue::PendingCall> handle;
+        core::Seconds since{0};
+    };
+    std::vector<Cancelling> cancelling;
     playback::SpeechInSync sync;
     PlayingSpeech speech{sync};
     SpeechWorker worker;

@@ -70,6 +70,10 @@ class Engine {
     std::optional<Reply> answered(std::uint64_t id, const HostAnswer& answer, core::Seconds now);
     // The call the engine awaits an answer to, if any.
     std::optional<std::uint64_t> awaitedCall() const;
+    // Why the host's `answer` to the call of `node` breaks the contract as this script reads it
+    // (what it must bring, what its sentences can write, a way for its outcome): "" when it
+    // does not. What `answered` checks first; `rosto host-check` asks it of a host's answers.
+    std::string answerProblem(const Node& node, const HostAnswer& answer) const;
 
     // What `node` shows when it is entered (its first sentence, the slots as they are now),
     // without entering it: for a layout printed node by node.
@@ -116,7 +120,8 @@ class Engine {
     Reply nodeAnswered(const Node& n, const std::string& value, core::Seconds now);
     std::string secretSpoken(const std::string& value) const;
     std::string secretShown(const std::string& value) const;
-    std::string contractProblem(const Call& call, const HostAnswer& answer) const;
+    std::string contractProblem(const Node& node, const HostAnswer& answer) const;
+    Reply cancelDuringCall(const Node& n, core::Seconds now);
     std::string withoutCustomerData(const std::string& hostMessage) const;
     std::vector<Choice> yesNoChoices() const;
     HostRequest requestFor(const Node& n);
@@ -130,8 +135,9 @@ class Engine {
 
     const Script& script_;
     const Wording& wording_;
-    std::set<std::string> secretSlots_;  // slots some question marks secret
+    std::set<std::string> secretSlots_;  // slots some question (or a call's secret:) masks
     std::set<std::string> typedSlots_;   // slots a question asks: the customer's own words
+    std::set<std::string> moneySlots_;   // slots a money question asks: sent as "30.00"
     // how the sentences write each name (a host's value, a list item's field): a value a host
     // sends must fit every one of them
     std::map<std::string, std::set<Format>> formatsOf_, fieldFormatsOf_;

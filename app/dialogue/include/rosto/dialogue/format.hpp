@@ -23,6 +23,12 @@ const char* formatName(Format format);
 // "1234.56", "6,45", "1.234,56"; date "2026-12-13", "13/12/2026" (or a day of month "13"); time
 // "14:30", "8h", "22h45"; digits and ordinals as digits; a count as a whole number.
 std::optional<std::string> formatValue(Format format, const std::string& value);
+// An amount of money as centavos ("4,40", "4.40", "1.234,56", "30" → 440, 440, 123456, 3000);
+// nullopt when it is not money, has more than two places of cents, or is negative or above
+// 100 billion reais.
+std::optional<long long> centavosOf(const std::string& money);
+// Centavos as the host is sent them: "30.00", "1234.56".
+std::string decimalOf(long long centavos);
 // The forms `format` accepts, for a message that refuses a value.
 const char* acceptedForms(Format format);
 

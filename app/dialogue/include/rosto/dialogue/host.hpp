@@ -21,6 +21,9 @@ namespace rosto::dialogue {
 struct HostRequest {
     std::uint64_t id = 0;       // the engine's own count: an answer to an older call is dropped
     std::uint64_t session = 0;  // the customer's, counted by the engine from 1
+    // names this call, its retry and its cancel to the host across runs and terminals: set by
+    // the Host that sends it (docs/host-api.md's "id")
+    std::string key;
     Call::Kind kind = Call::Kind::Call;
     std::string service;
     SecretSlots sent;         // the slots the script sends, by name
@@ -32,14 +35,26 @@ struct HostRequest {
 using HostList = std::vector<SecretSlots>;
 
 struct HostAnswer {
-    std::string outcome = "ok";  // "ok", or what the host names ("nao_encontrado"), or "error"
+    // "ok", or what the host names ("nao_encontrado"), or "error" (the host's own); or how the
+    // call failed without the host naming an outcome: "timeout", "unreachable", "invalid"
+    std::string outcome = "ok";
     SecretSlots values;
     std::map<std::string, HostList> lists;
-    std::string problem;  // with "error": what went wrong, for the log (no customer data)
+    std::string problem;  // with a failure: what went wrong, for the log (no customer data)
 };
 
-// An answer that is an error: the host could not be asked, or answered what cannot be used.
-HostAnswer hostError(std::string problem);
+// An answer that is a failure of kind `outcome` (kOutcomeError by default: the host said so).
+HostAnswer hostError(std::string problem, const char* outcome = kOutcomeError);
+// The host could not be asked: no connection, nothing done.
+inline HostAnswer hostUnreachable(std::string problem) {
+    return hostError(std::move(problem), kOutcomeUnreachable);
+}
+// The host answered what breaks the contract: what it did is not known.
+inline HostAnswer hostInvalid(std::string problem) {
+    return hostError(std::move(problem), kOutcomeInvalid);
+}
+// An outcome no host names: the kiosk's own account of how a call ended.
+bool isFailure(const std::string& outcome);
 
 class PendingCall {
   public:
@@ -54,10 +69,18 @@ class PendingCall {
     virtual std::optional<core::Seconds> due() const { return std::nullopt; }
 };
 
+// Why a call was given up, as the host is told.
+enum class CancelReason { Customer, Timeout };
+const char* reasonName(CancelReason reason);  // "customer", "timeout"
+
 class Host {
   public:
     virtual ~Host() = default;
     virtual std::unique_ptr<PendingCall> start(const HostRequest& request) = 0;
+    // Tells the host a call it was given is given up (the customer's Cancelar, the kiosk's
+    // time): its answer (`cancelled`, or `too_late` when it had already acted) is for the log.
+    virtual std::unique_ptr<PendingCall> cancel(const HostRequest& request,
+                                                CancelReason reason) = 0;
 };
 
 // The answers of the script's demo data (`services:` in its data file): what a pass of the demo
@@ -82,6 +105,8 @@ class DataHost : public Host {
   public:
     DataHost(const Script& script, core::Clock clock);
     std::unique_ptr<PendingCall> start(const HostRequest& request) override;
+    // The demo data cancels at once: `cancelled`.
+    std::unique_ptr<PendingCall> cancel(const HostRequest& request, CancelReason reason) override;
 
   private:
     DemoAnswers answers_;

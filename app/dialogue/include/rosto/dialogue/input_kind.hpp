@@ -19,8 +19,8 @@ struct InputRequest;
 
 struct InputKindRow {
     // How the read-back says the value: "123.456.789-09" by the mask, "18/12/2026" as a date,
-    // "1 2 3" one by one, "dia 15", or as it is ("sim").
-    enum class ReadBack { ByMask, AsDate, OneByOne, AsDay, AsIs };
+    // "1 2 3" one by one, "dia 15", as it is ("sim"), or as money ("R$ 30,00": "trinta reais").
+    enum class ReadBack { ByMask, AsDate, OneByOne, AsDay, AsIs, AsMoney };
 
     InputKind kind;
     const char* name;    // as a script writes it: kind: cpf
@@ -55,5 +55,7 @@ std::string inMask(std::string_view mask, std::string_view value);
 size_t shortestAnswerOf(const Ask& ask);
 // What the demo customer (and the tests' customers) type: a valid answer to `ask`.
 std::string demoAnswerOf(const Ask& ask);
+// That answer as its slot keeps it (and a host is sent it): "2026-12-18", "30.00".
+std::string demoValueOf(const Ask& ask);
 
 }  // namespace rosto::dialogue

@@ -63,6 +63,8 @@ struct Reply {
     // a question before this one to go back to: Voltar, shown (greyed when false) on such a
     // screen with room for it, so that each screen keeps one layout whatever the way to it
     bool previous = false;
+    // Waiting: Cancelar gives the call up; false during a step that commits money (greyed)
+    bool cancellable = true;
     bool stopSpeech = false;    // answer to a barge-in that the node allows
     bool slotsCleared = false;  // privacy: nothing of the customer is kept
     bool personal = false;      // `say` carries something of the customer (a slot, a read-back)

@@ -53,13 +53,14 @@ struct Option {
     Position nextAt;
 };
 
-enum class InputKind { Digits, Cpf, Date, DayOfMonth, YesNo, Code };
+// Money: typed in centavos from the right, as a POS terminal does; kept and sent as "30.00".
+enum class InputKind { Digits, Cpf, Date, DayOfMonth, YesNo, Code, Money };
 
 struct Ask {
     std::string slot;
     InputKind kind = InputKind::Digits;
     int length = 0;                // digits and code: exact length (0: any, within min/max digits)
-    std::optional<long long> min;  // digits: value range
+    std::optional<long long> min;  // digits: value range; money: in centavos ("4,40" → 440)
     std::optional<long long> max;
     bool secret = false;    // never shown, logged or read back in full
     bool confirm = false;   // read the value back and ask Sim / Não
@@ -86,10 +87,22 @@ struct Call {
     std::string service;
     std::vector<std::string> send;     // slots sent to the host
     std::vector<std::string> receive;  // values (or lists) an `ok` answer must bring
+    std::vector<std::string> secret;   // of those, the ones masked as a typed secret is
     core::Seconds timeout{8};
     bool idempotent = false;  // a retry after a lost connection changes nothing
+    // false for a step that commits money: Cancelar is greyed while it runs, the host finishes
+    bool cancellable = true;
     Position at;
+    Position cancelAt;
 };
+
+// The ways a call ends that the host did not name: the kiosk's own.
+inline constexpr const char* kOutcomeOk = "ok";
+inline constexpr const char* kOutcomeError = "error";      // the host said so; and every fallback
+inline constexpr const char* kOutcomeTimeout = "timeout";  // no answer within timeout_s
+inline constexpr const char* kOutcomeUnreachable = "unreachable";  // no connection: not done
+inline constexpr const char* kOutcomeInvalid = "invalid";          // an answer against the contract
+inline constexpr const char* kOutcomeCancelled = "cancelled";      // the customer's Cancelar
 
 // What the demo data answers for a service (the offline kiosk and `rosto demo-host`): the first
 // answer whose `when` matches the slots sent, or, when several match, each in turn.
@@ -103,11 +116,26 @@ struct DemoAnswer {
 };
 
 // How a list is said: each item by a template over its fields, at most `sayAtMost` of them
-// (the rest only on the screen), joined "…, … e …".
+// (the rest only on the screen), joined "…, … e …" (or by `join`: "…; …; e …"); an empty one
+// said as `ifEmpty` (default: the wording's list_empty).
 struct ListFormat {
     std::string item;
     Position itemAt;
     size_t sayAtMost = 3;
+    std::string join;     // "" : ", " (", e " before the last when an item has commas)
+    std::string ifEmpty;  // "": the wording's list_empty
+    Position at;
+};
+
+// A branch on a value (`switch: { on: tipo, cases: { estudante: X }, default: Z }`): a typed
+// or chosen slot, or one a call received; the value as the slot keeps it.
+struct Switch {
+    std::string slot;
+    Position slotAt;
+    std::map<std::string, std::string> cases;  // value -> node
+    std::map<std::string, Position> caseAt;
+    std::string otherwise;  // `default`: any other value
+    Position otherwiseAt;
     Position at;
 };
 
@@ -120,10 +148,13 @@ struct Node {
     std::optional<Call> call;
     std::map<std::string, std::string> on;  // a call's outcome -> node
     std::map<std::string, Position> onAt;
+    // what an outcome other than ok brings (`on: { falha: { next: X, receive: [protocolo] } }`)
+    std::map<std::string, std::vector<std::string>> onReceive;
     Position onGiven;
-    Speech waitSay;  // said while a call takes long; default: the wording's call_wait
-    Speech noinput;  // escalating: the first after the first silence, and so on
-    Speech nomatch;  // escalating, for input that does not fit
+    Speech waitSay;                // said while a call takes long; default: the wording's call_wait
+    Speech noinput;                // escalating: the first after the first silence, and so on
+    Speech nomatch;                // escalating, for input that does not fit
+    std::optional<Switch> branch;  // goes on by a value instead of next
     std::string next;
     Position nextAt;
     std::string fail;  // where to go when the escalating prompts are used up (default: start)

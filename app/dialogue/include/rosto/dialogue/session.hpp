@@ -27,7 +27,9 @@ class Session {
 
     // The customer arrives: the first reply.
     const Reply& begin();
-    // One line; nullopt when nothing changes (a timeout on the welcome screen).
+    // One line; nullopt when nothing changes (a timeout on the welcome screen; a digit but 0 on
+    // the hand-off screen, which keeps the customer there as the kiosk does). On the welcome
+    // screen — after a goodbye too — any line is the next customer's touch.
     std::optional<Reply> act(const std::string& line);
 
     const Reply& last() const { return last_; }

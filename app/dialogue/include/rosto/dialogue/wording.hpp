@@ -75,8 +75,12 @@ struct Wording {
     // and the script has no way of its own for that
     std::string callWait;
     std::string callFailed;
-    std::string listMore;  // after the items of a list said: "e mais {n}, na tela"
-    std::string back;      // a menu's button to the question before it
+    std::string callNoCancel;    // why Cancelar is greyed while money moves
+    std::string listEmpty;       // a list the host answered empty
+    std::string expectMoney;     // under a money entry: {min} and {max} as "R$ 4,40"
+    std::string expectMoneyAny;  // … without bounds
+    std::string listMore;        // after the items of a list said: "e mais {n}, na tela"
+    std::string back;            // a menu's button to the question before it
 
     // "Você digitou 1 2 3. Está correto?" for `value`.
     std::string readBackOf(const std::string& value) const;

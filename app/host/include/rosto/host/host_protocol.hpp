@@ -23,15 +23,33 @@ struct Caller {
     std::string session;
 };
 
+// The call's id: one for the call, its retry and its cancel ("<session>-<call>"), unique for
+// the terminal (a host keys its idempotency by terminal and id).
+std::string callIdOf(const dialogue::HostRequest& request, const Caller& caller);
+
 // In secret memory: the slots' values are in it.
 dialogue::SecretString requestJson(const dialogue::HostRequest& request, const Caller& caller);
+// POST {base}/v1/calls/{service}/cancel: the call given up, named as it was sent; no slots.
+std::string cancelJson(const dialogue::HostRequest& request, const Caller& caller,
+                       dialogue::CancelReason reason);
 
-// A request as the host reads it; nullopt with `problem` set when the body is not one.
+// A request as the host reads it, checked against request.schema.json in full (a reference
+// host is strict); nullopt with `problem` naming the field when the body is not one.
 struct ReceivedRequest {
     dialogue::HostRequest request;
     Caller caller;
+    std::string id;
 };
 std::optional<ReceivedRequest> requestFromJson(const std::string& body, std::string& problem);
+// A cancel as the host reads it (cancel.schema.json): the call it names, and why.
+struct ReceivedCancel {
+    std::uint64_t call = 0;
+    std::string id;
+    std::string service;
+    Caller caller;
+    std::string reason;
+};
+std::optional<ReceivedCancel> cancelFromJson(const std::string& body, std::string& problem);
 
 std::string answerJson(const dialogue::HostAnswer& answer);
 // The host's answer, checked (names, sizes, counts, types); an error answer saying what is
