@@ -83,7 +83,9 @@ rosto_add_tests(service SOURCES watchdog_test.cpp systemd_test.cpp)
 rosto_add_tests(cli PRESENTER SOURCES cli_test.cpp render_test.cpp speech_commands_test.cpp
                 video_command_test.cpp dialogue_commands_test.cpp kiosk_command_test.cpp
                 landmarks_command_test.cpp build_base_command_test.cpp data_folder_test.cpp
-                LINK rosto_tts_bridge rosto_synth rosto_ui rosto_presenter rosto_photo_session_support)
+                host_check_test.cpp
+                LINK rosto_tts_bridge rosto_synth rosto_ui rosto_presenter rosto_photo_session_support
+                     rosto_demo_host rosto_dialogue)
 
 # The real executable, run as a user runs it: it finds its data beside itself (no
 # ROSTO_CONFIG_DIR), and exits with the documented status and message.

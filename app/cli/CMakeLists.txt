@@ -9,6 +9,7 @@ add_library(rosto_cli STATIC
   src/demo_command.cpp
   src/dialogue_commands.cpp
   src/demo_host_command.cpp
+  src/host_check_command.cpp
   src/build_base_command.cpp
   src/capture_guide_command.cpp
   src/kiosk_command.cpp

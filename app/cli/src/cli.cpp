@@ -38,6 +38,7 @@ void defineCommands(CLI::App& app, const Io& io) {
     addDialogueCommand(app, io);
     addKioskCommand(app, io);
     addDemoHostCommand(app, io);
+    addHostCheckCommand(app, io);
     addLandmarksCommand(app, io);
     addCaptureGuideCommand(app, io);
     addBuildBaseCommand(app, io);

@@ -20,6 +20,7 @@ void addCheckScriptCommand(CLI::App& app, const Io& io);    // dialogue_commands
 void addDialogueCommand(CLI::App& app, const Io& io);       // dialogue_commands.cpp
 void addKioskCommand(CLI::App& app, const Io& io);          // kiosk_command.cpp
 void addDemoHostCommand(CLI::App& app, const Io& io);       // demo_host_command.cpp
+void addHostCheckCommand(CLI::App& app, const Io& io);      // host_check_command.cpp
 void addLandmarksCommand(CLI::App& app, const Io& io);      // landmarks_command.cpp
 void addCaptureGuideCommand(CLI::App& app, const Io& io);   // capture_guide_command.cpp
 void addBuildBaseCommand(CLI::App& app, const Io& io);      // build_base_command.cpp
