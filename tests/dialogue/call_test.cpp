@@ -404,6 +404,18 @@ TEST(ScriptCheck, ABadDemoValueIsToldOnceWhereverItIsWritten) {
     EXPECT_THAT(m, HasSubstr("roteiro.yaml:9:17: error: {saldo:money}: the demo answer of saldo at "
                              "line 3 gives 'abc'"));
     EXPECT_EQ(m.find("gives 'abc'"), m.rfind("gives 'abc'")) << m;
+    // three items that lack the field their list's item names: one problem at the answer
+    const std::string listed =
+        "start: inicio\ndata: dados.yaml\nlists:\n  itens: { item: \"{data}, {valor:money}\" }\n"
+        "nodes:\n  inicio:\n    say: \"Olá\"\n    call: { service: extrato, receive: [itens] }\n"
+        "    next: fim\n  fim:\n    say: \"Foram: {itens:list}.\"\n    end: true\n";
+    const std::string l =
+        messagesOf(listed,
+                   "services:\n  extrato:\n    - outcome: ok\n      lists:\n        itens:\n"
+                   "          - { data: \"05/12\" }\n          - { data: \"28/11\" }\n"
+                   "          - { data: \"02/11\" }\n");
+    EXPECT_THAT(l, HasSubstr("an item of itens has no valor"));
+    EXPECT_EQ(l.find("has no valor"), l.rfind("has no valor")) << l;
 }
 
 TEST(ScriptCheck, AListPlaceholderNeedsItsFormatAndACallThatReceivesIt) {

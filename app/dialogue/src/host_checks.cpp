@@ -153,6 +153,7 @@ void checkReceived(const Script& s, const Placeholder& p, const std::string& wri
 }
 
 void checkLists(const Script& s, std::vector<Diagnostic>& out) {
+    std::set<std::string> told;
     for (const auto& [name, f] : s.lists) {
         const PlaceholderScan scan = scanPlaceholders(f.item);
         if (scan.problem) {
@@ -166,9 +167,13 @@ void checkLists(const Script& s, std::vector<Diagnostic>& out) {
                     for (const auto& p : scan.found) {
                         const auto v = items->second[i].find(p.name);
                         if (v == items->second[i].end()) {
-                            error(out, a.at,
-                                  "the demo answer of " + service + ": an item of " + name +
-                                      " has no " + p.name + " (the list's item says it)");
+                            // told once for the answer, however many of its items lack it
+                            const std::string message = "the demo answer of " + service +
+                                                        ": an item of " + name + " has no " +
+                                                        p.name + " (the list's item says it)";
+                            if (told.insert(std::to_string(a.at.line) + message).second) {
+                                error(out, a.at, message);
+                            }
                         } else if (!formatValue(p.format, v->second)) {
                             error(out, a.at,
                                   "the demo answer of " + service + ": " + p.name + " '" +
