@@ -8,6 +8,7 @@
 #include "dialogue/dialogue_support.hpp"
 #include "rosto/dialogue/engine.hpp"
 #include "rosto/dialogue/reply.hpp"
+#include "rosto/dialogue/session.hpp"
 #include "support/wording.hpp"
 
 namespace rosto::dialogue {
@@ -356,6 +357,23 @@ nodes:
     EXPECT_THAT(test::ScriptFixture(chosen).messages(),
                 HasSubstr("warning: switch: case 'idoso' is never met: no option sets 'tipo' to "
                           "it"));
+}
+
+// Issue 45, point 8: the text runner keeps the hand-off screen as the kiosk does.
+TEST(SessionAtTheHandOff, ZeroGoesBackToTheStartAndOtherDigitsKeepTheScreen) {
+    test::ScriptFixture fixture(kTopUp);
+    Session session(fixture.script(), test::shippedWording(), [] { return 9; });
+    session.begin();
+    session.act("1");  // the card reader: no answer in the demo-less fixture, the attendant
+    ASSERT_EQ(session.last().screen, Reply::Screen::Handoff);
+    EXPECT_FALSE(session.act("5")) << "the person called is on the way";
+    EXPECT_EQ(session.last().screen, Reply::Screen::Handoff);
+    const auto waiting = session.act("timeout");
+    ASSERT_TRUE(waiting) << "the hand-off's own reassurance";
+    EXPECT_EQ(waiting->screen, Reply::Screen::Handoff);
+    const auto back = session.act("0");
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->node, "inicio") << "Voltar ao início";
 }
 
 TEST(PaymentCheck, TheNewWaysAreCheckedWhereTheyAreWritten) {

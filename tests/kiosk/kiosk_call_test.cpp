@@ -126,6 +126,18 @@ TEST(KioskCall, ACustomersCancelIsToldToTheHostAndTheCreditCannotBeCancelled) {
     EXPECT_TRUE(logged(h, "the host answered the cancel of leitor_cartao: cancelled"));
 }
 
+TEST(KioskCall, AHostsOwnTimeoutIsToldAsACancelToo) {
+    test::ScriptedHost host("timeout", 3);  // the transport's deadline before the engine's
+    Harness h("recarga.yaml", 1920, 1080, {}, false, &host);
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_TRUE(h.speakUntilDone());
+    choose(h, "1", "aproxime");
+    ASSERT_TRUE(h.stepUntil([&] { return !host.cancels.empty(); }, 20, 0.05));
+    EXPECT_EQ(host.cancels[0].second, dialogue::CancelReason::Timeout);
+    EXPECT_EQ(host.cancels[0].first.service, "leitor_cartao");
+}
+
 TEST(KioskCall, DuringTheCreditCancelarIsGreyedAndItsKeySaysWhy) {
     Harness h("recarga.yaml");  // the demo data: the card, the PIN pad, the credit in turn
     h.kiosk->display().simulateTouch(0.5, 0.3);

@@ -77,7 +77,8 @@ std::optional<Reply> Session::act(const std::string& line) {
     }
     using Kind = Event::Kind;
     if (last_.screen == Reply::Screen::Handoff && !engine_.onWelcomeScreen() &&
-        line != "cancelar" && line != "repetir" && line != "stop") {
+        line != "cancelar" && line != "repetir" && line != "stop" && line != "timeout" &&
+        line != "voltar") {
         if (line != "0") {
             return std::nullopt;  // the person called is on the way: the screen stays
         }

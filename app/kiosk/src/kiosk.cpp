@@ -192,6 +192,11 @@ void Kiosk::Impl::collectAnswer(core::Seconds t) {
     }
     const Calling done = std::move(*calling);
     calling.reset();
+    if (done.answer->outcome == dialogue::kOutcomeTimeout) {
+        // the host's own deadline came first: it is told the call is given up all the same
+        cancelling.push_back(
+            {done.service, host->cancel(done.request, dialogue::CancelReason::Timeout), t});
+    }
     const std::optional<dialogue::HostAnswer>& answer = done.answer;
     char ms[32];
     std::snprintf(ms, sizeof ms, "%.0f ms", (done.answeredAt - done.startedAt).count() * 1000);
