@@ -11,17 +11,23 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
+#include <sstream>
 #include <thread>
 
+#include "rosto/core/file_io.hpp"
 #include "rosto/dialogue/host.hpp"
+#include "rosto/dialogue/session.hpp"
 #include "rosto/host/host_protocol.hpp"
 #include "rosto/host/http_host.hpp"
 #include "support/json_schema.hpp"
+#include "support/wording.hpp"
 
 namespace rosto::demo_host {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kScripts = std::string(ROSTO_SOURCE_CONFIG_DIR) + "/scripts/";
 
@@ -208,6 +214,46 @@ TEST(DemoHost, ACancelNamesTheCallByItsIdAndIsAnsweredAsTheCallStands) {
     EXPECT_THAT(posted(s.port, "/v1/calls/saldo/cancel", late).second,
                 HasSubstr(R"("outcome":"too_late")"));
     EXPECT_THAT(s.logged(), HasSubstr("(a retry: answered as before)"));
+}
+
+// The shipped top-up's transcript through the reference host over HTTP, as a terminal with a
+// host would run it: every answer fits, and the customer reaches the goodbye by the ways the
+// demo data walks (its delays at once: a timeout the offline run shows is an ok here).
+TEST(DemoHost, TheTopUpTranscriptRunsThroughItToTheGoodbye) {
+    Served s("recarga.yaml");
+    host::HostConfig c;
+    c.url = "http://127.0.0.1:" + std::to_string(s.port);
+    c.terminal = "recarga-01";
+    const auto host = host::makeHttpHost(c, {});
+    dialogue::Session session(
+        s.script, test::shippedWording(), [] { return 10; }, host.get());
+    std::set<std::string> visited;
+    const auto seen = [&] {
+        for (const auto& r : session.steps()) {
+            visited.insert(r.entered.begin(), r.entered.end());
+            // the demo data's one error is the host's own: anything else broke the contract
+            EXPECT_TRUE(r.callProblem.empty() || r.callProblem == "the host answered error")
+                << r.node << ": " << r.callProblem;
+        }
+    };
+    session.begin();
+    seen();
+    std::istringstream lines(core::readFile(std::string(ROSTO_TEST_DATA_DIR) +
+                                            "/../dialogue/transcripts/recarga.events"));
+    for (std::string line; std::getline(lines, line);) {
+        if (!line.empty() && line[0] != '#' && session.act(line)) {
+            seen();
+        }
+    }
+    for (const char* node : {"estudante", "creditado", "credito_falhou", "sistema_fora",
+                             "pagamento_recusado", "cartao_invalido", "cancelado", "lista"}) {
+        EXPECT_TRUE(visited.count(node)) << node;
+    }
+    EXPECT_EQ(session.last().node, "despedida");
+    const std::string log = s.logged();
+    EXPECT_THAT(log, HasSubstr("creditar call "));
+    EXPECT_THAT(log, HasSubstr("for terminal recarga-01 → falha_credito"));
+    EXPECT_THAT(log, Not(HasSubstr("refused")));
 }
 
 }  // namespace
