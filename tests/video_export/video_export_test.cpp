@@ -244,6 +244,47 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     EXPECT_LT(toFrame, laterToRest / 2) << "frame " << later << " looks like the rest pose";
 }
 
+// Issue 46, point 7: beside the mouth region a grey bar, 16 minus the region's width mod 16
+// pixels wide (libswscale writing whole runs past an offset destination's end). Every column
+// of a frame is the renderer's, within the codec's error.
+TEST(VideoExport, EveryColumnOfAFrameIsTheRenderersFrame) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "colunas.mp4";
+    const synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
+    const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    ExportOptions options;
+    options.fps = 30;
+    const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables());
+    const ExportReport r = exportVideo(u, track, base, mp4, options);
+    const long middle = r.frames / 2;
+    synth::Renderer renderer(base);
+    synth::RgbaImage expected;
+    renderer.renderFrame(synth::poseAt(track, base, static_cast<double>(middle) * 1000 / 30),
+                         expected);
+    const Probe p = probe(mp4, middle);
+    ASSERT_EQ(p.laterFrame.width, expected.width) << "the presenter fills the video at 1:1";
+    ASSERT_EQ(p.laterFrame.height, expected.height);
+    double worst = 0;
+    int worstColumn = -1;
+    for (int x = 0; x < expected.width; ++x) {
+        double sum = 0;
+        for (int y = 0; y < expected.height; ++y) {
+            for (int c = 0; c < 3; ++c) {
+                sum += std::abs(int(p.laterFrame.at(x, y)[c]) - int(expected.at(x, y)[c]));
+            }
+        }
+        const double mean = sum / (expected.height * 3.0);
+        if (mean > worst) {
+            worst = mean;
+            worstColumn = x;
+        }
+    }
+    std::cout << "utterance export: worst column " << worstColumn << ", mean difference " << worst
+              << "\n";
+    // measured: 20.8 at column 439 with the bar; 3.4 (hair at column 502, the codec) without
+    EXPECT_LT(worst, 6.0) << "column " << worstColumn << " is not the renderer's";
+}
+
 TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
     test::TempDir dir;
     // a "recording": eSpeak's audio written to a WAV, with its phones as a plain phone list

@@ -69,11 +69,22 @@ class FaceCanvas {
         check(av_frame_make_writable(yuv_.get()), "video frame");
         const uint8_t* rows[] = {pixelAt(yuvX_, yuvY_)};
         const int stride[] = {canvasStride_};
-        uint8_t* planes[] = {
-            yuv_->data[0] + static_cast<ptrdiff_t>(yuvY_) * yuv_->linesize[0] + yuvX_,
-            yuv_->data[1] + static_cast<ptrdiff_t>(yuvY_ / 2) * yuv_->linesize[1] + yuvX_ / 2,
-            yuv_->data[2] + static_cast<ptrdiff_t>(yuvY_ / 2) * yuv_->linesize[2] + yuvX_ / 2};
-        sws_scale(regionToYuv_.get(), rows, stride, 0, yuvH_, planes, yuv_->linesize);
+        // converted into planes of its own: libswscale writes whole vector runs past a row's
+        // end, which in the picture itself would overwrite the face beside the region
+        uint8_t* scratch[] = {regionPlanes_[0].data(), regionPlanes_[1].data(),
+                              regionPlanes_[2].data()};
+        sws_scale(regionToYuv_.get(), rows, stride, 0, yuvH_, scratch, regionStrides_);
+        for (int plane = 0; plane < 3; ++plane) {
+            const int shift = plane == 0 ? 0 : 1;
+            for (int y = 0; y < yuvH_ >> shift; ++y) {
+                std::memcpy(
+                    yuv_->data[plane] +
+                        static_cast<ptrdiff_t>((yuvY_ >> shift) + y) * yuv_->linesize[plane] +
+                        (yuvX_ >> shift),
+                    scratch[plane] + static_cast<ptrdiff_t>(y) * regionStrides_[plane],
+                    static_cast<size_t>(yuvW_ >> shift));
+            }
+        }
         return yuv_.get();
     }
 
@@ -160,6 +171,12 @@ class FaceCanvas {
         yuvY_ = (offsetY_ + scaledY_) & ~1;
         yuvW_ = std::min(width_, (offsetX_ + scaledX_ + scaledW_ + 1) & ~1) - yuvX_;
         yuvH_ = std::min(height_, (offsetY_ + scaledY_ + scaledH_ + 1) & ~1) - yuvY_;
+        for (int plane = 0; plane < 3; ++plane) {
+            const int shift = plane == 0 ? 0 : 1;
+            regionStrides_[plane] = aligned((yuvW_ >> shift) + kAlign);
+            regionPlanes_[plane].assign(
+                static_cast<size_t>(regionStrides_[plane]) * ((yuvH_ >> shift) + 2) + kAlign, 0);
+        }
         regionToYuv_.reset(sws_getContext(yuvW_, yuvH_, AV_PIX_FMT_RGBA, yuvW_, yuvH_,
                                           AV_PIX_FMT_YUV420P, SWS_FAST_BILINEAR, nullptr, nullptr,
                                           nullptr));
@@ -177,6 +194,8 @@ class FaceCanvas {
     int scaledX_ = 0, scaledY_ = 0, scaledW_ = 0, scaledH_ = 0;
     int yuvX_ = 0, yuvY_ = 0, yuvW_ = 0, yuvH_ = 0;
     std::vector<uint8_t> canvas_, fitted_, source_;
+    std::vector<uint8_t> regionPlanes_[3];  // the region in yuv420p, before it is copied in
+    int regionStrides_[3] = {0, 0, 0};
     std::unique_ptr<SwsContext, SwsDeleter> toFitRegion_, regionToYuv_;
     Frame yuv_;
 };
