@@ -352,6 +352,47 @@ TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
 
 // A recording whose sound goes on after its last phone (within the 5 % the timing may miss):
 // the video lasts as long as the sound, the face at rest at the end.
+// Issue 46, point 7: a photograph's edge has grain; carried out row by row into the letterbox it
+// made streaks. The bars are the backdrop blurred: their rows change smoothly.
+TEST(VideoExport, TheLetterboxOfAGrainyEdgeHasNoStreaks) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "grao.mp4";
+    synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    std::uint32_t seed = 12345;
+    for (int y = 0; y < base.face.height; ++y) {
+        for (const int x : {0, 1, 2, 3, base.face.width - 4, base.face.width - 3,
+                            base.face.width - 2, base.face.width - 1}) {
+            seed = seed * 1664525u + 1013904223u;
+            const int grain = static_cast<int>(seed >> 27) - 16;  // -16..15, as a camera's
+            for (int c = 0; c < 3; ++c) {
+                uint8_t* px = base.face.at(x, y);
+                px[c] = static_cast<uint8_t>(std::clamp(px[c] + grain, 0, 255));
+            }
+        }
+    }
+    const synth::Utterance u = test::speech().speak("Olá.");
+    ExportOptions options;
+    options.width = 1280;
+    options.height = 720;
+    exportVideo(u, synth::buildVisemeTrack(u.phones, tables()), base, mp4, options);
+    const synth::RgbaImage& video = probe(mp4).firstFrame;
+    ASSERT_EQ(video.width, 1280);
+    // the mean step between neighbouring rows of each bar, away from the shoulders
+    double steps = 0;
+    int count = 0;
+    for (const int x : {100, 1180}) {
+        for (int y = 20; y < 560; ++y) {
+            for (int c = 0; c < 3; ++c) {
+                steps += std::abs(video.at(x, y)[c] - video.at(x, y + 1)[c]);
+                ++count;
+            }
+        }
+    }
+    const double meanStep = steps / count;
+    std::cout << "utterance export: the letterbox's mean step between rows " << meanStep << "\n";
+    EXPECT_LT(meanStep, 1.5) << "the edge's grain drawn out into streaks";
+}
+
 TEST(VideoExport, TheVideoLastsAsLongAsTheSound) {
     test::TempDir dir;
     synth::Utterance spoken = test::speech().speak("Obrigada, até logo.");

@@ -2,6 +2,7 @@
 // to each frame's end so that the two stay interleaved.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -92,6 +93,7 @@ class FaceCanvas {
     // libswscale's SIMD paths read and write whole vectors past a row's end: aligned strides and
     // a padded tail keep them inside our buffers.
     static constexpr int kAlign = 64;
+    static constexpr int kEdgeColumns = 8;  // averaged for the letterbox's colour
     static int aligned(int bytes) { return (bytes + kAlign - 1) / kAlign * kAlign; }
 
     uint8_t* pixelAt(int x, int y) {
@@ -119,29 +121,68 @@ class FaceCanvas {
         }
     }
 
-    // Letterbox with the backdrop itself: each row's edge pixels carried out to the frame's edge,
-    // the top and bottom rows up and down, so its gradient continues. The backdrop ends where an
-    // edge pixel changes abruptly (a shoulder reaching the image's edge): below that the
-    // backdrop's last colour goes on, not a stretched shoulder.
+    // Letterbox with the backdrop itself, blurred: each row's edge colour carried out to the
+    // frame's edge, averaged over the rows around it, so that a photo's grain or a strand of
+    // hair at the edge is not drawn out into a streak; the top and bottom rows go up and down,
+    // so the gradient continues. The backdrop ends where an edge pixel changes abruptly (a
+    // shoulder reaching the image's edge): below that the backdrop's last colour goes on.
     void letterbox() {
-        const auto jump = [](const uint8_t* a, const uint8_t* b) {
+        using Colour = std::array<int, 3>;
+        // the outermost columns' mean (a camera's grain, not one pixel's), side -1 left, +1 right
+        const auto edgeOf = [&](int y, int side) {
+            Colour sum{0, 0, 0};
+            for (int k = 0; k < kEdgeColumns; ++k) {
+                const uint8_t* px = pixelAt(side < 0 ? offsetX_ + k : offsetX_ + fitW_ - 1 - k, y);
+                for (size_t c = 0; c < 3; ++c) {
+                    sum[c] += px[c];
+                }
+            }
+            for (int& v : sum) {
+                v /= kEdgeColumns;
+            }
+            return sum;
+        };
+        const auto jump = [](const Colour& a, const Colour& b) {
             return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 24;
         };
-        int leftFrom = offsetY_;
-        int rightFrom = offsetY_;
         const int right = offsetX_ + fitW_ - 1;
+        std::vector<Colour> leftColour(static_cast<size_t>(fitH_));
+        std::vector<Colour> rightColour(static_cast<size_t>(fitH_));
+        Colour left = edgeOf(offsetY_, -1);
+        Colour rightEdge = edgeOf(offsetY_, 1);
         for (int y = offsetY_; y < offsetY_ + fitH_; ++y) {
-            if (!jump(pixelAt(offsetX_, y), pixelAt(offsetX_, leftFrom))) {
-                leftFrom = y;
+            if (const Colour l = edgeOf(y, -1); !jump(l, left)) {
+                left = l;
             }
-            if (!jump(pixelAt(right, y), pixelAt(right, rightFrom))) {
-                rightFrom = y;
+            if (const Colour r = edgeOf(y, 1); !jump(r, rightEdge)) {
+                rightEdge = r;
             }
+            leftColour[static_cast<size_t>(y - offsetY_)] = left;
+            rightColour[static_cast<size_t>(y - offsetY_)] = rightEdge;
+        }
+        const int radius = std::max(4, fitH_ / 12);
+        const auto blurred = [&](const std::vector<Colour>& colours, int row) {
+            std::array<uint8_t, 4> out{0, 0, 0, 255};
+            const int from = std::max(0, row - radius);
+            const int to = std::min(fitH_ - 1, row + radius);
+            const int count = to - from + 1;
+            for (size_t c = 0; c < 3; ++c) {
+                int sum = 0;
+                for (int r = from; r <= to; ++r) {
+                    sum += colours[static_cast<size_t>(r)][c];
+                }
+                out[c] = static_cast<uint8_t>((sum + count / 2) / count);
+            }
+            return out;
+        };
+        for (int y = offsetY_; y < offsetY_ + fitH_; ++y) {
+            const auto l = blurred(leftColour, y - offsetY_);
+            const auto r = blurred(rightColour, y - offsetY_);
             for (int x = 0; x < offsetX_; ++x) {
-                std::memcpy(pixelAt(x, y), pixelAt(offsetX_, leftFrom), 4);
+                std::memcpy(pixelAt(x, y), l.data(), 4);
             }
             for (int x = right + 1; x < width_; ++x) {
-                std::memcpy(pixelAt(x, y), pixelAt(right, rightFrom), 4);
+                std::memcpy(pixelAt(x, y), r.data(), 4);
             }
         }
         for (int y = 0; y < height_; ++y) {
