@@ -69,17 +69,6 @@ bool breaks(const dialogue::HostAnswer& a, const std::string& problem) {
     return !problem.empty() && a.outcome != dialogue::kOutcomeError;
 }
 
-bool secretSlot(const dialogue::Script& s, const std::string& slot) {
-    for (const auto& n : s.nodes) {
-        if ((n.ask && n.ask->slot == slot && n.ask->secret) ||
-            (n.call && std::find(n.call->secret.begin(), n.call->secret.end(), slot) !=
-                           n.call->secret.end())) {
-            return true;
-        }
-    }
-    return false;
-}
-
 std::optional<dialogue::HostAnswer> awaited(dialogue::PendingCall& call, core::Seconds within) {
     const auto end =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(within.count() + 2);
@@ -118,22 +107,19 @@ void runHostCheck(HostCheckOptions& o, const Io& io) {
         for (size_t turn = 0; turn < turns; ++turn) {
             const dialogue::DemoAnswer* given =
                 demo == script->demoAnswers.end() ? nullptr : &demo->second[turn];
-            dialogue::HostRequest request;
-            request.id = ++id;
-            request.session = 1;
-            request.kind = c.kind;
-            request.service = c.service;
-            request.idempotent = c.idempotent;
-            request.timeout = c.timeout;
+            dialogue::SecretSlots samples;
             std::string missing;
             for (const auto& slot : c.send) {
                 if (const auto v = sampleOf(*script, slot, given)) {
-                    request.sent[slot] = dialogue::toSecret(*v);
-                    request.secret = request.secret || secretSlot(*script, slot);
+                    samples[slot] = dialogue::toSecret(*v);
                 } else {
                     missing += (missing.empty() ? "" : ", ") + slot;
                 }
             }
+            // as the kiosk's engine makes it: money as "30.00", a secret known as one
+            dialogue::HostRequest request = engine.requestOf(n, samples);
+            request.id = ++id;
+            request.session = 1;
             const auto started = std::chrono::steady_clock::now();
             const auto answer = awaited(*host->start(request), c.timeout);
             const double ms = std::chrono::duration<double, std::milli>(

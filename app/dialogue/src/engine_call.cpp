@@ -147,17 +147,15 @@ std::optional<std::uint64_t> Engine::awaitedCall() const {
     return callId_;
 }
 
-HostRequest Engine::requestFor(const Node& n) {
+HostRequest Engine::requestOf(const Node& n, const SecretSlots& slots) const {
     const Call& call = *n.call;
     HostRequest request;
-    request.id = ++callId_;
-    request.session = session_;
     request.kind = call.kind;
     request.service = call.service;
     request.idempotent = call.idempotent;
     request.timeout = call.timeout;
     for (const auto& slot : call.send) {
-        if (const auto it = slots_.find(slot); it != slots_.end()) {
+        if (const auto it = slots.find(slot); it != slots.end()) {
             request.sent[slot] = it->second;
             if (moneySlots_.count(slot)) {  // typed or set by a button ("20,00"): "20.00"
                 std::string value = fromSecret(it->second);
@@ -169,6 +167,13 @@ HostRequest Engine::requestFor(const Node& n) {
             request.secret = request.secret || secretSlots_.count(slot) > 0;
         }
     }
+    return request;
+}
+
+HostRequest Engine::requestFor(const Node& n) {
+    HostRequest request = requestOf(n, slots_);
+    request.id = ++callId_;
+    request.session = session_;
     callStarted_ = lastPrompt_;
     waitSaid_ = false;
     phase_ = Phase::Calling;

@@ -74,6 +74,9 @@ class Engine {
     // (what it must bring, what its sentences can write, a way for its outcome): "" when it
     // does not. What `answered` checks first; `rosto host-check` asks it of a host's answers.
     std::string answerProblem(const Node& node, const HostAnswer& answer) const;
+    // The request the call of `node` makes with `slots` as they would be (no id, no session):
+    // its sent slots in the form the host is sent them, and whether a secret is among them.
+    HostRequest requestOf(const Node& node, const SecretSlots& slots) const;
 
     // What `node` shows when it is entered (its first sentence, the slots as they are now),
     // without entering it: for a layout printed node by node.
