@@ -1,10 +1,10 @@
 #include "entry.hpp"
 
-#include <algorithm>
 #include <limits>
 #include <optional>
 #include <string_view>
 
+#include "rosto/dialogue/format.hpp"
 #include "rosto/dialogue/input_kind.hpp"
 
 namespace rosto::kiosk {
@@ -22,28 +22,19 @@ bool hasRange(const dialogue::InputRequest& input) {
 constexpr size_t kMostMoneyTyped = 9;  // R$ 9.999.999,99
 
 // The centavos typed, as a POS terminal shows them: "" → "R$ 0,00", "3" → "R$ 0,03", "3000" →
-// "R$ 30,00".
+// "R$ 30,00", written by the one money format.
 std::string moneyShown(const dialogue::SecretString& typed, bool secret) {
-    std::string digits(typed.data(), typed.size());
-    while (digits.size() < 3) {
-        digits.insert(digits.begin(), '0');
-    }
-    std::string whole = digits.substr(0, digits.size() - 2);
-    whole.erase(0, std::min(whole.find_first_not_of('0'), whole.size() - 1));
-    std::string grouped;
-    for (size_t i = 0; i < whole.size(); ++i) {
-        if (i > 0 && (whole.size() - i) % 3 == 0) {
-            grouped += '.';
-        }
-        grouped += whole[i];
-    }
     // U+00A0: "R$" and its number never part at a line's end
-    std::string out =
-        secret ? "R$\u00a0•••" : "R$\u00a0" + grouped + "," + digits.substr(digits.size() - 2);
-    dialogue::wipe(digits);
-    dialogue::wipe(whole);
-    dialogue::wipe(grouped);
-    return out;
+    if (secret) {
+        return "R$\u00a0•••";
+    }
+    long long centavos = 0;
+    for (const char c : typed) {
+        centavos = centavos * 10 + (c - '0');
+    }
+    std::string shown =
+        dialogue::formatValue(dialogue::Format::Money, dialogue::decimalOf(centavos)).value_or("");
+    return shown.rfind("R$ ", 0) == 0 ? "R$\u00a0" + shown.substr(3) : shown;
 }
 
 // Whether a number that starts with the digits `prefix`, then `next` if given (and has at most

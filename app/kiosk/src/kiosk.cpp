@@ -137,11 +137,9 @@ void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
         log("call " + calling->service + " given up at node " + screenName() +
             (byCustomer ? " (the customer's Cancelar)" : " (" + r.callProblem + ")") +
             ": the host is told");
-        cancelling.push_back(
-            {calling->service,
-             host->cancel(calling->request, byCustomer ? dialogue::CancelReason::Customer
-                                                       : dialogue::CancelReason::Timeout),
-             t});
+        tellHostGivenUp(
+            *calling,
+            byCustomer ? dialogue::CancelReason::Customer : dialogue::CancelReason::Timeout, t);
         FleetFigures::Calls& c =
             fleet.calls[{calling->service, byCustomer ? "cancelled" : "timeout"}];
         ++c.count;
@@ -159,6 +157,11 @@ void Kiosk::Impl::startCall(const dialogue::Reply& r, core::Seconds t) {
     }
     calling = Calling{*r.call, r.call->id, r.call->service,    t, host->start(*r.call),
                       {},      {},         std::move(outcomes)};
+}
+
+void Kiosk::Impl::tellHostGivenUp(const Calling& call, dialogue::CancelReason reason,
+                                  core::Seconds t) {
+    cancelling.push_back({call.service, host->cancel(call.request, reason), t});
 }
 
 // What the host answers to a cancel, for the journal: `cancelled`, or `too_late` when it had
@@ -194,8 +197,7 @@ void Kiosk::Impl::collectAnswer(core::Seconds t) {
     calling.reset();
     if (done.answer->outcome == dialogue::kOutcomeTimeout) {
         // the host's own deadline came first: it is told the call is given up all the same
-        cancelling.push_back(
-            {done.service, host->cancel(done.request, dialogue::CancelReason::Timeout), t});
+        tellHostGivenUp(done, dialogue::CancelReason::Timeout, t);
     }
     const std::optional<dialogue::HostAnswer>& answer = done.answer;
     char ms[32];

@@ -135,6 +135,8 @@ struct Kiosk::Impl {
         core::Seconds since{0};
     };
     std::vector<Cancelling> cancelling;
+    // The host told that `call` is given up; its answer is collected with the others.
+    void tellHostGivenUp(const Calling& call, dialogue::CancelReason reason, core::Seconds t);
     playback::SpeechInSync sync;
     PlayingSpeech speech{sync};
     SpeechWorker worker;
