@@ -127,15 +127,15 @@ struct DemoHost::Impl {
             }
         }
         ++count;
+        if (cancelled) {  // its one journal line is the refusal's
+            return refuse(res, 409,
+                          service + " call " + received->id + " for terminal " +
+                              received->caller.terminal + " was cancelled: not done");
+        }
         if (log) {
             log("demo-host: " + service + " call " + received->id + " for terminal " +
-                received->caller.terminal + " → " +
-                (cancelled
-                     ? std::string("not done: cancelled by the terminal")
-                     : chosen.first.outcome + (again ? " (a retry: answered as before)" : "")));
-        }
-        if (cancelled) {
-            return refuse(res, 409, "call " + received->id + " was cancelled");
+                received->caller.terminal + " → " + chosen.first.outcome +
+                (again ? " (a retry: answered as before)" : ""));
         }
         res.set_content(host::answerJson(chosen.first), "application/json");
     }

@@ -39,7 +39,7 @@ void checkWays(const Node& n, const std::string& where, std::vector<Diagnostic>&
                   ": on: cancelled is never taken: the call says cancel: false (Cancelar "
                   "is greyed while it runs)");
     }
-    for (const auto& [outcome, names] : n.onReceive) {
+    for (const auto& [outcome, _] : n.onReceive) {
         const auto at = n.onAt.count(outcome) ? n.onAt.at(outcome) : n.onGiven;
         if (outcome == kOutcomeOk) {
             error(out, at,
@@ -50,7 +50,6 @@ void checkWays(const Node& n, const std::string& where, std::vector<Diagnostic>&
                       " brings nothing: the host named no outcome (only its own outcomes "
                       "have receive:)");
         }
-        (void)names;
     }
     for (const auto& name : c.secret) {
         const bool received =
