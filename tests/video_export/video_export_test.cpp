@@ -174,15 +174,25 @@ double meanDifference(const synth::RgbaImage& a, int ax, int ay, const synth::Rg
     return sum / (w * h * 3.0);
 }
 
+// "Bom dia, em que posso ajudar?" with the built-in presenter, exported at 30 fps.
+struct Greeting {
+    synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
+    synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
+    synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables());
+    ExportReport exportTo(const std::filesystem::path& mp4) const {
+        ExportOptions options;
+        options.fps = 30;
+        return exportVideo(u, track, base, mp4, options);
+    }
+};
+
 TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     test::TempDir dir;
     const auto mp4 = dir.path() / "bom-dia.mp4";
-    const synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
-    const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
-    ExportOptions options;
-    options.fps = 30;
-    const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables());
-    const ExportReport r = exportVideo(u, track, base, mp4, options);
+    const Greeting g;
+    const synth::ImageBase& base = g.base;
+    const synth::VisemeTrack& track = g.track;
+    const ExportReport r = g.exportTo(mp4);
     // the frame whose mouth is farthest from the rest pose, as the renderer draws it
     synth::Renderer renderer(base);
     const synth::RgbaImage& rest = base.mouths[tables().restViseme()].image;
@@ -250,12 +260,10 @@ TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
 TEST(VideoExport, EveryColumnOfAFrameIsTheRenderersFrame) {
     test::TempDir dir;
     const auto mp4 = dir.path() / "colunas.mp4";
-    const synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
-    const synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
-    ExportOptions options;
-    options.fps = 30;
-    const synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables());
-    const ExportReport r = exportVideo(u, track, base, mp4, options);
+    const Greeting g;
+    const synth::ImageBase& base = g.base;
+    const synth::VisemeTrack& track = g.track;
+    const ExportReport r = g.exportTo(mp4);
     const long middle = r.frames / 2;
     synth::Renderer renderer(base);
     synth::RgbaImage expected;
