@@ -26,6 +26,38 @@ bool sampleBilinear(const RgbaImage& image, Point2 p, uint8_t* out) {
     return inside;
 }
 
+bool sampleBicubic(const RgbaImage& image, Point2 p, uint8_t* out) {
+    const bool inside = p.x >= 0 && p.y >= 0 && p.x <= image.width - 1 && p.y <= image.height - 1;
+    const double x = std::clamp(std::isfinite(p.x) ? p.x : 0.0, 0.0, image.width - 1.0);
+    const double y = std::clamp(std::isfinite(p.y) ? p.y : 0.0, 0.0, image.height - 1.0);
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const auto weights = [](double t, double* w) {  // Catmull-Rom at offsets -1, 0, 1, 2
+        const double t2 = t * t, t3 = t2 * t;
+        w[0] = 0.5 * (-t3 + 2 * t2 - t);
+        w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
+        w[2] = 0.5 * (-3 * t3 + 4 * t2 + t);
+        w[3] = 0.5 * (t3 - t2);
+    };
+    double wx[4], wy[4];
+    weights(x - x0, wx);
+    weights(y - y0, wy);
+    double sum[4] = {0, 0, 0, 0};
+    for (int j = 0; j < 4; ++j) {
+        const uint8_t* row = image.at(0, std::clamp(y0 - 1 + j, 0, image.height - 1));
+        for (int i = 0; i < 4; ++i) {
+            const uint8_t* q = row + std::clamp(x0 - 1 + i, 0, image.width - 1) * 4;
+            const double w = wx[i] * wy[j];
+            for (int c = 0; c < 4; ++c) {
+                sum[c] += w * q[c];
+            }
+        }
+    }
+    for (int c = 0; c < 4; ++c) {
+        out[c] = static_cast<uint8_t>(std::clamp(std::lround(sum[c]), 0L, 255L));
+    }
+    return inside;
+}
+
 RgbaImage cropOf(const RgbaImage& image, int x, int y, int w, int h) {
     RgbaImage out(w, h);
     for (int row = 0; row < h; ++row) {

@@ -1,7 +1,8 @@
 #pragma once
 
 // Taking pixels out of an image: a sample at any position, with the renderer's bilinear kernel
-// (for warping photos and making test images), and a rectangular region.
+// (for warping photos and making test images) or a bicubic one (for a portrait's visemes), and a
+// rectangular region.
 
 #include <cstdint>
 
@@ -13,6 +14,10 @@ namespace rosto::synth {
 // RGBA8 in out[0..3]. Outside the image the nearest edge is repeated; returns whether `p` was
 // inside. `image` must not be empty.
 bool sampleBilinear(const RgbaImage& image, Point2 p, uint8_t* out);
+
+// The same with a Catmull-Rom (bicubic) kernel: slower, but a sub-pixel shift keeps most of the
+// image's fine detail where bilinear halves it (the photo builder's warps).
+bool sampleBicubic(const RgbaImage& image, Point2 p, uint8_t* out);
 
 // The w x h region of `image` whose top-left pixel is (x, y); it must lie inside the image.
 RgbaImage cropOf(const RgbaImage& image, int x, int y, int w, int h);
