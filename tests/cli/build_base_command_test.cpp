@@ -95,16 +95,19 @@ TEST(BuildBaseCommand, BuildsABaseTheOtherCommandsTake) {
         << "the base that was there is untouched";
 }
 
-// --portrait: one photo gives a base that render takes; a session and a portrait at once, or
-// neither, is refused before anything is read.
+// --portrait: one photo gives a base that render takes; --eyes-closed gives it its blink (here
+// the portrait itself, whose eyes are open: warned of); a session and a portrait at once, or
+// neither, or --eyes-closed with a session, is refused before anything is read.
 TEST(BuildBaseCommand, OnePortraitBuildsABaseTheOtherCommandsTake) {
     test::TempDir dir;
     const std::string out = (dir.path() / "luciano").string();
     const auto r = run({"build-base", "--portrait", test::testFace("luciano.png").string(), "--out",
                         out, "--consent", kConsent});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_THAT(r.out, HasSubstr("result:    built; 0 errors, 1 warning"));
+    EXPECT_THAT(r.out, HasSubstr("result:    built; 0 errors, 2 warnings"));
     EXPECT_THAT(r.out, HasSubstr("luciano.png (portrait): the face is small"));
+    EXPECT_THAT(r.out, HasSubstr("luciano.png (portrait): the eyes' whites show too little"));
+    EXPECT_THAT(r.out, HasSubstr("measures on the photo: the teeth"));
     EXPECT_THAT(r.out, HasSubstr("luciano.png\t26 <a> (made)"));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "luciano" / "contact-sheet.png"));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "luciano" / "eyes-closed.png"));
@@ -120,6 +123,18 @@ TEST(BuildBaseCommand, OnePortraitBuildsABaseTheOtherCommandsTake) {
     EXPECT_THAT(both.err, HasSubstr("give either PHOTOS_DIR (a photo session) or --portrait"));
     EXPECT_EQ(
         run({"build-base", "--out", (dir.path() / "c").string(), "--consent", kConsent}).status, 2);
+
+    const std::string face = test::testFace("luciano.png").string();
+    const auto blink = run({"build-base", "--portrait", face, "--eyes-closed", face, "--out",
+                            (dir.path() / "d").string(), "--consent", kConsent});
+    ASSERT_EQ(blink.status, 0) << blink.err;
+    EXPECT_THAT(blink.out, HasSubstr("luciano.png (eyes closed): the eyes look open"));
+    EXPECT_THAT(blink.out, Not(HasSubstr("eyes closed (made)")));
+    const auto withSession =
+        run({"build-base", (dir.path() / "fotos").string(), "--eyes-closed", face, "--out",
+             (dir.path() / "e").string(), "--consent", kConsent});
+    EXPECT_EQ(withSession.status, 2);
+    EXPECT_THAT(withSession.err, HasSubstr("--eyes-closed goes with --portrait"));
 }
 
 }  // namespace

@@ -279,6 +279,217 @@ TEST_F(OnePortrait, AllPointsGivenKeepTheModelAway) {
     EXPECT_EQ(result.report.photos[0].faces, 0);
 }
 
+double lumaOf(const std::array<double, 3>& c) {
+    return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+}
+
+// The mean colour of a square patch of `image`, half side r, about p.
+std::array<double, 3> patch(const synth::RgbaImage& image, synth::Point2 p, int r) {
+    std::array<double, 3> sum{0, 0, 0};
+    int n = 0;
+    for (int y = int(p.y) - r; y <= int(p.y) + r; ++y) {
+        for (int x = int(p.x) - r; x <= int(p.x) + r; ++x, ++n) {
+            for (size_t c = 0; c < 3; ++c) {
+                sum[c] += image.at(x, y)[c];
+            }
+        }
+    }
+    for (auto& v : sum) {
+        v /= n;
+    }
+    return sum;
+}
+
+// The test portrait's eyes (80 px between their outer corners) show no white that is brighter
+// than the skin, and here they are shaded further: the teeth must still not be a dark band. Of
+// [a]'s opening the brightest fifth is brighter than the cheeks and nearly uncoloured, and the
+// report says where the colour came from.
+TEST_F(OnePortrait, TheTeethAreBrighterThanTheCheeksWhereTheEyesGiveNoWhite) {
+    synth::RgbaImage photo = face->image;
+    const Landmarks& f = face->points;
+    for (const size_t first : {size_t(36), size_t(42)}) {
+        double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+        for (size_t i = first; i < first + 6; ++i) {
+            x0 = std::min(x0, f[i].x), y0 = std::min(y0, f[i].y);
+            x1 = std::max(x1, f[i].x), y1 = std::max(y1, f[i].y);
+        }
+        for (int y = int(y0) - 1; y <= int(y1) + 1; ++y) {
+            for (int x = int(x0) - 1; x <= int(x1) + 1; ++x) {
+                for (size_t c = 0; c < 3; ++c) {
+                    photo.at(x, y)[c] = static_cast<uint8_t>(photo.at(x, y)[c] * 0.6);
+                }
+            }
+        }
+    }
+    const BuildResult result = build(write(photo, "sombra.png"));
+    ASSERT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
+    EXPECT_THAT(reportText(result.report),
+                HasSubstr("WARNING  sombra.png (portrait): the eyes' whites show too little to "
+                          "give the teeth their colour"));
+    const auto cheek = [&](size_t jaw, size_t nostril) {
+        return patch(photo, {(f[jaw].x + f[nostril].x) / 2, (f[jaw].y + f[nostril].y) / 2}, 4);
+    };
+    const double cheeks = (lumaOf(cheek(2, 31)) + lumaOf(cheek(14, 35))) / 2;
+    const auto teeth = teethOf(result.base.mouths[size_t(*tables.findViseme("a"))]);
+    const double chroma = *std::max_element(teeth.begin(), teeth.end()) -
+                          *std::min_element(teeth.begin(), teeth.end());
+    std::cout << "teeth " << teeth[0] << " " << teeth[1] << " " << teeth[2] << ", cheeks' luma "
+              << cheeks << "\n";
+    EXPECT_GT(lumaOf(teeth), 1.15 * cheeks);
+    EXPECT_LT(chroma, 0.2 * lumaOf(teeth));
+}
+
+// The variance of the Laplacian of a key image's luma over its skin: away from the opening (and
+// the drawn inside) by 3 px.
+double skinSharpness(const synth::MouthImage& m) {
+    const synth::RgbaImage& im = m.image;
+    const auto luma = [&](int x, int y) {
+        const uint8_t* p = im.at(x, y);
+        return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+    };
+    const auto nearOpening = [&](int x, int y) {
+        for (int dy = -6; dy <= 6; ++dy) {
+            for (int dx = -6; dx <= 6; ++dx) {
+                const int sx = std::clamp(x + dx, 0, im.width - 1);
+                const int sy = std::clamp(y + dy, 0, im.height - 1);
+                if (im.at(sx, sy)[3] < 255) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    };
+    double sum = 0, squares = 0;
+    long n = 0;
+    for (int y = 1; y + 1 < im.height; ++y) {
+        for (int x = 1; x + 1 < im.width; ++x) {
+            if (nearOpening(x, y)) {
+                continue;
+            }
+            const double l =
+                luma(x - 1, y) + luma(x + 1, y) + luma(x, y - 1) + luma(x, y + 1) - 4 * luma(x, y);
+            sum += l, squares += l * l, ++n;
+        }
+    }
+    return squares / double(n) - (sum / double(n)) * (sum / double(n));
+}
+
+// Warping loses the finest detail wherever it moves by a fraction of a pixel: every made viseme
+// keeps at least 85 % of the rest face's sharpness on the skin of its key image (the rest
+// viseme is the portrait itself: its warp moves nothing).
+TEST_F(OnePortrait, EveryVisemeKeepsThePortraitsSharpness) {
+    const BuildResult result = build(test::testFace("luciano.png"));
+    ASSERT_FALSE(result.report.failed()) << findings(result.report, Severity::Error);
+    const double rest = skinSharpness(result.base.mouths[size_t(tables.restViseme())]);
+    ASSERT_GT(rest, 0);
+    for (size_t v = 0; v < result.base.mouths.size(); ++v) {
+        const double kept = skinSharpness(result.base.mouths[v]) / rest;
+        EXPECT_GE(kept, 0.85) << tables.visemes()[v].name;
+        EXPECT_LE(kept, 1.5) << tables.visemes()[v].name << ": sharpened past the portrait";
+    }
+    EXPECT_THAT(reportText(result.report), HasSubstr("note  measures on the photo: the teeth"));
+}
+
+// A second photo of the sitting with the eyes shut is registered onto the portrait and is the
+// blink: here the portrait moved 6 px right and 4 down, its eyes painted over (dlib still finds
+// the face); the blink's eyes are that paint, where the portrait's eyes are.
+TEST_F(OnePortrait, AnEyesClosedPhotoIsRegisteredAndIsTheBlink) {
+    const Landmarks& f = face->points;
+    synth::RgbaImage shut = face->image;
+    const std::array<uint8_t, 3> lid = {205, 150, 130};
+    const double dx = 6, dy = 4;
+    synth::RgbaImage moved(shut.width, shut.height);
+    for (int y = 0; y < shut.height; ++y) {
+        for (int x = 0; x < shut.width; ++x) {
+            const uint8_t* from = shut.at(std::clamp(x - int(dx), 0, shut.width - 1),
+                                          std::clamp(y - int(dy), 0, shut.height - 1));
+            std::copy(from, from + 4, moved.at(x, y));
+        }
+    }
+    const auto eyeCentre = [&](size_t first) {
+        synth::Point2 c{0, 0};
+        for (size_t i = first; i < first + 6; ++i) {
+            c = {c.x + f[i].x / 6, c.y + f[i].y / 6};
+        }
+        return c;
+    };
+    for (const size_t first : {size_t(36), size_t(42)}) {
+        const synth::Point2 c = eyeCentre(first);
+        for (int y = int(c.y) - 3; y <= int(c.y) + 3; ++y) {
+            for (int x = int(c.x) - 6; x <= int(c.x) + 6; ++x) {
+                std::copy(lid.begin(), lid.end(), moved.at(x + int(dx), y + int(dy)));
+            }
+        }
+    }
+    const BuildResult result =
+        buildFromPortrait(write(face->image, "retrato.png"), posturesFile(), options(), detector(),
+                          tables, write(moved, "olhos-fechados.png"));
+    const std::string report = reportText(result.report);
+    ASSERT_FALSE(result.report.failed()) << report;
+    EXPECT_THAT(report, HasSubstr("olhos-fechados.png"));
+    EXPECT_THAT(report, Not(HasSubstr("eyes closed (made)")));
+    const synth::ImageBase& base = result.base;
+    ASSERT_GT(base.eyesClosed.width, 0);
+    for (const size_t first : {size_t(36), size_t(42)}) {
+        // the portrait's eye centre in the base face, then in the blink's image
+        const synth::Point2 c = eyeCentre(first);
+        const int x = int(std::lround(c.x)) - result.report.faceX - base.eyesX;
+        const int y = int(std::lround(c.y)) - result.report.faceY - base.eyesY;
+        ASSERT_TRUE(x >= 0 && y >= 0 && x < base.eyesClosed.width && y < base.eyesClosed.height);
+        const uint8_t* p = base.eyesClosed.at(x, y);
+        for (size_t k = 0; k < 3; ++k) {
+            EXPECT_NEAR(p[k], lid[k], 30) << "eye " << first << " channel " << k;
+        }
+    }
+}
+
+// A smile: past 0.04 eye distances of the corners above the lips' middle it is taken out of
+// every viseme (the rest viseme's corners lie lower than the portrait's) and warned of; past
+// 0.09 the portrait is refused. The corners are raised by hand points (the check, not the
+// detector, is tested).
+TEST_F(OnePortrait, ASmileIsTakenOutOrRefused) {
+    const Landmarks& f = face->points;
+    const double iod = std::hypot(f[45].x - f[36].x, f[45].y - f[36].y);
+    const auto smiling = [&](double raise) {
+        BuildOptions o = options();
+        MarkedPoints marked;
+        for (size_t i = 0; i < f.size(); ++i) {
+            const double u = std::min(
+                1.0, std::abs(f[i].x - (f[48].x + f[54].x) / 2) / ((f[54].x - f[48].x) / 2));
+            marked[i] = i >= 48 ? synth::Point2{f[i].x, f[i].y - raise * iod * u * u} : f[i];
+        }
+        o.handPoints["sorriso.png"] = marked;
+        return build(write(face->image, "sorriso.png"), o);
+    };
+    const BuildResult slight = smiling(0.10);
+    const std::string said = reportText(slight.report);
+    ASSERT_FALSE(slight.report.failed()) << said;
+    EXPECT_THAT(said, HasSubstr("WARNING  sorriso.png (portrait): the mouth smiles a little"));
+    // P3 and P4, the corners, in the rest viseme: brought down towards neutral
+    const synth::ImageBase& b = slight.base;
+    const auto& rest = b.mouths[size_t(tables.restViseme())].anchors;
+    const double restCorners = (rest[2].y + rest[3].y) / 2 + b.cropY + slight.report.faceY;
+    const double givenCorners = (f[48].y + f[54].y) / 2 - 0.10 * iod;
+    EXPECT_GT(restCorners, givenCorners + 0.03 * iod);
+
+    const std::string broad = reportText(smiling(0.16).report);
+    EXPECT_THAT(broad, HasSubstr("ERROR  sorriso.png (portrait): the mouth smiles"));
+}
+
+// The jaw drops into what is below the chin: a portrait cut 3 px under it is refused, one cut
+// 10 px under it (the jaw drops 9 for [a]) warned of.
+TEST_F(OnePortrait, APortraitCutAtTheChinIsRefusedOrWarned) {
+    const int chin = int(std::lround(face->points[8].y));
+    const auto cut = [&](int below) {
+        return synth::cropOf(face->image, 0, 0, face->image.width, chin + below + 1);
+    };
+    EXPECT_THAT(reportText(build(write(cut(3), "curta.png")).report),
+                HasSubstr("ERROR  curta.png (portrait): the photo ends 3 px below the chin"));
+    const std::string near = reportText(build(write(cut(10), "justa.png")).report);
+    EXPECT_THAT(near, HasSubstr("WARNING  justa.png (portrait): the photo ends 10 px below"));
+    EXPECT_THAT(near, Not(HasSubstr("ERROR")));
+}
+
 TEST_F(OnePortrait, RefusesWithoutConsent) {
     BuildOptions o = options();
     o.consent = "  ";

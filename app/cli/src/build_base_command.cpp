@@ -31,6 +31,7 @@ namespace {
 struct BuildBaseOptions {
     std::string photos;
     std::string portrait;
+    std::string eyesClosed;
     std::string out;
     std::string name;
     std::string consent;
@@ -82,6 +83,11 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
             "use, e.g. --consent \"Maria Silva, 2026-12-01, atendente virtual dos terminais "
             "do Banco X\"");
     }
+    if (!o.eyesClosed.empty() && o.portrait.empty()) {
+        throw core::InputError(
+            "build-base: --eyes-closed goes with --portrait (a session gives its own "
+            "olhos-fechados.jpg)");
+    }
     if (o.photos.empty() == o.portrait.empty()) {
         throw core::InputError(
             "build-base: give either PHOTOS_DIR (a photo session) or --portrait PHOTO (one "
@@ -93,8 +99,9 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
     const photo_builder::LandmarkDetector detector(options.landmarkModel);
     const photo_builder::BuildResult result = [&] {
         if (!o.portrait.empty()) {
-            return photo_builder::buildFromPortrait(
-                o.portrait, requireConfigDir() / kPosturesRelativePath, options, detector, tables);
+            return photo_builder::buildFromPortrait(o.portrait,
+                                                    requireConfigDir() / kPosturesRelativePath,
+                                                    options, detector, tables, o.eyesClosed);
         }
         const photo_builder::PhotoSession session = photo_builder::readSession(o.photos, tables);
         return photo_builder::buildBase(session, options, detector, tables);
@@ -135,6 +142,13 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
                      "instead of a session: one frontal, neutral, closed-mouth portrait of a "
                      "consenting person; the 34 visemes and the blink are made from it")
         ->type_name("PHOTO");
+    command
+        ->add_option("--eyes-closed", o->eyesClosed,
+                     "with --portrait: a second photo of the same sitting, the eyes shut and "
+                     "nothing else moved, for the blink (else the lids are made from the "
+                     "portrait's)")
+        ->type_name("PHOTO")
+        ->check(CLI::ExistingFile);
     command->add_option("--out", o->out, "the image base folder to create")
         ->type_name("DIR")
         ->required();

@@ -122,31 +122,6 @@ std::vector<Registered> registerVisemes(const PhotoSession& session, const Build
     return registered;
 }
 
-// The eyes shut, for blinking: the region around eyes and brows, from its own photo.
-
-EyesShut registerEyesClosed(const PhotoSession& session, const BuildOptions& options,
-                            const LandmarkDetector& detector, const Frame& frame,
-                            BuildReport& report) {
-    EyesShut shut;
-    if (session.eyesClosed.empty()) {
-        return shut;
-    }
-    const double iod = frame.iod;
-    Observed o = observe(session.eyesClosed, "eyes closed", iod, options, detector);
-    if (o.points && iod > 0) {
-        if (const double open = geometry::eyeOpening(*o.points); open >= 0.2) {
-            add(o.report, Severity::Warning,
-                format("the eyes look open (eye opening %.2f; shut eyes are under 0.15): the "
-                       "presenter would blink with its eyes open",
-                       open));
-        }
-        shut.box = eyesRegion(frame);
-        shut.eyes.ok = registerPhoto(o, frame.face, shut.box, "eye region", shut.eyes);
-    }
-    report.photos.push_back(std::move(o.report));
-    return shut;
-}
-
 // One crop and one mask for all: around every photo's lips and lower jaw.
 struct Cut {
     Box crop;
@@ -340,7 +315,7 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     report.photos.push_back(std::move(base.report));
     const std::vector<Registered> registered =
         registerVisemes(session, options, detector, tables, frame, report);
-    EyesShut shut = registerEyesClosed(session, options, detector, frame, report);
+    EyesShut shut = registerEyesClosed(session.eyesClosed, options, detector, frame, report);
     if (frame.iod > 0) {
         const Box& r = frame.region;
         checkMovement({frame.face, synth::cropOf(frame.image, r.x, r.y, r.w, r.h), r, frame.iod},

@@ -196,6 +196,29 @@ Box eyesRegion(const Frame& frame) {
                       frame.image.width, frame.image.height);
 }
 
+EyesShut registerEyesClosed(const std::filesystem::path& photo, const BuildOptions& options,
+                            const LandmarkDetector& detector, const Frame& frame,
+                            BuildReport& report) {
+    EyesShut shut;
+    if (photo.empty()) {
+        return shut;
+    }
+    const double iod = frame.iod;
+    Observed o = observe(photo, "eyes closed", iod, options, detector);
+    if (o.points && iod > 0) {
+        if (const double open = geometry::eyeOpening(*o.points); open >= 0.2) {
+            add(o.report, Severity::Warning,
+                format("the eyes look open (eye opening %.2f; shut eyes are under 0.15): the "
+                       "presenter would blink with its eyes open",
+                       open));
+        }
+        shut.box = eyesRegion(frame);
+        shut.eyes.ok = registerPhoto(o, frame.face, shut.box, "eye region", shut.eyes);
+    }
+    report.photos.push_back(std::move(o.report));
+    return shut;
+}
+
 void add(PhotoReport& r, Severity s, std::string text) {
     r.findings.push_back({s, std::move(text)});
 }

@@ -86,6 +86,13 @@ Box eyesRegion(const Frame& frame);
 // Whether all 68 points of this photo were given (--points): the model is then not run on it.
 bool allPointsGiven(const BuildOptions& options, const std::string& file);
 
+// The eyes shut, for blinking: the eye region of `photo` (the same person, the same session)
+// registered onto the base face; nothing when `photo` is empty, an Error when it cannot be
+// registered, a warning when its eyes look open. Its report row is added to `report`.
+EyesShut registerEyesClosed(const std::filesystem::path& photo, const BuildOptions& options,
+                            const LandmarkDetector& detector, const Frame& frame,
+                            BuildReport& report);
+
 // The image base from the frame, a mouth per viseme (registered photos or synthesised ones, in
 // the tables' order; report.photos[v + 1] is viseme v's) and the eyes shut: one crop and mask
 // for all, the key images with their anchors and light matched, the blink, the blur check, and

@@ -55,7 +55,7 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
         for (int x = 0; x < w; ++x) {
             const synth::Point2 p =
                 toSource({static_cast<double>(x0 + x), static_cast<double>(y0 + y)});
-            outside += !synth::sampleBilinear(source, p, out.at(x, y));
+            outside += !synth::sampleBicubic(source, p, out.at(x, y));
         }
     }
     return outside;

@@ -16,7 +16,8 @@ synth::RgbaImage shrink(const synth::RgbaImage& image, int factor);
 synth::Point2 shrunkPoint(synth::Point2 p, int factor);
 
 // The w x h region at (x, y) of the warped image: pixel q sampled from `source` at
-// toSource(q) with bilinear filtering. Returns how many samples fell outside `source`.
+// toSource(q) with bicubic filtering (the photo's detail kept). Returns how many samples fell
+// outside `source`.
 long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, int x, int y, int w,
               int h, synth::RgbaImage& out);
 

@@ -27,6 +27,11 @@ using synth::Point2;
 constexpr double kSmallFace = 250;    // px between the outer eye corners, at full size
 constexpr double kOpenMouth = 0.035;  // the inner lips apart, of the eyes' distance
 constexpr double kRing = 0.22;        // the fixed ring outside the jaw line, eye distances
+// How far the mouth's corners may stand above the middle of the lips, in eye distances: neutral
+// closed mouths read -0.07 to +0.035 (dlib on 24 faces of a group photo and the test portrait);
+// past the first the corners are lowered in every viseme, past the second the portrait is a smile
+constexpr double kSmileLift = 0.04, kSmileRefused = 0.09;
+constexpr double kNeutralLift = 0.02;  // where lowered corners are put
 
 double luma(const portrait::Rgb& c) {
     return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
@@ -79,6 +84,43 @@ std::pair<int, int> glare(const Observed& o) {
     return {eyes, clipped};
 }
 
+// The mouth's corners above the middle of the lips (the inner lips' midpoint), in eye distances
+// along the face's own vertical (the roll taken out): a smile lifts them.
+double cornerLift(const Landmarks& f) {
+    const double iod = geometry::interOcular(f);
+    const Point2 eyes = {f[dlib68::kEyeOuterRight].x - f[dlib68::kEyeOuterLeft].x,
+                         f[dlib68::kEyeOuterRight].y - f[dlib68::kEyeOuterLeft].y};
+    const double len = std::max(1e-9, std::hypot(eyes.x, eyes.y));
+    const Point2 down = {-eyes.y / len, eyes.x / len};  // the face's vertical, downwards
+    const auto depth = [&](int i) { return f[size_t(i)].x * down.x + f[size_t(i)].y * down.y; };
+    const double middle = (depth(dlib68::kInnerUpper[1]) + depth(dlib68::kInnerLower[1])) / 2;
+    const double corners = (depth(dlib68::kMouthLeft) + depth(dlib68::kMouthRight)) / 2;
+    return iod > 0 ? (middle - corners) / iod : 0;
+}
+
+// The face with its mouth's corners brought down to `lift` above the lips' middle: the outer and
+// inner corners by the whole amount, the lips' points between by less towards the middle.
+Landmarks withCornersAt(const Landmarks& f, double lift) {
+    Landmarks g = f;
+    const double iod = geometry::interOcular(f);
+    const double by = (cornerLift(f) - lift) * iod;
+    if (!(by > 0)) {
+        return g;
+    }
+    const Point2 eyes = {f[dlib68::kEyeOuterRight].x - f[dlib68::kEyeOuterLeft].x,
+                         f[dlib68::kEyeOuterRight].y - f[dlib68::kEyeOuterLeft].y};
+    const double len = std::max(1e-9, std::hypot(eyes.x, eyes.y));
+    const Point2 down = {-eyes.y / len, eyes.x / len};
+    const double centreX = (f[dlib68::kMouthLeft].x + f[dlib68::kMouthRight].x) / 2;
+    const double half = std::max(1.0, std::abs(f[dlib68::kMouthRight].x - centreX));
+    for (size_t i = 48; i <= 67; ++i) {
+        const double u = std::min(1.0, std::abs(f[i].x - centreX) / half);
+        const double share = u * u;  // 1 at the corners, nothing at the middle
+        g[i] = {f[i].x + down.x * by * share, f[i].y + down.y * by * share};
+    }
+    return g;
+}
+
 // What a portrait must be: the session's checks on a photo (no face, several, EXIF) and, for one
 // photo that stands for all, frontal within 15°, the mouth closed and no teeth showing, a face
 // large enough, the skin neither black nor blown out, and no glare over the eyes.
@@ -103,6 +145,20 @@ void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoRe
             format("the mouth is open (the lips %.2f eye distances apart; closed is under "
                    "%.3f): the portrait must be a neutral face, lips together, relaxed",
                    open, kOpenMouth));
+    }
+    if (const double lift = cornerLift(f); lift > kSmileLift) {
+        add(r, lift > kSmileRefused ? Severity::Error : Severity::Warning,
+            lift > kSmileRefused
+                ? format("the mouth smiles (its corners %.3f eye distances above the lips' "
+                         "middle; neutral is under %.3f, a smile past %.3f is refused): every "
+                         "viseme would keep the smile and [u o] would not round; the portrait "
+                         "must be a neutral face, lips relaxed",
+                         lift, kSmileLift, kSmileRefused)
+                : format("the mouth smiles a little (its corners %.3f eye distances above the "
+                         "lips' middle; neutral is under %.3f): the corners are brought down to "
+                         "%.3f in every viseme (the cheeks keep the smile); a neutral portrait "
+                         "looks truer",
+                         lift, kSmileLift, kNeutralLift));
     }
     const auto [inside, white] = toothWhite(o, light);
     if (inside >= 4 && white * 5 >= inside) {
@@ -140,6 +196,25 @@ void checkPortrait(const Observed& o, const portrait::PhotoLight& light, PhotoRe
     }
 }
 
+// Where the teeth's colour came from, and a warning when the eyes could not give it.
+void tellTeethColour(const portrait::PhotoLight& light, PhotoReport& r) {
+    const portrait::Rgb& t = light.teeth;
+    if (light.scleraFound) {
+        add(r, Severity::Note,
+            format(
+                "the teeth take the eyes' whites' balance (%.0f px of white): RGB %.0f %.0f %.0f",
+                light.scleraPixels, t[0], t[1], t[2]));
+        return;
+    }
+    add(r, Severity::Warning,
+        format("the eyes' whites show too little to give the teeth their colour (%.0f px brighter "
+               "than the skin and uncoloured, %.0f wanted): ",
+               light.scleraPixels, portrait::kScleraPixels) +
+            format("the teeth are coloured from the skin's light instead (RGB %.0f %.0f %.0f); a "
+                   "larger, evenly lit portrait gives a truer white",
+                   t[0], t[1], t[2]));
+}
+
 // The pairs a warp is fitted on, from the made picture's points to the portrait's; a point at
 // (nearly) the place of one already given is left out: two centres at one place make the warp
 // singular.
@@ -166,14 +241,134 @@ struct Anchors {
     }
 };
 
-// Viseme v: the frame warped to its posture, the inside of the mouth drawn.
+// A 3x3 binomial blur of the colour channels of `image` (alpha kept): what resampling keeps.
+synth::RgbaImage blurred(const synth::RgbaImage& image) {
+    synth::RgbaImage out = image;
+    const int w = image.width, h = image.height;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                int sum = 0;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        sum +=
+                            (dx == 0 ? 2 : 1) * (dy == 0 ? 2 : 1) *
+                            image.at(std::clamp(x + dx, 0, w - 1), std::clamp(y + dy, 0, h - 1))[c];
+                    }
+                }
+                out.at(x, y)[c] = static_cast<uint8_t>((sum + 8) / 16);
+            }
+        }
+    }
+    return out;
+}
+
+// The portrait's finest detail: each pixel less its 3x3 blur, per colour channel.
+struct Detail {
+    int width = 0, height = 0;
+    std::vector<int16_t> values;  // 3 per pixel
+    explicit Detail(const synth::RgbaImage& image) : width(image.width), height(image.height) {
+        const synth::RgbaImage soft = blurred(image);
+        values.resize(size_t(width) * size_t(height) * 3);
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                for (int c = 0; c < 3; ++c) {
+                    values[(size_t(y) * size_t(width) + size_t(x)) * 3 + size_t(c)] =
+                        static_cast<int16_t>(image.at(x, y)[c] - soft.at(x, y)[c]);
+                }
+            }
+        }
+    }
+    const int16_t* at(Point2 p) const {
+        const int x = std::clamp(int(std::lround(p.x)), 0, width - 1);
+        const int y = std::clamp(int(std::lround(p.y)), 0, height - 1);
+        return &values[(size_t(y) * size_t(width) + size_t(x)) * 3];
+    }
+};
+
+// The box `b` of the portrait warped: its coarse content resampled (bicubic), its finest detail
+// carried over from the portrait pixel for pixel. Resampling loses that detail wherever the warp
+// moves by a fraction of a pixel (at half a pixel no interpolator keeps any), and the skin went
+// soft whenever the mouth spoke (the chin kept 27-77 % of the portrait's Laplacian variance).
+synth::RgbaImage warpKeepingDetail(const synth::RgbaImage& photo, const Detail& detail,
+                                   const synth::RbfWarp& toPhoto, const Box& b) {
+    // where each pixel comes from, one row and column past the box for the stretch
+    const int w = b.w + 1, h = b.h + 1;
+    std::vector<Point2> from(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            from[size_t(y) * size_t(w) + size_t(x)] = toPhoto({double(b.x + x), double(b.y + y)});
+        }
+    }
+    synth::RgbaImage warped(b.w, b.h);
+    for (int y = 0; y < b.h; ++y) {
+        for (int x = 0; x < b.w; ++x) {
+            synth::sampleBicubic(photo, from[size_t(y) * size_t(w) + size_t(x)], warped.at(x, y));
+        }
+    }
+    const synth::RgbaImage coarse = blurred(warped);
+    for (int y = 0; y < b.h; ++y) {
+        for (int x = 0; x < b.w; ++x) {
+            const Point2 p = from[size_t(y) * size_t(w) + size_t(x)];
+            const Point2 right = from[size_t(y) * size_t(w) + size_t(x) + 1];
+            const Point2 below = from[size_t(y + 1) * size_t(w) + size_t(x)];
+            // where the skin is stretched each detail pixel covers more than one pixel, whose
+            // neighbours repeat it: made up for by the stretch's square root, within 60 %
+            const double area =
+                std::abs((right.x - p.x) * (below.y - p.y) - (right.y - p.y) * (below.x - p.x));
+            const double gain = std::clamp(1 / std::sqrt(std::max(area, 1e-6)), 1.0, 1.6);
+            const int16_t* d = detail.at(p);
+            uint8_t* out = warped.at(x, y);
+            for (int c = 0; c < 3; ++c) {
+                out[c] = static_cast<uint8_t>(
+                    std::clamp(std::lround(coarse.at(x, y)[c] + gain * d[c]), 0L, 255L));
+            }
+        }
+    }
+    return warped;
+}
+
+// The jaw drops into what is below the chin: a portrait cut close under it has nothing there to
+// move, and the warp smears its bottom edge.
+void checkRoomBelowChin(const Frame& frame, const Landmarks& face,
+                        const std::vector<presenter::Posture>& postures,
+                        const presenter::Posture& rest, PhotoReport& r) {
+    double drop = 0;
+    for (const presenter::Posture& p : postures) {
+        drop = std::max(drop, portrait::mouthModel(face, p, rest).jawDrop);
+    }
+    const double room = frame.image.height - 1 - face[dlib68::kChin].y;
+    if (drop <= 0 || room >= 1.5 * drop) {
+        return;
+    }
+    add(r, room < 0.5 * drop ? Severity::Error : Severity::Warning,
+        format("the photo ends %.0f px below the chin and the jaw drops %.0f px for [a] (at "
+               "least %.0f px wanted below it): the bottom of the face would smear as the "
+               "mouth opens; take the portrait down to the shoulders",
+               room, drop, 1.5 * drop));
+}
+
+// Viseme v: the frame warped to its posture with the portrait's detail, the inside of the mouth
+// drawn.
 Registered synthesise(const Frame& frame, const Landmarks& target, const portrait::MouthModel& m,
-                      const portrait::PhotoLight& light, uint32_t seed, PhotoReport& r) {
+                      const portrait::PhotoLight& light, const Detail& detail, uint32_t seed,
+                      PhotoReport& r) {
     Registered g;
     const Landmarks& face = frame.face;
     Anchors anchors;
     for (size_t i = 0; i < face.size(); ++i) {
         anchors.add(target[i], face[i]);
+    }
+    // the skin just beyond each corner of the mouth (its crease) goes with the corner, so that a
+    // rounded mouth is narrow to the eye, not only at its landmarks
+    for (const int corner : {dlib68::kMouthLeft, dlib68::kMouthRight}) {
+        const Point2 c = face[size_t(corner)], t = target[size_t(corner)];
+        const Point2 other =
+            face[size_t(corner == dlib68::kMouthLeft ? dlib68::kMouthRight : dlib68::kMouthLeft)];
+        const double d = std::max(1.0, std::hypot(c.x - other.x, c.y - other.y));
+        const Point2 out = {(c.x - other.x) / d * 0.1 * frame.iod,
+                            (c.y - other.y) / d * 0.1 * frame.iod};
+        anchors.add({t.x + out.x, t.y + out.y}, {c.x + out.x, c.y + out.y});
     }
     // fixed: the region's border, and the neck a little below the chin
     const Box& b = frame.region;
@@ -196,7 +391,7 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
         add(r, Severity::Error, "the posture could not be warped (degenerate landmarks)");
         return g;
     }
-    ops::resample(frame.image, *warp, b.x, b.y, b.w, b.h, g.region);
+    g.region = warpKeepingDetail(frame.image, detail, *warp, b);
     g.region.makeOpaque();
     if (m.aperture > 0 || m.posture.tuck > 0) {  // else the portrait's own lips, as they are
         portrait::drawInside(g.region, b, m, geometry::innerLipContour(target), light, seed);
@@ -207,17 +402,25 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
     return g;
 }
 
-// The blink: each upper lid brought down to just above the lower one. Column by column across
-// each eye, the lid's skin between the crease (half-way to the brow, fixed) and the lid's margin
-// is stretched down to the closed line, and the eye between the margins is pressed into the thin
-// band left under it; outside the eyes' corners, where the lids meet, nothing moves. (An RBF on
-// the lid points overshot: two anchors a pixel apart moving 8 px apart rippled the brows.)
-EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
+// The blink made from the portrait: each upper lid brought down to just above the lower one, as
+// a lid closes. Column by column across each eye, the lid's skin between the crease (half-way to
+// the brow, fixed) and the lid's margin is stretched down to the closed line, smoothed along the
+// lid first (stretching the lid's own pixels drew its lashes and the iris into vertical
+// streaks) and given back the portrait's grain; the lashes (each column's darkest pixel at the
+// margin) are drawn along the closed line, thickest in the middle; below it the lower lid's skin
+// down to its margin. Outside the eyes' corners nothing moves.
+EyesShut closeEyes(const Frame& frame, const portrait::PhotoLight& light, PhotoReport& r) {
     EyesShut shut;
     const Landmarks& f = frame.face;
     shut.box = eyesRegion(frame);
     const Box& b = shut.box;
     shut.eyes.region = synth::cropOf(frame.image, b.x, b.y, b.w, b.h);
+    const auto photo = [&](double x, double y) {
+        uint8_t p[4];
+        synth::sampleBilinear(frame.image, {x, y}, p);
+        return portrait::Rgb{double(p[0]), double(p[1]), double(p[2])};
+    };
+    portrait::Noise grain{0x9e3779b9u};  // the same for the same portrait
     // each eye: its corners, the upper lid's and the lower lid's points between, the brow above
     struct Eye {
         size_t outer, upper1, upper2, inner, lower2, lower1, brow;
@@ -243,30 +446,88 @@ EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
             return q[0].y;
         };
         const double browY = f[e.brow].y;
-        for (int x = std::max(0, int(std::ceil(left)) - b.x);
-             x <= std::min(b.w - 1, int(right) - b.x); ++x) {
+        const double widest =
+            std::max(1.0, std::max(f[e.lower1].y - f[e.upper1].y, f[e.lower2].y - f[e.upper2].y));
+        // dlib's lid points lie on or just inside the margins
+        struct Column {
+            double margin, lower, closed, crease;
+        };
+        const auto columnAt = [&](double fx) {
+            const double u = line(e.outer, e.upper1, e.upper2, e.inner, fx);
+            const double l = line(e.outer, e.lower1, e.lower2, e.inner, fx);
+            const double open = std::max(0.0, l - u);
+            Column c;
+            c.margin = u - 0.2 * open;
+            c.lower = l + 0.1 * open;
+            c.closed = l - 0.1 * open;
+            c.crease = (c.margin + browY) / 2;
+            return c;
+        };
+        const double lashReach = std::max(1.0, 0.2 * widest);
+        const double smoothing = std::max(1.0, 0.12 * (right - left));  // along the lid, px
+        // the lid's colour at a point of the source, smoothed along the lid
+        const auto lidAt = [&](double x, double y) {
+            portrait::Rgb sum{0, 0, 0};
+            int n = 0;
+            for (double dx = -smoothing; dx <= smoothing; dx += 1, ++n) {
+                const portrait::Rgb c = photo(std::clamp(x + dx, left, right), y);
+                for (size_t k = 0; k < 3; ++k) {
+                    sum[k] += c[k];
+                }
+            }
+            for (auto& k : sum) {
+                k /= n;
+            }
+            return sum;
+        };
+        const double lashWidth = std::max(0.7, 0.12 * widest);
+        for (int x = std::max(0, int(std::floor(left)) - b.x);
+             x <= std::min(b.w - 1, int(std::ceil(right)) - b.x); ++x) {
             const double fx = x + b.x;
-            const double upperPoint = line(e.outer, e.upper1, e.upper2, e.inner, fx);
-            const double lowerPoint = line(e.outer, e.lower1, e.lower2, e.inner, fx);
-            if (!(lowerPoint > upperPoint + 0.5)) {
+            const Column c = columnAt(std::clamp(fx, left, right));
+            if (!(c.lower > c.margin + 0.5)) {
                 continue;
             }
-            // dlib's lid points lie inside the margins: the lids taken a little further out, so
-            // that no iris is left above the closed line
-            const double open = lowerPoint - upperPoint;
-            const double upper = upperPoint - 0.25 * open, lower = lowerPoint + 0.1 * open;
-            const double crease = (upper + browY) / 2;
-            const double closed = lower - 0.1 * (lower - upper);
-            for (int y = std::max(0, int(std::floor(crease)) - b.y);
-                 y <= std::min(b.h - 1, int(std::ceil(lower)) - b.y); ++y) {
-                const double fy = y + b.y;
-                double from = fy;
-                if (fy >= crease && fy <= closed) {
-                    from = crease + (fy - crease) * (upper - crease) / (closed - crease);
-                } else if (fy > closed && fy <= lower) {
-                    from = upper + (fy - closed) * (lower - upper) / (lower - closed);
+            const double across = std::clamp((fx - left) / (right - left), 0.0, 1.0);
+            // at the corners, where the lids meet, the portrait is kept
+            const double side = portrait::smoothstep(std::min(fx - left, right - fx) / 1.5);
+            // the lashes: the darkest of the column at the margin
+            portrait::Rgb lash = photo(fx, c.margin);
+            for (double y = c.margin - lashReach; y <= c.margin + lashReach; y += 0.5) {
+                const portrait::Rgb q = photo(fx, y);
+                if (q[0] + q[1] + q[2] < lash[0] + lash[1] + lash[2]) {
+                    lash = q;
                 }
-                synth::sampleBilinear(frame.image, {fx, from}, shut.eyes.region.at(x, y));
+            }
+            const double thick = lashWidth * (0.3 + 0.7 * std::pow(std::sin(M_PI * across), 0.6));
+            const double lidEnd = c.closed - 0.5 * lashWidth;  // the lid's skin ends at the lashes
+            for (int y = std::max(0, int(std::floor(c.crease)) - b.y);
+                 y <= std::min(b.h - 1, int(std::ceil(c.lower + 1.5)) - b.y); ++y) {
+                const double fy = y + b.y;
+                portrait::Rgb paint{};
+                double weight = side;
+                if (fy <= lidEnd) {
+                    // crease -> crease, closed line -> the margin less the lashes: stretched
+                    const double t = (fy - c.crease) / std::max(1.0, lidEnd - c.crease);
+                    const double from = c.crease + t * (c.margin - lashReach - c.crease);
+                    paint = lidAt(fx, from);
+                    // rounded over the eyeball, darker towards its edge
+                    for (auto& k : paint) {
+                        k *= 1.0 - 0.10 * t * t;
+                    }
+                    weight *= portrait::smoothstep(2 * t);  // at the crease, the portrait itself
+                } else {  // below the lashes the lower lid's skin, from just below its margin
+                    paint = lidAt(fx, c.lower + 0.5 * lashReach);
+                    weight *= 1 - portrait::smoothstep((fy - c.lower) / 1.5);
+                }
+                const double dark = std::exp(-std::pow((fy - c.closed) / thick, 2));
+                const double g = light.grain * grain.next();
+                uint8_t* out = shut.eyes.region.at(x, y);
+                for (size_t k = 0; k < 3; ++k) {
+                    const double drawn = paint[k] + (lash[k] - paint[k]) * 0.9 * dark + g;
+                    out[k] = static_cast<uint8_t>(
+                        std::clamp(std::lround(out[k] + (drawn - out[k]) * weight), 0L, 255L));
+                }
             }
         }
     }
@@ -279,7 +540,8 @@ EyesShut closeEyes(const Frame& frame, PhotoReport& r) {
 BuildResult buildFromPortrait(const std::filesystem::path& file,
                               const std::filesystem::path& posturesFile,
                               const BuildOptions& options, const LandmarkDetector& detector,
-                              const synth::PhoneticTables& tables) {
+                              const synth::PhoneticTables& tables,
+                              const std::filesystem::path& eyesClosed) {
     const auto started = std::chrono::steady_clock::now();
     BuildResult result;
     BuildReport& report = result.report;
@@ -299,6 +561,7 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     if (portrait.points) {
         light = portrait::lightOf(frame.image, frame.face);
         checkPortrait(portrait, light, portrait.report);
+        tellTeethColour(light, portrait.report);
     }
     portrait.image = {};
     report.photos.push_back(std::move(portrait.report));
@@ -306,21 +569,35 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
         return finish();
     }
     const presenter::Posture& rest = postures[static_cast<size_t>(tables.restViseme())];
+    // a slight smile taken out of every viseme (checkPortrait said so)
+    const Landmarks neutral =
+        cornerLift(frame.face) > kSmileLift ? withCornersAt(frame.face, kNeutralLift) : frame.face;
+    checkRoomBelowChin(frame, neutral, postures, rest, report.photos[0]);
+    if (report.failed()) {
+        return finish();
+    }
     std::vector<Registered> made(tables.visemes().size());
+    const Detail detail(frame.image);
     for (size_t v = 0; v < made.size(); ++v) {
         PhotoReport r;
         r.file = report.photos[0].file;
         r.role = visemeLabel(tables, static_cast<synth::VisemeId>(v)) + " (made)";
-        const Landmarks target = portrait::posed(frame.face, postures[v], rest);
-        made[v] = synthesise(frame, target, portrait::mouthModel(frame.face, postures[v], rest),
-                             light, static_cast<uint32_t>(v + 1), r);
+        const Landmarks target = portrait::posed(neutral, postures[v], rest);
+        made[v] = synthesise(frame, target, portrait::mouthModel(neutral, postures[v], rest), light,
+                             detail, static_cast<uint32_t>(v + 1), r);
         report.photos.push_back(std::move(r));
     }
-    PhotoReport eyes;
-    eyes.file = report.photos[0].file;
-    eyes.role = "eyes closed (made)";
-    EyesShut shut = closeEyes(frame, eyes);
-    report.photos.push_back(std::move(eyes));
+    // the blink: from a photo of the eyes shut where one was taken, else made
+    EyesShut shut;
+    if (!eyesClosed.empty()) {
+        shut = registerEyesClosed(eyesClosed, options, detector, frame, report);
+    } else {
+        PhotoReport eyes;
+        eyes.file = report.photos[0].file;
+        eyes.role = "eyes closed (made)";
+        shut = closeEyes(frame, light, eyes);
+        report.photos.push_back(std::move(eyes));
+    }
     if (report.failed()) {
         return finish();
     }
@@ -329,15 +606,16 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
     if (report.failed()) {
         return finish();
     }
-    if (allPointsGiven(options,
-                       file.filename().string())) {  // the model was kept away from this face: not
-                                                     // run on what was made either
+    // the model was kept away from this face: not run on what was made either
+    const bool handPoints = allPointsGiven(options, file.filename().string());
+    if (handPoints) {
         report.general.push_back({Severity::Note,
                                   "the made visemes are not looked at by dlib: the portrait's 68 "
                                   "points were all given (--points)"});
-    } else {
-        reportReview(reviewMadeVisemes(result.base, made, iod, detector), tables, report);
     }
+    reportReview(
+        reviewMadeVisemes(result.base, made, frame.face, iod, handPoints ? nullptr : &detector),
+        tables, report);
     return finish();
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "face_geometry.hpp"
+#include "portrait_mouth.hpp"
 #include "rosto/photo_builder/face_proportions.hpp"
 #include "rosto/photo_builder/session.hpp"
 
@@ -35,12 +37,73 @@ double meanGradient(const synth::RgbaImage& image, Where where) {
     return n > 0 ? sum / double(n) : 0;
 }
 
+// Of the pixels of `image` inside the opening `inner`, the brightest quarter: its mean luma and
+// its mean chroma; false when the opening has too few pixels to tell.
+bool brightestQuarter(const synth::RgbaImage& image, const synth::Contour& inner, double& luminance,
+                      double& chroma) {
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (const auto& q : inner) {
+        x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x),
+        y1 = std::max(y1, q.y);
+    }
+    std::vector<std::pair<double, double>> inside;  // luma, chroma
+    for (int y = std::max(0, int(y0)); y <= std::min(image.height - 1, int(y1)); ++y) {
+        for (int x = std::max(0, int(x0)); x <= std::min(image.width - 1, int(x1)); ++x) {
+            if (synth::insideContour(inner, {x + 0.5, y + 0.5})) {
+                const uint8_t* p = image.at(x, y);
+                inside.push_back(
+                    {luma(p), double(std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}))});
+            }
+        }
+    }
+    const size_t take = inside.size() / 4;
+    if (take < 4) {
+        return false;
+    }
+    std::partial_sort(inside.begin(), inside.begin() + long(take), inside.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    luminance = chroma = 0;
+    for (size_t i = 0; i < take; ++i) {
+        luminance += inside[i].first / double(take), chroma += inside[i].second / double(take);
+    }
+    return true;
+}
+
 }  // namespace
 
+Box chinBox(const Landmarks& f) {
+    using namespace dlib68;
+    const double iod = geometry::interOcular(f);
+    const double mid = (f[kLowerLipBottom].x + f[kChin].x) / 2;
+    return clampedBox(mid - 0.3 * iod, f[kLowerLipBottom].y + 0.08 * iod, mid + 0.3 * iod,
+                      f[kChin].y - 0.08 * iod, 1 << 20, 1 << 20);
+}
+
+double laplacianVariance(const synth::RgbaImage& image, const Box& box) {
+    double sum = 0, squares = 0;
+    long n = 0;
+    for (int y = std::max(1, box.y); y < std::min(image.height - 1, box.y + box.h); ++y) {
+        for (int x = std::max(1, box.x); x < std::min(image.width - 1, box.x + box.w); ++x) {
+            const double l = luma(image.at(x - 1, y)) + luma(image.at(x + 1, y)) +
+                             luma(image.at(x, y - 1)) + luma(image.at(x, y + 1)) -
+                             4 * luma(image.at(x, y));
+            sum += l, squares += l * l, ++n;
+        }
+    }
+    return n > 1 ? squares / double(n) - (sum / double(n)) * (sum / double(n)) : 0;
+}
+
 MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Registered>& made,
-                             double iod, const LandmarkDetector& detector) {
+                             const Landmarks& portrait, double iod,
+                             const LandmarkDetector* detector) {
     MadeReview review;
+    review.dlibRun = detector != nullptr;
     const BaseFaces faces = facesOf(base);
+    review.cheekLuma = [&] {
+        const portrait::Rgb skin = portrait::lightOf(base.face, portrait).skin;
+        return 0.299 * skin[0] + 0.587 * skin[1] + 0.114 * skin[2];
+    }();
+    const double chinOfPortrait = laplacianVariance(base.face, chinBox(portrait));
     // the skin: the band just outside the mask on the rest face, where nothing was made
     const auto outsideBand = [&](int x, int y) {
         const int cx = x - base.cropX, cy = y - base.cropY;
@@ -65,7 +128,20 @@ MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Reg
     for (size_t v = 0; v < faces.visemes.size() && v < made.size(); ++v) {
         VisemeReview r;
         r.seam = meanGradient(faces.visemes[v], edge);
-        const auto found = detector.detect(faces.visemes[v]);
+        // the teeth where the mouth is open (a closed one shows only the lips' line)
+        const Landmarks& asked = made[v].points;
+        const bool open = asked[dlib68::kInnerLower[1]].y - asked[dlib68::kInnerUpper[1]].y > 1.5;
+        if (double l = 0, c = 0;
+            open && review.cheekLuma > 0 &&
+            brightestQuarter(faces.visemes[v], geometry::innerLipContour(made[v].points), l, c)) {
+            r.teethCheek = l / review.cheekLuma, r.teethChroma = c;
+        }
+        if (chinOfPortrait > 0) {
+            r.chinSharpness =
+                laplacianVariance(faces.visemes[v], chinBox(made[v].points)) / chinOfPortrait;
+        }
+        const auto found =
+            detector ? detector->detect(faces.visemes[v]) : std::vector<FaceLandmarks>{};
         if (!found.empty() && iod > 0) {
             const auto& p = found[0].points;
             const auto& want = made[v].points;
@@ -112,11 +188,24 @@ void reportReview(const MadeReview& review, const synth::PhoneticTables& tables,
     };
     for (size_t v = 0; v < review.visemes.size() && v + 1 < report.photos.size(); ++v) {
         const VisemeReview& r = review.visemes[v];
-        add(report.photos[v + 1], Severity::Note,
-            r.found ? format("dlib on the made face: the opening %+.3f, the width %+.3f eye "
-                             "distances from what was asked; the mask's edge %.1f",
-                             r.openingError, r.widthError, r.seam)
-                    : format("dlib finds no face on the made face; the mask's edge %.1f", r.seam));
+        std::string note =
+            r.found ? format(
+                          "dlib on the made face: the opening %+.3f, the width "
+                          "%+.3f eye distances from what was asked",
+                          r.openingError, r.widthError)
+                    : std::string(review.dlibRun ? "dlib finds no face on the made face" : "");
+        const auto then = [&](const std::string& part) {
+            note += (note.empty() ? "" : "; ") + part;
+        };
+        if (r.teethCheek >= 0) {
+            then(format("the opening's brightest quarter %.2f of the cheeks' luma, chroma %.0f",
+                        r.teethCheek, r.teethChroma));
+        }
+        if (r.chinSharpness >= 0) {
+            then(format("the chin %.0f%% of the portrait's sharpness", 100 * r.chinSharpness));
+        }
+        then(format("the mask's edge %.1f", r.seam));
+        add(report.photos[v + 1], Severity::Note, note);
     }
     if (found > 0) {
         report.general.push_back(
@@ -132,6 +221,70 @@ void reportReview(const MadeReview& review, const synth::PhoneticTables& tables,
         {worstSeam > 1.5 * review.skinGradient + 1 ? Severity::Warning : Severity::Note,
          format("the mask's edge: a gradient of %.1f at worst (", worstSeam) + name(worstS) +
              format("), the skin's own %.1f", review.skinGradient)});
+    reportPhotoMeasures(review, tables, report);
+}
+
+void reportPhotoMeasures(const MadeReview& review, const synth::PhoneticTables& tables,
+                         BuildReport& report) {
+    // the teeth where a real mouth shows them most: the open front vowels and [a]
+    double teeth = 0, chroma = 0, worstTeeth = 1e9;
+    size_t teethSeen = 0, worstT = 0;
+    for (const char* open : {"a", "e", "ɛ", "i1"}) {
+        const auto v = tables.findViseme(open);
+        if (!v || size_t(*v) >= review.visemes.size()) {
+            continue;
+        }
+        const VisemeReview& r = review.visemes[size_t(*v)];
+        if (r.teethCheek < 0) {
+            continue;
+        }
+        teeth += r.teethCheek, chroma += r.teethChroma, ++teethSeen;
+        if (r.teethCheek < worstTeeth) {
+            worstTeeth = r.teethCheek, worstT = size_t(*v);
+        }
+    }
+    double chin = 0, worstChin = 1e9;
+    size_t chinSeen = 0, worstC = 0;
+    for (size_t v = 0; v < review.visemes.size(); ++v) {
+        if (const double c = review.visemes[v].chinSharpness; c >= 0) {
+            chin += c, ++chinSeen;
+            if (c < worstChin) {
+                worstChin = c, worstC = v;
+            }
+        }
+    }
+    const auto name = [&](size_t v) {
+        return visemeLabel(tables, static_cast<synth::VisemeId>(v));
+    };
+    std::string line = "measures on the photo:";
+    if (teethSeen > 0) {
+        line += format(
+                    " the teeth (the opening's brightest quarter in a e ɛ i1) %.2f of the "
+                    "cheeks' luma, at worst %.2f (",
+                    teeth / double(teethSeen), worstTeeth) +
+                name(worstT) + format("), chroma %.0f;", chroma / double(teethSeen));
+    }
+    if (chinSeen > 0) {
+        line += format(" the chin %.0f%% of the portrait's sharpness, at worst %.0f%% (",
+                       100 * chin / double(chinSeen), 100 * worstChin) +
+                name(worstC) + ")";
+    }
+    report.general.push_back({Severity::Note, line});
+    if (teethSeen > 0 && worstTeeth < kTeethOverCheek) {
+        report.general.push_back(
+            {Severity::Warning,
+             format("the teeth are dark: in ", 0) + name(worstT) +
+                 format(" the opening's brightest quarter is %.2f of the cheeks' luma (real "
+                        "mouths: 1.45-1.8, under %.2f looks like a dark band)",
+                        worstTeeth, kTeethOverCheek)});
+    }
+    if (chinSeen > 0 && worstChin < kChinSharpnessKept) {
+        report.general.push_back(
+            {Severity::Warning,
+             format("the mouth goes soft when it speaks: the chin of ", 0) + name(worstC) +
+                 format(" keeps %.0f%% of the portrait's sharpness (at least %.0f%% wanted)",
+                        100 * worstChin, 100 * kChinSharpnessKept)});
+    }
 }
 
 }  // namespace rosto::photo_builder

@@ -14,10 +14,12 @@ namespace rosto::photo_builder {
 // `postures`: the posture table (config/presenter/postures.txt format) saying how each viseme
 // opens the jaw and shapes the lips. core::InputError for what stops the build before it starts
 // (no consent, a bad posture table); everything found in the portrait is in the report, and
-// the build fails (no base) on any Error finding.
+// the build fails (no base) on any Error finding. `eyesClosed`, when given, is a second photo of
+// the same session with the eyes shut: registered onto the portrait, it is the blink (else the
+// lids are made from the portrait's own).
 BuildResult buildFromPortrait(const std::filesystem::path& portrait,
                               const std::filesystem::path& postures, const BuildOptions& options,
-                              const LandmarkDetector& detector,
-                              const synth::PhoneticTables& tables);
+                              const LandmarkDetector& detector, const synth::PhoneticTables& tables,
+                              const std::filesystem::path& eyesClosed = {});
 
 }  // namespace rosto::photo_builder
