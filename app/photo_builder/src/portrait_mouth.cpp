@@ -345,10 +345,11 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
                 }
                 cover = std::max(cover, onLip);
             }
-            if (cover <= 0) {
-                // the inner edge of the lips, on the lips: the portrait's dark line between its
-                // closed lips, stretched by the opening, lightened to the wet lip it would be
-                const double fromEdge = v < top ? top - v : v - bottom;
+            if (cover < 1) {
+                // the inner edge of the lips, on the lips (and under the opening's soft edge):
+                // the portrait's dark line between its closed lips, stretched by the opening,
+                // lightened to the wet lip it would be
+                const double fromEdge = std::max(0.0, v < top ? top - v : v - bottom);
                 if (gap > 0.5 && std::abs(u) < m.openHalf && fromEdge < edgeBand) {
                     const double w = 0.85 * smoothstep(1.2 * (1 - fromEdge / edgeBand)) *
                                      smoothstep((m.openHalf - std::abs(u)) / 0.15);
@@ -360,6 +361,8 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
                         }
                     }
                 }
+            }
+            if (cover <= 0) {
                 continue;
             }
             const Rgb c = colourInside(m, colours, {u, v, top, bottom, upperTeeth, lowerTeeth});
