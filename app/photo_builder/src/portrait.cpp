@@ -32,6 +32,7 @@ constexpr double kRing = 0.22;        // the fixed ring outside the jaw line, ey
 // past the first the corners are lowered in every viseme, past the second the portrait is a smile
 constexpr double kSmileLift = 0.04, kSmileRefused = 0.09;
 constexpr double kNeutralLift = 0.02;  // where lowered corners are put
+constexpr double kCornerSkin = 0.26;   // how far past each corner its skin moves with it
 
 double luma(const portrait::Rgb& c) {
     return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
@@ -366,8 +367,8 @@ Registered synthesise(const Frame& frame, const Landmarks& target, const portrai
         const Point2 other =
             face[size_t(corner == dlib68::kMouthLeft ? dlib68::kMouthRight : dlib68::kMouthLeft)];
         const double d = std::max(1.0, std::hypot(c.x - other.x, c.y - other.y));
-        const Point2 out = {(c.x - other.x) / d * 0.1 * frame.iod,
-                            (c.y - other.y) / d * 0.1 * frame.iod};
+        const Point2 out = {(c.x - other.x) / d * kCornerSkin * frame.iod,
+                            (c.y - other.y) / d * kCornerSkin * frame.iod};
         anchors.add({t.x + out.x, t.y + out.y}, {c.x + out.x, c.y + out.y});
     }
     // fixed: the region's border, and the neck a little below the chin
