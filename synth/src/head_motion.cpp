@@ -1,0 +1,122 @@
+#include "rosto/synth/head_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace rosto::synth {
+
+namespace {
+
+// The speaking motion's sizes; the sway is a third of them.
+constexpr double kNodDrop = 0.006;        // the head's dip at a nod, face heights
+constexpr double kNodScale = 0.003;       // and the chin drawn in a little
+constexpr double kNodAfterMs = 80;        // its lowest point after the phrase's end
+constexpr double kNodHalfMs = 180;        // its half-width
+constexpr double kQuestionTiltDeg = 1.2;  // through a question's last phrase
+constexpr double kStressLift = 0.002;     // a stressed vowel lifts the head a little
+constexpr double kStressHalfMs = 90;
+constexpr double kSpeakingSwayDeg = 0.6;  // the slow turn of a speaking head
+constexpr double kPhrasePauseMs = 150;    // a silence this long ends a phrase
+constexpr double kSwayDeg = kSpeakingSwayDeg / 3, kSwayShift = 0.002, kSwayScale = 0.002;
+
+double bump(double x) {
+    return std::exp(-x * x);
+}
+
+// A smooth noise in [-1, 1] from three incommensurate sines between 0.1 and 0.3 Hz.
+double sway(double seconds, double phase) {
+    constexpr double kTau = 6.283185307179586;
+    return (std::sin(kTau * 0.11 * seconds + phase) +
+            std::sin(kTau * 0.17 * seconds + 2.1 * phase) +
+            std::sin(kTau * 0.29 * seconds + 0.7 + phase)) /
+           3;
+}
+
+bool isSilence(std::string_view symbol) {
+    return symbol.empty() || symbol == "#" || symbol == "_";
+}
+
+}  // namespace
+
+HeadPose idleSway(double seconds, double amplitude) {
+    HeadPose p;
+    if (amplitude == 0 || !std::isfinite(seconds)) {
+        return p;
+    }
+    p.rotationDeg = amplitude * kSwayDeg * sway(seconds, 0.0);
+    p.dx = amplitude * kSwayShift * sway(seconds, 1.3);
+    p.dy = amplitude * kSwayShift * 0.6 * sway(seconds, 2.6);
+    p.scale = 1 + amplitude * kSwayScale * sway(seconds, 3.9);
+    return p;
+}
+
+HeadMotion::HeadMotion(const Transcription& phones, bool question, double amplitude)
+    : amplitude_(std::clamp(std::isfinite(amplitude) ? amplitude : 0.0, 0.0, 1.0)),
+      question_(question) {
+    bool speaking = false;
+    double phraseStart = 0;
+    for (const TimedPhone& p : phones.phones) {
+        if (isSilence(p.symbol)) {
+            if (speaking && p.durationMs >= kPhrasePauseMs) {
+                phraseEnds_.push_back(p.startMs);
+                speaking = false;
+            }
+            continue;
+        }
+        if (!speaking) {
+            phraseStart = p.startMs;
+            speaking = true;
+        }
+        if (speechStartMs_ < 0) {
+            speechStartMs_ = p.startMs;
+        }
+        speechEndMs_ = p.startMs + p.durationMs;
+        lastPhraseStartMs_ = phraseStart;
+        if (p.symbol.find("\u02c8") != std::string::npos) {  // ˈ, the primary stress
+            stresses_.push_back(p.startMs + p.durationMs / 2);
+        }
+    }
+    if (speaking) {
+        phraseEnds_.push_back(speechEndMs_);
+    }
+}
+
+HeadPose HeadMotion::at(double ms, double swaySeconds) const {
+    HeadPose p = idleSway(swaySeconds, amplitude_);
+    if (amplitude_ == 0 || !std::isfinite(ms)) {
+        return p;
+    }
+    double nod = 0;
+    for (const double end : phraseEnds_) {
+        nod += bump((ms - end - kNodAfterMs) / kNodHalfMs);
+    }
+    nod = std::min(nod, 1.0);
+    double lift = 0;
+    for (const double s : stresses_) {
+        lift = std::max(lift, bump((ms - s) / kStressHalfMs));
+    }
+    // while speaking, a slow turn, faded in and out over 300 ms
+    const double speaking =
+        speechStartMs_ < 0
+            ? 0
+            : std::clamp(std::min(ms - speechStartMs_, speechEndMs_ - ms) / 300 + 0.5, 0.0, 1.0);
+    double tilt = 0;
+    if (question_ && speechEndMs_ > lastPhraseStartMs_) {
+        const double rise = std::clamp((ms - lastPhraseStartMs_) / 400, 0.0, 1.0);
+        const double fall = std::clamp(1 - (ms - speechEndMs_ - 300) / 600, 0.0, 1.0);
+        tilt = std::min(rise, fall);
+    }
+    const double a = amplitude_;
+    p.rotationDeg +=
+        a * (kQuestionTiltDeg * tilt + kSpeakingSwayDeg * speaking * sway(ms / 1000 * 2.7, 0.4));
+    p.dy += a * (kNodDrop * nod - kStressLift * lift);
+    p.scale -= a * kNodScale * nod;
+    p.rotationDeg = std::clamp(p.rotationDeg, -kHeadMaxRotationDeg, kHeadMaxRotationDeg);
+    p.dx = std::clamp(p.dx, -kHeadMaxShift, kHeadMaxShift);
+    p.dy = std::clamp(p.dy, -kHeadMaxShift, kHeadMaxShift);
+    p.scale = std::clamp(p.scale, 1 - kHeadMaxScale, 1 + kHeadMaxScale);
+    return p;
+}
+
+}  // namespace rosto::synth

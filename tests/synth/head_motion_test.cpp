@@ -1,0 +1,136 @@
+#include "rosto/synth/head_motion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace rosto::synth {
+namespace {
+
+Transcription timed(const std::vector<std::pair<std::string, double>>& phones) {
+    Transcription t;
+    double at = 0;
+    for (const auto& [symbol, ms] : phones) {
+        t.phones.push_back({symbol, at, ms, 0});
+        at += ms;
+    }
+    return t;
+}
+
+// "Bom dia. Tudo bem?" as eSpeak times it, roughly: two phrases, a sentence pause between.
+Transcription bomDiaTudoBem() {
+    return timed({{"#", 200},
+                  {"b", 60},
+                  {"ˈõ", 140},
+                  {"d", 50},
+                  {"ʒ", 60},
+                  {"ˈi", 130},
+                  {"a", 160},
+                  {"#", 320},
+                  {"t", 60},
+                  {"ˈu", 110},
+                  {"d", 50},
+                  {"u", 70},
+                  {"b", 60},
+                  {"ˈẽ", 220},
+                  {"#", 400}});
+}
+
+// Whatever the utterance, no pose goes beyond ±2°, ±1.5 % of the face's height, ±1 %: random
+// phones, pauses, stresses and questions, sampled every 10 ms from before the start to well
+// after the end.
+TEST(HeadMotion, StaysWithinItsBoundsForAnyUtterance) {
+    std::mt19937 random(47);
+    const std::vector<std::string> symbols = {"#", "a", "ˈa", "p", "s", "ˈe", "u", "#", "m"};
+    double widestTurn = 0;
+    for (int u = 0; u < 200; ++u) {
+        std::vector<std::pair<std::string, double>> phones;
+        const int n = std::uniform_int_distribution<int>(1, 60)(random);
+        for (int i = 0; i < n; ++i) {
+            phones.push_back({symbols[random() % symbols.size()],
+                              std::uniform_real_distribution<double>(10, 600)(random)});
+        }
+        const Transcription t = timed(phones);
+        const HeadMotion motion(t, random() % 2 == 0);
+        for (double ms = -2000; ms < t.endMs() + 3000; ms += 10) {
+            const HeadPose p = motion.at(ms);
+            ASSERT_LE(std::abs(p.rotationDeg), kHeadMaxRotationDeg) << u << " at " << ms;
+            ASSERT_LE(std::abs(p.dx), kHeadMaxShift) << u << " at " << ms;
+            ASSERT_LE(std::abs(p.dy), kHeadMaxShift) << u << " at " << ms;
+            ASSERT_LE(std::abs(p.scale - 1), kHeadMaxScale) << u << " at " << ms;
+            widestTurn = std::max(widestTurn, std::abs(p.rotationDeg));
+        }
+    }
+    EXPECT_GT(widestTurn, 0.5) << "it moves";
+}
+
+// The head dips once after each phrase: the lowest point within 100 ms of the phrase's end
+// (the pause after "dia", the end of "bem").
+TEST(HeadMotion, NodsAtThePhraseEnds) {
+    const Transcription t = bomDiaTudoBem();
+    const HeadMotion motion(t, false);
+    ASSERT_EQ(motion.phraseEnds().size(), 2u);
+    EXPECT_DOUBLE_EQ(motion.phraseEnds()[0], 800);
+    EXPECT_DOUBLE_EQ(motion.phraseEnds()[1], 1690);
+    for (const double end : motion.phraseEnds()) {
+        double lowest = -1, deepest = -1;
+        for (double ms = end - 250; ms <= end + 250; ms += 5) {
+            // the nod against the sway at the same instant
+            const double dip = motion.at(ms).dy - idleSway(ms / 1000).dy;
+            if (dip > deepest) {
+                deepest = dip, lowest = ms;
+            }
+        }
+        EXPECT_LE(std::abs(lowest - end), 100) << "the nod after " << end;
+        EXPECT_GT(deepest, 0.004) << "a nod one can see, after " << end;
+    }
+    // and nothing between the two nods but the sway and the stresses' small lifts
+    EXPECT_LT(motion.at(1250).dy - idleSway(1.25).dy, 0.001);
+}
+
+// A question tilts the head through its last phrase; a statement does not.
+TEST(HeadMotion, AQuestionTiltsTheHeadThroughItsLastPhrase) {
+    const Transcription t = bomDiaTudoBem();
+    const HeadMotion asked(t, true), said(t, false);
+    EXPECT_GT(asked.at(1600).rotationDeg - said.at(1600).rotationDeg, 1.0);
+    EXPECT_NEAR(asked.at(400).rotationDeg, said.at(400).rotationDeg, 1e-9) << "the first phrase";
+    EXPECT_NEAR(asked.at(3000).rotationDeg, said.at(3000).rotationDeg, 1e-9) << "over after it";
+}
+
+// In silence the head sways slowly, a third of the speaking motion: a small range over 20 s, no
+// frame-to-frame jump at 25 fps; while speaking it moves more.
+TEST(HeadMotion, SwaysSlowlyInSilenceAndMovesMoreInSpeech) {
+    double low = 1e9, high = -1e9, step = 0;
+    for (double s = 0; s < 20; s += 0.04) {
+        const double r = idleSway(s).rotationDeg;
+        low = std::min(low, r), high = std::max(high, r);
+        step = std::max(step, std::abs(idleSway(s + 0.04).rotationDeg - r));
+    }
+    EXPECT_GT(high - low, 0.2);
+    EXPECT_LT(high - low, 0.5);
+    EXPECT_LT(step, 0.02) << "0.1-0.3 Hz: smooth at 25 fps";
+    const Transcription t = timed({{"a", 4000}});
+    const HeadMotion motion(t, false);
+    double sLow = 1e9, sHigh = -1e9, iLow = 1e9, iHigh = -1e9;
+    for (double ms = 500; ms < 3500; ms += 40) {
+        sLow = std::min(sLow, motion.at(ms).rotationDeg);
+        sHigh = std::max(sHigh, motion.at(ms).rotationDeg);
+        iLow = std::min(iLow, idleSway(ms / 1000).rotationDeg);
+        iHigh = std::max(iHigh, idleSway(ms / 1000).rotationDeg);
+    }
+    EXPECT_GT(sHigh - sLow, 2 * (iHigh - iLow)) << "speaking moves more than the sway";
+}
+
+// Off (amplitude 0): every pose is exactly still, so the frames are today's byte for byte.
+TEST(HeadMotion, OffIsExactlyStill) {
+    const HeadMotion off(bomDiaTudoBem(), true, 0.0);
+    for (double ms = -500; ms < 3000; ms += 7) {
+        EXPECT_TRUE(off.at(ms).still()) << ms;
+    }
+    EXPECT_TRUE(idleSway(12.5, 0.0).still());
+}
+
+}  // namespace
+}  // namespace rosto::synth
