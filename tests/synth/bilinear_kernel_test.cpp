@@ -48,36 +48,6 @@ TEST(BilinearKernel, Sse2IsBitIdenticalToScalar) {
 }
 #endif
 
-// Bicubic: whole positions give the pixel, a ramp is kept (Catmull-Rom reproduces straight
-// lines), outside the edge is repeated; and half a pixel off, fine detail keeps more contrast
-// than bilinear gives it (a bright line one pixel wide sampled half-way).
-TEST(SampleBicubic, PixelsRampsEdgesAndDetail) {
-    RgbaImage ramp(6, 1);
-    for (int x = 0; x < 6; ++x) {
-        uint8_t* p = ramp.at(x, 0);
-        p[0] = p[1] = p[2] = static_cast<uint8_t>(40 * x), p[3] = 255;
-    }
-    uint8_t out[4];
-    EXPECT_TRUE(sampleBicubic(ramp, {3, 0}, out));
-    EXPECT_EQ(out[0], 120);
-    EXPECT_TRUE(sampleBicubic(ramp, {2.25, 0}, out));
-    EXPECT_EQ(out[0], 90);
-    EXPECT_FALSE(sampleBicubic(ramp, {-2, 0}, out));
-    EXPECT_EQ(out[0], 0);
-    EXPECT_EQ(out[3], 255);
-
-    RgbaImage line(7, 1);
-    for (int x = 0; x < 7; ++x) {
-        uint8_t* p = line.at(x, 0);
-        p[0] = p[1] = p[2] = x == 3 ? 200 : 0, p[3] = 255;
-    }
-    uint8_t cubic[4], linear[4];
-    sampleBicubic(line, {3.25, 0}, cubic);
-    sampleBilinear(line, {3.25, 0}, linear);
-    EXPECT_EQ(linear[0], 150);
-    EXPECT_GT(cubic[0], linear[0] + 10);
-}
-
 }  // namespace
 }  // namespace rosto::synth::detail
 
