@@ -135,6 +135,12 @@ TEST(BuildBaseCommand, OnePortraitBuildsABaseTheOtherCommandsTake) {
              (dir.path() / "e").string(), "--consent", kConsent});
     EXPECT_EQ(withSession.status, 2);
     EXPECT_THAT(withSession.err, HasSubstr("--eyes-closed goes with --portrait"));
+    const auto missing =
+        run({"build-base", "--portrait", face, "--eyes-closed", (dir.path() / "nada.jpg").string(),
+             "--out", (dir.path() / "f").string(), "--consent", kConsent});
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_THAT(missing.err, HasSubstr("nada.jpg (eyes closed): cannot open file"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "f"));
 }
 
 }  // namespace

@@ -147,8 +147,7 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
                      "with --portrait: a second photo of the same sitting, the eyes shut and "
                      "nothing else moved, for the blink (else the lids are made from the "
                      "portrait's)")
-        ->type_name("PHOTO")
-        ->check(CLI::ExistingFile);
+        ->type_name("PHOTO");
     command->add_option("--out", o->out, "the image base folder to create")
         ->type_name("DIR")
         ->required();
