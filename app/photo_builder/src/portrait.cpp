@@ -314,10 +314,13 @@ synth::RgbaImage warpKeepingDetail(const synth::RgbaImage& photo, const Detail& 
             const Point2 right = from[size_t(y) * size_t(w) + size_t(x) + 1];
             const Point2 below = from[size_t(y + 1) * size_t(w) + size_t(x)];
             // where the skin is stretched each detail pixel covers more than one pixel, whose
-            // neighbours repeat it: made up for by the stretch's square root, within 60 %
+            // neighbours repeat it: made up for, within 60 %; stretched past twice (the inner
+            // lips as the mouth opens) the repeated pixels would draw streaks, and the detail
+            // fades out
             const double area =
                 std::abs((right.x - p.x) * (below.y - p.y) - (right.y - p.y) * (below.x - p.x));
-            const double gain = std::clamp(1 / std::sqrt(std::max(area, 1e-6)), 1.0, 1.6);
+            const double gain = std::clamp(std::pow(std::max(area, 1e-6), -0.75), 1.0, 1.6) *
+                                portrait::smoothstep((area - 0.3) / 0.25);
             const int16_t* d = detail.at(p);
             uint8_t* out = warped.at(x, y);
             for (int c = 0; c < 3; ++c) {

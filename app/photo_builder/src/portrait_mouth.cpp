@@ -351,14 +351,16 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
                 // lightened to the wet lip it would be
                 const double fromEdge = std::max(0.0, v < top ? top - v : v - bottom);
                 if (gap > 0.5 && std::abs(u) < m.openHalf && fromEdge < edgeBand) {
-                    const double w = 0.85 * smoothstep(1.2 * (1 - fromEdge / edgeBand)) *
-                                     smoothstep((m.openHalf - std::abs(u)) / 0.15);
+                    // the darker the pixel than the lips, the more: a threshold drew the lip's
+                    // own furrows, stretched, as streaks
                     const Rgb lip = pixelAt(out);
-                    if (luma(lip) < luma(colours.innerLip) / 0.62 * 0.9) {
-                        for (size_t k = 0; k < 3; ++k) {
-                            const double wet = colours.innerLip[k] / 0.62 * 0.82;
-                            out[k] = static_cast<uint8_t>(std::lround(lip[k] + (wet - lip[k]) * w));
-                        }
+                    const double lips = luma(colours.innerLip) / 0.62;
+                    const double w = 0.85 * smoothstep(1.2 * (1 - fromEdge / edgeBand)) *
+                                     smoothstep((m.openHalf - std::abs(u)) / 0.15) *
+                                     smoothstep((0.9 * lips - luma(lip)) / (0.35 * lips));
+                    for (size_t k = 0; k < 3; ++k) {
+                        const double wet = colours.innerLip[k] / 0.62 * 0.82;
+                        out[k] = static_cast<uint8_t>(std::lround(lip[k] + (wet - lip[k]) * w));
                     }
                 }
             }
