@@ -467,8 +467,10 @@ EyesShut closeEyes(const Frame& frame, const portrait::PhotoLight& light, PhotoR
             c.crease = (c.margin + browY) / 2;
             return c;
         };
-        const double lashReach = std::max(1.0, 0.2 * widest);
-        const double smoothing = std::max(1.0, 0.12 * (right - left));  // along the lid, px
+        // bounded whatever the points (a hand-points file may put them anywhere): the work per
+        // pixel stays a few dozen samples
+        const double lashReach = std::clamp(0.2 * widest, 1.0, 8.0);
+        const double smoothing = std::clamp(0.12 * (right - left), 1.0, 12.0);  // along the lid
         // the lid's colour at a point of the source, smoothed along the lid
         const auto lidAt = [&](double x, double y) {
             portrait::Rgb sum{0, 0, 0};
