@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "rosto/synth/resample.hpp"
+
 namespace rosto::synth {
 
 namespace {
@@ -117,6 +119,64 @@ HeadPose HeadMotion::at(double ms, double swaySeconds) const {
     p.dy = std::clamp(p.dy, -kHeadMaxShift, kHeadMaxShift);
     p.scale = std::clamp(p.scale, 1 - kHeadMaxScale, 1 + kHeadMaxScale);
     return p;
+}
+
+HeadFrame headFrameOf(const ImageBase& base) {
+    HeadFrame f;
+    f.height = base.face.height;
+    // the chin at its lowest (P5, docs/system.md, in the widest-open viseme), else the crop's
+    // bottom; the neck a little below it
+    double chin = base.cropY + base.cropHeight();
+    const auto p5 = std::find(base.anchorNames.begin(), base.anchorNames.end(), "P5");
+    if (p5 != base.anchorNames.end()) {
+        const auto k = static_cast<size_t>(p5 - base.anchorNames.begin());
+        double lowest = -1;
+        for (const MouthImage& m : base.mouths) {
+            if (k < m.anchors.size()) {
+                lowest = std::max(lowest, m.anchors[k].y);
+            }
+        }
+        if (lowest >= 0) {
+            chin = base.cropY + lowest;
+        }
+    }
+    f.neckY = std::min(base.face.height - 1.0, chin + 0.05 * f.height);
+    f.band = 0.04 * f.height;
+    f.pivot = {base.cropX + base.cropWidth() / 2.0, f.neckY};
+    return f;
+}
+
+void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& frame,
+              RgbaImage& out) {
+    if (out.width != still.width || out.height != still.height) {
+        out = RgbaImage(still.width, still.height);
+    }
+    if (pose.still()) {
+        out.pixels = still.pixels;
+        return;
+    }
+    // the inverse of: scale and rotate about the pivot, then shift
+    const double a = -pose.rotationDeg * 3.14159265358979323846 / 180;
+    const double c = std::cos(a) / pose.scale, s = std::sin(a) / pose.scale;
+    const double tx = pose.dx * frame.height, ty = pose.dy * frame.height;
+    for (int y = 0; y < still.height; ++y) {
+        // how much of the head this row is: 1 above the neck's band, 0 below it
+        const double t = frame.band > 0 ? (frame.neckY + frame.band - y) / (2 * frame.band)
+                                        : (y <= frame.neckY ? 1 : 0);
+        const double head = std::clamp(t, 0.0, 1.0);
+        const double w = head * head * (3 - 2 * head);
+        for (int x = 0; x < still.width; ++x) {
+            uint8_t* o = out.at(x, y);
+            if (w <= 0) {
+                const uint8_t* p = still.at(x, y);
+                std::copy(p, p + 4, o);
+                continue;
+            }
+            const double qx = x - tx - frame.pivot.x, qy = y - ty - frame.pivot.y;
+            const Point2 from = {frame.pivot.x + c * qx - s * qy, frame.pivot.y + s * qx + c * qy};
+            sampleBilinear(still, {x + w * (from.x - x), y + w * (from.y - y)}, o);
+        }
+    }
 }
 
 }  // namespace rosto::synth

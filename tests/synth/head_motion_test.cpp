@@ -132,5 +132,87 @@ TEST(HeadMotion, OffIsExactlyStill) {
     EXPECT_TRUE(idleSway(12.5, 0.0).still());
 }
 
+// A grey picture with white dots where asked.
+RgbaImage dotted(int w, int h, const std::vector<Point2>& dots) {
+    RgbaImage image(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            uint8_t* p = image.at(x, y);
+            p[0] = p[1] = p[2] = 40, p[3] = 255;
+            for (const Point2 d : dots) {
+                if (std::hypot(x - d.x, y - d.y) <= 1.5) {
+                    p[0] = p[1] = p[2] = 250;
+                }
+            }
+        }
+    }
+    return image;
+}
+
+// The brightness-weighted centre of what is bright within r of `near`.
+Point2 centroid(const RgbaImage& image, Point2 near, double r) {
+    double sx = 0, sy = 0, n = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const double v = image.at(x, y)[0] - 40.0;
+            if (v > 20 && std::hypot(x - near.x, y - near.y) <= r) {
+                sx += v * x, sy += v * y, n += v;
+            }
+        }
+    }
+    return n > 0 ? Point2{sx / n, sy / n} : Point2{-1, -1};
+}
+
+// A still pose leaves the frame as it was, byte for byte: with the motion off the kiosk's and
+// the export's frames are today's.
+TEST(MoveHead, AStillPoseIsTheFrameByteForByte) {
+    RgbaImage frame(37, 53);
+    std::mt19937 random(3);
+    for (auto& v : frame.pixels) {
+        v = static_cast<uint8_t>(random());
+    }
+    RgbaImage out;
+    moveHead(frame, HeadPose{}, HeadFrame{{18, 40}, 40, 4, 53}, out);
+    EXPECT_EQ(out.pixels, frame.pixels);
+}
+
+// The head turns and shifts about the neck; the shoulders, below the neck's band, stay: a dot
+// 90 px above the pivot goes 90 × sin 2° to the right for a 2° tilt (clockwise) and 2 px down for
+// a shift of 1 % of a 200 px face; a dot on the shoulders does not move at all.
+TEST(MoveHead, TheHeadMovesAboutTheNeckAndTheShouldersStay) {
+    const Point2 eye = {60, 30}, shoulder = {100, 180};
+    const RgbaImage frame = dotted(160, 200, {eye, shoulder});
+    const HeadFrame neck{{60, 120}, 120, 10, 200};
+    RgbaImage out;
+    moveHead(frame, HeadPose{2.0, 0, 0, 1}, neck, out);
+    const Point2 turned = centroid(out, eye, 8);
+    EXPECT_NEAR(turned.x, eye.x + 90 * std::sin(2 * M_PI / 180), 0.3);
+    EXPECT_NEAR(turned.y, eye.y + 90 * (1 - std::cos(2 * M_PI / 180)), 0.3);
+    moveHead(frame, HeadPose{0, 0, 0.01, 1}, neck, out);
+    EXPECT_NEAR(centroid(out, eye, 8).y, eye.y + 2, 0.2);
+    for (int y = 131; y < 200; ++y) {
+        for (int x = 0; x < 160; ++x) {
+            ASSERT_EQ(out.at(x, y)[0], frame.at(x, y)[0]) << x << "," << y;
+        }
+    }
+}
+
+// An image base's neck: a little below the chin at its lowest (P5 of the widest-open viseme),
+// the pivot at the crop's middle; without a P5, below the crop.
+TEST(MoveHead, ABasesNeckIsJustBelowItsChin) {
+    ImageBase base;
+    base.face = RgbaImage(300, 400);
+    base.cropX = 100, base.cropY = 200;
+    base.mask = GreyImage(100, 120);
+    EXPECT_GT(headFrameOf(base).neckY, 320) << "no P5: below the crop";
+    base.anchorNames = {"P1", "P5"};
+    base.mouths = {MouthImage{RgbaImage(100, 120), {{50, 10}, {50, 70}}},
+                   MouthImage{RgbaImage(100, 120), {{50, 10}, {50, 90}}}};
+    const HeadFrame f = headFrameOf(base);
+    EXPECT_DOUBLE_EQ(f.pivot.x, 150);
+    EXPECT_DOUBLE_EQ(f.neckY, 200 + 90 + 0.05 * 400);
+    EXPECT_DOUBLE_EQ(f.height, 400);
+}
+
 }  // namespace
 }  // namespace rosto::synth

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "rosto/synth/image.hpp"
+#include "rosto/synth/image_base.hpp"
 #include "rosto/synth/transcription.hpp"
 
 namespace rosto::synth {
@@ -57,5 +59,20 @@ class HeadMotion {
 
 // The idle sway alone, at `seconds` on any clock: what the head does when nothing is said.
 HeadPose idleSway(double seconds, double amplitude = 1.0);
+
+// Where a face's head ends and its shoulders begin: the neck, a little below the chin at its
+// lowest (the anchor P5 of the widest-open viseme), the pivot the head turns about; above
+// `neckY - band` the head moves whole, below `neckY + band` nothing moves, between the motion
+// fades. `height` is the face's, the unit of a pose's shift.
+struct HeadFrame {
+    Point2 pivot;
+    double neckY = 0, band = 0, height = 0;
+};
+HeadFrame headFrameOf(const ImageBase& base);
+
+// `still` (a whole frame, the mouth already composited) with the head moved by `pose` over the
+// still shoulders: each pixel taken, through the inverse similarity weighted by how much of the
+// head it is, from `still` (bilinear). A still pose copies `still` byte for byte.
+void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& frame, RgbaImage& out);
 
 }  // namespace rosto::synth
