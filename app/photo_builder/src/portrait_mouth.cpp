@@ -82,8 +82,9 @@ PhotoLight lightOf(const synth::RgbaImage& image, const Landmarks& f) {
             x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
             y1 = std::max(y1, p.y);
         }
-        for (int y = int(y0); y <= int(y1); ++y) {
-            for (int x = int(x0); x <= int(x1); ++x) {
+        // within the picture, whatever the points (hand-given ones may lie anywhere)
+        for (int y = std::max(0, int(y0)); y <= std::min(image.height - 1, int(y1)); ++y) {
+            for (int x = std::max(0, int(x0)); x <= std::min(image.width - 1, int(x1)); ++x) {
                 if (!synth::insideContour(eye, {x + 0.5, y + 0.5})) {
                     continue;
                 }
