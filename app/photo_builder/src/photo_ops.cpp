@@ -61,7 +61,8 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
     return outside;
 }
 
-double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) {
+double laplacianVariance(const synth::RgbaImage& image, int x0, int y0, int w, int h,
+                         const synth::GreyImage* weight) {
     const auto luma = [&](int x, int y) {
         const uint8_t* p = image.at(x, y);
         return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
@@ -69,9 +70,9 @@ double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) 
     double sum = 0;
     double sumSquares = 0;
     long n = 0;
-    for (int y = 1; y + 1 < image.height; ++y) {
-        for (int x = 1; x + 1 < image.width; ++x) {
-            if (weight.at(x, y) != 255) {
+    for (int y = std::max(1, y0); y < std::min(image.height - 1, y0 + h); ++y) {
+        for (int x = std::max(1, x0); x < std::min(image.width - 1, x0 + w); ++x) {
+            if (weight != nullptr && weight->at(x, y) != 255) {
                 continue;
             }
             const double l =
@@ -86,6 +87,10 @@ double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) 
     }
     const double mean = sum / static_cast<double>(n);
     return sumSquares / static_cast<double>(n) - mean * mean;
+}
+
+double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight) {
+    return laplacianVariance(image, 0, 0, image.width, image.height, &weight);
 }
 
 void markOpening(synth::RgbaImage& image, const synth::Contour& opening) {

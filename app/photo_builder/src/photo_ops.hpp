@@ -25,6 +25,11 @@ long resample(const synth::RgbaImage& source, const synth::RbfWarp& toSource, in
 // blurred photo has little high-frequency energy). `weight` is as large as `image`.
 double sharpness(const synth::RgbaImage& image, const synth::GreyImage& weight);
 
+// The same within the w x h box at (x, y) (clipped to the image), where `weight` (if given) is
+// 255.
+double laplacianVariance(const synth::RgbaImage& image, int x, int y, int w, int h,
+                         const synth::GreyImage* weight = nullptr);
+
 // Marks the mouth's opening in the alpha of a key image (docs/image-base.md): 255 minus the
 // share of each pixel that `opening` covers (4×4 samples, inside by synth::insideContour's
 // rule), so a sliver of zero width marks nothing.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "face_geometry.hpp"
+#include "photo_ops.hpp"
 #include "portrait_mouth.hpp"
 #include "rosto/photo_builder/face_proportions.hpp"
 #include "rosto/photo_builder/session.hpp"
@@ -79,19 +80,15 @@ Box chinBox(const Landmarks& f) {
                       f[kChin].y - 0.08 * iod, 1 << 20, 1 << 20);
 }
 
-double laplacianVariance(const synth::RgbaImage& image, const Box& box) {
-    double sum = 0, squares = 0;
-    long n = 0;
-    for (int y = std::max(1, box.y); y < std::min(image.height - 1, box.y + box.h); ++y) {
-        for (int x = std::max(1, box.x); x < std::min(image.width - 1, box.x + box.w); ++x) {
-            const double l = luma(image.at(x - 1, y)) + luma(image.at(x + 1, y)) +
-                             luma(image.at(x, y - 1)) + luma(image.at(x, y + 1)) -
-                             4 * luma(image.at(x, y));
-            sum += l, squares += l * l, ++n;
-        }
-    }
-    return n > 1 ? squares / double(n) - (sum / double(n)) * (sum / double(n)) : 0;
+namespace {
+
+// The chin's sharpness in `image`.
+double chinSharpness(const synth::RgbaImage& image, const Landmarks& face) {
+    const Box b = chinBox(face);
+    return ops::laplacianVariance(image, b.x, b.y, b.w, b.h);
 }
+
+}  // namespace
 
 MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Registered>& made,
                              const Landmarks& portrait, double iod,
@@ -103,7 +100,7 @@ MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Reg
         const portrait::Rgb skin = portrait::lightOf(base.face, portrait).skin;
         return 0.299 * skin[0] + 0.587 * skin[1] + 0.114 * skin[2];
     }();
-    const double chinOfPortrait = laplacianVariance(base.face, chinBox(portrait));
+    const double chinOfPortrait = chinSharpness(base.face, portrait);
     // the skin: the band just outside the mask on the rest face, where nothing was made
     const auto outsideBand = [&](int x, int y) {
         const int cx = x - base.cropX, cy = y - base.cropY;
@@ -137,8 +134,7 @@ MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Reg
             r.teethCheek = l / review.cheekLuma, r.teethChroma = c;
         }
         if (chinOfPortrait > 0) {
-            r.chinSharpness =
-                laplacianVariance(faces.visemes[v], chinBox(made[v].points)) / chinOfPortrait;
+            r.chinSharpness = chinSharpness(faces.visemes[v], made[v].points) / chinOfPortrait;
         }
         const auto found =
             detector ? detector->detect(faces.visemes[v]) : std::vector<FaceLandmarks>{};

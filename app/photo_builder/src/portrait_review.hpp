@@ -44,9 +44,6 @@ MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Reg
 // is at rest; in `face`'s pixels, from its points (it moves down as the jaw drops).
 Box chinBox(const Landmarks& face);
 
-// The Laplacian variance of the luma of `image` within `box` (clipped to the image).
-double laplacianVariance(const synth::RgbaImage& image, const Box& box);
-
 // Notes (and a warning for a seam) in the report: mean and worst of each figure.
 void reportReview(const MadeReview& review, const synth::PhoneticTables& tables,
                   BuildReport& report);
