@@ -619,9 +619,9 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
                                   "the made visemes are not looked at by dlib: the portrait's 68 "
                                   "points were all given (--points)"});
     }
-    reportReview(
-        reviewMadeVisemes(result.base, made, frame.face, iod, handPoints ? nullptr : &detector),
-        tables, report);
+    reportReview(reviewMadeVisemes(result.base, made, frame.face, luma(light.skin), iod,
+                                   handPoints ? nullptr : &detector),
+                 tables, report);
     return finish();
 }
 

@@ -7,7 +7,6 @@
 
 #include "face_geometry.hpp"
 #include "photo_ops.hpp"
-#include "portrait_mouth.hpp"
 #include "rosto/photo_builder/face_proportions.hpp"
 #include "rosto/photo_builder/session.hpp"
 
@@ -91,15 +90,12 @@ double chinSharpness(const synth::RgbaImage& image, const Landmarks& face) {
 }  // namespace
 
 MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Registered>& made,
-                             const Landmarks& portrait, double iod,
+                             const Landmarks& portrait, double cheekLuma, double iod,
                              const LandmarkDetector* detector) {
     MadeReview review;
     review.dlibRun = detector != nullptr;
+    review.cheekLuma = cheekLuma;
     const BaseFaces faces = facesOf(base);
-    review.cheekLuma = [&] {
-        const portrait::Rgb skin = portrait::lightOf(base.face, portrait).skin;
-        return 0.299 * skin[0] + 0.587 * skin[1] + 0.114 * skin[2];
-    }();
     const double chinOfPortrait = chinSharpness(base.face, portrait);
     // the skin: the band just outside the mask on the rest face, where nothing was made
     const auto outsideBand = [&](int x, int y) {

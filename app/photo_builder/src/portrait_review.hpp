@@ -34,10 +34,11 @@ struct MadeReview {
 inline constexpr double kTeethOverCheek = 1.0;
 inline constexpr double kChinSharpnessKept = 0.85;
 
-// `made[v].points` is the geometry viseme v was warped to, in the base face's pixels, and
-// `portrait` the portrait's own points there; dlib is run on them unless `detector` is null.
+// `made[v].points` is the geometry viseme v was warped to, in the base face's pixels,
+// `portrait` the portrait's own points there and `cheekLuma` its cheeks' (the builder's
+// PhotoLight); dlib is run on them unless `detector` is null.
 MadeReview reviewMadeVisemes(const synth::ImageBase& base, const std::vector<Registered>& made,
-                             const Landmarks& portrait, double iod,
+                             const Landmarks& portrait, double cheekLuma, double iod,
                              const LandmarkDetector* detector);
 
 // The chin: below the lower lip to just above the jaw's lowest point, as wide as the lower lip
