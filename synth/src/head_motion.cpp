@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "rosto/synth/renderer.hpp"
 #include "rosto/synth/resample.hpp"
 
 namespace rosto::synth {
@@ -163,8 +164,7 @@ void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& fra
         // how much of the head this row is: 1 above the neck's band, 0 below it
         const double t = frame.band > 0 ? (frame.neckY + frame.band - y) / (2 * frame.band)
                                         : (y <= frame.neckY ? 1 : 0);
-        const double head = std::clamp(t, 0.0, 1.0);
-        const double w = head * head * (3 - 2 * head);
+        const double w = hermiteEase(std::clamp(t, 0.0, 1.0));
         for (int x = 0; x < still.width; ++x) {
             uint8_t* o = out.at(x, y);
             if (w <= 0) {

@@ -87,12 +87,17 @@ std::pair<int, int> glare(const Observed& o) {
 
 // The mouth's corners above the middle of the lips (the inner lips' midpoint), in eye distances
 // along the face's own vertical (the roll taken out): a smile lifts them.
-double cornerLift(const Landmarks& f) {
-    const double iod = geometry::interOcular(f);
+// The face's own vertical, downwards: square to the line between the outer eye corners.
+Point2 faceDown(const Landmarks& f) {
     const Point2 eyes = {f[dlib68::kEyeOuterRight].x - f[dlib68::kEyeOuterLeft].x,
                          f[dlib68::kEyeOuterRight].y - f[dlib68::kEyeOuterLeft].y};
     const double len = std::max(1e-9, std::hypot(eyes.x, eyes.y));
-    const Point2 down = {-eyes.y / len, eyes.x / len};  // the face's vertical, downwards
+    return {-eyes.y / len, eyes.x / len};
+}
+
+double cornerLift(const Landmarks& f) {
+    const double iod = geometry::interOcular(f);
+    const Point2 down = faceDown(f);
     const auto depth = [&](int i) { return f[size_t(i)].x * down.x + f[size_t(i)].y * down.y; };
     const double middle = (depth(dlib68::kInnerUpper[1]) + depth(dlib68::kInnerLower[1])) / 2;
     const double corners = (depth(dlib68::kMouthLeft) + depth(dlib68::kMouthRight)) / 2;
@@ -108,10 +113,7 @@ Landmarks withCornersAt(const Landmarks& f, double lift) {
     if (!(by > 0)) {
         return g;
     }
-    const Point2 eyes = {f[dlib68::kEyeOuterRight].x - f[dlib68::kEyeOuterLeft].x,
-                         f[dlib68::kEyeOuterRight].y - f[dlib68::kEyeOuterLeft].y};
-    const double len = std::max(1e-9, std::hypot(eyes.x, eyes.y));
-    const Point2 down = {-eyes.y / len, eyes.x / len};
+    const Point2 down = faceDown(f);
     const double centreX = (f[dlib68::kMouthLeft].x + f[dlib68::kMouthRight].x) / 2;
     const double half = std::max(1.0, std::abs(f[dlib68::kMouthRight].x - centreX));
     for (size_t i = 48; i <= 67; ++i) {

@@ -8,6 +8,7 @@
 
 #include "face_geometry.hpp"
 #include "rosto/synth/mask.hpp"
+#include "rosto/synth/renderer.hpp"
 
 namespace rosto::photo_builder::portrait {
 
@@ -355,12 +356,12 @@ void drawInside(synth::RgbaImage& region, const Box& box, const MouthModel& m,
                     // the darker the pixel than the lips, the more: a threshold drew the lip's
                     // own furrows, stretched, as streaks
                     const Rgb lip = pixelAt(out);
-                    const double lips = luma(colours.innerLip) / 0.62;
+                    const double lips = luma(light.lips);
                     const double w = 0.85 * smoothstep(1.2 * (1 - fromEdge / edgeBand)) *
                                      smoothstep((m.openHalf - std::abs(u)) / 0.15) *
                                      smoothstep((0.9 * lips - luma(lip)) / (0.35 * lips));
                     for (size_t k = 0; k < 3; ++k) {
-                        const double wet = colours.innerLip[k] / 0.62 * 0.82;
+                        const double wet = light.lips[k] * 0.82;
                         out[k] = static_cast<uint8_t>(std::lround(lip[k] + (wet - lip[k]) * w));
                     }
                 }
@@ -388,8 +389,7 @@ double Noise::next() {
 }
 
 double smoothstep(double t) {
-    t = std::clamp(t, 0.0, 1.0);
-    return t * t * (3 - 2 * t);
+    return synth::hermiteEase(std::clamp(t, 0.0, 1.0));
 }
 
 }  // namespace rosto::photo_builder::portrait

@@ -46,7 +46,7 @@ struct Noise {
     double next();  // about normal, mean 0, deviation 1 (the sum of four uniforms)
 };
 
-// 0 below 0, 1 above 1, smooth between (3t² - 2t³).
+// synth::hermiteEase clamped: 0 below 0, 1 above 1, smooth between (3t² - 2t³).
 double smoothstep(double t);
 
 // Draws into `region` (pixels of the frame's box `box`) the inside of the mouth that `m` opens,
