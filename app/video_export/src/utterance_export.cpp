@@ -77,14 +77,11 @@ class FaceCanvas {
         sws_scale(regionToYuv_.get(), rows, stride, 0, yuvH_, scratch, regionStrides_);
         for (int plane = 0; plane < 3; ++plane) {
             const int shift = plane == 0 ? 0 : 1;
-            for (int y = 0; y < yuvH_ >> shift; ++y) {
-                std::memcpy(
-                    yuv_->data[plane] +
-                        static_cast<ptrdiff_t>((yuvY_ >> shift) + y) * yuv_->linesize[plane] +
-                        (yuvX_ >> shift),
-                    scratch[plane] + static_cast<ptrdiff_t>(y) * regionStrides_[plane],
-                    static_cast<size_t>(yuvW_ >> shift));
-            }
+            av_image_copy_plane(yuv_->data[plane] +
+                                    static_cast<ptrdiff_t>(yuvY_ >> shift) * yuv_->linesize[plane] +
+                                    (yuvX_ >> shift),
+                                yuv_->linesize[plane], scratch[plane], regionStrides_[plane],
+                                yuvW_ >> shift, yuvH_ >> shift);
         }
         return yuv_.get();
     }
