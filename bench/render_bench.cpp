@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/rbf_warp.hpp"
 #include "rosto/synth/renderer.hpp"
@@ -138,6 +139,43 @@ void BM_FullFrame(benchmark::State& state) {
     renderLoop(state, renderer, poses(), Output::Frame);
 }
 BENCHMARK(BM_FullFrame);
+
+// The full frame with the head moved (a pose near the bounds, different each frame): what the
+// export does per frame, and the head's warp alone, what the kiosk adds to its mouth region.
+void BM_FullFrameHeadMoved(benchmark::State& state) {
+    synth::Renderer renderer(base());
+    const std::vector<synth::Pose> all = poses();
+    const synth::HeadFrame frame = synth::headFrameOf(base());
+    synth::RgbaImage still, out;
+    size_t i = 0;
+    for (auto _ : state) {
+        renderer.renderFrame(all[i % all.size()], still);
+        synth::moveHead(
+            still, synth::HeadPose{1.5 - 0.01 * static_cast<double>(i % 50), 0.01, -0.008, 1.005},
+            frame, out);
+        ++i;
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_FullFrameHeadMoved);
+
+void BM_MoveHead(benchmark::State& state) {
+    synth::Renderer renderer(base());
+    const synth::HeadFrame frame = synth::headFrameOf(base());
+    synth::RgbaImage still, out;
+    renderer.renderFrame(poses().front(), still);
+    size_t i = 0;
+    for (auto _ : state) {
+        synth::moveHead(
+            still, synth::HeadPose{1.5 - 0.01 * static_cast<double>(i++ % 50), 0.01, -0.008, 1.005},
+            frame, out);
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+    state.counters["pixels"] = static_cast<double>(out.width) * out.height;
+}
+BENCHMARK(BM_MoveHead);
 
 // memcpy of the same number of RGBA output pixels: arg 0 = mouth region, arg 1 = full frame.
 void BM_CopyBaseline(benchmark::State& state) {

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <string_view>
 
+#include "rosto/synth/detail/pixel_kernels.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/synth/resample.hpp"
+#include "rosto/synth/simd.hpp"
 
 namespace rosto::synth {
 
@@ -85,6 +87,12 @@ HeadMotion::HeadMotion(const Transcription& phones, bool question, double amplit
     }
 }
 
+HeadMotion HeadMotion::of(const Utterance& utterance, double amplitude) {
+    const std::string& text = utterance.text;
+    const size_t last = text.find_last_not_of(" \t\r\n");
+    return HeadMotion(utterance.phones, last != std::string::npos && text[last] == '?', amplitude);
+}
+
 HeadPose HeadMotion::at(double ms, double swaySeconds) const {
     HeadPose p = idleSway(swaySeconds, amplitude_);
     if (amplitude_ == 0 || !std::isfinite(ms)) {
@@ -160,21 +168,38 @@ void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& fra
     const double a = -pose.rotationDeg * 3.14159265358979323846 / 180;
     const double c = std::cos(a) / pose.scale, s = std::sin(a) / pose.scale;
     const double tx = pose.dx * frame.height, ty = pose.dy * frame.height;
+    const detail::WarpSource source{still.pixels.data(), still.width, still.height};
+    const int nodes = (still.width >> detail::kWarpCellShift) + 2;
+    std::vector<int32_t> nodeX(static_cast<size_t>(nodes)), nodeY(nodeX.size());
+    std::vector<uint16_t> row(static_cast<size_t>(still.width) * 4);
+    const Simd simd = bestSimd();
+    const size_t rowBytes = static_cast<size_t>(still.width) * 4;
     for (int y = 0; y < still.height; ++y) {
         // how much of the head this row is: 1 above the neck's band, 0 below it
         const double t = frame.band > 0 ? (frame.neckY + frame.band - y) / (2 * frame.band)
                                         : (y <= frame.neckY ? 1 : 0);
         const double w = hermiteEase(std::clamp(t, 0.0, 1.0));
-        for (int x = 0; x < still.width; ++x) {
-            uint8_t* o = out.at(x, y);
-            if (w <= 0) {
-                const uint8_t* p = still.at(x, y);
-                std::copy(p, p + 4, o);
-                continue;
-            }
+        if (w <= 0) {
+            std::copy_n(still.at(0, y), rowBytes, out.at(0, y));
+            continue;
+        }
+        // the source is affine along the row, so the warp's nodes carry it exactly
+        for (int g = 0; g < nodes; ++g) {
+            const double x = g * detail::kWarpCell;
             const double qx = x - tx - frame.pivot.x, qy = y - ty - frame.pivot.y;
-            const Point2 from = {frame.pivot.x + c * qx - s * qy, frame.pivot.y + s * qx + c * qy};
-            sampleBilinear(still, {x + w * (from.x - x), y + w * (from.y - y)}, o);
+            const double fromX = frame.pivot.x + c * qx - s * qy;
+            const double fromY = frame.pivot.y + s * qx + c * qy;
+            // bounded well inside 24.8 fixed point whatever the pose: the sampler clamps
+            const double bound = 4.0 * (still.width + still.height);
+            nodeX[static_cast<size_t>(g)] =
+                detail::roundHalfAwayFromZero(256 * std::clamp(x + w * (fromX - x), -bound, bound));
+            nodeY[static_cast<size_t>(g)] =
+                detail::roundHalfAwayFromZero(256 * std::clamp(y + w * (fromY - y), -bound, bound));
+        }
+        detail::warpRow(simd, source, nodeX.data(), nodeY.data(), 0, still.width, row.data());
+        uint8_t* o = out.at(0, y);
+        for (size_t i = 0; i < rowBytes; ++i) {
+            o[i] = static_cast<uint8_t>((row[i] + 128) >> 8);
         }
     }
 }

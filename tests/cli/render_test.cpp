@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include "rosto/cli/cli.hpp"
+#include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/png_io.hpp"
+#include "rosto/synth/renderer.hpp"
+#include "rosto/synth/transcription.hpp"
 #include "support/cli_run.hpp"
 #include "support/scoped_env.hpp"
 #include "support/synthetic_base.hpp"
@@ -21,6 +24,8 @@ using test::run;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
+constexpr const char* kPato = "# 100\np 60\na 130\nt 50\nʊ 90\n# 110\n";  // 540 ms
+
 class RenderCommand : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -30,7 +35,7 @@ class RenderCommand : public ::testing::Test {
         synth::saveImageBase(test::makeSyntheticBase(tables, {160, 200, 40, 100, 80, 70}), tables,
                              base);
         phones = (temp.path() / "pato.phones").string();
-        std::ofstream(phones) << "# 100\np 60\na 130\nt 50\nʊ 90\n# 110\n";  // 540 ms
+        std::ofstream(phones) << kPato;
     }
 
     static size_t countFrames(const fs::path& dir) {
@@ -65,6 +70,50 @@ TEST_F(RenderCommand, WritesCeilDurationTimesFpsFrames) {
                   .status,
               0);
     EXPECT_EQ(countFrames(exact), 27u);  // 0.54 × 50 = 27 exactly: no extra frame
+}
+
+// Issue 47: the head moves with the speech over still shoulders; --still-head gives the
+// renderer's frames byte for byte (what render wrote before the head moved).
+TEST_F(RenderCommand, TheHeadMovesUnlessKeptStill) {
+    const auto moving = temp.path() / "moving";
+    const auto still = temp.path() / "still";
+    ASSERT_EQ(run({"render", "--phones", phones, "--base", base, "--fps", "25", "--frames",
+                   moving.string()})
+                  .status,
+              0);
+    const auto r = run({"render", "--phones", phones, "--base", base, "--fps", "25", "--frames",
+                        still.string(), "--still-head"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto tables = synth::PhoneticTables::load(std::string(ROSTO_SOURCE_CONFIG_DIR) +
+                                                    "/phonetics/pt-br.visemes");
+    const synth::ImageBase loaded = synth::loadImageBase(base, tables);
+    const synth::VisemeTrack track =
+        synth::buildVisemeTrack(synth::parsePlainPhones(kPato, phones), tables);
+    synth::Renderer renderer(loaded);
+    const synth::HeadFrame head = synth::headFrameOf(loaded);
+    const int headRows = static_cast<int>(head.neckY - head.band);
+    const int shoulderRow = static_cast<int>(std::ceil(head.neckY + head.band)) + 1;
+    ASSERT_LT(shoulderRow, loaded.face.height);
+    synth::RgbaImage expected;
+    for (const int i : {0, 7, 13}) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", i);
+        renderer.renderFrame(synth::poseAt(track, loaded, i * 40.0), expected);
+        const synth::RgbaImage kept = synth::readPngRgba(still / name);
+        EXPECT_EQ(kept.pixels, expected.pixels) << name;
+        const synth::RgbaImage moved = synth::readPngRgba(moving / name);
+        ASSERT_EQ(moved.width, expected.width);
+        const auto rowsDiffer = [&](int from, int to) {
+            long differ = 0;
+            for (int y = from; y < to; ++y) {
+                differ += !std::equal(moved.at(0, y), moved.at(0, y) + expected.width * 4,
+                                      expected.at(0, y));
+            }
+            return differ;
+        };
+        EXPECT_GT(rowsDiffer(0, headRows), headRows / 2) << name << ": the head did not move";
+        EXPECT_EQ(rowsDiffer(shoulderRow, expected.height), 0) << name << ": the shoulders moved";
+    }
 }
 
 TEST_F(RenderCommand, RefusesNonEmptyOutdirAndForceKeepsOtherFiles) {

@@ -19,6 +19,7 @@ extern "C" {
 #include <tuple>
 
 #include "rosto/espeak/espeak_speech.hpp"
+#include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/synth/resample.hpp"
@@ -174,17 +175,41 @@ double meanDifference(const synth::RgbaImage& a, int ax, int ay, const synth::Rg
     return sum / (w * h * 3.0);
 }
 
-// "Bom dia, em que posso ajudar?" with the built-in presenter, exported at 30 fps.
+// "Bom dia, em que posso ajudar?" with the built-in presenter, exported at 30 fps, the head
+// still unless `headMotion` is given.
 struct Greeting {
     synth::Utterance u = test::speech().speak("Bom dia, em que posso ajudar?");
     synth::ImageBase base = synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables());
     synth::VisemeTrack track = synth::buildVisemeTrack(u.phones, tables());
-    ExportReport exportTo(const std::filesystem::path& mp4) const {
+    ExportReport exportTo(const std::filesystem::path& mp4, double headMotion = 0) const {
         ExportOptions options;
         options.fps = 30;
+        options.headMotion = headMotion;
         return exportVideo(u, track, base, mp4, options);
     }
 };
+
+// The worst column's mean difference between a decoded frame and the expected picture, and
+// which column it is.
+std::pair<double, int> worstColumn(const synth::RgbaImage& video, const synth::RgbaImage& expected,
+                                   int rows) {
+    double worst = 0;
+    int column = -1;
+    for (int x = 0; x < expected.width; ++x) {
+        double sum = 0;
+        for (int y = 0; y < rows; ++y) {
+            for (int c = 0; c < 3; ++c) {
+                sum += std::abs(int(video.at(x, y)[c]) - int(expected.at(x, y)[c]));
+            }
+        }
+        const double mean = sum / (rows * 3.0);
+        if (mean > worst) {
+            worst = mean;
+            column = x;
+        }
+    }
+    return {worst, column};
+}
 
 TEST(VideoExport, ShortSentenceHasTheRightStreamsDurationsAndFrames) {
     test::TempDir dir;
@@ -272,25 +297,49 @@ TEST(VideoExport, EveryColumnOfAFrameIsTheRenderersFrame) {
     const Probe p = probe(mp4, middle);
     ASSERT_EQ(p.laterFrame.width, expected.width) << "the presenter fills the video at 1:1";
     ASSERT_EQ(p.laterFrame.height, expected.height);
-    double worst = 0;
-    int worstColumn = -1;
-    for (int x = 0; x < expected.width; ++x) {
-        double sum = 0;
-        for (int y = 0; y < expected.height; ++y) {
-            for (int c = 0; c < 3; ++c) {
-                sum += std::abs(int(p.laterFrame.at(x, y)[c]) - int(expected.at(x, y)[c]));
-            }
-        }
-        const double mean = sum / (expected.height * 3.0);
-        if (mean > worst) {
-            worst = mean;
-            worstColumn = x;
-        }
-    }
-    std::cout << "utterance export: worst column " << worstColumn << ", mean difference " << worst
+    const auto [worst, worstAt] = worstColumn(p.laterFrame, expected, expected.height);
+    std::cout << "utterance export: worst column " << worstAt << ", mean difference " << worst
               << "\n";
     // measured: 20.8 at column 439 with the bar; 3.4 (hair at column 502, the codec) without
-    EXPECT_LT(worst, 6.0) << "column " << worstColumn << " is not the renderer's";
+    EXPECT_LT(worst, 6.0) << "column " << worstAt << " is not the renderer's";
+}
+
+// Issue 47: by default the head moves as synth::HeadMotion says for the utterance, over still
+// shoulders: each frame is the renderer's with the head moved, and not the still one.
+TEST(VideoExport, TheHeadMovesWithTheSpeechOverStillShoulders) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "cabeca.mp4";
+    const Greeting g;
+    const ExportReport r = g.exportTo(mp4, 1);
+    const long middle = r.frames / 2;
+    const double ms = static_cast<double>(middle) * 1000 / 30;
+    synth::Renderer renderer(g.base);
+    synth::RgbaImage still, moved;
+    renderer.renderFrame(synth::poseAt(g.track, g.base, ms), still);
+    const synth::HeadFrame head = synth::headFrameOf(g.base);
+    const synth::HeadPose pose = synth::HeadMotion::of(g.u).at(ms);
+    ASSERT_GT(std::abs(pose.rotationDeg), 0.3) << "a question's last phrase tilts the head";
+    synth::moveHead(still, pose, head, moved);
+    const Probe p = probe(mp4, middle);
+    ASSERT_EQ(p.laterFrame.width, moved.width);
+    const int headRows = static_cast<int>(head.neckY - head.band);
+    const auto [toMoved, movedAt] = worstColumn(p.laterFrame, moved, headRows);
+    const auto [toStill, stillAt] = worstColumn(p.laterFrame, still, headRows);
+    std::cout << "moving head: worst column " << movedAt << " " << toMoved
+              << " from the moved frame, " << toStill << " from the still one\n";
+    EXPECT_LT(toMoved, 6.0) << "column " << movedAt << " is not the moved head's";
+    EXPECT_GT(toStill, 2 * toMoved) << "the head did not move";
+    // below the neck's band the shoulders are the still frame's
+    const int neckEnd = static_cast<int>(std::ceil(head.neckY + head.band)) + 1;
+    double sum = 0;
+    for (int y = neckEnd; y < still.height; ++y) {
+        for (int x = 0; x < still.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                sum += std::abs(int(p.laterFrame.at(x, y)[c]) - int(still.at(x, y)[c]));
+            }
+        }
+    }
+    EXPECT_LT(sum / ((still.height - neckEnd) * still.width * 3.0), 2.0);
 }
 
 TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
@@ -304,6 +353,7 @@ TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {
     ExportOptions options;
     options.width = 1280;
     options.height = 720;
+    options.headMotion = 0;  // the face where the letterbox's scale puts it
     exportVideo(u, synth::buildVisemeTrack(u.phones, tables()),
                 synth::loadImageBase(ROSTO_BUILT_PRESENTER_DIR, tables()), mp4, options);
     const Probe p = probe(mp4);
@@ -382,6 +432,7 @@ TEST(VideoExport, TheLetterboxOfAGrainyEdgeHasNoStreaks) {
     ExportOptions options;
     options.width = 1280;
     options.height = 720;
+    options.headMotion = 0;  // the face where the letterbox's scale puts it
     exportVideo(u, synth::buildVisemeTrack(u.phones, tables()), base, mp4, options);
     const synth::RgbaImage& video = probe(mp4).firstFrame;
     ASSERT_EQ(video.width, 1280);

@@ -138,6 +138,12 @@ void addTablesOption(CLI::App& command, std::string& file) {
         ->type_name("FILE");
 }
 
+void addHeadMotionOption(CLI::App& command, bool& still) {
+    command.add_flag("--still-head", still,
+                     "keep the head still (only the mouth moves): the frames as before the head "
+                     "moved with the speech");
+}
+
 synth::PhoneticTables loadTables(const std::string& file) {
     return synth::PhoneticTables::load(file.empty() ? requireConfigDir() / kTablesRelativePath
                                                     : std::filesystem::path(file));

@@ -60,6 +60,8 @@ struct TranscriptionOptions {
 };
 
 // --tables FILE: another copy of the phonetic tables, into `file`.
+// --still-head: the head kept still, as the kiosk's head_motion = off.
+void addHeadMotionOption(CLI::App& command, bool& still);
 void addTablesOption(CLI::App& command, std::string& file);
 // The tables of `file`, or those of the data folder when it is empty.
 synth::PhoneticTables loadTables(const std::string& file);

@@ -58,7 +58,8 @@ void addDemoCommand(CLI::App& app, const Io& io) {
             std::filesystem::create_directories(folder / "frames");
             tts_bridge::writeWav(folder / "greeting.wav", utterance.sampleRate, utterance.samples);
             presenter::writeContactSheet(base, tables, folder / "contact-sheet.png");
-            const long count = writeFrames(track, base, 25, folder / "frames");
+            const synth::HeadMotion head = synth::HeadMotion::of(utterance);
+            const long count = writeFrames(track, base, 25, folder / "frames", &head);
             video_export::ExportOptions video;
             video.fps = 25;
             video_export::exportVideo(utterance, track, base, folder / "greeting.mp4", video);

@@ -45,16 +45,20 @@ void prepareFramesDir(const fs::path& dir, bool force) {
 }  // namespace
 
 long writeFrames(const synth::VisemeTrack& track, const synth::ImageBase& base, double fps,
-                 const fs::path& dir) {
+                 const fs::path& dir, const synth::HeadMotion* head) {
     const long count = synth::frameCount(track.endMs - track.startMs, fps);
     synth::Renderer renderer(base);
-    synth::RgbaImage frame;
+    const synth::HeadFrame headFrame = synth::headFrameOf(base);
+    synth::RgbaImage frame, moved;
     for (long i = 0; i < count; ++i) {
-        renderer.renderFrame(
-            synth::poseAt(track, base, track.startMs + static_cast<double>(i) * 1000 / fps), frame);
+        const double ms = track.startMs + static_cast<double>(i) * 1000 / fps;
+        renderer.renderFrame(synth::poseAt(track, base, ms), frame);
+        if (head != nullptr) {
+            synth::moveHead(frame, head->at(ms), headFrame, moved);
+        }
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05ld.png", i);
-        synth::writePng(dir / name, frame, synth::PngCompression::Fast);
+        synth::writePng(dir / name, head != nullptr ? moved : frame, synth::PngCompression::Fast);
     }
     return count;
 }
@@ -67,6 +71,7 @@ void addRenderCommand(CLI::App& app, const Io& io) {
         std::string frames;
         std::string contactSheet;
         bool force = false;
+        bool stillHead = false;
         std::string tables;
     };
     auto o = std::make_shared<Options>();
@@ -90,6 +95,7 @@ void addRenderCommand(CLI::App& app, const Io& io) {
                      "write all 34 visemes of the base, labelled, as one PNG")
         ->type_name("FILE.png");
     command->add_flag("--force", o->force, "replace existing frames or sheet");
+    addHeadMotionOption(*command, o->stillHead);
     addTablesOption(*command, o->tables);
     command->callback([o, &io] {
         const bool wantsFrames = o->input.given() > 0 || !o->frames.empty();
@@ -113,8 +119,12 @@ void addRenderCommand(CLI::App& app, const Io& io) {
         // Read and validate every input before writing anything.
         const synth::PhoneticTables tables = loadTables(o->tables);
         std::optional<synth::VisemeTrack> track;
+        std::optional<synth::HeadMotion> head;
         if (wantsFrames) {
-            track = synth::buildVisemeTrack(o->input.read(io, o->base), tables);
+            const synth::Transcription phones = o->input.read(io, o->base);
+            track = synth::buildVisemeTrack(phones, tables);
+            // timed phones carry no punctuation: no question's tilt
+            head.emplace(phones, false, o->stillHead ? 0.0 : 1.0);
         }
         const synth::ImageBase base = loadBase(o->base, tables);
 
@@ -127,7 +137,8 @@ void addRenderCommand(CLI::App& app, const Io& io) {
             const fs::path dir = o->frames;
             prepareFramesDir(dir, o->force);
             const double durationMs = track->endMs - track->startMs;
-            const long count = writeFrames(*track, base, o->fps, dir);
+            const long count =
+                writeFrames(*track, base, o->fps, dir, o->stillHead ? nullptr : &*head);
             report << count << " frames (" << core::text::formatMs(durationMs) << " ms at "
                    << core::text::formatMs(o->fps) << " fps) in " << dir.string() << "\n";
         }

@@ -79,6 +79,7 @@ struct SayOptions {
     std::string out;
     bool play = false;
     bool force = false;
+    bool stillHead = false;
     std::string base;
     int fps = 25;
     std::string size;
@@ -113,6 +114,7 @@ void exportSay(const SayOptions& o, const Io& io, const synth::Utterance& u,
                std::ostream& report) {
     video_export::ExportOptions exportOptions;
     exportOptions.fps = o.fps;
+    exportOptions.headMotion = o.stillHead ? 0 : 1;
     if (!o.size.empty()) {
         std::tie(exportOptions.width, exportOptions.height) = parseVideoSize(o.size);
     }
@@ -189,6 +191,7 @@ void addSayCommand(CLI::App& app, const Io& io) {
     command->add_flag("--play", o->play,
                       "play it in sync (audio clock) and print the A/V offset statistics");
     command->add_flag("--force", o->force, "replace existing output files");
+    addHeadMotionOption(*command, o->stillHead);
     command->add_option("--base", o->base, "image base folder (default: the built-in presenter)")
         ->type_name("DIR");
     command->add_option("--fps", o->fps, "video frames per second, 1 to 240 (default 25)")

@@ -10,6 +10,7 @@
 #include "libav.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/frame_rate.hpp"
+#include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/video_export/video_export.hpp"
 
@@ -26,7 +27,10 @@ namespace {
 // show): scaled, and converted into the same place of the picture (whole chroma blocks).
 class FaceCanvas {
   public:
-    FaceCanvas(const synth::ImageBase& base, int width, int height)
+    // `moving`: the head moves, so every row above the neck's band changes each frame, not only
+    // the mouth's crop.
+    FaceCanvas(const synth::ImageBase& base, int width, int height,
+               const synth::HeadFrame* moving = nullptr)
         : base_(base), width_(width), height_(height) {
         scale_ = std::min(static_cast<double>(width) / base.face.width,
                           static_cast<double>(height) / base.face.height);
@@ -52,7 +56,7 @@ class FaceCanvas {
         scaleInto(toFit.get(), base.face, 0, 0, base.face.width, base.face.height);
         paste(0, 0, fitW_, fitH_);
         letterbox();
-        setUpRegion();
+        setUpRegion(moving);
         yuv_.reset(av_frame_alloc());
         yuv_->format = AV_PIX_FMT_YUV420P;
         yuv_->width = width;
@@ -190,13 +194,20 @@ class FaceCanvas {
         }
     }
 
-    void setUpRegion() {
+    void setUpRegion(const synth::HeadFrame* moving) {
         const int margin = 8;
         regionX_ = std::max(0, base_.cropX - margin);
         regionY_ = std::max(0, base_.cropY - margin);
-        regionW_ = std::min(base_.face.width, base_.cropX + base_.cropWidth() + margin) - regionX_;
-        regionH_ =
-            std::min(base_.face.height, base_.cropY + base_.cropHeight() + margin) - regionY_;
+        int right = std::min(base_.face.width, base_.cropX + base_.cropWidth() + margin);
+        int bottom = std::min(base_.face.height, base_.cropY + base_.cropHeight() + margin);
+        if (moving != nullptr) {
+            regionX_ = regionY_ = 0;
+            right = base_.face.width;
+            bottom = std::clamp(static_cast<int>(std::ceil(moving->neckY + moving->band)) + margin,
+                                bottom, base_.face.height);
+        }
+        regionW_ = right - regionX_;
+        regionH_ = bottom - regionY_;
         scaledX_ = static_cast<int>(std::lround(regionX_ * scale_));
         scaledY_ = static_cast<int>(std::lround(regionY_ * scale_));
         scaledW_ = std::min(fitW_ - scaledX_, static_cast<int>(std::lround(regionW_ * scale_)));
@@ -262,7 +273,10 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
     Encoder video = openVideo(muxer, width, height, fps);
     Encoder audio = openAudio(muxer, utterance.sampleRate);
     muxer.open();
-    FaceCanvas canvas(base, width, height);
+    const synth::HeadFrame head = synth::headFrameOf(base);
+    const synth::HeadMotion motion = synth::HeadMotion::of(utterance, options.headMotion);
+    const bool moves = options.headMotion > 0;
+    FaceCanvas canvas(base, width, height, moves ? &head : nullptr);
     Packet packet(av_packet_alloc());
     AacFeed feed(audio, utterance.sampleRate, format, packet.get());
     // the sound up to `until`, in whole encoder frames (the last one may run past it)
@@ -278,12 +292,15 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
 
     const long frames = synth::frameCount(std::max(track.endMs, utterance.audioMs()), fps);
     synth::Renderer renderer(base);
-    synth::RgbaImage frame;
+    synth::RgbaImage frame, moved;
     for (long i = 0; i < frames; ++i) {
         const double t = static_cast<double>(i) * 1000 / fps;
         feedUntil(static_cast<long>(std::ceil((t + 1000.0 / fps) * utterance.sampleRate / 1000)));
         renderer.renderFrame(synth::poseAt(track, base, t), frame);
-        AVFrame* picture = canvas.compose(frame);
+        if (moves) {
+            synth::moveHead(frame, motion.at(t), head, moved);
+        }
+        AVFrame* picture = canvas.compose(moves ? moved : frame);
         picture->pts = i;
         video.send(picture, format, packet.get(), "video encoding");
         if (options.progress) {

@@ -12,6 +12,7 @@
 
 #include "rosto/synth/image.hpp"
 #include "rosto/synth/image_base.hpp"
+#include "rosto/synth/speech.hpp"
 #include "rosto/synth/transcription.hpp"
 
 namespace rosto::synth {
@@ -37,6 +38,8 @@ class HeadMotion {
     // symbols); `question` when the text ends with a question mark; `amplitude` 1 for the
     // kiosk, less for the lip-reading mode, 0 for a still head (every pose exactly still).
     HeadMotion(const Transcription& phones, bool question, double amplitude = 1.0);
+    // An utterance's motion: a question when its text ends with "?".
+    static HeadMotion of(const Utterance& utterance, double amplitude = 1.0);
 
     // The pose at `ms` on the utterance's clock, the sway at `swaySeconds` on the caller's (the
     // kiosk's own, so that the sway runs on across utterances without a jump; an export's is the

@@ -18,6 +18,9 @@ struct ExportOptions {
     int fps = 25;
     int width = 0;   // 0: the face's size (rounded down to even numbers, as yuv420p needs)
     int height = 0;  // a different aspect ratio is letterboxed on the face's background colour
+    // The head's motion with the speech (synth::HeadMotion's amplitude): 1 as the kiosk moves
+    // it, 0 a still head (every frame as the renderer draws it).
+    double headMotion = 1;
     std::function<void(double done)> progress;  // 0..1, called once per frame
 };
 
