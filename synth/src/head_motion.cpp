@@ -155,6 +155,15 @@ HeadFrame headFrameOf(const ImageBase& base) {
     return f;
 }
 
+double headPoseDistance(const HeadPose& a, const HeadPose& b, const HeadFrame& frame) {
+    // every point lies within the face's height of the pivot (the pivot is on the face, and
+    // the face is no wider than twice its height in any base)
+    const double r = 2 * frame.height;
+    const double turn = std::abs(a.rotationDeg - b.rotationDeg) * 3.14159265358979323846 / 180;
+    return (turn + std::abs(a.scale - b.scale)) * r +
+           std::hypot(a.dx - b.dx, a.dy - b.dy) * frame.height;
+}
+
 void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& frame,
               RgbaImage& out) {
     if (out.width != still.width || out.height != still.height) {
@@ -197,10 +206,7 @@ void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& fra
                 detail::roundHalfAwayFromZero(256 * std::clamp(y + w * (fromY - y), -bound, bound));
         }
         detail::warpRow(simd, source, nodeX.data(), nodeY.data(), 0, still.width, row.data());
-        uint8_t* o = out.at(0, y);
-        for (size_t i = 0; i < rowBytes; ++i) {
-            o[i] = static_cast<uint8_t>((row[i] + 128) >> 8);
-        }
+        detail::sampleBytes(simd, row.data(), static_cast<size_t>(still.width), out.at(0, y));
     }
 }
 

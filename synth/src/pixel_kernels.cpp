@@ -291,6 +291,17 @@ void warpPixels(const WarpSource& s, const int32_t* nodeX, const int32_t* nodeY,
     }
 }
 
+[[gnu::always_inline]] inline void sampleBytesBody(const uint16_t* __restrict samples, size_t n,
+                                                   uint8_t* __restrict dst) {
+    for (size_t i = 0; i < n * 4; ++i) {
+        dst[i] = static_cast<uint8_t>((samples[i] + 128) >> 8);
+    }
+}
+
+void sampleBytesPortable(const uint16_t* samples, size_t n, uint8_t* dst) {
+    sampleBytesBody(samples, n, dst);
+}
+
 void mouthBytesPortable(const uint16_t* mouth, const uint8_t* alpha, size_t n, uint8_t* dst) {
     mouthBytesBody(mouth, alpha, n, dst);
 }
@@ -323,6 +334,20 @@ void compositePortable(const uint16_t* mouth, const uint8_t* alpha, size_t begin
     mouthBytesBody(mouth + p * 4, alpha + p, n - p, dst + p * 4);
 }
 
+[[gnu::target("avx2")]] void sampleBytesAvx2(const uint16_t* samples, size_t n, uint8_t* dst) {
+    const __m256i round = _mm256_set1_epi16(128);
+    size_t p = 0;
+    for (; p + 8 <= n; p += 8) {
+        const auto* src = reinterpret_cast<const __m256i*>(samples + p * 4);
+        const __m256i lo = _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src), round), 8);
+        const __m256i hi =
+            _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src + 1), round), 8);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + p * 4),
+                            _mm256_permute4x64_epi64(_mm256_packus_epi16(lo, hi), 0xd8));
+    }
+    sampleBytesBody(samples + p * 4, n - p, dst + p * 4);
+}
+
 [[gnu::target("avx2")]] void compositeAvx2(const uint16_t* mouth, const uint8_t* alpha,
                                            size_t begin, size_t end, uint8_t* dst) {
     compositeBody(mouth, alpha, begin, end, dst);
@@ -340,6 +365,17 @@ void mouthBytes(Simd simd, const uint16_t* mouth, const uint8_t* alpha, size_t n
 #endif
     (void)simd;
     mouthBytesPortable(mouth, alpha, n, dst);
+}
+
+void sampleBytes(Simd simd, const uint16_t* samples, size_t n, uint8_t* dst) {
+#if defined(ROSTO_X86_SIMD)
+    if (simd == Simd::Avx2) {
+        sampleBytesAvx2(samples, n, dst);
+        return;
+    }
+#endif
+    (void)simd;
+    sampleBytesPortable(samples, n, dst);
 }
 
 void compositeRow(Simd simd, const uint16_t* mouth, const uint8_t* alpha, size_t begin, size_t end,

@@ -58,6 +58,22 @@ bool sampleBicubic(const RgbaImage& image, Point2 p, uint8_t* out) {
     return inside;
 }
 
+void blendOver(RgbaImage& under, const RgbaImage& layer, int x, int y) {
+    const int x0 = std::max(0, x), x1 = std::min(under.width, x + layer.width);
+    const int y0 = std::max(0, y), y1 = std::min(under.height, y + layer.height);
+    for (int row = y0; row < y1; ++row) {
+        const uint8_t* l = layer.at(x0 - x, row - y);
+        uint8_t* u = under.at(x0, row);
+        for (int i = 0; i < (x1 - x0) * 4; i += 4) {
+            const uint32_t a = l[i + 3];
+            for (int c = 0; c < 3; ++c) {
+                u[i + c] = static_cast<uint8_t>((l[i + c] * a + u[i + c] * (255 - a) + 127) / 255);
+            }
+            u[i + 3] = static_cast<uint8_t>(a + (u[i + 3] * (255 - a) + 127) / 255);
+        }
+    }
+}
+
 RgbaImage cropOf(const RgbaImage& image, int x, int y, int w, int h) {
     RgbaImage out(w, h);
     for (int row = 0; row < h; ++row) {

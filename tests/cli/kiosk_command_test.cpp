@@ -134,6 +134,23 @@ TEST(Kiosk, TheOperatorsConfigIsAlwaysReadAndTheFlagsLieOverIt) {
     EXPECT_THAT(shipped.out, testing::ContainsRegex("volume\t6\t[^\t]*kiosk.conf:[0-9]+\n"));
 }
 
+// Issue 47: the head moves unless kiosk.conf says head_motion off.
+TEST(Kiosk, HeadMotionIsOnUnlessTheConfigTurnsItOff) {
+    test::TempDir dir;
+    const auto conf = dir.path() / "kiosk.conf";
+    std::ofstream(conf) << "script " << kBanco << "\n";
+    EXPECT_THAT(run({"kiosk", "--config", conf.string(), "--print-config"}).out,
+                HasSubstr("head_motion\ton\tdefault\n"));
+    std::ofstream(conf) << "script " << kBanco << "\nhead_motion off\n";
+    EXPECT_THAT(run({"kiosk", "--config", conf.string(), "--print-config"}).out,
+                HasSubstr("head_motion\toff\t" + conf.string() + ":2\n"));
+    std::ofstream(conf) << "script " << kBanco << "\nhead_motion sim\n";
+    const auto bad = run({"kiosk", "--config", conf.string(), "--print-config"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_THAT(bad.err,
+                HasSubstr(conf.string() + ":2: head_motion: expected on or off, found 'sim'"));
+}
+
 TEST(Kiosk, AHostSettingThatCannotWorkIsNamedAsTheOperatorWroteIt) {
     test::TempDir dir;
     const auto conf = dir.path() / "kiosk.conf";

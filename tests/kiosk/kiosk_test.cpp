@@ -265,6 +265,92 @@ TEST(Kiosk, LipReadingModeEnlargesTheMouthSlowsTheSpeechAndEndsWithTheSession) {
     EXPECT_FALSE(h.kiosk->lipReading()) << "the next customer starts in the usual mode";
 }
 
+// Issue 47: the head sways when silent and moves with the speech, within its bounds, over still
+// shoulders; the screen shows the face composited with its layers and moved, as one picture.
+// The lip-reading mode moves it less.
+TEST(Kiosk, TheHeadSwaysWhenSilentAndMovesWithTheSpeechOverStillShoulders) {
+    Harness h;
+    const auto rowsEqual = [](const synth::RgbaImage& a, const synth::RgbaImage& b, int from,
+                              int to) {
+        int equal = 0;
+        for (int y = from; y < to; ++y) {
+            equal += std::equal(a.at(0, y), a.at(0, y) + a.width * 4, b.at(0, y));
+        }
+        return equal;
+    };
+    const auto within = [](const synth::HeadPose& p) {
+        return std::abs(p.rotationDeg) <= synth::kHeadMaxRotationDeg &&
+               std::abs(p.dx) <= synth::kHeadMaxShift && std::abs(p.dy) <= synth::kHeadMaxShift &&
+               std::abs(p.scale - 1) <= synth::kHeadMaxScale;
+    };
+    std::vector<synth::RgbaImage> seconds;
+    double quietTurn = 0;
+    for (int i = 0; i < 60 * 6; ++i) {
+        h.step();
+        const ui::Frame& f = h.kiosk->lastFrame();
+        ASSERT_NE(f.movedFace, nullptr);
+        ASSERT_TRUE(within(h.kiosk->headPose()));
+        quietTurn = std::max(quietTurn, std::abs(h.kiosk->headPose().rotationDeg));
+        if (i % 120 == 0) {
+            seconds.push_back(*f.movedFace);
+        }
+    }
+    const synth::RgbaImage& still = *h.kiosk->lastFrame().face;
+    ASSERT_EQ(seconds.front().width, still.width);
+    const int top = still.height / 3, bottom = still.height * 19 / 20;
+    EXPECT_LT(rowsEqual(seconds[0], seconds[2], 0, top), top / 2) << "the head sways";
+    EXPECT_EQ(rowsEqual(seconds[0], still, bottom, still.height), still.height - bottom)
+        << "the shoulders stay";
+    EXPECT_GT(quietTurn, 0.05);
+
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    double speakingDip = 0;
+    int mouths = 0;
+    while (h.kiosk->speaking()) {
+        h.step();
+        ASSERT_TRUE(within(h.kiosk->headPose()));
+        mouths += h.kiosk->lastFrame().mouth.image != nullptr;
+        speakingDip = std::max(speakingDip, h.kiosk->headPose().dy);
+    }
+    EXPECT_GT(speakingDip, 0.004) << "a nod at a phrase's end";
+    EXPECT_GT(mouths, 60) << "the mouth, laid on the face";
+
+    h.press("LipReading");
+    int quietFrames = 0;
+    double spokeAt = h.now;
+    for (int i = 0; i < 60 * 8; ++i) {
+        h.step();
+        spokeAt = h.kiosk->speaking() ? h.now : spokeAt;
+        const double full = synth::idleSway(h.now).rotationDeg;
+        if (h.now - spokeAt > 1.5 && std::abs(full) > 0.05) {  // the last nod is over
+            ++quietFrames;
+            const double ratio = h.kiosk->headPose().rotationDeg / full;
+            EXPECT_GT(ratio, 0.1);
+            EXPECT_LT(ratio, 0.6) << "a steadier face to read";
+        }
+    }
+    EXPECT_TRUE(h.kiosk->lipReading());
+    EXPECT_GT(quietFrames, 30);
+}
+
+// head_motion off: the still face and its layers, as before the head moved.
+TEST(Kiosk, WithHeadMotionOffTheFaceIsStill) {
+    KioskOptions options;
+    options.headMotion = false;
+    Harness h("banco.yaml", 1920, 1080, options);
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
+    int mouths = 0;
+    while (h.kiosk->speaking()) {
+        h.step();
+        EXPECT_EQ(h.kiosk->lastFrame().movedFace, nullptr);
+        EXPECT_TRUE(h.kiosk->headPose().still());
+        mouths += h.kiosk->lastFrame().mouth.image != nullptr;
+    }
+    EXPECT_GT(mouths, 60);
+}
+
 TEST(Kiosk, TheFaceIsAliveAtRestAndTheCaptionFollowsTheVoice) {
     Harness h;
     int blinks = 0;

@@ -1,4 +1,5 @@
 #include "rosto/synth/head_motion.hpp"
+#include "rosto/synth/resample.hpp"
 
 #include <gtest/gtest.h>
 
@@ -212,6 +213,61 @@ TEST(MoveHead, ABasesNeckIsJustBelowItsChin) {
     EXPECT_DOUBLE_EQ(f.pivot.x, 150);
     EXPECT_DOUBLE_EQ(f.neckY, 200 + 90 + 0.05 * 400);
     EXPECT_DOUBLE_EQ(f.height, 400);
+}
+
+// The kiosk draws the head again only when the pose has moved it by a fifth of a pixel: the
+// bound must hold for every point of the face, here the dot farthest from the pivot.
+TEST(MoveHead, APosesDistanceBoundsHowFarAnyPointMoves) {
+    const Point2 corner = {8, 8};
+    const RgbaImage frame = dotted(160, 200, {corner});
+    const HeadFrame neck{{60, 120}, 120, 10, 200};
+    EXPECT_EQ(headPoseDistance(HeadPose{}, HeadPose{}, neck), 0);
+    RgbaImage out;
+    for (const HeadPose& p :
+         {HeadPose{1.5, 0, 0, 1}, HeadPose{0, 0.01, -0.01, 1}, HeadPose{-1, 0.005, 0.002, 1.01}}) {
+        moveHead(frame, p, neck, out);
+        const Point2 moved = centroid(out, corner, 8);
+        const double travelled = std::hypot(moved.x - corner.x, moved.y - corner.y);
+        EXPECT_GT(travelled, 0.5);
+        EXPECT_GE(headPoseDistance(HeadPose{}, p, neck) + 0.2, travelled);
+        EXPECT_LE(headPoseDistance(HeadPose{}, p, neck), 10 * travelled) << "a useful bound";
+    }
+}
+
+// The kiosk lays the mouth and the blink on the face before the head moves, as the screen's
+// alpha blending laid them before: opaque is the layer, clear is the face, half is between; a
+// layer reaching past the face's edge is cut there.
+TEST(BlendOver, LaysAStraightAlphaLayerAsTheScreenDoes) {
+    RgbaImage face(4, 2);
+    for (size_t i = 0; i < face.pixels.size(); i += 4) {
+        face.pixels[i] = 200, face.pixels[i + 1] = 100, face.pixels[i + 2] = 0;
+        face.pixels[i + 3] = 255;
+    }
+    RgbaImage layer(3, 3);
+    const uint8_t opaque[4] = {10, 20, 30, 255}, clear[4] = {90, 90, 90, 0},
+                  half[4] = {0, 0, 255, 128};
+    std::copy(opaque, opaque + 4, layer.at(0, 0));
+    std::copy(clear, clear + 4, layer.at(1, 0));
+    std::copy(half, half + 4, layer.at(2, 0));
+    const RgbaImage untouched = face;
+    blendOver(face, layer, 1, -1);  // its only visible row above the face, the rest clear
+    EXPECT_EQ(face.pixels, untouched.pixels);
+    RgbaImage row(3, 1);
+    std::copy(opaque, opaque + 4, row.at(0, 0));
+    std::copy(clear, clear + 4, row.at(1, 0));
+    std::copy(half, half + 4, row.at(2, 0));
+    blendOver(face, row, 1, 1);
+    EXPECT_EQ(std::vector<int>(face.at(1, 1), face.at(1, 1) + 4),
+              (std::vector<int>{10, 20, 30, 255}));
+    EXPECT_EQ(std::vector<int>(face.at(2, 1), face.at(2, 1) + 4),
+              (std::vector<int>{200, 100, 0, 255}));
+    EXPECT_EQ(std::vector<int>(face.at(3, 1), face.at(3, 1) + 4),
+              (std::vector<int>{100, 50, 128, 255}));
+    EXPECT_EQ(std::vector<int>(face.at(0, 1), face.at(0, 1) + 4),
+              (std::vector<int>{200, 100, 0, 255}))
+        << "left of the layer: untouched";
+    blendOver(face, row, 3, 0);  // two of its three pixels past the right edge: cut
+    EXPECT_EQ(face.at(3, 0)[0], 10);
 }
 
 }  // namespace

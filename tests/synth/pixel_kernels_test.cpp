@@ -170,6 +170,10 @@ TEST(PixelKernels, CompositeAndNarrowingAreTheSameOnEveryPath) {
             detail::mouthBytes(simd, s0.data(), alpha.data(), n, m.data());
             ASSERT_EQ(c, composited) << simdName(simd) << " trial " << trial;
             ASSERT_EQ(m, narrowed) << simdName(simd) << " trial " << trial;
+            std::vector<uint8_t> all(n * 4, 1), allScalar(n * 4, 2);
+            detail::sampleBytes(Simd::Scalar, s0.data(), n, allScalar.data());
+            detail::sampleBytes(simd, s0.data(), n, all.data());
+            ASSERT_EQ(all, allScalar) << simdName(simd) << " trial " << trial;
         }
     }
     // the scalar arithmetic itself, on values worked by hand
@@ -185,6 +189,12 @@ TEST(PixelKernels, CompositeAndNarrowingAreTheSameOnEveryPath) {
     EXPECT_EQ(narrow[0], 100);
     EXPECT_EQ(narrow[1], 255);
     EXPECT_EQ(narrow[3], 255) << "A is the mask's α, not the sample's";
+    detail::sampleBytes(Simd::Scalar, a, 1, narrow);
+    EXPECT_EQ(narrow[0], 100);
+    EXPECT_EQ(narrow[3], 255) << "A is the sample's";
+    const uint16_t half[4] = {127, 128, 383, 384};  // rounded half up
+    detail::sampleBytes(Simd::Scalar, half, 1, narrow);
+    EXPECT_EQ(std::vector<int>(narrow, narrow + 4), (std::vector<int>{0, 1, 1, 2}));
     EXPECT_EQ(under[3], 200);
 }
 

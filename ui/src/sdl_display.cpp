@@ -38,7 +38,7 @@ struct Display::Impl {
         int height = 0;
         std::optional<unsigned long> version;
     };
-    Picture face, mouth, eyes, logo;
+    Picture face, mouth, eyes, movedFace, logo;
     bool cursorShown = false;
     bool lockedDown = false;
     Uint32 cursorMovedAt = 0;
@@ -429,7 +429,14 @@ void Display::drawFrame(const Frame& f) {
     SDL_Renderer* r = impl_->renderer;
     fill(r, {0, 0, impl_->width, impl_->height}, sdl(f.theme.backdrop));
     impl_->drawHeader(f);
-    if (f.face != nullptr && f.face->width > 0) {
+    if (f.face != nullptr && f.face->width > 0 && f.movedFace != nullptr) {
+        const SDL_Rect clip = sdl(f.faceRect);
+        SDL_RenderSetClipRect(r, &clip);
+        impl_->drawOnFace(
+            f, impl_->upload(impl_->movedFace, *f.movedFace, f.movedFaceVersion, true, false), 0, 0,
+            f.movedFace->width, f.movedFace->height);
+        SDL_RenderSetClipRect(r, nullptr);
+    } else if (f.face != nullptr && f.face->width > 0) {
         const SDL_Rect clip = sdl(f.faceRect);  // breathing never draws outside the face's place
         SDL_RenderSetClipRect(r, &clip);
         impl_->drawOnFace(f, impl_->upload(impl_->face, *f.face, f.faceVersion, false, false), 0, 0,

@@ -42,6 +42,7 @@ struct KioskCommandOptions {
     std::string screenshot;
     std::string screenshots;
     std::string record;
+    std::string headLog;
     std::string tables;
     bool allowCustomerRecording = false;
     bool printLayout = false;
@@ -111,6 +112,7 @@ void effectiveSettings(KioskCommandOptions& o, const kiosk::KioskConfig& config)
     o.kiosk.screenInches = config.screenInches;
     o.kiosk.spokenNavigation = config.spokenNavigation;
     o.kiosk.keyClick = config.keyClick;
+    o.kiosk.headMotion = config.headMotion;
     o.kiosk.metricsFile = config.metricsFile;
     o.host = hostConfigFrom(config, o.hostFlag);
 }
@@ -148,6 +150,7 @@ void printConfig(const KioskCommandOptions& o, const kiosk::KioskConfig& config,
     row("spoken_navigation", o.kiosk.spokenNavigation ? "on" : "off",
         originOf(config, "spoken_navigation"));
     row("key_click", o.kiosk.keyClick ? "on" : "off", originOf(config, "key_click"));
+    row("head_motion", o.kiosk.headMotion ? "on" : "off", originOf(config, "head_motion"));
     row("host", o.host.url, originOf(config, "host", o.hostFlag.empty() ? "" : "--host"));
     row("host_ca", o.host.systemCa ? "system" : path(o.host.caFile), originOf(config, "host_ca"));
     row("host_cert", path(o.host.certFile), originOf(config, "host_cert"));
@@ -174,6 +177,10 @@ void checkOutputs(KioskCommandOptions& o) {
     if (!o.record.empty()) {
         checkCanWrite(o.record, false);  // a recording is never overwritten
         o.kiosk.record = o.record;
+    }
+    if (!o.headLog.empty()) {
+        checkCanWrite(o.headLog, false);
+        o.kiosk.headLog = o.headLog;
     }
     if (!o.screenshots.empty()) {
         std::error_code ec;
@@ -402,6 +409,12 @@ void addKioskCommand(CLI::App& app, const Io& io) {
     command->add_flag("--allow-customer-recording", o->allowCustomerRecording,
                       "allow --record, --screenshot and --screenshots outside --demo: they keep "
                       "what real customers saw and heard (files readable by their owner only)");
+    command
+        ->add_option(
+            "--head-log", o->headLog,
+            "write each frame's head pose and each utterance's phrase ends (tab-separated), "
+            "to measure the head's motion")
+        ->type_name("FILE.tsv");
     command->add_flag("--stats", o->kiosk.stats,
                       "print frame times, late frames, memory and speech latency at the end");
     command->add_option("--hour", o->kiosk.hour, "the hour of the day, 0-23, for the greeting")

@@ -79,6 +79,15 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
       nextInvitationAt(kFirstInvitation),
       demoCustomer(*in.script) {
     start = in.clock();
+    headFrame = synth::headFrameOf(*base);
+    if (!o.headLog.empty()) {
+        headLog = std::make_unique<std::ofstream>(o.headLog);
+        if (!*headLog) {
+            throw std::runtime_error("cannot write the head log " + o.headLog.string());
+        }
+        *headLog << "# t_s\tutterance\tms\trotation_deg\tdx\tdy\tscale (shifts in face heights); "
+                    "phrase_ends\tutterance\tms,...\n";
+    }
     reply.caption = in.wording->invitation;
     setVolume(customer.volume);
     if (!o.record.empty()) {
@@ -375,6 +384,10 @@ const std::string& Kiosk::said() const {
 int Kiosk::utterances() const {
     return impl_->speech.count();
 }
+synth::HeadPose Kiosk::headPose() const {
+    return impl_->headPose;
+}
+
 bool Kiosk::lipReading() const {
     return impl_->customer.lipReading;
 }

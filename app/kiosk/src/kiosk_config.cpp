@@ -39,13 +39,14 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             config.volumeLevel = core::text::wholeNumberSetting(setting, 1, kVolumeLevels, name);
         } else if (key == "screen_inches") {
             config.screenInches = core::text::decimalSetting(setting, 7, 100, name);
-        } else if (key == "spoken_navigation" || key == "key_click") {
+        } else if (key == "spoken_navigation" || key == "key_click" || key == "head_motion") {
             if (setting.value != "on" && setting.value != "off") {
                 throw core::InputError(name, setting.line,
                                        key + ": expected on or off, found '" + setting.value + "'");
             }
-            (key == "key_click" ? config.keyClick : config.spokenNavigation) =
-                setting.value == "on";
+            (key == "key_click"     ? config.keyClick
+             : key == "head_motion" ? config.headMotion
+                                    : config.spokenNavigation) = setting.value == "on";
         } else if (key == "host") {
             config.host = setting.value;
         } else if (key == "host_ca" && setting.value == "system") {
@@ -72,7 +73,8 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             throw core::InputError(name, setting.line,
                                    "unknown key " + core::text::echoed(key, 40) +
                                        "; expected script, presenter, volume, screen_inches, "
-                                       "spoken_navigation, key_click, host, host_ca, host_cert, "
+                                       "spoken_navigation, key_click, head_motion, host, host_ca, "
+                                       "host_cert, "
                                        "host_key, host_proxy, terminal_id or metrics_file");
         }
     }

@@ -4,6 +4,7 @@
 // customer does), kiosk_speech.cpp (what the attendant says and when) and kiosk_screen.cpp
 // (what the screen shows).
 
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <random>
@@ -21,6 +22,7 @@
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/kiosk/kiosk.hpp"
 #include "rosto/playback/speech_in_sync.hpp"
+#include "rosto/synth/head_motion.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
 #include "session_recording.hpp"
@@ -32,6 +34,8 @@ namespace rosto::kiosk {
 // taken for each other.
 // The attract screen's first invitation, after start and after each customer.
 inline constexpr core::Seconds kFirstInvitation{45};
+// The head's motion in the lip-reading mode: a steadier face to read.
+inline constexpr double kLipReadingHeadMotion = 0.35;
 
 struct Kiosk::Impl {
     Impl(const KioskDependencies& inputs, const KioskOptions& options);
@@ -159,6 +163,19 @@ struct Kiosk::Impl {
     // the face
     synth::RgbaImage mouth;
     unsigned long mouthVersion = 0;
+    // The head's motion (o.headMotion): the face composited here and its head moved, shown as
+    // one picture each frame; the motion is the current utterance's (speech.count()).
+    void moveHeadOnFace(core::Seconds t);
+    synth::HeadFrame headFrame;
+    std::optional<synth::HeadMotion> headMotion;
+    int headMotionOf = -1;
+    double headMotionAmplitude = -1;
+    synth::HeadPose headPose;   // the frame's
+    synth::HeadPose movedPose;  // the pose movedFace shows, with these layers:
+    std::optional<std::pair<unsigned long, bool>> movedLayers;  // mouthVersion (0: none), blink
+    synth::RgbaImage stillFace, movedFace;
+    unsigned long movedFaceVersion = 1;
+    std::unique_ptr<std::ofstream> headLog;  // o.headLog
 
     ui::Layout layout;
     std::vector<Control> controls;  // what the screen shown offers, where

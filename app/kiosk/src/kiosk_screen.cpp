@@ -9,6 +9,7 @@
 
 #include "entry.hpp"
 #include "kiosk_impl.hpp"
+#include "rosto/synth/resample.hpp"
 
 namespace rosto::kiosk {
 
@@ -32,6 +33,64 @@ void Kiosk::Impl::updateFace(core::Seconds t) {
     frame.eyes =
         blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
     frame.faceZoom = IdleLife::breathZoom(t.count());
+    frame.movedFace = nullptr;
+    if (o.headMotion) {
+        moveHeadOnFace(t);
+    }
+}
+
+void Kiosk::Impl::moveHeadOnFace(core::Seconds t) {
+    const double amplitude = customer.lipReading ? kLipReadingHeadMotion : 1.0;
+    const synth::Utterance* u = speech.utterance();
+    if (u == nullptr) {
+        headPose = synth::idleSway(t.count(), amplitude);
+    } else {
+        if (headMotionOf != speech.count() || headMotionAmplitude != amplitude) {
+            headMotion.emplace(synth::HeadMotion::of(*u, amplitude));
+            headMotionOf = speech.count();
+            headMotionAmplitude = amplitude;
+            if (headLog) {
+                *headLog << "phrase_ends\t" << headMotionOf << '\t';
+                for (const double end : headMotion->phraseEnds()) {
+                    *headLog << (end == headMotion->phraseEnds().front() ? "" : ",") << end;
+                }
+                *headLog << '\n';
+            }
+        }
+        // after the sound, the utterance's clock runs on (the wall clock's): the last nod ends
+        const core::Millis ms = pose ? *pose : sync.mediaTime() + sync.estimatedLead();
+        headPose = headMotion->at(ms.count(), t.count());
+        if (headLog) {
+            *headLog << t.count() << '\t' << headMotionOf << '\t' << ms.count();
+        }
+    }
+    if (headLog) {
+        if (u == nullptr) {
+            *headLog << t.count() << "\t-\t-";
+        }
+        *headLog << '\t' << headPose.rotationDeg << '\t' << headPose.dx << '\t' << headPose.dy
+                 << '\t' << headPose.scale << '\n';
+    }
+    // at rest the sway moves a hundredth of a pixel a frame: drawn again only once it shows
+    const std::pair<unsigned long, bool> layers{frame.mouth.image != nullptr ? mouthVersion : 0,
+                                                frame.eyes.image != nullptr};
+    if (movedLayers == layers && synth::headPoseDistance(headPose, movedPose, headFrame) < 0.2) {
+        frame.movedFace = &movedFace;
+        return;
+    }
+    movedLayers = layers;
+    movedPose = headPose;
+    stillFace.width = base->face.width;
+    stillFace.height = base->face.height;
+    stillFace.pixels = base->face.pixels;
+    for (const ui::FaceLayer* layer : {&frame.eyes, &frame.mouth}) {
+        if (layer->image != nullptr) {
+            synth::blendOver(stillFace, *layer->image, layer->x, layer->y);
+        }
+    }
+    synth::moveHead(stillFace, headPose, headFrame, movedFace);
+    frame.movedFace = &movedFace;
+    frame.movedFaceVersion = ++movedFaceVersion;
 }
 
 void Kiosk::Impl::compose(core::Seconds t) {

@@ -73,6 +73,10 @@ struct HeadFrame {
 };
 HeadFrame headFrameOf(const ImageBase& base);
 
+// How far (pixels) any point of a `frame.height`-high face moves, at most, from pose `a` to pose
+// `b`: a bound, for skipping a redraw that would not show.
+double headPoseDistance(const HeadPose& a, const HeadPose& b, const HeadFrame& frame);
+
 // `still` (a whole frame, the mouth already composited) with the head moved by `pose` over the
 // still shoulders: each pixel taken, through the inverse similarity weighted by how much of the
 // head it is, from `still` (bilinear). A still pose copies `still` byte for byte.

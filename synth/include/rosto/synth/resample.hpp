@@ -22,4 +22,8 @@ bool sampleBicubic(const RgbaImage& image, Point2 p, uint8_t* out);
 // The w x h region of `image` whose top-left pixel is (x, y); it must lie inside the image.
 RgbaImage cropOf(const RgbaImage& image, int x, int y, int w, int h);
 
+// `layer` (straight alpha) laid over `under` with its top-left pixel at (x, y), as a screen's
+// alpha blending does it: c = l·a + u·(1 − a), rounded; the part outside `under` is left out.
+void blendOver(RgbaImage& under, const RgbaImage& layer, int x, int y);
+
 }  // namespace rosto::synth

@@ -64,12 +64,16 @@ struct Frame {
                                              // image goes to the GPU only then
     FaceLayer mouth;                         // streamed: only its rectangle is uploaded
     FaceLayer eyes;                          // blinking
-    double faceZoom = 1;                     // breathing: >= 1, about the face's bottom centre
-                                             // (the shoulders stay; the head rises a little)
-    Rect faceSource;                         // the part of the face shown
-    Rect faceRect;                           // where
-    std::string caption;                     // the sentence being spoken
-    size_t highlightOffset = 0;              // the word being spoken: bytes into caption
+    // The face with those layers laid on and its head moved (the kiosk's head motion): drawn in
+    // their place when given, the whole picture uploaded when its version changes.
+    const synth::RgbaImage* movedFace = nullptr;
+    unsigned long movedFaceVersion = 0;
+    double faceZoom = 1;         // breathing: >= 1, about the face's bottom centre
+                                 // (the shoulders stay; the head rises a little)
+    Rect faceSource;             // the part of the face shown
+    Rect faceRect;               // where
+    std::string caption;         // the sentence being spoken
+    size_t highlightOffset = 0;  // the word being spoken: bytes into caption
     size_t highlightLength = 0;
     size_t captionFocus = 0;  // a byte of the caption kept in view when it does not fit: the
                               // word being spoken, the end once it has all been said

@@ -18,6 +18,7 @@
 #include "rosto/dialogue/wording.hpp"
 #include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/playback/audio_clock.hpp"
+#include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
 #include "rosto/synth/speech.hpp"
@@ -46,6 +47,12 @@ struct KioskOptions {
                               // 0: the 96-dpi reference
     bool spokenNavigation = false;  // each session starts with it on (a headphone terminal)
     bool keyClick = false;          // a click for each on-screen key touched
+    // The head moves with the speech and sways a little when silent (less in the lip-reading
+    // mode); false: the still face, only the mouth, the blinks and the breath move.
+    bool headMotion = true;
+    // Each frame's head pose and each utterance's phrase ends, tab-separated, for measuring the
+    // motion (no customer data: poses and times only); "" none.
+    std::filesystem::path headLog;
     // the fleet figures (Prometheus text format), rewritten once a minute and at the end
     std::filesystem::path metricsFile;
 };
@@ -109,6 +116,7 @@ class Kiosk {
     const std::string& said() const;            // the text of the latest utterance played
     int utterances() const;
     bool lipReading() const;
+    synth::HeadPose headPose() const;  // the head's in the last frame (still: head_motion off)
     int volumeLevel() const;
     int passes() const;  // customers served (returns to the welcome screen)
     // A frame each refresh: the display's own rate where it reports one the loop can keep.

@@ -53,6 +53,9 @@ void warpRow(Simd simd, const WarpSource& source, const int32_t* nodeX, const in
 // and alpha[i / 4] for A, over n pixels.
 void mouthBytes(Simd simd, const uint16_t* mouth, const uint8_t* alpha, size_t n, uint8_t* dst);
 
+// Samples as RGBA8: dst[i] = (samples[i] + 128) >> 8 for every channel of n pixels.
+void sampleBytes(Simd simd, const uint16_t* samples, size_t n, uint8_t* dst);
+
 // Compositing through the mask: dst[i] = (v·a + b·256·(255 − a) + 255·128) / (255·256) for i
 // in [begin, end), v = mouth[i] (× 256), a = alpha[i], b = dst[i]: α·v + (1 − α)·b rounded once.
 void compositeRow(Simd simd, const uint16_t* mouth, const uint8_t* alpha, size_t begin, size_t end,
