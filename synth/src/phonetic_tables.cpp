@@ -89,6 +89,7 @@ class TablesParser {
         parseVowelContexts();
         parseSyllables();
         parseGrids();
+        parseLipReading();
         checkEveryVisemeUsed();
         return std::move(t_);
     }
@@ -153,8 +154,8 @@ class TablesParser {
                         "' is missing");
         }
         static const std::set<std::string> kKnown = {
-            "visemes",        "groups",   "aliases",         "vowel-visemes",
-            "vowel-contexts", "extremes", "context-classes", "syllables"};
+            "visemes",  "groups",          "aliases",   "vowel-visemes", "vowel-contexts",
+            "extremes", "context-classes", "syllables", "lip-reading"};
         for (const auto& s : sections_) {
             if (!kKnown.count(s.name) && s.name.rfind("grid ", 0) != 0) {
                 fail(s.line, "unknown section [" + s.name + "]; expected one of [" +
@@ -493,6 +494,20 @@ class TablesParser {
             if (t_.groups_[g].kind == SegmentKind::Consonant && !seen.count(g)) {
                 fail(0, "consonant group '" + t_.groups_[g].representative + "' has no [grid " +
                             t_.groups_[g].representative + "]");
+            }
+        }
+    }
+
+    // Optional: the visemes a lip reader must see whole, one or more names a line.
+    void parseLipReading() {
+        t_.lipReadingKey_.assign(t_.visemes_.size(), false);
+        for (const auto& st : optionalSection("lip-reading")) {
+            for (const auto& name : st.fields) {
+                const auto id = t_.findViseme(name);
+                if (!id) {
+                    fail(st.line, "unknown viseme '" + name + "' in [lip-reading]");
+                }
+                t_.lipReadingKey_[*id] = true;
             }
         }
     }

@@ -155,6 +155,48 @@ TEST(IdleLife, BreathingRaisesTheHeadByAtMostItsDepthOnceAPeriod) {
 }
 
 // The demo's fictional input is what each question of the shipped scripts accepts.
+// Issue 47: a blink due while a viseme a lip reader needs is on the mouth waits for it to pass,
+// then lasts its whole length; none is lost.
+TEST(IdleLife, ABlinkDueOverALipReadingKeyWaitsAndLastsItsWholeLength) {
+    IdleLife free(11), held(11);
+    const auto mayStart = [](double t) { return std::fmod(t, 1.0) >= 0.6; };
+    int freeBlinks = 0, heldBlinks = 0;
+    bool freeWas = false, heldWas = false;
+    int closedFrames = 0;
+    std::vector<int> lengths;
+    for (int i = 0; i < 60 * 60; ++i) {
+        const double t = i / 60.0;
+        const bool f = free.eyesClosed(t);
+        const bool h = held.eyesClosed(t, mayStart(t));
+        freeBlinks += f && !freeWas;
+        if (h && !heldWas) {
+            ++heldBlinks;
+            EXPECT_TRUE(mayStart(t)) << "a blink started at " << t << " s";
+        }
+        if (!h && heldWas) {
+            lengths.push_back(closedFrames);
+        }
+        closedFrames = h ? closedFrames + 1 : 0;
+        freeWas = f, heldWas = h;
+    }
+    EXPECT_GE(freeBlinks, 10);
+    EXPECT_NEAR(heldBlinks, freeBlinks, 1) << "deferred, not dropped";
+    ASSERT_FALSE(lengths.empty());
+    for (const int n : lengths) {
+        EXPECT_GE(n, 8) << "its whole 150 ms";  // at 60 Hz, 9 frames
+    }
+    // the shipped tables' keys a lip reader needs, found near the time the mouth shows
+    synth::VisemeTrack track;
+    const synth::PhoneticTables& tables = test::shippedTables();
+    track.keys = {{0, tables.restViseme()},
+                  {200, *tables.findViseme("a")},
+                  {400, *tables.findViseme("p1")},
+                  {600, *tables.findViseme("a")}};
+    EXPECT_FALSE(lipReadingKeyWithin(track, tables, 100, 300));
+    EXPECT_TRUE(lipReadingKeyWithin(track, tables, 300, 450));
+    EXPECT_FALSE(lipReadingKeyWithin(track, tables, 401, 700));
+}
+
 TEST(DemoCustomer, TypesValuesEveryShippedQuestionAccepts) {
     int asks = 0;
     for (const char* name : {"banco.yaml", "aeroporto.yaml", "clinica.yaml"}) {

@@ -196,6 +196,26 @@ TEST_F(BrokenTables, ShippedFileParses) {
     EXPECT_NO_THROW(PhoneticTables::parse(original, "x"));
 }
 
+// Issue 47: the visemes a lip reader needs (no blink starts over them) are the phonetician's, in
+// [lip-reading]; without the section none is.
+TEST_F(BrokenTables, LipReadingKeysAreTheTablesOwn) {
+    const PhoneticTables shipped = PhoneticTables::parse(original, "x");
+    for (const char* key : {"p1", "p2", "f1", "f2", "ʃ1", "u", "o"}) {
+        EXPECT_TRUE(shipped.isLipReadingKey(*shipped.findViseme(key))) << key;
+    }
+    for (const char* other : {"#", "a", "i1", "t1", "k1", "e"}) {
+        EXPECT_FALSE(shipped.isLipReadingKey(*shipped.findViseme(other))) << other;
+    }
+    EXPECT_FALSE(shipped.isLipReadingKey(-1));
+    EXPECT_FALSE(shipped.isLipReadingKey(34));
+    const std::string line = "p1 p2 f1 f2 ʃ1 ʃ2 u o ɔ ʊ";
+    const PhoneticTables none =
+        PhoneticTables::parse(replaced(replaced(original, line, ""), "[lip-reading]", ""), "x");
+    EXPECT_FALSE(none.isLipReadingKey(*none.findViseme("p1")));
+    expectError(replaced(original, line, "p1 p3"), lineOf(original, line),
+                "unknown viseme 'p3' in [lip-reading]");
+}
+
 TEST_F(BrokenTables, UnsupportedFormatVersion) {
     const auto text = replaced(original, "format 1", "format 2");
     expectError(text, lineOf(text, "format 2"), "unsupported format version '2'");

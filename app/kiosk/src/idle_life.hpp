@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <random>
 
+#include "rosto/synth/phonetic_tables.hpp"
+#include "rosto/synth/viseme_track.hpp"
+
 namespace rosto::kiosk {
 
 class IdleLife {
@@ -18,12 +21,24 @@ class IdleLife {
 
     explicit IdleLife(uint32_t seed = 20261213) : random_(seed) { nextBlinkAt_ = gap(); }
 
-    // Are the eyes closed at `t` (seconds, never running backwards)?
-    bool eyesClosed(double t) {
+    // Are the eyes closed at `t` (seconds, never running backwards)? A blink due while
+    // `mayStart` is false waits until it is true (a blink under way goes on).
+    bool eyesClosed(double t, bool mayStart = true) {
         while (t >= nextBlinkAt_ + kBlinkS) {
             nextBlinkAt_ += gap();
+            started_ = false;
         }
-        return t >= nextBlinkAt_;
+        if (t < nextBlinkAt_) {
+            return false;
+        }
+        if (!started_) {
+            nextBlinkAt_ = t;  // its whole length from now, whenever it may start
+            if (!mayStart) {
+                return false;
+            }
+            started_ = true;
+        }
+        return true;
     }
 
     // The face's zoom at `t`: 1 at the end of a breath out, 1 + kBreathZoom at the top.
@@ -36,6 +51,12 @@ class IdleLife {
 
     std::mt19937 random_;
     double nextBlinkAt_ = 0;
+    bool started_ = false;
 };
+
+// Whether a key pose of `track` that a lip reader needs ([lip-reading] of the tables) lies
+// between `fromMs` and `toMs`: no blink starts over it.
+bool lipReadingKeyWithin(const synth::VisemeTrack& track, const synth::PhoneticTables& tables,
+                         double fromMs, double toMs);
 
 }  // namespace rosto::kiosk

@@ -13,6 +13,11 @@
 
 namespace rosto::kiosk {
 
+namespace {
+// around a blink, the time kept clear of a viseme a lip reader needs
+constexpr double kBlinkMarginMs = 60;
+}  // namespace
+
 // The mouth on the audio clock while speaking (and while it closes after a stop), at rest
 // otherwise; blinks and breath always.
 void Kiosk::Impl::updateFace(core::Seconds t) {
@@ -29,7 +34,11 @@ void Kiosk::Impl::updateFace(core::Seconds t) {
     // without a pose, the base face's own mouth is the rest pose
     frame.mouth =
         pose ? ui::FaceLayer{&mouth, mouthVersion, base->cropX, base->cropY} : ui::FaceLayer{};
-    const bool blink = idle.eyesClosed(t.count()) && !base->eyesClosed.pixels.empty();
+    // no blink starts while a viseme a lip reader needs is on the mouth or about to be
+    const bool mayBlink =
+        !pose || !lipReadingKeyWithin(sync.track(), *in.tables, pose->count() - kBlinkMarginMs,
+                                      pose->count() + IdleLife::kBlinkS * 1000 + kBlinkMarginMs);
+    const bool blink = idle.eyesClosed(t.count(), mayBlink) && !base->eyesClosed.pixels.empty();
     frame.eyes =
         blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
     frame.faceZoom = IdleLife::breathZoom(t.count());

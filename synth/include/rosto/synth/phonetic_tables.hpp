@@ -83,6 +83,13 @@ class PhoneticTables {
 
     VisemeId consonantViseme(GroupId group, ContextClass left, ContextClass right) const;
 
+    // [lip-reading]: a viseme a lip reader must see whole (a bilabial closure, a labiodental, a
+    // rounding): no blink is started over it. False for every viseme of tables without one.
+    bool isLipReadingKey(VisemeId viseme) const {
+        return viseme >= 0 && static_cast<size_t>(viseme) < lipReadingKey_.size() &&
+               lipReadingKey_[static_cast<size_t>(viseme)];
+    }
+
   private:
     friend class TablesParser;
     std::vector<Viseme> visemes_;
@@ -93,6 +100,7 @@ class PhoneticTables {
     std::vector<bool> codaPhone_;
     std::vector<bool> onsetObstruent_;
     std::vector<bool> onsetLiquid_;
+    std::vector<bool> lipReadingKey_;
     VisemeId restViseme_ = -1;
     GroupId silenceGroup_ = -1;
     ContextClass epentheticContext_ = ContextClass::I;

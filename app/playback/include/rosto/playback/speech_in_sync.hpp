@@ -62,6 +62,8 @@ class SpeechInSync {
     // the lead to draw with where the refresh is not known in advance.
     core::Millis estimatedLead() const { return lead_; }
     const AvStats& stats() const { return stats_; }
+    // The track the mouth follows: the utterance's, or what a barge-in left of it.
+    const synth::VisemeTrack& track() const { return shown_; }
 
   private:
     const synth::ImageBase& base_;
