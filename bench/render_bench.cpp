@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/rbf_warp.hpp"
@@ -176,6 +177,21 @@ void BM_MoveHead(benchmark::State& state) {
     state.counters["pixels"] = static_cast<double>(out.width) * out.height;
 }
 BENCHMARK(BM_MoveHead);
+
+// A smile laid on a full frame (the kiosk and the export do it before the head moves).
+void BM_Expression(benchmark::State& state) {
+    synth::Renderer renderer(base());
+    const synth::Pose pose = poses().front();
+    const synth::FaceFeatures features = synth::featuresOf(base(), pose.anchors);
+    synth::RgbaImage frame, out;
+    renderer.renderFrame(pose, frame);
+    for (auto _ : state) {
+        synth::applyExpression(frame, {1, 0.3, 0}, features, out);
+        benchmark::DoNotOptimize(out.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_Expression);
 
 // memcpy of the same number of RGBA output pixels: arg 0 = mouth region, arg 1 = full frame.
 void BM_CopyBaseline(benchmark::State& state) {

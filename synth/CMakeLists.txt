@@ -16,6 +16,7 @@ add_library(rosto_synth STATIC
   src/manifest.cpp
   src/presenter_voice.cpp
   src/renderer.cpp
+  src/expression.cpp
   src/head_motion.cpp
   src/simd.cpp
   src/pixel_kernels.cpp

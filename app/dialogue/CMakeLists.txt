@@ -7,7 +7,7 @@ add_library(rosto_dialogue STATIC
   src/validator.cpp src/filled_slots.cpp src/host_checks.cpp
   src/placeholders.cpp
   src/format.cpp
-  src/engine.cpp src/engine_call.cpp src/engine_time.cpp src/reply.cpp src/input.cpp src/input_kind.cpp
+  src/engine.cpp src/engine_call.cpp src/engine_time.cpp src/reply.cpp src/input.cpp src/input_kind.cpp src/mood.cpp
   src/dot.cpp
   src/session.cpp
   src/secret.cpp src/host.cpp

@@ -134,8 +134,8 @@ TEST(Kiosk, TheOperatorsConfigIsAlwaysReadAndTheFlagsLieOverIt) {
     EXPECT_THAT(shipped.out, testing::ContainsRegex("volume\t6\t[^\t]*kiosk.conf:[0-9]+\n"));
 }
 
-// Issue 47: the head moves unless kiosk.conf says head_motion off.
-TEST(Kiosk, HeadMotionIsOnUnlessTheConfigTurnsItOff) {
+// Issue 47: the head moves and the face takes the screen's mood unless kiosk.conf says off.
+TEST(Kiosk, HeadMotionAndExpressionsAreOnUnlessTheConfigTurnsThemOff) {
     test::TempDir dir;
     const auto conf = dir.path() / "kiosk.conf";
     std::ofstream(conf) << "script " << kBanco << "\n";

@@ -15,6 +15,8 @@
 #include <fstream>
 
 #include "dialogue/dialogue_support.hpp"
+#include "rosto/dialogue/mood.hpp"
+#include "rosto/dialogue/reply.hpp"
 #include "support/largest_scripts.hpp"
 
 namespace rosto::dialogue {
@@ -212,6 +214,73 @@ TEST(ScriptCheck, WrongTypes) {
                 HasSubstr("roteiro.yaml:5:14: error: options: expected a list"));
     EXPECT_THAT(messagesOf(base("    barge_in: talvez\n    next: fim\n")),
                 HasSubstr("barge_in: expected true or false, found 'talvez'"));
+}
+
+// Issue 47: a node's mood is one of four, checked like every other key.
+TEST(ScriptCheck, AMoodIsOneOfFour) {
+    EXPECT_EQ(messagesOf(base("    mood: attentive\n    options:\n"
+                              "      - { key: 1, label: \"Saldo\", next: fim }\n")),
+              "");
+    EXPECT_THAT(messagesOf(base("    mood: feliz\n    options:\n"
+                                "      - { key: 1, label: \"Saldo\", next: fim }\n")),
+                HasSubstr("roteiro.yaml:5:11: error: mood: expected neutral, smile, attentive or "
+                          "concern, found 'feliz'"));
+}
+
+// Without `mood:` the face follows what the node does: a smile at the welcome and the goodbye,
+// attention while a question waits, concern on an error way and at the hand-off, neutral for a
+// message or a call under way; a node's own mood wins.
+TEST(Mood, FollowsWhatTheNodeDoesUnlessItSaysItsOwn) {
+    const test::ScriptFixture fixture(
+        "start: inicio\n"
+        "nodes:\n"
+        "  inicio:\n"
+        "    say: \"Olá!\"\n"
+        "    options:\n"
+        "      - { key: 1, label: \"Saldo\", next: consulta }\n"
+        "      - { key: 2, label: \"Aviso\", next: aviso }\n"
+        "      - { key: 3, label: \"Atendente\", next: atendente }\n"
+        "  consulta:\n"
+        "    say: \"Vou consultar.\"\n"
+        "    call: { service: saldo, receive: [saldo] }\n"
+        "    next: saldo\n"
+        "    on: { error: fora }\n"
+        "  saldo:\n"
+        "    say: \"O saldo é {saldo}.\"\n"
+        "    next: fim\n"
+        "  aviso:\n"
+        "    say: \"Hoje a agência não abre.\"\n"
+        "    mood: concern\n"
+        "    next: fim\n"
+        "  fora:\n"
+        "    say: \"O sistema não respondeu.\"\n"
+        "    next: fim\n"
+        "  atendente:\n"
+        "    handoff: true\n"
+        "    say: \"Vou chamar um atendente.\"\n"
+        "  fim:\n"
+        "    end: true\n"
+        "    say: \"Até logo!\"\n",
+        "saldo: \"10,00\"\n");
+    const Script& script = fixture.script();
+    const auto mood = [&](Reply::Screen screen, const std::string& node) {
+        Reply r;
+        r.screen = screen;
+        r.node = node;
+        return moodOf(script, r);
+    };
+    EXPECT_EQ(mood(Reply::Screen::Welcome, ""), Mood::Smile);
+    EXPECT_EQ(mood(Reply::Screen::Menu, "inicio"), Mood::Attentive);
+    EXPECT_EQ(mood(Reply::Screen::Waiting, "consulta"), Mood::Neutral);
+    EXPECT_EQ(mood(Reply::Screen::Message, "saldo"), Mood::Neutral);
+    EXPECT_EQ(mood(Reply::Screen::Message, "fora"), Mood::Concern) << "an error way";
+    EXPECT_EQ(mood(Reply::Screen::Handoff, "atendente"), Mood::Concern);
+    EXPECT_EQ(mood(Reply::Screen::Message, "fim"), Mood::Smile) << "the goodbye";
+    EXPECT_EQ(mood(Reply::Screen::Message, "aviso"), Mood::Concern) << "its own";
+    for (const Mood m : {Mood::Neutral, Mood::Smile, Mood::Attentive, Mood::Concern}) {
+        EXPECT_EQ(moodNamed(nameOf(m)), m);
+    }
+    EXPECT_EQ(moodNamed("Smile"), std::nullopt);
 }
 
 TEST(ScriptCheck, TheDataFileMustExistAndBeValid) {

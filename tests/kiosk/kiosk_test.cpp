@@ -334,10 +334,28 @@ TEST(Kiosk, TheHeadSwaysWhenSilentAndMovesWithTheSpeechOverStillShoulders) {
     EXPECT_GT(quietFrames, 30);
 }
 
-// head_motion off: the still face and its layers, as before the head moved.
-TEST(Kiosk, WithHeadMotionOffTheFaceIsStill) {
+// Issue 47: the face's expression follows the screen's mood, eased in and out: a smile on the
+// welcome screen, attention once a menu waits for the customer.
+TEST(Kiosk, TheFaceSmilesAtTheWelcomeAndAttendsWhileAMenuWaits) {
+    Harness h;
+    h.stepUntil([] { return false; }, 1);
+    EXPECT_EQ(h.kiosk->expression().smile, 1);
+    EXPECT_EQ(h.kiosk->expression().attentive, 0);
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    h.step();
+    ASSERT_EQ(h.kiosk->shownReply().screen, dialogue::Reply::Screen::Menu);
+    const double halfway = h.kiosk->expression().attentive;
+    EXPECT_LT(halfway, 0.5) << "eased in, not switched";
+    h.stepUntil([] { return false; }, 0.5);
+    EXPECT_EQ(h.kiosk->expression().attentive, 1);
+    EXPECT_EQ(h.kiosk->expression().smile, 0);
+}
+
+// head_motion and expressions off: the still face and its layers, as before the head moved.
+TEST(Kiosk, WithHeadMotionAndExpressionsOffTheFaceIsAsBefore) {
     KioskOptions options;
     options.headMotion = false;
+    options.expressions = false;
     Harness h("banco.yaml", 1920, 1080, options);
     h.kiosk->display().simulateTouch(0.5, 0.3);
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));
@@ -346,6 +364,7 @@ TEST(Kiosk, WithHeadMotionOffTheFaceIsStill) {
         h.step();
         EXPECT_EQ(h.kiosk->lastFrame().movedFace, nullptr);
         EXPECT_TRUE(h.kiosk->headPose().still());
+        EXPECT_TRUE(h.kiosk->expression().neutral());
         mouths += h.kiosk->lastFrame().mouth.image != nullptr;
     }
     EXPECT_GT(mouths, 60);

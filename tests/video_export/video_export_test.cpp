@@ -19,6 +19,7 @@ extern "C" {
 #include <tuple>
 
 #include "rosto/espeak/espeak_speech.hpp"
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/renderer.hpp"
@@ -340,6 +341,41 @@ TEST(VideoExport, TheHeadMovesWithTheSpeechOverStillShoulders) {
         }
     }
     EXPECT_LT(sum / ((still.height - neckEnd) * still.width * 3.0), 2.0);
+}
+
+// Issue 47: a video's mood is laid on every frame, about that frame's own mouth.
+TEST(VideoExport, AMoodIsLaidOnEveryFrame) {
+    test::TempDir dir;
+    const auto mp4 = dir.path() / "sorriso.mp4";
+    const Greeting g;
+    ExportOptions options;
+    options.fps = 30;
+    options.headMotion = 0;
+    options.expression = {1, 0, 0};
+    const ExportReport r = exportVideo(g.u, g.track, g.base, mp4, options);
+    const long middle = r.frames / 2;
+    const synth::Pose pose =
+        synth::poseAt(g.track, g.base, static_cast<double>(middle) * 1000 / 30);
+    synth::Renderer renderer(g.base);
+    synth::RgbaImage neutral, smiling;
+    renderer.renderFrame(pose, neutral);
+    synth::applyExpression(neutral, options.expression, synth::featuresOf(g.base, pose.anchors),
+                           smiling);
+    const Probe p = probe(mp4, middle);
+    ASSERT_EQ(p.laterFrame.width, smiling.width);
+    // the mouth's region, where the smile shows most
+    const synth::ImageBase& b = g.base;
+    const auto region = [&](const synth::RgbaImage& image) {
+        return synth::cropOf(image, b.cropX, b.cropY, b.cropWidth(), b.cropHeight());
+    };
+    const double toSmile = meanDifference(p.laterFrame, b.cropX, b.cropY, region(smiling),
+                                          b.cropWidth(), b.cropHeight());
+    const double toNeutral = meanDifference(p.laterFrame, b.cropX, b.cropY, region(neutral),
+                                            b.cropWidth(), b.cropHeight());
+    std::cout << "smiling export: mouth region " << toSmile << " from the smile, " << toNeutral
+              << " from neutral\n";
+    EXPECT_LT(toSmile, 3.0);
+    EXPECT_GT(toNeutral, 2 * toSmile) << "no smile";
 }
 
 TEST(VideoExport, RecordedSpeechAndSizeLetterbox) {

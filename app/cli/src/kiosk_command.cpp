@@ -113,6 +113,7 @@ void effectiveSettings(KioskCommandOptions& o, const kiosk::KioskConfig& config)
     o.kiosk.spokenNavigation = config.spokenNavigation;
     o.kiosk.keyClick = config.keyClick;
     o.kiosk.headMotion = config.headMotion;
+    o.kiosk.expressions = config.expressions;
     o.kiosk.metricsFile = config.metricsFile;
     o.host = hostConfigFrom(config, o.hostFlag);
 }
@@ -151,6 +152,7 @@ void printConfig(const KioskCommandOptions& o, const kiosk::KioskConfig& config,
         originOf(config, "spoken_navigation"));
     row("key_click", o.kiosk.keyClick ? "on" : "off", originOf(config, "key_click"));
     row("head_motion", o.kiosk.headMotion ? "on" : "off", originOf(config, "head_motion"));
+    row("expressions", o.kiosk.expressions ? "on" : "off", originOf(config, "expressions"));
     row("host", o.host.url, originOf(config, "host", o.hostFlag.empty() ? "" : "--host"));
     row("host_ca", o.host.systemCa ? "system" : path(o.host.caFile), originOf(config, "host_ca"));
     row("host_cert", path(o.host.certFile), originOf(config, "host_cert"));

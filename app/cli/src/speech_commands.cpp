@@ -13,6 +13,8 @@
 #include "rosto/core/error.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/core/text.hpp"
+#include "rosto/dialogue/mood.hpp"
+#include "rosto/kiosk/kiosk.hpp"
 #include "rosto/playback/playback.hpp"
 #include "rosto/synth/viseme_track.hpp"
 #include "rosto/tts_bridge/recorded_speech.hpp"
@@ -80,6 +82,7 @@ struct SayOptions {
     bool play = false;
     bool force = false;
     bool stillHead = false;
+    std::string mood;
     std::string base;
     int fps = 25;
     std::string size;
@@ -115,6 +118,9 @@ void exportSay(const SayOptions& o, const Io& io, const synth::Utterance& u,
     video_export::ExportOptions exportOptions;
     exportOptions.fps = o.fps;
     exportOptions.headMotion = o.stillHead ? 0 : 1;
+    if (!o.mood.empty()) {
+        exportOptions.expression = kiosk::expressionOf(*dialogue::moodNamed(o.mood));
+    }
     if (!o.size.empty()) {
         std::tie(exportOptions.width, exportOptions.height) = parseVideoSize(o.size);
     }
@@ -192,6 +198,16 @@ void addSayCommand(CLI::App& app, const Io& io) {
                       "play it in sync (audio clock) and print the A/V offset statistics");
     command->add_flag("--force", o->force, "replace existing output files");
     addHeadMotionOption(*command, o->stillHead);
+    command
+        ->add_option(
+            "--mood", o->mood,
+            std::string("the face's expression in the video, as a script's node says it: ") +
+                dialogue::moodNames() + " (default neutral)")
+        ->type_name("MOOD")
+        ->check([](const std::string& v) {
+            return dialogue::moodNamed(v) ? std::string()
+                                          : "expected " + std::string(dialogue::moodNames());
+        });
     command->add_option("--base", o->base, "image base folder (default: the built-in presenter)")
         ->type_name("DIR");
     command->add_option("--fps", o->fps, "video frames per second, 1 to 240 (default 25)")

@@ -261,11 +261,11 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
     node.at = r.at(nameKey);  // where its name is written
     const std::string& name = node.name;
     r.meant.clear();
-    for (const auto& [key, value] :
-         r.entries(n,
-                   {"say", "options", "ask", "noinput", "nomatch", "next", "fail", "handoff", "end",
-                    "barge_in", "timeouts", "call", "wait", "on", "wait_say", "taken", "switch"},
-                   "node '" + name + "'")) {
+    for (const auto& [key, value] : r.entries(
+             n,
+             {"say", "options", "ask", "noinput", "nomatch", "next", "fail", "handoff", "end",
+              "barge_in", "timeouts", "call", "wait", "on", "wait_say", "taken", "switch", "mood"},
+             "node '" + name + "'")) {
         if (key == "say") {
             node.say = r.speech(value, "say");
         } else if (key == "noinput" || key == "nomatch") {
@@ -307,6 +307,15 @@ Node readNode(Reader& r, const YAML::Node& nameKey, const YAML::Node& n, const T
             node.takenAt = r.at(value);
         } else if (key == "switch") {
             node.branch = readSwitch(r, value);
+        } else if (key == "mood") {
+            if (const auto t = r.text(value, key)) {
+                if (const auto mood = moodNamed(*t)) {
+                    node.mood = *mood;
+                } else {
+                    r.error(r.at(value),
+                            "mood: expected " + std::string(moodNames()) + ", found '" + *t + "'");
+                }
+            }
         }
     }
     node.meantKeys = r.meant;

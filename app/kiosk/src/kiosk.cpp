@@ -384,6 +384,24 @@ const std::string& Kiosk::said() const {
 int Kiosk::utterances() const {
     return impl_->speech.count();
 }
+synth::Expression expressionOf(dialogue::Mood mood) {
+    switch (mood) {
+        case dialogue::Mood::Smile:
+            return {1, 0, 0};
+        case dialogue::Mood::Attentive:
+            return {0, 1, 0};
+        case dialogue::Mood::Concern:
+            return {0, 0, 1};
+        case dialogue::Mood::Neutral:
+            break;
+    }
+    return {};
+}
+
+synth::Expression Kiosk::expression() const {
+    return impl_->shownExpression;
+}
+
 synth::HeadPose Kiosk::headPose() const {
     return impl_->headPose;
 }

@@ -39,13 +39,15 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             config.volumeLevel = core::text::wholeNumberSetting(setting, 1, kVolumeLevels, name);
         } else if (key == "screen_inches") {
             config.screenInches = core::text::decimalSetting(setting, 7, 100, name);
-        } else if (key == "spoken_navigation" || key == "key_click" || key == "head_motion") {
+        } else if (key == "spoken_navigation" || key == "key_click" || key == "head_motion" ||
+                   key == "expressions") {
             if (setting.value != "on" && setting.value != "off") {
                 throw core::InputError(name, setting.line,
                                        key + ": expected on or off, found '" + setting.value + "'");
             }
             (key == "key_click"     ? config.keyClick
              : key == "head_motion" ? config.headMotion
+             : key == "expressions" ? config.expressions
                                     : config.spokenNavigation) = setting.value == "on";
         } else if (key == "host") {
             config.host = setting.value;
@@ -70,12 +72,14 @@ KioskConfig parseKioskConfig(std::string_view content, const std::filesystem::pa
             }
             config.terminalId = setting.value;
         } else {
-            throw core::InputError(name, setting.line,
-                                   "unknown key " + core::text::echoed(key, 40) +
-                                       "; expected script, presenter, volume, screen_inches, "
-                                       "spoken_navigation, key_click, head_motion, host, host_ca, "
-                                       "host_cert, "
-                                       "host_key, host_proxy, terminal_id or metrics_file");
+            throw core::InputError(
+                name, setting.line,
+                "unknown key " + core::text::echoed(key, 40) +
+                    "; expected script, presenter, volume, screen_inches, "
+                    "spoken_navigation, key_click, head_motion, expressions, host, "
+                    "host_ca, "
+                    "host_cert, "
+                    "host_key, host_proxy, terminal_id or metrics_file");
         }
     }
     if (config.script.empty()) {

@@ -22,6 +22,7 @@
 #include "rosto/dialogue/secret.hpp"
 #include "rosto/kiosk/kiosk.hpp"
 #include "rosto/playback/speech_in_sync.hpp"
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
@@ -163,9 +164,16 @@ struct Kiosk::Impl {
     // the face
     synth::RgbaImage mouth;
     unsigned long mouthVersion = 0;
-    // The head's motion (o.headMotion): the face composited here and its head moved, shown as
-    // one picture each frame; the motion is the current utterance's (speech.count()).
-    void moveHeadOnFace(core::Seconds t);
+    // The head's motion (o.headMotion) and the expressions (o.expressions): the face composited
+    // here, its expression laid on and its head moved, shown as one picture; the motion is the
+    // current utterance's (speech.count()), the expression the screen's mood's.
+    void liveFace(core::Seconds t);
+    void updateHeadPose(core::Seconds t);
+    void updateExpression(core::Seconds t);
+    synth::ExpressionBlend expression;
+    std::optional<std::pair<std::string, dialogue::Reply::Screen>> moodOfScreen;
+    synth::Expression shownExpression, movedExpression;
+    synth::RgbaImage expressedFace;
     synth::HeadFrame headFrame;
     std::optional<synth::HeadMotion> headMotion;
     int headMotionOf = -1;

@@ -9,6 +9,8 @@
 
 #include "entry.hpp"
 #include "kiosk_impl.hpp"
+#include "rosto/dialogue/mood.hpp"
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/resample.hpp"
 
 namespace rosto::kiosk {
@@ -43,12 +45,12 @@ void Kiosk::Impl::updateFace(core::Seconds t) {
         blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
     frame.faceZoom = IdleLife::breathZoom(t.count());
     frame.movedFace = nullptr;
-    if (o.headMotion) {
-        moveHeadOnFace(t);
+    if (o.headMotion || o.expressions) {
+        liveFace(t);
     }
 }
 
-void Kiosk::Impl::moveHeadOnFace(core::Seconds t) {
+void Kiosk::Impl::updateHeadPose(core::Seconds t) {
     const double amplitude = customer.lipReading ? kLipReadingHeadMotion : 1.0;
     const synth::Utterance* u = speech.utterance();
     if (u == nullptr) {
@@ -80,15 +82,48 @@ void Kiosk::Impl::moveHeadOnFace(core::Seconds t) {
         *headLog << '\t' << headPose.rotationDeg << '\t' << headPose.dx << '\t' << headPose.dy
                  << '\t' << headPose.scale << '\n';
     }
+}
+
+void Kiosk::Impl::updateExpression(core::Seconds t) {
+    // the screen's mood, found again only when the screen changes
+    const std::pair<std::string, dialogue::Reply::Screen> shown{reply.node, reply.screen};
+    if (moodOfScreen != shown) {
+        moodOfScreen = shown;
+        const synth::Expression e = expressionOf(dialogue::moodOf(*in.script, reply));
+        const synth::Expression& now = expression.targetted();
+        if (e.smile != now.smile || e.attentive != now.attentive || e.concern != now.concern) {
+            expression.target(e, t.count());
+        }
+    }
+    shownExpression = expression.at(t.count());
+}
+
+// The face as one picture: the mouth and a blink laid on, the expression, the head moved.
+void Kiosk::Impl::liveFace(core::Seconds t) {
+    headPose = {};
+    if (o.headMotion) {
+        updateHeadPose(t);
+    }
+    shownExpression = {};
+    if (o.expressions) {
+        updateExpression(t);
+    }
     // at rest the sway moves a hundredth of a pixel a frame: drawn again only once it shows
     const std::pair<unsigned long, bool> layers{frame.mouth.image != nullptr ? mouthVersion : 0,
                                                 frame.eyes.image != nullptr};
-    if (movedLayers == layers && synth::headPoseDistance(headPose, movedPose, headFrame) < 0.2) {
+    const auto near = [](const synth::Expression& a, const synth::Expression& b) {
+        return std::abs(a.smile - b.smile) + std::abs(a.attentive - b.attentive) +
+                   std::abs(a.concern - b.concern) <
+               0.01;
+    };
+    if (movedLayers == layers && synth::headPoseDistance(headPose, movedPose, headFrame) < 0.2 &&
+        near(shownExpression, movedExpression)) {
         frame.movedFace = &movedFace;
         return;
     }
     movedLayers = layers;
     movedPose = headPose;
+    movedExpression = shownExpression;
     stillFace.width = base->face.width;
     stillFace.height = base->face.height;
     stillFace.pixels = base->face.pixels;
@@ -97,7 +132,16 @@ void Kiosk::Impl::moveHeadOnFace(core::Seconds t) {
             synth::blendOver(stillFace, *layer->image, layer->x, layer->y);
         }
     }
-    synth::moveHead(stillFace, headPose, headFrame, movedFace);
+    const synth::RgbaImage* face = &stillFace;
+    if (!shownExpression.neutral()) {
+        const std::vector<synth::Point2> anchors =
+            pose ? synth::poseAt(sync.track(), *base, pose->count()).anchors
+                 : std::vector<synth::Point2>{};
+        synth::applyExpression(stillFace, shownExpression, synth::featuresOf(*base, anchors),
+                               expressedFace);
+        face = &expressedFace;
+    }
+    synth::moveHead(*face, headPose, headFrame, movedFace);
     frame.movedFace = &movedFace;
     frame.movedFaceVersion = ++movedFaceVersion;
 }

@@ -10,6 +10,7 @@
 #include "libav.hpp"
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/frame_rate.hpp"
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/video_export/video_export.hpp"
@@ -276,7 +277,8 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
     const synth::HeadFrame head = synth::headFrameOf(base);
     const synth::HeadMotion motion = synth::HeadMotion::of(utterance, options.headMotion);
     const bool moves = options.headMotion > 0;
-    FaceCanvas canvas(base, width, height, moves ? &head : nullptr);
+    const bool expressed = !options.expression.neutral();
+    FaceCanvas canvas(base, width, height, moves || expressed ? &head : nullptr);
     Packet packet(av_packet_alloc());
     AacFeed feed(audio, utterance.sampleRate, format, packet.get());
     // the sound up to `until`, in whole encoder frames (the last one may run past it)
@@ -292,15 +294,23 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
 
     const long frames = synth::frameCount(std::max(track.endMs, utterance.audioMs()), fps);
     synth::Renderer renderer(base);
-    synth::RgbaImage frame, moved;
+    synth::RgbaImage frame, withExpression, moved;
     for (long i = 0; i < frames; ++i) {
         const double t = static_cast<double>(i) * 1000 / fps;
         feedUntil(static_cast<long>(std::ceil((t + 1000.0 / fps) * utterance.sampleRate / 1000)));
-        renderer.renderFrame(synth::poseAt(track, base, t), frame);
-        if (moves) {
-            synth::moveHead(frame, motion.at(t), head, moved);
+        const synth::Pose pose = synth::poseAt(track, base, t);
+        renderer.renderFrame(pose, frame);
+        const synth::RgbaImage* shown = &frame;
+        if (expressed) {
+            synth::applyExpression(frame, options.expression, synth::featuresOf(base, pose.anchors),
+                                   withExpression);
+            shown = &withExpression;
         }
-        AVFrame* picture = canvas.compose(moves ? moved : frame);
+        if (moves) {
+            synth::moveHead(*shown, motion.at(t), head, moved);
+            shown = &moved;
+        }
+        AVFrame* picture = canvas.compose(*shown);
         picture->pts = i;
         video.send(picture, format, packet.get(), "video encoding");
         if (options.progress) {

@@ -12,6 +12,7 @@
 
 #include "rosto/core/clock.hpp"
 #include "rosto/core/colour.hpp"
+#include "rosto/dialogue/mood.hpp"
 
 namespace rosto::dialogue {
 
@@ -161,6 +162,7 @@ struct Node {
     Position failAt;
     bool handoff = false;
     bool end = false;
+    std::optional<Mood> mood;  // the face's while it is shown; none: what the node does says
     bool bargeIn = true;
     // slots whose value, as it is when this node is entered, is no longer to be had this session
     // (a time taken meanwhile): an option that would set it again is shown greyed, not said

@@ -14,10 +14,12 @@
 #include "rosto/core/clock.hpp"
 #include "rosto/core/log.hpp"
 #include "rosto/dialogue/engine.hpp"
+#include "rosto/dialogue/mood.hpp"
 #include "rosto/dialogue/script.hpp"
 #include "rosto/dialogue/wording.hpp"
 #include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/playback/audio_clock.hpp"
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
@@ -31,6 +33,9 @@ struct Screen;
 }  // namespace rosto::ui
 
 namespace rosto::kiosk {
+
+// The face's expression for a screen's mood.
+synth::Expression expressionOf(dialogue::Mood mood);
 
 struct KioskOptions {
     bool demo = false;                    // plays the script by itself: options, fictional input
@@ -50,6 +55,9 @@ struct KioskOptions {
     // The head moves with the speech and sways a little when silent (less in the lip-reading
     // mode); false: the still face, only the mouth, the blinks and the breath move.
     bool headMotion = true;
+    // The face's expression follows the screen's mood (dialogue::moodOf): a smile at the welcome
+    // and the goodbye, attention while a question waits, concern on an error way; false: neutral.
+    bool expressions = true;
     // Each frame's head pose and each utterance's phrase ends, tab-separated, for measuring the
     // motion (no customer data: poses and times only); "" none.
     std::filesystem::path headLog;
@@ -116,7 +124,8 @@ class Kiosk {
     const std::string& said() const;            // the text of the latest utterance played
     int utterances() const;
     bool lipReading() const;
-    synth::HeadPose headPose() const;  // the head's in the last frame (still: head_motion off)
+    synth::HeadPose headPose() const;      // the head's in the last frame (still: head_motion off)
+    synth::Expression expression() const;  // the face's in the last frame
     int volumeLevel() const;
     int passes() const;  // customers served (returns to the welcome screen)
     // A frame each refresh: the display's own rate where it reports one the loop can keep.

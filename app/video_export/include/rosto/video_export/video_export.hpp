@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 
+#include "rosto/synth/expression.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/speech.hpp"
 #include "rosto/synth/viseme_track.hpp"
@@ -21,6 +22,8 @@ struct ExportOptions {
     // The head's motion with the speech (synth::HeadMotion's amplitude): 1 as the kiosk moves
     // it, 0 a still head (every frame as the renderer draws it).
     double headMotion = 1;
+    // The face's expression through the whole video (neutral: the frames as rendered).
+    synth::Expression expression;
     std::function<void(double done)> progress;  // 0..1, called once per frame
 };
 
