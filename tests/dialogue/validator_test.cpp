@@ -227,7 +227,8 @@ TEST(ScriptCheck, AMoodIsOneOfFour) {
                           "concern, found 'feliz'"));
 }
 
-// Without `mood:` the face follows what the node does: a smile at the welcome and the goodbye,
+// Without `mood:` the face follows what the node does: a smile at the welcome, the greeting and
+// the goodbye,
 // attention while a question waits, concern on an error way and at the hand-off, neutral for a
 // message or a call under way; a node's own mood wins.
 TEST(Mood, FollowsWhatTheNodeDoesUnlessItSaysItsOwn) {
@@ -240,6 +241,11 @@ TEST(Mood, FollowsWhatTheNodeDoesUnlessItSaysItsOwn) {
         "      - { key: 1, label: \"Saldo\", next: consulta }\n"
         "      - { key: 2, label: \"Aviso\", next: aviso }\n"
         "      - { key: 3, label: \"Atendente\", next: atendente }\n"
+        "      - { key: 4, label: \"Outro\", next: menu }\n"
+        "  menu:\n"
+        "    say: \"O que mais?\"\n"
+        "    options:\n"
+        "      - { key: 1, label: \"Saldo\", next: consulta }\n"
         "  consulta:\n"
         "    say: \"Vou consultar.\"\n"
         "    call: { service: saldo, receive: [saldo] }\n"
@@ -270,7 +276,8 @@ TEST(Mood, FollowsWhatTheNodeDoesUnlessItSaysItsOwn) {
         return moodOf(script, r);
     };
     EXPECT_EQ(mood(Reply::Screen::Welcome, ""), Mood::Smile);
-    EXPECT_EQ(mood(Reply::Screen::Menu, "inicio"), Mood::Attentive);
+    EXPECT_EQ(mood(Reply::Screen::Menu, "inicio"), Mood::Smile) << "the greeting";
+    EXPECT_EQ(mood(Reply::Screen::Menu, "menu"), Mood::Attentive);
     EXPECT_EQ(mood(Reply::Screen::Waiting, "consulta"), Mood::Neutral);
     EXPECT_EQ(mood(Reply::Screen::Message, "saldo"), Mood::Neutral);
     EXPECT_EQ(mood(Reply::Screen::Message, "fora"), Mood::Concern) << "an error way";

@@ -335,16 +335,22 @@ TEST(Kiosk, TheHeadSwaysWhenSilentAndMovesWithTheSpeechOverStillShoulders) {
 }
 
 // Issue 47: the face's expression follows the screen's mood, eased in and out: a smile on the
-// welcome screen, attention once a menu waits for the customer.
-TEST(Kiosk, TheFaceSmilesAtTheWelcomeAndAttendsWhileAMenuWaits) {
+// welcome screen and at the greeting, attention once the next question waits.
+TEST(Kiosk, TheFaceSmilesAtTheWelcomeAndAttendsWhileAQuestionWaits) {
     Harness h;
     h.stepUntil([] { return false; }, 1);
     EXPECT_EQ(h.kiosk->expression().smile, 1);
     EXPECT_EQ(h.kiosk->expression().attentive, 0);
     h.kiosk->display().simulateTouch(0.5, 0.3);
     h.step();
-    ASSERT_EQ(h.kiosk->shownReply().screen, dialogue::Reply::Screen::Menu);
+    ASSERT_TRUE(h.speakUntilDone());
+    EXPECT_EQ(h.kiosk->expression().smile, 1) << "the greeting";
+    h.touch(h.kiosk->layout().options[0]);  // Saldo: the account number is asked
+    h.step();
+    ASSERT_EQ(h.kiosk->shownReply().screen, dialogue::Reply::Screen::Input);
+    h.step();
     const double halfway = h.kiosk->expression().attentive;
+    EXPECT_GT(halfway, 0);
     EXPECT_LT(halfway, 0.5) << "eased in, not switched";
     h.stepUntil([] { return false; }, 0.5);
     EXPECT_EQ(h.kiosk->expression().attentive, 1);

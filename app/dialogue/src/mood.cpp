@@ -59,8 +59,8 @@ Mood moodOf(const Script& script, const Reply& reply) {
         (node != nullptr && onAnErrorWay(script, node->name))) {
         return Mood::Concern;
     }
-    if (node != nullptr && node->end) {
-        return Mood::Smile;
+    if (node != nullptr && (node->end || node->name == script.start)) {
+        return Mood::Smile;  // the goodbye, and the greeting that opens a session
     }
     if (reply.screen == Reply::Screen::Menu || reply.screen == Reply::Screen::Input) {
         return Mood::Attentive;

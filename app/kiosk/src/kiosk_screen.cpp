@@ -45,7 +45,7 @@ void Kiosk::Impl::updateFace(core::Seconds t) {
         blink ? ui::FaceLayer{&base->eyesClosed, 1, base->eyesX, base->eyesY} : ui::FaceLayer{};
     frame.faceZoom = IdleLife::breathZoom(t.count());
     frame.movedFace = nullptr;
-    if (o.headMotion || o.expressions) {
+    if ((o.headMotion || o.expressions) && !customer.curtain) {  // nothing drawn behind it
         liveFace(t);
     }
 }

@@ -20,9 +20,9 @@ const char* nameOf(Mood mood);
 const char* moodNames();
 
 // The mood of the screen `reply` shows: its node's own `mood:`, else a smile on the welcome
-// screen and at a goodbye (an end node), concern at a hand-off and on an error way (a node that
-// a call's outcome other than ok leads to), attention while a question waits (options or an
-// entry), neutral otherwise (a message, a call under way).
+// screen, at the start node's greeting and at a goodbye (an end node), concern at a hand-off and
+// on an error way (a node that a call's outcome other than ok leads to), attention while a
+// question waits (options or an entry), neutral otherwise (a message, a call under way).
 Mood moodOf(const Script& script, const Reply& reply);
 
 }  // namespace rosto::dialogue

@@ -55,8 +55,9 @@ struct KioskOptions {
     // The head moves with the speech and sways a little when silent (less in the lip-reading
     // mode); false: the still face, only the mouth, the blinks and the breath move.
     bool headMotion = true;
-    // The face's expression follows the screen's mood (dialogue::moodOf): a smile at the welcome
-    // and the goodbye, attention while a question waits, concern on an error way; false: neutral.
+    // The face's expression follows the screen's mood (dialogue::moodOf): a smile at the welcome,
+    // the greeting and the goodbye, attention while a question waits, concern on an error way;
+    // false: neutral.
     bool expressions = true;
     // Each frame's head pose and each utterance's phrase ends, tab-separated, for measuring the
     // motion (no customer data: poses and times only); "" none.
