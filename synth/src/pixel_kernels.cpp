@@ -312,19 +312,23 @@ void compositePortable(const uint16_t* mouth, const uint8_t* alpha, size_t begin
 }
 
 #if defined(ROSTO_X86_SIMD)
+// Eight pixels' R, G, B, A (× 256) narrowed to bytes with rounding, in pixel order.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i narrowEightAvx2(const uint16_t* values) {
+    const __m256i round = _mm256_set1_epi16(128);
+    const auto* src = reinterpret_cast<const __m256i*>(values);
+    const __m256i lo = _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src), round), 8);
+    const __m256i hi = _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src + 1), round), 8);
+    // packus works within 128-bit lanes: pixels 0 1 4 5 2 3 6 7 → 0-7
+    return _mm256_permute4x64_epi64(_mm256_packus_epi16(lo, hi), 0xd8);
+}
+
 // Eight pixels at a time: narrow R, G, B, A with rounding, then put the mask's α in A.
 [[gnu::target("avx2")]] void mouthBytesAvx2(const uint16_t* mouth, const uint8_t* alpha, size_t n,
                                             uint8_t* dst) {
-    const __m256i round = _mm256_set1_epi16(128);
     const __m256i rgb = _mm256_set1_epi32(0x00ffffff);
     size_t p = 0;
     for (; p + 8 <= n; p += 8) {
-        const auto* src = reinterpret_cast<const __m256i*>(mouth + p * 4);
-        const __m256i lo = _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src), round), 8);
-        const __m256i hi =
-            _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src + 1), round), 8);
-        // packus works within 128-bit lanes: pixels 0 1 4 5 2 3 6 7 → 0-7
-        const __m256i bytes = _mm256_permute4x64_epi64(_mm256_packus_epi16(lo, hi), 0xd8);
+        const __m256i bytes = narrowEightAvx2(mouth + p * 4);
         int64_t a8;
         std::memcpy(&a8, alpha + p, 8);
         const __m256i a = _mm256_slli_epi32(_mm256_cvtepu8_epi32(_mm_cvtsi64_si128(a8)), 24);
@@ -335,15 +339,10 @@ void compositePortable(const uint16_t* mouth, const uint8_t* alpha, size_t begin
 }
 
 [[gnu::target("avx2")]] void sampleBytesAvx2(const uint16_t* samples, size_t n, uint8_t* dst) {
-    const __m256i round = _mm256_set1_epi16(128);
     size_t p = 0;
     for (; p + 8 <= n; p += 8) {
-        const auto* src = reinterpret_cast<const __m256i*>(samples + p * 4);
-        const __m256i lo = _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src), round), 8);
-        const __m256i hi =
-            _mm256_srli_epi16(_mm256_add_epi16(_mm256_loadu_si256(src + 1), round), 8);
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + p * 4),
-                            _mm256_permute4x64_epi64(_mm256_packus_epi16(lo, hi), 0xd8));
+                            narrowEightAvx2(samples + p * 4));
     }
     sampleBytesBody(samples + p * 4, n - p, dst + p * 4);
 }
