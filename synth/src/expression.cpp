@@ -24,12 +24,15 @@ struct Handle {
 // builder's region (about 0.29 / 0.71): between the two.
 constexpr double kEyeAcross = 0.265, kEyeDown = 0.6;
 
-std::vector<Handle> handlesOf(const Expression& e, const FaceFeatures& f) {
+std::vector<Handle> handlesOf(const Expression& given, const FaceFeatures& f) {
     std::vector<Handle> h;
     const double u = f.unit;
-    if (u <= 0) {
+    if (!(u > 0) || !std::isfinite(u)) {
         return h;
     }
+    // weights outside 0..1 (or not numbers) would move the face past any sense
+    const auto weight = [](double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; };
+    const Expression e{weight(given.smile), weight(given.attentive), weight(given.concern)};
     // a rounded mouth widens less: its corners go up more than out
     const double width =
         std::hypot(f.leftCorner.x - f.rightCorner.x, f.leftCorner.y - f.rightCorner.y);

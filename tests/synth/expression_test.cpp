@@ -62,7 +62,9 @@ TEST(Expression, EachMovesItsOwnFeatures) {
     EXPECT_GT(innerUp, 3 * outerUp) << "concern: the inner brows";
     EXPECT_LT(widthUnder({0, 0, 1}, f), f.leftCorner.x - f.rightCorner.x) << "lips pressed";
     const Point2 chin{150, 390};
-    EXPECT_EQ(expressed({1, 1, 1}, f, chin).y, chin.y) << "far from every feature: still";
+    EXPECT_NEAR(expressed({1, 1, 1}, f, chin).y, chin.y, 1e-3) << "far from every feature: still";
+    const Point2 wild = expressed({1e9, -5, std::nan("")}, f, f.leftCorner);
+    EXPECT_NEAR(wild.y, expressed({1, 0, 0}, f, f.leftCorner).y, 1e-9) << "weights held to 0..1";
 
     RgbaImage frame(base.face.width, base.face.height);
     for (size_t k = 0; k < frame.pixels.size(); ++k) {

@@ -278,7 +278,13 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
     const synth::HeadMotion motion = synth::HeadMotion::of(utterance, options.headMotion);
     const bool moves = options.headMotion > 0;
     const bool expressed = !options.expression.neutral();
-    FaceCanvas canvas(base, width, height, moves || expressed ? &head : nullptr);
+    // what changes each frame: the rows down to the neck's band, all of them for an expression
+    // (a cheek's lift may reach below the neck of a short face)
+    synth::HeadFrame changing = head;
+    if (expressed) {
+        changing.neckY = base.face.height;
+    }
+    FaceCanvas canvas(base, width, height, moves || expressed ? &changing : nullptr);
     Packet packet(av_packet_alloc());
     AacFeed feed(audio, utterance.sampleRate, format, packet.get());
     // the sound up to `until`, in whole encoder frames (the last one may run past it)
