@@ -32,7 +32,8 @@ std::vector<Handle> handlesOf(const Expression& given, const FaceFeatures& f) {
     }
     // weights outside 0..1 (or not numbers) would move the face past any sense
     const auto weight = [](double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; };
-    const Expression e{weight(given.smile), weight(given.attentive), weight(given.concern)};
+    const Expression e{weight(given.smile), weight(given.attentive), weight(given.concern),
+                       weight(given.mouth)};
     // a rounded mouth widens less: its corners go up more than out
     const double width =
         std::hypot(f.leftCorner.x - f.rightCorner.x, f.leftCorner.y - f.rightCorner.y);
@@ -40,8 +41,9 @@ std::vector<Handle> handlesOf(const Expression& given, const FaceFeatures& f) {
     const double spread = std::clamp(width * width / (rest * rest), 0.3, 1.0);
     for (const auto& [corner, out] :
          {std::pair{f.rightCorner, -1.0}, std::pair{f.leftCorner, 1.0}}) {
-        h.push_back({corner, {e.smile * out * 0.045 * u * spread, -e.smile * 0.06 * u}, 0.22 * u});
-        h.push_back({corner, {-e.concern * out * 0.012 * u, e.concern * 0.016 * u}, 0.2 * u});
+        const double smile = e.smile * e.mouth, pressed = e.concern * e.mouth;
+        h.push_back({corner, {smile * out * 0.045 * u * spread, -smile * 0.06 * u}, 0.22 * u});
+        h.push_back({corner, {-pressed * out * 0.012 * u, pressed * 0.016 * u}, 0.2 * u});
     }
     if (f.eyes) {
         for (const auto& [eye, out] :

@@ -43,6 +43,12 @@ TEST(Expression, ASmilingURoundsNarrowerThanASmilingI) {
     EXPECT_LT(widthUnder(smile, u) - (u.leftCorner.x - u.rightCorner.x),
               widthUnder(smile, i) - (i.leftCorner.x - i.rightCorner.x))
         << "a rounded mouth widens less";
+    // the lip-reading mode's share: the corners move a third as much, the lower lids as before
+    const Expression reading{1, 0, 0, 0.35};
+    const double lift = i.leftCorner.y - expressed(smile, i, i.leftCorner).y;
+    EXPECT_NEAR(i.leftCorner.y - expressed(reading, i, i.leftCorner).y, 0.35 * lift, 0.1 * lift);
+    const Point2 lid{i.eyes->second.x, i.eyes->second.y + 0.14 * i.unit};
+    EXPECT_NEAR(expressed(reading, i, lid).y, expressed(smile, i, lid).y, 0.002 * i.unit);
 }
 
 // Attention raises the brows, concern the inner brows and presses the lips; neutral moves

@@ -35,7 +35,8 @@ namespace rosto::kiosk {
 // taken for each other.
 // The attract screen's first invitation, after start and after each customer.
 inline constexpr core::Seconds kFirstInvitation{45};
-// The head's motion in the lip-reading mode: a steadier face to read.
+// The head's motion in the lip-reading mode, and the share of an expression the mouth takes
+// there: a steadier face to read.
 inline constexpr double kLipReadingHeadMotion = 0.35;
 
 struct Kiosk::Impl {

@@ -96,6 +96,8 @@ void Kiosk::Impl::updateExpression(core::Seconds t) {
         }
     }
     shownExpression = expression.at(t.count());
+    // the lip-reading mode keeps the visemes as they are: the mouth takes little of the mood
+    shownExpression.mouth = customer.lipReading ? kLipReadingHeadMotion : 1.0;
 }
 
 // The face as one picture: the mouth and a blink laid on, the expression, the head moved.
@@ -113,7 +115,7 @@ void Kiosk::Impl::liveFace(core::Seconds t) {
                                                 frame.eyes.image != nullptr};
     const auto near = [](const synth::Expression& a, const synth::Expression& b) {
         return std::abs(a.smile - b.smile) + std::abs(a.attentive - b.attentive) +
-                   std::abs(a.concern - b.concern) <
+                   std::abs(a.concern - b.concern) + std::abs(a.mouth - b.mouth) <
                0.01;
     };
     if (movedLayers == layers && synth::headPoseDistance(headPose, movedPose, headFrame) < 0.2 &&

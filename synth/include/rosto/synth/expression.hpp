@@ -18,6 +18,8 @@ namespace rosto::synth {
 // How much of each expression the face shows, each 0..1 (all 0: neutral).
 struct Expression {
     double smile = 0, attentive = 0, concern = 0;
+    // How much of it the mouth takes, 0..1: less keeps a lip reader's visemes as they are.
+    double mouth = 1;
     bool neutral() const { return smile == 0 && attentive == 0 && concern == 0; }
 };
 
