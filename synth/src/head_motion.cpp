@@ -93,6 +93,24 @@ HeadMotion HeadMotion::of(const Utterance& utterance, double amplitude) {
     return HeadMotion(utterance.phones, last != std::string::npos && text[last] == '?', amplitude);
 }
 
+HeadMotion HeadMotion::stoppedAt(double ms) const {
+    HeadMotion m = *this;
+    if (!std::isfinite(ms) || ms >= speechEndMs_) {
+        return m;
+    }
+    m.question_ = false;
+    std::erase_if(m.phraseEnds_, [ms](double end) { return end >= ms; });
+    std::erase_if(m.stresses_, [ms](double s) { return s > ms; });
+    if (m.speechStartMs_ >= 0 && ms > m.speechStartMs_) {
+        m.phraseEnds_.push_back(ms);
+        m.speechEndMs_ = ms;
+    } else {  // stopped before a word was said
+        m.speechStartMs_ = -1;
+        m.speechEndMs_ = 0;
+    }
+    return m;
+}
+
 HeadPose HeadMotion::at(double ms, double swaySeconds) const {
     HeadPose p = idleSway(swaySeconds, amplitude_);
     if (amplitude_ == 0 || !std::isfinite(ms)) {

@@ -119,6 +119,19 @@ TEST(Kiosk, ATouchWhileSpeakingStopsTheSpeechAndTheMouthClosesToRest) {
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->lastFrame().mouth.image == nullptr; }, 0.3))
         << "the base face's mouth at rest";
     EXPECT_EQ(h.kiosk->engine().currentNode(), "inicio") << "a barge-in answers, not moves";
+    // the head nods where the speech stopped, then only sways: no nod for the phrases unsaid
+    const double stoppedAt = h.now;
+    double unsaid = 0;
+    h.stepUntil(
+        [&] {
+            if (h.now - stoppedAt > 0.6 && h.kiosk->speaking() == false) {
+                unsaid =
+                    std::max(unsaid, std::abs(h.kiosk->headPose().dy - synth::idleSway(h.now).dy));
+            }
+            return false;
+        },
+        4);
+    EXPECT_LT(unsaid, 0.001);
 }
 
 // `rosto say --play` (playWithFace) and the kiosk stop the same utterance at the same moment:

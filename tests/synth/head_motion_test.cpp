@@ -91,6 +91,25 @@ TEST(HeadMotion, NodsAtThePhraseEnds) {
     EXPECT_LT(motion.at(1250).dy - idleSway(1.25).dy, 0.001);
 }
 
+// A barge-in stops the speech mid-phrase: the head nods where it stopped and then only sways —
+// no nod where the unsaid phrase would have ended, no question's tilt.
+TEST(HeadMotion, StoppedMidPhraseItNodsThereAndNothingLater) {
+    const Transcription t = bomDiaTudoBem();
+    const HeadMotion asked(t, true);
+    const HeadMotion stopped = asked.stoppedAt(1200);
+    ASSERT_EQ(stopped.phraseEnds().size(), 2u);
+    EXPECT_DOUBLE_EQ(stopped.phraseEnds()[0], 800);
+    EXPECT_DOUBLE_EQ(stopped.phraseEnds()[1], 1200);
+    EXPECT_GT(stopped.at(1280).dy - idleSway(1.28).dy, 0.004) << "the nod where it stopped";
+    for (double ms = 1700; ms < 3000; ms += 10) {
+        const HeadPose p = stopped.at(ms), sway = idleSway(ms / 1000);
+        ASSERT_NEAR(p.dy, sway.dy, 1e-3) << "no nod at " << ms;
+        ASSERT_NEAR(p.rotationDeg, sway.rotationDeg, 0.05) << "no tilt at " << ms;
+    }
+    EXPECT_GT(asked.at(1760).dy - idleSway(1.76).dy, 0.004) << "unstopped, it nods there";
+    EXPECT_EQ(asked.stoppedAt(5000).phraseEnds(), asked.phraseEnds()) << "after the end: as it was";
+}
+
 // A question tilts the head through its last phrase; a statement does not.
 TEST(HeadMotion, AQuestionTiltsTheHeadThroughItsLastPhrase) {
     const Transcription t = bomDiaTudoBem();

@@ -179,8 +179,9 @@ struct Kiosk::Impl {
     std::optional<synth::HeadMotion> headMotion;
     int headMotionOf = -1;
     double headMotionAmplitude = -1;
-    synth::HeadPose headPose;   // the frame's
-    synth::HeadPose movedPose;  // the pose movedFace shows, with these layers:
+    bool headMotionStopped = false;  // cut at a barge-in
+    synth::HeadPose headPose;        // the frame's
+    synth::HeadPose movedPose;       // the pose movedFace shows, with these layers:
     std::optional<std::pair<unsigned long, bool>> movedLayers;  // mouthVersion (0: none), blink
     synth::RgbaImage stillFace, movedFace;
     unsigned long movedFaceVersion = 1;

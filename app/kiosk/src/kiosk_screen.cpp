@@ -56,20 +56,27 @@ void Kiosk::Impl::updateHeadPose(core::Seconds t) {
     if (u == nullptr) {
         headPose = synth::idleSway(t.count(), amplitude);
     } else {
-        if (headMotionOf != speech.count() || headMotionAmplitude != amplitude) {
+        // after the sound, the utterance's clock runs on (the wall clock's): the last nod ends
+        const core::Millis ms = pose ? *pose : sync.mediaTime() + sync.estimatedLead();
+        const bool fresh = headMotionOf != speech.count() || headMotionAmplitude != amplitude;
+        if (fresh) {
             headMotion.emplace(synth::HeadMotion::of(*u, amplitude));
             headMotionOf = speech.count();
             headMotionAmplitude = amplitude;
-            if (headLog) {
-                *headLog << "phrase_ends\t" << headMotionOf << '\t';
-                for (const double end : headMotion->phraseEnds()) {
-                    *headLog << (end == headMotion->phraseEnds().front() ? "" : ",") << end;
-                }
-                *headLog << '\n';
-            }
+            headMotionStopped = false;
         }
-        // after the sound, the utterance's clock runs on (the wall clock's): the last nod ends
-        const core::Millis ms = pose ? *pose : sync.mediaTime() + sync.estimatedLead();
+        const bool stops = sync.interrupted() && !headMotionStopped;
+        if (stops) {  // a barge-in: the phrase ends here, with a nod
+            headMotion = headMotion->stoppedAt(ms.count());
+            headMotionStopped = true;
+        }
+        if (headLog && (fresh || stops)) {
+            *headLog << "phrase_ends\t" << headMotionOf << '\t';
+            for (const double end : headMotion->phraseEnds()) {
+                *headLog << (end == headMotion->phraseEnds().front() ? "" : ",") << end;
+            }
+            *headLog << '\n';
+        }
         headPose = headMotion->at(ms.count(), t.count());
         if (headLog) {
             *headLog << t.count() << '\t' << headMotionOf << '\t' << ms.count();

@@ -51,6 +51,10 @@ class HeadMotion {
     // When each phrase ends (ms): where the nods are.
     const std::vector<double>& phraseEnds() const { return phraseEnds_; }
 
+    // The motion of the same speech stopped at `ms` (a barge-in): its phrase ends there, with a
+    // nod; nothing of what would have come after (no later nod, no question's tilt).
+    HeadMotion stoppedAt(double ms) const;
+
   private:
     double amplitude_;
     bool question_;
