@@ -429,26 +429,25 @@ void Display::drawFrame(const Frame& f) {
     SDL_Renderer* r = impl_->renderer;
     fill(r, {0, 0, impl_->width, impl_->height}, sdl(f.theme.backdrop));
     impl_->drawHeader(f);
-    if (f.face != nullptr && f.face->width > 0 && f.movedFace != nullptr) {
-        const SDL_Rect clip = sdl(f.faceRect);
-        SDL_RenderSetClipRect(r, &clip);
-        impl_->drawOnFace(
-            f, impl_->upload(impl_->movedFace, *f.movedFace, f.movedFaceVersion, true, false), 0, 0,
-            f.movedFace->width, f.movedFace->height);
-        SDL_RenderSetClipRect(r, nullptr);
-    } else if (f.face != nullptr && f.face->width > 0) {
+    if (f.face != nullptr && f.face->width > 0) {
         const SDL_Rect clip = sdl(f.faceRect);  // breathing never draws outside the face's place
         SDL_RenderSetClipRect(r, &clip);
-        impl_->drawOnFace(f, impl_->upload(impl_->face, *f.face, f.faceVersion, false, false), 0, 0,
-                          f.face->width, f.face->height);
-        for (const auto& [layer, picture, streaming] :
-             {std::tuple{&f.eyes, &impl_->eyes, false},
-              std::tuple{&f.mouth, &impl_->mouth, true}}) {
-            if (layer->image != nullptr && layer->image->width > 0) {
-                SDL_Texture* t =
-                    impl_->upload(*picture, *layer->image, layer->version, streaming, true);
-                impl_->drawOnFace(f, t, layer->x, layer->y, layer->image->width,
-                                  layer->image->height);
+        if (f.movedFace != nullptr) {  // composited, expressed and moved: one picture
+            impl_->drawOnFace(
+                f, impl_->upload(impl_->movedFace, *f.movedFace, f.movedFaceVersion, true, false),
+                0, 0, f.movedFace->width, f.movedFace->height);
+        } else {
+            impl_->drawOnFace(f, impl_->upload(impl_->face, *f.face, f.faceVersion, false, false),
+                              0, 0, f.face->width, f.face->height);
+            for (const auto& [layer, picture, streaming] :
+                 {std::tuple{&f.eyes, &impl_->eyes, false},
+                  std::tuple{&f.mouth, &impl_->mouth, true}}) {
+                if (layer->image != nullptr && layer->image->width > 0) {
+                    SDL_Texture* t =
+                        impl_->upload(*picture, *layer->image, layer->version, streaming, true);
+                    impl_->drawOnFace(f, t, layer->x, layer->y, layer->image->width,
+                                      layer->image->height);
+                }
             }
         }
         SDL_RenderSetClipRect(r, nullptr);

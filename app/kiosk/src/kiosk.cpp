@@ -384,6 +384,7 @@ const std::string& Kiosk::said() const {
 int Kiosk::utterances() const {
     return impl_->speech.count();
 }
+
 synth::Expression expressionOf(dialogue::Mood mood) {
     switch (mood) {
         case dialogue::Mood::Smile:
