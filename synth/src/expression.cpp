@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rosto/synth/detail/pixel_kernels.hpp"
 #include "rosto/synth/renderer.hpp"
-#include "rosto/synth/simd.hpp"
+#include "row_warp.hpp"
 
 namespace rosto::synth {
 
@@ -78,13 +77,7 @@ Point2 displacementAt(const std::vector<Handle>& handles, Point2 p) {
 
 FaceFeatures featuresOf(const ImageBase& base, const std::vector<Point2>& anchors) {
     FaceFeatures f;
-    const auto find = [&](const char* name) -> std::optional<size_t> {
-        const auto it = std::find(base.anchorNames.begin(), base.anchorNames.end(), name);
-        return it == base.anchorNames.end()
-                   ? std::nullopt
-                   : std::optional<size_t>(static_cast<size_t>(it - base.anchorNames.begin()));
-    };
-    const auto p3 = find("P3"), p4 = find("P4");
+    const auto p3 = base.anchorIndex("P3"), p4 = base.anchorIndex("P4");
     if (!p3 || !p4 || base.mouths.empty()) {
         return f;
     }
@@ -126,12 +119,8 @@ void applyExpression(const RgbaImage& frame, const Expression& e, const FaceFeat
         return;
     }
     // only what the handles reach (three widths) changes
-    const detail::WarpSource source{frame.pixels.data(), frame.width, frame.height};
-    const int nodes = (frame.width >> detail::kWarpCellShift) + 2;
-    std::vector<int32_t> nodeX(static_cast<size_t>(nodes)), nodeY(nodeX.size());
-    std::vector<uint16_t> row(static_cast<size_t>(frame.width) * 4);
+    detail::RowWarp warp(frame);
     std::vector<Handle> near;
-    const Simd simd = bestSimd();
     for (int y = 0; y < frame.height; ++y) {
         near.clear();
         double left = frame.width, right = 0;
@@ -149,17 +138,13 @@ void applyExpression(const RgbaImage& frame, const Expression& e, const FaceFeat
         }
         // sampled back through the displacement where it lands (first order: it is small and
         // smooth beside the sizes it moves)
-        const int g0 = x0 >> detail::kWarpCellShift,
-                  g1 = std::min(nodes - 1, (x1 >> detail::kWarpCellShift) + 1);
-        for (int g = g0; g <= g1; ++g) {
-            const double x = g * detail::kWarpCell;
-            const Point2 d = displacementAt(near, {x, static_cast<double>(y)});
-            nodeX[static_cast<size_t>(g)] = detail::roundHalfAwayFromZero(256 * (x - d.x));
-            nodeY[static_cast<size_t>(g)] = detail::roundHalfAwayFromZero(256 * (y - d.y));
-        }
-        detail::warpRow(simd, source, nodeX.data(), nodeY.data(), x0, x1, row.data());
-        detail::sampleBytes(simd, row.data() + static_cast<size_t>(x0) * 4,
-                            static_cast<size_t>(x1 - x0), out.at(x0, y));
+        warp.row(
+            y, x0, x1,
+            [&](double x, double yy) {
+                const Point2 d = displacementAt(near, {x, yy});
+                return Point2{x - d.x, yy - d.y};
+            },
+            out);
     }
 }
 

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string_view>
 
-#include "rosto/synth/detail/pixel_kernels.hpp"
 #include "rosto/synth/renderer.hpp"
-#include "rosto/synth/resample.hpp"
-#include "rosto/synth/simd.hpp"
+#include "row_warp.hpp"
 
 namespace rosto::synth {
 
@@ -31,7 +30,7 @@ double bump(double x) {
 
 // A smooth noise in [-1, 1] from three incommensurate sines between 0.1 and 0.3 Hz.
 double sway(double seconds, double phase) {
-    constexpr double kTau = 6.283185307179586;
+    constexpr double kTau = 2 * std::numbers::pi;
     return (std::sin(kTau * 0.11 * seconds + phase) +
             std::sin(kTau * 0.17 * seconds + 2.1 * phase) +
             std::sin(kTau * 0.29 * seconds + 0.7 + phase)) /
@@ -154,13 +153,11 @@ HeadFrame headFrameOf(const ImageBase& base) {
     // the chin at its lowest (P5, docs/system.md, in the widest-open viseme), else the crop's
     // bottom; the neck a little below it
     double chin = base.cropY + base.cropHeight();
-    const auto p5 = std::find(base.anchorNames.begin(), base.anchorNames.end(), "P5");
-    if (p5 != base.anchorNames.end()) {
-        const auto k = static_cast<size_t>(p5 - base.anchorNames.begin());
+    if (const auto p5 = base.anchorIndex("P5")) {
         double lowest = -1;
         for (const MouthImage& m : base.mouths) {
-            if (k < m.anchors.size()) {
-                lowest = std::max(lowest, m.anchors[k].y);
+            if (*p5 < m.anchors.size()) {
+                lowest = std::max(lowest, m.anchors[*p5].y);
             }
         }
         if (lowest >= 0) {
@@ -177,7 +174,7 @@ double headPoseDistance(const HeadPose& a, const HeadPose& b, const HeadFrame& f
     // every point lies within the face's height of the pivot (the pivot is on the face, and
     // the face is no wider than twice its height in any base)
     const double r = 2 * frame.height;
-    const double turn = std::abs(a.rotationDeg - b.rotationDeg) * 3.14159265358979323846 / 180;
+    const double turn = std::abs(a.rotationDeg - b.rotationDeg) * std::numbers::pi / 180;
     return (turn + std::abs(a.scale - b.scale)) * r +
            std::hypot(a.dx - b.dx, a.dy - b.dy) * frame.height;
 }
@@ -192,14 +189,10 @@ void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& fra
         return;
     }
     // the inverse of: scale and rotate about the pivot, then shift
-    const double a = -pose.rotationDeg * 3.14159265358979323846 / 180;
+    const double a = -pose.rotationDeg * std::numbers::pi / 180;
     const double c = std::cos(a) / pose.scale, s = std::sin(a) / pose.scale;
     const double tx = pose.dx * frame.height, ty = pose.dy * frame.height;
-    const detail::WarpSource source{still.pixels.data(), still.width, still.height};
-    const int nodes = (still.width >> detail::kWarpCellShift) + 2;
-    std::vector<int32_t> nodeX(static_cast<size_t>(nodes)), nodeY(nodeX.size());
-    std::vector<uint16_t> row(static_cast<size_t>(still.width) * 4);
-    const Simd simd = bestSimd();
+    detail::RowWarp warp(still);
     const size_t rowBytes = static_cast<size_t>(still.width) * 4;
     for (int y = 0; y < still.height; ++y) {
         // how much of the head this row is: 1 above the neck's band, 0 below it
@@ -211,20 +204,14 @@ void moveHead(const RgbaImage& still, const HeadPose& pose, const HeadFrame& fra
             continue;
         }
         // the source is affine along the row, so the warp's nodes carry it exactly
-        for (int g = 0; g < nodes; ++g) {
-            const double x = g * detail::kWarpCell;
-            const double qx = x - tx - frame.pivot.x, qy = y - ty - frame.pivot.y;
-            const double fromX = frame.pivot.x + c * qx - s * qy;
-            const double fromY = frame.pivot.y + s * qx + c * qy;
-            // bounded well inside 24.8 fixed point whatever the pose: the sampler clamps
-            const double bound = 4.0 * (still.width + still.height);
-            nodeX[static_cast<size_t>(g)] =
-                detail::roundHalfAwayFromZero(256 * std::clamp(x + w * (fromX - x), -bound, bound));
-            nodeY[static_cast<size_t>(g)] =
-                detail::roundHalfAwayFromZero(256 * std::clamp(y + w * (fromY - y), -bound, bound));
-        }
-        detail::warpRow(simd, source, nodeX.data(), nodeY.data(), 0, still.width, row.data());
-        detail::sampleBytes(simd, row.data(), static_cast<size_t>(still.width), out.at(0, y));
+        warp.row(
+            y, 0, still.width,
+            [&](double x, double yy) {
+                const double qx = x - tx - frame.pivot.x, qy = yy - ty - frame.pivot.y;
+                const Point2 from{frame.pivot.x + c * qx - s * qy, frame.pivot.y + s * qx + c * qy};
+                return Point2{x + w * (from.x - x), yy + w * (from.y - yy)};
+            },
+            out);
     }
 }
 

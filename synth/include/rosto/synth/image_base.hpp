@@ -4,8 +4,11 @@
 // its anchors, and the transparency mask. On disk it is a folder with a text manifest; the
 // format is documented in docs/image-base.md.
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rosto/synth/image.hpp"
@@ -42,6 +45,13 @@ struct ImageBase {
 
     int cropWidth() const { return mask.width; }
     int cropHeight() const { return mask.height; }
+    // Where the anchor `name` ("P3") is in every viseme's anchors; nullopt when the base has none.
+    std::optional<size_t> anchorIndex(std::string_view name) const {
+        const auto it = std::find(anchorNames.begin(), anchorNames.end(), name);
+        return it == anchorNames.end()
+                   ? std::nullopt
+                   : std::optional<size_t>(static_cast<size_t>(it - anchorNames.begin()));
+    }
     size_t memoryBytes() const;
 };
 
