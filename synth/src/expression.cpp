@@ -149,6 +149,9 @@ void applyExpression(const RgbaImage& frame, const Expression& e, const FaceFeat
 }
 
 void ExpressionBlend::target(const Expression& e, double seconds) {
+    if (e.smile == to_.smile && e.attentive == to_.attentive && e.concern == to_.concern) {
+        return;  // a new screen of the same mood: the face goes on as it was
+    }
     from_ = at(seconds);
     to_ = e;
     since_ = seconds;

@@ -131,6 +131,12 @@ TEST(ExpressionBlend, MovesToItsTargetIn300Ms) {
     EXPECT_GT(b.at(10.6).concern, 0.4);
     EXPECT_LT(b.at(10.6).smile, 0.6);
     EXPECT_TRUE(b.at(11).smile == 0 && b.at(11).concern == 1);
+    // a new screen of the same mood, half-way through a change: the change goes on as it was
+    b.target({1, 0, 0}, 12);
+    const double halfway = b.at(12.15).smile;
+    b.target({1, 0, 0}, 12.15);
+    EXPECT_EQ(b.at(12.15).smile, halfway);
+    EXPECT_EQ(b.at(12.3).smile, 1) << "done when it would have been";
 }
 
 }  // namespace

@@ -89,6 +89,7 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
                     "phrase_ends\tutterance\tms,...\n";
     }
     reply.caption = in.wording->invitation;
+    expression.target(expressionOf(dialogue::moodOf(*in.script, reply)), 0);
     setVolume(customer.volume);
     if (!o.record.empty()) {
         recording = std::make_unique<SessionRecording>(o.record, screen.width, screen.height,

@@ -171,8 +171,7 @@ struct Kiosk::Impl {
     void liveFace(core::Seconds t);
     void updateHeadPose(core::Seconds t);
     void updateExpression(core::Seconds t);
-    synth::ExpressionBlend expression;
-    std::optional<std::pair<std::string, dialogue::Reply::Screen>> moodOfScreen;
+    synth::ExpressionBlend expression;  // towards the shown screen's mood (set by apply())
     synth::Expression shownExpression, movedExpression;
     synth::RgbaImage expressedFace;
     synth::HeadFrame headFrame;

@@ -9,7 +9,6 @@
 
 #include "entry.hpp"
 #include "kiosk_impl.hpp"
-#include "rosto/dialogue/mood.hpp"
 #include "rosto/synth/expression.hpp"
 #include "rosto/synth/resample.hpp"
 
@@ -92,16 +91,6 @@ void Kiosk::Impl::updateHeadPose(core::Seconds t) {
 }
 
 void Kiosk::Impl::updateExpression(core::Seconds t) {
-    // the screen's mood, found again only when the screen changes
-    const std::pair<std::string, dialogue::Reply::Screen> shown{reply.node, reply.screen};
-    if (moodOfScreen != shown) {
-        moodOfScreen = shown;
-        const synth::Expression e = expressionOf(dialogue::moodOf(*in.script, reply));
-        const synth::Expression& now = expression.targetted();
-        if (e.smile != now.smile || e.attentive != now.attentive || e.concern != now.concern) {
-            expression.target(e, t.count());
-        }
-    }
     shownExpression = expression.at(t.count());
     // the lip-reading mode keeps the visemes as they are: the mouth takes little of the mood
     shownExpression.mouth = customer.lipReading ? kLipReadingHeadMotion : 1.0;

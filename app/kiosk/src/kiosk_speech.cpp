@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "kiosk_impl.hpp"
+#include "rosto/dialogue/mood.hpp"
 #include "rosto/synth/viseme_track.hpp"
 
 namespace rosto::kiosk {
@@ -101,6 +102,7 @@ void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
     }
     if (r.node != reply.node || r.screen != reply.screen) {
         dialogue::wipe(customer.typed);
+        expression.target(expressionOf(dialogue::moodOf(*in.script, r)), t.count());
     }
     if (r.slotsCleared) {
         forgetCustomer();

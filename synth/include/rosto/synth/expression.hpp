@@ -49,10 +49,9 @@ void applyExpression(const RgbaImage& frame, const Expression& e, const FaceFeat
 class ExpressionBlend {
   public:
     static constexpr double kRampS = 0.3;  // the onset and the release: 200-400 ms
-    // From what it shows at `seconds`, towards `e`.
+    // From what it shows at `seconds`, towards `e`; the target it has already changes nothing.
     void target(const Expression& e, double seconds);
     Expression at(double seconds) const;
-    const Expression& targetted() const { return to_; }
 
   private:
     Expression from_, to_;
