@@ -122,9 +122,7 @@ void Kiosk::Impl::liveFace(core::Seconds t) {
     movedLayers = layers;
     movedPose = headPose;
     movedExpression = shownExpression;
-    stillFace.width = base->face.width;
-    stillFace.height = base->face.height;
-    stillFace.pixels = base->face.pixels;
+    stillFace = base->face;  // into the pixels it already holds
     for (const ui::FaceLayer* layer : {&frame.eyes, &frame.mouth}) {
         if (layer->image != nullptr) {
             synth::blendOver(stillFace, *layer->image, layer->x, layer->y);
