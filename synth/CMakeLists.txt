@@ -18,6 +18,7 @@ add_library(rosto_synth STATIC
   src/renderer.cpp
   src/expression.cpp
   src/head_motion.cpp
+  src/gaze.cpp
   src/simd.cpp
   src/pixel_kernels.cpp
   src/png_io.cpp

@@ -40,6 +40,7 @@ endfunction()
 rosto_add_tests(core SOURCES text_test.cpp utf8_test.cpp file_io_test.cpp image_header_test.cpp)
 rosto_add_tests(synth SOURCES
   expression_test.cpp
+  gaze_test.cpp
   head_motion_test.cpp
   phone_symbol_test.cpp
   phonetic_tables_test.cpp
