@@ -370,6 +370,46 @@ TEST(Kiosk, TheFaceSmilesAtTheWelcomeAndAttendsWhileAQuestionWaits) {
     EXPECT_EQ(h.kiosk->expression().smile, 0);
 }
 
+// Issue 47: the eyes rest on the customer's face in small saccades, glance toward the panel a
+// moment after its options appear, and come back; the picture's irises move with them.
+TEST(Kiosk, TheEyesGlanceTowardTheOptionsWhenTheyAppearAndComeBack) {
+    Harness h;
+    const auto size = [](const synth::Gaze& g) { return std::hypot(g.x, g.y); };
+    double widest = 0;
+    std::set<std::pair<double, double>> fixations;
+    for (int i = 0; i < 60 * 6; ++i) {
+        h.step();
+        widest = std::max(widest, size(h.kiosk->gaze()));
+        fixations.insert({h.kiosk->gaze().x, h.kiosk->gaze().y});
+    }
+    EXPECT_GT(fixations.size(), 3u) << "saccades between fixations";
+    EXPECT_LE(widest, 0.05) << "on the customer's face";
+    EXPECT_GT(widest, 0.01);
+
+    h.kiosk->display().simulateTouch(0.5, 0.3);
+    ASSERT_TRUE(h.stepUntil(
+        [&] { return h.kiosk->shownReply().screen == dialogue::Reply::Screen::Menu; }, 5));
+    const double appeared = h.now;
+    const ui::Rect& panel = h.kiosk->layout().panel;
+    const ui::Rect& face = h.kiosk->layout().face;
+    const double towardX = panel.x + panel.width / 2.0 - (face.x + face.width / 2.0);
+    ASSERT_GT(std::abs(towardX), face.width / 2.0) << "banco's panel is beside the face";
+    synth::Gaze farthest;
+    double farthestAt = 0;
+    while (h.now < appeared + 1.2) {
+        h.step();
+        if (size(h.kiosk->gaze()) > size(farthest)) {
+            farthest = h.kiosk->gaze();
+            farthestAt = h.now;
+        }
+    }
+    EXPECT_GT(size(farthest), 0.08) << "a glance, wider than any look at the customer";
+    EXPECT_GT(farthest.x * towardX, 0) << "toward the panel";
+    EXPECT_GE(farthestAt - appeared, synth::GazePath::kGlanceLatencyS - 0.02);
+    h.stepUntil([] { return false; }, 1.5);
+    EXPECT_LE(size(h.kiosk->gaze()), 0.05) << "back on the customer";
+}
+
 // head_motion and expressions off: the still face and its layers, as before the head moved.
 TEST(Kiosk, WithHeadMotionAndExpressionsOffTheFaceIsAsBefore) {
     KioskOptions options;
@@ -384,6 +424,7 @@ TEST(Kiosk, WithHeadMotionAndExpressionsOffTheFaceIsAsBefore) {
         EXPECT_EQ(h.kiosk->lastFrame().movedFace, nullptr);
         EXPECT_TRUE(h.kiosk->headPose().still());
         EXPECT_TRUE(h.kiosk->expression().neutral());
+        EXPECT_TRUE(h.kiosk->gaze().ahead());
         mouths += h.kiosk->lastFrame().mouth.image != nullptr;
     }
     EXPECT_GT(mouths, 60);
@@ -405,8 +446,8 @@ TEST(Kiosk, TheFaceIsAliveAtRestAndTheCaptionFollowsTheVoice) {
         highest = std::max(highest, f.faceZoom);
         EXPECT_EQ(f.mouth.image, nullptr);
     }
-    EXPECT_GE(blinks, 2) << "a blink every 2-6 s";
-    EXPECT_LE(blinks, 6);
+    EXPECT_GE(blinks, 2) << "a blink every 3-6 s";
+    EXPECT_LE(blinks, 4);
     EXPECT_GT(highest - lowest, 0.002) << "breathing";
     h.kiosk->display().simulateTouch(0.5, 0.3);
     ASSERT_TRUE(h.stepUntil([&] { return h.kiosk->speaking(); }, 5));

@@ -13,7 +13,7 @@ namespace rosto::kiosk {
 
 class IdleLife {
   public:
-    static constexpr double kMinBlinkGapS = 2.0;  // people blink every 2-6 s at rest
+    static constexpr double kMinBlinkGapS = 3.0;  // every 3-6 s, speaking or not
     static constexpr double kMaxBlinkGapS = 6.0;
     static constexpr double kBlinkS = 0.15;        // the lids closed
     static constexpr double kBreathPeriodS = 4.5;  // about 13 breaths a minute

@@ -80,13 +80,16 @@ Kiosk::Impl::Impl(const KioskDependencies& inputs, const KioskOptions& options)
       demoCustomer(*in.script) {
     start = in.clock();
     headFrame = synth::headFrameOf(*base);
+    if (o.headMotion) {
+        eyeMap = synth::EyeMap::of(*base);
+    }
     if (!o.headLog.empty()) {
         headLog = std::make_unique<std::ofstream>(o.headLog);
         if (!*headLog) {
             throw std::runtime_error("cannot write the head log " + o.headLog.string());
         }
-        *headLog << "# t_s\tutterance\tms\trotation_deg\tdx\tdy\tscale (shifts in face heights); "
-                    "phrase_ends\tutterance\tms,...\n";
+        *headLog << "# t_s\tutterance\tms\trotation_deg\tdx\tdy\tscale\tgaze_x\tgaze_y (shifts "
+                    "in face heights, the gaze in eye widths); phrase_ends\tutterance\tms,...\n";
     }
     reply.caption = in.wording->invitation;
     expression.target(expressionOf(dialogue::moodOf(*in.script, reply)), 0);
@@ -406,6 +409,10 @@ synth::Expression Kiosk::expression() const {
 
 synth::HeadPose Kiosk::headPose() const {
     return impl_->headPose;
+}
+
+synth::Gaze Kiosk::gaze() const {
+    return impl_->shownGaze;
 }
 
 bool Kiosk::lipReading() const {

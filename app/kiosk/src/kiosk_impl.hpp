@@ -23,6 +23,7 @@
 #include "rosto/kiosk/kiosk.hpp"
 #include "rosto/playback/speech_in_sync.hpp"
 #include "rosto/synth/expression.hpp"
+#include "rosto/synth/gaze.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/ui/display.hpp"
 #include "rosto/ui/layout.hpp"
@@ -182,6 +183,13 @@ struct Kiosk::Impl {
     synth::HeadPose headPose;        // the frame's
     synth::HeadPose movedPose;       // the pose movedFace shows, with these layers:
     std::optional<std::pair<unsigned long, bool>> movedLayers;  // mouthVersion (0: none), blink
+    // the eyes (with o.headMotion): fixations on the customer, a glance at the panel when
+    // options or an entry appear (due from apply(), taken once the controls are laid out)
+    void updateGaze(core::Seconds t);
+    synth::EyeMap eyeMap;
+    synth::GazePath gaze;
+    synth::Gaze shownGaze, movedGaze;
+    bool glanceDue = false;
     synth::RgbaImage stillFace, movedFace;
     unsigned long movedFaceVersion = 1;
     std::unique_ptr<std::ofstream> headLog;  // o.headLog

@@ -86,7 +86,7 @@ void Kiosk::Impl::updateHeadPose(core::Seconds t) {
             *headLog << t.count() << "\t-\t-";
         }
         *headLog << '\t' << headPose.rotationDeg << '\t' << headPose.dx << '\t' << headPose.dy
-                 << '\t' << headPose.scale << '\n';
+                 << '\t' << headPose.scale;  // the gaze ends the line (liveFace)
     }
 }
 
@@ -96,11 +96,46 @@ void Kiosk::Impl::updateExpression(core::Seconds t) {
     shownExpression.mouth = customer.lipReading ? kLipReadingHeadMotion : 1.0;
 }
 
-// The face as one picture: the mouth and a blink laid on, the expression, the head moved.
+// The eyes on the customer; toward the panel a moment when options or an entry appear there.
+void Kiosk::Impl::updateGaze(core::Seconds t) {
+    if (eyeMap.empty()) {
+        return;
+    }
+    if (glanceDue && !layout.panel.empty() && !layout.faceSource.empty()) {
+        // where the eyes are on the screen (the layout's face pixels are the loaded base's)
+        double x = 0, y = 0;
+        for (const synth::EyeMap::Opening& eye : eyeMap.openings()) {
+            x += eye.centre.x / static_cast<double>(eyeMap.openings().size());
+            y += eye.centre.y / static_cast<double>(eyeMap.openings().size());
+        }
+        const double drawnScale = static_cast<double>(base->face.width) / in.base->face.width;
+        const ui::Rect& from = layout.faceSource;
+        const ui::Rect& to = layout.face;
+        const double sx = static_cast<double>(to.width) / from.width;
+        const double sy = static_cast<double>(to.height) / from.height;
+        const double eyesX = to.x + (x / drawnScale - from.x) * sx;
+        const double eyesY = to.y + (y / drawnScale - from.y) * sy;
+        const ui::Rect& p = layout.panel;
+        gaze.glance({p.x + p.width / 2.0 - eyesX, p.y + p.height / 2.0 - eyesY}, t.count());
+    }
+    glanceDue = false;
+    shownGaze = gaze.at(t.count());
+}
+
+// The face as one picture: the mouth and a blink laid on, the eyes turned, the expression, the
+// head moved.
 void Kiosk::Impl::liveFace(core::Seconds t) {
     headPose = {};
+    shownGaze = {};
     if (o.headMotion) {
         updateHeadPose(t);
+        updateGaze(t);
+        if (headLog) {
+            *headLog << '\t' << shownGaze.x << '\t' << shownGaze.y << '\n';
+        }
+    }
+    if (frame.eyes.image != nullptr) {
+        shownGaze = {};  // the lids are shut over wherever the eyes look
     }
     shownExpression = {};
     if (o.expressions) {
@@ -114,20 +149,24 @@ void Kiosk::Impl::liveFace(core::Seconds t) {
                    std::abs(a.concern - b.concern) + std::abs(a.mouth - b.mouth) <
                0.01;
     };
+    // the eyes rest on each fixation: the same gaze, exactly, between saccades
+    const bool sameGaze = shownGaze.x == movedGaze.x && shownGaze.y == movedGaze.y;
     if (movedLayers == layers && synth::headPoseDistance(headPose, movedPose, headFrame) < 0.2 &&
-        near(shownExpression, movedExpression)) {
+        near(shownExpression, movedExpression) && sameGaze) {
         frame.movedFace = &movedFace;
         return;
     }
     movedLayers = layers;
     movedPose = headPose;
     movedExpression = shownExpression;
+    movedGaze = shownGaze;
     stillFace = base->face;  // into the pixels it already holds
     for (const ui::FaceLayer* layer : {&frame.eyes, &frame.mouth}) {
         if (layer->image != nullptr) {
             synth::blendOver(stillFace, *layer->image, layer->x, layer->y);
         }
     }
+    eyeMap.turn(stillFace, shownGaze);
     const synth::RgbaImage* face = &stillFace;
     if (!shownExpression.neutral()) {
         const std::vector<synth::Point2> anchors =

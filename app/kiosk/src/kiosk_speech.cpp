@@ -103,6 +103,7 @@ void Kiosk::Impl::apply(const dialogue::Reply& engineReply, core::Seconds t) {
     if (r.node != reply.node || r.screen != reply.screen) {
         dialogue::wipe(customer.typed);
         expression.target(expressionOf(dialogue::moodOf(*in.script, r)), t.count());
+        glanceDue = !r.choices.empty() || r.input.has_value();
     }
     if (r.slotsCleared) {
         forgetCustomer();

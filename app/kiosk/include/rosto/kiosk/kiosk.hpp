@@ -20,6 +20,7 @@
 #include "rosto/kiosk/kiosk_config.hpp"
 #include "rosto/playback/audio_clock.hpp"
 #include "rosto/synth/expression.hpp"
+#include "rosto/synth/gaze.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/phonetic_tables.hpp"
@@ -53,7 +54,8 @@ struct KioskOptions {
     bool spokenNavigation = false;  // each session starts with it on (a headphone terminal)
     bool keyClick = false;          // a click for each on-screen key touched
     // The head moves with the speech and sways a little when silent (less in the lip-reading
-    // mode); false: the still face, only the mouth, the blinks and the breath move.
+    // mode), the eyes rest on the customer and glance at the panel when options appear; false:
+    // the still face, only the mouth, the blinks and the breath move.
     bool headMotion = true;
     // The face's expression follows the screen's mood (dialogue::moodOf): a smile at the welcome,
     // the greeting and the goodbye, attention while a question waits, concern on an error way;
@@ -127,6 +129,7 @@ class Kiosk {
     bool lipReading() const;
     synth::HeadPose headPose() const;      // the head's in the last frame (still: head_motion off)
     synth::Expression expression() const;  // the face's in the last frame
+    synth::Gaze gaze() const;              // the eyes' in the last frame (ahead: none moved)
     int volumeLevel() const;
     int passes() const;  // customers served (returns to the welcome screen)
     // A frame each refresh: the display's own rate where it reports one the loop can keep.

@@ -22,7 +22,7 @@ struct KioskConfig {
     double screenInches = 0;        // the screen's diagonal; 0: unknown (the 96-dpi reference)
     bool spokenNavigation = false;  // each session starts with spoken navigation on
     bool keyClick = false;          // a click for each on-screen key touched
-    bool headMotion = true;         // the head moves with the speech; off: only the mouth moves
+    bool headMotion = true;         // the head and eyes move; off: only the mouth moves
     bool expressions = true;        // the face's expression follows the screen's mood
     // The terminal's host for a script's calls (docs/host-api.md): an https:// URL with its CA
     // (and the terminal's certificate and key for mutual TLS), http:// to loopback, or
