@@ -140,8 +140,8 @@ void addTablesOption(CLI::App& command, std::string& file) {
 
 void addHeadMotionOption(CLI::App& command, bool& still) {
     command.add_flag("--still-head", still,
-                     "keep the head still (only the mouth moves): the frames as before the head "
-                     "moved with the speech");
+                     "keep the head and the eyes still (only the mouth moves): the frames as "
+                     "before the head moved with the speech");
 }
 
 synth::PhoneticTables loadTables(const std::string& file) {

@@ -412,10 +412,9 @@ void addKioskCommand(CLI::App& app, const Io& io) {
                       "allow --record, --screenshot and --screenshots outside --demo: they keep "
                       "what real customers saw and heard (files readable by their owner only)");
     command
-        ->add_option(
-            "--head-log", o->headLog,
-            "write each frame's head pose and each utterance's phrase ends (tab-separated), "
-            "to measure the head's motion")
+        ->add_option("--head-log", o->headLog,
+                     "write each frame's head pose and gaze and each utterance's phrase ends "
+                     "(tab-separated), to measure the head's and the eyes' motion")
         ->type_name("FILE.tsv");
     command->add_flag("--stats", o->kiosk.stats,
                       "print frame times, late frames, memory and speech latency at the end");

@@ -11,6 +11,7 @@
 #include "rosto/core/error.hpp"
 #include "rosto/core/text.hpp"
 #include "rosto/presenter/contact_sheet.hpp"
+#include "rosto/synth/gaze.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "rosto/synth/renderer.hpp"
 
@@ -49,11 +50,15 @@ long writeFrames(const synth::VisemeTrack& track, const synth::ImageBase& base, 
     const long count = synth::frameCount(track.endMs - track.startMs, fps);
     synth::Renderer renderer(base);
     const synth::HeadFrame headFrame = synth::headFrameOf(base);
+    // the eyes move with the head: on the customer, as in the kiosk and the export
+    const synth::EyeMap eyes = head != nullptr ? synth::EyeMap::of(base) : synth::EyeMap{};
+    synth::GazePath gaze;
     synth::RgbaImage frame, moved;
     for (long i = 0; i < count; ++i) {
         const double ms = track.startMs + static_cast<double>(i) * 1000 / fps;
         renderer.renderFrame(synth::poseAt(track, base, ms), frame);
         if (head != nullptr) {
+            eyes.turn(frame, gaze.at(ms / 1000));
             synth::moveHead(frame, head->at(ms), headFrame, moved);
         }
         char name[32];

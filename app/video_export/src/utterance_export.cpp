@@ -11,6 +11,7 @@
 #include "rosto/core/file_io.hpp"
 #include "rosto/core/frame_rate.hpp"
 #include "rosto/synth/expression.hpp"
+#include "rosto/synth/gaze.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/renderer.hpp"
 #include "rosto/video_export/video_export.hpp"
@@ -300,12 +301,16 @@ ExportReport exportVideo(const synth::Utterance& utterance, const synth::VisemeT
 
     const long frames = synth::frameCount(std::max(track.endMs, utterance.audioMs()), fps);
     synth::Renderer renderer(base);
+    // the eyes move with the head: on the customer, as in the kiosk
+    const synth::EyeMap eyes = moves ? synth::EyeMap::of(base) : synth::EyeMap{};
+    synth::GazePath gaze;
     synth::RgbaImage frame, withExpression, moved;
     for (long i = 0; i < frames; ++i) {
         const double t = static_cast<double>(i) * 1000 / fps;
         feedUntil(static_cast<long>(std::ceil((t + 1000.0 / fps) * utterance.sampleRate / 1000)));
         const synth::Pose pose = synth::poseAt(track, base, t);
         renderer.renderFrame(pose, frame);
+        eyes.turn(frame, gaze.at(t / 1000));
         const synth::RgbaImage* shown = &frame;
         if (expressed) {
             synth::applyExpression(frame, options.expression, synth::featuresOf(base, pose.anchors),
