@@ -41,15 +41,18 @@ std::vector<Handle> handlesOf(const Expression& given, const FaceFeatures& f) {
     for (const auto& [corner, out] :
          {std::pair{f.rightCorner, -1.0}, std::pair{f.leftCorner, 1.0}}) {
         const double smile = e.smile * e.mouth, pressed = e.concern * e.mouth;
-        h.push_back({corner, {smile * out * 0.045 * u * spread, -smile * 0.06 * u}, 0.22 * u});
+        h.push_back(
+            {corner, {smile * out * f.smile.out * u * spread, -smile * f.smile.up * u}, 0.22 * u});
         h.push_back({corner, {-pressed * out * 0.012 * u, pressed * 0.016 * u}, 0.2 * u});
     }
     if (f.eyes) {
         for (const auto& [eye, out] :
              {std::pair{f.eyes->first, -1.0}, std::pair{f.eyes->second, 1.0}}) {
-            h.push_back(
-                {{eye.x + out * 0.1 * u, eye.y + 0.62 * u}, {0, -e.smile * 0.035 * u}, 0.26 * u});
-            h.push_back({{eye.x, eye.y + 0.14 * u}, {0, -e.smile * 0.016 * u}, 0.09 * u});
+            // the cheeks rise with the corners
+            h.push_back({{eye.x + out * 0.1 * u, eye.y + 0.62 * u},
+                         {0, -e.smile * 0.035 * (f.smile.up / SmileShape{}.up) * u},
+                         0.26 * u});
+            h.push_back({{eye.x, eye.y + 0.14 * u}, {0, -e.smile * f.smile.lids * u}, 0.09 * u});
             h.push_back({{eye.x, eye.y - 0.32 * u}, {0, -e.attentive * 0.045 * u}, 0.2 * u});
             h.push_back({{eye.x, eye.y - 0.13 * u}, {0, -e.attentive * 0.01 * u}, 0.08 * u});
             // concern: the inner brows up and drawn a little together
@@ -91,6 +94,7 @@ FaceFeatures featuresOf(const ImageBase& base, const std::vector<Point2>& anchor
     f.leftCorner = {crop.x + at[*p4].x, crop.y + at[*p4].y};
     f.restMouthWidth = std::hypot(rest.anchors[*p4].x - rest.anchors[*p3].x,
                                   rest.anchors[*p4].y - rest.anchors[*p3].y);
+    f.smile = base.smile.value_or(SmileShape{});
     if (!base.eyesClosed.pixels.empty()) {
         const double w = base.eyesClosed.width, h = base.eyesClosed.height;
         const double y = base.eyesY + kEyeDown * h;

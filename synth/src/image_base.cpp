@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -83,6 +84,15 @@ void checkBase(const ImageBase& base, const PhoneticTables& tables, int w, int h
     if (base.anchorNames.size() < 3) {
         problems.push_back("anchors: at least 3 anchor names are needed, found " +
                            std::to_string(base.anchorNames.size()));
+    }
+    if (base.smile) {
+        for (const double v : {base.smile->out, base.smile->up, base.smile->lids}) {
+            if (!(v >= 0 && v <= kMaxSmileShift)) {
+                problems.push_back("smile: each shift 0-" + std::to_string(kMaxSmileShift) +
+                                   " of the distance between the eyes, found " + std::to_string(v));
+                break;
+            }
+        }
     }
     if (w <= 0 || h <= 0) {
         problems.push_back("crop: width and height must be positive");
@@ -253,8 +263,14 @@ void saveImageBase(const ImageBase& base, const PhoneticTables& tables,
       << (base.eyesClosed.pixels.empty()
               ? std::string()
               : "eyes-closed eyes-closed.png " + std::to_string(base.eyesX) + " " +
-                    std::to_string(base.eyesY) + "\n")
-      << "anchors  ";
+                    std::to_string(base.eyesY) + "\n");
+    if (base.smile) {
+        char line[96];
+        std::snprintf(line, sizeof line, "smile     %.4f %.4f %.4f\n", base.smile->out,
+                      base.smile->up, base.smile->lids);
+        m << line;
+    }
+    m << "anchors  ";
     for (const auto& name : base.anchorNames) {
         m << " " << name;
     }

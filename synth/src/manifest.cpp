@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <system_error>
@@ -132,6 +133,8 @@ class ManifestReader {
             readCrop(fields, line);
         } else if (key == "eyes-closed") {
             readEyesClosed(fields, line);
+        } else if (key == "smile") {
+            readSmile(fields, line);
         } else if (key == "voice") {
             if (const auto voice = parseVoiceFields(fields)) {
                 base.voice = *voice;
@@ -152,7 +155,7 @@ class ManifestReader {
         } else {
             problem(line, "unknown field '" + key +
                               "'; expected presenter, source, consent, voice, face, mask, "
-                              "crop, eyes-closed, anchors or viseme");
+                              "crop, eyes-closed, smile, anchors or viseme");
         }
     }
 
@@ -182,6 +185,25 @@ class ManifestReader {
         m_.eyesFile = std::string(fields[1]);
         m_.base.eyesX = *x;
         m_.base.eyesY = *y;
+    }
+
+    void readSmile(const Fields& fields, int line) {
+        double v[3] = {0, 0, 0};
+        bool ok = fields.size() == 4;
+        for (size_t i = 0; ok && i < 3; ++i) {
+            const std::string_view f = fields[i + 1];
+            const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v[i]);
+            ok = ec == std::errc() && ptr == f.data() + f.size() && std::isfinite(v[i]) &&
+                 v[i] >= 0 && v[i] <= kMaxSmileShift;
+        }
+        if (!ok) {
+            char bound[16];
+            std::snprintf(bound, sizeof bound, "%.2f", kMaxSmileShift);
+            problem(line, std::string("smile: expected 'smile OUT UP LIDS', each 0-") + bound +
+                              " of the distance between the eyes");
+            return;
+        }
+        m_.base.smile = SmileShape{v[0], v[1], v[2]};
     }
 
     void readViseme(const Fields& fields, int line) {

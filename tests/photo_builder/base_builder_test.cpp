@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "build_fixture.hpp"
+#include "face_geometry.hpp"
 #include "rosto/core/error.hpp"
 #include "rosto/synth/png_io.hpp"
 #include "rosto/synth/rbf_warp.hpp"
@@ -29,12 +30,18 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-// `points` with each upper eyelid marked on the lower one: eyes shut, as hand points.
-MarkedPoints shutEyes(const Landmarks& points) {
+// All 68 `points` as hand points.
+MarkedPoints allMarked(const Landmarks& points) {
     MarkedPoints marked;
     for (size_t i = 0; i < points.size(); ++i) {
         marked[i] = points[i];
     }
+    return marked;
+}
+
+// `points` with each upper eyelid marked on the lower one: eyes shut, as hand points.
+MarkedPoints shutEyes(const Landmarks& points) {
+    MarkedPoints marked = allMarked(points);
     for (const auto& [upper, lower] :
          {std::pair{37, 41}, std::pair{38, 40}, std::pair{43, 47}, std::pair{44, 46}}) {
         marked[static_cast<size_t>(upper)] = synth::Point2{
@@ -304,6 +311,38 @@ TEST_F(BuildBase, AnEyesClosedPhotoGivesTheBlink) {
     const synth::ImageBase loaded = synth::loadImageBase(dir.path() / "base", tables);
     EXPECT_EQ(loaded.eyesClosed.width, base.eyesClosed.width);
     EXPECT_EQ(loaded.eyesX, base.eyesX);
+}
+
+// A smile photo measures how this sitter smiles (in eye distances), kept in the base; a photo
+// whose corners did not rise is no smile: a warning, and the average face's.
+TEST_F(BuildBase, ASmilePhotoMeasuresTheSittersSmile) {
+    test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
+    synth::writePng(photos / "sorriso.png", face->image);
+    const double iod = geometry::interOcular(face->points);
+    Landmarks smiling = face->points;
+    smiling[48].x -= 0.04 * iod, smiling[54].x += 0.04 * iod;
+    smiling[48].y -= 0.07 * iod, smiling[54].y -= 0.07 * iod;
+    BuildOptions o = options();
+    o.handPoints["sorriso.png"] = allMarked(smiling);
+    const BuildResult built = buildBase(readSession(photos, tables), o, detector(), tables);
+    ASSERT_FALSE(built.report.failed()) << reportText(built.report);
+    ASSERT_TRUE(built.base.smile.has_value());
+    EXPECT_NEAR(built.base.smile->out, 0.04, 0.01);
+    EXPECT_NEAR(built.base.smile->up, 0.07, 0.01);
+    EXPECT_NEAR(built.base.smile->lids, 0, 0.01);
+    EXPECT_THAT(reportText(built.report), HasSubstr("sorriso.png (smile): the smile: the mouth's "
+                                                    "corners 0.04"));
+    writeBuild(built, tables, dir.path() / "base", false);
+    const synth::ImageBase loaded = synth::loadImageBase(dir.path() / "base", tables);
+    ASSERT_TRUE(loaded.smile.has_value());
+    EXPECT_NEAR(loaded.smile->up, built.base.smile->up, 1e-4);
+
+    o.handPoints["sorriso.png"] = allMarked(face->points);
+    const BuildResult unsmiling = buildBase(readSession(photos, tables), o, detector(), tables);
+    ASSERT_FALSE(unsmiling.report.failed()) << reportText(unsmiling.report);
+    EXPECT_FALSE(unsmiling.base.smile.has_value());
+    EXPECT_THAT(reportText(unsmiling.report),
+                HasSubstr("WARNING  sorriso.png (smile): the mouth's corners are no higher"));
 }
 
 // A photo where detection fails builds with its points marked by hand, and the report says so;

@@ -39,6 +39,29 @@ TEST(FaceGeometry, EyeOpeningIsTheMeanOfBothEyes) {
     EXPECT_NEAR(geometry::eyeOpening(faceWithEyes(0.0, 0.3)), 0.15, 1e-9);
 }
 
+// The smile photo's corners out and up and its lower lids up, in eye distances; a face whose
+// corners did not rise gives no smile.
+TEST(FaceGeometry, ASmileIsMeasuredInEyeDistances) {
+    const Landmarks neutral = faceWithEyes(0.3, 0.3);
+    const double iod = geometry::interOcular(neutral);
+    ASSERT_GT(iod, 0);
+    Landmarks smiling = neutral;
+    smiling[48].x -= 0.05 * iod, smiling[54].x += 0.05 * iod;
+    smiling[48].y -= 0.07 * iod, smiling[54].y -= 0.05 * iod;
+    for (const size_t lid : {40, 41, 46, 47}) {
+        smiling[lid].y -= 0.02 * iod;
+    }
+    const auto smile = geometry::smileOf(neutral, smiling);
+    ASSERT_TRUE(smile.has_value());
+    EXPECT_NEAR(smile->out, 0.05, 1e-9);
+    EXPECT_NEAR(smile->up, 0.06, 1e-9) << "the mean of both corners";
+    EXPECT_NEAR(smile->lids, 0.02, 1e-9);
+    EXPECT_FALSE(geometry::smileOf(neutral, neutral).has_value()) << "no rise, no smile";
+    Landmarks grin = smiling;
+    grin[48].y -= iod, grin[54].y -= iod;
+    EXPECT_EQ(geometry::smileOf(neutral, grin)->up, synth::kMaxSmileShift) << "held";
+}
+
 TEST(FaceGeometry, TheCropsBorderAnchorsAreMirrorImages) {
     const auto a = geometry::borderAnchors(261, 201);
     ASSERT_EQ(a.size() % 2, 0u);

@@ -43,9 +43,12 @@ TEST(Session, NumbersAndVisemeNamesSayWhichPhotoIsWhich) {
     touch(dir.path() / "ʃ2.jpg");       // 15
     touch(dir.path() / "notas.txt");
     touch(dir.path() / "IMG_0001.jpg");
+    touch(dir.path() / "sorriso.jpg");
     const auto& tables = test::shippedTables();
     const PhotoSession s = readSession(dir.path(), tables);
     EXPECT_EQ(s.base.filename(), "base.JPG");
+    EXPECT_EQ(s.smile.filename(), "sorriso.jpg");
+    EXPECT_TRUE(s.eyesClosed.empty());
     EXPECT_EQ(s.visemes[static_cast<size_t>(*tables.findViseme("#"))].filename(), "repouso.png");
     EXPECT_EQ(s.visemes[static_cast<size_t>(*tables.findViseme("p1"))].filename(), "P1.jpeg");
     EXPECT_EQ(s.visemes[static_cast<size_t>(*tables.findViseme("ʃ2"))].filename(), "ʃ2.jpg");

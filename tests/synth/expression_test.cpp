@@ -51,6 +51,23 @@ TEST(Expression, ASmilingURoundsNarrowerThanASmilingI) {
     EXPECT_NEAR(expressed(reading, i, lid).y, expressed(smile, i, lid).y, 0.002 * i.unit);
 }
 
+// A base that measured its sitter's smile (a session's smile photo) smiles as far as they do.
+TEST(Expression, ABaseSmilesAsItsSitterDid) {
+    ImageBase base = faceWithEyes();
+    const FaceFeatures average = featuresOf(base, {});
+    base.smile = SmileShape{0.03, 0.09, 0.03};
+    const FaceFeatures own = featuresOf(base, {});
+    EXPECT_EQ(own.smile.up, 0.09);
+    const Expression smile{1, 0, 0};
+    const double averageLift =
+        average.leftCorner.y - expressed(smile, average, average.leftCorner).y;
+    const double ownLift = own.leftCorner.y - expressed(smile, own, own.leftCorner).y;
+    EXPECT_NEAR(ownLift / averageLift, 0.09 / 0.06, 0.1);
+    EXPECT_LT(widthUnder(smile, own), widthUnder(smile, average)) << "less out";
+    const Point2 lid{own.eyes->first.x, own.eyes->first.y + 0.14 * own.unit};
+    EXPECT_LT(expressed(smile, own, lid).y, expressed(smile, average, lid).y) << "lids higher";
+}
+
 // Attention raises the brows, concern the inner brows and presses the lips; neutral moves
 // nothing and leaves the frame byte for byte.
 TEST(Expression, EachMovesItsOwnFeatures) {

@@ -77,6 +77,31 @@ TEST_F(ImageBaseFiles, ABadVoiceLineNamesTheLine) {
     }
 }
 
+// A session's smile photo measures the sitter's smile; the manifest keeps it, bounded.
+TEST_F(ImageBaseFiles, TheSmileRoundTripsAndABadOneNamesTheLine) {
+    EXPECT_FALSE(loadImageBase(dir, shippedTables()).smile.has_value()) << "none: the defaults";
+    ImageBase smiling = original;
+    smiling.smile = SmileShape{0.05, 0.07, 0.02};
+    const fs::path other = temp.path() / "smiling";
+    saveImageBase(smiling, shippedTables(), other);
+    EXPECT_THAT(test::readFile((other / kManifestName).string()),
+                HasSubstr("\nsmile     0.0500 0.0700 0.0200\n"));
+    const ImageBase loaded = loadImageBase(other, shippedTables());
+    ASSERT_TRUE(loaded.smile.has_value());
+    EXPECT_DOUBLE_EQ(loaded.smile->up, 0.07);
+    for (const char* bad : {"smile 0.05 0.07", "smile 0.05 0.2 0.01", "smile -0.01 0.05 0.01",
+                            "smile 0.05 nan 0.01", "smile a b c"}) {
+        replaceInManifest("consent", std::string(bad) + "\nconsent");
+        EXPECT_THAT(loadError(), HasSubstr("manifest.txt:5: smile: expected 'smile OUT UP LIDS', "
+                                           "each 0-0.15 of the distance between the eyes"))
+            << bad;
+    }
+    ImageBase tooWide = original;
+    tooWide.smile = SmileShape{0.5, 0.06, 0.01};
+    EXPECT_THROW(saveImageBase(tooWide, shippedTables(), temp.path() / "wide"),
+                 std::invalid_argument);
+}
+
 TEST_F(ImageBaseFiles, RoundTripsThroughTheFolderFormat) {
     const ImageBase loaded = loadImageBase(dir, shippedTables());
     EXPECT_EQ(loaded.presenter, original.presenter);

@@ -130,7 +130,8 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
     command->footer(
         "PHOTOS_DIR holds base.jpg (the neutral face, mouth closed) and one photo per viseme: "
         "01.jpg-34.jpg or the visemes' names (p1.jpg, ʃ2.jpg…), JPEG or PNG, optionally "
-        "olhos-fechados.jpg (the eyes shut, for blinking), or a photos.txt "
+        "olhos-fechados.jpg (the eyes shut, for blinking) and sorriso.jpg (a smile, lips "
+        "closed, for the size of the presenter's smile), or a photos.txt "
         "saying which is which (rosto capture-guide says what to shoot). Or --portrait PHOTO: one "
         "frontal, neutral, closed-mouth portrait, from which every viseme and the blink are made "
         "(docs/photo-session.md, \"One portrait\"). The folder OUT gets the "

@@ -316,6 +316,14 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     const std::vector<Registered> registered =
         registerVisemes(session, options, detector, tables, frame, report);
     EyesShut shut = registerEyesClosed(session.eyesClosed, options, detector, frame, report);
+    SmileMeasured smile = measureSmile(session.smile, options, detector, frame);
+    // its row after the eyes' (the blink is laid on from the last row's photo)
+    const auto addSmileRow = [&] {
+        if (smile.report) {
+            report.photos.push_back(std::move(*smile.report));
+            smile.report.reset();
+        }
+    };
     if (frame.iod > 0) {
         const Box& r = frame.region;
         checkMovement({frame.face, synth::cropOf(frame.image, r.x, r.y, r.w, r.h), r, frame.iod},
@@ -325,10 +333,17 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         checkShapes(registered, *options.expectedShapes, tables, report.photos);
     }
     if (report.failed()) {
+        addSmileRow();
         return finish();
     }
 
     assembleBase(frame, registered, shut, options, tables, result);
+    addSmileRow();
+    if (report.failed()) {
+        result.base = {};
+    } else {
+        result.base.smile = smile.shape;
+    }
     return finish();
 }
 

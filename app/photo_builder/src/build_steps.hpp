@@ -79,6 +79,16 @@ struct EyesShut {
     Box box;
 };
 
+// The sitter's smile, from a photo of the same sitting smiling with the lips closed: its
+// landmarks registered onto the base face (geometry::smileOf). No shape, and a warning, when
+// the corners did not rise; nothing at all when `photo` is empty.
+struct SmileMeasured {
+    std::optional<PhotoReport> report;
+    std::optional<synth::SmileShape> shape;
+};
+SmileMeasured measureSmile(const std::filesystem::path& photo, const BuildOptions& options,
+                           const LandmarkDetector& detector, const Frame& frame);
+
 // That region: the brows' and eyes' points, with a quarter of an eye distance each side and below
 // and a fifth above.
 Box eyesRegion(const Frame& frame);

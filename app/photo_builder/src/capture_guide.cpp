@@ -61,7 +61,8 @@ std::string logatome(const Consonant& c, int left, int right) {
 const char* kInstructions[] = {
     "Uma foto por visema, 35 ao todo: base.jpg (rosto neutro, boca fechada, olhos abertos) e "
     "01.jpg a 34.jpg na ordem abaixo; e, para o apresentador piscar, olhos-fechados.jpg (rosto "
-    "neutro, boca fechada, olhos fechados como numa piscada).",
+    "neutro, boca fechada, olhos fechados como numa piscada); se quiser, sorriso.jpg (um sorriso "
+    "natural, lábios fechados, para o tamanho do sorriso do apresentador).",
     "Câmera na altura dos olhos, a cerca de 1,5 m, rosto de frente, enquadramento igual em todas "
     "as fotos (tripé; a pessoa sentada, cabeça apoiada se possível).",
     "Luz suave e uniforme dos dois lados do rosto, sem sombras fortes nem flash direto; a mesma "

@@ -164,4 +164,27 @@ double interOcular(const Landmarks& f) {
     return distance(f[36], f[45]);
 }
 
+std::optional<synth::SmileShape> smileOf(const Landmarks& neutral, const Landmarks& smiling) {
+    const double iod = interOcular(neutral);
+    if (!(iod > 0)) {
+        return std::nullopt;
+    }
+    // a rise smaller than this is the landmarks' own scatter, not a smile
+    constexpr double kLeastRise = 0.01;
+    const Landmarks& n = neutral;
+    const Landmarks& s = smiling;
+    const double out = ((s[54].x - s[48].x) - (n[54].x - n[48].x)) / 2 / iod;
+    const double up = ((n[48].y - s[48].y) + (n[54].y - s[54].y)) / 2 / iod;
+    const double lids =
+        ((n[40].y - s[40].y) + (n[41].y - s[41].y) + (n[46].y - s[46].y) + (n[47].y - s[47].y)) /
+        4 / iod;
+    if (!(up >= kLeastRise)) {
+        return std::nullopt;
+    }
+    const auto held = [](double v) {
+        return std::isfinite(v) ? std::clamp(v, 0.0, synth::kMaxSmileShift) : 0.0;
+    };
+    return synth::SmileShape{held(out), held(up), held(lids)};
+}
+
 }  // namespace rosto::photo_builder::geometry

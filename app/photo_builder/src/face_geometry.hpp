@@ -3,10 +3,12 @@
 // What the builder reads off the 68 landmarks: the method's anchors, the mask's contours, how
 // open the eyes are. Internal to the photo builder.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rosto/photo_builder/registration.hpp"
+#include "rosto/synth/image_base.hpp"
 #include "rosto/synth/mask.hpp"
 
 namespace rosto::photo_builder::geometry {
@@ -41,5 +43,10 @@ synth::Contour grownHull(const std::vector<synth::Point2>& points, double margin
 double eyeOpening(const Landmarks& face);
 
 double interOcular(const Landmarks& face);
+
+// The sitter's smile: how far the smiling face's mouth corners (registered onto the neutral
+// face) went out and up, and its lower lids up, in distances between the neutral face's eyes,
+// each held to 0..synth::kMaxSmileShift; none when the corners did not rise (no smile).
+std::optional<synth::SmileShape> smileOf(const Landmarks& neutral, const Landmarks& smiling);
 
 }  // namespace rosto::photo_builder::geometry

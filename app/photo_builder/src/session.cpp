@@ -53,6 +53,9 @@ std::pair<std::filesystem::path*, std::string> slotFor(std::string_view name, Ph
     if (lower == "eyes-closed" || lower == "olhos-fechados") {
         return {&session.eyesClosed, "the eyes-closed photo"};
     }
+    if (lower == "smile" || lower == "sorriso") {
+        return {&session.smile, "the smile photo"};
+    }
     if (const auto v = visemeNamed(lower, tables)) {
         return {&session.visemes[static_cast<size_t>(*v)], "viseme " + visemeLabel(tables, *v)};
     }
@@ -101,8 +104,8 @@ struct SessionFiller {
             const std::string where = name + ":" + std::to_string(line.number);
             if (fields.size() != 2) {
                 problems.push_back(where +
-                                   ": expected 'base FILE', 'eyes-closed FILE' or 'VISEME FILE' "
-                                   "(VISEME a number 1-34 or a viseme name)");
+                                   ": expected 'base FILE', 'eyes-closed FILE', 'smile FILE' or "
+                                   "'VISEME FILE' (VISEME a number 1-34 or a viseme name)");
                 continue;
             }
             const std::filesystem::path file = dir / std::string(fields[1]);
@@ -113,7 +116,7 @@ struct SessionFiller {
             if (!assign(fields[0], file, where)) {
                 problems.push_back(
                     where + ": '" + std::string(fields[0]) +
-                    "' is neither base, eyes-closed, a number 1-34 nor a viseme name");
+                    "' is neither base, eyes-closed, smile, a number 1-34 nor a viseme name");
             }
         }
     }
@@ -139,8 +142,8 @@ struct SessionFiller {
                                           ": not a photo (JPEG or PNG expected)");
             } else if (!assign(file.stem().string(), file, dir.string())) {
                 session.notUsed.push_back(file.filename().string() +
-                                          ": the name is neither base, eyes-closed, a number "
-                                          "1-34 nor a viseme name");
+                                          ": the name is neither base, eyes-closed, smile, a "
+                                          "number 1-34 nor a viseme name");
             }
         }
     }

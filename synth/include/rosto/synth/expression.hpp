@@ -31,6 +31,7 @@ struct FaceFeatures {
     double restMouthWidth = 0;       // P3-P4 at rest
     std::optional<std::pair<Point2, Point2>> eyes;
     double unit = 0;
+    SmileShape smile;  // the base's own, or an average face's
 };
 
 // The features of `base` with its mouth at `anchors` (crop pixels, a pose's); empty anchors:

@@ -27,6 +27,14 @@ struct MouthImage {
     std::vector<Point2> anchors;  // crop pixel coordinates, in the order of anchorNames
 };
 
+// How a face smiles, in distances between its eyes: how far each corner of the mouth goes out
+// and up, and the lower lids up. The defaults are an average face's; a photo session with a
+// smiling photo measures the sitter's own (docs/photo-session.md).
+struct SmileShape {
+    double out = 0.045, up = 0.06, lids = 0.016;
+};
+inline constexpr double kMaxSmileShift = 0.15;  // beyond: not this face's smile
+
 struct ImageBase {
     std::string presenter;
     PresenterVoice voice;
@@ -42,6 +50,8 @@ struct ImageBase {
     RgbaImage eyesClosed;
     int eyesX = 0;
     int eyesY = 0;
+    // Optional: the sitter's own smile (the manifest's `smile`); none: the defaults.
+    std::optional<SmileShape> smile;
 
     int cropWidth() const { return mask.width; }
     int cropHeight() const { return mask.height; }

@@ -23,14 +23,17 @@ struct PhotoSession {
     std::filesystem::path base;                  // the base face: neutral, mouth closed
     std::vector<std::filesystem::path> visemes;  // one per viseme, indexed by VisemeId
     std::filesystem::path eyesClosed;            // optional: the eyes shut, for blinking
+    std::filesystem::path smile;                 // optional: a smile, for the sitter's own
     std::vector<std::string> notUsed;            // files of the folder left out, and why
 };
 
 // Reads PHOTOS_DIR. Without a manifest the file names say what each photo is: base.jpg, then
 // 01.jpg…34.jpg (1.jpg also) or the visemes' names (p1.jpg, ʃ2.png, a.jpeg; the rest pose also
 // rest.jpg or repouso.jpg), JPEG or PNG; optionally eyes-closed.jpg (or olhos-fechados.jpg), the
-// neutral face with the eyes shut, for blinking. With photos.txt, its lines say it: "base FILE",
-// "eyes-closed FILE" and "VISEME FILE" (VISEME a number or a name), ';' starting a comment line.
+// neutral face with the eyes shut, for blinking, and smile.jpg (or sorriso.jpg), a smile with the
+// lips closed, for the size of the presenter's smile. With photos.txt, its lines say it: "base
+// FILE", "eyes-closed FILE", "smile FILE" and "VISEME FILE" (VISEME a number or a name), ';'
+// starting a comment line.
 // One core::InputError lists every problem: a missing base face, every missing viseme by number and
 // name, a viseme given twice, a manifest line that is malformed or names a file that is not there.
 PhotoSession readSession(const std::filesystem::path& dir, const synth::PhoneticTables& tables);
