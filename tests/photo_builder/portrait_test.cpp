@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "build_fixture.hpp"
+#include "face_geometry.hpp"
 #include "portrait_geometry.hpp"
 #include "portrait_mouth.hpp"
 #include "rosto/core/error.hpp"
@@ -441,6 +442,31 @@ TEST_F(OnePortrait, AnEyesClosedPhotoIsRegisteredAndIsTheBlink) {
             EXPECT_NEAR(p[k], lid[k], 30) << "eye " << first << " channel " << k;
         }
     }
+}
+
+// --smile: a second photo of the sitting, smiling, measures how far the presenter smiles (hand
+// points raise its corners: the measure, not the detector, is tested).
+TEST_F(OnePortrait, ASmilePhotoMeasuresThePresentersSmile) {
+    const double iod = geometry::interOcular(face->points);
+    MarkedPoints smiling;
+    for (size_t i = 0; i < smiling.size(); ++i) {
+        smiling[i] = face->points[i];
+    }
+    for (const auto& [corner, out] : {std::pair{size_t(48), -1.0}, std::pair{size_t(54), 1.0}}) {
+        smiling[corner] = synth::Point2{face->points[corner].x + out * 0.03 * iod,
+                                        face->points[corner].y - 0.05 * iod};
+    }
+    BuildOptions o = options();
+    o.handPoints["sorriso.png"] = smiling;
+    const BuildResult result =
+        buildFromPortrait(write(face->image, "retrato.png"), posturesFile(), o, detector(), tables,
+                          {}, write(face->image, "sorriso.png"));
+    ASSERT_FALSE(result.report.failed()) << reportText(result.report);
+    ASSERT_TRUE(result.base.smile.has_value());
+    EXPECT_NEAR(result.base.smile->out, 0.03, 0.01);
+    EXPECT_NEAR(result.base.smile->up, 0.05, 0.01);
+    EXPECT_THAT(reportText(result.report), HasSubstr("sorriso.png (smile): the smile"));
+    EXPECT_GT(result.base.eyesClosed.width, 0) << "the made blink is still there";
 }
 
 // A smile: past 0.04 eye distances of the corners above the lips' middle it is taken out of

@@ -32,6 +32,7 @@ struct BuildBaseOptions {
     std::string photos;
     std::string portrait;
     std::string eyesClosed;
+    std::string smile;
     std::string out;
     std::string name;
     std::string consent;
@@ -88,6 +89,10 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
             "build-base: --eyes-closed goes with --portrait (a session gives its own "
             "olhos-fechados.jpg)");
     }
+    if (!o.smile.empty() && o.portrait.empty()) {
+        throw core::InputError(
+            "build-base: --smile goes with --portrait (a session gives its own sorriso.jpg)");
+    }
     if (o.photos.empty() == o.portrait.empty()) {
         throw core::InputError(
             "build-base: give either PHOTOS_DIR (a photo session) or --portrait PHOTO (one "
@@ -99,9 +104,9 @@ void runBuildBase(const BuildBaseOptions& o, const Io& io) {
     const photo_builder::LandmarkDetector detector(options.landmarkModel);
     const photo_builder::BuildResult result = [&] {
         if (!o.portrait.empty()) {
-            return photo_builder::buildFromPortrait(o.portrait,
-                                                    requireConfigDir() / kPosturesRelativePath,
-                                                    options, detector, tables, o.eyesClosed);
+            return photo_builder::buildFromPortrait(
+                o.portrait, requireConfigDir() / kPosturesRelativePath, options, detector, tables,
+                o.eyesClosed, o.smile);
         }
         const photo_builder::PhotoSession session = photo_builder::readSession(o.photos, tables);
         return photo_builder::buildBase(session, options, detector, tables);
@@ -148,6 +153,11 @@ void addBuildBaseCommand(CLI::App& app, const Io& io) {
                      "with --portrait: a second photo of the same sitting, the eyes shut and "
                      "nothing else moved, for the blink (else the lids are made from the "
                      "portrait's)")
+        ->type_name("PHOTO");
+    command
+        ->add_option("--smile", o->smile,
+                     "with --portrait: a photo of the same sitting smiling, lips closed, for the "
+                     "size of the presenter's smile (else an average face's)")
         ->type_name("PHOTO");
     command->add_option("--out", o->out, "the image base folder to create")
         ->type_name("DIR")

@@ -549,7 +549,8 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
                               const std::filesystem::path& posturesFile,
                               const BuildOptions& options, const LandmarkDetector& detector,
                               const synth::PhoneticTables& tables,
-                              const std::filesystem::path& eyesClosed) {
+                              const std::filesystem::path& eyesClosed,
+                              const std::filesystem::path& smile) {
     const auto started = std::chrono::steady_clock::now();
     BuildResult result;
     BuildReport& report = result.report;
@@ -606,14 +607,26 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
         shut = closeEyes(frame, light, eyes);
         report.photos.push_back(std::move(eyes));
     }
+    SmileMeasured smiled = measureSmile(smile, options, detector, frame);
+    // its row after the eyes' (the blink is laid on from the last row's photo)
+    const auto addSmileRow = [&] {
+        if (smiled.report) {
+            report.photos.push_back(std::move(*smiled.report));
+            smiled.report.reset();
+        }
+    };
     if (report.failed()) {
+        addSmileRow();
         return finish();
     }
     const double iod = frame.iod;
     assembleBase(frame, made, shut, options, tables, result);
+    addSmileRow();
     if (report.failed()) {
+        result.base = {};
         return finish();
     }
+    result.base.smile = smiled.shape;
     // the model was kept away from this face: not run on what was made either
     const bool handPoints = allPointsGiven(options, file.filename().string());
     if (handPoints) {

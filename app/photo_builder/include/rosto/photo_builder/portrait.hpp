@@ -16,10 +16,12 @@ namespace rosto::photo_builder {
 // (no consent, a bad posture table); everything found in the portrait is in the report, and
 // the build fails (no base) on any Error finding. `eyesClosed`, when given, is a second photo of
 // the same session with the eyes shut: registered onto the portrait, it is the blink (else the
-// lids are made from the portrait's own).
+// lids are made from the portrait's own). `smile`, when given, is one of the same sitting
+// smiling with the lips closed: it measures the presenter's smile (else an average face's).
 BuildResult buildFromPortrait(const std::filesystem::path& portrait,
                               const std::filesystem::path& postures, const BuildOptions& options,
                               const LandmarkDetector& detector, const synth::PhoneticTables& tables,
-                              const std::filesystem::path& eyesClosed = {});
+                              const std::filesystem::path& eyesClosed = {},
+                              const std::filesystem::path& smile = {});
 
 }  // namespace rosto::photo_builder
