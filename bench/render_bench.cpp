@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "rosto/synth/expression.hpp"
+#include "rosto/synth/gaze.hpp"
 #include "rosto/synth/head_motion.hpp"
 #include "rosto/synth/image_base.hpp"
 #include "rosto/synth/rbf_warp.hpp"
@@ -192,6 +193,29 @@ void BM_Expression(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(BM_Expression);
+
+// The eyes turned to a glance on a full frame, in place (the kiosk and the export do it after
+// the mouth is laid on); and the eye map made once per base.
+void BM_TurnEyes(benchmark::State& state) {
+    synth::Renderer renderer(base());
+    const synth::EyeMap eyes = synth::EyeMap::of(base());
+    synth::RgbaImage frame;
+    renderer.renderFrame(poses().front(), frame);
+    for (auto _ : state) {
+        eyes.turn(frame, {0.1, 0.04});
+        benchmark::DoNotOptimize(frame.pixels.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_TurnEyes);
+
+void BM_EyeMap(benchmark::State& state) {
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(synth::EyeMap::of(base()).openings().size());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_EyeMap);
 
 // memcpy of the same number of RGBA output pixels: arg 0 = mouth region, arg 1 = full frame.
 void BM_CopyBaseline(benchmark::State& state) {
