@@ -32,28 +32,30 @@ double quantile(std::vector<int>& values, double fraction) {
 
 // How deep each pixel of `inside` lies, in steps that cost `across` sideways and `down` up or
 // down (two-pass chamfer): 0 outside, the region's border counts as outside.
-std::vector<double> depthIn(const std::vector<uint8_t>& inside, int w, int h, double across,
-                            double down) {
-    const double diagonal = std::hypot(across, down);
-    std::vector<double> d(inside.size());
+std::vector<float> depthIn(const std::vector<uint8_t>& inside, int w, int h, double across,
+                           double down) {
+    const auto a = static_cast<float>(across), b = static_cast<float>(down);
+    const auto diagonal = static_cast<float>(std::hypot(across, down));
+    // floats: the region may be as large as the face (its size is bounded by the image loader)
+    std::vector<float> d(inside.size());
     const auto at = [&](int x, int y) {
-        return x < 0 || y < 0 || x >= w || y >= h ? 0.0 : d[static_cast<size_t>(y) * w + x];
+        return x < 0 || y < 0 || x >= w || y >= h ? 0.0f : d[static_cast<size_t>(y) * w + x];
     };
     for (size_t k = 0; k < inside.size(); ++k) {
-        d[k] = inside[k] ? std::numeric_limits<double>::infinity() : 0.0;
+        d[k] = inside[k] ? std::numeric_limits<float>::infinity() : 0.0f;
     }
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
-            double& v = d[static_cast<size_t>(y) * w + x];
-            v = std::min({v, at(x - 1, y) + across, at(x, y - 1) + down,
-                          at(x - 1, y - 1) + diagonal, at(x + 1, y - 1) + diagonal});
+            float& v = d[static_cast<size_t>(y) * w + x];
+            v = std::min({v, at(x - 1, y) + a, at(x, y - 1) + b, at(x - 1, y - 1) + diagonal,
+                          at(x + 1, y - 1) + diagonal});
         }
     }
     for (int y = h - 1; y >= 0; --y) {
         for (int x = w - 1; x >= 0; --x) {
-            double& v = d[static_cast<size_t>(y) * w + x];
-            v = std::min({v, at(x + 1, y) + across, at(x, y + 1) + down,
-                          at(x + 1, y + 1) + diagonal, at(x - 1, y + 1) + diagonal});
+            float& v = d[static_cast<size_t>(y) * w + x];
+            v = std::min({v, at(x + 1, y) + a, at(x, y + 1) + b, at(x + 1, y + 1) + diagonal,
+                          at(x - 1, y + 1) + diagonal});
         }
     }
     return d;
@@ -191,7 +193,7 @@ EyeMap EyeMap::of(const ImageBase& base) {
         fillHoles(eye, w, h);
         // a sideways shift fades over 0.3 of the width towards the corners (never folding the
         // picture at the largest gaze) and within a pixel or two of the lids' edges
-        const std::vector<double> depth =
+        const std::vector<float> depth =
             depthIn(eye, w, h, 1 / (0.3 * o.width), 1 / std::max(1.0, 0.06 * o.height));
         // an up-or-down one moves the iris whole, carries the lids half as much (the upper lid
         // follows the eye) and is gone before the brows and the region's border
@@ -338,6 +340,11 @@ void GazePath::glance(Point2 direction, double seconds) {
     // within the bounds' ellipse, a little inside it
     const Gaze toward{0.9 * kGazeMaxX * direction.x / length,
                       0.9 * kGazeMaxY * direction.y / length};
+    if (glance_ && glance_->started) {
+        // the glance under way is given up: a fixation that fell due under it comes now, from
+        // where the eyes are, not from before it
+        nextFixationAt_ = std::max(nextFixationAt_, seconds);
+    }
     glance_ = Glance{toward, seconds + kGlanceLatencyS, false};
 }
 

@@ -181,9 +181,28 @@ TEST(GazePath, GlancesTowardWhatAppearsAndBack) {
         path.at(3 + GazePath::kGlanceLatencyS + GazePath::kGlanceHoldS + GazePath::kSaccadeS);
     EXPECT_LE(std::abs(back.x), 0.03);
     EXPECT_LE(std::abs(back.y), 0.045) << "back on the customer";
-    path.glance({0, 0}, 10);
-    path.glance({std::nan(""), 1}, 10);
-    EXPECT_LE(std::abs(path.at(10.5).y), 0.045) << "no direction: no glance";
+    // another glance while one holds the eyes (late in its hold, so that a fixation falls due
+    // under it): they travel there, never jumping
+    double widestStep = 0;
+    Gaze last = path.at(5);
+    for (int trial = 0; trial < 20; ++trial) {
+        const double start = 5 + 3 * trial;
+        path.glance({1, 0}, start);
+        bool again = false;
+        for (double t = start + 0.001; t < start + 3; t += 0.001) {
+            if (!again && t >= start + GazePath::kGlanceLatencyS + GazePath::kGlanceHoldS - 0.05) {
+                path.glance({-1, 0}, t);
+                again = true;
+            }
+            const Gaze g = path.at(t);
+            widestStep = std::max(widestStep, std::hypot(g.x - last.x, g.y - last.y));
+            last = g;
+        }
+    }
+    EXPECT_LT(widestStep, 0.02) << "a saccade, not a jump";
+    path.glance({0, 0}, 100);
+    path.glance({std::nan(""), 1}, 100);
+    EXPECT_LE(std::abs(path.at(100.5).y), 0.045) << "no direction: no glance";
     EXPECT_LE(std::abs(path.at(1e12).x), kGazeMaxX) << "a clock far ahead";
 }
 
