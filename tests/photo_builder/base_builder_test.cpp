@@ -318,7 +318,7 @@ TEST_F(BuildBase, AnEyesClosedPhotoGivesTheBlink) {
 TEST_F(BuildBase, ASmilePhotoMeasuresTheSittersSmile) {
     test::writeSession(face->image, face->points, presenterShapes(), tables, photos);
     synth::writePng(photos / "sorriso.png", face->image);
-    const double iod = geometry::interOcular(face->points);
+    const double iod = geometry::eyeCentresApart(face->points);
     Landmarks smiling = face->points;
     smiling[48].x -= 0.04 * iod, smiling[54].x += 0.04 * iod;
     smiling[48].y -= 0.07 * iod, smiling[54].y -= 0.07 * iod;

@@ -39,12 +39,13 @@ TEST(FaceGeometry, EyeOpeningIsTheMeanOfBothEyes) {
     EXPECT_NEAR(geometry::eyeOpening(faceWithEyes(0.0, 0.3)), 0.15, 1e-9);
 }
 
-// The smile photo's corners out and up and its lower lids up, in eye distances; a face whose
-// corners did not rise gives no smile.
+// The smile photo's corners out and up and its lower lids up, in eye distances (centre to
+// centre); a face whose corners did not rise gives no smile.
 TEST(FaceGeometry, ASmileIsMeasuredInEyeDistances) {
     const Landmarks neutral = faceWithEyes(0.3, 0.3);
-    const double iod = geometry::interOcular(neutral);
-    ASSERT_GT(iod, 0);
+    // the unit is the eyes' centres' distance (an expression's), not the corners' (130 here)
+    ASSERT_NEAR(geometry::eyeCentresApart(neutral), 100, 1e-9);
+    const double iod = 100;
     Landmarks smiling = neutral;
     smiling[48].x -= 0.05 * iod, smiling[54].x += 0.05 * iod;
     smiling[48].y -= 0.07 * iod, smiling[54].y -= 0.05 * iod;

@@ -447,7 +447,7 @@ TEST_F(OnePortrait, AnEyesClosedPhotoIsRegisteredAndIsTheBlink) {
 // --smile: a second photo of the sitting, smiling, measures how far the presenter smiles (hand
 // points raise its corners: the measure, not the detector, is tested).
 TEST_F(OnePortrait, ASmilePhotoMeasuresThePresentersSmile) {
-    const double iod = geometry::interOcular(face->points);
+    const double iod = geometry::eyeCentresApart(face->points);
     MarkedPoints smiling;
     for (size_t i = 0; i < smiling.size(); ++i) {
         smiling[i] = face->points[i];

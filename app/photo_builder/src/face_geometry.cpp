@@ -164,8 +164,17 @@ double interOcular(const Landmarks& f) {
     return distance(f[36], f[45]);
 }
 
+double eyeCentresApart(const Landmarks& f) {
+    Point2 a{0, 0}, b{0, 0};
+    for (size_t i = 0; i < 6; ++i) {
+        a = {a.x + f[36 + i].x / 6, a.y + f[36 + i].y / 6};
+        b = {b.x + f[42 + i].x / 6, b.y + f[42 + i].y / 6};
+    }
+    return distance(a, b);
+}
+
 std::optional<synth::SmileShape> smileOf(const Landmarks& neutral, const Landmarks& smiling) {
-    const double iod = interOcular(neutral);
+    const double iod = eyeCentresApart(neutral);
     if (!(iod > 0)) {
         return std::nullopt;
     }

@@ -44,8 +44,12 @@ double eyeOpening(const Landmarks& face);
 
 double interOcular(const Landmarks& face);
 
+// How far apart the eyes' centres are (the means of their six points): the unit of an
+// expression's shifts (synth::FaceFeatures::unit), about 0.7 of interOcular's corner to corner.
+double eyeCentresApart(const Landmarks& face);
+
 // The sitter's smile: how far the smiling face's mouth corners (registered onto the neutral
-// face) went out and up, and its lower lids up, in distances between the neutral face's eyes,
+// face) went out and up, and its lower lids up, in the neutral face's eyeCentresApart,
 // each held to 0..synth::kMaxSmileShift; none when the corners did not rise (no smile).
 std::optional<synth::SmileShape> smileOf(const Landmarks& neutral, const Landmarks& smiling);
 
