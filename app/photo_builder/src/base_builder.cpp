@@ -284,7 +284,7 @@ void assembleBase(Frame& frame, const std::vector<Registered>& registered, EyesS
     built.mask = synth::buildMask(cut.crop.w, cut.crop.h, cut.inner, cut.outer);
     addMouths(frame, registered, cut, nose, built, report);
     if (shut.eyes.ok) {
-        addEyesClosed(frame, shut, built, report.photos.back());
+        addEyesClosed(frame, shut, built, report.photos[shut.reportRow]);
     }
     built.face = std::move(frame.image);
     checkBlur(registered.size(), report);
@@ -316,14 +316,8 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
     const std::vector<Registered> registered =
         registerVisemes(session, options, detector, tables, frame, report);
     EyesShut shut = registerEyesClosed(session.eyesClosed, options, detector, frame, report);
-    SmileMeasured smile = measureSmile(session.smile, options, detector, frame);
-    // its row after the eyes' (the blink is laid on from the last row's photo)
-    const auto addSmileRow = [&] {
-        if (smile.report) {
-            report.photos.push_back(std::move(*smile.report));
-            smile.report.reset();
-        }
-    };
+    const std::optional<synth::SmileShape> smile =
+        measureSmile(session.smile, options, detector, frame, report);
     if (frame.iod > 0) {
         const Box& r = frame.region;
         checkMovement({frame.face, synth::cropOf(frame.image, r.x, r.y, r.w, r.h), r, frame.iod},
@@ -333,16 +327,12 @@ BuildResult buildBase(const PhotoSession& session, const BuildOptions& options,
         checkShapes(registered, *options.expectedShapes, tables, report.photos);
     }
     if (report.failed()) {
-        addSmileRow();
         return finish();
     }
 
     assembleBase(frame, registered, shut, options, tables, result);
-    addSmileRow();
-    if (report.failed()) {
-        result.base = {};
-    } else {
-        result.base.smile = smile.shape;
+    if (!report.failed()) {
+        result.base.smile = smile;
     }
     return finish();
 }

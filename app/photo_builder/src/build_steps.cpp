@@ -215,34 +215,37 @@ EyesShut registerEyesClosed(const std::filesystem::path& photo, const BuildOptio
         shut.box = eyesRegion(frame);
         shut.eyes.ok = registerPhoto(o, frame.face, shut.box, "eye region", shut.eyes);
     }
+    shut.reportRow = report.photos.size();
     report.photos.push_back(std::move(o.report));
     return shut;
 }
 
-SmileMeasured measureSmile(const std::filesystem::path& photo, const BuildOptions& options,
-                           const LandmarkDetector& detector, const Frame& frame) {
-    SmileMeasured m;
+std::optional<synth::SmileShape> measureSmile(const std::filesystem::path& photo,
+                                              const BuildOptions& options,
+                                              const LandmarkDetector& detector, const Frame& frame,
+                                              BuildReport& report) {
+    std::optional<synth::SmileShape> shape;
     if (photo.empty()) {
-        return m;
+        return shape;
     }
     Observed o = observe(photo, "smile", frame.iod, options, detector);
     Registered smiling;
     if (o.points && frame.iod > 0 &&
         registerPhoto(o, frame.face, frame.region, "mouth region", smiling)) {
-        m.shape = geometry::smileOf(frame.face, smiling.points);
-        if (m.shape) {
+        shape = geometry::smileOf(frame.face, smiling.points);
+        if (shape) {
             add(o.report, Severity::Note,
                 format("the smile: the mouth's corners %.3f out and %.3f up, the lower lids %.3f "
                        "up (eye distances)",
-                       m.shape->out, m.shape->up, m.shape->lids));
+                       shape->out, shape->up, shape->lids));
         } else {
             add(o.report, Severity::Warning,
                 "the mouth's corners are no higher than in the base face: not a smile; the "
                 "presenter smiles as an average face does");
         }
     }
-    m.report = std::move(o.report);
-    return m;
+    report.photos.push_back(std::move(o.report));
+    return shape;
 }
 
 void add(PhotoReport& r, Severity s, std::string text) {

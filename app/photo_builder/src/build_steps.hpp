@@ -77,17 +77,16 @@ Frame frameOf(Observed& base);
 struct EyesShut {
     Registered eyes;
     Box box;
+    size_t reportRow = 0;  // the photo's row of the report, where laying the blink on reports
 };
 
 // The sitter's smile, from a photo of the same sitting smiling with the lips closed: its
-// landmarks registered onto the base face (geometry::smileOf). No shape, and a warning, when
-// the corners did not rise; nothing at all when `photo` is empty.
-struct SmileMeasured {
-    std::optional<PhotoReport> report;
-    std::optional<synth::SmileShape> shape;
-};
-SmileMeasured measureSmile(const std::filesystem::path& photo, const BuildOptions& options,
-                           const LandmarkDetector& detector, const Frame& frame);
+// landmarks registered onto the base face (geometry::smileOf), its row added to `report`. None,
+// and a warning, when the corners did not rise; nothing at all when `photo` is empty.
+std::optional<synth::SmileShape> measureSmile(const std::filesystem::path& photo,
+                                              const BuildOptions& options,
+                                              const LandmarkDetector& detector, const Frame& frame,
+                                              BuildReport& report);
 
 // That region: the brows' and eyes' points, with a quarter of an eye distance each side and below
 // and a fifth above.

@@ -605,28 +605,20 @@ BuildResult buildFromPortrait(const std::filesystem::path& file,
         eyes.file = report.photos[0].file;
         eyes.role = "eyes closed (made)";
         shut = closeEyes(frame, light, eyes);
+        shut.reportRow = report.photos.size();
         report.photos.push_back(std::move(eyes));
     }
-    SmileMeasured smiled = measureSmile(smile, options, detector, frame);
-    // its row after the eyes' (the blink is laid on from the last row's photo)
-    const auto addSmileRow = [&] {
-        if (smiled.report) {
-            report.photos.push_back(std::move(*smiled.report));
-            smiled.report.reset();
-        }
-    };
+    const std::optional<synth::SmileShape> smiled =
+        measureSmile(smile, options, detector, frame, report);
     if (report.failed()) {
-        addSmileRow();
         return finish();
     }
     const double iod = frame.iod;
     assembleBase(frame, made, shut, options, tables, result);
-    addSmileRow();
     if (report.failed()) {
-        result.base = {};
         return finish();
     }
-    result.base.smile = smiled.shape;
+    result.base.smile = smiled;
     // the model was kept away from this face: not run on what was made either
     const bool handPoints = allPointsGiven(options, file.filename().string());
     if (handPoints) {
