@@ -18,9 +18,9 @@ namespace {
 constexpr int kOpeningDifference = 24;
 constexpr size_t kFewestOpeningPixels = 16;  // fewer: a speck of noise, not an eye
 
+// the renderer's ease, held to 0..1 either side
 double smoothstep(double s) {
-    s = std::clamp(s, 0.0, 1.0);
-    return s * s * (3 - 2 * s);
+    return hermiteEase(std::clamp(s, 0.0, 1.0));
 }
 
 // The value at `fraction` (0..1) of `values` in order (it is reordered).

@@ -101,20 +101,17 @@ void Kiosk::Impl::updateGaze(core::Seconds t) {
     if (eyeMap.empty()) {
         return;
     }
-    if (glanceDue && !layout.panel.empty() && !layout.faceSource.empty()) {
-        // where the eyes are on the screen (the layout's face pixels are the loaded base's)
+    if (glanceDue && !layout.panel.empty() && !frame.faceSource.empty()) {
+        // where the eyes are on the screen: compose() placed the shown face's pixels there
         double x = 0, y = 0;
         for (const synth::EyeMap::Opening& eye : eyeMap.openings()) {
             x += eye.centre.x / static_cast<double>(eyeMap.openings().size());
             y += eye.centre.y / static_cast<double>(eyeMap.openings().size());
         }
-        const double drawnScale = static_cast<double>(base->face.width) / in.base->face.width;
-        const ui::Rect& from = layout.faceSource;
-        const ui::Rect& to = layout.face;
-        const double sx = static_cast<double>(to.width) / from.width;
-        const double sy = static_cast<double>(to.height) / from.height;
-        const double eyesX = to.x + (x / drawnScale - from.x) * sx;
-        const double eyesY = to.y + (y / drawnScale - from.y) * sy;
+        const ui::Rect& from = frame.faceSource;
+        const ui::Rect& to = frame.faceRect;
+        const double eyesX = to.x + (x - from.x) * to.width / from.width;
+        const double eyesY = to.y + (y - from.y) * to.height / from.height;
         const ui::Rect& p = layout.panel;
         gaze.glance({p.x + p.width / 2.0 - eyesX, p.y + p.height / 2.0 - eyesY}, t.count());
     }
